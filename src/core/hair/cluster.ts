@@ -1,0 +1,86 @@
+import type { Vec3 } from '../math/vec3.ts';
+import { isFiniteVec } from '../math/vec3.ts';
+import { CLUSTER_RADIUS_CM, DEFAULT_DENSITY, MAX_STRANDS } from './constants.ts';
+
+/** Linear RGB in [0, 1]. */
+export type Colour = readonly [number, number, number];
+
+/**
+ * A hair cluster (paper, Section 3): a control curve through `points` (Catmull-Rom, equal 2 cm
+ * polyline segments), rooted on the surface at points[0], with the generalized cylinder of
+ * `radius` around it. A Cluster is an immutable value: tools return new clusters, so
+ * "what changed" is "which objects are no longer the same" (history and GPU upload rely on it).
+ */
+export interface Cluster {
+  /** Stable identity across edits of the same cluster (GPU buffers, picking, pins). */
+  readonly id: number;
+  /** Control points; points[0] is the root on the surface. At least 2 points. */
+  readonly points: readonly Vec3[];
+  /** Twist in degrees per control point; twist[0] (the root) is always 0. Same length as points. */
+  readonly twist: readonly number[];
+  /** Cylinder radius in cm (1 cm in the paper). */
+  readonly radius: number;
+  /** 0 = no strands, 1 = MAX_STRANDS strands. */
+  readonly density: number;
+  /** 0 = strands parallel to the control curve, 1 = highest shape variance. */
+  readonly frizz: number;
+  readonly colour: Colour;
+  /** Indices of pinned control points (sorted, unique, never 0: the root is always fixed). */
+  readonly pins: readonly number[];
+  /** Outward surface normal at the root (strand roots are spread in the plane it defines). */
+  readonly rootNormal: Vec3;
+  /** Seed of this cluster's strands (uint32). */
+  readonly seed: number;
+}
+
+export const clamp = (v: number, lo: number, hi: number): number =>
+  Number.isFinite(v) ? Math.min(hi, Math.max(lo, v)) : lo;
+
+export const DEFAULT_COLOUR: Colour = [0.16, 0.1, 0.06];
+
+export type ClusterInput = Partial<Omit<Cluster, 'points' | 'id'>> & {
+  readonly id: number;
+  readonly points: readonly Vec3[];
+};
+
+/**
+ * Builds a valid cluster: clamps parameters into range, fills defaults, pads/truncates twist,
+ * cleans pins. Throws on geometry that cannot be repaired (NaN points, fewer than 2 points),
+ * so a bad value never gets into a hairstyle.
+ */
+export function makeCluster(input: ClusterInput): Cluster {
+  const pts = input.points;
+  if (pts.length < 2) throw new Error(`cluster ${input.id}: needs at least 2 control points, got ${pts.length}`);
+  for (const p of pts) {
+    if (!isFiniteVec(p)) throw new Error(`cluster ${input.id}: control point is not finite (${p.join(', ')})`);
+  }
+  const n = pts.length;
+  const twist: number[] = new Array(n).fill(0);
+  if (input.twist) for (let i = 1; i < n && i < input.twist.length; i++) {
+    const t = input.twist[i]!;
+    twist[i] = Number.isFinite(t) ? t : 0;
+  }
+  const pins = [...new Set(input.pins ?? [])].filter((i) => Number.isInteger(i) && i > 0 && i < n).sort((a, b) => a - b);
+  const colour = (input.colour ?? DEFAULT_COLOUR).map((c) => clamp(c, 0, 1)) as unknown as Colour;
+  const rn = input.rootNormal ?? [0, 1, 0];
+  return {
+    id: input.id,
+    points: pts.map((p) => [p[0], p[1], p[2]] as Vec3),
+    twist,
+    radius: input.radius !== undefined && Number.isFinite(input.radius) && input.radius > 0 ? input.radius : CLUSTER_RADIUS_CM,
+    density: input.density === undefined ? DEFAULT_DENSITY : clamp(input.density, 0, 1),
+    frizz: input.frizz === undefined ? 0 : clamp(input.frizz, 0, 1),
+    colour,
+    pins,
+    rootNormal: isFiniteVec(rn) ? rn : [0, 1, 0],
+    seed: (input.seed ?? input.id * 2654435761) >>> 0,
+  };
+}
+
+/** A copy of c with some fields changed, re-validated. Keeps id. */
+export function withChanges(c: Cluster, changes: Partial<Omit<Cluster, 'id'>>): Cluster {
+  return makeCluster({ ...c, ...changes, id: c.id });
+}
+
+/** Strand count for a density (paper: 0 -> none, 1 -> 512). */
+export const strandCount = (density: number): number => Math.round(clamp(density, 0, 1) * MAX_STRANDS);

@@ -1,0 +1,48 @@
+import type { Cluster, Colour } from './cluster.ts';
+
+/**
+ * Which surface the hair grows on, as data (a project file stores this; the runtime Surface
+ * with its BVH and distance field is built from it and kept in the context, not in the value).
+ */
+export type SurfaceRef =
+  | { readonly kind: 'default-head'; readonly params?: Readonly<Record<string, number>> }
+  | { readonly kind: 'mesh'; readonly name: string; readonly hash: string };
+
+/** An ordered set of clusters plus the surface they grow on. Immutable value. */
+export interface Hairstyle {
+  readonly surface: SurfaceRef;
+  readonly clusters: readonly Cluster[];
+  /** Next free cluster id (ids are never reused within a hairstyle). */
+  readonly nextId: number;
+}
+
+export const emptyHairstyle = (surface: SurfaceRef = { kind: 'default-head' }): Hairstyle => ({
+  surface,
+  clusters: [],
+  nextId: 1,
+});
+
+export function addCluster(style: Hairstyle, make: (id: number) => Cluster): Hairstyle {
+  const c = make(style.nextId);
+  return { ...style, clusters: [...style.clusters, c], nextId: Math.max(style.nextId, c.id) + 1 };
+}
+
+/** Replace clusters by id; `undefined` from fn keeps the cluster, `null` removes it. */
+export function mapClusters(style: Hairstyle, fn: (c: Cluster) => Cluster | null | undefined): Hairstyle {
+  let changed = false;
+  const out: Cluster[] = [];
+  for (const c of style.clusters) {
+    const r = fn(c);
+    if (r === undefined || r === c) out.push(c);
+    else {
+      changed = true;
+      if (r !== null) out.push(r);
+    }
+  }
+  return changed ? { ...style, clusters: out } : style;
+}
+
+export const findCluster = (style: Hairstyle, id: number): Cluster | undefined =>
+  style.clusters.find((c) => c.id === id);
+
+export type { Cluster, Colour };

@@ -1,0 +1,72 @@
+import { BufferAttribute, BufferGeometry, Ray, Vector3 } from 'three';
+import { MeshBVH } from 'three-mesh-bvh';
+import type { Vec3 } from '../math/vec3.ts';
+import { normalize } from '../math/vec3.ts';
+import type { TriMesh } from './mesh.ts';
+import { validateMesh } from './mesh.ts';
+
+export interface SurfaceHit {
+  readonly point: Vec3;
+  /** Outward geometric normal of the hit triangle (unit). */
+  readonly normal: Vec3;
+  readonly distance: number;
+  readonly faceIndex: number;
+}
+
+/**
+ * The mesh hair grows on: ray casts and closest points through a BVH (three-mesh-bvh),
+ * which runs in Node as well as in the browser. The distance field is built separately
+ * (see distance-field.ts) and attached with `withField`.
+ */
+export class Surface {
+  readonly mesh: TriMesh;
+  readonly bvh: MeshBVH;
+  readonly geometry: BufferGeometry;
+  private readonly ray = new Ray();
+  private readonly tmp = new Vector3();
+
+  constructor(mesh: TriMesh) {
+    this.mesh = validateMesh(mesh);
+    const g = new BufferGeometry();
+    g.setAttribute('position', new BufferAttribute(this.mesh.positions, 3));
+    g.setIndex(new BufferAttribute(this.mesh.indices, 1));
+    this.geometry = g;
+    this.bvh = new MeshBVH(g);
+  }
+
+  /** First hit along origin + t*dir (dir need not be unit), both faces; null when it misses. */
+  raycast(origin: Vec3, dir: Vec3, near = 0, far = Infinity): SurfaceHit | null {
+    const d = normalize(dir);
+    this.ray.origin.set(origin[0], origin[1], origin[2]);
+    this.ray.direction.set(d[0], d[1], d[2]);
+    const hit = this.bvh.raycastFirst(this.ray, 2 /* DoubleSide */, near, far);
+    if (!hit || hit.faceIndex == null) return null;
+    return {
+      point: [hit.point.x, hit.point.y, hit.point.z],
+      normal: this.faceNormal(hit.faceIndex),
+      distance: hit.distance,
+      faceIndex: hit.faceIndex,
+    };
+  }
+
+  /** Closest point on the mesh to p. */
+  closestPoint(p: Vec3): SurfaceHit {
+    this.tmp.set(p[0], p[1], p[2]);
+    const hit = this.bvh.closestPointToPoint(this.tmp);
+    if (!hit) throw new Error('closest point query on an empty surface');
+    return {
+      point: [hit.point.x, hit.point.y, hit.point.z],
+      normal: this.faceNormal(hit.faceIndex),
+      distance: hit.distance,
+      faceIndex: hit.faceIndex,
+    };
+  }
+
+  faceNormal(face: number): Vec3 {
+    const { positions: P, indices: I } = this.mesh;
+    const a = I[face * 3]! * 3, b = I[face * 3 + 1]! * 3, c = I[face * 3 + 2]! * 3;
+    const ux = P[b]! - P[a]!, uy = P[b + 1]! - P[a + 1]!, uz = P[b + 2]! - P[a + 2]!;
+    const vx = P[c]! - P[a]!, vy = P[c + 1]! - P[a + 1]!, vz = P[c + 2]! - P[a + 2]!;
+    return normalize([uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx]);
+  }
+}
