@@ -20,7 +20,7 @@ const sphere: DistanceField = {
   distance: (x, y, z) => Math.hypot(x, y, z) - 8,
   gradient: (x, y, z, out) => {
     const l = Math.hypot(x, y, z);
-    if (l === 0) { out[0] = 0; out[1] = 1; out[2] = 0; } else { out[0] = x / l; out[1] = y / l; out[2] = z / l; }
+    if (l < 1e-9) { out[0] = 0; out[1] = 1; out[2] = 0; } else { out[0] = x / l; out[1] = y / l; out[2] = z / l; }
     return l - 8;
   },
 };
