@@ -5,6 +5,8 @@ export interface Random {
   next(): number;
   /** Uniform 32-bit unsigned integer. */
   nextUint32(): number;
+  /** Fills out with the next out.length values of next(), in order (fast path for bulk use). */
+  fill(out: Float64Array): void;
 }
 
 function splitmix32(seed: number): () => number {
@@ -20,18 +22,34 @@ function splitmix32(seed: number): () => number {
 
 export function createRandom(seed: number): Random {
   const init = splitmix32(seed);
-  let a = init(), b = init(), c = init(), d = init();
+  // State in a typed array: closure variables holding uint32 values above 2^31 would be boxed
+  // on every write, which made each draw ten times slower.
+  const st = new Int32Array(4);
+  st[0] = init(); st[1] = init(); st[2] = init(); st[3] = init();
   const nextUint32 = (): number => {
-    const t = (((a + b) >>> 0) + d) >>> 0;
-    d = (d + 1) >>> 0;
-    a = b ^ (b >>> 9);
-    b = (c + (c << 3)) >>> 0;
-    c = (c << 21) | (c >>> 11);
-    c = (c + t) >>> 0;
-    return t;
+    const a = st[0]!, b = st[1]!, c = st[2]!, d = st[3]!;
+    const t = (a + b + d) | 0;
+    st[3] = (d + 1) | 0;
+    st[0] = b ^ (b >>> 9);
+    st[1] = (c + (c << 3)) | 0;
+    const cr = (c << 21) | (c >>> 11);
+    st[2] = (cr + t) | 0;
+    return t >>> 0;
   };
   for (let i = 0; i < 12; i++) nextUint32();
-  return { nextUint32, next: () => nextUint32() / 4294967296 };
+  const fill = (out: Float64Array): void => {
+    let a = st[0]!, b = st[1]!, c = st[2]!, d = st[3]!;
+    for (let i = 0; i < out.length; i++) {
+      const t = (a + b + d) | 0;
+      d = (d + 1) | 0;
+      a = b ^ (b >>> 9);
+      b = (c + (c << 3)) | 0;
+      c = (((c << 21) | (c >>> 11)) + t) | 0;
+      out[i] = (t >>> 0) / 4294967296;
+    }
+    st[0] = a; st[1] = b; st[2] = c; st[3] = d;
+  };
+  return { nextUint32, next: () => nextUint32() / 4294967296, fill };
 }
 
 /** Mix two integers into a new seed (e.g. a cluster seed and a strand index). */

@@ -1,0 +1,191 @@
+// Strand generation, exactly as the paper's Section 3:
+//   p_k = twist(c_k + d_k, theta_1 + ... + theta_k), a rotation about the axis c_{k-1} -> c_k,
+//   d_k = d_{k-1} + e,  e = y x,  x a random unit vector, y uniform in [0, min(L, sigma r)],
+//   L the distance along x from d_{k-1} to the cluster's cylinder (so |d_k| <= r),
+//   d_0 uniform in the disc of radius r around c_0 in the root normal's plane, and the root
+//   moved onto the surface with p_new = p_0 - d * gradient.
+// Points are kept out of the surface with the distance field. Everything runs on flat Float64
+// scratch arrays with inline vector maths, and uses only + - * / sqrt and our seeded PRNG, so
+// the same cluster gives the same bytes in every engine.
+import type { Cluster } from '../hair/cluster.ts';
+import { strandCount } from '../hair/cluster.ts';
+import { createRandom, mixSeed } from '../math/random.ts';
+import { sincos } from '../math/trig.ts';
+import type { DistanceField } from '../surface/distance-field.ts';
+import type { ClusterStrands } from './types.ts';
+
+/** Strand points closer to the surface than this are pushed out to it (cm). */
+export const STRAND_MARGIN_CM = 0.02;
+/** Control points are kept this far out of the surface (cm). */
+export const CONTROL_MARGIN_CM = 0.05;
+/** Roots are projected until the field says they are this close to the surface (cm). */
+const ROOT_TOLERANCE_CM = 1e-4;
+
+/** The cluster data generation reads: a Cluster, or the same fields sent to a worker. */
+export type ClusterLike = Pick<Cluster, 'id' | 'points' | 'twist' | 'radius' | 'density' | 'frizz' | 'rootNormal' | 'seed'>;
+
+let scratch = new Float64Array(0);
+// uniforms drawn in bulk and consumed in order: the same stream as one next() at a time
+const BULK = 2048;
+const rootU = new Float64Array(BULK);
+const noiseU = new Float64Array(BULK);
+const g = new Float64Array(3);
+const sc = new Float64Array(2);
+
+function scratchFor(n: number): Float64Array {
+  if (scratch.length < n * 13) scratch = new Float64Array(Math.max(n * 13, 64 * 13));
+  return scratch;
+}
+
+const inBox = (field: DistanceField, x: number, y: number, z: number, pad: number): boolean => {
+  const b = field.bounds;
+  if (!b) return true;
+  return x >= b.min[0] - pad && y >= b.min[1] - pad && z >= b.min[2] - pad && x <= b.max[0] + pad && y <= b.max[1] + pad && z <= b.max[2] + pad;
+};
+
+/** Generates one cluster's strands into a new Float32Array. */
+export function generateClusterStrands(cluster: ClusterLike, field: DistanceField): ClusterStrands {
+  const count = strandCount(cluster.density);
+  const n = cluster.points.length;
+  const positions = new Float32Array(count * n * 3);
+  generateInto(cluster, field, positions, 0);
+  return { clusterId: cluster.id, strandCount: count, pointsPerStrand: n, positions };
+}
+
+/**
+ * Writes strandCount(density) * points.length * 3 floats into out from offset, strand after
+ * strand, root first; returns the number of floats written.
+ */
+export function generateInto(cluster: ClusterLike, field: DistanceField, out: Float32Array, offset: number): number {
+  const count = strandCount(cluster.density);
+  const n = cluster.points.length;
+  if (count === 0 || n === 0) return 0;
+  const r = cluster.radius > 0 && Number.isFinite(cluster.radius) ? cluster.radius : 1;
+  const sigma = Number.isFinite(cluster.frizz) ? Math.min(1, Math.max(0, cluster.frizz)) : 0;
+  const step = sigma * r;
+  const S = scratchFor(n);
+  // layout: C (3n) control points, R (9n) cumulative twist rotations, near (n)
+  const C = 0, R = 3 * n, NEAR = 12 * n;
+
+  // control points, kept out of the surface (the root stays where it is)
+  for (let k = 0; k < n; k++) {
+    const p = cluster.points[k]!;
+    let x = p[0], y = p[1], z = p[2];
+    if (k > 0 && inBox(field, x, y, z, 0)) {
+      for (let it = 0; it < 4; it++) {
+        const d = field.gradient(x, y, z, g);
+        if (!(d < CONTROL_MARGIN_CM)) break;
+        const s = CONTROL_MARGIN_CM - d;
+        x += g[0]! * s; y += g[1]! * s; z += g[2]! * s;
+      }
+    }
+    S[C + 3 * k] = x; S[C + 3 * k + 1] = y; S[C + 3 * k + 2] = z;
+  }
+
+  // per control point: rotation by the cumulative twist about c_{k-1} -> c_k, and whether any
+  // strand point around it can come near the surface (else no field lookups there)
+  let theta = 0;
+  for (let k = 0; k < n; k++) {
+    const o = R + 9 * k;
+    if (k > 0) theta += ((cluster.twist[k] ?? 0) * Math.PI) / 180;
+    let ax = 0, ay = 0, az = 0;
+    if (k > 0) {
+      ax = S[C + 3 * k]! - S[C + 3 * k - 3]!; ay = S[C + 3 * k + 1]! - S[C + 3 * k - 2]!; az = S[C + 3 * k + 2]! - S[C + 3 * k - 1]!;
+      const l = Math.sqrt(ax * ax + ay * ay + az * az);
+      if (l > 1e-12) { ax /= l; ay /= l; az /= l; } else ax = ay = az = 0;
+    }
+    if (theta === 0 || (ax === 0 && ay === 0 && az === 0)) {
+      S[o] = 1; S[o + 1] = 0; S[o + 2] = 0; S[o + 3] = 0; S[o + 4] = 1; S[o + 5] = 0; S[o + 6] = 0; S[o + 7] = 0; S[o + 8] = 1;
+    } else {
+      sincos(theta, sc);
+      const s = sc[0]!, c = sc[1]!, t = 1 - c;
+      // Rodrigues: R = c I + s [a]x + t a a^T, row-major
+      S[o] = c + t * ax * ax; S[o + 1] = t * ax * ay - s * az; S[o + 2] = t * ax * az + s * ay;
+      S[o + 3] = t * ay * ax + s * az; S[o + 4] = c + t * ay * ay; S[o + 5] = t * ay * az - s * ax;
+      S[o + 6] = t * az * ax - s * ay; S[o + 7] = t * az * ay + s * ax; S[o + 8] = c + t * az * az;
+    }
+    const x = S[C + 3 * k]!, y = S[C + 3 * k + 1]!, z = S[C + 3 * k + 2]!;
+    S[NEAR + k] = inBox(field, x, y, z, r) && field.distance(x, y, z) < r + STRAND_MARGIN_CM + 0.05 ? 1 : 0;
+  }
+
+  // the root plane
+  let nx = cluster.rootNormal[0], ny = cluster.rootNormal[1], nz = cluster.rootNormal[2];
+  let nl = Math.sqrt(nx * nx + ny * ny + nz * nz);
+  if (!(nl > 1e-12)) { nx = 0; ny = 1; nz = 0; nl = 1; }
+  nx /= nl; ny /= nl; nz /= nl;
+  // u: any unit vector perpendicular to n; v = n x u
+  let ux: number, uy: number, uz: number;
+  if (Math.abs(nx) < 0.9) { ux = 0; uy = nz; uz = -ny; } else { ux = -nz; uy = 0; uz = nx; }
+  const ul = Math.sqrt(ux * ux + uy * uy + uz * uz);
+  ux /= ul; uy /= ul; uz /= ul;
+  const vx = ny * uz - nz * uy, vy = nz * ux - nx * uz, vz = nx * uy - ny * ux;
+
+  // two streams: roots do not move when frizz changes, and the first strands stay when density changes
+  const rootRng = createRandom(cluster.seed >>> 0);
+  const noiseRng = createRandom(mixSeed(cluster.seed >>> 0, 0x5eed));
+  let ri = BULK, ni = BULK;
+  const c0x = S[C]!, c0y = S[C + 1]!, c0z = S[C + 2]!;
+  const rootInBox = inBox(field, c0x, c0y, c0z, 2 * r);
+  const r2 = r * r;
+  let w = offset;
+  for (let s = 0; s < count; s++) {
+    // d_0: uniform in the disc (rejection keeps it uniform and free of trigonometry)
+    let a: number, b: number;
+    do {
+      if (ri === BULK) { rootRng.fill(rootU); ri = 0; }
+      a = 2 * rootU[ri++]! - 1;
+      if (ri === BULK) { rootRng.fill(rootU); ri = 0; }
+      b = 2 * rootU[ri++]! - 1;
+    } while (a * a + b * b > 1);
+    let dx = r * (a * ux + b * vx), dy = r * (a * uy + b * vy), dz = r * (a * uz + b * vz);
+    // the root, moved onto the surface: p_new = p_0 - d * gradient (repeated until it settles)
+    let px = c0x + dx, py = c0y + dy, pz = c0z + dz;
+    if (rootInBox) {
+      for (let it = 0; it < 6; it++) {
+        const d = field.gradient(px, py, pz, g);
+        if (!(Math.abs(d) > ROOT_TOLERANCE_CM)) break;
+        px -= d * g[0]!; py -= d * g[1]!; pz -= d * g[2]!;
+      }
+    }
+    out[w++] = px; out[w++] = py; out[w++] = pz;
+    for (let k = 1; k < n; k++) {
+      if (step > 0) {
+        // x: a random unit vector (Marsaglia: a point in the unit disc lifted onto the sphere)
+        let ea: number, eb: number, e2: number;
+        do {
+          if (ni === BULK) { noiseRng.fill(noiseU); ni = 0; }
+          ea = 2 * noiseU[ni++]! - 1;
+          if (ni === BULK) { noiseRng.fill(noiseU); ni = 0; }
+          eb = 2 * noiseU[ni++]! - 1;
+          e2 = ea * ea + eb * eb;
+        } while (e2 >= 1);
+        const ef = 2 * Math.sqrt(1 - e2);
+        const ex = ea * ef, ey = eb * ef, ez = 1 - 2 * e2;
+        // L: how far d can go along x before leaving the cylinder (|d + L x| = r)
+        const bd = dx * ex + dy * ey + dz * ez;
+        const cd = dx * dx + dy * dy + dz * dz - r2;
+        const L = -bd + Math.sqrt(Math.max(0, bd * bd - cd));
+        if (ni === BULK) { noiseRng.fill(noiseU); ni = 0; }
+        const y = noiseU[ni++]! * (L < step ? L : step);
+        dx += y * ex; dy += y * ey; dz += y * ez;
+        const dd = dx * dx + dy * dy + dz * dz;
+        if (dd > r2) { const f = r / Math.sqrt(dd); dx *= f; dy *= f; dz *= f; } // rounding only
+      }
+      const o = R + 9 * k;
+      const qx = S[o]! * dx + S[o + 1]! * dy + S[o + 2]! * dz;
+      const qy = S[o + 3]! * dx + S[o + 4]! * dy + S[o + 5]! * dz;
+      const qz = S[o + 6]! * dx + S[o + 7]! * dy + S[o + 8]! * dz;
+      px = S[C + 3 * k]! + qx; py = S[C + 3 * k + 1]! + qy; pz = S[C + 3 * k + 2]! + qz;
+      if (S[NEAR + k]) {
+        for (let it = 0; it < 3; it++) {
+          const d = field.gradient(px, py, pz, g);
+          if (!(d < STRAND_MARGIN_CM)) break;
+          const m = STRAND_MARGIN_CM - d;
+          px += g[0]! * m; py += g[1]! * m; pz += g[2]! * m;
+        }
+      }
+      out[w++] = px; out[w++] = py; out[w++] = pz;
+    }
+  }
+  return w - offset;
+}
