@@ -19,7 +19,7 @@ export const STRAND_MARGIN_CM = 0.02;
 /** Control points are kept this far out of the surface (cm). */
 export const CONTROL_MARGIN_CM = 0.05;
 /** Roots are projected until the field says they are this close to the surface (cm). */
-const ROOT_TOLERANCE_CM = 1e-4;
+const ROOT_TOLERANCE_CM = 1e-3;
 
 /** The cluster data generation reads: a Cluster, or the same fields sent to a worker. */
 export type ClusterLike = Pick<Cluster, 'id' | 'points' | 'twist' | 'radius' | 'density' | 'frizz' | 'rootNormal' | 'seed'>;
@@ -37,10 +37,15 @@ function scratchFor(n: number): Float64Array {
   return scratch;
 }
 
-const inBox = (field: DistanceField, x: number, y: number, z: number, pad: number): boolean => {
+/**
+ * Whether a point is inside the field's box shrunk by `inset`. Generation only looks the field
+ * up inside its box: outside it the surface is far anyway, and a worker's copy of the grid
+ * (which has no closest-point fallback) then gives exactly the same strands.
+ */
+const inBox = (field: DistanceField, x: number, y: number, z: number, inset: number): boolean => {
   const b = field.bounds;
   if (!b) return true;
-  return x >= b.min[0] - pad && y >= b.min[1] - pad && z >= b.min[2] - pad && x <= b.max[0] + pad && y <= b.max[1] + pad && z <= b.max[2] + pad;
+  return x >= b.min[0] + inset && y >= b.min[1] + inset && z >= b.min[2] + inset && x <= b.max[0] - inset && y <= b.max[1] - inset && z <= b.max[2] - inset;
 };
 
 /** Generates one cluster's strands into a new Float32Array. */
@@ -105,7 +110,7 @@ export function generateInto(cluster: ClusterLike, field: DistanceField, out: Fl
       S[o + 6] = t * az * ax - s * ay; S[o + 7] = t * az * ay + s * ax; S[o + 8] = c + t * az * az;
     }
     const x = S[C + 3 * k]!, y = S[C + 3 * k + 1]!, z = S[C + 3 * k + 2]!;
-    S[NEAR + k] = inBox(field, x, y, z, r) && field.distance(x, y, z) < r + STRAND_MARGIN_CM + 0.05 ? 1 : 0;
+    S[NEAR + k] = inBox(field, x, y, z, 2 * r) && field.distance(x, y, z) < r + STRAND_MARGIN_CM + 0.05 ? 1 : 0;
   }
 
   // the root plane

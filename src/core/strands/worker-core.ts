@@ -1,0 +1,74 @@
+// The strand worker's whole job, free of any worker API: Node's worker_threads entry and the
+// browser's Web Worker entry both just pass messages through this.
+import type { Vec3 } from '../math/vec3.ts';
+import { strandCount } from '../hair/cluster.ts';
+import { GridDistanceField, type FieldGrid } from '../surface/distance-field.ts';
+import { generateInto, type ClusterLike } from './generate.ts';
+
+/** Main -> worker: the distance field grid, once. */
+export interface InitMessage {
+  readonly type: 'init';
+  readonly grid: FieldGrid;
+}
+
+/** Main -> worker: clusters to generate (plain data, structured-cloned). */
+export interface JobMessage {
+  readonly type: 'job';
+  readonly job: number;
+  readonly clusters: readonly ClusterLike[];
+}
+
+/** Worker -> main: all strands of the job in one transferred buffer, cluster after cluster. */
+export interface ResultMessage {
+  readonly type: 'result';
+  readonly job: number;
+  readonly positions: Float32Array;
+  /** Per cluster: float offset into positions, strand count, points per strand. */
+  readonly layout: Int32Array;
+}
+
+export interface ErrorMessage {
+  readonly type: 'error';
+  readonly job: number;
+  readonly message: string;
+}
+
+export type WorkerReply = { readonly message: ResultMessage | ErrorMessage; readonly transfer: ArrayBuffer[] };
+
+/** Float count of a cluster's strands. */
+export const strandFloats = (c: Pick<ClusterLike, 'density' | 'points'>): number => strandCount(c.density) * c.points.length * 3;
+
+/** Generates a list of clusters into one buffer (what a worker does for a job). */
+export function generateBatch(clusters: readonly ClusterLike[], field: GridDistanceField): { positions: Float32Array; layout: Int32Array } {
+  let total = 0;
+  for (const c of clusters) total += strandFloats(c);
+  const positions = new Float32Array(total);
+  const layout = new Int32Array(clusters.length * 3);
+  let off = 0;
+  clusters.forEach((c, i) => {
+    layout[i * 3] = off;
+    layout[i * 3 + 1] = strandCount(c.density);
+    layout[i * 3 + 2] = c.points.length;
+    off += generateInto(c, field, positions, off);
+  });
+  return { positions, layout };
+}
+
+/** A message handler holding the worker's field. */
+export function createWorkerHandler(): (msg: InitMessage | JobMessage) => WorkerReply | null {
+  let field: GridDistanceField | null = null;
+  return (msg) => {
+    if (msg.type === 'init') {
+      const g = msg.grid;
+      field = new GridDistanceField({ origin: g.origin as Vec3, cell: g.cell, dims: g.dims, values: g.values });
+      return null;
+    }
+    if (!field) return { message: { type: 'error', job: msg.job, message: 'strand worker got a job before its field' }, transfer: [] };
+    try {
+      const { positions, layout } = generateBatch(msg.clusters, field);
+      return { message: { type: 'result', job: msg.job, positions, layout }, transfer: [positions.buffer as ArrayBuffer, layout.buffer as ArrayBuffer] };
+    } catch (e) {
+      return { message: { type: 'error', job: msg.job, message: String(e) }, transfer: [] };
+    }
+  };
+}
