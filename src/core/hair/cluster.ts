@@ -1,6 +1,6 @@
 import type { Vec3 } from '../math/vec3.ts';
 import { isFiniteVec } from '../math/vec3.ts';
-import { CLUSTER_RADIUS_CM, DEFAULT_DENSITY, MAX_STRANDS } from './constants.ts';
+import { CLUSTER_RADIUS_CM, DEFAULT_DENSITY, MAX_CONTROL_POINTS, MAX_STRANDS } from './constants.ts';
 
 /** Linear RGB in [0, 1]. */
 export type Colour = readonly [number, number, number];
@@ -33,8 +33,15 @@ export interface Cluster {
   readonly seed: number;
 }
 
+/** v limited to [lo, hi]; NaN gives lo, infinities give the nearer end. */
 export const clamp = (v: number, lo: number, hi: number): number =>
-  Number.isFinite(v) ? Math.min(hi, Math.max(lo, v)) : lo;
+  Number.isNaN(v) ? lo : Math.min(hi, Math.max(lo, v));
+
+/** Radius range accepted for a cluster (cm); the paper uses 1. */
+export const MIN_RADIUS_CM = 0.1;
+export const MAX_RADIUS_CM = 5;
+/** Twist range per control point (degrees): ten turns either way. */
+export const MAX_TWIST_DEG = 3600;
 
 export const DEFAULT_COLOUR: Colour = [0.16, 0.1, 0.06];
 
@@ -49,7 +56,8 @@ export type ClusterInput = Partial<Omit<Cluster, 'points' | 'id'>> & {
  * so a bad value never gets into a hairstyle.
  */
 export function makeCluster(input: ClusterInput): Cluster {
-  const pts = input.points;
+  if (!Number.isInteger(input.id)) throw new Error(`cluster id must be an integer, got ${input.id}`);
+  const pts = input.points.slice(0, MAX_CONTROL_POINTS);
   if (pts.length < 2) throw new Error(`cluster ${input.id}: needs at least 2 control points, got ${pts.length}`);
   for (const p of pts) {
     if (!isFiniteVec(p)) throw new Error(`cluster ${input.id}: control point is not finite (${p.join(', ')})`);
@@ -58,23 +66,31 @@ export function makeCluster(input: ClusterInput): Cluster {
   const twist: number[] = new Array(n).fill(0);
   if (input.twist) for (let i = 1; i < n && i < input.twist.length; i++) {
     const t = input.twist[i]!;
-    twist[i] = Number.isFinite(t) ? t : 0;
+    twist[i] = Number.isFinite(t) ? clamp(t, -MAX_TWIST_DEG, MAX_TWIST_DEG) : 0;
   }
   const pins = [...new Set(input.pins ?? [])].filter((i) => Number.isInteger(i) && i > 0 && i < n).sort((a, b) => a - b);
-  const colour = (input.colour ?? DEFAULT_COLOUR).map((c) => clamp(c, 0, 1)) as unknown as Colour;
-  const rn = input.rootNormal ?? [0, 1, 0];
+  const colour = [0, 1, 2].map((i) => clamp((input.colour ?? DEFAULT_COLOUR)[i] ?? 0, 0, 1)) as unknown as Colour;
   return {
     id: input.id,
     points: pts.map((p) => [p[0], p[1], p[2]] as Vec3),
     twist,
-    radius: input.radius !== undefined && Number.isFinite(input.radius) && input.radius > 0 ? input.radius : CLUSTER_RADIUS_CM,
-    density: input.density === undefined ? DEFAULT_DENSITY : clamp(input.density, 0, 1),
-    frizz: input.frizz === undefined ? 0 : clamp(input.frizz, 0, 1),
+    radius: input.radius !== undefined && Number.isFinite(input.radius) && input.radius > 0
+      ? clamp(input.radius, MIN_RADIUS_CM, MAX_RADIUS_CM)
+      : CLUSTER_RADIUS_CM,
+    density: input.density === undefined || Number.isNaN(input.density) ? DEFAULT_DENSITY : clamp(input.density, 0, 1),
+    frizz: input.frizz === undefined || Number.isNaN(input.frizz) ? 0 : clamp(input.frizz, 0, 1),
     colour,
     pins,
-    rootNormal: isFiniteVec(rn) ? rn : [0, 1, 0],
-    seed: (input.seed ?? input.id * 2654435761) >>> 0,
+    rootNormal: unitOr(input.rootNormal, [0, 1, 0]),
+    seed: Number.isFinite(input.seed) ? input.seed! >>> 0 : (Math.imul(input.id, 2654435761) >>> 0),
   };
+}
+
+/** A unit vector along v, or the fallback when v is missing, zero or not finite. */
+function unitOr(v: Vec3 | undefined, fallback: Vec3): Vec3 {
+  if (!v || !isFiniteVec(v)) return fallback;
+  const l = Math.hypot(v[0], v[1], v[2]);
+  return l > 1e-12 && Number.isFinite(l) ? [v[0] / l, v[1] / l, v[2] / l] : fallback;
 }
 
 /** A copy of c with some fields changed, re-validated. Keeps id. */

@@ -19,6 +19,7 @@ export interface SurfaceHit {
  * (see distance-field.ts) and attached with `withField`.
  */
 export class Surface {
+  /** The validated mesh, its triangles in the BVH's order (face indices refer to this). */
   readonly mesh: TriMesh;
   readonly bvh: MeshBVH;
   readonly geometry: BufferGeometry;
@@ -26,12 +27,16 @@ export class Surface {
   private readonly tmp = new Vector3();
 
   constructor(mesh: TriMesh) {
-    this.mesh = validateMesh(mesh);
+    const valid = validateMesh(mesh);
+    // The BVH reorders the triangles of its index buffer: give it a copy, so the caller's mesh
+    // is left as it was, and keep the reordered copy so face indices agree with the BVH.
+    const indices = valid.indices === mesh.indices ? valid.indices.slice() : valid.indices;
     const g = new BufferGeometry();
-    g.setAttribute('position', new BufferAttribute(this.mesh.positions, 3));
-    g.setIndex(new BufferAttribute(this.mesh.indices, 1));
+    g.setAttribute('position', new BufferAttribute(valid.positions, 3));
+    g.setIndex(new BufferAttribute(indices, 1));
     this.geometry = g;
     this.bvh = new MeshBVH(g);
+    this.mesh = { ...valid, indices: g.index!.array as Uint32Array };
   }
 
   /** First hit along origin + t*dir (dir need not be unit), both faces; null when it misses. */
