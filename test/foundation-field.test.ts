@@ -149,8 +149,8 @@ describe('distance field', () => {
 
   it('rebuilt from its grid alone (as a worker does) gives the same values inside the box', () => {
     const copy = new GridDistanceField(head.field.grid);
-    for (const p of [[0, 17, 0], [3, 2, 9], [-6, -10, -3], [0, 0, 0]] as const)
-      expect(copy.distance(...p)).toBe(head.field.distance(...p));
+    const pts: [number, number, number][] = [[0, 17, 0], [3, 2, 9], [-6, -10, -3], [0, 0, 0]];
+    for (const p of pts) expect(copy.distance(...p)).toBe(head.field.distance(...p));
     expect(copy.distance(0, 500, 0)).toBeGreaterThan(0);
   });
 
