@@ -132,6 +132,7 @@ export function generateInto(cluster: ClusterLike, field: DistanceField, out: Fl
   const c0x = S[C]!, c0y = S[C + 1]!, c0z = S[C + 2]!;
   const rootInBox = inBox(field, c0x, c0y, c0z, 2 * r);
   const r2 = r * r;
+  const inner2 = (r - step) * (r - step);
   let w = offset;
   for (let s = 0; s < count; s++) {
     // d_0: uniform in the disc (rejection keeps it uniform and free of trigonometry)
@@ -167,11 +168,16 @@ export function generateInto(cluster: ClusterLike, field: DistanceField, out: Fl
         const ef = 2 * Math.sqrt(1 - e2);
         const ex = ea * ef, ey = eb * ef, ez = 1 - 2 * e2;
         // L: how far d can go along x before leaving the cylinder (|d + L x| = r)
-        const bd = dx * ex + dy * ey + dz * ez;
-        const cd = dx * dx + dy * dy + dz * dz - r2;
-        const L = -bd + Math.sqrt(Math.max(0, bd * bd - cd));
+        // (L is at least r - |d|, so while |d| <= r - sigma r the range is just sigma r)
+        const d2 = dx * dx + dy * dy + dz * dz;
+        let span = step;
+        if (d2 > inner2) {
+          const bd = dx * ex + dy * ey + dz * ez;
+          const L = -bd + Math.sqrt(Math.max(0, bd * bd - (d2 - r2)));
+          if (L < step) span = L;
+        }
         if (ni === BULK) { noiseRng.fill(noiseU); ni = 0; }
-        const y = noiseU[ni++]! * (L < step ? L : step);
+        const y = noiseU[ni++]! * span;
         dx += y * ex; dy += y * ey; dz += y * ez;
         const dd = dx * dx + dy * dy + dz * dz;
         if (dd > r2) { const f = r / Math.sqrt(dd); dx *= f; dy *= f; dz *= f; } // rounding only
