@@ -33,7 +33,6 @@ function smin(a: number, b: number, k: number): number {
   return Math.min(a, b) - (h * h * k) / 4;
 }
 
-const smax = (a: number, b: number, k: number): number => -smin(-a, -b, k);
 
 /** Distance to the segment (x0,y0,z0)-(x1,y1,z1) minus a radius growing from r0 to r1. */
 function taperedCapsule(
@@ -48,24 +47,53 @@ function taperedCapsule(
   return Math.sqrt(dx * dx + dy * dy + dz * dz) - (r0 + (r1 - r0) * t);
 }
 
+// Ellipsoids of the head, in blending order: centre x (applied to |x| when mirrored), y, z,
+// radii a, b, c, blend width k, and +1 to add (smooth union) or -1 to carve (smooth difference).
+// A table walked in one loop keeps the 600k evaluations of meshing free of calls.
+const ELLIPSOIDS_BEFORE_NOSE = new Float64Array([
+  // x, y, z, a, b, c, k, mirrored, op
+  0, 8, -1, 7.4, 9.0, 9.4, 0, 0, 1, // cranium (first: no blend)
+  0, 2.8, 2.0, 6.2, 8.0, 7.2, 3.0, 0, 1, // face
+  0, -1.3, 2.4, 5.6, 4.6, 6.2, 2.2, 0, 1, // jaw
+  0, -4.8, 7.0, 2.6, 1.5, 1.7, 1.4, 0, 1, // chin
+  3.7, 1.8, 5.4, 2.5, 2.3, 2.5, 1.6, 1, 1, // cheeks
+  0, 6.7, 7.0, 5.0, 1.2, 1.7, 1.3, 0, 1, // brow ridge
+  3.1, 5.0, 8.7, 1.8, 1.2, 1.3, 0.9, 1, -1, // eye sockets
+  3.1, 4.95, 7.15, 1.25, 1.05, 1.25, 0.4, 1, 1, // closed eyes
+]);
+const ELLIPSOIDS_AFTER_NOSE = new Float64Array([
+  0, -1.5, 8.4, 2.1, 0.75, 0.8, 0.6, 0, 1, // lips
+  7.0, 4.0, -0.9, 0.85, 2.9, 1.6, 0.6, 1, 1, // ears
+]);
+
+function blendTable(t: Float64Array, d: number, x: number, ax: number, y: number, z: number): number {
+  for (let o = 0; o < t.length; o += 9) {
+    const px = ((t[o + 7]! ? ax : x) - t[o]!) / t[o + 3]!, py = (y - t[o + 1]!) / t[o + 4]!, pz = (z - t[o + 2]!) / t[o + 5]!;
+    const k0 = Math.sqrt(px * px + py * py + pz * pz);
+    const qx = px / t[o + 3]!, qy = py / t[o + 4]!, qz = pz / t[o + 5]!;
+    const k1 = Math.sqrt(qx * qx + qy * qy + qz * qz);
+    const e = k1 > 1e-12 ? (k0 * (k0 - 1)) / k1 : -Math.min(t[o + 3]!, t[o + 4]!, t[o + 5]!);
+    const k = t[o + 6]!;
+    if (k === 0) { d = e; continue; }
+    // smooth union, or smooth difference as -smin(-d, e)
+    const a = t[o + 8]! > 0 ? d : -d;
+    const hh = Math.max(k - Math.abs(a - e), 0) / k;
+    const m = Math.min(a, e) - (hh * hh * k) / 4;
+    d = t[o + 8]! > 0 ? m : -m;
+  }
+  return d;
+}
+
 /** The head as an implicit function: negative inside, roughly the distance in cm. */
 export function headShape(x: number, y: number, z: number): number {
   const ax = Math.abs(x); // the head is symmetric in x
-  let d = ellipsoid(x, y - 8, z + 1, 7.4, 9.0, 9.4); // cranium
-  d = smin(d, ellipsoid(x, y - 2.8, z - 2.0, 6.2, 8.0, 7.2), 3.0); // face
-  d = smin(d, ellipsoid(x, y + 1.3, z - 2.4, 5.6, 4.6, 6.2), 2.2); // jaw
-  d = smin(d, ellipsoid(x, y + 4.8, z - 7.0, 2.6, 1.5, 1.7), 1.4); // chin
-  d = smin(d, ellipsoid(ax - 3.7, y - 1.8, z - 5.4, 2.5, 2.3, 2.5), 1.6); // cheeks
-  d = smin(d, ellipsoid(x, y - 6.7, z - 7.0, 5.0, 1.2, 1.7), 1.3); // brow ridge
-  d = smax(d, -ellipsoid(ax - 3.1, y - 5.0, z - 8.7, 1.8, 1.2, 1.3), 0.9); // eye sockets
-  d = smin(d, ellipsoid(ax - 3.1, y - 4.95, z - 7.15, 1.25, 1.05, 1.25), 0.4); // closed eyes
+  let d = blendTable(ELLIPSOIDS_BEFORE_NOSE, 0, x, ax, y, z);
   // nose: a tapered bridge ending in a round tip with two wings
   let n = taperedCapsule(x, y, z, 0, 6.0, 8.6, 0, 2.4, 10.3, 0.55, 0.85);
   n = smin(n, ellipsoid(x, y - 2.0, z - 10.1, 0.95, 0.85, 0.9), 0.5);
   n = smin(n, ellipsoid(ax - 0.95, y - 1.9, z - 9.35, 0.7, 0.6, 0.7), 0.4);
   d = smin(d, n, 0.7);
-  d = smin(d, ellipsoid(x, y + 1.5, z - 8.4, 2.1, 0.75, 0.8), 0.6); // lips
-  d = smin(d, ellipsoid(ax - 7.0, y - 4.0, z + 0.9, 0.85, 2.9, 1.6), 0.6); // ears
+  d = blendTable(ELLIPSOIDS_AFTER_NOSE, d, x, ax, y, z);
   // neck: an elliptic tube leaning slightly forward, ending inside the head
   const zc = -1.8 + 0.05 * y;
   const nx = x / 5.0, nz = (z - zc) / 5.3;
@@ -185,22 +213,27 @@ function dist2(p: readonly number[], a: number, b: number): number {
   return dx * dx + dy * dy + dz * dz;
 }
 
-/** Newton steps that move a point onto the zero set of the shape. */
+/**
+ * Newton steps that move a point onto the zero set of the shape. The gradient is taken once
+ * (central differences): the point moves by a fraction of a cell, where it hardly changes.
+ */
 function project(p: number[], o: number): void {
   const e = 1e-3;
-  for (let it = 0; it < 4; it++) {
-    const x = p[o]!, y = p[o + 1]!, z = p[o + 2]!;
-    const f = headShape(x, y, z);
-    if (Math.abs(f) < 1e-5) return;
-    const gx = (headShape(x + e, y, z) - headShape(x - e, y, z)) / (2 * e);
-    const gy = (headShape(x, y + e, z) - headShape(x, y - e, z)) / (2 * e);
-    const gz = (headShape(x, y, z + e) - headShape(x, y, z - e)) / (2 * e);
-    const g2 = gx * gx + gy * gy + gz * gz;
-    if (g2 < 1e-12) return;
-    p[o] = x - (f * gx) / g2;
-    p[o + 1] = y - (f * gy) / g2;
-    p[o + 2] = z - (f * gz) / g2;
+  let x = p[o]!, y = p[o + 1]!, z = p[o + 2]!;
+  let f = headShape(x, y, z);
+  if (Math.abs(f) < 1e-5) return;
+  const gx = (headShape(x + e, y, z) - headShape(x - e, y, z)) / (2 * e);
+  const gy = (headShape(x, y + e, z) - headShape(x, y - e, z)) / (2 * e);
+  const gz = (headShape(x, y, z + e) - headShape(x, y, z - e)) / (2 * e);
+  const g2 = gx * gx + gy * gy + gz * gz;
+  if (g2 < 1e-12) return;
+  for (let it = 0; it < 4 && Math.abs(f) >= 1e-5; it++) {
+    x -= (f * gx) / g2;
+    y -= (f * gy) / g2;
+    z -= (f * gz) / g2;
+    f = headShape(x, y, z);
   }
+  p[o] = x; p[o + 1] = y; p[o + 2] = z;
 }
 
 /**
