@@ -1,6 +1,7 @@
 // Strand generation, exactly as the paper's Section 3:
 //   p_k = twist(c_k + d_k, theta_1 + ... + theta_k), a rotation about the axis c_{k-1} -> c_k,
-//   d_k = d_{k-1} + e,  e = y x,  x a random unit vector, y uniform in [0, min(L, sigma r)],
+//   d_k = d_{k-1} + e,  e = y x,  x a random unit vector, y uniform in [0, min(L, sigma r)]
+//   (x from a table of 65,536 evenly spread directions, y in 65,536 steps: one draw per point),
 //   L the distance along x from d_{k-1} to the cluster's cylinder (so |d_k| <= r),
 //   d_0 uniform in the disc of radius r around c_0 in the root normal's plane, and the root
 //   moved onto the surface with p_new = p_0 - d * gradient.
@@ -10,6 +11,7 @@
 import type { Cluster } from '../hair/cluster.ts';
 import { strandCount } from '../hair/cluster.ts';
 import { createRandom, mixSeed } from '../math/random.ts';
+import { unitDirections } from '../math/directions.ts';
 import { sincos } from '../math/trig.ts';
 import type { DistanceField } from '../surface/distance-field.ts';
 import type { ClusterStrands } from './types.ts';
@@ -133,6 +135,7 @@ export function generateInto(cluster: ClusterLike, field: DistanceField, out: Fl
   const rootInBox = inBox(field, c0x, c0y, c0z, 2 * r);
   const r2 = r * r;
   const inner2 = (r - step) * (r - step);
+  const DIRS = unitDirections();
   let w = offset;
   for (let s = 0; s < count; s++) {
     // d_0: uniform in the disc (rejection keeps it uniform and free of trigonometry)
@@ -156,18 +159,13 @@ export function generateInto(cluster: ClusterLike, field: DistanceField, out: Fl
     out[w++] = px; out[w++] = py; out[w++] = pz;
     for (let k = 1; k < n; k++) {
       if (step > 0) {
-        // x: a random unit vector (Marsaglia: a point in the unit disc lifted onto the sphere)
-        let ea: number, eb: number, e2: number;
-        do {
-          if (ni === BULK) { noiseRng.fill(noiseU); ni = 0; }
-          ea = 2 * noiseU[ni++]! - 1;
-          if (ni === BULK) { noiseRng.fill(noiseU); ni = 0; }
-          eb = 2 * noiseU[ni++]! - 1;
-          e2 = ea * ea + eb * eb;
-        } while (e2 >= 1);
-        const ef = 2 * Math.sqrt(1 - e2);
-        const ex = ea * ef, ey = eb * ef, ez = 1 - 2 * e2;
-        // L: how far d can go along x before leaving the cylinder (|d + L x| = r)
+        // x: a random unit vector, from the direction table by the high 16 bits of one draw;
+        // the low 16 bits choose y within its range
+        if (ni === BULK) { noiseRng.fill(noiseU); ni = 0; }
+        const bits = noiseU[ni++]! * 4294967296; // the uint32 behind the uniform, exactly
+        const di = (bits >>> 16) * 3;
+        const ex = DIRS[di]!, ey = DIRS[di + 1]!, ez = DIRS[di + 2]!;
+        const frac = (bits & 0xffff) / 65536 + 1 / 131072; // centre of its 16-bit bin
         // (L is at least r - |d|, so while |d| <= r - sigma r the range is just sigma r)
         const d2 = dx * dx + dy * dy + dz * dz;
         let span = step;
@@ -176,8 +174,7 @@ export function generateInto(cluster: ClusterLike, field: DistanceField, out: Fl
           const L = -bd + Math.sqrt(Math.max(0, bd * bd - (d2 - r2)));
           if (L < step) span = L;
         }
-        if (ni === BULK) { noiseRng.fill(noiseU); ni = 0; }
-        const y = noiseU[ni++]! * span;
+        const y = frac * span;
         dx += y * ex; dy += y * ey; dz += y * ez;
         const dd = dx * dx + dy * dy + dz * dz;
         if (dd > r2) { const f = r / Math.sqrt(dd); dx *= f; dy *= f; dz *= f; } // rounding only
