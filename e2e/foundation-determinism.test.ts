@@ -64,3 +64,30 @@ it('generates bit-identical strands and the same default head in Chromium and No
   expect(browser.strands).toEqual(node);
   expect(browser.head).toBe(nodeHead);
 });
+
+it('runs the strand pool on Web Workers with the same bytes as the page itself', async () => {
+  const page = await h.newPage('/src/core/hair/constants.ts');
+  const result = (await page.evaluate(`(async () => {
+    const { Surface } = await import('/src/core/surface/surface.ts');
+    const { buildDistanceField } = await import('/src/core/surface/distance-field.ts');
+    const { createDefaultHead } = await import('/src/core/surface/default-head.ts');
+    const { sampleHairstyle } = await import('/src/core/hair/sample-style.ts');
+    const { generateClusterStrands } = await import('/src/core/strands/generate.ts');
+    const { StrandPool, webWorkerLike } = await import('/src/core/strands/pool.ts');
+    const surface = new Surface(createDefaultHead({ cell: 0.6 }));
+    const field = buildDistanceField(surface, { maxNodes: 200000 });
+    const style = sampleHairstyle(surface, field, 8, { density: 0.25, frizz: 0.5, twist: 15 });
+    const pool = new StrandPool(field.grid, () => webWorkerLike(new Worker('/src/core/strands/web-worker.ts', { type: 'module' })), 2);
+    const par = await pool.generate(style.clusters);
+    pool.close();
+    let same = par.length === style.clusters.length;
+    style.clusters.forEach((c, i) => {
+      const one = generateClusterStrands(c, field).positions;
+      const got = par[i].positions;
+      if (par[i].clusterId !== c.id || got.length !== one.length || got.some((v, j) => v !== one[j])) same = false;
+    });
+    return { same, strands: par.reduce((a, s) => a + s.strandCount, 0) };
+  })()`)) as { same: boolean; strands: number };
+  expect(result.strands).toBe(8 * 128);
+  expect(result.same).toBe(true);
+});
