@@ -133,8 +133,9 @@ export function exactSignedDistance(
   const hit = surface.closestPoint([x, y, z]);
   const P = surface.mesh.positions, I = surface.mesh.indices;
   const t = hit.faceIndex, a = I[t * 3]! * 3, b = I[t * 3 + 1]! * 3, c = I[t * 3 + 2]! * 3;
-  const out = new Float64Array(4);
-  const d2 = closestOnTriangle(x, y, z, P[a]!, P[a + 1]!, P[a + 2]!, P[b]!, P[b + 1]!, P[b + 2]!, P[c]!, P[c + 1]!, P[c + 2]!, out);
+  const out = new Float64Array(5);
+  closestOnTriangle(x, y, z, P[a]!, P[a + 1]!, P[a + 2]!, P[b]!, P[b + 1]!, P[b + 2]!, P[c]!, P[c + 1]!, P[c + 2]!, out);
+  const d2 = out[4]!;
   const s = sideOf(pn, featureId(pn, t, out[3]!), x, y, z, out[0]!, out[1]!, out[2]!);
   const d = Math.sqrt(d2);
   if (grad) {
@@ -177,10 +178,11 @@ export function buildDistanceField(surface: Surface, opts: DistanceFieldOptions 
   const x0 = mnx - pad, y0 = mny - pad, z0 = mnz - pad;
   const N = nx * ny * nz, sxy = nx * ny;
 
-  const best = new Float64Array(N).fill(Infinity); // squared distance
-  const cq = new Float32Array(N * 3); // closest point
+  const best = new Float64Array(N).fill(1e30); // squared distance (below the unknown points' 1e36)
+  // closest point; far away until known, so unknown neighbours never win a comparison
+  const cq = new Float32Array(N * 3).fill(1e18);
   const feat = new Int32Array(N).fill(-1); // feature id of the closest point
-  const tmp = new Float64Array(4);
+  const tmp = new Float64Array(5);
 
   // 1. narrow band: every node within ~1.5 cells of a triangle gets its exact distance to it
   const band = 1.5 * h;
@@ -196,14 +198,25 @@ export function buildDistanceField(surface: Surface, opts: DistanceFieldOptions 
     const j1 = Math.min(ny - 1, Math.floor((Math.max(ay, by, cy) + band - y0) / h));
     const k0 = Math.max(0, Math.ceil((Math.min(az, bz, cz) - band - z0) / h));
     const k1 = Math.min(nz - 1, Math.floor((Math.max(az, bz, cz) + band - z0) / h));
+    // nodes further than the band from the triangle's plane are further from the triangle too
+    let tnx = (by - ay) * (cz - az) - (bz - az) * (cy - ay);
+    let tny = (bz - az) * (cx - ax) - (bx - ax) * (cz - az);
+    let tnz = (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
+    const tl = Math.sqrt(tnx * tnx + tny * tny + tnz * tnz);
+    tnx /= tl; tny /= tl; tnz /= tl;
+    const toff = tnx * ax + tny * ay + tnz * az;
     for (let k = k0; k <= k1; k++) {
       const pz = z0 + k * h;
       for (let j = j0; j <= j1; j++) {
         const py = y0 + j * h;
+        const partial = tny * py + tnz * pz - toff;
         let n = i0 + nx * j + sxy * k;
         for (let i = i0; i <= i1; i++, n++) {
           const px = x0 + i * h;
-          const d2 = closestOnTriangle(px, py, pz, ax, ay, az, bx, by, bz, cx, cy, cz, tmp);
+          const pd = partial + tnx * px;
+          if (pd > band || pd < -band) continue;
+          closestOnTriangle(px, py, pz, ax, ay, az, bx, by, bz, cx, cy, cz, tmp);
+          const d2 = tmp[4]!;
           if (d2 < best[n]!) {
             best[n] = d2;
             cq[n * 3] = tmp[0]!; cq[n * 3 + 1] = tmp[1]!; cq[n * 3 + 2] = tmp[2]!;
@@ -245,7 +258,6 @@ export function buildDistanceField(surface: Surface, opts: DistanceFieldOptions 
               if (ii < 0 || jj < 0 || kk < 0 || ii >= nx || jj >= ny || kk >= nz) continue;
             }
             const o = n + lin[m]!;
-            if (feat[o]! < 0) continue;
             const dx = px - cq[o * 3]!, dy = py - cq[o * 3 + 1]!, dz = pz - cq[o * 3 + 2]!;
             const d2 = dx * dx + dy * dy + dz * dz;
             if (d2 < bd) { bd = d2; bn = o; }

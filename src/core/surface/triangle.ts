@@ -12,8 +12,9 @@ export const FEATURE_BC = 5;
 export const FEATURE_CA = 6;
 
 /**
- * Writes the closest point of triangle abc to p into out[0..2] and its feature code into out[3];
- * returns the squared distance. Voronoi-region walk, no allocation.
+ * Writes the closest point of triangle abc to p into out[0..2], its feature code into out[3]
+ * and the squared distance into out[4]. Voronoi-region walk. Nothing is returned: a returned
+ * double would be boxed on every call that the compiler does not inline.
  */
 export function closestOnTriangle(
   px: number, py: number, pz: number,
@@ -21,7 +22,7 @@ export function closestOnTriangle(
   bx: number, by: number, bz: number,
   cx: number, cy: number, cz: number,
   out: Float64Array,
-): number {
+): void {
   const abx = bx - ax, aby = by - ay, abz = bz - az;
   const acx = cx - ax, acy = cy - ay, acz = cz - az;
   const apx = px - ax, apy = py - ay, apz = pz - az;
@@ -68,7 +69,6 @@ export function closestOnTriangle(
       }
     }
   }
-  out[0] = qx; out[1] = qy; out[2] = qz; out[3] = f;
   const dx = px - qx, dy = py - qy, dz = pz - qz;
-  return dx * dx + dy * dy + dz * dz;
+  out[0] = qx; out[1] = qy; out[2] = qz; out[3] = f; out[4] = dx * dx + dy * dy + dz * dz;
 }
