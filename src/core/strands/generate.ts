@@ -20,8 +20,6 @@ import type { ClusterStrands } from './types.ts';
 export const STRAND_MARGIN_CM = 0.02;
 /** Control points are kept this far out of the surface (cm). */
 export const CONTROL_MARGIN_CM = 0.05;
-/** Roots are projected until the field says they are this close to the surface (cm). */
-const ROOT_TOLERANCE_CM = 1e-3;
 
 /** The cluster data generation reads: a Cluster, or the same fields sent to a worker. */
 export type ClusterLike = Pick<Cluster, 'id' | 'points' | 'twist' | 'radius' | 'density' | 'frizz' | 'rootNormal' | 'seed'>;
@@ -147,14 +145,12 @@ export function generateInto(cluster: ClusterLike, field: DistanceField, out: Fl
       b = 2 * rootU[ri++]! - 1;
     } while (a * a + b * b > 1);
     let dx = r * (a * ux + b * vx), dy = r * (a * uy + b * vy), dz = r * (a * uz + b * vz);
-    // the root, moved onto the surface: p_new = p_0 - d * gradient (repeated until it settles)
+    // the root, moved onto the surface: p_new = p_0 - d * gradient. One step is as close as the
+    // field itself can tell (about 0.02 mm on the default head): more steps do not improve it.
     let px = c0x + dx, py = c0y + dy, pz = c0z + dz;
     if (rootInBox) {
-      for (let it = 0; it < 6; it++) {
-        const d = field.gradient(px, py, pz, g);
-        if (!(Math.abs(d) > ROOT_TOLERANCE_CM)) break;
-        px -= d * g[0]!; py -= d * g[1]!; pz -= d * g[2]!;
-      }
+      const d = field.gradient(px, py, pz, g);
+      px -= d * g[0]!; py -= d * g[1]!; pz -= d * g[2]!;
     }
     out[w++] = px; out[w++] = py; out[w++] = pz;
     for (let k = 1; k < n; k++) {
