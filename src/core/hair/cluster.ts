@@ -89,7 +89,7 @@ export function makeCluster(input: ClusterInput): Cluster {
 /** A unit vector along v, or the fallback when v is missing, zero or not finite. */
 function unitOr(v: Vec3 | undefined, fallback: Vec3): Vec3 {
   if (!v || !isFiniteVec(v)) return fallback;
-  const l = Math.hypot(v[0], v[1], v[2]);
+  const l = Math.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); // sqrt, not hypot: the same bits in every engine
   return l > 1e-12 && Number.isFinite(l) ? [v[0] / l, v[1] / l, v[2] / l] : fallback;
 }
 
