@@ -54,7 +54,8 @@ export function scalpRoots(surface: Surface, count: number, centre: Vec3 = [0, 7
 export function fallingCurve(root: ScalpRoot, field: DistanceField, points = 15, clearance = 1.1): Vec3[] {
   const [x0, , z0] = root.point;
   const h = Math.hypot(x0, z0 + 1) || 1;
-  const fall = normalize3([(x0 / h) * 0.35, -1, ((z0 + 1) / h) * 0.35]);
+  // hang outward and down; hair from the front half is combed back, off the face
+  const fall = normalize3([(x0 / h) * 0.35, -1, z0 > 0 ? -0.9 : ((z0 + 1) / h) * 0.35]);
   const pts: Vec3[] = [root.point];
   const g = new Float64Array(3);
   let p = root.point;
