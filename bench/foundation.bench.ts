@@ -23,6 +23,10 @@ export async function run(): Promise<Record<string, number>> {
   const pool = createNodeStrandPool(field.grid, 2);
   const head100k = await medianMs(() => pool.generate(style.clusters), 21, 4);
   pool.close();
+  // one worker plus the calling thread: both cores, no third thread
+  const shared = createNodeStrandPool(field.grid, 1, field);
+  const head100kShared = await medianMs(() => shared.generate(style.clusters), 21, 4);
+  shared.close();
 
   const cache = new StrandCache(field);
   cache.update(style);
@@ -55,6 +59,7 @@ export async function run(): Promise<Record<string, number>> {
     cluster512_ms: cluster512,
     head100k_ms: head100k,
     head100k_one_thread_ms: single,
+    head100k_worker_plus_main_ms: head100kShared,
     regen_one_cluster_ms: regen,
     distance_field_ms: df,
     raycast_us: raycastUs,

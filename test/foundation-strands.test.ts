@@ -281,17 +281,21 @@ describe('tessellation', () => {
 describe('parallel generation', () => {
   const { surface, field } = defaultSurface();
   const pool = createNodeStrandPool(field.grid, 2);
-  afterAll(() => pool.close());
+  const shared = createNodeStrandPool(field.grid, 1, field); // one worker plus this thread
+  afterAll(() => { pool.close(); shared.close(); });
 
   it('gives the same bytes as generating one cluster at a time', async () => {
     const style = sampleHairstyle(surface, field, 12, { frizz: 0.4, twist: 10 });
     const clusters: Cluster[] = [...style.clusters, withChanges(style.clusters[0]!, { density: 0 })];
-    const par = await pool.generate(clusters);
-    expect(par.map((s) => s.clusterId)).toEqual(clusters.map((c) => c.id));
-    clusters.forEach((c, i) => {
-      const one = generateClusterStrands(c, field);
-      expect(par[i]!.strandCount).toBe(one.strandCount);
-      expect(Buffer.from(par[i]!.positions.slice().buffer).equals(Buffer.from(one.positions.buffer))).toBe(true);
-    });
+    for (const p of [pool, shared]) {
+      const par = await p.generate(clusters);
+      expect(par.map((s) => s.clusterId)).toEqual(clusters.map((c) => c.id));
+      clusters.forEach((c, i) => {
+        const one = generateClusterStrands(c, field);
+        expect(par[i]!.strandCount).toBe(one.strandCount);
+        expect(Buffer.from(par[i]!.positions.slice().buffer).equals(Buffer.from(one.positions.buffer))).toBe(true);
+      });
+    }
+    expect(shared.size).toBe(2);
   });
 });

@@ -3,12 +3,15 @@
 import { createRequire } from 'node:module';
 import { pathToFileURL } from 'node:url';
 import { Worker } from 'node:worker_threads';
-import type { FieldGrid } from '../surface/distance-field.ts';
+import type { DistanceField, FieldGrid } from '../surface/distance-field.ts';
 import { StrandPool, type WorkerLike } from './pool.ts';
 import type { ResultMessage, ErrorMessage } from './worker-core.ts';
 
-/** A pool of `count` worker threads (default 2, one per core on the target machines). */
-export function createNodeStrandPool(grid: FieldGrid, count = 2): StrandPool {
+/**
+ * A pool of `count` worker threads (default 2, one per core on the target machines). With
+ * `local`, the calling thread also takes a share of each job (see StrandPool).
+ */
+export function createNodeStrandPool(grid: FieldGrid, count = 2, local?: DistanceField): StrandPool {
   const url = new URL('./node-worker.ts', import.meta.url);
   // The worker is TypeScript. Loader hooks of the parent do not reach worker threads, so the
   // worker registers tsx itself before importing its entry.
@@ -23,5 +26,5 @@ export function createNodeStrandPool(grid: FieldGrid, count = 2): StrandPool {
       terminate: () => void w.terminate(),
     };
   };
-  return new StrandPool(grid, spawn, count);
+  return new StrandPool(grid, spawn, count, local);
 }

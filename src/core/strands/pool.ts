@@ -1,10 +1,10 @@
 // A pool of strand workers behind a tiny interface, so Node (worker_threads) and the browser
 // (Web Workers) share the same splitting, protocol and result assembly.
 import type { Cluster } from '../hair/cluster.ts';
-import type { FieldGrid } from '../surface/distance-field.ts';
+import type { DistanceField, FieldGrid } from '../surface/distance-field.ts';
 import type { ClusterLike } from './generate.ts';
 import type { ClusterStrands } from './types.ts';
-import { strandFloats, type InitMessage, type JobMessage, type ResultMessage, type ErrorMessage } from './worker-core.ts';
+import { generateBatch, strandFloats, type InitMessage, type JobMessage, type ResultMessage, type ErrorMessage } from './worker-core.ts';
 
 /** The little a pool needs from a worker. */
 export interface WorkerLike {
@@ -35,9 +35,15 @@ export class StrandPool {
   private readonly workers: WorkerLike[];
   private readonly pending = new Map<number, { resolve: (m: ResultMessage) => void; reject: (e: Error) => void }>();
   private nextJob = 1;
+  private readonly local: DistanceField | undefined;
 
-  /** Sends the field grid (copied) to each of `count` workers made by spawn. */
-  constructor(grid: FieldGrid, spawn: () => WorkerLike, count = 2) {
+  /**
+   * Sends the field grid (copied) to each of `count` workers made by spawn. With `local` (the
+   * same field), the calling thread takes a share of every job too, so one worker on a 2-core
+   * machine keeps both cores busy without a third thread.
+   */
+  constructor(grid: FieldGrid, spawn: () => WorkerLike, count = 2, local?: DistanceField) {
+    this.local = local;
     this.workers = Array.from({ length: Math.max(1, count) }, () => {
       const w = spawn();
       w.onReply((m) => {
@@ -52,8 +58,9 @@ export class StrandPool {
     });
   }
 
+  /** Threads sharing a job: the workers, plus the calling thread when it has a local field. */
   get size(): number {
-    return this.workers.length;
+    return this.workers.length + (this.local ? 1 : 0);
   }
 
   /**
@@ -61,7 +68,7 @@ export class StrandPool {
    * results come back in the clusters' order, each a view into its worker's buffer.
    */
   async generate(clusters: readonly (Cluster | ClusterLike)[]): Promise<ClusterStrands[]> {
-    const n = this.workers.length;
+    const n = this.size;
     let total = 0;
     for (const c of clusters) total += strandFloats(c) + 1;
     const parts: ClusterLike[][] = Array.from({ length: n }, () => []);
@@ -71,17 +78,18 @@ export class StrandPool {
       parts[part]!.push(plain(c));
       acc += strandFloats(c) + 1;
     }
-    const replies = await Promise.all(
-      parts.map((part, i) =>
-        part.length === 0
-          ? null
-          : new Promise<ResultMessage>((resolve, reject) => {
-              const job = this.nextJob++;
-              this.pending.set(job, { resolve, reject });
-              this.workers[i]!.post({ type: 'job', job, clusters: part });
-            }),
-      ),
+    // workers first, so they run while this thread does its own share (the last part)
+    const pending = parts.slice(0, this.workers.length).map((part, i) =>
+      part.length === 0
+        ? null
+        : new Promise<ResultMessage | { positions: Float32Array; layout: Int32Array }>((resolve, reject) => {
+            const job = this.nextJob++;
+            this.pending.set(job, { resolve, reject });
+            this.workers[i]!.post({ type: 'job', job, clusters: part });
+          }),
     );
+    if (this.local) pending.push(Promise.resolve(generateBatch(parts[n - 1]!, this.local)));
+    const replies = await Promise.all(pending);
     const out: ClusterStrands[] = [];
     replies.forEach((r, i) => {
       if (!r) return;

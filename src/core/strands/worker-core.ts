@@ -2,7 +2,7 @@
 // browser's Web Worker entry both just pass messages through this.
 import type { Vec3 } from '../math/vec3.ts';
 import { strandCount } from '../hair/cluster.ts';
-import { GridDistanceField, type FieldGrid } from '../surface/distance-field.ts';
+import { GridDistanceField, type DistanceField, type FieldGrid } from '../surface/distance-field.ts';
 import { generateInto, type ClusterLike } from './generate.ts';
 
 /** Main -> worker: the distance field grid, once. */
@@ -39,7 +39,7 @@ export type WorkerReply = { readonly message: ResultMessage | ErrorMessage; read
 export const strandFloats = (c: Pick<ClusterLike, 'density' | 'points'>): number => strandCount(c.density) * c.points.length * 3;
 
 /** Generates a list of clusters into one buffer (what a worker does for a job). */
-export function generateBatch(clusters: readonly ClusterLike[], field: GridDistanceField): { positions: Float32Array; layout: Int32Array } {
+export function generateBatch(clusters: readonly ClusterLike[], field: DistanceField): { positions: Float32Array; layout: Int32Array } {
   let total = 0;
   for (const c of clusters) total += strandFloats(c);
   const positions = new Float32Array(total);
