@@ -6,6 +6,9 @@ export interface ClusterStrands {
   readonly clusterId: number;
   readonly strandCount: number;
   readonly pointsPerStrand: number;
-  /** strandCount * pointsPerStrand * 3 floats, strand after strand, root first. */
+  /**
+   * strandCount * pointsPerStrand * 3 floats, strand after strand, root first. May be a view
+   * into a larger buffer (strands from a worker pool): mind byteOffset when uploading.
+   */
   readonly positions: Float32Array;
 }
