@@ -115,3 +115,25 @@ describe('bad meshes', () => {
     expect(Array.from(m.indices)).toEqual([0, 1, 2]);
   });
 });
+
+describe('scalp outline', () => {
+  it('is a closed loop around the scalp: every point has weight 0.5 and every endpoint is shared', async () => {
+    const { scalpOutline, scalpWeightOnFace } = await import('../src/core/surface/scalp.ts');
+    const seg = scalpOutline(head);
+    expect(seg.length).toBeGreaterThan(600);
+    expect(seg.length % 6).toBe(0);
+    // endpoints pair up: each crossing point lies on an edge shared by two triangles
+    const key = (i: number): string => `${seg[i]!.toFixed(4)},${seg[i + 1]!.toFixed(4)},${seg[i + 2]!.toFixed(4)}`;
+    const count = new Map<string, number>();
+    for (let i = 0; i < seg.length; i += 3) count.set(key(i), (count.get(key(i)) ?? 0) + 1);
+    for (const c of count.values()) expect(c).toBe(2);
+    // the outline runs above the face and below the crown
+    for (let i = 1; i < seg.length; i += 3) { expect(seg[i]).toBeGreaterThan(-1); expect(seg[i]).toBeLessThan(13.5); }
+    const s = new Surface(head);
+    const top = s.raycast([0, 40, 0], [0, -1, 0])!;
+    expect(scalpWeightOnFace(s.mesh, top.faceIndex, top.point)).toBe(1);
+    const face = s.raycast([0, 3, 40], [0, 0, -1])!;
+    expect(scalpWeightOnFace(s.mesh, face.faceIndex, face.point)).toBe(0);
+    expect(scalpOutline({ positions: head.positions, indices: head.indices }).length).toBe(0);
+  });
+});

@@ -2,6 +2,7 @@
 // and falling down. Used by the benchmarks and tests, and handy as a demo for the page.
 import type { Vec3 } from '../math/vec3.ts';
 import type { DistanceField } from '../surface/distance-field.ts';
+import { scalpWeightOnFace } from '../surface/scalp.ts';
 import type { Surface } from '../surface/surface.ts';
 import { makeCluster, type Cluster } from './cluster.ts';
 import { SEGMENT_CM } from './constants.ts';
@@ -10,13 +11,6 @@ import { emptyHairstyle, type Hairstyle } from './hairstyle.ts';
 export interface ScalpRoot {
   readonly point: Vec3;
   readonly normal: Vec3;
-}
-
-function scalpAt(surface: Surface, face: number): number {
-  const s = surface.mesh.scalp;
-  if (!s) return 1;
-  const I = surface.mesh.indices;
-  return (s[I[face * 3]!]! + s[I[face * 3 + 1]!]! + s[I[face * 3 + 2]!]!) / 3;
 }
 
 /**
@@ -36,7 +30,7 @@ export function scalpRoots(surface: Surface, count: number, centre: Vec3 = [0, 7
       const far: Vec3 = [centre[0] + dir[0] * 60, centre[1] + dir[1] * 60, centre[2] + dir[2] * 60];
       // from outside in, so the first hit is the outer surface
       const hit = surface.raycast(far, [-dir[0], -dir[1], -dir[2]]);
-      if (!hit || scalpAt(surface, hit.faceIndex) < 0.5) continue;
+      if (!hit || scalpWeightOnFace(surface.mesh, hit.faceIndex) < 0.5) continue;
       const n = hit.normal;
       roots.push({ point: hit.point, normal: n[0] * dir[0] + n[1] * dir[1] + n[2] * dir[2] < 0 ? [-n[0], -n[1], -n[2]] : n });
     }
