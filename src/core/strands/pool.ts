@@ -53,7 +53,8 @@ export class StrandPool {
         if (m.type === 'result') p.resolve(m);
         else p.reject(new Error(m.message));
       });
-      w.post({ type: 'init', grid: { origin: grid.origin, cell: grid.cell, dims: grid.dims, values: grid.values.slice() } });
+      const values = grid.values.slice(); // each worker gets its own copy, moved rather than cloned
+      w.post({ type: 'init', grid: { origin: grid.origin, cell: grid.cell, dims: grid.dims, values } }, [values.buffer]);
       return w;
     });
   }
