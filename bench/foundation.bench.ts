@@ -22,6 +22,16 @@ export async function run(): Promise<Record<string, number>> {
 
   const pool = createNodeStrandPool(field.grid, 2);
   const head100k = await medianMs(() => pool.generate(style.clusters), 21, 4);
+  // CPU time of all threads of the process (workers included) per head: the work itself, which
+  // on a busy machine can take longer than it would on two free cores
+  const cpu: number[] = [];
+  for (let i = 0; i < 9; i++) {
+    const u0 = process.cpuUsage();
+    await pool.generate(style.clusters);
+    const u = process.cpuUsage(u0);
+    cpu.push((u.user + u.system) / 1000);
+  }
+  cpu.sort((a, b) => a - b);
   pool.close();
   // one worker plus the calling thread: both cores, no third thread
   const shared = createNodeStrandPool(field.grid, 1, field);
@@ -58,6 +68,7 @@ export async function run(): Promise<Record<string, number>> {
   return {
     cluster512_ms: cluster512,
     head100k_ms: head100k,
+    head100k_cpu_ms: cpu[4]!,
     head100k_one_thread_ms: single,
     head100k_worker_plus_main_ms: head100kShared,
     regen_one_cluster_ms: regen,
