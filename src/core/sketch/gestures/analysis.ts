@@ -1,0 +1,330 @@
+// Measurements of a drawn 2D stroke that the recognizer and the tools share.
+// Points are screen pixels with y down, so a positive cross product turns clockwise as seen.
+import type { Stroke } from '../sample.ts';
+import { type P2, cleanPath, cumulativeLengths, centroid, dist, pathLength, pointsOf, smooth2d } from './geometry.ts';
+
+/** A tap stays within this many px of where it started ... */
+export const TAP_RADIUS_PX = 10;
+/** ... and lasts at most this long (pen down to up). */
+export const TAP_MAX_MS = 300;
+/** A second tap counts as a double tap when it starts within this time after the first ended ... */
+export const DOUBLE_TAP_MS = 350;
+/** ... and within this distance of the first tap. */
+export const DOUBLE_TAP_PX = 12;
+
+export interface Crossing {
+  readonly point: P2;
+  /** The earlier segment (pts[i] -> pts[i+1]) and the later one that crossed it. */
+  readonly i: number;
+  readonly j: number;
+}
+
+export interface CrossingOptions {
+  /** A crossing that closes a loop shorter than this (px of path) is jitter, not an overlap. Default 8. */
+  readonly minLoop?: number;
+  /** Crossings closer than this (px), on nearby stretches of both passes, count once. Default 4. */
+  readonly merge?: number;
+}
+
+/**
+ * Where the stroke crosses itself: segment i is crossed by a later, non-adjacent segment j.
+ * Indices refer to `pts`; the crossing is found on a 3-point moving average of pts (same
+ * indices), so per-sample jitter does not make tiny loops, and a pass that wiggles across an
+ * earlier one counts once. Sorted in stroke order: by when the pen made the crossing (j).
+ */
+export function selfIntersections(pts: readonly P2[], opts: CrossingOptions = {}): Crossing[] {
+  const minLoop = opts.minLoop ?? 8;
+  const merge = opts.merge ?? 4;
+  const q = smooth2d(pts, 1);
+  const n = q.length;
+  if (n < 4) return [];
+  const cum = cumulativeLengths(q);
+  type Hit = { point: P2; i: number; j: number; si: number; sj: number };
+  const hits: Hit[] = [];
+  for (let j = 2; j < n - 1; j++) {
+    const c = q[j];
+    const d = q[j + 1];
+    const sx = d[0] - c[0];
+    const sy = d[1] - c[1];
+    const jMinX = Math.min(c[0], d[0]);
+    const jMaxX = Math.max(c[0], d[0]);
+    const jMinY = Math.min(c[1], d[1]);
+    const jMaxY = Math.max(c[1], d[1]);
+    for (let i = 0; i <= j - 2; i++) {
+      const a = q[i];
+      const b = q[i + 1];
+      if (Math.max(a[0], b[0]) < jMinX || Math.min(a[0], b[0]) > jMaxX) continue;
+      if (Math.max(a[1], b[1]) < jMinY || Math.min(a[1], b[1]) > jMaxY) continue;
+      const rx = b[0] - a[0];
+      const ry = b[1] - a[1];
+      const den = rx * sy - ry * sx;
+      if (Math.abs(den) < 1e-12) continue; // parallel or collinear: not a crossing
+      const ax = c[0] - a[0];
+      const ay = c[1] - a[1];
+      const t = (ax * sy - ay * sx) / den;
+      const u = (ax * ry - ay * rx) / den;
+      // Half-open so a crossing through a shared vertex is found once.
+      if (t < 0 || t >= 1 || u < 0 || u >= 1) continue;
+      const si = cum[i] + t * Math.hypot(rx, ry);
+      const sj = cum[j] + u * Math.hypot(sx, sy);
+      if (sj - si < minLoop) continue;
+      hits.push({ point: [a[0] + rx * t, a[1] + ry * t], i, j, si, sj });
+    }
+  }
+  hits.sort((h, k) => h.sj - k.sj || h.si - k.si);
+  // Group near-duplicates (same place, same two stretches of path) and keep each group's middle.
+  const group = hits.map((_, k) => k);
+  const find = (k: number): number => (group[k] === k ? k : (group[k] = find(group[k])));
+  const near = 3 * merge;
+  for (let a = 0; a < hits.length; a++) {
+    for (let b = a + 1; b < hits.length && hits[b].sj - hits[a].sj <= near; b++) {
+      if (Math.abs(hits[b].si - hits[a].si) <= near && dist(hits[a].point, hits[b].point) <= merge) {
+        group[find(b)] = find(a);
+      }
+    }
+  }
+  const members = new Map<number, Hit[]>();
+  hits.forEach((h, k) => {
+    const g = find(k);
+    const list = members.get(g);
+    if (list) list.push(h);
+    else members.set(g, [h]);
+  });
+  const out: Crossing[] = [];
+  for (const list of members.values()) {
+    const h = list[(list.length - 1) >> 1];
+    out.push({ point: h.point, i: h.i, j: h.j });
+  }
+  out.sort((a, b) => a.j - b.j || a.i - b.i);
+  return out;
+}
+
+/** Total signed turning of the polyline in radians; positive = clockwise on screen (y down). */
+export function turning(pts: readonly P2[]): number {
+  let total = 0;
+  let px = 0;
+  let py = 0;
+  let have = false;
+  for (let k = 1; k < pts.length; k++) {
+    const dx = pts[k][0] - pts[k - 1][0];
+    const dy = pts[k][1] - pts[k - 1][1];
+    if (dx === 0 && dy === 0) continue;
+    if (have) total += Math.atan2(px * dy - py * dx, px * dx + py * dy);
+    px = dx;
+    py = dy;
+    have = true;
+  }
+  return total;
+}
+
+/** Sum of |turn| in radians (how much the stroke bends, whichever way). */
+export function absTurning(pts: readonly P2[]): number {
+  let total = 0;
+  let px = 0;
+  let py = 0;
+  let have = false;
+  for (let k = 1; k < pts.length; k++) {
+    const dx = pts[k][0] - pts[k - 1][0];
+    const dy = pts[k][1] - pts[k - 1][1];
+    if (dx === 0 && dy === 0) continue;
+    if (have) total += Math.abs(Math.atan2(px * dy - py * dx, px * dx + py * dy));
+    px = dx;
+    py = dy;
+    have = true;
+  }
+  return total;
+}
+
+/** Signed angle (radians, + = clockwise on screen) that the path sweeps around `c`. */
+export function winding(pts: readonly P2[], c: P2): number {
+  let total = 0;
+  let prev = NaN;
+  for (const p of pts) {
+    const dx = p[0] - c[0];
+    const dy = p[1] - c[1];
+    if (dx === 0 && dy === 0) continue;
+    const a = Math.atan2(dy, dx);
+    if (!Number.isNaN(prev)) {
+      let d = a - prev;
+      if (d > Math.PI) d -= 2 * Math.PI;
+      else if (d <= -Math.PI) d += 2 * Math.PI;
+      total += d;
+    }
+    prev = a;
+  }
+  return total;
+}
+
+export interface Circles {
+  /** Full turns completed so far (a turn that stops short by up to 15 degrees counts). */
+  readonly count: number;
+  /** 1 = clockwise on screen, -1 = counter-clockwise (1 when there is no turn at all). */
+  readonly direction: 1 | -1;
+  readonly centre: P2;
+  /** Mean distance of the path from the centre, px. */
+  readonly radius: number;
+}
+
+/** How far short of 360 degrees a turn may stop and still count as a full circle. */
+const CIRCLE_SLACK = Math.PI / 12;
+
+/**
+ * Full circles drawn so far around the stroke's centre. The centre is the centroid of the
+ * path resampled at equal spacing (so slow stretches do not pull it); the count is the angle
+ * the path sweeps around it divided by 360 degrees. Meant to be called on the stroke so far:
+ * the count only grows as more of the same circling is drawn.
+ */
+export function circles(pts: readonly P2[]): Circles {
+  const q = cleanPath(pts);
+  if (q.length < 3) return { count: 0, direction: 1, centre: q[0] ?? [0, 0], radius: 0 };
+  const c = centroid(q);
+  const w = winding(q, c);
+  let r = 0;
+  for (const p of q) r += dist(p, c);
+  return {
+    count: Math.max(0, Math.floor((Math.abs(w) + CIRCLE_SLACK) / (2 * Math.PI))),
+    direction: w < 0 ? -1 : 1,
+    centre: c,
+    radius: r / q.length,
+  };
+}
+
+export interface Scribble {
+  /** Mean half peak-to-peak excursion per back-and-forth leg, px, along `axis`. */
+  readonly amplitude: number;
+  /** Direction changes found along the axis (hysteresis: each must move back at least `hysteresis` px). */
+  readonly reversals: number;
+  /** Unit vector of the oscillation (perpendicular to the direction of travel, if any). */
+  readonly axis: P2;
+  /** Mean chord / path length of the full legs (1 = straight zigzag legs; about 0.64 for half circles). */
+  readonly legStraightness: number;
+  readonly hysteresis: number;
+}
+
+/**
+ * The back-and-forth of a scribble. The oscillation axis is the direction along which the
+ * path goes back and forth most (total variation of the projection minus its net change, over
+ * 36 directions): perpendicular to the main axis of travel for a zigzag that advances, along
+ * the strokes for a scribble in place. Reversals are extrema of the projection on that axis
+ * that the path moves back from by at least max(1.5 px, 12% of the range). The amplitude is
+ * half the mean distance between successive reversals along the axis (half peak-to-peak); with
+ * fewer than two reversals it is half the range along the axis.
+ */
+export function scribble(pts: readonly P2[]): Scribble {
+  // Light smoothing only: corners are what the amplitude is measured to.
+  const q = cleanPath(pts, undefined, 1.5);
+  const none: Scribble = { amplitude: 0, reversals: 0, axis: [1, 0], legStraightness: 1, hysteresis: 0 };
+  if (q.length < 3) return none;
+  let best = -1;
+  let axis: P2 = [1, 0];
+  const DIRS = 36;
+  for (let k = 0; k < DIRS; k++) {
+    const a = (k * Math.PI) / DIRS;
+    const ux = Math.cos(a);
+    const uy = Math.sin(a);
+    let tv = 0;
+    for (let m = 1; m < q.length; m++) tv += Math.abs((q[m][0] - q[m - 1][0]) * ux + (q[m][1] - q[m - 1][1]) * uy);
+    const net = Math.abs((q[q.length - 1][0] - q[0][0]) * ux + (q[q.length - 1][1] - q[0][1]) * uy);
+    if (tv - net > best) {
+      best = tv - net;
+      axis = [ux, uy];
+    }
+  }
+  const proj = q.map((p) => p[0] * axis[0] + p[1] * axis[1]);
+  let lo = Infinity;
+  let hi = -Infinity;
+  for (const v of proj) {
+    if (v < lo) lo = v;
+    if (v > hi) hi = v;
+  }
+  const h = Math.max(1.5, 0.12 * (hi - lo));
+  const ext: number[] = [];
+  let dir = 0;
+  let iHi = 0;
+  let iLo = 0;
+  let cand = 0;
+  for (let k = 1; k < proj.length; k++) {
+    const v = proj[k];
+    if (dir === 0) {
+      if (v > proj[iHi]) iHi = k;
+      if (v < proj[iLo]) iLo = k;
+      if (proj[iHi] - proj[iLo] >= h) {
+        dir = iHi > iLo ? 1 : -1;
+        cand = dir > 0 ? iHi : iLo;
+      }
+    } else if (dir > 0) {
+      if (v > proj[cand]) cand = k;
+      else if (proj[cand] - v >= h) {
+        ext.push(cand);
+        dir = -1;
+        cand = k;
+      }
+    } else {
+      if (v < proj[cand]) cand = k;
+      else if (v - proj[cand] >= h) {
+        ext.push(cand);
+        dir = 1;
+        cand = k;
+      }
+    }
+  }
+  if (ext.length < 2) return { ...none, amplitude: (hi - lo) / 2, reversals: ext.length, axis, hysteresis: h };
+  let amp = 0;
+  let straight = 0;
+  for (let k = 1; k < ext.length; k++) {
+    amp += Math.abs(proj[ext[k]] - proj[ext[k - 1]]) / 2;
+    const leg = q.slice(ext[k - 1], ext[k] + 1);
+    const len = pathLength(leg);
+    straight += len > 0 ? dist(leg[0], leg[leg.length - 1]) / len : 1;
+  }
+  const legs = ext.length - 1;
+  return { amplitude: amp / legs, reversals: ext.length, axis, legStraightness: straight / legs, hysteresis: h };
+}
+
+/** Mean scribble amplitude in px (see `scribble` for how it is measured). */
+export function scribbleAmplitude(pts: readonly P2[]): number {
+  return scribble(pts).amplitude;
+}
+
+/** Chord / path length: 1 for a straight line, towards 0 for a path that comes back. 1 for a path of no length. */
+export function straightness(pts: readonly P2[]): number {
+  const len = pathLength(pts);
+  if (!(len > 0)) return 1;
+  return Math.min(1, dist(pts[0], pts[pts.length - 1]) / len);
+}
+
+function firstFiniteTime(stroke: Stroke): number {
+  for (const s of stroke.samples) if (Number.isFinite(s?.t)) return s.t;
+  return NaN;
+}
+
+function lastFiniteTime(stroke: Stroke): number {
+  for (let k = stroke.samples.length - 1; k >= 0; k--) if (Number.isFinite(stroke.samples[k]?.t)) return stroke.samples[k].t;
+  return NaN;
+}
+
+/**
+ * A tap: at least one finite sample, every sample within TAP_RADIUS_PX (10 px) of the first,
+ * and at most TAP_MAX_MS (300 ms) from first to last sample (unknown times do not count against it).
+ */
+export function isTap(stroke: Stroke | undefined): boolean {
+  if (!stroke) return false;
+  const pts = pointsOf(stroke);
+  if (pts.length === 0) return false;
+  for (const p of pts) if (dist(p, pts[0]) > TAP_RADIUS_PX) return false;
+  const dt = lastFiniteTime(stroke) - firstFiniteTime(stroke);
+  return !(dt > TAP_MAX_MS);
+}
+
+/**
+ * The second tap of a double tap: both strokes are taps with the same pen end, the current one
+ * starts at most DOUBLE_TAP_MS (350 ms) after the previous ended (prevEndTime, or the previous
+ * stroke's last sample time when that is not finite), and within DOUBLE_TAP_PX (12 px) of it.
+ */
+export function isDoubleTap(prev: Stroke | undefined, prevEndTime: number, cur: Stroke): boolean {
+  if (!prev || !isTap(prev) || !isTap(cur) || prev.eraser !== cur.eraser) return false;
+  const end = Number.isFinite(prevEndTime) ? prevEndTime : lastFiniteTime(prev);
+  const gap = firstFiniteTime(cur) - end;
+  if (!(gap >= 0 && gap <= DOUBLE_TAP_MS)) return false;
+  return dist(pointsOf(prev)[0], pointsOf(cur)[0]) <= DOUBLE_TAP_PX;
+}
