@@ -199,6 +199,8 @@ export interface Scribble {
   /** Mean chord / path length of the full legs (1 = straight zigzag legs; about 0.64 for half circles). */
   readonly legStraightness: number;
   readonly hysteresis: number;
+  /** Share of the path length spent going back and forth along the axis (about 0.9 for a scribble, 0.64 for a circle, near 0 for a line). */
+  readonly backAndForth: number;
 }
 
 /**
@@ -213,7 +215,7 @@ export interface Scribble {
 export function scribble(pts: readonly P2[]): Scribble {
   // Light smoothing only: corners are what the amplitude is measured to.
   const q = cleanPath(pts, undefined, 1.5);
-  const none: Scribble = { amplitude: 0, reversals: 0, axis: [1, 0], legStraightness: 1, hysteresis: 0 };
+  const none: Scribble = { amplitude: 0, reversals: 0, axis: [1, 0], legStraightness: 1, hysteresis: 0, backAndForth: 0 };
   if (q.length < 3) return none;
   let best = -1;
   let axis: P2 = [1, 0];
@@ -230,6 +232,8 @@ export function scribble(pts: readonly P2[]): Scribble {
       axis = [ux, uy];
     }
   }
+  const total = pathLength(q);
+  const backAndForth = total > 0 ? Math.max(0, best) / total : 0;
   const proj = q.map((p) => p[0] * axis[0] + p[1] * axis[1]);
   let lo = Infinity;
   let hi = -Infinity;
@@ -268,7 +272,7 @@ export function scribble(pts: readonly P2[]): Scribble {
       }
     }
   }
-  if (ext.length < 2) return { ...none, amplitude: (hi - lo) / 2, reversals: ext.length, axis, hysteresis: h };
+  if (ext.length < 2) return { ...none, amplitude: (hi - lo) / 2, reversals: ext.length, axis, hysteresis: h, backAndForth };
   let amp = 0;
   let straight = 0;
   for (let k = 1; k < ext.length; k++) {
@@ -278,7 +282,7 @@ export function scribble(pts: readonly P2[]): Scribble {
     straight += len > 0 ? dist(leg[0], leg[leg.length - 1]) / len : 1;
   }
   const legs = ext.length - 1;
-  return { amplitude: amp / legs, reversals: ext.length, axis, legStraightness: straight / legs, hysteresis: h };
+  return { amplitude: amp / legs, reversals: ext.length, axis, legStraightness: straight / legs, hysteresis: h, backAndForth };
 }
 
 /** Mean scribble amplitude in px (see `scribble` for how it is measured). */

@@ -19,7 +19,7 @@ export interface Features {
   readonly deviation: number;
   /** Signed turning in full turns (+ = clockwise on screen), hooks trimmed. */
   readonly turns: number;
-  /** Unsigned turning in full turns, measured at a coarse spacing (wobble does not add to it). */
+  /** Unsigned turning in full turns between the chords of 8 equal pieces (jitter does not add to it). */
   readonly bend: number;
   /** |signed| / unsigned turning: near 1 when it keeps turning one way, near 0 for zigzags. */
   readonly oneWay: number;
@@ -32,6 +32,8 @@ export interface Features {
   /** Back-and-forth reversals and how straight the legs between them are. */
   readonly reversals: number;
   readonly legStraightness: number;
+  /** Share of the path spent going back and forth along the scribble axis. */
+  readonly backAndForth: number;
 }
 
 export interface Recognition {
@@ -42,7 +44,7 @@ export interface Recognition {
 function zeroFeatures(points: number, ext: number): Features {
   return {
     points, extent: ext, length: 0, straightness: 1, deviation: 0, turns: 0, bend: 0, oneWay: 0,
-    centred: 0, travel: 0, crossings: 0, reversals: 0, legStraightness: 1,
+    centred: 0, travel: 0, crossings: 0, reversals: 0, legStraightness: 1, backAndForth: 0,
   };
 }
 
@@ -76,9 +78,9 @@ export function features(stroke: Stroke): Features | null {
   const body = trimEnds(q);
   const length = pathLength(q);
   const turnsSigned = turning(body) / (2 * Math.PI);
-  const coarse = resample2d(body, Math.max(1, pathLength(body) / 60), true);
-  const bend = absTurning(coarse) / (2 * Math.PI);
-  const unsigned = absTurning(body) / (2 * Math.PI);
+  const bodyLen = pathLength(body);
+  const bend = absTurning(resample2d(body, bodyLen / 8, true)) / (2 * Math.PI);
+  const unsigned = absTurning(resample2d(body, Math.max(4, bodyLen / 150), true)) / (2 * Math.PI);
   const c = centroid(body);
   const wind = winding(body, c) / (2 * Math.PI);
   const loopRadius = pathLength(body) / Math.max(2 * Math.PI * Math.abs(turnsSigned), 1e-9);
@@ -97,18 +99,36 @@ export function features(stroke: Stroke): Features | null {
     crossings: selfIntersections(pts).length,
     reversals: sc.reversals,
     legStraightness: sc.legStraightness,
+    backAndForth: sc.backAndForth,
   };
 }
 
+/** Thresholds of the decision (see README, "Stroke grammar"), set from the synthetic strokes. */
+export const THRESHOLDS = {
+  /** A scribble goes back and forth at least this many times ... */
+  scribbleReversals: 4,
+  /** ... on nearly straight legs ... */
+  scribbleLegStraightness: 0.85,
+  /** ... spending most of its length going back and forth. */
+  scribbleBackAndForth: 0.6,
+  /** Turning (in full turns, hooks trimmed) from which a stroke is a loop: a circle or a twirl. */
+  loopTurns: 0.72,
+  /** A loop that stays around one centre (travel below this) is a circle; one that travels is a twirl. */
+  circleTravel: 1.3,
+  /** A straight stroke stays within this fraction of its length from its chord ... */
+  straightDeviation: 0.06,
+  /** ... and bends at most this much (full turns) at the scale of eighths of its length. */
+  straightBend: 0.26,
+} as const;
+
 export function classify(f: Features | null): Gesture {
+  const T = THRESHOLDS;
   if (!f || f.length === 0) return 'tap';
-  const loops = Math.abs(f.turns);
-  if (f.reversals >= 4 && f.oneWay < 0.45 && f.legStraightness >= 0.7) return 'scribble';
-  if (loops >= 0.8) {
-    if (f.centred >= 0.7 && f.travel < 1.4) return 'circle';
-    return f.crossings >= 1 ? 'twirl' : 'smooth';
+  if (f.reversals >= T.scribbleReversals && f.legStraightness >= T.scribbleLegStraightness && f.backAndForth >= T.scribbleBackAndForth) {
+    return 'scribble';
   }
-  if (f.deviation <= 0.07 && f.bend <= 0.18) return 'straight';
+  if (Math.abs(f.turns) >= T.loopTurns) return f.travel < T.circleTravel ? 'circle' : 'twirl';
+  if (f.deviation <= T.straightDeviation && f.bend <= T.straightBend) return 'straight';
   return 'smooth';
 }
 
