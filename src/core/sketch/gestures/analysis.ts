@@ -99,8 +99,31 @@ export function selfIntersections(pts: readonly P2[], opts: CrossingOptions = {}
   return out;
 }
 
-/** Total signed turning of the polyline in radians; positive = clockwise on screen (y down). */
-export function turning(pts: readonly P2[]): number {
+/**
+ * Total signed turning of the polyline in radians; positive = clockwise on screen (y down).
+ * With baseline > 0 the heading at each point is the chord to the first later point at least
+ * baseline px away, so jitter that steps back and forth by less than that adds no turning
+ * (a genuine loop must be a few times larger than the baseline).
+ */
+export function turning(pts: readonly P2[], baseline = 0): number {
+  if (baseline > 0) {
+    let total = 0;
+    let prev = NaN;
+    let m = 0;
+    for (let k = 0; k < pts.length; k++) {
+      if (m <= k) m = k + 1;
+      while (m < pts.length && dist(pts[k], pts[m]) < baseline) m++;
+      if (m >= pts.length) break;
+      const h = Math.atan2(pts[m][1] - pts[k][1], pts[m][0] - pts[k][0]);
+      if (!Number.isNaN(prev)) {
+        let d = h - prev;
+        d -= 2 * Math.PI * Math.round(d / (2 * Math.PI));
+        total += d;
+      }
+      prev = h;
+    }
+    return total;
+  }
   let total = 0;
   let px = 0;
   let py = 0;

@@ -127,15 +127,30 @@ export function extent(pts: readonly P2[]): number {
 }
 
 /**
+ * Keeps a point only once it is at least `step` px from the last one kept (and always the
+ * last point), so a pen resting in place does not leave a knot of jittered samples.
+ */
+export function decimate(pts: readonly P2[], step: number): P2[] {
+  if (pts.length < 3) return pts.slice();
+  const out: P2[] = [pts[0]];
+  for (let k = 1; k < pts.length - 1; k++) if (dist(pts[k], out[out.length - 1]) >= step) out.push(pts[k]);
+  const last = pts[pts.length - 1];
+  if (out.length > 1 && dist(last, out[out.length - 1]) < step) out[out.length - 1] = last;
+  else out.push(last);
+  return out;
+}
+
+/**
  * A noise-reduced copy for measuring shape: equal spacing (so slow, dense stretches do not
  * weigh more) and a light moving average (so pen jitter does not add turning or length).
- * spacing defaults to 1/120 of the stroke's extent, kept within 0.5..4 px; the average spans
- * about `span` px (default 3).
+ * Samples closer than 2 px to the previous one kept are dropped first (a resting pen, jitter
+ * knots). spacing defaults to 1/120 of the stroke's extent, kept within 1..4 px; the
+ * average spans about `span` px (default 3).
  */
 export function cleanPath(pts: readonly P2[], spacing?: number, span = 3): P2[] {
   if (pts.length < 2) return pts.slice();
-  const s = spacing ?? Math.min(4, Math.max(0.5, extent(pts) / 120));
-  const res = resample2d(pts, s, true);
+  const s = spacing ?? Math.min(4, Math.max(1, extent(pts) / 120));
+  const res = resample2d(decimate(pts, 2), s, true);
   const k = Math.max(1, Math.round(span / s));
   return smooth2d(res, k);
 }

@@ -17,6 +17,8 @@ export interface Features {
   readonly straightness: number;
   /** Largest distance from the chord / chord, hooks trimmed. */
   readonly deviation: number;
+  /** Chord of the trimmed path, px. */
+  readonly chord: number;
   /** Signed turning in full turns (+ = clockwise on screen), hooks trimmed. */
   readonly turns: number;
   /** Unsigned turning in full turns between the chords of 8 equal pieces (jitter does not add to it). */
@@ -27,6 +29,8 @@ export interface Features {
   readonly centred: number;
   /** Extent of the looping part / (2 x its loop radius): about 1 for circles, more for a twirl. */
   readonly travel: number;
+  /** Median distance between points one full turn apart / loop radius: small when loops retrace one circle, about the advance per loop for a twirl. NaN below one full turn. */
+  readonly retrace: number;
   /** Self-crossings (see selfIntersections). */
   readonly crossings: number;
   /** Back-and-forth reversals and how straight the legs between them are. */
@@ -43,8 +47,8 @@ export interface Recognition {
 
 function zeroFeatures(points: number, ext: number): Features {
   return {
-    points, extent: ext, length: 0, straightness: 1, deviation: 0, turns: 0, bend: 0, oneWay: 0,
-    centred: 0, travel: 0, crossings: 0, reversals: 0, legStraightness: 1, backAndForth: 0,
+    points, extent: ext, length: 0, straightness: 1, deviation: 0, chord: 0, turns: 0, bend: 0, oneWay: 0,
+    centred: 0, travel: 0, retrace: NaN, crossings: 0, reversals: 0, legStraightness: 1, backAndForth: 0,
   };
 }
 
@@ -69,6 +73,39 @@ function maxDeviation(q: readonly P2[]): number {
   return m / chord;
 }
 
+/** See Features.retrace. */
+function retrace(body: readonly P2[], radius: number): number {
+  if (!(radius > 0)) return NaN;
+  const q = resample2d(body, Math.max(1, radius / 6), true);
+  const n = q.length;
+  if (n < 4) return NaN;
+  const phi = new Float64Array(n - 1); // unwrapped heading of segment k
+  for (let k = 0; k < n - 1; k++) {
+    const h = Math.atan2(q[k + 1][1] - q[k][1], q[k + 1][0] - q[k][0]);
+    if (k === 0) phi[k] = h;
+    else {
+      let d = h - (phi[k - 1] % (2 * Math.PI));
+      d -= 2 * Math.PI * Math.round(d / (2 * Math.PI));
+      phi[k] = phi[k - 1] + d;
+    }
+  }
+  const sign = phi[n - 2] >= phi[0] ? 1 : -1;
+  const ds: number[] = [];
+  let m = 0;
+  for (let k = 0; k < n - 1; k++) {
+    if (m < k) m = k;
+    while (m < n - 1 && sign * (phi[m] - phi[k]) < 2 * Math.PI) m++;
+    if (m >= n - 1) break;
+    ds.push(dist(q[k], q[m]));
+  }
+  if (ds.length === 0) return NaN;
+  ds.sort((a, b) => a - b);
+  return ds[ds.length >> 1] / radius;
+}
+
+/** Jitter that steps back by less than this adds no turning (see turning). */
+const TURN_BASELINE_PX = 5;
+
 export function features(stroke: Stroke): Features | null {
   const pts = pointsOf(stroke);
   if (pts.length === 0) return null;
@@ -77,9 +114,10 @@ export function features(stroke: Stroke): Features | null {
   const q = cleanPath(pts);
   const body = trimEnds(q);
   const length = pathLength(q);
-  const turnsSigned = turning(body) / (2 * Math.PI);
+  const turnsSigned = turning(body, TURN_BASELINE_PX) / (2 * Math.PI);
   const bodyLen = pathLength(body);
-  const bend = absTurning(resample2d(body, bodyLen / 8, true)) / (2 * Math.PI);
+  const pieces = Math.max(2, Math.min(8, Math.floor(bodyLen / 8)));
+  const bend = absTurning(resample2d(body, bodyLen / pieces, true)) / (2 * Math.PI);
   const unsigned = absTurning(resample2d(body, Math.max(4, bodyLen / 150), true)) / (2 * Math.PI);
   const c = centroid(body);
   const wind = winding(body, c) / (2 * Math.PI);
@@ -91,11 +129,13 @@ export function features(stroke: Stroke): Features | null {
     length,
     straightness: straightness(body),
     deviation: maxDeviation(body),
+    chord: dist(body[0], body[body.length - 1]),
     turns: turnsSigned,
     bend,
     oneWay: unsigned > 0 ? Math.abs(turnsSigned) / unsigned : 0,
     centred: Math.abs(turnsSigned) > 0 ? Math.abs(wind) / Math.abs(turnsSigned) : 0,
     travel: extent(body) / (2 * Math.SQRT2 * loopRadius),
+    retrace: retrace(body, loopRadius),
     crossings: selfIntersections(pts).length,
     reversals: sc.reversals,
     legStraightness: sc.legStraightness,
@@ -113,10 +153,13 @@ export const THRESHOLDS = {
   scribbleBackAndForth: 0.6,
   /** Turning (in full turns, hooks trimmed) from which a stroke is a loop: a circle or a twirl. */
   loopTurns: 0.72,
-  /** A loop that stays around one centre (travel below this) is a circle; one that travels is a twirl. */
+  /** Loops that retrace themselves (a full turn later within this fraction of the radius) are a circle ... */
+  circleRetrace: 0.5,
+  /** ... and under one full turn, a loop that stays around its centre (travel below this). */
   circleTravel: 1.3,
-  /** A straight stroke stays within this fraction of its length from its chord ... */
+  /** A straight stroke stays within this fraction of its length (plus pen noise) from its chord ... */
   straightDeviation: 0.06,
+  straightNoisePx: 1.5,
   /** ... and bends at most this much (full turns) at the scale of eighths of its length. */
   straightBend: 0.26,
 } as const;
@@ -127,8 +170,11 @@ export function classify(f: Features | null): Gesture {
   if (f.reversals >= T.scribbleReversals && f.legStraightness >= T.scribbleLegStraightness && f.backAndForth >= T.scribbleBackAndForth) {
     return 'scribble';
   }
-  if (Math.abs(f.turns) >= T.loopTurns) return f.travel < T.circleTravel ? 'circle' : 'twirl';
-  if (f.deviation <= T.straightDeviation && f.bend <= T.straightBend) return 'straight';
+  if (Math.abs(f.turns) >= T.loopTurns) {
+    const isCircle = Number.isFinite(f.retrace) ? f.retrace < T.circleRetrace : f.travel < T.circleTravel;
+    return isCircle ? 'circle' : 'twirl';
+  }
+  if (f.deviation <= T.straightDeviation + T.straightNoisePx / Math.max(f.chord, 1) && f.bend <= T.straightBend) return 'straight';
   return 'smooth';
 }
 

@@ -289,6 +289,27 @@ function idealShape(kind: Gesture, r: Random, o: SynthOptions, noise: number): P
   }
 }
 
+function turningOf(path: readonly P2[]): number {
+  let total = 0;
+  for (let k = 2; k < path.length; k++) {
+    const ax = path[k - 1][0] - path[k - 2][0], ay = path[k - 1][1] - path[k - 2][1];
+    const bx = path[k][0] - path[k - 1][0], by = path[k][1] - path[k - 1][1];
+    total += Math.atan2(ax * by - ay * bx, ax * bx + ay * by);
+  }
+  return total;
+}
+
+/** Legs of an ideal scribble: the number of half turns of its heading. */
+function scribbleLegs(path: readonly P2[]): number {
+  let abs = 0;
+  for (let k = 2; k < path.length; k++) {
+    const ax = path[k - 1][0] - path[k - 2][0], ay = path[k - 1][1] - path[k - 2][1];
+    const bx = path[k][0] - path[k - 1][0], by = path[k][1] - path[k - 1][1];
+    abs += Math.abs(Math.atan2(ax * by - ay * bx, ax * bx + ay * by));
+  }
+  return Math.max(1, Math.round(abs / Math.PI) + 1);
+}
+
 /** One synthetic stroke of the given kind. */
 export function synthStroke(kind: Gesture, r: Random, o: SynthOptions = {}): Stroke {
   const noise = Math.max(0, Math.min(1, o.noise ?? 1));
@@ -298,8 +319,17 @@ export function synthStroke(kind: Gesture, r: Random, o: SynthOptions = {}): Str
   const origin = o.origin ?? [uniform(r, 0, 1600), uniform(r, 0, 1000)];
   const t0 = o.t0 ?? 0;
   let path = idealShape(kind, r, o, noise);
-  let speed = uniform(r, 250, 1400);
-  if (kind === 'scribble') speed *= 1.6;
+  // People take a while per loop or leg however small it is: the stroke's duration comes from
+  // its loops (or legs), and a line or curve takes at least 80..200 ms.
+  const units = kind === 'circle' || kind === 'twirl' ? Math.max(1, Math.abs(turningOf(path)) / (2 * Math.PI)) : 1;
+  const legs = kind === 'scribble' ? scribbleLegs(path) : 1;
+  const len = pathLength(path);
+  let duration: number; // ms
+  if (kind === 'circle') duration = units * uniform(r, 180, 600);
+  else if (kind === 'twirl') duration = units * uniform(r, 130, 400);
+  else if (kind === 'scribble') duration = legs * uniform(r, 60, 160);
+  else duration = Math.max((1000 * len) / uniform(r, 250, 1500), uniform(r, 80, 200));
+  const speed = Math.max(len, 1) / (duration / 1000);
   if (kind === 'tap') {
     const n = noise > 0 ? Math.floor(uniform(r, 1, 6)) : 2;
     const pts: P2[] = [];
