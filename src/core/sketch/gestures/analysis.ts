@@ -1,7 +1,7 @@
 // Measurements of a drawn 2D stroke that the recognizer and the tools share.
 // Points are screen pixels with y down, so a positive cross product turns clockwise as seen.
 import type { Stroke } from '../sample.ts';
-import { type P2, cleanPath, cumulativeLengths, centroid, dist, pathLength, pointsOf, smooth2d } from './geometry.ts';
+import { type P2, cleanPath, cumulativeLengths, centroid, decimate, dist, extent, pathLength, pointsOf, resample2d, smooth2d } from './geometry.ts';
 
 /** A tap stays within this many px of where it started ... */
 export const TAP_RADIUS_PX = 10;
@@ -27,15 +27,50 @@ export interface CrossingOptions {
 }
 
 /**
- * Where the stroke crosses itself: segment i is crossed by a later, non-adjacent segment j.
- * Indices refer to `pts`; the crossing is found on a 3-point moving average of pts (same
- * indices), so per-sample jitter does not make tiny loops, and a pass that wiggles across an
- * earlier one counts once. Sorted in stroke order: by when the pen made the crossing (j).
+ * The path at equal spacing with, for each new point, the index of the pts segment it lies on;
+ * then a moving average over about 3 px. Corners round off by about a pixel, jitter goes.
+ */
+function cleanIndexed(pts: readonly P2[]): { q: P2[]; src: number[] } {
+  const len = pathLength(pts);
+  const spacing = Math.max(1, Math.min(4, extent(pts) / 150), len / 4000);
+  const q: P2[] = [pts[0]];
+  const src: number[] = [0];
+  let need = spacing;
+  for (let i = 1; i < pts.length; i++) {
+    const a = pts[i - 1];
+    const b = pts[i];
+    const seg = dist(a, b);
+    let used = 0;
+    while (seg - used >= need) {
+      used += need;
+      const t = used / seg;
+      q.push([a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t]);
+      src.push(i - 1);
+      need = spacing;
+    }
+    need -= seg - used;
+  }
+  const last = pts[pts.length - 1];
+  if (dist(q[q.length - 1], last) > 1e-9) {
+    q.push(last);
+    src.push(pts.length - 2);
+  }
+  return { q: smooth2d(q, Math.max(1, Math.round(1.5 / spacing))), src };
+}
+
+/**
+ * Where the stroke crosses itself: segment i of pts is crossed by a later segment j.
+ * Found on the path resampled at equal spacing (1..4 px) and lightly averaged, so per-sample
+ * jitter makes no tiny loops; a crossing that closes a loop shorter than minLoop px is
+ * dropped, and a pass that wiggles across an earlier one counts once. The point lies on the
+ * averaged path (within about a pixel of pts). Sorted in stroke order: by when the pen made
+ * the crossing (j, then i).
  */
 export function selfIntersections(pts: readonly P2[], opts: CrossingOptions = {}): Crossing[] {
   const minLoop = opts.minLoop ?? 8;
   const merge = opts.merge ?? 4;
-  const q = smooth2d(pts, 1);
+  if (pts.length < 3) return [];
+  const { q, src } = cleanIndexed(pts);
   const n = q.length;
   if (n < 4) return [];
   const cum = cumulativeLengths(q);
@@ -68,7 +103,7 @@ export function selfIntersections(pts: readonly P2[], opts: CrossingOptions = {}
       const si = cum[i] + t * Math.hypot(rx, ry);
       const sj = cum[j] + u * Math.hypot(sx, sy);
       if (sj - si < minLoop) continue;
-      hits.push({ point: [a[0] + rx * t, a[1] + ry * t], i, j, si, sj });
+      hits.push({ point: [a[0] + rx * t, a[1] + ry * t], i: src[i], j: src[j], si, sj });
     }
   }
   hits.sort((h, k) => h.sj - k.sj || h.si - k.si);
@@ -236,8 +271,12 @@ export interface Scribble {
  * fewer than two reversals it is half the range along the axis.
  */
 export function scribble(pts: readonly P2[]): Scribble {
-  // Light smoothing only: corners are what the amplitude is measured to.
-  const q = cleanPath(pts, undefined, 1.5);
+  // Reversals are found on a lightly averaged path; the amplitude is then read from the path
+  // before averaging, near each reversal, because averaging shaves sharp corners.
+  const spacing = Math.min(4, Math.max(1, extent(pts) / 120));
+  const raw = resample2d(decimate(pts, 2), spacing, true);
+  const k = Math.max(1, Math.round(1.5 / spacing));
+  const q = smooth2d(raw, k);
   const none: Scribble = { amplitude: 0, reversals: 0, axis: [1, 0], legStraightness: 1, hysteresis: 0, backAndForth: 0 };
   if (q.length < 3) return none;
   let best = -1;
@@ -296,10 +335,20 @@ export function scribble(pts: readonly P2[]): Scribble {
     }
   }
   if (ext.length < 2) return { ...none, amplitude: (hi - lo) / 2, reversals: ext.length, axis, hysteresis: h, backAndForth };
+  // The extreme of the unaveraged path within the averaging window of each reversal.
+  const peak = ext.map((e, m) => {
+    const up = m + 1 < ext.length ? proj[e] > proj[ext[m + 1]] : proj[e] > proj[ext[m - 1]];
+    let v = proj[e];
+    for (let i = Math.max(0, e - k - 1); i <= Math.min(raw.length - 1, e + k + 1); i++) {
+      const w = raw[i][0] * axis[0] + raw[i][1] * axis[1];
+      v = up ? Math.max(v, w) : Math.min(v, w);
+    }
+    return v;
+  });
   let amp = 0;
   let straight = 0;
   for (let k = 1; k < ext.length; k++) {
-    amp += Math.abs(proj[ext[k]] - proj[ext[k - 1]]) / 2;
+    amp += Math.abs(peak[k] - peak[k - 1]) / 2;
     const leg = q.slice(ext[k - 1], ext[k] + 1);
     const len = pathLength(leg);
     straight += len > 0 ? dist(leg[0], leg[leg.length - 1]) / len : 1;

@@ -54,9 +54,10 @@ export function resample2d(pts: readonly P2[], spacing: number, keepEnd = false)
     const b = pts[i];
     const seg = dist(a, b);
     let used = 0;
-    while (seg - used >= need) {
+    // The small tolerance keeps a point that lands exactly on the end despite rounding.
+    while (seg - used >= need - spacing * 1e-9) {
       used += need;
-      const t = used / seg;
+      const t = Math.min(1, used / seg);
       out.push([a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t]);
       need = spacing;
     }
