@@ -1,5 +1,5 @@
 // Prints the confusion table of the recognizer on synthetic, realistically noised strokes:
-//   npx tsx src/core/sketch/gestures/confusion.ts [perKind=200] [seed=2026]
+//   npx tsx src/core/sketch/gestures/confusion.ts [perKind=200] [seed=2026] [noise=1]
 import { recognize, type Gesture } from './recognize.ts';
 import { synthStrokes } from './synth.ts';
 
@@ -12,12 +12,12 @@ export interface Confusion {
 }
 
 /** Recognize perKind strokes of each kind (seeds seed, seed+1, ... per kind). */
-export function confusion(perKind: number, seed: number): Confusion {
+export function confusion(perKind: number, seed: number, noise = 1): Confusion {
   const counts = {} as Record<Gesture, Record<Gesture, number>>;
   const accuracy = {} as Record<Gesture, number>;
   GESTURES.forEach((drawn, k) => {
     const row = Object.fromEntries(GESTURES.map((g) => [g, 0])) as Record<Gesture, number>;
-    for (const s of synthStrokes(drawn, perKind, seed + k)) row[recognize(s)]++;
+    for (const s of synthStrokes(drawn, perKind, seed + k, { noise })) row[recognize(s)]++;
     counts[drawn] = row;
     accuracy[drawn] = row[drawn] / perKind;
   });
@@ -41,6 +41,7 @@ export function formatConfusion(c: Confusion): string {
 if (import.meta.url === `file://${process.argv[1]}`) {
   const perKind = Number(process.argv[2] ?? 200);
   const seed = Number(process.argv[3] ?? 2026);
-  console.log(`${perKind} strokes per kind, seed ${seed}\n`);
-  console.log(formatConfusion(confusion(perKind, seed)));
+  const noise = Number(process.argv[4] ?? 1);
+  console.log(`${perKind} strokes per kind, seed ${seed}, noise ${noise}\n`);
+  console.log(formatConfusion(confusion(perKind, seed, noise)));
 }

@@ -31,6 +31,8 @@ export interface Features {
   readonly travel: number;
   /** Median distance between points one full turn apart / loop radius: small when loops retrace one circle, about the advance per loop for a twirl. NaN below one full turn. */
   readonly retrace: number;
+  /** Share of the turning done in the sharpest fifth of the path: high for zigzag corners, about 0.2-0.35 for round loops. */
+  readonly cornerShare: number;
   /** Self-crossings (see selfIntersections). */
   readonly crossings: number;
   /** Back-and-forth reversals and how straight the legs between them are. */
@@ -48,7 +50,7 @@ export interface Recognition {
 function zeroFeatures(points: number, ext: number): Features {
   return {
     points, extent: ext, length: 0, straightness: 1, deviation: 0, chord: 0, turns: 0, bend: 0, oneWay: 0,
-    centred: 0, travel: 0, retrace: NaN, crossings: 0, reversals: 0, legStraightness: 1, backAndForth: 0,
+    centred: 0, travel: 0, retrace: NaN, cornerShare: 0, crossings: 0, reversals: 0, legStraightness: 1, backAndForth: 0,
   };
 }
 
@@ -103,6 +105,44 @@ function retrace(body: readonly P2[], radius: number): number {
   return ds[ds.length >> 1] / radius;
 }
 
+/**
+ * See Features.cornerShare. Headings are chords of `baseline` px over the path at 1 px
+ * spacing; the baseline grows with the distance between samples, so that the corners of a
+ * sparsely sampled (fast) round stroke do not count as sharp turns.
+ */
+function cornerShare(body: readonly P2[], baseline: number): number {
+  const q = resample2d(body, 1, true);
+  const inc: number[] = [];
+  let prev = NaN;
+  let m = 0;
+  for (let k = 0; k < q.length; k++) {
+    if (m <= k) m = k + 1;
+    while (m < q.length && dist(q[k], q[m]) < baseline) m++;
+    if (m >= q.length) break;
+    const h = Math.atan2(q[m][1] - q[k][1], q[m][0] - q[k][0]);
+    if (!Number.isNaN(prev)) {
+      let d = h - prev;
+      d -= 2 * Math.PI * Math.round(d / (2 * Math.PI));
+      inc.push(Math.abs(d));
+    }
+    prev = h;
+  }
+  const total = inc.reduce((a, b) => a + b, 0);
+  if (!(total > 0)) return 0;
+  inc.sort((a, b) => b - a);
+  let top = 0;
+  for (let k = 0; k < Math.ceil(inc.length / 5); k++) top += inc[k];
+  return top / total;
+}
+
+function medianStep(pts: readonly P2[]): number {
+  const d: number[] = [];
+  for (let k = 1; k < pts.length; k++) d.push(dist(pts[k - 1], pts[k]));
+  if (d.length === 0) return 0;
+  d.sort((a, b) => a - b);
+  return d[d.length >> 1];
+}
+
 /** Jitter that steps back by less than this adds no turning (see turning). */
 const TURN_BASELINE_PX = 5;
 
@@ -136,6 +176,7 @@ export function features(stroke: Stroke): Features | null {
     centred: Math.abs(turnsSigned) > 0 ? Math.abs(wind) / Math.abs(turnsSigned) : 0,
     travel: extent(body) / (2 * Math.SQRT2 * loopRadius),
     retrace: retrace(body, loopRadius),
+    cornerShare: cornerShare(body, Math.max(TURN_BASELINE_PX, 1.5 * medianStep(pts))),
     crossings: selfIntersections(pts).length,
     reversals: sc.reversals,
     legStraightness: sc.legStraightness,
@@ -147,10 +188,12 @@ export function features(stroke: Stroke): Features | null {
 export const THRESHOLDS = {
   /** A scribble goes back and forth at least this many times ... */
   scribbleReversals: 4,
-  /** ... on nearly straight legs ... */
-  scribbleLegStraightness: 0.85,
-  /** ... spending most of its length going back and forth. */
+  /** ... spending most of its length going back and forth ... */
   scribbleBackAndForth: 0.6,
+  /** ... with straight legs and sharp turns (legStraightness + cornerShare; round loops score about 1.1). */
+  scribbleSharpness: 1.5,
+  /** A looping stroke with this share of its turning in corners (and 2 more reversals) is a scribble too. */
+  scribbleCorners: 0.62,
   /** Turning (in full turns, hooks trimmed) from which a stroke is a loop: a circle or a twirl. */
   loopTurns: 0.72,
   /** Loops that retrace themselves (a full turn later within this fraction of the radius) are a circle ... */
@@ -167,13 +210,16 @@ export const THRESHOLDS = {
 export function classify(f: Features | null): Gesture {
   const T = THRESHOLDS;
   if (!f || f.length === 0) return 'tap';
-  if (f.reversals >= T.scribbleReversals && f.legStraightness >= T.scribbleLegStraightness && f.backAndForth >= T.scribbleBackAndForth) {
-    return 'scribble';
-  }
+  const backAndForth = f.reversals >= T.scribbleReversals && f.backAndForth >= T.scribbleBackAndForth;
+  if (backAndForth && f.legStraightness + f.cornerShare >= T.scribbleSharpness) return 'scribble';
   if (Math.abs(f.turns) >= T.loopTurns) {
+    // Loops with sharp corners are a scribble whose reversals happen to turn the same way.
+    if (backAndForth && f.reversals >= T.scribbleReversals + 2 && f.cornerShare >= T.scribbleCorners) return 'scribble';
     const isCircle = Number.isFinite(f.retrace) ? f.retrace < T.circleRetrace : f.travel < T.circleTravel;
     return isCircle ? 'circle' : 'twirl';
   }
+  // Going back and forth many times without looping: a scribble, however wobbly its legs.
+  if (backAndForth && f.reversals >= T.scribbleReversals + 1) return 'scribble';
   if (f.deviation <= T.straightDeviation + T.straightNoisePx / Math.max(f.chord, 1) && f.bend <= T.straightBend) return 'straight';
   return 'smooth';
 }

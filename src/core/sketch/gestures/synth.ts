@@ -8,7 +8,10 @@ import { type P2, cumulativeLengths, pathLength, resample2d, smooth2d } from './
 import type { Gesture } from './recognize.ts';
 
 export interface SynthOptions {
-  /** 0: the clean shape, evenly sampled, no wobble, jitter or hooks. 1 (default): realistic noise. */
+  /**
+   * 0: the clean shape, evenly sampled, no wobble, jitter or hooks. 1 (default): realistic
+   * noise. Up to 2: everything noisier (jitter, wobble, hooks, ellipses, drift), a stress test.
+   */
   readonly noise?: number;
   /** Overall size in px (length of a line, diameter of a circle or twirl loop, leg of a scribble). */
   readonly size?: number;
@@ -59,7 +62,37 @@ function straightShape(r: Random, size: number, noise: number): P2[] {
   return out;
 }
 
+/**
+ * A visibly curved stroke: it strays at least 10% of its length from its chord, or turns by
+ * 100 degrees or more in all (an S can stay close to its chord). Flatter draws are redrawn.
+ */
 function smoothShape(r: Random, size: number): P2[] {
+  for (let attempt = 0; ; attempt++) {
+    const pts = smoothCandidate(r, size);
+    if (attempt >= 20 || curvedEnough(pts)) return pts;
+  }
+}
+
+function curvedEnough(pts: readonly P2[]): boolean {
+  const a = pts[0];
+  const b = pts[pts.length - 1];
+  const len = pathLength(pts);
+  const chord = Math.hypot(b[0] - a[0], b[1] - a[1]);
+  let dev = 0;
+  for (const p of pts) {
+    const d = chord > 0 ? Math.abs((p[0] - a[0]) * (b[1] - a[1]) - (p[1] - a[1]) * (b[0] - a[0])) / chord : Math.hypot(p[0] - a[0], p[1] - a[1]);
+    dev = Math.max(dev, d);
+  }
+  let turn = 0;
+  for (let k = 2; k < pts.length; k++) {
+    const ux = pts[k - 1][0] - pts[k - 2][0], uy = pts[k - 1][1] - pts[k - 2][1];
+    const vx = pts[k][0] - pts[k - 1][0], vy = pts[k][1] - pts[k - 1][1];
+    turn += Math.abs(Math.atan2(ux * vy - uy * vx, ux * vx + uy * vy));
+  }
+  return dev >= 0.1 * len || turn >= (100 * Math.PI) / 180;
+}
+
+function smoothCandidate(r: Random, size: number): P2[] {
   const variant = pick(r, ['arc', 's', 'wave', 'spline'] as const);
   let pts: P2[] = [[0, 0]];
   if (variant === 'arc') {
@@ -312,7 +345,7 @@ function scribbleLegs(path: readonly P2[]): number {
 
 /** One synthetic stroke of the given kind. */
 export function synthStroke(kind: Gesture, r: Random, o: SynthOptions = {}): Stroke {
-  const noise = Math.max(0, Math.min(1, o.noise ?? 1));
+  const noise = Math.max(0, Math.min(2, o.noise ?? 1));
   const level = o.level ?? pick(r, [1, 2, 3] as const);
   const eraser = o.eraser ?? r.next() < 0.5;
   const rot = o.rotation ?? uniform(r, 0, 2 * Math.PI);
@@ -344,7 +377,7 @@ export function synthStroke(kind: Gesture, r: Random, o: SynthOptions = {}): Str
     const size = Math.max(pathLength(path), 1);
     const ext = Math.hypot(...(['x', 'y'].map((_, i) => Math.max(...path.map((p) => p[i])) - Math.min(...path.map((p) => p[i]))) as [number, number]));
     path = wobble(r, path, noise * uniform(r, 0.005, kind === 'straight' ? 0.015 : 0.03) * ext);
-    const hookLen = (): number => Math.min(uniform(r, 3, 15), 0.1 * Math.min(size, ext));
+    const hookLen = (): number => noise * Math.min(uniform(r, 3, 15), 0.1 * Math.min(size, ext));
     const hookTurn = (): number => (r.next() < 0.5 ? -1 : 1) * uniform(r, Math.PI / 3, Math.PI);
     if (r.next() < 0.6) path = hook(path, true, hookLen(), hookTurn());
     if (r.next() < 0.3) path = hook(path, false, hookLen(), hookTurn());
