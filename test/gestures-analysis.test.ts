@@ -98,12 +98,20 @@ describe('turning and winding', () => {
   it('a square traced clockwise on screen turns +3/4 of a turn', () => {
     expect(turning([[0, 0], [10, 0], [10, 10], [0, 10], [0, 0]])).toBeCloseTo((3 * Math.PI) / 2);
     expect(turning([[0, 0], [0, 10], [10, 10], [10, 0], [0, 0]])).toBeCloseTo((-3 * Math.PI) / 2);
+    expect(turning([[0, 0], [0, 10], [10, 10], [10, 0], [0, 0]], 0)).toBeCloseTo((-3 * Math.PI) / 2);
   });
 
   it('two clockwise loops turn by 4π, with or without a jitter baseline', () => {
     const pts = circlePts(0, 0, 50, 2, 1);
-    expect(turning(pts)).toBeCloseTo(2 * TAU - TAU / 90, 6);
-    expect(turning(jitter(pts, 2, 3), 6)).toBeCloseTo(2 * TAU, 0);
+    expect(turning(pts, 0)).toBeCloseTo(2 * TAU - TAU / 90, 6);
+    expect(turning(pts)).toBeCloseTo(2 * TAU, 0);
+    expect(turning(jitter(pts, 2, 3))).toBeCloseTo(2 * TAU, 0);
+  });
+
+  it('a 2 px knot of jitter adds a whole turn to the exact sum, none with the baseline', () => {
+    const knot: P2[] = [[0, 0], [10, 0], [11, 1], [10, 2], [9, 1], [10, 0.2], [20, 0]];
+    expect(Math.abs(turning(knot, 0))).toBeCloseTo(TAU, 0);
+    expect(Math.abs(turning(knot))).toBeLessThan(0.5);
   });
 
   it('winding counts turns around a point', () => {
@@ -116,6 +124,7 @@ describe('turning and winding', () => {
       fc.property(fc.double({ min: 0, max: TAU, noNaN: true }), fc.integer({ min: 1, max: 4 }), (a, loops) => {
         const pts = circlePts(0, 0, 40, loops, 1);
         const doubled = pts.flatMap((p) => [p, p]);
+        expect(turning(rotate(doubled, a), 0)).toBeCloseTo(turning(pts, 0), 6);
         expect(turning(rotate(doubled, a))).toBeCloseTo(turning(pts), 6);
       }),
     );

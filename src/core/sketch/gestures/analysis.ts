@@ -135,12 +135,13 @@ export function selfIntersections(pts: readonly P2[], opts: CrossingOptions = {}
 }
 
 /**
- * Total signed turning of the polyline in radians; positive = clockwise on screen (y down).
- * With baseline > 0 the heading at each point is the chord to the first later point at least
- * baseline px away, so jitter that steps back and forth by less than that adds no turning
- * (a genuine loop must be a few times larger than the baseline).
+ * Total signed turning of the path in radians; positive = clockwise on screen (y down).
+ * The heading at each point is the chord to the first later point at least `baseline` px
+ * away (default 5), so pen jitter that steps back and forth by less than that adds no turning
+ * (loops must be a few times larger than the baseline to count). baseline = 0 gives the exact
+ * sum of the polyline's turns.
  */
-export function turning(pts: readonly P2[], baseline = 0): number {
+export function turning(pts: readonly P2[], baseline = 5): number {
   if (baseline > 0) {
     let total = 0;
     let prev = NaN;

@@ -1,7 +1,7 @@
 // Which kind of stroke was drawn. Pure 2D: the grammar (grammar.ts) adds pen end, level and
 // what lies under the start to choose a tool.
 import type { Stroke } from '../sample.ts';
-import { type P2, centroid, cleanPath, cumulativeLengths, dist, extent, pathLength, pointsOf, resample2d } from './geometry.ts';
+import { type P2, centroid, cleanPath, cumulativeLengths, decimate, dist, extent, pathLength, pointsOf, resample2d, smooth2d } from './geometry.ts';
 import { TAP_RADIUS_PX, absTurning, scribble, selfIntersections, straightness, turning, winding } from './analysis.ts';
 
 export type Gesture = 'tap' | 'straight' | 'circle' | 'twirl' | 'scribble' | 'smooth';
@@ -19,6 +19,8 @@ export interface Features {
   readonly deviation: number;
   /** Chord of the trimmed path, px. */
   readonly chord: number;
+  /** Pen jitter estimate: RMS distance of the evenly resampled samples from their 3 px moving average, px. */
+  readonly jitter: number;
   /** Signed turning in full turns (+ = clockwise on screen), hooks trimmed. */
   readonly turns: number;
   /** Unsigned turning in full turns between the chords of 8 equal pieces (jitter does not add to it). */
@@ -49,7 +51,7 @@ export interface Recognition {
 
 function zeroFeatures(points: number, ext: number): Features {
   return {
-    points, extent: ext, length: 0, straightness: 1, deviation: 0, chord: 0, turns: 0, bend: 0, oneWay: 0,
+    points, extent: ext, length: 0, straightness: 1, deviation: 0, chord: 0, jitter: 0, turns: 0, bend: 0, oneWay: 0,
     centred: 0, travel: 0, retrace: NaN, cornerShare: 0, crossings: 0, reversals: 0, legStraightness: 1, backAndForth: 0,
   };
 }
@@ -135,6 +137,16 @@ function cornerShare(body: readonly P2[], baseline: number): number {
   return top / total;
 }
 
+/** See Features.jitter. */
+function jitterOf(pts: readonly P2[]): number {
+  const spacing = Math.min(4, Math.max(1, extent(pts) / 120));
+  const raw = resample2d(decimate(pts, 2), spacing, true);
+  const sm = smooth2d(raw, Math.max(1, Math.round(3 / spacing)));
+  let sum = 0;
+  for (let k = 0; k < raw.length; k++) sum += (raw[k][0] - sm[k][0]) ** 2 + (raw[k][1] - sm[k][1]) ** 2;
+  return raw.length > 0 ? Math.sqrt(sum / raw.length) : 0;
+}
+
 function medianStep(pts: readonly P2[]): number {
   const d: number[] = [];
   for (let k = 1; k < pts.length; k++) d.push(dist(pts[k - 1], pts[k]));
@@ -170,6 +182,7 @@ export function features(stroke: Stroke): Features | null {
     straightness: straightness(body),
     deviation: maxDeviation(body),
     chord: dist(body[0], body[body.length - 1]),
+    jitter: jitterOf(pts),
     turns: turnsSigned,
     bend,
     oneWay: unsigned > 0 ? Math.abs(turnsSigned) / unsigned : 0,
@@ -191,7 +204,7 @@ export const THRESHOLDS = {
   /** ... spending most of its length going back and forth ... */
   scribbleBackAndForth: 0.6,
   /** ... with straight legs and sharp turns (legStraightness + cornerShare; round loops score about 1.1). */
-  scribbleSharpness: 1.5,
+  scribbleSharpness: 1.42,
   /** A looping stroke with this share of its turning in corners (and 2 more reversals) is a scribble too. */
   scribbleCorners: 0.62,
   /** Turning (in full turns, hooks trimmed) from which a stroke is a loop: a circle or a twirl. */
@@ -200,9 +213,9 @@ export const THRESHOLDS = {
   circleRetrace: 0.5,
   /** ... and under one full turn, a loop that stays around its centre (travel below this). */
   circleTravel: 1.3,
-  /** A straight stroke stays within this fraction of its length (plus pen noise) from its chord ... */
+  /** A straight stroke stays within this fraction of its length from its chord (plus pen noise: straightNoise x jitter) ... */
   straightDeviation: 0.06,
-  straightNoisePx: 1.5,
+  straightNoise: 2.5,
   /** ... and bends at most this much (full turns) at the scale of eighths of its length. */
   straightBend: 0.26,
 } as const;
@@ -220,7 +233,7 @@ export function classify(f: Features | null): Gesture {
   }
   // Going back and forth many times without looping: a scribble, however wobbly its legs.
   if (backAndForth && f.reversals >= T.scribbleReversals + 1) return 'scribble';
-  if (f.deviation <= T.straightDeviation + T.straightNoisePx / Math.max(f.chord, 1) && f.bend <= T.straightBend) return 'straight';
+  if (f.deviation <= T.straightDeviation + (T.straightNoise * f.jitter) / Math.max(f.chord, 1) && f.bend <= T.straightBend) return 'straight';
   return 'smooth';
 }
 
