@@ -32,7 +32,7 @@ export interface CrossingOptions {
  */
 function cleanIndexed(pts: readonly P2[]): { q: P2[]; src: number[] } {
   const len = pathLength(pts);
-  const spacing = Math.max(1, Math.min(4, extent(pts) / 150), len / 4000);
+  const spacing = Math.max(1, Math.min(4, extent(pts) / 150), len / 1500);
   const q: P2[] = [pts[0]];
   const src: number[] = [0];
   let need = spacing;
@@ -76,35 +76,53 @@ export function selfIntersections(pts: readonly P2[], opts: CrossingOptions = {}
   const cum = cumulativeLengths(q);
   type Hit = { point: P2; i: number; j: number; si: number; sj: number };
   const hits: Hit[] = [];
-  for (let j = 2; j < n - 1; j++) {
+  // Segments go into a uniform grid as they are drawn; each new one is tested against the
+  // earlier ones sharing a cell (non-adjacent only).
+  const cell = Math.max(8, 4 * dist(q[0], q[1] ?? q[0]));
+  const grid = new Map<number, number[]>();
+  const stamp = new Int32Array(n).fill(-1);
+  const cellsOf = (k: number, visit: (list: number[] | undefined, key: number) => void): void => {
+    const a = q[k];
+    const b = q[k + 1];
+    const x0 = Math.floor(Math.min(a[0], b[0]) / cell), x1 = Math.floor(Math.max(a[0], b[0]) / cell);
+    const y0 = Math.floor(Math.min(a[1], b[1]) / cell), y1 = Math.floor(Math.max(a[1], b[1]) / cell);
+    for (let cx = x0; cx <= x1; cx++) for (let cy = y0; cy <= y1; cy++) {
+      const key = cx * 4194304 + cy;
+      visit(grid.get(key), key);
+    }
+  };
+  for (let j = 0; j < n - 1; j++) {
     const c = q[j];
     const d = q[j + 1];
     const sx = d[0] - c[0];
     const sy = d[1] - c[1];
-    const jMinX = Math.min(c[0], d[0]);
-    const jMaxX = Math.max(c[0], d[0]);
-    const jMinY = Math.min(c[1], d[1]);
-    const jMaxY = Math.max(c[1], d[1]);
-    for (let i = 0; i <= j - 2; i++) {
-      const a = q[i];
-      const b = q[i + 1];
-      if (Math.max(a[0], b[0]) < jMinX || Math.min(a[0], b[0]) > jMaxX) continue;
-      if (Math.max(a[1], b[1]) < jMinY || Math.min(a[1], b[1]) > jMaxY) continue;
-      const rx = b[0] - a[0];
-      const ry = b[1] - a[1];
-      const den = rx * sy - ry * sx;
-      if (Math.abs(den) < 1e-12) continue; // parallel or collinear: not a crossing
-      const ax = c[0] - a[0];
-      const ay = c[1] - a[1];
-      const t = (ax * sy - ay * sx) / den;
-      const u = (ax * ry - ay * rx) / den;
-      // Half-open so a crossing through a shared vertex is found once.
-      if (t < 0 || t >= 1 || u < 0 || u >= 1) continue;
-      const si = cum[i] + t * Math.hypot(rx, ry);
-      const sj = cum[j] + u * Math.hypot(sx, sy);
-      if (sj - si < minLoop) continue;
-      hits.push({ point: [a[0] + rx * t, a[1] + ry * t], i: src[i], j: src[j], si, sj });
-    }
+    cellsOf(j, (list) => {
+      if (!list) return;
+      for (const i of list) {
+        if (i > j - 2 || stamp[i] === j) continue;
+        stamp[i] = j;
+        const a = q[i];
+        const b = q[i + 1];
+        const rx = b[0] - a[0];
+        const ry = b[1] - a[1];
+        const den = rx * sy - ry * sx;
+        if (Math.abs(den) < 1e-12) continue; // parallel or collinear: not a crossing
+        const ax = c[0] - a[0];
+        const ay = c[1] - a[1];
+        const t = (ax * sy - ay * sx) / den;
+        const u = (ax * ry - ay * rx) / den;
+        // Half-open so a crossing through a shared vertex is found once.
+        if (t < 0 || t >= 1 || u < 0 || u >= 1) continue;
+        const si = cum[i] + t * Math.hypot(rx, ry);
+        const sj = cum[j] + u * Math.hypot(sx, sy);
+        if (sj - si < minLoop) continue;
+        hits.push({ point: [a[0] + rx * t, a[1] + ry * t], i: src[i], j: src[j], si, sj });
+      }
+    });
+    cellsOf(j, (list, key) => {
+      if (list) list.push(j);
+      else grid.set(key, [j]);
+    });
   }
   hits.sort((h, k) => h.sj - k.sj || h.si - k.si);
   // Group near-duplicates (same place, same two stretches of path) and keep each group's middle.

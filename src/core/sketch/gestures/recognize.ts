@@ -108,12 +108,12 @@ function retrace(body: readonly P2[], radius: number): number {
 }
 
 /**
- * See Features.cornerShare. Headings are chords of `baseline` px over the path at 1 px
- * spacing; the baseline grows with the distance between samples, so that the corners of a
+ * See Features.cornerShare. Headings are chords of `baseline` px over the path at a quarter
+ * of that spacing (at least 1 px); the baseline grows with the distance between samples, so that the corners of a
  * sparsely sampled (fast) round stroke do not count as sharp turns.
  */
 function cornerShare(body: readonly P2[], baseline: number): number {
-  const q = resample2d(body, 1, true);
+  const q = resample2d(body, Math.max(1, baseline / 4), true);
   const inc: number[] = [];
   let prev = NaN;
   let m = 0;
@@ -209,10 +209,14 @@ export const THRESHOLDS = {
   scribbleCorners: 0.62,
   /** Turning (in full turns, hooks trimmed) from which a stroke is a loop: a circle or a twirl. */
   loopTurns: 0.72,
+  /** Loops turn about half a turn per reversal; a zigzag's turns cancel. */
+  loopTurnsPerReversal: 0.35,
   /** Loops that retrace themselves (a full turn later within this fraction of the radius) are a circle ... */
   circleRetrace: 0.5,
-  /** ... and under one full turn, a loop that stays around its centre (travel below this). */
-  circleTravel: 1.3,
+  /** ... or within this when the stroke also winds around its centroid as often as it turns and stays in one loop's box; */
+  circleRetraceCentred: 0.9,
+  circleCentred: 0.9,
+  circleTravel: 1.2,
   /** A straight stroke stays within this fraction of its length from its chord (plus pen noise: straightNoise x jitter) ... */
   straightDeviation: 0.06,
   straightNoise: 2.5,
@@ -224,11 +228,20 @@ export function classify(f: Features | null): Gesture {
   const T = THRESHOLDS;
   if (!f || f.length === 0) return 'tap';
   const backAndForth = f.reversals >= T.scribbleReversals && f.backAndForth >= T.scribbleBackAndForth;
-  if (backAndForth && f.legStraightness + f.cornerShare >= T.scribbleSharpness) return 'scribble';
-  if (Math.abs(f.turns) >= T.loopTurns) {
+  // A stroke that keeps turning one way (about a full turn per two reversals) is looping,
+  // however narrow its loops: it is decided below, with the loops.
+  const looping = Math.abs(f.turns) >= T.loopTurns;
+  const oneWay = looping && Math.abs(f.turns) >= T.loopTurnsPerReversal * f.reversals;
+  if (backAndForth && !oneWay && f.legStraightness + f.cornerShare >= T.scribbleSharpness) return 'scribble';
+  if (looping) {
     // Loops with sharp corners are a scribble whose reversals happen to turn the same way.
     if (backAndForth && f.reversals >= T.scribbleReversals + 2 && f.cornerShare >= T.scribbleCorners) return 'scribble';
-    const isCircle = Number.isFinite(f.retrace) ? f.retrace < T.circleRetrace : f.travel < T.circleTravel;
+    // Loops around one centre (the whole stroke winds around its centroid and stays within
+    // one loop's box) may drift more before they count as travelling.
+    const centred = f.centred >= T.circleCentred && f.travel < T.circleTravel;
+    const isCircle = Number.isFinite(f.retrace)
+      ? f.retrace < T.circleRetrace || (centred && f.retrace < T.circleRetraceCentred)
+      : centred || f.travel < T.circleTravel;
     return isCircle ? 'circle' : 'twirl';
   }
   // Going back and forth many times without looping: a scribble, however wobbly its legs.

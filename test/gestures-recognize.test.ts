@@ -1,0 +1,114 @@
+import { describe, expect, it } from 'vitest';
+import fc from 'fast-check';
+import { createRandom } from '../src/core/math/random.ts';
+import type { Sample, Stroke } from '../src/core/sketch/sample.ts';
+import { type Gesture, recognize, recognizeWithScores } from '../src/core/sketch/gestures/recognize.ts';
+import { synthStroke } from '../src/core/sketch/gestures/synth.ts';
+
+const KINDS: readonly Gesture[] = ['tap', 'straight', 'smooth', 'circle', 'twirl', 'scribble'];
+const SHAPES: readonly Gesture[] = ['straight', 'smooth', 'circle', 'twirl', 'scribble'];
+
+const sample = (x: number, y: number, t = 0): Sample => ({ x, y, t, pressure: 0.4, pointerType: 'pen', eraser: false });
+const strokeOf = (samples: Sample[]): Stroke => ({ samples, eraser: false, level: 1 });
+
+/** Move every sample: rotate by a about the origin, scale by s, then translate. */
+function transform(st: Stroke, a: number, s: number, dx: number, dy: number): Stroke {
+  const c = Math.cos(a);
+  const n = Math.sin(a);
+  return {
+    ...st,
+    samples: st.samples.map((p) => ({ ...p, x: s * (p.x * c - p.y * n) + dx, y: s * (p.x * n + p.y * c) + dy })),
+  };
+}
+
+describe('recognize on clean shapes', () => {
+  it('names each kind of clean stroke, at sizes across the range', () => {
+    for (const kind of KINDS) {
+      const r = createRandom(100 + KINDS.indexOf(kind));
+      for (let k = 0; k < 40; k++) expect(recognize(synthStroke(kind, r, { noise: 0 })), kind).toBe(kind);
+    }
+  });
+
+  it('tells circle and twirl apart, both directions', () => {
+    const r = createRandom(7);
+    for (const direction of [1, -1] as const) {
+      for (let loops = 1; loops <= 4; loops++) {
+        expect(recognize(synthStroke('circle', r, { noise: 0, direction, loops, size: 120 }))).toBe('circle');
+      }
+      for (let loops = 2; loops <= 5; loops++) {
+        expect(recognize(synthStroke('twirl', r, { noise: 0, direction, loops, size: 60 }))).toBe('twirl');
+      }
+    }
+  });
+
+  it('does not change under translation, rotation and scale (property)', () => {
+    fc.assert(
+      fc.property(
+        fc.constantFrom(...SHAPES),
+        fc.integer({ min: 1, max: 1_000_000 }),
+        fc.double({ min: 0, max: 2 * Math.PI, noNaN: true }),
+        fc.double({ min: 0.5, max: 2, noNaN: true }),
+        fc.double({ min: -2000, max: 2000, noNaN: true }),
+        fc.double({ min: -2000, max: 2000, noNaN: true }),
+        (kind, seed, a, s, dx, dy) => {
+          // Sizes in the middle of the range, so that scaling keeps them inside it.
+          const size = kind === 'twirl' ? 50 : kind === 'scribble' ? 60 : 200;
+          const st = synthStroke(kind, createRandom(seed), { noise: 0, size, origin: [0, 0] });
+          expect(recognize(st)).toBe(kind);
+          expect(recognize(transform(st, a, s, dx, dy))).toBe(kind);
+        },
+      ),
+      { numRuns: 150 },
+    );
+  });
+});
+
+describe('recognize on bad input', () => {
+  it('empty, one-point, NaN and still strokes are taps', () => {
+    expect(recognize(strokeOf([]))).toBe('tap');
+    expect(recognize(strokeOf([sample(10, 10)]))).toBe('tap');
+    expect(recognize(strokeOf([sample(NaN, 10), sample(Infinity, 0), sample(5, -Infinity)]))).toBe('tap');
+    expect(recognize(strokeOf(Array.from({ length: 50 }, (_, k) => sample(300, 300, k * 8))))).toBe('tap');
+    expect(recognize({ samples: undefined as unknown as Sample[], eraser: false, level: 1 })).toBe('tap');
+  });
+
+  it('NaN samples inside a real stroke are skipped', () => {
+    const line = Array.from({ length: 40 }, (_, k) => sample(k * 5, 100, k * 8));
+    line.splice(10, 0, sample(NaN, NaN, 80));
+    line.splice(20, 0, sample(Infinity, 3, 160));
+    expect(recognize(strokeOf(line))).toBe('straight');
+  });
+
+  it('two far-apart samples are a straight stroke', () => {
+    expect(recognize(strokeOf([sample(0, 0), sample(200, 50, 30)]))).toBe('straight');
+  });
+
+  it('arbitrary samples never throw and give a gesture (property)', () => {
+    const num = fc.oneof(fc.double({ min: -5000, max: 5000 }), fc.constantFrom(NaN, Infinity, -Infinity, 0));
+    fc.assert(
+      fc.property(fc.array(fc.tuple(num, num, num), { maxLength: 120 }), (raw) => {
+        const st = strokeOf(raw.map(([x, y, t]) => sample(x, y, t)));
+        const g = recognize(st);
+        expect(KINDS).toContain(g);
+        const r = recognizeWithScores(st);
+        expect(r.gesture).toBe(g);
+        if (r.features) for (const [k, v] of Object.entries(r.features)) if (k !== 'retrace') expect(Number.isNaN(v), k).toBe(false);
+      }),
+      { numRuns: 300 },
+    );
+  });
+});
+
+describe('recognizeWithScores', () => {
+  it('reports the features it decided on', () => {
+    const r = createRandom(3);
+    const circle = recognizeWithScores(synthStroke('circle', r, { noise: 0, loops: 2, size: 200, direction: 1 }));
+    expect(circle.gesture).toBe('circle');
+    expect(circle.features!.turns).toBeGreaterThan(1.5);
+    expect(circle.features!.retrace).toBeLessThan(0.1);
+    const line = recognizeWithScores(synthStroke('straight', r, { noise: 0, size: 300 }));
+    expect(line.features!.straightness).toBeGreaterThan(0.99);
+    expect(line.features!.crossings).toBe(0);
+    expect(recognizeWithScores(strokeOf([])).features).toBeNull();
+  });
+});
