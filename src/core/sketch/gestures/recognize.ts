@@ -168,7 +168,7 @@ export function features(stroke: Stroke): Features | null {
   const length = pathLength(q);
   const turnsSigned = turning(body, TURN_BASELINE_PX) / (2 * Math.PI);
   const bodyLen = pathLength(body);
-  const pieces = Math.max(2, Math.min(8, Math.floor(bodyLen / 8)));
+  const pieces = Math.max(2, Math.min(5, Math.floor(bodyLen / 12)));
   const bend = absTurning(resample2d(body, bodyLen / pieces, true)) / (2 * Math.PI);
   const unsigned = absTurning(resample2d(body, Math.max(4, bodyLen / 150), true)) / (2 * Math.PI);
   const c = centroid(body);
@@ -214,11 +214,11 @@ export const THRESHOLDS = {
   /** Loops that retrace themselves (a full turn later within this fraction of the radius) are a circle ... */
   circleRetrace: 0.5,
   /** ... or within this when the stroke also winds around its centroid as often as it turns and stays in one loop's box; */
-  circleRetraceCentred: 0.9,
+  circleRetraceCentred: 0.75,
   circleCentred: 0.9,
   circleTravel: 1.2,
   /** A straight stroke stays within this fraction of its length from its chord (plus pen noise: straightNoise x jitter) ... */
-  straightDeviation: 0.06,
+  straightDeviation: 0.07,
   straightNoise: 2.5,
   /** ... and bends at most this much (full turns) at the scale of eighths of its length. */
   straightBend: 0.26,

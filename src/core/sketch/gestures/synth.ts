@@ -149,7 +149,8 @@ function circleShape(r: Random, diameter: number, noise: number, dir: 1 | -1, lo
   const R = diameter / 2;
   const aspect = 1 + noise * uniform(r, -0.22, 0.22);
   const tilt = uniform(r, 0, Math.PI);
-  const grow = noise * uniform(r, -0.08, 0.08); // radius change per loop
+  // Some people spiral in or out as they go round.
+  const grow = noise * (r.next() < 0.2 ? uniform(r, -0.25, 0.25) : uniform(r, -0.08, 0.08)); // radius change per loop
   const driftA = uniform(r, 0, 2 * Math.PI);
   const drift = noise * uniform(r, 0, 0.15) * R; // centre drift per loop
   const overshoot = noise * uniform(r, -0.1, 0.6);
@@ -168,6 +169,16 @@ function circleShape(r: Random, diameter: number, noise: number, dir: 1 | -1, lo
       ex * Math.cos(tilt) - ey * Math.sin(tilt) + Math.cos(driftA) * drift * turnsSoFar,
       ex * Math.sin(tilt) + ey * Math.cos(tilt) + Math.sin(driftA) * drift * turnsSoFar,
     ]);
+  }
+  // Or start a little outside (or inside) the circle and run into it.
+  if (noise > 0 && r.next() < 0.2) {
+    const a = out[0];
+    const b = out[1];
+    const back = uniform(r, 0.3, 0.8) * R;
+    const heading = Math.atan2(b[1] - a[1], b[0] - a[0]) + uniform(r, -0.5, 0.5);
+    const lead: P2[] = [];
+    for (let k = 12; k >= 1; k--) lead.push([a[0] - (Math.cos(heading) * back * k) / 12, a[1] - (Math.sin(heading) * back * k) / 12]);
+    return lead.concat(out);
   }
   return out;
 }
@@ -202,7 +213,7 @@ function twirlShape(r: Random, diameter: number, noise: number, dir: 1 | -1, loo
 }
 
 function scribbleShape(r: Random, leg: number, noise: number, legs: number): P2[] {
-  const travel = uniform(r, 0, 0.6) * leg; // advance per leg, across the legs
+  const travel = uniform(r, 0, 0.9) * leg; // advance per leg, across the legs
   const corners: P2[] = [];
   let along = 0;
   for (let k = 0; k <= legs; k++) {
@@ -242,6 +253,19 @@ function wobble(r: Random, path: readonly P2[], amp: number): P2[] {
       dy += t.w * Math.sin(2 * Math.PI * t.f * u + t.py);
     }
     return [p[0] + (amp * dx) / norm, p[1] + (amp * dy) / norm];
+  });
+}
+
+/** Sideways shake along the path: amp px, freq cycles per px of path. */
+function tremor(r: Random, path: readonly P2[], amp: number, freq: number): P2[] {
+  const cum = cumulativeLengths(path);
+  const phase = uniform(r, 0, 2 * Math.PI);
+  return path.map((p, k) => {
+    const a = path[Math.max(0, k - 1)];
+    const b = path[Math.min(path.length - 1, k + 1)];
+    const len = Math.hypot(b[0] - a[0], b[1] - a[1]) || 1;
+    const off = amp * Math.sin(2 * Math.PI * freq * cum[k] + phase);
+    return [p[0] - ((b[1] - a[1]) / len) * off, p[1] + ((b[0] - a[0]) / len) * off];
   });
 }
 
@@ -377,6 +401,8 @@ export function synthStroke(kind: Gesture, r: Random, o: SynthOptions = {}): Str
     const size = Math.max(pathLength(path), 1);
     const ext = Math.hypot(...(['x', 'y'].map((_, i) => Math.max(...path.map((p) => p[i])) - Math.min(...path.map((p) => p[i]))) as [number, number]));
     path = wobble(r, path, noise * uniform(r, 0.005, kind === 'straight' ? 0.015 : 0.03) * ext);
+    // A slow, careful hand trembles: up to a pixel or so, every 30-120 px of path.
+    if (r.next() < 0.25) path = tremor(r, path, noise * uniform(r, 0.3, 1.2), 1 / uniform(r, 30, 120));
     const hookLen = (): number => noise * Math.min(uniform(r, 3, 15), 0.1 * Math.min(size, ext));
     const hookTurn = (): number => (r.next() < 0.5 ? -1 : 1) * uniform(r, Math.PI / 3, Math.PI);
     if (r.next() < 0.6) path = hook(path, true, hookLen(), hookTurn());
