@@ -27,6 +27,8 @@ export interface Features {
   readonly bend: number;
   /** |signed| / unsigned turning: near 1 when it keeps turning one way, near 0 for zigzags. */
   readonly oneWay: number;
+  /** Full turns the whole (untrimmed) path sweeps around its centroid: about 1 per loop of a circle. */
+  readonly wound: number;
   /** Turns swept around the centroid / |turns|: near 1 for circles, well below for a travelling twirl. */
   readonly centred: number;
   /** Extent of the looping part / (2 x its loop radius): about 1 for circles, more for a twirl. */
@@ -52,7 +54,7 @@ export interface Recognition {
 function zeroFeatures(points: number, ext: number): Features {
   return {
     points, extent: ext, length: 0, straightness: 1, deviation: 0, chord: 0, jitter: 0, turns: 0, bend: 0, oneWay: 0,
-    centred: 0, travel: 0, retrace: NaN, cornerShare: 0, crossings: 0, reversals: 0, legStraightness: 1, backAndForth: 0,
+    wound: 0, centred: 0, travel: 0, retrace: NaN, cornerShare: 0, crossings: 0, reversals: 0, legStraightness: 1, backAndForth: 0,
   };
 }
 
@@ -186,6 +188,7 @@ export function features(stroke: Stroke): Features | null {
     turns: turnsSigned,
     bend,
     oneWay: unsigned > 0 ? Math.abs(turnsSigned) / unsigned : 0,
+    wound: Math.abs(winding(q, centroid(q))) / (2 * Math.PI),
     centred: Math.abs(turnsSigned) > 0 ? Math.abs(wind) / Math.abs(turnsSigned) : 0,
     travel: extent(body) / (2 * Math.SQRT2 * loopRadius),
     retrace: retrace(body, loopRadius),
@@ -209,6 +212,9 @@ export const THRESHOLDS = {
   scribbleCorners: 0.62,
   /** Turning (in full turns, hooks trimmed) from which a stroke is a loop: a circle or a twirl. */
   loopTurns: 0.72,
+  /** ... or this much (hooks trimmed off a closed loop) when its whole path winds loopWound turns round its centroid and comes back (straightness < 0.5). */
+  loopTurnsClosed: 0.55,
+  loopWound: 0.9,
   /** Loops turn about half a turn per reversal; a zigzag's turns cancel. */
   loopTurnsPerReversal: 0.35,
   /** Loops that retrace themselves (a full turn later within this fraction of the radius) are a circle ... */
@@ -230,7 +236,9 @@ export function classify(f: Features | null): Gesture {
   const backAndForth = f.reversals >= T.scribbleReversals && f.backAndForth >= T.scribbleBackAndForth;
   // A stroke that keeps turning one way (about a full turn per two reversals) is looping,
   // however narrow its loops: it is decided below, with the loops.
-  const looping = Math.abs(f.turns) >= T.loopTurns;
+  const looping =
+    Math.abs(f.turns) >= T.loopTurns ||
+    (Math.abs(f.turns) >= T.loopTurnsClosed && f.wound >= T.loopWound && f.straightness < 0.5);
   const oneWay = looping && Math.abs(f.turns) >= T.loopTurnsPerReversal * f.reversals;
   if (backAndForth && !oneWay && f.legStraightness + f.cornerShare >= T.scribbleSharpness) return 'scribble';
   if (looping) {
