@@ -6,7 +6,8 @@ import type { Gesture } from '../src/core/sketch/gestures/recognize.ts';
 import { recognize } from '../src/core/sketch/gestures/recognize.ts';
 import { circles, scribbleAmplitude, selfIntersections, turning } from '../src/core/sketch/gestures/analysis.ts';
 import { pointsOf, pathLength } from '../src/core/sketch/gestures/geometry.ts';
-import { synthStrokes } from '../src/core/sketch/gestures/synth.ts';
+import { synthStroke, synthStrokes } from '../src/core/sketch/gestures/synth.ts';
+import { createRandom } from '../src/core/math/random.ts';
 import { FIXTURE_PARAMS, type FixtureStroke } from '../src/core/sketch/gestures/fixtures.ts';
 
 const KINDS: readonly Gesture[] = ['tap', 'straight', 'smooth', 'circle', 'twirl', 'scribble'];
@@ -69,6 +70,33 @@ describe('synthetic strokes', () => {
         expect(selfIntersections(pointsOf(s)).length).toBeGreaterThanOrEqual(2);
       }
     }
+  });
+});
+
+describe('density circles counted while drawing (realistic noise)', () => {
+  it('end with the drawn number of loops and almost never count down on the way', () => {
+    const r = createRandom(606);
+    const N = 200;
+    let rightFinal = 0;
+    let monotone = 0;
+    for (let i = 0; i < N; i++) {
+      const loops = 1 + (i % 4);
+      const direction = i % 2 ? 1 : -1;
+      const pts = pointsOf(synthStroke('circle', r, { loops, direction }));
+      let best = 0;
+      let ok = true;
+      for (let k = 2; k <= pts.length; k++) {
+        const c = circles(pts.slice(0, k)).count;
+        if (c < best) ok = false;
+        best = Math.max(best, c);
+      }
+      const c = circles(pts);
+      if (c.count === loops && c.direction === direction) rightFinal++;
+      if (ok) monotone++;
+    }
+    // Measured on this seed: 195/200 right at the end, 193/200 never counting down.
+    expect(rightFinal / N).toBeGreaterThanOrEqual(0.96);
+    expect(monotone / N).toBeGreaterThanOrEqual(0.95);
   });
 });
 

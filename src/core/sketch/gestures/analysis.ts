@@ -233,7 +233,7 @@ export function winding(pts: readonly P2[], c: P2): number {
 }
 
 export interface Circles {
-  /** Full turns completed so far (a turn that stops short by up to 15 degrees counts). */
+  /** Full turns completed so far (a turn that stops short by up to 25 degrees counts). */
   readonly count: number;
   /** 1 = clockwise on screen, -1 = counter-clockwise (1 when there is no turn at all). */
   readonly direction: 1 | -1;
@@ -243,26 +243,57 @@ export interface Circles {
 }
 
 /** How far short of 360 degrees a turn may stop and still count as a full circle. */
-const CIRCLE_SLACK = Math.PI / 12;
+const CIRCLE_SLACK = (25 * Math.PI) / 180;
+
+/** Cumulative signed angle around c after each point of q (first entry 0). */
+function partialWinding(q: readonly P2[], c: P2): Float64Array {
+  const out = new Float64Array(q.length);
+  let prev = Math.atan2(q[0][1] - c[1], q[0][0] - c[0]);
+  for (let k = 1; k < q.length; k++) {
+    const a = Math.atan2(q[k][1] - c[1], q[k][0] - c[0]);
+    let d = a - prev;
+    d -= 2 * Math.PI * Math.round(d / (2 * Math.PI));
+    out[k] = out[k - 1] + d;
+    prev = a;
+  }
+  return out;
+}
 
 /**
- * Full circles drawn so far around the stroke's centre. The centre is the centroid of the
- * path resampled at equal spacing (so slow stretches do not pull it); the count is the angle
- * the path sweeps around it divided by 360 degrees. Meant to be called on the stroke so far:
- * the count only grows as more of the same circling is drawn.
+ * Full circles drawn so far, counted as the angle the path sweeps around a centre. The path
+ * is taken at 2 px spacing without averaging, so a longer stroke extends the same points;
+ * the first 5 px from where the pen landed are left out.
+ * The centre for counting is the centroid of the first full loop (found around the centroid
+ * of the whole path): once a loop is drawn it stays put, so calling this on the stroke so
+ * far counts each new loop once, even when the circles drift or spiral, and a hook at the end
+ * that turns back does not take a loop away (the count is the most reached along the path).
+ * `centre` and `radius` describe the whole path (centroid, mean distance).
  */
 export function circles(pts: readonly P2[]): Circles {
-  const q = cleanPath(pts);
+  const path = resample2d(decimate(pts, 2), 2, true);
+  // Where the pen lands it may wobble in place: count from where it first leaves 5 px.
+  let from = 0;
+  while (from < path.length && dist(path[from], path[0]) < 5) from++;
+  const q = path.slice(Math.max(0, from - 1));
   if (q.length < 3) return { count: 0, direction: 1, centre: q[0] ?? [0, 0], radius: 0 };
-  const c = centroid(q);
-  const w = winding(q, c);
+  const all = centroid(q);
   let r = 0;
-  for (const p of q) r += dist(p, c);
+  for (const p of q) r += dist(p, all);
+  const radius = r / q.length;
+  const full = 2 * Math.PI - CIRCLE_SLACK;
+  const w0 = partialWinding(q, all);
+  let end = -1;
+  for (let k = 0; k < q.length; k++) if (Math.abs(w0[k]) >= full) { end = k; break; }
+  const centre0 = end < 0 ? all : centroid(q.slice(0, end + 1));
+  const w = end < 0 ? w0 : partialWinding(q, centre0);
+  const sign = w[w.length - 1] < 0 ? -1 : 1;
+  let most = 0;
+  for (let k = 0; k < w.length; k++) most = Math.max(most, sign * w[k]);
   return {
-    count: Math.max(0, Math.floor((Math.abs(w) + CIRCLE_SLACK) / (2 * Math.PI))),
-    direction: w < 0 ? -1 : 1,
-    centre: c,
-    radius: r / q.length,
+    count: Math.max(0, Math.floor((most + CIRCLE_SLACK) / (2 * Math.PI))),
+    direction: sign,
+    centre: all,
+    radius,
   };
 }
 
