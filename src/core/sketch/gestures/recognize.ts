@@ -23,10 +23,8 @@ export interface Features {
   readonly jitter: number;
   /** Signed turning in full turns (+ = clockwise on screen), hooks trimmed. */
   readonly turns: number;
-  /** Unsigned turning in full turns between the chords of 8 equal pieces (jitter does not add to it). */
+  /** Unsigned turning in full turns between the chords of up to 5 equal pieces (jitter does not add to it). */
   readonly bend: number;
-  /** |signed| / unsigned turning: near 1 when it keeps turning one way, near 0 for zigzags. */
-  readonly oneWay: number;
   /** Full turns the whole (untrimmed) path sweeps around its centroid: about 1 per loop of a circle. */
   readonly wound: number;
   /** Turns swept around the centroid / |turns|: near 1 for circles, well below for a travelling twirl. */
@@ -37,7 +35,7 @@ export interface Features {
   readonly retrace: number;
   /** Share of the turning done in the sharpest fifth of the path: high for zigzag corners, about 0.2-0.35 for round loops. */
   readonly cornerShare: number;
-  /** Self-crossings (see selfIntersections). */
+  /** Self-crossings (see selfIntersections); reported for debugging, not used in the decision. */
   readonly crossings: number;
   /** Back-and-forth reversals and how straight the legs between them are. */
   readonly reversals: number;
@@ -53,7 +51,7 @@ export interface Recognition {
 
 function zeroFeatures(points: number, ext: number): Features {
   return {
-    points, extent: ext, length: 0, straightness: 1, deviation: 0, chord: 0, jitter: 0, turns: 0, bend: 0, oneWay: 0,
+    points, extent: ext, length: 0, straightness: 1, deviation: 0, chord: 0, jitter: 0, turns: 0, bend: 0,
     wound: 0, centred: 0, travel: 0, retrace: NaN, cornerShare: 0, crossings: 0, reversals: 0, legStraightness: 1, backAndForth: 0,
   };
 }
@@ -172,7 +170,6 @@ export function features(stroke: Stroke): Features | null {
   const bodyLen = pathLength(body);
   const pieces = Math.max(2, Math.min(5, Math.floor(bodyLen / 12)));
   const bend = absTurning(resample2d(body, bodyLen / pieces, true)) / (2 * Math.PI);
-  const unsigned = absTurning(resample2d(body, Math.max(4, bodyLen / 150), true)) / (2 * Math.PI);
   const c = centroid(body);
   const wind = winding(body, c) / (2 * Math.PI);
   const loopRadius = pathLength(body) / Math.max(2 * Math.PI * Math.abs(turnsSigned), 1e-9);
@@ -187,7 +184,6 @@ export function features(stroke: Stroke): Features | null {
     jitter: jitterOf(pts),
     turns: turnsSigned,
     bend,
-    oneWay: unsigned > 0 ? Math.abs(turnsSigned) / unsigned : 0,
     wound: Math.abs(winding(q, centroid(q))) / (2 * Math.PI),
     centred: Math.abs(turnsSigned) > 0 ? Math.abs(wind) / Math.abs(turnsSigned) : 0,
     travel: extent(body) / (2 * Math.SQRT2 * loopRadius),
