@@ -63,6 +63,60 @@ describe('recognize on clean shapes', () => {
   });
 });
 
+/** Samples along pts with uneven timing (slow start) and seeded jitter of about `jit` px. */
+function drawn(pts: readonly [number, number][], jit: number, seed: number): Stroke {
+  const r = createRandom(seed);
+  let t = 0;
+  return strokeOf(pts.map(([x, y], k) => {
+    t += k < 5 ? 20 : 6 + 6 * r.next();
+    return sample(x + jit * (2 * r.next() - 1), y + jit * (2 * r.next() - 1), t);
+  }));
+}
+
+const range = (n: number): number[] => Array.from({ length: n }, (_, k) => k);
+
+describe('recognize on hand-built strokes with hooks, drift and jitter', () => {
+  it('a line with a hook at the end is straight', () => {
+    const line = range(60).map((k) => [100 + k * 4, 300 + k * 0.5] as [number, number]);
+    // A 12 px hook turning back by about 120 degrees.
+    const hook = range(6).map((k) => {
+      const a = (k + 1) * 0.35;
+      return [336 + 2 * Math.cos(a) * 6, 329.5 + 2 * Math.sin(a) * 4] as [number, number];
+    });
+    for (let seed = 1; seed <= 5; seed++) expect(recognize(drawn([...line, ...hook], 1, seed))).toBe('straight');
+  });
+
+  it('arcs, an S and a U are smooth', () => {
+    const u = range(60).map((k) => [200 + 80 * Math.cos(Math.PI * (k / 59)), 200 + 120 * Math.sin(Math.PI * (k / 59))] as [number, number]);
+    const sCurve = range(80).map((k) => [100 + k * 4, 200 + 40 * Math.sin((2 * Math.PI * k) / 79)] as [number, number]);
+    const arc = range(50).map((k) => [300 + 150 * Math.cos(1.4 * (k / 49)), 300 + 150 * Math.sin(1.4 * (k / 49))] as [number, number]);
+    for (const shape of [u, sCurve, arc]) for (let seed = 1; seed <= 3; seed++) expect(recognize(drawn(shape, 1, seed))).toBe('smooth');
+  });
+
+  it('two drifting loops round one centre are a circle; loops that travel are a twirl', () => {
+    const circle = range(181).map((k) => {
+      const a = (4 * Math.PI * k) / 180;
+      return [400 + 6 * (k / 90) + 70 * Math.cos(a), 300 + 70 * Math.sin(a)] as [number, number];
+    });
+    const twirl = range(241).map((k) => {
+      const a = (8 * Math.PI * k) / 240;
+      return [200 + k * 1.2 + 35 * Math.cos(a), 300 + 35 * Math.sin(a)] as [number, number];
+    });
+    for (let seed = 1; seed <= 5; seed++) {
+      expect(recognize(drawn(circle, 1.5, seed))).toBe('circle');
+      expect(recognize(drawn(twirl, 1.5, seed))).toBe('twirl');
+    }
+  });
+
+  it('a quick zigzag is a scribble', () => {
+    const zig: [number, number][] = [];
+    for (let leg = 0; leg < 9; leg++) {
+      for (let k = 0; k < 6; k++) zig.push([300 + leg * 8 + (k * 8) / 6, 300 + (leg % 2 ? 30 - k * 10 : -30 + k * 10)]);
+    }
+    for (let seed = 1; seed <= 5; seed++) expect(recognize(drawn(zig, 1, seed))).toBe('scribble');
+  });
+});
+
 describe('recognize on bad input', () => {
   it('empty, one-point, NaN and still strokes are taps', () => {
     expect(recognize(strokeOf([]))).toBe('tap');
