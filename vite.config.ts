@@ -1,7 +1,7 @@
 import { defineConfig } from 'vite';
 import { resolve } from 'node:path';
 
-// Pages: the app (index.html) and the render benchmark (bench.html).
+// Pages: the app (index.html), the render benchmark (bench.html) and the render demo (demo.html).
 export default defineConfig({
   server: { host: '127.0.0.1', port: 5173 },
   preview: { host: '127.0.0.1', port: 4173 },
@@ -10,6 +10,8 @@ export default defineConfig({
     rollupOptions: {
       input: {
         main: resolve(import.meta.dirname, 'index.html'),
+        bench: resolve(import.meta.dirname, 'bench.html'),
+        demo: resolve(import.meta.dirname, 'demo.html'),
       },
     },
   },

@@ -1,0 +1,498 @@
+// The hair renderer: matte head, Kajiya-Kay strands as camera-facing ribbons, deep opacity
+// shadow maps from a key light, and the editing overlays. One three.js mesh per cluster, each
+// with its own GPU buffer, so an edit re-uploads only the clusters whose strands changed.
+import * as THREE from 'three';
+import type { HairView, Overlay } from './types.ts';
+import type { Camera } from '../core/view/camera.ts';
+import type { TriMesh } from '../core/surface/mesh.ts';
+import type { Hairstyle } from '../core/hair/hairstyle.ts';
+import type { ClusterStrands } from '../core/strands/types.ts';
+import { DEFAULT_COLOUR } from '../core/hair/cluster.ts';
+import { DEPTH_FRAG, HAIR_FRAG, HAIR_VERT, HEAD_FRAG, HEAD_VERT, OPACITY_FRAG } from './shaders.ts';
+import { DeepOpacityMaps } from './shadow.ts';
+import { emptyBounds, packedLength, packStrands, usablePoints, type Bounds } from './strand-buffer.ts';
+import { PinMarkers } from './pins.ts';
+import { countUploads, type UploadCounter } from './upload-counter.ts';
+import { clampDrawingBuffer } from './drawing-buffer.ts';
+
+/** Ribbon pieces per 2 cm control segment (0.5 cm pieces). */
+const RIBBON_SUB = 4;
+const BACKGROUND = new THREE.Color().setRGB(0.2, 0.21, 0.23, THREE.SRGBColorSpace);
+
+export interface RenderStats {
+  /** bufferData + bufferSubData calls since the view was made. */
+  readonly uploads: number;
+  readonly uploadBytes: number;
+  /** Draw calls of the last render() (shadow passes included when they ran). */
+  readonly drawCalls: number;
+  readonly clusters: number;
+  readonly strands: number;
+  /** Times the shadow maps were rendered. */
+  readonly shadowUpdates: number;
+  readonly frames: number;
+  /** Drawing buffer size in device pixels after clamping. */
+  readonly width: number;
+  readonly height: number;
+  /** MSAA samples of the drawing buffer (alpha-to-coverage needs > 1). */
+  readonly samples: number;
+}
+
+/** HairView plus what tests and the benchmark need. */
+export interface HairViewDebug extends HairView {
+  stats(): RenderStats;
+  /** Shadows on (default) or off, for tests and comparisons. */
+  setShadows(on: boolean): void;
+  /** Renders shadow maps on the next frame even if nothing changed (benchmark: editing cost). */
+  invalidateShadows(): void;
+  /** RGBA pixels of a fresh render, top row first. */
+  readPixels(): { width: number; height: number; data: Uint8Array };
+  /** Strand width in cm (default 0.04) and the narrowest ribbon in px (default 1). */
+  setStrandWidth(cm: number, minPx?: number): void;
+  readonly renderer: THREE.WebGLRenderer;
+}
+
+interface ClusterGpu {
+  strands: ClusterStrands;
+  geometry: THREE.InstancedBufferGeometry;
+  buffer: THREE.InstancedInterleavedBuffer;
+  colourMesh: THREE.Mesh;
+  depthMesh: THREE.Mesh;
+  opacityMesh: THREE.Mesh;
+  material: THREE.RawShaderMaterial;
+  bounds: Bounds;
+  centre: THREE.Vector3;
+  depth: number;
+}
+
+const QUAD_POS = new Float32Array([0, -1, 0, 0, 1, 0, 1, -1, 0, 1, 1, 0]);
+const QUAD_IDX = [0, 1, 2, 2, 1, 3];
+
+function ribbonGeometry(array: Float32Array, instances: number): { geometry: THREE.InstancedBufferGeometry; buffer: THREE.InstancedInterleavedBuffer } {
+  const geometry = new THREE.InstancedBufferGeometry();
+  geometry.setAttribute('position', new THREE.BufferAttribute(QUAD_POS, 3));
+  geometry.setIndex(QUAD_IDX);
+  const buffer = new THREE.InstancedInterleavedBuffer(array, 4, RIBBON_SUB);
+  buffer.setUsage(THREE.DynamicDrawUsage);
+  geometry.setAttribute('aPrev', new THREE.InterleavedBufferAttribute(buffer, 4, 0));
+  geometry.setAttribute('aP0', new THREE.InterleavedBufferAttribute(buffer, 4, 4));
+  geometry.setAttribute('aP1', new THREE.InterleavedBufferAttribute(buffer, 4, 8));
+  geometry.setAttribute('aNext', new THREE.InterleavedBufferAttribute(buffer, 4, 12));
+  geometry.instanceCount = instances;
+  // Shaders place everything; bounds are only for three's bookkeeping (culling is off).
+  geometry.boundingSphere = new THREE.Sphere(new THREE.Vector3(), 1e6);
+  return { geometry, buffer };
+}
+
+const instancesFor = (cs: ClusterStrands): number => Math.max(0, usablePoints(cs) - 1) * RIBBON_SUB;
+
+export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
+  const renderer = new THREE.WebGLRenderer({ canvas, antialias: true, alpha: false, powerPreference: 'high-performance' });
+  renderer.autoClear = false;
+  renderer.info.autoReset = false;
+  renderer.setPixelRatio(1);
+  renderer.setClearColor(BACKGROUND, 1);
+  const gl = renderer.getContext() as WebGL2RenderingContext;
+  const counter: UploadCounter = countUploads(gl);
+  const samples = gl.getParameter(gl.SAMPLES) as number;
+  const floatBlend = renderer.extensions.has('EXT_color_buffer_float') || renderer.extensions.has('EXT_color_buffer_half_float');
+  const shadows = new DeepOpacityMaps(undefined, floatBlend);
+
+  const scene = new THREE.Scene();
+  const depthScene = new THREE.Scene();
+  const opacityScene = new THREE.Scene();
+  const camera = new THREE.PerspectiveCamera(35, 1, 1, 500);
+  const lightDir = new THREE.Vector3(0, 1, 0);
+  const eye = new THREE.Vector3();
+  const headCentre = new THREE.Vector3(0, 6, 0);
+  let size = { width: 1, height: 1 };
+
+  const light = {
+    uEye: { value: eye },
+    uLightDir: { value: lightDir },
+    uLightColour: { value: new THREE.Vector3(1.25, 1.2, 1.12) },
+    uAmbient: { value: new THREE.Vector3(0.22, 0.23, 0.26) },
+  };
+  const hairShared = {
+    ...shadows.uniforms,
+    ...light,
+    uHeadCentre: { value: headCentre },
+    uViewport: { value: new THREE.Vector2(1, 1) },
+    uWidth: { value: 0.04 },
+    uMinPx: { value: 1 },
+    uSub: { value: RIBBON_SUB },
+    uOpacity: { value: 1 },
+    uStrandAlpha: { value: 1 },
+    uSpec: { value: new THREE.Vector4(-0.12, 90, 0.12, 24) },
+    uSpecGain: { value: new THREE.Vector2(0.45, 0.5) },
+  };
+  const lightHairUniforms = {
+    uViewport: { value: shadows.mapSize },
+    uWidth: hairShared.uWidth,
+    uMinPx: { value: 1 },
+    uSub: hairShared.uSub,
+  };
+  const opacityCommon = {
+    uDepthMap: shadows.uniforms.uDepthMap,
+    uMapSize: { value: shadows.mapSize },
+    uLayers: shadows.uniforms.uLayers,
+    uDepthRange: shadows.uniforms.uDepthRange,
+  };
+  const additive = {
+    blending: THREE.CustomBlending,
+    blendEquation: THREE.AddEquation,
+    blendSrc: THREE.OneFactor,
+    blendDst: THREE.OneFactor,
+    depthTest: false,
+    depthWrite: false,
+  } as const;
+  const hairDepthMaterial = new THREE.RawShaderMaterial({
+    glslVersion: THREE.GLSL3, vertexShader: HAIR_VERT, fragmentShader: DEPTH_FRAG, uniforms: lightHairUniforms, side: THREE.DoubleSide,
+  });
+  const hairOpacityMaterial = new THREE.RawShaderMaterial({
+    glslVersion: THREE.GLSL3, vertexShader: HAIR_VERT, fragmentShader: OPACITY_FRAG, side: THREE.DoubleSide, ...additive,
+    uniforms: { ...lightHairUniforms, ...opacityCommon, uAlpha: { value: 0.5 }, uDepthOffset: { value: 0 } },
+  });
+
+  // Head
+  const headUniforms = {
+    ...shadows.uniforms,
+    ...light,
+    uSkin: { value: new THREE.Vector3(0.72, 0.5, 0.4) },
+    uShowScalp: { value: 0 },
+    uFootCentre: { value: new THREE.Vector3() },
+    uFootNormal: { value: new THREE.Vector3(0, 1, 0) },
+    uFootRadius: { value: 0 },
+  };
+  const headMaterial = new THREE.RawShaderMaterial({
+    glslVersion: THREE.GLSL3, vertexShader: HEAD_VERT, fragmentShader: HEAD_FRAG, uniforms: headUniforms, side: THREE.DoubleSide,
+  });
+  const headDepthMaterial = new THREE.RawShaderMaterial({
+    glslVersion: THREE.GLSL3, vertexShader: HEAD_VERT, fragmentShader: DEPTH_FRAG, uniforms: {}, side: THREE.DoubleSide,
+  });
+  // The head blocks the light entirely, counted half a cm under its surface so that hair lying on
+  // it is not darkened by it.
+  const headOpacityMaterial = new THREE.RawShaderMaterial({
+    glslVersion: THREE.GLSL3, vertexShader: HEAD_VERT, fragmentShader: OPACITY_FRAG, side: THREE.DoubleSide, ...additive,
+    uniforms: { ...opacityCommon, uAlpha: { value: 6 }, uDepthOffset: { value: -0.5 } },
+  });
+  let head: { geometry: THREE.BufferGeometry; meshes: THREE.Mesh[]; bounds: Bounds } | null = null;
+
+  const pins = new PinMarkers();
+  scene.add(pins.mesh);
+
+  const clusters = new Map<number, ClusterGpu>();
+  const order: ClusterGpu[] = [];
+  let strandTotal = 0;
+  let shadowDirty = true;
+  let shadowsOn = true;
+  let shadowUpdates = 0;
+  let frames = 0;
+  let drawCalls = 0;
+  let hairOpacity = 1;
+  let highlight = new Set<number>();
+  const bounds = emptyBounds();
+
+  function setHairBlend(opacity: number): void {
+    const blended = opacity < 0.999;
+    hairShared.uOpacity.value = blended ? Math.max(0, opacity) : 1;
+    if (blended === (hairOpacity < 0.999)) { hairOpacity = opacity; return; }
+    hairOpacity = opacity;
+    for (const c of clusters.values()) applyBlend(c.material);
+  }
+  function applyBlend(m: THREE.RawShaderMaterial): void {
+    const blended = hairOpacity < 0.999;
+    m.transparent = blended;
+    m.depthWrite = !blended;
+    m.alphaToCoverage = !blended && samples > 1;
+    m.blending = THREE.NormalBlending;
+    m.needsUpdate = true;
+  }
+
+  function makeCluster(cs: ClusterStrands): ClusterGpu {
+    const array = new Float32Array(packedLength(cs));
+    const b = packStrands(cs, array);
+    const { geometry, buffer } = ribbonGeometry(array, instancesFor(cs));
+    const material = new THREE.RawShaderMaterial({
+      glslVersion: THREE.GLSL3, vertexShader: HAIR_VERT, fragmentShader: HAIR_FRAG, side: THREE.DoubleSide,
+      uniforms: {
+        ...hairShared,
+        uColour: { value: new THREE.Vector3(...DEFAULT_COLOUR) },
+        uSeed: { value: (cs.clusterId * 40503) % 65536 },
+        uHighlight: { value: 0 },
+      },
+    });
+    applyBlend(material);
+    const mk = (m: THREE.Material): THREE.Mesh => {
+      const mesh = new THREE.Mesh(geometry, m);
+      mesh.frustumCulled = false;
+      mesh.matrixAutoUpdate = false;
+      return mesh;
+    };
+    const c: ClusterGpu = {
+      strands: cs, geometry, buffer, material,
+      colourMesh: mk(material), depthMesh: mk(hairDepthMaterial), opacityMesh: mk(hairOpacityMaterial),
+      bounds: b, centre: new THREE.Vector3(), depth: 0,
+    };
+    setCentre(c);
+    scene.add(c.colourMesh);
+    depthScene.add(c.depthMesh);
+    opacityScene.add(c.opacityMesh);
+    return c;
+  }
+  function setCentre(c: ClusterGpu): void {
+    const b = c.bounds;
+    if (b.valid) c.centre.set((b.min[0] + b.max[0]) / 2, (b.min[1] + b.max[1]) / 2, (b.min[2] + b.max[2]) / 2);
+  }
+  function dropCluster(c: ClusterGpu): void {
+    scene.remove(c.colourMesh);
+    depthScene.remove(c.depthMesh);
+    opacityScene.remove(c.opacityMesh);
+    c.geometry.dispose();
+    c.material.dispose();
+  }
+  function updateCluster(c: ClusterGpu, cs: ClusterStrands): void {
+    if (packedLength(cs) === c.buffer.array.length) {
+      // Same size: refill the cluster's own buffer in place (one bufferSubData on the next draw).
+      c.bounds = packStrands(cs, c.buffer.array as Float32Array);
+      c.buffer.needsUpdate = true;
+      c.geometry.instanceCount = instancesFor(cs);
+      c.strands = cs;
+      setCentre(c);
+      return;
+    }
+    const array = new Float32Array(packedLength(cs));
+    c.bounds = packStrands(cs, array);
+    const { geometry, buffer } = ribbonGeometry(array, instancesFor(cs));
+    c.geometry.dispose();
+    c.geometry = geometry;
+    c.buffer = buffer;
+    c.colourMesh.geometry = geometry;
+    c.depthMesh.geometry = geometry;
+    c.opacityMesh.geometry = geometry;
+    c.strands = cs;
+    setCentre(c);
+  }
+
+  function recomputeBounds(): void {
+    const mn = bounds.min, mx = bounds.max;
+    mn[0] = mn[1] = mn[2] = Infinity;
+    mx[0] = mx[1] = mx[2] = -Infinity;
+    bounds.valid = false;
+    const merge = (b: Bounds): void => {
+      if (!b.valid) return;
+      for (let i = 0; i < 3; i++) { mn[i] = Math.min(mn[i]!, b.min[i]!); mx[i] = Math.max(mx[i]!, b.max[i]!); }
+      bounds.valid = true;
+    };
+    if (head) merge(head.bounds);
+    for (const c of clusters.values()) merge(c.bounds);
+  }
+
+  function updateLight(): void {
+    // Key light above, left and in front of the viewer: it turns with the camera so the side
+    // being edited is always lit.
+    const m = camera.matrixWorld.elements;
+    const rx = m[0]!, ry = m[1]!, rz = m[2]!, ux = m[4]!, uy = m[5]!, uz = m[6]!, bx = m[8]!, by = m[9]!, bz = m[10]!;
+    lightDir.set(-0.45 * rx + 0.75 * ux + 0.55 * bx, -0.45 * ry + 0.75 * uy + 0.55 * by, -0.45 * rz + 0.75 * uz + 0.55 * bz).normalize();
+  }
+
+  const view: HairViewDebug = {
+    renderer,
+    setSurface(mesh: TriMesh): void {
+      if (head) {
+        for (const m of head.meshes) m.removeFromParent();
+        head.geometry.dispose();
+        head = null;
+      }
+      if (mesh.positions.length < 9 || mesh.indices.length < 3) { shadowDirty = true; recomputeBounds(); return; }
+      const geometry = new THREE.BufferGeometry();
+      geometry.setAttribute('position', new THREE.BufferAttribute(mesh.positions, 3));
+      geometry.setIndex(new THREE.BufferAttribute(mesh.indices, 1));
+      geometry.computeVertexNormals();
+      const nv = mesh.positions.length / 3;
+      const scalp = mesh.scalp && mesh.scalp.length === nv ? mesh.scalp : new Float32Array(nv);
+      geometry.setAttribute('scalp', new THREE.BufferAttribute(scalp, 1));
+      const hb = emptyBounds();
+      const p = mesh.positions;
+      for (let i = 0; i < p.length; i += 3) {
+        const x = p[i]!, y = p[i + 1]!, z = p[i + 2]!;
+        if (!Number.isFinite(x) || !Number.isFinite(y) || !Number.isFinite(z)) continue;
+        hb.valid = true;
+        hb.min[0] = Math.min(hb.min[0], x); hb.min[1] = Math.min(hb.min[1], y); hb.min[2] = Math.min(hb.min[2], z);
+        hb.max[0] = Math.max(hb.max[0], x); hb.max[1] = Math.max(hb.max[1], y); hb.max[2] = Math.max(hb.max[2], z);
+      }
+      if (hb.valid) headCentre.set((hb.min[0] + hb.max[0]) / 2, (hb.min[1] + hb.max[1]) / 2 + 0.1 * (hb.max[1] - hb.min[1]), (hb.min[2] + hb.max[2]) / 2);
+      const mk = (m: THREE.Material, s: THREE.Scene, order: number): THREE.Mesh => {
+        const mesh = new THREE.Mesh(geometry, m);
+        mesh.frustumCulled = false;
+        mesh.renderOrder = order;
+        s.add(mesh);
+        return mesh;
+      };
+      head = {
+        geometry,
+        bounds: hb,
+        meshes: [mk(headMaterial, scene, -1), mk(headDepthMaterial, depthScene, -1), mk(headOpacityMaterial, opacityScene, -1)],
+      };
+      recomputeBounds();
+      shadowDirty = true;
+    },
+
+    setCamera(cam: Camera): void {
+      camera.fov = cam.fovY;
+      camera.aspect = cam.width / Math.max(1, cam.height);
+      camera.near = cam.near;
+      camera.far = cam.far;
+      camera.position.set(cam.eye[0], cam.eye[1], cam.eye[2]);
+      camera.up.set(cam.up[0], cam.up[1], cam.up[2]);
+      camera.lookAt(cam.target[0], cam.target[1], cam.target[2]);
+      camera.updateProjectionMatrix();
+      camera.updateMatrixWorld(true);
+      eye.copy(camera.position);
+      updateLight();
+      shadowDirty = true;
+    },
+
+    setHair(style: Hairstyle, strands: ReadonlyMap<number, ClusterStrands>): void {
+      let changed = false;
+      for (const [id, c] of clusters) {
+        if (!strands.has(id)) { dropCluster(c); clusters.delete(id); changed = true; }
+      }
+      for (const [id, cs] of strands) {
+        const c = clusters.get(id);
+        if (c && c.strands === cs) continue;
+        changed = true;
+        if (c) updateCluster(c, cs);
+        else clusters.set(id, makeCluster(cs));
+      }
+      strandTotal = 0;
+      for (const c of clusters.values()) {
+        c.material.uniforms.uColour!.value.set(DEFAULT_COLOUR[0], DEFAULT_COLOUR[1], DEFAULT_COLOUR[2]);
+        strandTotal += usablePoints(c.strands) / Math.max(1, c.strands.pointsPerStrand);
+      }
+      for (const cl of style.clusters) {
+        const c = clusters.get(cl.id);
+        if (!c) continue;
+        const col = cl.colour;
+        c.material.uniforms.uColour!.value.set(col[0], col[1], col[2]);
+        const seedU = c.material.uniforms.uSeed!;
+        seedU.value = cl.seed % 65536;
+      }
+      applyHighlight();
+      if (changed) {
+        order.length = 0;
+        for (const c of clusters.values()) order.push(c);
+        recomputeBounds();
+        shadowDirty = true;
+      }
+    },
+
+    setOverlay(o: Partial<Overlay>): void {
+      if (o.hairOpacity !== undefined && Number.isFinite(o.hairOpacity)) setHairBlend(Math.min(1, Math.max(0, o.hairOpacity)));
+      if (o.highlightIds !== undefined) { highlight = new Set(o.highlightIds); applyHighlight(); }
+      if (o.pins !== undefined) pins.set(o.pins);
+      if (o.showScalp !== undefined) headUniforms.uShowScalp.value = o.showScalp ? 1 : 0;
+      if (o.footprint !== undefined) {
+        const f = o.footprint;
+        if (f && Number.isFinite(f.radius) && f.radius > 0) {
+          headUniforms.uFootCentre.value.set(f.centre[0], f.centre[1], f.centre[2]);
+          headUniforms.uFootNormal.value.set(f.normal[0], f.normal[1], f.normal[2]).normalize();
+          headUniforms.uFootRadius.value = f.radius;
+        } else headUniforms.uFootRadius.value = 0;
+      }
+    },
+
+    resize(width: number, height: number, pixelRatio = 1): void {
+      const b = clampDrawingBuffer(gl, width, height, pixelRatio);
+      size = b;
+      renderer.setSize(b.width, b.height, false);
+      canvas.style.width = `${Math.max(1, Math.round(width))}px`;
+      canvas.style.height = `${Math.max(1, Math.round(height))}px`;
+      hairShared.uViewport.value.set(b.width, b.height);
+    },
+
+    render(): void {
+      renderer.info.reset();
+      if (shadowDirty && shadowsOn) {
+        shadows.fit(bounds, lightDir);
+        shadows.render(renderer, depthScene, opacityScene);
+        shadowDirty = false;
+        shadowUpdates++;
+      }
+      if (hairOpacity < 0.999) sortBackToFront();
+      renderer.setRenderTarget(null);
+      renderer.clear(true, true, false);
+      renderer.render(scene, camera);
+      drawCalls = renderer.info.render.calls;
+      frames++;
+    },
+
+    async toPNG(): Promise<Blob> {
+      const { width, height, data } = view.readPixels();
+      const c2 = document.createElement('canvas');
+      c2.width = width;
+      c2.height = height;
+      const ctx = c2.getContext('2d')!;
+      const img = ctx.createImageData(width, height);
+      img.data.set(data);
+      ctx.putImageData(img, 0, 0);
+      return await new Promise<Blob>((resolve, reject) => c2.toBlob((b) => (b ? resolve(b) : reject(new Error('PNG encoding failed'))), 'image/png'));
+    },
+
+    readPixels() {
+      view.render();
+      const { width, height } = size;
+      const raw = new Uint8Array(width * height * 4);
+      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+      gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, raw);
+      const data = new Uint8Array(raw.length);
+      const row = width * 4;
+      for (let y = 0; y < height; y++) data.set(raw.subarray((height - 1 - y) * row, (height - y) * row), y * row);
+      return { width, height, data };
+    },
+
+    stats(): RenderStats {
+      return {
+        uploads: counter.calls, uploadBytes: counter.bytes, drawCalls,
+        clusters: clusters.size, strands: strandTotal, shadowUpdates, frames,
+        width: size.width, height: size.height, samples,
+      };
+    },
+    setShadows(on: boolean): void {
+      shadowsOn = on;
+      shadows.uniforms.uShadowOn.value = on ? 1 : 0;
+      shadowDirty = true;
+    },
+    invalidateShadows(): void { shadowDirty = true; },
+    setStrandWidth(cm: number, minPx = 1): void {
+      if (Number.isFinite(cm) && cm > 0) hairShared.uWidth.value = cm;
+      if (Number.isFinite(minPx) && minPx > 0) hairShared.uMinPx.value = minPx;
+      shadowDirty = true;
+    },
+
+    dispose(): void {
+      for (const c of clusters.values()) dropCluster(c);
+      clusters.clear();
+      if (head) head.geometry.dispose();
+      head = null;
+      pins.dispose();
+      shadows.dispose();
+      for (const m of [hairDepthMaterial, hairOpacityMaterial, headMaterial, headDepthMaterial, headOpacityMaterial]) m.dispose();
+      renderer.dispose();
+    },
+  };
+
+  function applyHighlight(): void {
+    for (const [id, c] of clusters) c.material.uniforms.uHighlight!.value = highlight.has(id) ? 1 : 0;
+  }
+
+  function sortBackToFront(): void {
+    // Level 3 blends the hair: draw clusters far to near (no allocation: the order array is reused).
+    const e = camera.position;
+    for (const c of order) c.depth = c.centre.distanceToSquared(e);
+    order.sort((a, b) => b.depth - a.depth);
+    for (let i = 0; i < order.length; i++) order[i]!.colourMesh.renderOrder = i;
+  }
+
+  view.resize(canvas.clientWidth || canvas.width || 300, canvas.clientHeight || canvas.height || 150);
+  return view;
+}

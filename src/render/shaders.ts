@@ -1,0 +1,256 @@
+// GLSL ES 3.00 sources (three.js RawShaderMaterial, glslVersion GLSL3).
+//
+// Strands arrive as control points only; the vertex shader evaluates the Catmull-Rom spline
+// between them and expands each piece into a camera-facing ribbon, so display tessellation
+// costs no memory or upload and its level can change without touching the buffers.
+
+/** Deep opacity map lookup (Yuksel and Keyser 2008): 4 layers behind the first hair from the light. */
+export const SHADOW_LOOKUP = /* glsl */ `
+uniform sampler2D uDepthMap;
+uniform sampler2D uOpacityMap;
+uniform mat4 uLightViewProj;
+uniform vec4 uLayers;      // layer ends in cm past the first occluder
+uniform float uDepthRange; // light camera far - near, cm
+uniform float uKappa;      // opacity -> attenuation
+uniform float uShadowOn;
+
+float transmittance(vec3 world) {
+  if (uShadowOn < 0.5) return 1.0;
+  vec4 lc = uLightViewProj * vec4(world, 1.0);
+  vec3 ndc = lc.xyz / lc.w;
+  vec2 uv = ndc.xy * 0.5 + 0.5;
+  if (uv.x <= 0.0 || uv.y <= 0.0 || uv.x >= 1.0 || uv.y >= 1.0) return 1.0;
+  float z0 = texture(uDepthMap, uv).r;
+  float dd = ((ndc.z * 0.5 + 0.5) - z0) * uDepthRange - 0.08;
+  vec4 o = texture(uOpacityMap, uv);
+  float op;
+  if (dd <= 0.0) op = 0.0;
+  else if (dd < uLayers.x) op = o.x * dd / uLayers.x;
+  else if (dd < uLayers.y) op = mix(o.x, o.y, (dd - uLayers.x) / (uLayers.y - uLayers.x));
+  else if (dd < uLayers.z) op = mix(o.y, o.z, (dd - uLayers.y) / (uLayers.z - uLayers.y));
+  else if (dd < uLayers.w) op = mix(o.z, o.w, (dd - uLayers.z) / (uLayers.w - uLayers.z));
+  else op = o.w;
+  return exp(-uKappa * op);
+}
+`;
+
+export const HAIR_VERT = /* glsl */ `
+precision highp float;
+precision highp int;
+uniform mat4 projectionMatrix;
+uniform mat4 viewMatrix;
+uniform vec2 uViewport;   // drawing buffer (or shadow map) size in pixels
+uniform float uWidth;     // strand width at the root, cm
+uniform float uMinPx;     // narrowest ribbon drawn, px; thinner strands draw this wide with less coverage
+uniform int uSub;         // ribbon pieces per control segment
+in vec3 position;         // x: which end of the piece (0, 1); y: which side of the ribbon (-1, +1)
+in vec4 aPrev;            // control points: xyz, w = strand index + 0.999 * (k / (P - 1))
+in vec4 aP0;
+in vec4 aP1;
+in vec4 aNext;
+out vec3 vWorld;
+out vec3 vTangent;
+out float vCoverage;
+out float vU;
+flat out float vStrand;
+
+vec3 catmull(vec3 a, vec3 b, vec3 c, vec3 d, float t) {
+  vec3 c1 = -a + c, c2 = 2.0 * a - 5.0 * b + 4.0 * c - d, c3 = -a + 3.0 * b - 3.0 * c + d;
+  return 0.5 * (2.0 * b + t * (c1 + t * (c2 + t * c3)));
+}
+vec3 catmullD(vec3 a, vec3 b, vec3 c, vec3 d, float t) {
+  vec3 c1 = -a + c, c2 = 2.0 * a - 5.0 * b + 4.0 * c - d, c3 = -a + 3.0 * b - 3.0 * c + d;
+  return 0.5 * (c1 + t * (2.0 * c2 + t * 3.0 * c3));
+}
+
+void main() {
+  float s0 = floor(aP0.w);
+  vWorld = vec3(0.0); vTangent = vec3(0.0, 1.0, 0.0); vCoverage = 0.0; vU = 0.0; vStrand = s0;
+  if (s0 < 0.0 || floor(aP1.w) != s0) { gl_Position = vec4(2.0, 2.0, 2.0, 1.0); return; } // between strands
+  vec3 p0 = aP0.xyz, p1 = aP1.xyz;
+  vec3 pm = floor(aPrev.w) == s0 ? aPrev.xyz : 2.0 * p0 - p1;
+  vec3 pn = floor(aNext.w) == s0 ? aNext.xyz : 2.0 * p1 - p0;
+  float t = (float(gl_InstanceID % uSub) + position.x) / float(uSub);
+  vec3 P = catmull(pm, p0, p1, pn, t);
+  vec3 T = catmullD(pm, p0, p1, pn, t);
+  T = dot(T, T) > 1e-12 ? normalize(T) : normalize(p1 - p0 + vec3(0.0, 1e-6, 0.0));
+  float u = mix(fract(aP0.w), fract(aP1.w), t) / 0.999;
+
+  vec4 c = projectionMatrix * viewMatrix * vec4(P, 1.0);
+  vec4 c2 = projectionMatrix * viewMatrix * vec4(P + T * 0.05, 1.0);
+  vec2 sA = c.xy / c.w * uViewport, sB = c2.xy / c2.w * uViewport;
+  vec2 dir = sB - sA;
+  dir = dot(dir, dir) > 1e-12 ? normalize(dir) : vec2(1.0, 0.0);
+  vec2 side = vec2(-dir.y, dir.x);
+  // Pixels per cm at this depth; the same expression holds for the orthographic light camera.
+  float pxPerCm = projectionMatrix[1][1] * 0.5 * uViewport.y / c.w;
+  float wPx = uWidth * mix(1.0, 0.45, u * u) * pxPerCm;
+  float drawPx = max(wPx, uMinPx);
+  c.xy += side * position.y * (0.5 * drawPx) * 2.0 / uViewport * c.w;
+  gl_Position = c;
+  vWorld = P;
+  vTangent = T;
+  vCoverage = wPx / drawPx;
+  vU = u;
+}
+`;
+
+export const HAIR_FRAG = /* glsl */ `
+precision highp float;
+precision highp int;
+${SHADOW_LOOKUP}
+uniform vec3 uEye;
+uniform vec3 uLightDir;     // towards the light
+uniform vec3 uLightColour;
+uniform vec3 uAmbient;
+uniform vec3 uHeadCentre;
+uniform vec3 uColour;       // linear RGB
+uniform float uSeed;
+uniform float uHighlight;   // 1: tinted green
+uniform float uOpacity;     // overlay opacity (level 3 draws hair semi-transparent)
+uniform float uStrandAlpha;
+uniform vec4 uSpec;         // primary shift, primary exponent, secondary shift, secondary exponent
+uniform vec2 uSpecGain;     // primary strength, secondary strength
+in vec3 vWorld;
+in vec3 vTangent;
+in float vCoverage;
+in float vU;
+flat in float vStrand;
+out vec4 fragColor;
+
+float hash01(uint x) {
+  x ^= x >> 16; x *= 0x7feb352du; x ^= x >> 15; x *= 0x846ca68bu; x ^= x >> 16;
+  return float(x) / 4294967295.0;
+}
+float kk(float tDotH, float shift, float e) {
+  float t = clamp(tDotH + shift, -1.0, 1.0);
+  return pow(sqrt(max(0.0, 1.0 - t * t)), e);
+}
+
+void main() {
+  uint id = uint(vStrand) * 2654435761u + uint(uSeed);
+  float r1 = hash01(id), r2 = hash01(id ^ 0x9e3779b9u), r3 = hash01(id + 0x68bc21ebu);
+  vec3 base = uColour * (0.78 + 0.44 * r1);
+  base *= mix(vec3(1.0), vec3(1.08, 0.98, 0.88), r2); // a little warmer or cooler per strand
+  vec3 T = normalize(vTangent);
+  vec3 V = normalize(uEye - vWorld);
+  vec3 L = uLightDir;
+  vec3 H = normalize(L + V);
+  // Kajiya-Kay: diffuse from the angle between tangent and light, specular from tangent and half vector.
+  float tl = dot(T, L);
+  float diff = sqrt(max(0.0, 1.0 - tl * tl));
+  // Strands on the side of the head away from the light get less of it (volume, not a flat sheet).
+  vec3 N = normalize(vWorld - uHeadCentre);
+  float facing = clamp((dot(N, L) + 0.35) / 1.35, 0.0, 1.0);
+  float th = dot(T, H);
+  float jitter = (r3 - 0.5) * 0.08;
+  float s1 = kk(th, uSpec.x + jitter, uSpec.y) * uSpecGain.x;
+  float s2 = kk(th, uSpec.z + jitter, uSpec.w) * uSpecGain.y;
+  float sh = transmittance(vWorld);
+  float ao = mix(0.5, 1.0, smoothstep(0.0, 0.3, vU));
+  vec3 lit = uLightColour * sh * facing;
+  vec3 col = base * (uAmbient * ao + lit * diff * 0.9)
+    + lit * (s1 * vec3(1.0) + s2 * normalize(base + 1e-4) * 1.2) * ao;
+  col = mix(col, vec3(0.15, 0.85, 0.25), 0.6 * uHighlight);
+  col = pow(max(col, 0.0), vec3(1.0 / 2.2));
+  fragColor = vec4(col, clamp(vCoverage * uStrandAlpha, 0.0, 1.0) * uOpacity);
+}
+`;
+
+/** Light depth pass: nearest occluder only, colour is unused. */
+export const DEPTH_FRAG = /* glsl */ `
+precision highp float;
+in float vCoverage;
+out vec4 fragColor;
+void main() { fragColor = vec4(1.0); }
+`;
+
+/** Deep opacity pass: additive; each fragment adds its opacity to its own layer and all deeper ones. */
+export const OPACITY_FRAG = /* glsl */ `
+precision highp float;
+uniform sampler2D uDepthMap;
+uniform vec2 uMapSize;
+uniform vec4 uLayers;
+uniform float uDepthRange;
+uniform float uAlpha;
+uniform float uDepthOffset; // pushes the head's opacity a little deeper than its surface
+in float vCoverage;
+out vec4 fragColor;
+void main() {
+  float z0 = texture(uDepthMap, gl_FragCoord.xy / uMapSize).r;
+  float dd = (gl_FragCoord.z - z0) * uDepthRange + uDepthOffset;
+  float a = uAlpha * vCoverage;
+  fragColor = a * vec4(step(dd, uLayers.x), step(dd, uLayers.y), step(dd, uLayers.z), 1.0);
+}
+`;
+
+export const HEAD_VERT = /* glsl */ `
+precision highp float;
+uniform mat4 projectionMatrix;
+uniform mat4 viewMatrix;
+in vec3 position;
+in vec3 normal;
+in float scalp;
+out vec3 vWorld;
+out vec3 vNormal;
+out float vScalp;
+out float vCoverage;
+void main() {
+  vWorld = position;
+  vNormal = normal;
+  vScalp = scalp;
+  vCoverage = 1.0;
+  gl_Position = projectionMatrix * viewMatrix * vec4(position, 1.0);
+}
+`;
+
+export const HEAD_FRAG = /* glsl */ `
+precision highp float;
+${SHADOW_LOOKUP}
+uniform vec3 uEye;
+uniform vec3 uLightDir;
+uniform vec3 uLightColour;
+uniform vec3 uAmbient;
+uniform vec3 uSkin;
+uniform float uShowScalp;
+uniform vec3 uFootCentre;
+uniform vec3 uFootNormal;
+uniform float uFootRadius; // 0: no footprint
+in vec3 vWorld;
+in vec3 vNormal;
+in float vScalp;
+out vec4 fragColor;
+void main() {
+  vec3 N = normalize(vNormal);
+  vec3 V = normalize(uEye - vWorld);
+  if (dot(N, V) < 0.0) N = -N; // open meshes: inside faces shade like outside ones
+  vec3 L = uLightDir;
+  float ndl = dot(N, L);
+  float sh = transmittance(vWorld);
+  // Matte skin: wrapped diffuse, a warm band at the terminator (light scattered under the skin),
+  // a faint broad sheen, and sky/ground ambient.
+  float wrapD = max(0.0, (ndl + 0.25) / 1.25);
+  vec3 scatter = vec3(0.35, 0.1, 0.05) * smoothstep(-0.25, 0.2, ndl) * (1.0 - smoothstep(0.2, 0.8, ndl));
+  vec3 H = normalize(L + V);
+  float spec = pow(max(0.0, dot(N, H)), 18.0) * 0.05 * step(0.0, ndl);
+  float rim = pow(1.0 - max(0.0, dot(N, V)), 3.0) * 0.06;
+  vec3 amb = uAmbient * mix(0.55, 1.0, N.y * 0.5 + 0.5);
+  vec3 col = uSkin * (amb + uLightColour * sh * (wrapD + scatter)) + uLightColour * sh * spec + rim;
+  if (uShowScalp > 0.5) {
+    float w = max(fwidth(vScalp), 1e-4);
+    float line = 1.0 - smoothstep(0.0, 1.5 * w, abs(vScalp - 0.5));
+    col = mix(col, col * vec3(0.85, 0.95, 1.15), 0.35 * step(0.5, vScalp));
+    col = mix(col, vec3(0.1, 0.45, 1.0), line);
+  }
+  if (uFootRadius > 0.0) {
+    vec3 d = vWorld - uFootCentre;
+    float h = dot(d, uFootNormal);
+    float rr = length(d - h * uFootNormal);
+    float w = max(fwidth(rr), 1e-4);
+    float ring = (1.0 - smoothstep(0.0, 1.5 * w, abs(rr - uFootRadius))) * step(abs(h), uFootRadius);
+    col = mix(col, vec3(1.0, 1.0, 1.0), ring);
+  }
+  col = pow(max(col, 0.0), vec3(1.0 / 2.2));
+  fragColor = vec4(col, 1.0);
+}
+`;
