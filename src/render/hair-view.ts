@@ -33,7 +33,7 @@ export interface RenderStats {
   /** Drawing buffer size in device pixels after clamping. */
   readonly width: number;
   readonly height: number;
-  /** MSAA samples of the drawing buffer (alpha-to-coverage needs > 1). */
+  /** MSAA samples of the drawing buffer: they give thin ribbons their anti-aliased coverage. */
   readonly samples: number;
 }
 
@@ -46,7 +46,7 @@ export interface HairViewDebug extends HairView {
   invalidateShadows(): void;
   /** RGBA pixels of a fresh render, top row first. */
   readPixels(): { width: number; height: number; data: Uint8Array };
-  /** Strand width in cm (default 0.04) and the narrowest ribbon in px (default 1). */
+  /** Strand width in cm (default 0.04) and the narrowest ribbon in px (default 0.7 with MSAA, else 1). */
   setStrandWidth(cm: number, minPx?: number): void;
   readonly renderer: THREE.WebGLRenderer;
 }
@@ -118,10 +118,9 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
     uHeadCentre: { value: headCentre },
     uViewport: { value: new THREE.Vector2(1, 1) },
     uWidth: { value: 0.04 },
-    uMinPx: { value: 1 },
+    uMinPx: { value: samples > 1 ? 0.7 : 1 },
     uSub: { value: RIBBON_SUB },
     uOpacity: { value: 1 },
-    uStrandAlpha: { value: 1 },
     uSpec: { value: new THREE.Vector4(-0.12, 90, 0.12, 24) },
     uSpecGain: { value: new THREE.Vector2(0.45, 0.5) },
   };
@@ -173,7 +172,7 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
   // it is not darkened by it.
   const headOpacityMaterial = new THREE.RawShaderMaterial({
     glslVersion: THREE.GLSL3, vertexShader: HEAD_VERT, fragmentShader: OPACITY_FRAG, side: THREE.DoubleSide, ...additive,
-    uniforms: { ...opacityCommon, uAlpha: { value: 6 }, uDepthOffset: { value: -0.5 } },
+    uniforms: { ...opacityCommon, uAlpha: { value: 6 }, uDepthOffset: { value: 0.5 } },
   });
   let head: { geometry: THREE.BufferGeometry; meshes: THREE.Mesh[]; bounds: Bounds } | null = null;
 
@@ -203,7 +202,6 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
     const blended = hairOpacity < 0.999;
     m.transparent = blended;
     m.depthWrite = !blended;
-    m.alphaToCoverage = !blended && samples > 1;
     m.blending = THREE.NormalBlending;
     m.needsUpdate = true;
   }
@@ -463,9 +461,9 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
       shadowDirty = true;
     },
     invalidateShadows(): void { shadowDirty = true; },
-    setStrandWidth(cm: number, minPx = 1): void {
+    setStrandWidth(cm: number, minPx?: number): void {
       if (Number.isFinite(cm) && cm > 0) hairShared.uWidth.value = cm;
-      if (Number.isFinite(minPx) && minPx > 0) hairShared.uMinPx.value = minPx;
+      if (minPx !== undefined && Number.isFinite(minPx) && minPx > 0) hairShared.uMinPx.value = minPx;
       shadowDirty = true;
     },
 

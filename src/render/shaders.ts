@@ -32,6 +32,17 @@ float transmittance(vec3 world) {
   else op = o.w;
   return exp(-uKappa * op);
 }
+/** Four taps half a texel apart: soft edges where a sharp occluder (the head) casts shadow. */
+float transmittanceSoft(vec3 world) {
+  if (uShadowOn < 0.5) return 1.0;
+  vec3 du = vec3(uLightViewProj[0][0], uLightViewProj[1][0], uLightViewProj[2][0]);
+  vec3 dv = vec3(uLightViewProj[0][1], uLightViewProj[1][1], uLightViewProj[2][1]);
+  // World offsets that move 0.75 texel in the light's u and v (orthographic: constant).
+  float tu = 1.5 / (float(textureSize(uDepthMap, 0).x) * dot(du, du));
+  float tv = 1.5 / (float(textureSize(uDepthMap, 0).y) * dot(dv, dv));
+  vec3 a = du * tu, b = dv * tv;
+  return 0.25 * (transmittance(world + a + b) + transmittance(world + a - b) + transmittance(world - a + b) + transmittance(world - a - b));
+}
 `;
 
 export const HAIR_VERT = /* glsl */ `
@@ -108,12 +119,10 @@ uniform vec3 uColour;       // linear RGB
 uniform float uSeed;
 uniform float uHighlight;   // 1: tinted green
 uniform float uOpacity;     // overlay opacity (level 3 draws hair semi-transparent)
-uniform float uStrandAlpha;
 uniform vec4 uSpec;         // primary shift, primary exponent, secondary shift, secondary exponent
 uniform vec2 uSpecGain;     // primary strength, secondary strength
 in vec3 vWorld;
 in vec3 vTangent;
-in float vCoverage;
 in float vU;
 flat in float vStrand;
 out vec4 fragColor;
@@ -150,10 +159,12 @@ void main() {
   float ao = mix(0.5, 1.0, smoothstep(0.0, 0.3, vU));
   vec3 lit = uLightColour * sh * facing;
   vec3 col = base * (uAmbient * ao + lit * diff * 0.9)
-    + lit * (s1 * vec3(1.0) + s2 * normalize(base + 1e-4) * 1.2) * ao;
+    + lit * (s1 * vec3(1.0) + s2 * base * 3.0) * ao;
   col = mix(col, vec3(0.15, 0.85, 0.25), 0.6 * uHighlight);
   col = pow(max(col, 0.0), vec3(1.0 / 2.2));
-  fragColor = vec4(col, clamp(vCoverage * uStrandAlpha, 0.0, 1.0) * uOpacity);
+  // Opaque ribbons at their true width (never under uMinPx): MSAA samples give the coverage,
+  // which adds up correctly where strands overlap. Level 3 blends the whole hair instead.
+  fragColor = vec4(col, uOpacity);
 }
 `;
 
@@ -226,7 +237,7 @@ void main() {
   if (dot(N, V) < 0.0) N = -N; // open meshes: inside faces shade like outside ones
   vec3 L = uLightDir;
   float ndl = dot(N, L);
-  float sh = transmittance(vWorld);
+  float sh = transmittanceSoft(vWorld);
   // Matte skin: wrapped diffuse, a warm band at the terminator (light scattered under the skin),
   // a faint broad sheen, and sky/ground ambient.
   float wrapD = max(0.0, (ndl + 0.25) / 1.25);

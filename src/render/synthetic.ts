@@ -8,6 +8,8 @@ import { createRandom } from '../core/math/random.ts';
 
 export const SYNTH_CENTRE: Vec3 = [0, 7, 0];
 export const SYNTH_RADII: Vec3 = [7.5, 10, 9.5];
+/** An ellipsoid close to the default head's cranium, for synthetic strands on that head. */
+export const HEAD_FIT = { centre: [0, 7.2, -0.4] as Vec3, radii: [7.9, 9.8, 10.2] as Vec3 };
 
 /** A UV-sphere ellipsoid standing in for a head; scalp weight 1 on the upper back part. */
 export function ellipsoidHead(rings = 48, segments = 64, centre: Vec3 = SYNTH_CENTRE, radii: Vec3 = SYNTH_RADII): TriMesh {
@@ -81,21 +83,25 @@ export function syntheticStrands(total: number, opts: SynthOptions = {}): Cluste
     const positions = new Float32Array(n * P * 3);
     const curve: number[][] = [];
     let p = [c[0] + r[0] * dir[0], c[1] + r[1] * dir[1], c[2] + r[2] * dir[2]];
-    let g = [dir[0], dir[1], dir[2]];
+    // Start along the surface, downhill and a little backwards (at the crown: backwards).
+    const want = [0, -1, -0.35];
+    const dn = want[0]! * dir[0] + want[1]! * dir[1] + want[2]! * dir[2];
+    let g = [want[0]! - dn * dir[0] + 0.25 * dir[0], want[1]! - dn * dir[1] + 0.25 * dir[1], want[2]! - dn * dir[2] + 0.25 * dir[2]];
+    if (Math.hypot(g[0]!, g[1]!, g[2]!) < 0.3) g = [0, 0.1, -1];
     for (let k = 0; k < P; k++) {
       curve.push([p[0]!, p[1]!, p[2]!]);
-      // Leave the scalp along its normal, then fall: each step turns the direction towards -Y,
-      // and points that would enter the head slide along it instead.
-      if (k > 0) g = [g[0]! * 0.55, g[1]! * 0.55 - 0.45, g[2]! * 0.55 - 0.04];
+      // Each step turns the direction towards -Y; points that would enter the head slide along it.
+      if (k > 0) g = [g[0]! * 0.7, g[1]! * 0.7 - 0.3, g[2]! * 0.7 - 0.03];
       const gl = Math.hypot(g[0]!, g[1]!, g[2]!) || 1;
       g = [g[0]! / gl, g[1]! / gl, g[2]! / gl];
       const prev = p;
       p = [p[0]! + 2 * g[0]!, p[1]! + 2 * g[1]!, p[2]! + 2 * g[2]!];
-      pushOut(p, c, r, 0.6);
+      pushOut(p, c, r, 0.5);
       const dx = p[0]! - prev[0]!, dy = p[1]! - prev[1]!, dz = p[2]! - prev[2]!;
       const dl = Math.hypot(dx, dy, dz) || 1;
       p = [prev[0]! + (2 * dx) / dl, prev[1]! + (2 * dy) / dl, prev[2]! + (2 * dz) / dl];
-      pushOut(p, c, r, 0.6);
+      pushOut(p, c, r, 0.5);
+      g = [dx / dl, dy / dl, dz / dl];
     }
     for (let s = 0; s < n; s++) {
       const a = rnd.next() * Math.PI * 2, rad = Math.sqrt(rnd.next());
