@@ -3,6 +3,7 @@
 // after each frame waits for it) as window.benchResult, and in the page. Two figures: frames
 // that reuse the shadow maps (camera and hair still) and frames that re-render them (editing).
 // /bench.html with no strands parameter only exposes the renderer for the browser tests.
+import * as THREE from 'three';
 import { createHairView } from './hair-view.ts';
 import { ellipsoidHead, syntheticStrands } from './synthetic.ts';
 import { emptyHairstyle } from '../core/hair/hairstyle.ts';
@@ -30,6 +31,7 @@ declare global {
       syntheticStrands: typeof syntheticStrands;
       emptyHairstyle: typeof emptyHairstyle;
       defaultCamera: typeof defaultCamera;
+      THREE: typeof THREE;
     };
   }
 }
@@ -67,7 +69,7 @@ async function bench(n: number, frames: number, w: number, h: number): Promise<B
   return { strands: n, frames, frameMs: median(still), shadowedFrameMs: median(shadowed), drawCalls: st.drawCalls, width: st.width, height: st.height };
 }
 
-window.hairRender = { createHairView, ellipsoidHead, syntheticStrands, emptyHairstyle, defaultCamera };
+window.hairRender = { createHairView, ellipsoidHead, syntheticStrands, emptyHairstyle, defaultCamera, THREE };
 const q = new URLSearchParams(location.search);
 const out = document.getElementById('result')!;
 if (q.has('strands')) {
