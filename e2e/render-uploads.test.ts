@@ -1,0 +1,71 @@
+// GPU uploads follow edits: each cluster has its own buffer, and a changed ClusterStrands object
+// re-uploads only that cluster. Counted through the view's bufferData/bufferSubData counter.
+import { afterAll, beforeAll, expect, it } from 'vitest';
+import { startHarness, type Harness } from './harness.ts';
+
+let h: Harness;
+beforeAll(async () => { h = await startHarness(); });
+afterAll(async () => { await h?.close(); });
+
+it('an edit near 100,000 strands uploads only the edited cluster', async () => {
+  const page = await h.newPage('/bench.html', { width: 64, height: 64 });
+  await page.waitForFunction(() => !!window.hairRender);
+  const r = await page.evaluate(() => {
+    const R = window.hairRender!;
+    const canvas = document.createElement('canvas');
+    document.body.appendChild(canvas);
+    const view = R.createHairView(canvas);
+    view.resize(64, 64, 1);
+    view.setShadows(false); // keeps the software-rendered frames short; uploads do not depend on it
+    view.setCamera(R.defaultCamera(64, 64));
+    const style = R.emptyHairstyle();
+    const clusters = R.syntheticStrands(196 * 512);
+    const map = new Map(clusters.map((c) => [c.clusterId, c]));
+    view.setHair(style, map);
+    view.render();
+    const full = view.stats();
+    // Same map again: nothing to upload.
+    view.setHair(style, new Map(map));
+    view.render();
+    const same = view.stats();
+    // One cluster edited (a new object of the same size), as the strand cache hands it over.
+    const old = map.get(100)!;
+    const moved = old.positions.map((v, i) => (i % 3 === 1 ? v - 0.5 : v));
+    map.set(100, { ...old, positions: moved });
+    view.setHair(style, new Map(map));
+    view.render();
+    const edit = view.stats();
+    // One cluster thinned (fewer strands: a new, smaller buffer for that cluster only).
+    const thin = map.get(50)!;
+    map.set(50, { ...thin, strandCount: 256, positions: thin.positions.slice(0, 256 * thin.pointsPerStrand * 3) });
+    view.setHair(style, new Map(map));
+    view.render();
+    const thinned = view.stats();
+    // One cluster removed: nothing uploaded.
+    map.delete(7);
+    view.setHair(style, new Map(map));
+    view.render();
+    const removed = view.stats();
+    const bytesPerCluster = (512 * old.pointsPerStrand + 2) * 16;
+    view.dispose();
+    return { full, same, edit, thinned, removed, bytesPerCluster };
+  });
+  expect(r.full.strands).toBe(196 * 512);
+  expect(r.full.clusters).toBe(196);
+  // The first frame uploads every cluster, at least 196 buffers and all their bytes.
+  expect(r.full.uploads).toBeGreaterThanOrEqual(196);
+  expect(r.full.uploadBytes).toBeGreaterThanOrEqual(196 * r.bytesPerCluster);
+  expect(r.same.uploads - r.full.uploads).toBe(0);
+  // The edit: exactly one upload, of exactly one cluster's bytes (not the head's ~20 MB).
+  expect(r.edit.uploads - r.same.uploads).toBe(1);
+  expect(r.edit.uploadBytes - r.same.uploadBytes).toBe(r.bytesPerCluster);
+  // A cluster that changes size gets a new geometry: its strand buffer plus the 4-corner ribbon
+  // quad and its 6 indices (60 bytes).
+  expect(r.thinned.uploads - r.edit.uploads).toBe(3);
+  expect(r.thinned.uploadBytes - r.edit.uploadBytes).toBe((256 * 12 + 2) * 16 + 60);
+  expect(r.removed.uploads - r.thinned.uploads).toBe(0);
+  expect(r.removed.clusters).toBe(195);
+  // One draw per cluster (and the pin markers, when there are pins).
+  expect(r.removed.drawCalls).toBeLessThanOrEqual(195 + 1);
+  await page.close();
+});
