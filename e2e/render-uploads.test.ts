@@ -1,5 +1,6 @@
-// GPU uploads follow edits: each cluster has its own buffer, and a changed ClusterStrands object
-// re-uploads only that cluster. Counted through the view's bufferData/bufferSubData counter.
+// GPU uploads follow edits: each cluster has its own strand texture, and a changed ClusterStrands
+// object re-uploads only that cluster. Counted through the view's upload counter (bufferData,
+// bufferSubData, texImage2D and texSubImage2D calls that carry data).
 import { afterAll, beforeAll, expect, it } from 'vitest';
 import { startHarness, type Harness } from './harness.ts';
 
@@ -35,7 +36,7 @@ it('an edit near 100,000 strands uploads only the edited cluster', async () => {
     view.setHair(style, new Map(map));
     view.render();
     const edit = view.stats();
-    // One cluster thinned (fewer strands: a new, smaller buffer for that cluster only).
+    // One cluster thinned (fewer strands: a new, smaller texture for that cluster only).
     const thin = map.get(50)!;
     map.set(50, { ...thin, strandCount: 256, positions: thin.positions.slice(0, 256 * thin.pointsPerStrand * 3) });
     view.setHair(style, new Map(map));
@@ -46,23 +47,21 @@ it('an edit near 100,000 strands uploads only the edited cluster', async () => {
     view.setHair(style, new Map(map));
     view.render();
     const removed = view.stats();
-    const bytesPerCluster = (512 * old.pointsPerStrand + 2) * 16;
+    const bytesPerCluster = 512 * old.pointsPerStrand * 16;
     view.dispose();
     return { full, same, edit, thinned, removed, bytesPerCluster };
   });
   expect(r.full.strands).toBe(196 * 512);
   expect(r.full.clusters).toBe(196);
-  // The first frame uploads every cluster, at least 196 buffers and all their bytes.
+  // The first frame uploads every cluster: at least 196 textures and all their bytes.
   expect(r.full.uploads).toBeGreaterThanOrEqual(196);
   expect(r.full.uploadBytes).toBeGreaterThanOrEqual(196 * r.bytesPerCluster);
   expect(r.same.uploads - r.full.uploads).toBe(0);
   // The edit: exactly one upload, of exactly one cluster's bytes (not the head's ~20 MB).
   expect(r.edit.uploads - r.same.uploads).toBe(1);
   expect(r.edit.uploadBytes - r.same.uploadBytes).toBe(r.bytesPerCluster);
-  // A cluster that changes size gets a new geometry: its strand buffer plus the 4-corner ribbon
-  // quad and its 6 indices (60 bytes).
-  expect(r.thinned.uploads - r.edit.uploads).toBe(3);
-  expect(r.thinned.uploadBytes - r.edit.uploadBytes).toBe((256 * 12 + 2) * 16 + 60);
+  expect(r.thinned.uploads - r.edit.uploads).toBe(1);
+  expect(r.thinned.uploadBytes - r.edit.uploadBytes).toBe(256 * 12 * 16);
   expect(r.removed.uploads - r.thinned.uploads).toBe(0);
   expect(r.removed.clusters).toBe(195);
   // One draw per cluster (and the pin markers, when there are pins).

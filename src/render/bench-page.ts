@@ -1,4 +1,4 @@
-// /bench.html?strands=100000[&frames=20][&w=800&h=600]: renders a fixed synthetic scene of N
+// /bench.html?strands=100000[&frames=20][&shadowFrames=20][&w=800&h=600]: renders a fixed synthetic scene of N
 // strands and reports the median ms per frame with the GPU work finished (a 1-pixel readPixels
 // after each frame waits for it) as window.benchResult, and in the page. Two figures: frames
 // that reuse the shadow maps (camera and hair still) and frames that re-render them (editing).
@@ -14,7 +14,7 @@ export interface BenchResult {
   frames: number;
   /** Median ms per frame, shadow maps reused. */
   frameMs: number;
-  /** Median ms per frame, shadow maps re-rendered every frame. */
+  /** Median ms per frame, shadow maps re-rendered every frame (NaN when shadowFrames=0). */
   shadowedFrameMs: number;
   drawCalls: number;
   width: number;
@@ -42,7 +42,10 @@ const median = (xs: number[]): number => {
   return s.length % 2 ? s[m]! : (s[m - 1]! + s[m]!) / 2;
 };
 
-async function bench(n: number, frames: number, w: number, h: number): Promise<BenchResult> {
+const yieldToPage = (): Promise<void> => new Promise((r) => setTimeout(r, 0));
+
+async function bench(n: number, frames: number, shadowFrames: number, w: number, h: number): Promise<BenchResult> {
+  await yieldToPage(); // let the page finish loading first
   const canvas = document.createElement('canvas');
   document.body.appendChild(canvas);
   const view = createHairView(canvas);
@@ -59,14 +62,14 @@ async function bench(n: number, frames: number, w: number, h: number): Promise<B
     gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
     return performance.now() - t0;
   };
-  frame(); frame(); // compile and upload outside the timing
+  frame(); // compile and upload outside the timing
   const still: number[] = [];
-  for (let i = 0; i < frames; i++) still.push(frame());
+  for (let i = 0; i < frames; i++) { await yieldToPage(); still.push(frame()); }
   const shadowed: number[] = [];
-  for (let i = 0; i < frames; i++) { view.invalidateShadows(); shadowed.push(frame()); }
+  for (let i = 0; i < shadowFrames; i++) { await yieldToPage(); view.invalidateShadows(); shadowed.push(frame()); }
   const st = view.stats();
   view.dispose();
-  return { strands: n, frames, frameMs: median(still), shadowedFrameMs: median(shadowed), drawCalls: st.drawCalls, width: st.width, height: st.height };
+  return { strands: n, frames, frameMs: median(still), shadowedFrameMs: shadowed.length ? median(shadowed) : NaN, drawCalls: st.drawCalls, width: st.width, height: st.height };
 }
 
 window.hairRender = { createHairView, ellipsoidHead, syntheticStrands, emptyHairstyle, defaultCamera, THREE };
@@ -75,8 +78,9 @@ const out = document.getElementById('result')!;
 if (q.has('strands')) {
   const n = Math.max(0, Math.min(1_000_000, Number(q.get('strands')) || 0));
   const frames = Math.max(1, Math.min(500, Number(q.get('frames')) || 20));
+  const shadowFrames = Math.max(0, Math.min(500, Number(q.get('shadowFrames') ?? frames) || 0));
   const w = Math.max(1, Number(q.get('w')) || 800), h = Math.max(1, Number(q.get('h')) || 600);
-  bench(n, frames, w, h).then(
+  bench(n, frames, shadowFrames, w, h).then(
     (r) => { window.benchResult = r; out.textContent = JSON.stringify(r); },
     (e: unknown) => { window.benchError = String(e); out.textContent = `error: ${String(e)}`; },
   );

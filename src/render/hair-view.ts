@@ -1,6 +1,6 @@
 // The hair renderer: matte head, Kajiya-Kay strands as camera-facing ribbons, deep opacity
 // shadow maps from a key light, and the editing overlays. One three.js mesh per cluster, each
-// with its own GPU buffer, so an edit re-uploads only the clusters whose strands changed.
+// with its own strand texture, so an edit re-uploads only the clusters whose strands changed.
 import * as THREE from 'three';
 import type { HairView, Overlay } from './types.ts';
 import type { Camera } from '../core/view/camera.ts';
@@ -10,17 +10,19 @@ import type { ClusterStrands } from '../core/strands/types.ts';
 import { DEFAULT_COLOUR } from '../core/hair/cluster.ts';
 import { DEPTH_FRAG, HAIR_FRAG, HAIR_VERT, HEAD_FRAG, HEAD_VERT, OPACITY_FRAG } from './shaders.ts';
 import { DeepOpacityMaps } from './shadow.ts';
-import { emptyBounds, packedLength, packStrands, usablePoints, type Bounds } from './strand-buffer.ts';
+import { emptyBounds, packStrands, usableStrands, type Bounds } from './strand-buffer.ts';
 import { PinMarkers } from './pins.ts';
 import { countUploads, type UploadCounter } from './upload-counter.ts';
 import { clampDrawingBuffer } from './drawing-buffer.ts';
 
-/** Ribbon pieces per 2 cm control segment (0.5 cm pieces). */
-const RIBBON_SUB = 4;
+/** Most ribbon pieces per 2 cm control segment; fewer when the hair is small on screen. */
+const MAX_SUB = 4;
+/** Target on-screen length of one ribbon piece, px. */
+const PIECE_PX = 8;
 const BACKGROUND = new THREE.Color().setRGB(0.2, 0.21, 0.23, THREE.SRGBColorSpace);
 
 export interface RenderStats {
-  /** bufferData + bufferSubData calls since the view was made. */
+  /** Buffer and texture uploads (calls that carry data) since the view was made. */
   readonly uploads: number;
   readonly uploadBytes: number;
   /** Draw calls of the last render() (shadow passes included when they ran). */
@@ -53,37 +55,38 @@ export interface HairViewDebug extends HairView {
 
 interface ClusterGpu {
   strands: ClusterStrands;
+  /** Control points per strand and strands drawn (texture width and height). */
+  P: number;
+  rows: number;
+  texture: THREE.DataTexture | null;
   geometry: THREE.InstancedBufferGeometry;
-  buffer: THREE.InstancedInterleavedBuffer;
   colourMesh: THREE.Mesh;
   depthMesh: THREE.Mesh;
   opacityMesh: THREE.Mesh;
-  material: THREE.RawShaderMaterial;
+  materials: THREE.RawShaderMaterial[];
+  colourMaterial: THREE.RawShaderMaterial;
+  /** Per-cluster uniforms shared by the cluster's three materials. */
+  points: { value: THREE.DataTexture | null };
+  pointsPerStrand: { value: number };
   bounds: Bounds;
   centre: THREE.Vector3;
   depth: number;
 }
 
-const QUAD_POS = new Float32Array([0, -1, 0, 0, 1, 0, 1, -1, 0, 1, 1, 0]);
-const QUAD_IDX = [0, 1, 2, 2, 1, 3];
-
-function ribbonGeometry(array: Float32Array, instances: number): { geometry: THREE.InstancedBufferGeometry; buffer: THREE.InstancedInterleavedBuffer } {
+/** Index buffer of one strand's ribbon: `ends` pairs of vertices, two triangles between pairs. */
+function ribbonGeometry(P: number): THREE.InstancedBufferGeometry {
   const geometry = new THREE.InstancedBufferGeometry();
-  geometry.setAttribute('position', new THREE.BufferAttribute(QUAD_POS, 3));
-  geometry.setIndex(QUAD_IDX);
-  const buffer = new THREE.InstancedInterleavedBuffer(array, 4, RIBBON_SUB);
-  buffer.setUsage(THREE.DynamicDrawUsage);
-  geometry.setAttribute('aPrev', new THREE.InterleavedBufferAttribute(buffer, 4, 0));
-  geometry.setAttribute('aP0', new THREE.InterleavedBufferAttribute(buffer, 4, 4));
-  geometry.setAttribute('aP1', new THREE.InterleavedBufferAttribute(buffer, 4, 8));
-  geometry.setAttribute('aNext', new THREE.InterleavedBufferAttribute(buffer, 4, 12));
-  geometry.instanceCount = instances;
+  const ends = P >= 2 ? (P - 1) * MAX_SUB + 1 : 0;
+  const idx: number[] = [];
+  for (let e = 0; e + 1 < ends; e++) {
+    const a = 2 * e;
+    idx.push(a, a + 1, a + 2, a + 2, a + 1, a + 3);
+  }
+  geometry.setIndex(idx);
   // Shaders place everything; bounds are only for three's bookkeeping (culling is off).
   geometry.boundingSphere = new THREE.Sphere(new THREE.Vector3(), 1e6);
-  return { geometry, buffer };
+  return geometry;
 }
-
-const instancesFor = (cs: ClusterStrands): number => Math.max(0, usablePoints(cs) - 1) * RIBBON_SUB;
 
 export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
   const renderer = new THREE.WebGLRenderer({ canvas, antialias: true, alpha: false, powerPreference: 'high-performance' });
@@ -94,6 +97,7 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
   const gl = renderer.getContext() as WebGL2RenderingContext;
   const counter: UploadCounter = countUploads(gl);
   const samples = gl.getParameter(gl.SAMPLES) as number;
+  const maxTexture = gl.getParameter(gl.MAX_TEXTURE_SIZE) as number;
   const floatBlend = renderer.extensions.has('EXT_color_buffer_float') || renderer.extensions.has('EXT_color_buffer_half_float');
   const shadows = new DeepOpacityMaps(undefined, floatBlend);
 
@@ -119,7 +123,7 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
     uViewport: { value: new THREE.Vector2(1, 1) },
     uWidth: { value: 0.04 },
     uMinPx: { value: samples > 1 ? 0.7 : 1 },
-    uSub: { value: RIBBON_SUB },
+    uSub: { value: MAX_SUB },
     uOpacity: { value: 1 },
     uSpec: { value: new THREE.Vector4(-0.12, 90, 0.12, 24) },
     uSpecGain: { value: new THREE.Vector2(0.45, 0.5) },
@@ -144,12 +148,14 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
     depthTest: false,
     depthWrite: false,
   } as const;
-  const hairDepthMaterial = new THREE.RawShaderMaterial({
-    glslVersion: THREE.GLSL3, vertexShader: HAIR_VERT, fragmentShader: DEPTH_FRAG, uniforms: lightHairUniforms, side: THREE.DoubleSide,
+  const hairDepthMaterial = (own: Record<string, THREE.IUniform>): THREE.RawShaderMaterial => new THREE.RawShaderMaterial({
+    glslVersion: THREE.GLSL3, vertexShader: HAIR_VERT, fragmentShader: DEPTH_FRAG, side: THREE.DoubleSide,
+    uniforms: { ...lightHairUniforms, ...own },
   });
-  const hairOpacityMaterial = new THREE.RawShaderMaterial({
+  const hairOpacityUniforms = { ...lightHairUniforms, ...opacityCommon, uAlpha: { value: 0.5 }, uDepthOffset: { value: 0 } };
+  const hairOpacityMaterial = (own: Record<string, THREE.IUniform>): THREE.RawShaderMaterial => new THREE.RawShaderMaterial({
     glslVersion: THREE.GLSL3, vertexShader: HAIR_VERT, fragmentShader: OPACITY_FRAG, side: THREE.DoubleSide, ...additive,
-    uniforms: { ...lightHairUniforms, ...opacityCommon, uAlpha: { value: 0.5 }, uDepthOffset: { value: 0 } },
+    uniforms: { ...hairOpacityUniforms, ...own },
   });
 
   // Head
@@ -196,7 +202,7 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
     hairShared.uOpacity.value = blended ? Math.max(0, opacity) : 1;
     if (blended === (hairOpacity < 0.999)) { hairOpacity = opacity; return; }
     hairOpacity = opacity;
-    for (const c of clusters.values()) applyBlend(c.material);
+    for (const c of clusters.values()) applyBlend(c.colourMaterial);
   }
   function applyBlend(m: THREE.RawShaderMaterial): void {
     const blended = hairOpacity < 0.999;
@@ -207,68 +213,76 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
   }
 
   function makeCluster(cs: ClusterStrands): ClusterGpu {
-    const array = new Float32Array(packedLength(cs));
-    const b = packStrands(cs, array);
-    const { geometry, buffer } = ribbonGeometry(array, instancesFor(cs));
-    const material = new THREE.RawShaderMaterial({
+    const points = { value: null as THREE.DataTexture | null };
+    const pointsPerStrand = { value: 2 };
+    const own = { uPoints: points, uPointsPerStrand: pointsPerStrand };
+    const colourMaterial = new THREE.RawShaderMaterial({
       glslVersion: THREE.GLSL3, vertexShader: HAIR_VERT, fragmentShader: HAIR_FRAG, side: THREE.DoubleSide,
       uniforms: {
-        ...hairShared,
+        ...hairShared, ...own,
         uColour: { value: new THREE.Vector3(...DEFAULT_COLOUR) },
         uSeed: { value: (cs.clusterId * 40503) % 65536 },
         uHighlight: { value: 0 },
       },
     });
-    applyBlend(material);
-    const mk = (m: THREE.Material): THREE.Mesh => {
+    applyBlend(colourMaterial);
+    const depthMaterial = hairDepthMaterial(own);
+    const opacityMaterial = hairOpacityMaterial(own);
+    const geometry = ribbonGeometry(2);
+    const mk = (m: THREE.Material, sc: THREE.Scene): THREE.Mesh => {
       const mesh = new THREE.Mesh(geometry, m);
       mesh.frustumCulled = false;
       mesh.matrixAutoUpdate = false;
+      sc.add(mesh);
       return mesh;
     };
     const c: ClusterGpu = {
-      strands: cs, geometry, buffer, material,
-      colourMesh: mk(material), depthMesh: mk(hairDepthMaterial), opacityMesh: mk(hairOpacityMaterial),
-      bounds: b, centre: new THREE.Vector3(), depth: 0,
+      strands: cs, P: 2, rows: 0, texture: null, geometry,
+      colourMesh: mk(colourMaterial, scene), depthMesh: mk(depthMaterial, depthScene), opacityMesh: mk(opacityMaterial, opacityScene),
+      materials: [colourMaterial, depthMaterial, opacityMaterial], colourMaterial, points, pointsPerStrand,
+      bounds: emptyBounds(), centre: new THREE.Vector3(), depth: 0,
     };
-    setCentre(c);
-    scene.add(c.colourMesh);
-    depthScene.add(c.depthMesh);
-    opacityScene.add(c.opacityMesh);
+    updateCluster(c, cs);
     return c;
   }
-  function setCentre(c: ClusterGpu): void {
+  function dropCluster(c: ClusterGpu): void {
+    for (const m of [c.colourMesh, c.depthMesh, c.opacityMesh]) m.removeFromParent();
+    c.geometry.dispose();
+    c.texture?.dispose();
+    for (const m of c.materials) m.dispose();
+  }
+  /** Puts a cluster's new strands on the GPU: refills its own texture when the size is unchanged. */
+  function updateCluster(c: ClusterGpu, cs: ClusterStrands): void {
+    const P = Math.max(0, Math.floor(cs.pointsPerStrand));
+    const rows = P >= 2 && P <= maxTexture ? usableStrands(cs, maxTexture) : 0;
+    c.strands = cs;
+    c.rows = rows;
+    if (P !== c.P) {
+      c.geometry.dispose();
+      c.geometry = ribbonGeometry(P);
+      c.colourMesh.geometry = c.depthMesh.geometry = c.opacityMesh.geometry = c.geometry;
+      c.P = P;
+    }
+    c.pointsPerStrand.value = P;
+    c.geometry.instanceCount = rows;
+    c.geometry.setDrawRange(0, 6 * Math.max(0, P - 1) * hairShared.uSub.value);
+    const visible = rows > 0;
+    c.colourMesh.visible = c.depthMesh.visible = c.opacityMesh.visible = visible;
+    if (!visible) { c.bounds = emptyBounds(); return; }
+    let tex = c.texture;
+    if (!tex || tex.image.width !== P || tex.image.height !== rows) {
+      tex?.dispose();
+      tex = new THREE.DataTexture(new Float32Array(P * rows * 4), P, rows, THREE.RGBAFormat, THREE.FloatType);
+      tex.minFilter = THREE.NearestFilter;
+      tex.magFilter = THREE.NearestFilter;
+      tex.generateMipmaps = false;
+      c.texture = tex;
+      c.points.value = tex;
+    }
+    c.bounds = packStrands(cs, rows, tex.image.data as Float32Array);
+    tex.needsUpdate = true;
     const b = c.bounds;
     if (b.valid) c.centre.set((b.min[0] + b.max[0]) / 2, (b.min[1] + b.max[1]) / 2, (b.min[2] + b.max[2]) / 2);
-  }
-  function dropCluster(c: ClusterGpu): void {
-    scene.remove(c.colourMesh);
-    depthScene.remove(c.depthMesh);
-    opacityScene.remove(c.opacityMesh);
-    c.geometry.dispose();
-    c.material.dispose();
-  }
-  function updateCluster(c: ClusterGpu, cs: ClusterStrands): void {
-    if (packedLength(cs) === c.buffer.array.length) {
-      // Same size: refill the cluster's own buffer in place (one bufferSubData on the next draw).
-      c.bounds = packStrands(cs, c.buffer.array as Float32Array);
-      c.buffer.needsUpdate = true;
-      c.geometry.instanceCount = instancesFor(cs);
-      c.strands = cs;
-      setCentre(c);
-      return;
-    }
-    const array = new Float32Array(packedLength(cs));
-    c.bounds = packStrands(cs, array);
-    const { geometry, buffer } = ribbonGeometry(array, instancesFor(cs));
-    c.geometry.dispose();
-    c.geometry = geometry;
-    c.buffer = buffer;
-    c.colourMesh.geometry = geometry;
-    c.depthMesh.geometry = geometry;
-    c.opacityMesh.geometry = geometry;
-    c.strands = cs;
-    setCentre(c);
   }
 
   function recomputeBounds(): void {
@@ -364,15 +378,15 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
       }
       strandTotal = 0;
       for (const c of clusters.values()) {
-        c.material.uniforms.uColour!.value.set(DEFAULT_COLOUR[0], DEFAULT_COLOUR[1], DEFAULT_COLOUR[2]);
-        strandTotal += usablePoints(c.strands) / Math.max(1, c.strands.pointsPerStrand);
+        c.colourMaterial.uniforms.uColour!.value.set(DEFAULT_COLOUR[0], DEFAULT_COLOUR[1], DEFAULT_COLOUR[2]);
+        strandTotal += c.rows;
       }
       for (const cl of style.clusters) {
         const c = clusters.get(cl.id);
         if (!c) continue;
         const col = cl.colour;
-        c.material.uniforms.uColour!.value.set(col[0], col[1], col[2]);
-        const seedU = c.material.uniforms.uSeed!;
+        c.colourMaterial.uniforms.uColour!.value.set(col[0], col[1], col[2]);
+        const seedU = c.colourMaterial.uniforms.uSeed!;
         seedU.value = cl.seed % 65536;
       }
       applyHighlight();
@@ -410,6 +424,7 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
 
     render(): void {
       renderer.info.reset();
+      chooseDetail();
       if (shadowDirty && shadowsOn) {
         shadows.fit(bounds, lightDir);
         shadows.render(renderer, depthScene, opacityScene);
@@ -474,13 +489,27 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
       head = null;
       pins.dispose();
       shadows.dispose();
-      for (const m of [hairDepthMaterial, hairOpacityMaterial, headMaterial, headDepthMaterial, headOpacityMaterial]) m.dispose();
+      for (const m of [headMaterial, headDepthMaterial, headOpacityMaterial]) m.dispose();
       renderer.dispose();
     },
   };
 
+  /** Ribbon pieces per control segment from the on-screen size of a 2 cm segment at the hair. */
+  function chooseDetail(): void {
+    let dist = 60;
+    if (bounds.valid) {
+      const cx = (bounds.min[0] + bounds.max[0]) / 2, cy = (bounds.min[1] + bounds.max[1]) / 2, cz = (bounds.min[2] + bounds.max[2]) / 2;
+      dist = Math.max(1, Math.hypot(cx - eye.x, cy - eye.y, cz - eye.z));
+    }
+    const focal = size.height / 2 / Math.tan((camera.fov * Math.PI) / 360);
+    const sub = Math.min(MAX_SUB, Math.max(1, Math.ceil((2 * focal) / dist / PIECE_PX)));
+    if (sub === hairShared.uSub.value) return;
+    hairShared.uSub.value = sub;
+    for (const c of clusters.values()) c.geometry.setDrawRange(0, 6 * Math.max(0, c.P - 1) * sub);
+  }
+
   function applyHighlight(): void {
-    for (const [id, c] of clusters) c.material.uniforms.uHighlight!.value = highlight.has(id) ? 1 : 0;
+    for (const [id, c] of clusters) c.colourMaterial.uniforms.uHighlight!.value = highlight.has(id) ? 1 : 0;
   }
 
   function sortBackToFront(): void {

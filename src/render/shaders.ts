@@ -1,8 +1,8 @@
 // GLSL ES 3.00 sources (three.js RawShaderMaterial, glslVersion GLSL3).
 //
-// Strands arrive as control points only; the vertex shader evaluates the Catmull-Rom spline
-// between them and expands each piece into a camera-facing ribbon, so display tessellation
-// costs no memory or upload and its level can change without touching the buffers.
+// Strands arrive as control points only (one float texture per cluster); the vertex shader
+// evaluates the Catmull-Rom spline between them (the same curve as core/strands/tessellate.ts)
+// and expands it into a camera-facing ribbon, so display tessellation costs no memory or upload.
 
 /** Deep opacity map lookup (Yuksel and Keyser 2008): 4 layers behind the first hair from the light. */
 export const SHADOW_LOOKUP = /* glsl */ `
@@ -48,61 +48,57 @@ float transmittanceSoft(vec3 world) {
 export const HAIR_VERT = /* glsl */ `
 precision highp float;
 precision highp int;
+precision highp sampler2D;
 uniform mat4 projectionMatrix;
 uniform mat4 viewMatrix;
 uniform vec2 uViewport;   // drawing buffer (or shadow map) size in pixels
 uniform float uWidth;     // strand width at the root, cm
-uniform float uMinPx;     // narrowest ribbon drawn, px; thinner strands draw this wide with less coverage
+uniform float uMinPx;     // narrowest ribbon drawn, px
 uniform int uSub;         // ribbon pieces per control segment
-in vec3 position;         // x: which end of the piece (0, 1); y: which side of the ribbon (-1, +1)
-in vec4 aPrev;            // control points: xyz, w = strand index + 0.999 * (k / (P - 1))
-in vec4 aP0;
-in vec4 aP1;
-in vec4 aNext;
+uniform sampler2D uPoints; // texel (k, s): control point k of strand s (xyz)
+uniform int uPointsPerStrand;
 out vec3 vWorld;
 out vec3 vTangent;
 out float vCoverage;
 out float vU;
 flat out float vStrand;
 
-vec3 catmull(vec3 a, vec3 b, vec3 c, vec3 d, float t) {
-  vec3 c1 = -a + c, c2 = 2.0 * a - 5.0 * b + 4.0 * c - d, c3 = -a + 3.0 * b - 3.0 * c + d;
-  return 0.5 * (2.0 * b + t * (c1 + t * (c2 + t * c3)));
-}
-vec3 catmullD(vec3 a, vec3 b, vec3 c, vec3 d, float t) {
-  vec3 c1 = -a + c, c2 = 2.0 * a - 5.0 * b + 4.0 * c - d, c3 = -a + 3.0 * b - 3.0 * c + d;
-  return 0.5 * (c1 + t * (2.0 * c2 + t * 3.0 * c3));
-}
-
 void main() {
-  float s0 = floor(aP0.w);
-  vWorld = vec3(0.0); vTangent = vec3(0.0, 1.0, 0.0); vCoverage = 0.0; vU = 0.0; vStrand = s0;
-  if (s0 < 0.0 || floor(aP1.w) != s0) { gl_Position = vec4(2.0, 2.0, 2.0, 1.0); return; } // between strands
-  vec3 p0 = aP0.xyz, p1 = aP1.xyz;
-  vec3 pm = floor(aPrev.w) == s0 ? aPrev.xyz : 2.0 * p0 - p1;
-  vec3 pn = floor(aNext.w) == s0 ? aNext.xyz : 2.0 * p1 - p0;
-  float t = (float(gl_InstanceID % uSub) + position.x) / float(uSub);
-  vec3 P = catmull(pm, p0, p1, pn, t);
-  vec3 T = catmullD(pm, p0, p1, pn, t);
+  // One instance per strand; vertex 2e and 2e + 1 are the two sides of the ribbon at end e.
+  int P = uPointsPerStrand;
+  int s = gl_InstanceID;
+  int e = gl_VertexID >> 1;
+  float side = (gl_VertexID & 1) == 1 ? 1.0 : -1.0;
+  int seg = min(e / uSub, P - 2);
+  float t = float(e - seg * uSub) / float(uSub);
+  vec3 p0 = texelFetch(uPoints, ivec2(seg, s), 0).xyz;
+  vec3 p1 = texelFetch(uPoints, ivec2(seg + 1, s), 0).xyz;
+  vec3 pm = seg > 0 ? texelFetch(uPoints, ivec2(seg - 1, s), 0).xyz : 2.0 * p0 - p1;
+  vec3 pn = seg + 2 < P ? texelFetch(uPoints, ivec2(seg + 2, s), 0).xyz : 2.0 * p1 - p0;
+  // Uniform Catmull-Rom: position and derivative from one set of coefficients.
+  vec3 c1 = p1 - pm, c2 = 2.0 * pm - 5.0 * p0 + 4.0 * p1 - pn, c3 = -pm + 3.0 * p0 - 3.0 * p1 + pn;
+  vec3 P3 = p0 + 0.5 * t * (c1 + t * (c2 + t * c3));
+  vec3 T = 0.5 * (c1 + t * (2.0 * c2 + t * 3.0 * c3));
   T = dot(T, T) > 1e-12 ? normalize(T) : normalize(p1 - p0 + vec3(0.0, 1e-6, 0.0));
-  float u = mix(fract(aP0.w), fract(aP1.w), t) / 0.999;
+  float u = (float(seg) + t) / float(P - 1);
 
-  vec4 c = projectionMatrix * viewMatrix * vec4(P, 1.0);
-  vec4 c2 = projectionMatrix * viewMatrix * vec4(P + T * 0.05, 1.0);
-  vec2 sA = c.xy / c.w * uViewport, sB = c2.xy / c2.w * uViewport;
-  vec2 dir = sB - sA;
+  vec4 c = projectionMatrix * (viewMatrix * vec4(P3, 1.0));
+  // Screen direction of the tangent: derivative of c.xy / c.w along T.
+  vec4 ct = projectionMatrix * (viewMatrix * vec4(T, 0.0));
+  vec2 dir = (ct.xy * c.w - c.xy * ct.w) * uViewport;
   dir = dot(dir, dir) > 1e-12 ? normalize(dir) : vec2(1.0, 0.0);
-  vec2 side = vec2(-dir.y, dir.x);
+  vec2 nrm = vec2(-dir.y, dir.x);
   // Pixels per cm at this depth; the same expression holds for the orthographic light camera.
   float pxPerCm = projectionMatrix[1][1] * 0.5 * uViewport.y / c.w;
   float wPx = uWidth * mix(1.0, 0.45, u * u) * pxPerCm;
   float drawPx = max(wPx, uMinPx);
-  c.xy += side * position.y * (0.5 * drawPx) * 2.0 / uViewport * c.w;
+  c.xy += nrm * side * (0.5 * drawPx) * 2.0 / uViewport * c.w;
   gl_Position = c;
-  vWorld = P;
+  vWorld = P3;
   vTangent = T;
   vCoverage = wPx / drawPx;
   vU = u;
+  vStrand = float(s);
 }
 `;
 

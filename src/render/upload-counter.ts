@@ -1,5 +1,5 @@
-// Counts buffer uploads on a WebGL context (bufferData and bufferSubData), so tests can check
-// that an edit uploads only the clusters it changed.
+// Counts uploads on a WebGL context (bufferData, bufferSubData, and texImage2D/texSubImage2D
+// with data), so tests can check that an edit uploads only the clusters it changed.
 export interface UploadCounter {
   calls: number;
   bytes: number;
@@ -30,5 +30,17 @@ export function countUploads(gl: WebGL2RenderingContext): UploadCounter {
     counter.bytes += byteCount(a[2] as Src, a[3] as number | undefined, a[4] as number | undefined);
     bufferSubData(...a);
   };
+  for (const name of ['texImage2D', 'texSubImage2D'] as const) {
+    const orig = (gl[name] as (...a: unknown[]) => void).bind(gl);
+    (gl as unknown as Record<string, (...a: unknown[]) => void>)[name] = (...a: unknown[]) => {
+      // The pixel source is the last argument; allocations (null) and DOM images are not counted.
+      const src = a[a.length - 1];
+      if (ArrayBuffer.isView(src)) {
+        counter.calls++;
+        counter.bytes += src.byteLength;
+      }
+      orig(...a);
+    };
+  }
   return counter;
 }
