@@ -61,6 +61,8 @@ interface ClusterGpu {
   texture: THREE.DataTexture | null;
   geometry: THREE.InstancedBufferGeometry;
   colourMesh: THREE.Mesh;
+  /** Depth-only pass before blended (level 3) hair, so each pixel blends only the nearest strand. */
+  prepassMesh: THREE.Mesh;
   depthMesh: THREE.Mesh;
   opacityMesh: THREE.Mesh;
   materials: THREE.RawShaderMaterial[];
@@ -69,8 +71,6 @@ interface ClusterGpu {
   points: { value: THREE.DataTexture | null };
   pointsPerStrand: { value: number };
   bounds: Bounds;
-  centre: THREE.Vector3;
-  depth: number;
 }
 
 /** Index buffer of one strand's ribbon: `ends` pairs of vertices, two triangles between pairs. */
@@ -186,7 +186,6 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
   scene.add(pins.mesh);
 
   const clusters = new Map<number, ClusterGpu>();
-  const order: ClusterGpu[] = [];
   let strandTotal = 0;
   let shadowDirty = true;
   let shadowsOn = true;
@@ -202,7 +201,10 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
     hairShared.uOpacity.value = blended ? Math.max(0, opacity) : 1;
     if (blended === (hairOpacity < 0.999)) { hairOpacity = opacity; return; }
     hairOpacity = opacity;
-    for (const c of clusters.values()) applyBlend(c.colourMaterial);
+    for (const c of clusters.values()) {
+      applyBlend(c.colourMaterial);
+      c.prepassMesh.visible = c.colourMesh.visible && opacity < 0.999;
+    }
   }
   function applyBlend(m: THREE.RawShaderMaterial): void {
     const blended = hairOpacity < 0.999;
@@ -228,6 +230,10 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
     applyBlend(colourMaterial);
     const depthMaterial = hairDepthMaterial(own);
     const opacityMaterial = hairOpacityMaterial(own);
+    const prepassMaterial = new THREE.RawShaderMaterial({
+      glslVersion: THREE.GLSL3, vertexShader: HAIR_VERT, fragmentShader: DEPTH_FRAG, side: THREE.DoubleSide,
+      uniforms: { ...hairShared, ...own }, colorWrite: false,
+    });
     const geometry = ribbonGeometry(2);
     const mk = (m: THREE.Material, sc: THREE.Scene): THREE.Mesh => {
       const mesh = new THREE.Mesh(geometry, m);
@@ -238,15 +244,16 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
     };
     const c: ClusterGpu = {
       strands: cs, P: 2, rows: 0, texture: null, geometry,
-      colourMesh: mk(colourMaterial, scene), depthMesh: mk(depthMaterial, depthScene), opacityMesh: mk(opacityMaterial, opacityScene),
-      materials: [colourMaterial, depthMaterial, opacityMaterial], colourMaterial, points, pointsPerStrand,
-      bounds: emptyBounds(), centre: new THREE.Vector3(), depth: 0,
+      colourMesh: mk(colourMaterial, scene), prepassMesh: mk(prepassMaterial, scene),
+      depthMesh: mk(depthMaterial, depthScene), opacityMesh: mk(opacityMaterial, opacityScene),
+      materials: [colourMaterial, prepassMaterial, depthMaterial, opacityMaterial], colourMaterial, points, pointsPerStrand,
+      bounds: emptyBounds(),
     };
     updateCluster(c, cs);
     return c;
   }
   function dropCluster(c: ClusterGpu): void {
-    for (const m of [c.colourMesh, c.depthMesh, c.opacityMesh]) m.removeFromParent();
+    for (const m of [c.colourMesh, c.prepassMesh, c.depthMesh, c.opacityMesh]) m.removeFromParent();
     c.geometry.dispose();
     c.texture?.dispose();
     for (const m of c.materials) m.dispose();
@@ -260,7 +267,7 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
     if (P !== c.P) {
       c.geometry.dispose();
       c.geometry = ribbonGeometry(P);
-      c.colourMesh.geometry = c.depthMesh.geometry = c.opacityMesh.geometry = c.geometry;
+      c.colourMesh.geometry = c.prepassMesh.geometry = c.depthMesh.geometry = c.opacityMesh.geometry = c.geometry;
       c.P = P;
     }
     c.pointsPerStrand.value = P;
@@ -268,6 +275,7 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
     c.geometry.setDrawRange(0, 6 * Math.max(0, P - 1) * hairShared.uSub.value);
     const visible = rows > 0;
     c.colourMesh.visible = c.depthMesh.visible = c.opacityMesh.visible = visible;
+    c.prepassMesh.visible = visible && hairOpacity < 0.999;
     if (!visible) { c.bounds = emptyBounds(); return; }
     let tex = c.texture;
     if (!tex || tex.image.width !== P || tex.image.height !== rows) {
@@ -281,8 +289,6 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
     }
     c.bounds = packStrands(cs, rows, tex.image.data as Float32Array);
     tex.needsUpdate = true;
-    const b = c.bounds;
-    if (b.valid) c.centre.set((b.min[0] + b.max[0]) / 2, (b.min[1] + b.max[1]) / 2, (b.min[2] + b.max[2]) / 2);
   }
 
   function recomputeBounds(): void {
@@ -391,8 +397,6 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
       }
       applyHighlight();
       if (changed) {
-        order.length = 0;
-        for (const c of clusters.values()) order.push(c);
         recomputeBounds();
         shadowDirty = true;
       }
@@ -431,7 +435,6 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
         shadowDirty = false;
         shadowUpdates++;
       }
-      if (hairOpacity < 0.999) sortBackToFront();
       renderer.setRenderTarget(null);
       renderer.clear(true, true, false);
       renderer.render(scene, camera);
@@ -512,13 +515,6 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
     for (const [id, c] of clusters) c.colourMaterial.uniforms.uHighlight!.value = highlight.has(id) ? 1 : 0;
   }
 
-  function sortBackToFront(): void {
-    // Level 3 blends the hair: draw clusters far to near (no allocation: the order array is reused).
-    const e = camera.position;
-    for (const c of order) c.depth = c.centre.distanceToSquared(e);
-    order.sort((a, b) => b.depth - a.depth);
-    for (let i = 0; i < order.length; i++) order[i]!.colourMesh.renderOrder = i;
-  }
 
   view.resize(canvas.clientWidth || canvas.width || 300, canvas.clientHeight || canvas.height || 150);
   return view;
