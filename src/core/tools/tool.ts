@@ -35,3 +35,11 @@ export interface Tool {
   readonly live?: boolean;
   apply(style: Hairstyle, stroke: Stroke, ctx: ToolContext): Hairstyle;
 }
+
+/**
+ * Thrown by a tool for a stroke it cannot use (too short, starts off the head...): the engine
+ * shows the message and changes nothing.
+ */
+export class ToolMessage extends Error {
+  override name = 'ToolMessage';
+}

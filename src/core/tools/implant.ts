@@ -1,0 +1,74 @@
+// Implanting (paper, 4.1): a level-3 tip stroke that starts on the head grows a new cluster
+// from the ray's hit under the stroke's start, flowing along the stroke.
+import type { Vec3 } from '../math/vec3.ts';
+import { distance } from '../math/vec3.ts';
+import { makeCluster } from '../hair/cluster.ts';
+import type { Cluster, Hairstyle } from '../hair/hairstyle.ts';
+import { CLUSTER_RADIUS_CM, DEFAULT_DENSITY, MAX_CONTROL_POINTS, SEGMENT_CM } from '../hair/constants.ts';
+import { basis, project } from '../view/camera.ts';
+import { pickSurface } from '../sketch/picking.ts';
+import { DEPTH_TAU_CM, equalSegments2D, finishCurve, liftPolyline, smoothPolyline, type Pt2 } from '../sketch/depth.ts';
+import type { Sample } from '../sketch/sample.ts';
+
+import { ToolMessage, type Tool } from './tool.ts';
+
+/** Neighbours whose roots lie within this distance give a new cluster its density. */
+export const DENSITY_NEIGHBOUR_CM = DEPTH_TAU_CM;
+
+/** The samples of a stroke with a finite position (others are dropped, never used). */
+export const finiteSamples = (samples: readonly Sample[]): Sample[] =>
+  samples.filter((s) => Number.isFinite(s.x) && Number.isFinite(s.y));
+
+/** Distance-weighted mean density of the clusters rooted within DENSITY_NEIGHBOUR_CM of root. */
+export function neighbourDensity(clusters: readonly Cluster[], root: Vec3): number {
+  let num = 0, den = 0;
+  for (const c of clusters) {
+    const d = distance(c.points[0]!, root);
+    if (d >= DENSITY_NEIGHBOUR_CM) continue;
+    const w = 1 - d / DENSITY_NEIGHBOUR_CM;
+    num += w * c.density;
+    den += w;
+  }
+  return den > 0 ? num / den : DEFAULT_DENSITY;
+}
+
+export const implant: Tool = {
+  name: 'implant',
+  apply(style, stroke, ctx): Hairstyle {
+    const samples = finiteSamples(stroke.samples);
+    if (samples.length < 2) throw new ToolMessage('implant: draw a stroke, not a single point');
+    const cam = ctx.camera, b = basis(cam);
+    const start = samples[0]!;
+    const hit = pickSurface(cam, ctx.surface, start.x, start.y, b);
+    if (!hit) throw new ToolMessage('implant: start the stroke on the head');
+    const root = hit.point;
+    const rootDepth = project(cam, root, b).depth;
+    const stepPx = (SEGMENT_CM * b.focal) / rootDepth;
+    const path: Pt2[] = samples.map((s) => ({ x: s.x, y: s.y }));
+    const poly = equalSegments2D(path, stepPx, MAX_CONTROL_POINTS - 1);
+    if (poly.length < 2) throw new ToolMessage(`implant: the stroke is shorter than one 2 cm segment (${stepPx.toFixed(0)} px here)`);
+
+    // a root inside an existing cluster's footprint replaces that cluster (the nearest one)
+    let replaced = -1, nearest = Infinity;
+    style.clusters.forEach((c, i) => {
+      const d = distance(c.points[0]!, root);
+      if (d < c.radius && d < nearest) { nearest = d; replaced = i; }
+    });
+    const others = style.clusters.filter((_, i) => i !== replaced);
+
+    const lifted = liftPolyline(poly, root, cam, others);
+    const points = finishCurve(smoothPolyline(lifted, 1), ctx.field, SEGMENT_CM).slice(0, MAX_CONTROL_POINTS);
+    if (points.length < 2) throw new ToolMessage('implant: the stroke is too short for a cluster');
+    const cluster = makeCluster({
+      id: style.nextId,
+      points,
+      radius: CLUSTER_RADIUS_CM,
+      colour: ctx.activeColour,
+      density: neighbourDensity(others, root),
+      rootNormal: hit.normal,
+    });
+    const clusters = others.slice();
+    clusters.splice(replaced >= 0 ? replaced : clusters.length, 0, cluster);
+    return { ...style, clusters, nextId: style.nextId + 1 };
+  },
+};

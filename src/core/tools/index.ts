@@ -1,0 +1,11 @@
+// The tool registry: tool name -> Tool. The stroke grammar (sketch/grammar.ts) decides which
+// name a stroke asks for; a name with no tool here is skipped by the engine with a message.
+import type { Tool, ToolName } from './tool.ts';
+import { implant } from './implant.ts';
+import { lengthen } from './lengthen.ts';
+
+export { ToolMessage } from './tool.ts';
+
+export type ToolRegistry = Readonly<Partial<Record<ToolName, Tool>>>;
+
+export const tools: ToolRegistry = { implant, lengthen };
