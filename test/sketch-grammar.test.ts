@@ -3,7 +3,7 @@ import fc from 'fast-check';
 import { GRAMMAR, chooseRow, type StrokeFacts, type Under } from '../src/core/sketch/grammar.ts';
 import type { Gesture } from '../src/core/sketch/gestures/recognize.ts';
 
-const facts = (f: Partial<StrokeFacts> & { under?: Under[] | ReadonlySet<Under> }): StrokeFacts => ({
+const facts = (f: Partial<Omit<StrokeFacts, 'under'>> & { under?: Under[] }): StrokeFacts => ({
   gesture: 'smooth', end: 'tip', level: 1, doubleTap: false, ...f,
   under: new Set(f.under ?? ['cluster', 'surface']),
 });
@@ -28,7 +28,7 @@ describe('the stroke grammar', () => {
 
   it('leaves strokes with no meaning alone', () => {
     expect(tool({ gesture: 'tap' })).toBeNull(); // a single tap
-    expect(tool({ gesture: 'smooth', level: 3, under: [] })).toBeNull(); // level 3 off the head
+    expect(tool({ gesture: 'scribble', level: 3, under: ['surface'] })).toBeNull();
     expect(tool({ end: 'eraser', gesture: 'smooth' })).toBeNull();
     expect(tool({ gesture: 'smooth', level: 2, under: ['cluster-end'] })).toBe('comb'); // lengthen is level 1 only
   });

@@ -59,7 +59,8 @@ export const GRAMMAR: readonly GrammarRow[] = [
     says: "tip, level 1, smooth stroke from near a cluster's end: lengthen it along the stroke" },
   { tool: 'comb', gestures: DRAW, end: 'tip', levels: [1, 2],
     says: 'tip, level 1-2, smooth stroke: comb or curl (1 the closest cluster, 2 all on the ray)' },
-  { tool: 'implant', gestures: DRAW, end: 'tip', levels: [3], under: 'surface',
+  // not limited to strokes starting on the surface: implant itself says where to start instead
+  { tool: 'implant', gestures: DRAW, end: 'tip', levels: [3],
     says: 'tip, level 3, smooth stroke from the head: implant a new cluster along it' },
 ];
 

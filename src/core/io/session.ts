@@ -1,0 +1,178 @@
+// The session log: everything a person fed the engine, in order, as versioned JSON. Replaying a
+// log through a fresh engine (in the browser or with `hairsketch replay`) rebuilds the same
+// hairstyle exactly; it is how tests and bug reports reproduce a sketch.
+import { z } from 'zod';
+import { makeCluster } from '../hair/cluster.ts';
+import type { Hairstyle } from '../hair/hairstyle.ts';
+import type { Camera } from '../view/camera.ts';
+
+export const SESSION_FORMAT = 'hairsketch-session';
+export const SESSION_VERSION = 1;
+
+const num = z.number().refine(Number.isFinite, 'must be a finite number');
+const vec3 = z.tuple([num, num, num]);
+const unit = z.number().min(0).max(1);
+const time = num;
+
+export const PointerEventSchema = z.object({
+  type: z.literal('pointer'),
+  phase: z.enum(['down', 'move', 'up', 'cancel']),
+  x: num,
+  y: num,
+  /** null: the device reported no usable pressure (JSON has no NaN). */
+  pressure: z.number().nullable(),
+  pointerType: z.enum(['pen', 'mouse', 'touch']),
+  eraser: z.boolean(),
+  barrel: z.boolean(),
+  buttons: z.number().int().min(0),
+  shift: z.boolean().optional(),
+  alt: z.boolean().optional(),
+  t: time,
+});
+
+export const KeyEventSchema = z.object({
+  type: z.literal('key'),
+  key: z.string().min(1).max(32),
+  ctrl: z.boolean(),
+  shift: z.boolean(),
+  alt: z.boolean(),
+  t: time,
+});
+
+export const WheelEventSchema = z.object({ type: z.literal('wheel'), x: num, y: num, deltaY: num, t: time });
+
+export const ResizeEventSchema = z.object({
+  type: z.literal('resize'),
+  width: z.number().int().min(1).max(16384),
+  height: z.number().int().min(1).max(16384),
+  t: time,
+});
+
+/** Buttons on the page: undo, redo, new hairstyle, level and eraser choice, a chosen colour. */
+export const CommandEventSchema = z.object({
+  type: z.literal('command'),
+  name: z.enum(['undo', 'redo', 'new', 'level', 'eraser', 'colour']),
+  level: z.union([z.literal(1), z.literal(2), z.literal(3)]).optional(),
+  on: z.boolean().optional(),
+  colour: z.tuple([unit, unit, unit]).optional(),
+  t: time,
+});
+
+export const SessionEventSchema = z.discriminatedUnion('type', [
+  PointerEventSchema,
+  KeyEventSchema,
+  WheelEventSchema,
+  ResizeEventSchema,
+  CommandEventSchema,
+]);
+
+export type PointerInput = z.infer<typeof PointerEventSchema>;
+export type KeyInput = z.infer<typeof KeyEventSchema>;
+export type WheelInput = z.infer<typeof WheelEventSchema>;
+export type ResizeInput = z.infer<typeof ResizeEventSchema>;
+export type CommandInput = z.infer<typeof CommandEventSchema>;
+export type SessionEvent = z.infer<typeof SessionEventSchema>;
+
+const CameraSchema = z.object({
+  eye: vec3,
+  target: vec3,
+  up: vec3,
+  fovY: z.number().gt(1).lt(179),
+  near: z.number().positive(),
+  far: z.number().positive(),
+  width: z.number().int().min(1),
+  height: z.number().int().min(1),
+});
+
+const SurfaceRefSchema = z.union([
+  z.object({ kind: z.literal('default-head'), params: z.record(z.string(), num).optional() }),
+  z.object({ kind: z.literal('mesh'), name: z.string(), hash: z.string() }),
+]);
+
+const ClusterSchema = z.object({
+  id: z.number().int().min(1),
+  points: z.array(vec3).min(2),
+  twist: z.array(num),
+  radius: z.number().positive(),
+  density: unit,
+  frizz: unit,
+  colour: z.tuple([unit, unit, unit]),
+  pins: z.array(z.number().int().min(1)),
+  rootNormal: vec3,
+  seed: z.number().int().min(0),
+});
+
+const HairstyleSchema = z.object({
+  surface: SurfaceRefSchema,
+  clusters: z.array(ClusterSchema),
+  nextId: z.number().int().min(1),
+});
+
+export const SessionLogSchema = z.object({
+  format: z.literal(SESSION_FORMAT),
+  version: z.literal(SESSION_VERSION),
+  viewport: z.object({ width: z.number().int().min(1), height: z.number().int().min(1) }),
+  /** The camera when recording started. */
+  camera: CameraSchema,
+  /** Engine settings when recording started. */
+  settings: z.object({
+    level: z.union([z.literal(1), z.literal(2), z.literal(3)]),
+    eraser: z.boolean(),
+    activeColour: z.tuple([unit, unit, unit]),
+  }),
+  /** The hairstyle when recording started (a loaded project); absent: a bald head. */
+  style: HairstyleSchema.optional(),
+  events: z.array(SessionEventSchema),
+});
+
+export type SessionLog = Omit<z.infer<typeof SessionLogSchema>, 'camera' | 'style'> & {
+  camera: Camera;
+  style?: Hairstyle;
+};
+
+export class SessionLogError extends Error {
+  override name = 'SessionLogError';
+}
+
+/** Reads a session log (JSON text or a parsed value); throws SessionLogError saying what is wrong. */
+export function parseSessionLog(input: unknown): SessionLog {
+  let value = input;
+  if (typeof input === 'string') {
+    try {
+      value = JSON.parse(input);
+    } catch (e) {
+      throw new SessionLogError(`session log is not JSON: ${(e as Error).message}`);
+    }
+  }
+  if (typeof value !== 'object' || value === null) throw new SessionLogError('session log must be a JSON object');
+  const v = value as Record<string, unknown>;
+  if (v.format !== SESSION_FORMAT) throw new SessionLogError(`not a session log: "format" must be "${SESSION_FORMAT}"`);
+  if (typeof v.version === 'number' && v.version > SESSION_VERSION)
+    throw new SessionLogError(`session log version ${v.version} is newer than this hairsketch understands (${SESSION_VERSION})`);
+  const r = SessionLogSchema.safeParse(value);
+  if (!r.success) {
+    const first = r.error.issues.slice(0, 3).map((i) => `${i.path.join('.') || '(top)'}: ${i.message}`);
+    const more = r.error.issues.length > 3 ? ` (and ${r.error.issues.length - 3} more problems)` : '';
+    throw new SessionLogError(`session log is malformed: ${first.join('; ')}${more}`);
+  }
+  const log = r.data;
+  let style: Hairstyle | undefined;
+  if (log.style) {
+    try {
+      style = { ...log.style, clusters: log.style.clusters.map((c) => makeCluster(c)) };
+    } catch (e) {
+      throw new SessionLogError(`session log's starting hairstyle is invalid: ${(e as Error).message}`);
+    }
+    const ids = new Set<number>();
+    for (const c of style.clusters) {
+      if (ids.has(c.id) || c.id >= style.nextId) throw new SessionLogError(`session log's starting hairstyle reuses cluster id ${c.id}`);
+      ids.add(c.id);
+    }
+  }
+  return { ...log, camera: log.camera, style } as SessionLog;
+}
+
+/** JSON text of a log: pressure NaN becomes null; stable field order. */
+export function stringifySessionLog(log: SessionLog): string {
+  return JSON.stringify(log);
+}
