@@ -2,7 +2,8 @@
 // point follows the depth changes of nearby clusters that flow the same way on screen.
 // Shared by implanting and lengthening.
 import type { Vec3 } from '../math/vec3.ts';
-import { addScaled, distance, lerp, normalize, sub } from '../math/vec3.ts';
+import { distance } from '../math/vec3.ts';
+import { keepOutside, resample } from '../hair/curve.ts';
 import type { Cluster } from '../hair/cluster.ts';
 import type { Camera } from '../view/camera.ts';
 import { basis, project, unproject } from '../view/camera.ts';
@@ -164,53 +165,12 @@ export function smoothPolyline(points: readonly Vec3[], fixed = 1, passes = 2): 
   return cur;
 }
 
-/**
- * Points `step` cm apart along the polyline (arc length), from its first point. A remainder of
- * at least half a step becomes one more full step in the remainder's direction, so the curve
- * keeps equal segments and its length is rounded to the nearest whole segment.
- */
-function resampleCm(points: readonly Vec3[], step: number): Vec3[] {
-  const out: Vec3[] = [points[0]!];
-  let carried = 0;
-  let last: Vec3 = points[0]!;
-  for (let i = 1; i < points.length; i++) {
-    const a = points[i - 1]!, b = points[i]!;
-    const len = distance(a, b);
-    if (!(len > 0)) continue;
-    let used = 0;
-    while (carried + (len - used) >= step - 1e-9) {
-      used = Math.min(len, used + step - carried);
-      carried = 0;
-      out.push(lerp(a, b, used / len));
-    }
-    carried += len - used;
-    last = b;
-  }
-  if (carried >= step / 2) {
-    const from = out[out.length - 1]!;
-    out.push(addScaled(from, normalize(sub(last, from)), step));
-  }
-  return out;
-}
-
-/** Pushes every point but the first `fixed` to at least `margin` cm outside the surface. */
-function pushOutside(points: readonly Vec3[], field: DistanceField, fixed: number, margin: number): Vec3[] {
-  const g = [0, 0, 0];
-  return points.map((p, i) => {
-    if (i < fixed) return p;
-    let q = p;
-    for (let k = 0; k < 4; k++) {
-      const d = field.gradient(q[0], q[1], q[2], g);
-      if (!(d < margin)) break;
-      q = [q[0] + g[0]! * (margin - d), q[1] + g[1]! * (margin - d), q[2] + g[2]! * (margin - d)];
-    }
-    return q;
-  });
-}
+/** How far outside the head new control points are kept (cm). */
+export const OUTSIDE_MARGIN_CM = 0.2;
 
 /** Final shaping of a new curve: 2 cm control segments, kept outside the head. */
 export function finishCurve(points: readonly Vec3[], field: DistanceField, segment: number): Vec3[] {
   // pushing out stretches segments; a second resample and push mostly evens them out again
-  const once = pushOutside(resampleCm(points, segment), field, 1, 0.2);
-  return pushOutside(resampleCm(once, segment), field, 1, 0.2);
+  const once = keepOutside(resample(points, segment), field, OUTSIDE_MARGIN_CM);
+  return keepOutside(resample(once, segment), field, OUTSIDE_MARGIN_CM).slice();
 }
