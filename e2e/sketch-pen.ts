@@ -1,0 +1,46 @@
+// Pen input for the browser tests: real pointer events with pressure through CDP
+// (Input.dispatchMouseEvent with pointerType 'pen', force, and tilt on every event).
+import type { CDPSession, Page } from 'playwright-core';
+
+export interface Pen {
+  /** A pen stroke through the points (CSS px), one event every `step` px, at one pressure. */
+  stroke(points: readonly (readonly [number, number])[], force: number, step?: number): Promise<void>;
+  /** Right-button drag (stands in for the barrel button, which CDP cannot press). */
+  rightDrag(from: readonly [number, number], to: readonly [number, number], steps?: number): Promise<void>;
+  hover(x: number, y: number): Promise<void>;
+  cdp: CDPSession;
+}
+
+export async function pen(page: Page): Promise<Pen> {
+  const cdp = await page.context().newCDPSession(page);
+  const send = (type: string, x: number, y: number, extra: Record<string, unknown>) =>
+    cdp.send('Input.dispatchMouseEvent', { type, x, y, pointerType: 'pen', tiltX: 5, tiltY: -8, ...extra } as never);
+  return {
+    cdp,
+    async stroke(points, force, step = 4) {
+      const [x0, y0] = points[0]!;
+      await send('mouseMoved', x0, y0, { force: 0, buttons: 0 });
+      await send('mousePressed', x0, y0, { button: 'left', buttons: 1, clickCount: 1, force });
+      for (let i = 1; i < points.length; i++) {
+        const [ax, ay] = points[i - 1]!, [bx, by] = points[i]!;
+        const n = Math.max(1, Math.ceil(Math.hypot(bx - ax, by - ay) / step));
+        for (let k = 1; k <= n; k++) await send('mouseMoved', ax + ((bx - ax) * k) / n, ay + ((by - ay) * k) / n, { button: 'left', buttons: 1, force });
+      }
+      const [xe, ye] = points[points.length - 1]!;
+      await send('mouseReleased', xe, ye, { button: 'left', buttons: 0, clickCount: 1, force: 0 });
+    },
+    async rightDrag(from, to, steps = 12) {
+      const mouse = (type: string, x: number, y: number, extra: Record<string, unknown>) =>
+        cdp.send('Input.dispatchMouseEvent', { type, x, y, pointerType: 'mouse', ...extra } as never);
+      await mouse('mouseMoved', from[0], from[1], { buttons: 0 });
+      await mouse('mousePressed', from[0], from[1], { button: 'right', buttons: 2, clickCount: 1 });
+      for (let k = 1; k <= steps; k++) {
+        await mouse('mouseMoved', from[0] + ((to[0] - from[0]) * k) / steps, from[1] + ((to[1] - from[1]) * k) / steps, { button: 'right', buttons: 2 });
+      }
+      await mouse('mouseReleased', to[0], to[1], { button: 'right', buttons: 0, clickCount: 1 });
+    },
+    async hover(x, y) {
+      await send('mouseMoved', x, y, { force: 0, buttons: 0 });
+    },
+  };
+}

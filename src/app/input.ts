@@ -1,0 +1,93 @@
+// Browser input -> engine events. Every event the engine sees passes through `send`, which the
+// page also records into the session log, so what is recorded is exactly what was fed.
+import type { PointerInput, SessionEvent } from '../core/io/session.ts';
+
+export interface InputOptions {
+  readonly canvas: HTMLCanvasElement;
+  readonly send: (ev: SessionEvent) => void;
+  /** Page-level keys (help, ...) are offered here first; return true to keep them from the engine. */
+  readonly onPageKey?: (e: KeyboardEvent) => boolean;
+}
+
+const kindOf = (t: string): PointerInput['pointerType'] => (t === 'pen' ? 'pen' : t === 'touch' ? 'touch' : 'mouse');
+
+/** Starts listening; returns a function that stops it. */
+export function attachInput(opts: InputOptions): () => void {
+  const { canvas, send } = opts;
+  const t0 = performance.now();
+  const now = (stamp: number): number => Math.round((stamp - t0) * 1000) / 1000;
+
+  const toEvent = (e: PointerEvent, phase: PointerInput['phase']): PointerInput => {
+    const r = canvas.getBoundingClientRect();
+    const pointerType = kindOf(e.pointerType);
+    const p = e.pressure;
+    return {
+      type: 'pointer',
+      phase,
+      x: e.clientX - r.left,
+      y: e.clientY - r.top,
+      // a pen that reports nothing usable: null (the engine falls back to the chosen level)
+      pressure: typeof p === 'number' && Number.isFinite(p) ? p : null,
+      pointerType,
+      eraser: (e.buttons & 32) !== 0 || e.button === 5,
+      barrel: pointerType === 'pen' && (e.buttons & 2) !== 0,
+      buttons: e.buttons,
+      shift: e.shiftKey,
+      alt: e.altKey,
+      t: now(e.timeStamp),
+    };
+  };
+
+  const down = (e: PointerEvent): void => {
+    e.preventDefault();
+    canvas.focus({ preventScroll: true });
+    try { canvas.setPointerCapture(e.pointerId); } catch { /* synthetic events may have no active pointer */ }
+    send(toEvent(e, 'down'));
+  };
+  const move = (e: PointerEvent): void => {
+    // while drawing, every coalesced sample counts; hovering needs only the latest
+    const list = e.buttons !== 0 && typeof e.getCoalescedEvents === 'function' ? e.getCoalescedEvents() : [];
+    if (list.length > 1) for (const c of list) send(toEvent(c, 'move'));
+    else send(toEvent(e, 'move'));
+  };
+  const up = (e: PointerEvent): void => {
+    send(toEvent(e, 'up'));
+    try { canvas.releasePointerCapture(e.pointerId); } catch { /* not captured */ }
+  };
+  const cancel = (e: PointerEvent): void => send(toEvent(e, 'cancel'));
+  const wheel = (e: WheelEvent): void => {
+    e.preventDefault();
+    const r = canvas.getBoundingClientRect();
+    const scale = e.deltaMode === 1 ? 16 : e.deltaMode === 2 ? 400 : 1;
+    send({ type: 'wheel', x: e.clientX - r.left, y: e.clientY - r.top, deltaY: e.deltaY * scale, t: now(e.timeStamp) });
+  };
+  const key = (e: KeyboardEvent): void => {
+    if (e.target instanceof HTMLInputElement) return;
+    if (opts.onPageKey?.(e)) return;
+    const ctrl = e.ctrlKey || e.metaKey;
+    // keys the engine knows: levels, eraser, undo/redo, escape
+    const k = e.key.length === 1 ? e.key.toLowerCase() : e.key;
+    const known = ctrl ? k === 'z' || k === 'y' : ['1', '2', '3', 'e', 'Escape'].includes(k);
+    if (!known || e.repeat) return;
+    e.preventDefault();
+    send({ type: 'key', key: e.key, ctrl, shift: e.shiftKey, alt: e.altKey, t: now(e.timeStamp) });
+  };
+  const menu = (e: Event): void => e.preventDefault();
+
+  canvas.addEventListener('pointerdown', down);
+  canvas.addEventListener('pointermove', move);
+  canvas.addEventListener('pointerup', up);
+  canvas.addEventListener('pointercancel', cancel);
+  canvas.addEventListener('wheel', wheel, { passive: false });
+  canvas.addEventListener('contextmenu', menu);
+  window.addEventListener('keydown', key);
+  return () => {
+    canvas.removeEventListener('pointerdown', down);
+    canvas.removeEventListener('pointermove', move);
+    canvas.removeEventListener('pointerup', up);
+    canvas.removeEventListener('pointercancel', cancel);
+    canvas.removeEventListener('wheel', wheel);
+    canvas.removeEventListener('contextmenu', menu);
+    window.removeEventListener('keydown', key);
+  };
+}

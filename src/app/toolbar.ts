@@ -1,0 +1,69 @@
+// The buttons along the top and the status line (level, pen end, message).
+import type { Feedback } from '../core/engine.ts';
+import type { Level } from '../core/sketch/pressure.ts';
+
+export interface ToolbarActions {
+  load(): void;
+  save(): void;
+  newStyle(): void;
+  undo(): void;
+  redo(): void;
+  downloadLog(): void;
+  level(l: Level): void;
+  eraser(): void;
+  help(): void;
+}
+
+export interface Toolbar {
+  update(fb: Feedback, info: { clusters: number; strands: number }): void;
+}
+
+export function createToolbar(hud: HTMLElement, app: HTMLElement, act: ToolbarActions): Toolbar {
+  const button = (label: string, title: string, fn: () => void, id?: string): HTMLButtonElement => {
+    const b = document.createElement('button');
+    b.textContent = label;
+    b.title = title;
+    if (id) b.id = id;
+    b.addEventListener('click', (e) => { e.preventDefault(); fn(); (b as HTMLElement).blur(); });
+    return b;
+  };
+  const group = (...items: HTMLElement[]): HTMLElement => {
+    const g = document.createElement('div');
+    g.className = 'group';
+    g.append(...items);
+    return g;
+  };
+  const sep = (): HTMLElement => Object.assign(document.createElement('div'), { className: 'sep' });
+
+  const undo = button('Undo', 'Undo (Ctrl+Z)', act.undo, 'btn-undo');
+  const redo = button('Redo', 'Redo (Ctrl+Shift+Z or Ctrl+Y)', act.redo, 'btn-redo');
+  const levels = ([1, 2, 3] as Level[]).map((l) => button(String(l), `Level ${l} for mouse and touch (key ${l})`, () => act.level(l), `btn-level-${l}`));
+  const eraser = button('Eraser', 'Eraser end for mouse and touch (E, or hold Alt)', act.eraser, 'btn-eraser');
+  hud.append(
+    group(button('Load', 'Load a session log', act.load, 'btn-load'), button('Save', 'Save (session log)', act.save, 'btn-save'), button('New', 'Start a new hairstyle', act.newStyle, 'btn-new')),
+    sep(),
+    group(undo, redo),
+    sep(),
+    group(...levels, eraser),
+    sep(),
+    group(button('Log', 'Download the session log', act.downloadLog, 'btn-log'), button('?', 'Help (?)', act.help, 'btn-help')),
+  );
+  const status = document.createElement('div');
+  status.id = 'status';
+  const message = document.createElement('div');
+  message.id = 'message';
+  app.append(status, message);
+
+  return {
+    update(fb, info) {
+      undo.disabled = !fb.canUndo;
+      redo.disabled = !fb.canRedo;
+      levels.forEach((b, i) => b.classList.toggle('on', fb.level === i + 1));
+      eraser.classList.toggle('on', fb.eraser);
+      status.innerHTML = `Level <b>${fb.level}</b> · <b>${fb.eraser ? 'eraser' : 'tip'}</b> · ${info.clusters} clusters, ${info.strands} strands`;
+      status.dataset.level = String(fb.level);
+      status.dataset.eraser = String(fb.eraser);
+      message.textContent = fb.message ?? '';
+    },
+  };
+}
