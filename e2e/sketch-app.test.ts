@@ -1,32 +1,146 @@
+// The sketching page with real pen events (pressure through CDP): implant, lengthen, rotate,
+// undo, implanting feedback, and the recorded session log replayed in Node.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { mkdirSync } from 'node:fs';
 import type { Page } from 'playwright-core';
 import { startHarness, type Harness } from './harness.ts';
-import { pen } from './sketch-pen.ts';
+import { pen, type Pen } from './sketch-pen.ts';
+import { parseSessionLog } from '../src/core/io/session.ts';
+import { replay } from '../src/core/engine.ts';
+import { defaultSurface } from '../src/core/surface/default.ts';
 
 let h: Harness;
-beforeAll(async () => { h = await startHarness(); mkdirSync('/tmp/shots', { recursive: true }); });
+let page: Page;
+let p: Pen;
+type XY = [number, number];
+
+beforeAll(async () => {
+  mkdirSync('/tmp/shots', { recursive: true });
+  h = await startHarness();
+  page = await h.newPage('/', { width: 960, height: 720 });
+  await page.waitForFunction(() => (window as any).hairsketch?.ready === true, null, { timeout: 150_000 });
+  p = await pen(page);
+});
 afterAll(async () => { await h?.close(); });
 
-async function openApp(): Promise<Page> {
-  const page = await h.newPage('/', { width: 960, height: 720 });
-  await page.waitForFunction(() => (window as any).hairsketch?.ready === true, null, { timeout: 120_000 });
-  return page;
-}
+const state = () => page.evaluate(() => {
+  const s = (window as any).hairsketch.state();
+  return { style: JSON.stringify(s.style), clusters: s.style.clusters, camera: s.camera, feedback: s.feedback, lastStroke: s.lastStroke };
+});
+/** The screen position of a scalp point: straight down onto the head at (side, forward). */
+const scalp = (side: number, forward: number): Promise<XY> =>
+  page.evaluate(([sd, fw]) => { const hs = (window as any).hairsketch; return hs.pixelOf(hs.surfaceHit([sd, 60, fw], [0, -1, 0])); }, [side, forward] as const);
+/** Waits until the page has drawn what the engine holds. */
+const settle = () => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+/** How many pixels of the WebGL view differ from a snapshot taken by `snap`. */
+const snap = () => page.evaluate(() => { const px = (window as any).hairsketch.view.readPixels(); (window as any).__snap = px.data; return px.data.length; });
+const changedPixels = () => page.evaluate(() => {
+  const a: Uint8Array = (window as any).__snap, b: Uint8Array = (window as any).hairsketch.view.readPixels().data;
+  let n = 0;
+  for (let i = 0; i < a.length; i += 4) if (Math.abs(a[i]! - b[i]!) + Math.abs(a[i + 1]! - b[i + 1]!) + Math.abs(a[i + 2]! - b[i + 2]!) > 24) n++;
+  return n;
+});
 
 describe('the sketching page', () => {
   it('a level-3 pen stroke implants a cluster whose strands are drawn', async () => {
-    const page = await openApp();
-    const p = await pen(page);
-    await page.screenshot({ path: '/tmp/shots/sketch-empty.png' });
-    // a scalp pixel: project a point straight down onto the crown
-    const [x, y] = await page.evaluate(() => {
-      const hs = (window as any).hairsketch;
-      return hs.pixelOf(hs.surfaceHit([0, 60, 6], [0, -1, 0]));
+    await page.screenshot({ path: '/tmp/shots/sketch-bald.png' });
+    await snap();
+    const [x, y] = await scalp(0, 6);
+    await p.stroke([[x, y], [x + 8, y + 50], [x + 30, y + 140]], 0.9);
+    await settle();
+    const s = await state();
+    expect(s.lastStroke).toMatchObject({ tool: 'implant', level: 3, changed: true });
+    expect(s.clusters).toHaveLength(1);
+    const strands = await page.evaluate(() => (window as any).hairsketch.strands());
+    expect(strands.clusters).toBe(1);
+    expect(strands.strands).toBeGreaterThan(100); // density 0.5: 256 strands
+    const rs = await page.evaluate(() => (window as any).hairsketch.view.stats());
+    expect(rs.strands).toBe(strands.strands);
+    expect(await changedPixels()).toBeGreaterThan(300);
+  });
+
+  it('a level-1 stroke from near its end lengthens it', async () => {
+    const before = (await state()).clusters[0];
+    const end: XY = await page.evaluate((pt) => (window as any).hairsketch.pixelOf(pt), before.points[before.points.length - 1]);
+    const [x, y] = [end[0] + 4, end[1] + 2];
+    await p.stroke([[x, y], [x + 10, y + 40], [x + 20, y + 110]], 0.15);
+    const s = await state();
+    expect(s.lastStroke).toMatchObject({ tool: 'lengthen', level: 1, changed: true });
+    expect(s.clusters[0].id).toBe(before.id);
+    expect(s.clusters[0].points.length).toBeGreaterThan(before.points.length + 1);
+  });
+
+  it('undo restores the previous state, redo brings it back', async () => {
+    const lengthened = (await state()).style;
+    await page.keyboard.press('Control+z');
+    const undone = await state();
+    expect(undone.clusters).toHaveLength(1);
+    expect(undone.clusters[0].points.length).toBeLessThan(JSON.parse(lengthened).clusters[0].points.length);
+    await page.keyboard.press('Control+Shift+z');
+    expect((await state()).style).toBe(lengthened);
+  });
+
+  it('several clusters around the head', async () => {
+    const spots: [number, number, number, number][] = [[-4, 5, -40, 130], [4, 5, 40, 130], [-7, 0, -50, 150], [7, 0, 50, 150], [-2, 7, -15, 120], [2, 7, 15, 120], [-6, -3, -45, 170], [6, -3, 45, 170]];
+    for (const [side, fw, dx, dy] of spots) {
+      const [x, y] = await scalp(side, fw);
+      await p.stroke([[x, y], [x + dx * 0.3, y + dy * 0.4], [x + dx, y + dy]], 0.95);
+    }
+    await settle();
+    const s = await state();
+    expect(s.clusters.length).toBeGreaterThanOrEqual(7);
+    await page.screenshot({ path: '/tmp/shots/sketch-several.png' });
+  });
+
+  it('implanting feedback: hair turns semi-transparent and the footprint shows before the stroke', async () => {
+    const [x, y] = await scalp(-3, 2);
+    // pen down at level 3, not moved yet: the stroke has not begun
+    await p.cdp.send('Input.dispatchMouseEvent', { type: 'mouseMoved', x, y, pointerType: 'pen', force: 0, tiltX: 5, tiltY: -8, buttons: 0 } as never);
+    await p.cdp.send('Input.dispatchMouseEvent', { type: 'mousePressed', x, y, pointerType: 'pen', force: 0.9, tiltX: 5, tiltY: -8, button: 'left', buttons: 1, clickCount: 1 } as never);
+    await settle();
+    const fb = (await state()).feedback;
+    expect(fb.hairOpacity).toBeLessThan(1);
+    expect(fb.footprint).not.toBeNull();
+    expect(fb.cursor).toBe('implant');
+    await page.screenshot({ path: '/tmp/shots/sketch-implant-feedback.png' });
+    await p.cdp.send('Input.dispatchMouseEvent', { type: 'mouseReleased', x, y, pointerType: 'pen', force: 0, tiltX: 5, tiltY: -8, button: 'left', buttons: 0, clickCount: 1 } as never);
+    await settle();
+    expect((await state()).feedback.hairOpacity).toBe(1);
+  });
+
+  it('the right button and a pen with its barrel button (buttons = 2) rotate the view', async () => {
+    const before = await state();
+    await p.rightDrag([480, 360], [600, 360]);
+    const after = await state();
+    expect(after.camera.eye[0]).toBeLessThan(before.camera.eye[0] - 1);
+    expect(after.style).toBe(before.style);
+    // the barrel button cannot be pressed over CDP: synthesize the pen's PointerEvents in the page
+    const eye = await page.evaluate(() => {
+      const c = document.getElementById('view')!;
+      const ev = (type: string, x: number, buttons: number) => c.dispatchEvent(new PointerEvent(type, {
+        pointerId: 9, pointerType: 'pen', isPrimary: true, clientX: x, clientY: 300, buttons, button: type === 'pointermove' ? -1 : 2, pressure: 0.3, bubbles: true,
+      }));
+      ev('pointerdown', 480, 2);
+      for (let x = 490; x <= 580; x += 10) ev('pointermove', x, 2);
+      ev('pointerup', 580, 0);
+      return (window as any).hairsketch.state().camera.eye;
     });
-    await p.stroke([[x, y], [x + 10, y + 60], [x + 40, y + 150]], 0.9);
-    const st = await page.evaluate(() => (window as any).hairsketch.state().lastStroke);
-    console.log(st);
-    await page.screenshot({ path: '/tmp/shots/sketch-one.png' });
+    expect(eye[0]).toBeLessThan(after.camera.eye[0] - 1);
+    await settle();
+    await page.screenshot({ path: '/tmp/shots/sketch-rotated.png' });
+  });
+
+  it('the recorded session log replays in Node to the identical hairstyle', async () => {
+    // one more stroke from the turned view, then compare
+    const [x, y] = await scalp(5, -2);
+    await p.stroke([[x, y], [x + 30, y + 60], [x + 50, y + 150]], 0.9);
+    const { log, style } = await page.evaluate(() => {
+      const hs = (window as any).hairsketch;
+      return { log: JSON.stringify(hs.sessionLog()), style: JSON.stringify(hs.state().style) };
+    });
+    const parsed = parseSessionLog(log);
+    expect(parsed.events.some((e) => e.type === 'pointer' && e.pointerType === 'pen')).toBe(true);
+    const engine = replay(parsed, defaultSurface());
+    expect(JSON.stringify(engine.committed)).toBe(style);
   });
 });

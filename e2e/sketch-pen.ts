@@ -17,7 +17,7 @@ export async function pen(page: Page): Promise<Pen> {
     cdp.send('Input.dispatchMouseEvent', { type, x, y, pointerType: 'pen', tiltX: 5, tiltY: -8, ...extra } as never);
   return {
     cdp,
-    async stroke(points, force, step = 4) {
+    async stroke(points, force, step = 6) {
       const [x0, y0] = points[0]!;
       await send('mouseMoved', x0, y0, { force: 0, buttons: 0 });
       await send('mousePressed', x0, y0, { button: 'left', buttons: 1, clickCount: 1, force });

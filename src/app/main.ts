@@ -39,6 +39,9 @@ let shownStyle: Hairstyle | null = null;
 let shownStrands: ReadonlyMap<number, ClusterStrands> = new Map();
 let frames = 0;
 let queued = false;
+let shownCamera: unknown = null;
+let shownOverlay = '';
+let redraw = true;
 
 const send = (ev: SessionEvent): void => engine.handle(ev);
 const t0 = performance.now();
@@ -54,6 +57,7 @@ function useEngine(next: Engine): void {
 }
 
 function fit(): void {
+  redraw = true;
   const w = Math.max(1, innerWidth), h = Math.max(1, innerHeight);
   view.resize(w, h, devicePixelRatio);
   ink.resize(w, h, devicePixelRatio);
@@ -81,15 +85,24 @@ function draw(): void {
     shownStrands = strands.update(style);
     view.setHair(style, shownStrands);
     shownStyle = style;
+    redraw = true;
   }
   const fb = engine.feedback;
-  view.setCamera(engine.camera);
-  view.setOverlay({ hairOpacity: fb.hairOpacity, highlightIds: fb.highlightIds, footprint: fb.footprint });
-  view.render();
+  const overlay = { hairOpacity: fb.hairOpacity, highlightIds: fb.highlightIds, footprint: fb.footprint };
+  const overlayKey = JSON.stringify(overlay);
+  // the 3D view only when the hair, the camera or the overlay changed (not for ink or the cursor)
+  if (redraw || engine.camera !== shownCamera || overlayKey !== shownOverlay) {
+    view.setCamera(engine.camera);
+    view.setOverlay(overlay);
+    view.render();
+    shownCamera = engine.camera;
+    shownOverlay = overlayKey;
+    redraw = false;
+    frames++;
+  }
   ink.draw(fb);
   setCursor(fb.cursor);
   toolbar.update(fb, { clusters: style.clusters.length, strands: strandTotal() });
-  frames++;
 }
 
 async function loadLog(): Promise<void> {
