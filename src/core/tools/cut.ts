@@ -10,8 +10,8 @@ import { distance, lerp, normalize, sub, addScaled, dot } from '../math/vec3.ts'
 import type { Stroke } from '../sketch/sample.ts';
 import type { Tool, ToolContext } from './tool.ts';
 import type { ScreenPoint, View } from './screen.ts';
-import type { P2 } from './screen.ts';
-import { headDepth, hitCurve, inFront, projectPoints, strokePoints, surfaceAt, viewOf } from './screen.ts';
+import { headDepth, hitCurve, inFront, projectPoints, surfaceAt, viewOf } from './screen.ts';
+import { pointsOf, type P2 } from '../sketch/gestures/geometry.ts';
 
 /** A cut never leaves less than this much hair past the root (removing hair is level 3's job). */
 export const MIN_CUT_LENGTH_CM = 0.1;
@@ -28,10 +28,10 @@ export interface Crossing {
 
 /** Parameters (a along p0-p1, b along q0-q1) where two 2D segments cross, or null. */
 function segmentCross(p0: P2, p1: P2, q0: ScreenPoint, q1: ScreenPoint): { a: number; b: number } | null {
-  const rx = p1.x - p0.x, ry = p1.y - p0.y, sx = q1.x - q0.x, sy = q1.y - q0.y;
+  const rx = p1[0] - p0[0], ry = p1[1] - p0[1], sx = q1.x - q0.x, sy = q1.y - q0.y;
   const den = rx * sy - ry * sx;
   if (Math.abs(den) < 1e-12) return null;
-  const qpx = q0.x - p0.x, qpy = q0.y - p0.y;
+  const qpx = q0.x - p0[0], qpy = q0.y - p0[1];
   const a = (qpx * sy - qpy * sx) / den;
   const b = (qpx * ry - qpy * rx) / den;
   return a >= 0 && a <= 1 && b >= 0 && b <= 1 ? { a, b } : null;
@@ -44,7 +44,7 @@ function segmentCross(p0: P2, p1: P2, q0: ScreenPoint, q1: ScreenPoint): { a: nu
  */
 export function cutCrossing(v: View, c: Cluster, pts: readonly P2[], ctx?: ToolContext): Crossing | null {
   const P = projectPoints(v, c.points);
-  const outside = pts.map((p) => hitCurve(v, c, P, p.x, p.y) === null);
+  const outside = pts.map((p) => hitCurve(v, c, P, p[0], p[1]) === null);
   let best: Crossing | null = null;
   for (let s = 0; s + 1 < pts.length; s++) {
     for (let k = 0; k + 1 < P.length; k++) {
@@ -59,8 +59,8 @@ export function cutCrossing(v: View, c: Cluster, pts: readonly P2[], ctx?: ToolC
       // Screen parameter f on a projected segment -> 3D parameter (perspective division).
       const t = (f * a.depth) / (f * a.depth + (1 - f) * b.depth);
       const depth = a.depth + (b.depth - a.depth) * t;
-      const x = pts[s]!.x + (pts[s + 1]!.x - pts[s]!.x) * hit.a;
-      const y = pts[s]!.y + (pts[s + 1]!.y - pts[s]!.y) * hit.a;
+      const x = pts[s]![0] + (pts[s + 1]![0] - pts[s]![0]) * hit.a;
+      const y = pts[s]![1] + (pts[s + 1]![1] - pts[s]![1]) * hit.a;
       if (ctx && !inFront(depth, headDepth(v, ctx.surface, x, y), c.radius)) continue;
       if (!best || k < best.k || (k === best.k && t < best.t)) best = { k, t, depth, x, y };
     }
@@ -94,7 +94,7 @@ function distToSegment(p: Vec3, a: Vec3, b: Vec3): number {
 /** Level 3: remove clusters whose root disc the stroke's trace on the surface passes over. */
 function removeOnScalp(style: Hairstyle, pts: readonly P2[], v: View, ctx: ToolContext): Hairstyle {
   // Consecutive samples that both land on the surface form the trace; gaps off the head break it.
-  const hits = pts.map((p) => surfaceAt(v, ctx.surface, p.x, p.y));
+  const hits = pts.map((p) => surfaceAt(v, ctx.surface, p[0], p[1]));
   const pieces: [Vec3, Vec3][] = [];
   for (let i = 0; i < hits.length; i++) {
     const h = hits[i];
@@ -111,7 +111,7 @@ function removeOnScalp(style: Hairstyle, pts: readonly P2[], v: View, ctx: ToolC
 export const cutTool: Tool = {
   name: 'cut',
   apply(style: Hairstyle, stroke: Stroke, ctx: ToolContext): Hairstyle {
-    const pts = strokePoints(stroke);
+    const pts = pointsOf(stroke);
     if (pts.length < 2 || style.clusters.length === 0) return style;
     const v = viewOf(ctx.camera);
     if (stroke.level === 3) return removeOnScalp(style, pts, v, ctx);

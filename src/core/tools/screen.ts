@@ -1,6 +1,8 @@
 // Image-space geometry the styling tools share (paper, Sections 4.3-4.6 all work on the
 // projection of control curves): projected curves, silhouette hits, what lies in front of the head.
 import type { Cluster, Hairstyle } from '../hair/hairstyle.ts';
+import { findCluster } from '../hair/hairstyle.ts';
+import { pick } from '../sketch/picking.ts';
 import type { Vec3 } from '../math/vec3.ts';
 import { distance } from '../math/vec3.ts';
 import type { Basis, Camera } from '../view/camera.ts';
@@ -85,33 +87,29 @@ export function rootVisible(v: View, surface: Surface, c: Cluster, root: ScreenP
 
 export interface Picked {
   readonly cluster: Cluster;
-  readonly depth: number;
+  /** Distance along the ray through the pixel (level 3: to the surface point). */
+  readonly t: number;
 }
 
 /**
- * The clusters a styling stroke starting at (x, y) acts on (paper, Section 4): level 1 the
- * closest cluster along the ray; level 2 every cluster the ray meets between the viewer and the
- * head; level 3 the clusters whose footprint (root disc) contains the surface point under the pixel.
- * Sorted front to back.
+ * The clusters a styling stroke starting at (x, y) acts on (paper, Section 4), through the
+ * app's picking: level 1 the closest cluster along the ray, level 2 every cluster the ray
+ * meets between the viewer and the head (front to back), level 3 the clusters whose footprint
+ * (root disc) holds the surface point under the pixel.
  */
 export function clustersAt(style: Hairstyle, v: View, surface: Surface, x: number, y: number, level: 1 | 2 | 3): Picked[] {
-  if (!Number.isFinite(x) || !Number.isFinite(y)) return [];
+  const p = pick(style, v.cam, surface, x, y, level);
   if (level === 3) {
-    const p = surfaceAt(v, surface, x, y);
-    if (!p) return [];
-    return style.clusters
-      .filter((c) => distance(c.points[0]!, p) <= c.radius)
-      .map((c) => ({ cluster: c, depth: project(v.cam, c.points[0]!, v.b).depth }))
-      .sort((a, b) => a.depth - b.depth);
+    const s = p.surface;
+    if (!s) return [];
+    return style.clusters.filter((c) => distance(c.points[0]!, s.point) <= c.radius).map((c) => ({ cluster: c, t: s.distance }));
   }
-  const head = headDepth(v, surface, x, y);
-  const hits: Picked[] = [];
-  for (const c of style.clusters) {
-    const h = hitCurve(v, c, projectPoints(v, c.points), x, y);
-    if (h && inFront(h.depth, head, c.radius)) hits.push({ cluster: c, depth: h.depth });
+  const out: Picked[] = [];
+  for (const h of p.clusters) {
+    const c = findCluster(style, h.clusterId);
+    if (c) out.push({ cluster: c, t: h.t });
   }
-  hits.sort((a, b) => a.depth - b.depth);
-  return level === 1 ? hits.slice(0, 1) : hits;
+  return out;
 }
 
 /** Index of the control point (never the root) whose projection is closest to (x, y). */
@@ -124,12 +122,3 @@ export function closestControlPoint(pts: readonly ScreenPoint[], x: number, y: n
   return { index, dist };
 }
 
-/** A 2D image point. */
-export interface P2 {
-  readonly x: number;
-  readonly y: number;
-}
-
-/** The stroke's finite sample positions. */
-export const strokePoints = (stroke: { readonly samples: readonly { x: number; y: number }[] }): P2[] =>
-  stroke.samples.filter((s) => Number.isFinite(s.x) && Number.isFinite(s.y)).map((s) => ({ x: s.x, y: s.y }));
