@@ -1,0 +1,43 @@
+// Frizzing (paper, 4.5): a scribble with the tip sets the frizziness of the clusters under its
+// start from the scribble's mean amplitude A against the cluster's projected diameter D:
+// A >= D gives 1, A <= D/4 gives 0, linear in between. It applies to the whole cluster.
+import type { Cluster, Hairstyle } from '../hair/hairstyle.ts';
+import { mapClusters } from '../hair/hairstyle.ts';
+import { withChanges, clamp } from '../hair/cluster.ts';
+import type { Stroke } from '../sketch/sample.ts';
+import { pointsOf } from '../sketch/gestures/geometry.ts';
+import { scribbleAmplitude } from '../sketch/gestures/analysis.ts';
+import type { Tool, ToolContext } from './tool.ts';
+import { closestControlPoint, clustersAt, hitCurve, pixelRadius, projectPoints, viewOf, type View } from './screen.ts';
+
+/** The frizziness for mean scribble amplitude `amp` over a cluster `diameter` px wide. */
+export function frizzFor(amp: number, diameter: number): number {
+  if (!Number.isFinite(amp) || !(diameter > 0)) return NaN;
+  return clamp((amp - diameter / 4) / (diameter * 0.75), 0, 1);
+}
+
+/** Projected diameter (px) of c where the stroke starts on it (else at its closest control point). */
+export function projectedDiameter(v: View, c: Cluster, x: number, y: number): number {
+  const P = projectPoints(v, c.points);
+  const depth = hitCurve(v, c, P, x, y)?.depth ?? P[closestControlPoint(P, x, y).index]!.depth;
+  return 2 * pixelRadius(v, c.radius, depth);
+}
+
+export const frizzTool: Tool = {
+  name: 'frizz',
+  apply(style: Hairstyle, stroke: Stroke, ctx: ToolContext): Hairstyle {
+    const pts = pointsOf(stroke);
+    if (pts.length < 3 || style.clusters.length === 0) return style;
+    const amp = scribbleAmplitude(pts);
+    if (!Number.isFinite(amp)) return style;
+    const v = viewOf(ctx.camera);
+    const [x, y] = pts[0]!;
+    const ids = new Set(clustersAt(style, v, ctx.surface, x, y, stroke.level).map((t) => t.cluster.id));
+    if (ids.size === 0) return style;
+    return mapClusters(style, (c) => {
+      if (!ids.has(c.id)) return undefined;
+      const f = frizzFor(amp, projectedDiameter(v, c, x, y));
+      return Number.isFinite(f) && f !== c.frizz ? withChanges(c, { frizz: f }) : undefined;
+    });
+  },
+};
