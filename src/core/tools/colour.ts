@@ -19,8 +19,9 @@ export function pickColour(stroke: Stroke): Colour | null {
   return colourAt(x1 - x0, y1 - y0);
 }
 
-export const colourTool: Tool = {
+export const colourTool: Tool & { chooseColour(stroke: Stroke): Colour | null } = {
   name: 'colour',
-  // The hairstyle does not change; the engine takes pickColour(stroke) as its active colour.
+  // The hairstyle does not change; the engine takes chooseColour(stroke) as its active colour.
   apply: (style: Hairstyle): Hairstyle => style,
+  chooseColour: pickColour,
 };
