@@ -56,6 +56,16 @@ describe('comb and curl (paper 4.5)', () => {
     for (const l of lengths(c)) expect(l).toBeCloseTo(2, 6);
   });
 
+  it('a cut cluster keeps its short tip when combed', () => {
+    const c0 = hanging(1, [0, 0.5, 0.866], 8);
+    const cut = { ...c0, points: [...c0.points.slice(0, 8), [c0.points[7]![0], c0.points[7]![1] - 0.7, c0.points[7]![2]] as const], twist: c0.twist.slice(0, 9) };
+    const p = px(ctx, cut.points[5]!);
+    const c = byId(combTool.apply(styleOf([cut]), stroke(line([p.x, p.y], [p.x + 150, p.y], 30), 1), ctx), 1);
+    const l = lengths(c);
+    expect(l[l.length - 1]).toBeCloseTo(0.7, 9);
+    for (const v of l.slice(0, -1)) expect(v).toBeCloseTo(2, 6);
+  });
+
   it('a cluster pinned at its tip does not move at all', () => {
     const pinned = hanging(1, [0, 0.5, 0.866], 8, { pins: [8] });
     const p = px(ctx, pinned.points[4]!);

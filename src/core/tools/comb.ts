@@ -5,15 +5,17 @@
 // follows the comb, and the hair past a pushed point is carried with it. (The paper writes "w v_i"; taken literally in pixels that is at most 1 px
 // per segment, which does not visibly move hair, so the push is scaled by the segment length.)
 // Moved points are back-projected at their own original depth, then the curve is relaxed
-// (segment lengths kept, no sharp bends, outside the head) and its strands regenerate.
+// (hair/curve.ts: 2 cm segments, no bends over 60 degrees, outside the head; points before the
+// first one the comb reached are held) and its strands regenerate.
 // Pins (4.6): nothing between two pins moves, the root counting as one, so only points past
 // the last pin are free; relaxation never moves a pinned point.
 import type { Cluster, Hairstyle } from '../hair/hairstyle.ts';
 import { mapClusters } from '../hair/hairstyle.ts';
 import { withChanges } from '../hair/cluster.ts';
-import { COMB_SEGMENT_PX } from '../hair/constants.ts';
+import { COMB_SEGMENT_PX, SEGMENT_CM } from '../hair/constants.ts';
 import type { Vec3 } from '../math/vec3.ts';
-import { addScaled, dot, normalize, sub } from '../math/vec3.ts';
+import { addScaled, distance, normalize, sub } from '../math/vec3.ts';
+import { keepOutside, relax } from '../hair/curve.ts';
 import { unproject } from '../view/camera.ts';
 import type { Stroke } from '../sketch/sample.ts';
 import { pointsOf, resample2d, type P2 } from '../sketch/gestures/geometry.ts';
@@ -44,54 +46,10 @@ export function combSegments(pts: readonly P2[], rho = COMB_SEGMENT_PX): CombSeg
 
 /** Relaxation keeps combed points at least this far outside the head (cm). */
 export const COMB_MARGIN_CM = 0.1;
-/** Bends sharper than this between consecutive segments are smoothed away (degrees). */
+/** Bends sharper than this between consecutive segments are opened up (degrees); curls keep up to this. */
 export const MAX_BEND_DEG = 60;
-
-/** q moved out of the head along the field's gradient, then back onto the sphere of radius len about a. */
-function outside(q: Vec3, a: Vec3, len: number, field: DistanceField): Vec3 {
-  const g = [0, 0, 0];
-  let p = q;
-  for (let k = 0; k < 4; k++) {
-    const d = field.gradient(p[0], p[1], p[2], g);
-    if (!(d < COMB_MARGIN_CM)) return p;
-    p = addScaled(p, [g[0]!, g[1]!, g[2]!], COMB_MARGIN_CM - d);
-    const dir = normalize(sub(p, a));
-    if (dir[0] === 0 && dir[1] === 0 && dir[2] === 0) return p;
-    p = addScaled(a, dir, len);
-  }
-  const d = field.gradient(p[0], p[1], p[2], g);
-  return d < 0 ? addScaled(p, [g[0]!, g[1]!, g[2]!], COMB_MARGIN_CM - d) : p;
-}
-
-/**
- * Relaxes a pushed control polyline: points 0..fixed stay exactly where they are; the free
- * points are smoothed where they bend by more than MAX_BEND_DEG, then rebuilt outward from the
- * last fixed point with each segment given back its length (follow the leader), kept out of the head.
- */
-export function relaxCurve(points: readonly Vec3[], fixed: number, lengths: readonly number[], field: DistanceField, iterations = 4): Vec3[] {
-  const p = points.slice();
-  const n = p.length;
-  const cosMax = Math.cos((MAX_BEND_DEG * Math.PI) / 180);
-  for (let it = 0; it < iterations; it++) {
-    if (it > 0) {
-      for (let j = fixed + 1; j < n - 1; j++) {
-        const a = normalize(sub(p[j]!, p[j - 1]!)), b = normalize(sub(p[j + 1]!, p[j]!));
-        if (dot(a, b) < cosMax) {
-          const m = p[j - 1]!, e = p[j + 1]!;
-          p[j] = [0.5 * p[j]![0] + 0.25 * (m[0] + e[0]), 0.5 * p[j]![1] + 0.25 * (m[1] + e[1]), 0.5 * p[j]![2] + 0.25 * (m[2] + e[2])];
-        }
-      }
-    }
-    let prevDir: Vec3 = fixed > 0 ? normalize(sub(p[fixed]!, p[fixed - 1]!)) : normalize(sub(points[1]!, points[0]!));
-    for (let j = fixed + 1; j < n; j++) {
-      let dir = normalize(sub(p[j]!, p[j - 1]!));
-      if (dir[0] === 0 && dir[1] === 0 && dir[2] === 0) dir = prevDir;
-      p[j] = outside(addScaled(p[j - 1]!, dir, lengths[j - 1]!), p[j - 1]!, lengths[j - 1]!, field);
-      prevDir = dir;
-    }
-  }
-  return p;
-}
+/** Smoothing iterations after a comb: few, so that a curl drawn with the comb survives. */
+export const COMB_RELAX_ITERATIONS = 4;
 
 /** Index of the last control point that may not move: the root (0) or the outermost pin. */
 export const lastFixed = (c: Cluster): number => (c.pins.length ? c.pins[c.pins.length - 1]! : 0);
@@ -128,8 +86,15 @@ export function combCluster(c: Cluster, segs: readonly CombSegment[], v: View, f
   while (first < n && xs[first] === P[first]!.x && ys[first] === P[first]!.y) first++;
   const hold = Math.max(fixed, first - 1);
   const pushed: Vec3[] = c.points.map((p, j) => (j <= fixed || P[j]!.depth <= v.cam.near ? p : unproject(v.cam, xs[j]!, ys[j]!, P[j]!.depth, v.b)));
-  const lengths = c.points.slice(1).map((p, i) => Math.hypot(p[0] - c.points[i]![0], p[1] - c.points[i]![1], p[2] - c.points[i]![2]));
-  const points = relaxCurve(pushed, hold, lengths, field);
+  const held = Array.from({ length: hold + 1 }, (_, i) => i);
+  let points = relax(pushed, held, field, { segment: SEGMENT_CM, maxAngleDeg: MAX_BEND_DEG, iterations: COMB_RELAX_ITERATIONS, margin: COMB_MARGIN_CM });
+  // A cut tip is shorter than 2 cm: relaxation made it whole, so give it back its length.
+  const tipLen = distance(c.points[n - 1]!, c.points[n - 2]!);
+  if (n - 1 > hold && tipLen < SEGMENT_CM - 1e-9) {
+    const end = addScaled(points[n - 2]!, normalize(sub(points[n - 1]!, points[n - 2]!)), tipLen);
+    points = [...points.slice(0, n - 1), end];
+    points = keepOutside(points, field, COMB_MARGIN_CM) as Vec3[];
+  }
   return withChanges(c, { points });
 }
 
