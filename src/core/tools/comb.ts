@@ -14,8 +14,8 @@ import { mapClusters } from '../hair/hairstyle.ts';
 import { withChanges } from '../hair/cluster.ts';
 import { COMB_SEGMENT_PX, SEGMENT_CM } from '../hair/constants.ts';
 import type { Vec3 } from '../math/vec3.ts';
-import { addScaled, distance, normalize, sub } from '../math/vec3.ts';
-import { keepOutside, relax } from '../hair/curve.ts';
+import { addScaled, distance, normalize, scale, sub } from '../math/vec3.ts';
+import { relax } from '../hair/curve.ts';
 import { unproject } from '../view/camera.ts';
 import type { Stroke } from '../sketch/sample.ts';
 import { pointsOf, resample2d, type P2 } from '../sketch/gestures/geometry.ts';
@@ -51,6 +51,44 @@ export const MAX_BEND_DEG = 60;
 /** Smoothing iterations after a comb: few, so that a curl drawn with the comb survives. */
 export const COMB_RELAX_ITERATIONS = 4;
 
+/**
+ * The last word on the free points (after `hold`): each is put at its segment's exact length
+ * from the one before, along its direction, and if that is inside the head (or closer than
+ * COMB_MARGIN_CM) it is pushed out along the field's gradient and put back on that sphere
+ * (relaxation pushes out last, which can stretch segments; this keeps both constraints).
+ */
+function settle(points: readonly Vec3[], hold: number, lengthOf: (j: number) => number, field: DistanceField): Vec3[] {
+  const p = points.slice();
+  const g = [0, 0, 0];
+  for (let j = hold + 1; j < p.length; j++) {
+    const a = p[j - 1]!, len = lengthOf(j);
+    let dir = normalize(sub(p[j]!, a));
+    if (dir[0] === 0 && dir[1] === 0 && dir[2] === 0) dir = normalize(sub(a, p[j - 2] ?? addScaled(a, [0, 1, 0], 1)));
+    let q = addScaled(a, dir, len);
+    for (let k = 0; k < 6; k++) {
+      const d = field.gradient(q[0], q[1], q[2], g);
+      if (!(d < COMB_MARGIN_CM)) break;
+      const out = normalize(sub(addScaled(q, [g[0]!, g[1]!, g[2]!], COMB_MARGIN_CM - d + 1e-4), a));
+      q = addScaled(a, out, len);
+    }
+    if (field.distance(q[0], q[1], q[2]) < 0) {
+      // Still inside (the segment points deep into the head): turn it towards the outward
+      // direction at its start until it is out.
+      field.gradient(a[0], a[1], a[2], g);
+      const n: Vec3 = [g[0]!, g[1]!, g[2]!];
+      for (const t of [0.25, 0.5, 0.75, 1]) {
+        q = addScaled(a, normalize(addScaled(scale(dir, 1 - t), n, t)), len);
+        if (field.distance(q[0], q[1], q[2]) >= COMB_MARGIN_CM) break;
+      }
+    }
+    const d = field.gradient(q[0], q[1], q[2], g);
+    // Still inside after that (a crease of the surface): outside wins over the exact length.
+    if (d < 0) q = addScaled(q, [g[0]!, g[1]!, g[2]!], COMB_MARGIN_CM - d);
+    p[j] = q;
+  }
+  return p;
+}
+
 /** Index of the last control point that may not move: the root (0) or the outermost pin. */
 export const lastFixed = (c: Cluster): number => (c.pins.length ? c.pins[c.pins.length - 1]! : 0);
 
@@ -85,16 +123,12 @@ export function combCluster(c: Cluster, segs: readonly CombSegment[], v: View, f
   let first = fixed + 1;
   while (first < n && xs[first] === P[first]!.x && ys[first] === P[first]!.y) first++;
   const hold = Math.max(fixed, first - 1);
-  const pushed: Vec3[] = c.points.map((p, j) => (j <= fixed || P[j]!.depth <= v.cam.near ? p : unproject(v.cam, xs[j]!, ys[j]!, P[j]!.depth, v.b)));
+  const pushed: Vec3[] = c.points.map((p, j) => (j < first || P[j]!.depth <= v.cam.near ? p : unproject(v.cam, xs[j]!, ys[j]!, P[j]!.depth, v.b)));
   const held = Array.from({ length: hold + 1 }, (_, i) => i);
-  let points = relax(pushed, held, field, { segment: SEGMENT_CM, maxAngleDeg: MAX_BEND_DEG, iterations: COMB_RELAX_ITERATIONS, margin: COMB_MARGIN_CM });
-  // A cut tip is shorter than 2 cm: relaxation made it whole, so give it back its length.
-  const tipLen = distance(c.points[n - 1]!, c.points[n - 2]!);
-  if (n - 1 > hold && tipLen < SEGMENT_CM - 1e-9) {
-    const end = addScaled(points[n - 2]!, normalize(sub(points[n - 1]!, points[n - 2]!)), tipLen);
-    points = [...points.slice(0, n - 1), end];
-    points = keepOutside(points, field, COMB_MARGIN_CM) as Vec3[];
-  }
+  const relaxed = relax(pushed, held, field, { segment: SEGMENT_CM, maxAngleDeg: MAX_BEND_DEG, iterations: COMB_RELAX_ITERATIONS, margin: COMB_MARGIN_CM });
+  // A cut tip is shorter than 2 cm and keeps its length; every other free segment is 2 cm.
+  const tipLen = Math.min(SEGMENT_CM, distance(c.points[n - 1]!, c.points[n - 2]!));
+  const points = settle(relaxed, hold, (j) => (j === n - 1 ? tipLen : SEGMENT_CM), field);
   return withChanges(c, { points });
 }
 

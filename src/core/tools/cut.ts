@@ -9,12 +9,15 @@ import type { Vec3 } from '../math/vec3.ts';
 import { distance, lerp, normalize, sub, addScaled, dot } from '../math/vec3.ts';
 import type { Stroke } from '../sketch/sample.ts';
 import type { Tool, ToolContext } from './tool.ts';
+import type { DistanceField } from '../surface/distance-field.ts';
 import type { ScreenPoint, View } from './screen.ts';
 import { headDepth, hitCurve, inFront, projectPoints, surfaceAt, viewOf } from './screen.ts';
 import { pointsOf, type P2 } from '../sketch/gestures/geometry.ts';
 
 /** A cut never leaves less than this much hair past the root (removing hair is level 3's job). */
 export const MIN_CUT_LENGTH_CM = 0.1;
+/** A cut tip that would lie inside the head is moved this far outside it. */
+export const TIP_MARGIN_CM = 0.05;
 
 export interface Crossing {
   /** Index of the control segment crossed (points[k] to points[k + 1]). */
@@ -68,13 +71,21 @@ export function cutCrossing(v: View, c: Cluster, pts: readonly P2[], ctx?: ToolC
   return best;
 }
 
-/** c cut at a crossing: control points up to the crossing, ending exactly where it crossed. */
-export function cutAt(c: Cluster, at: Crossing): Cluster {
+/**
+ * c cut at a crossing: control points up to the crossing, ending exactly where it crossed.
+ * (Where the straight segment there dips into the head, the tip is moved out along the field.)
+ */
+export function cutAt(c: Cluster, at: Crossing, field?: DistanceField): Cluster {
   const { k } = at;
   const a = c.points[k]!, b = c.points[k + 1]!;
   if (k === c.points.length - 2 && at.t >= 1 - 1e-9) return c;
   let tip: Vec3 = lerp(a, b, at.t);
   if (k === 0 && distance(tip, a) < MIN_CUT_LENGTH_CM) tip = addScaled(a, normalize(sub(b, a)), MIN_CUT_LENGTH_CM);
+  if (field) {
+    const g = [0, 0, 0];
+    const d = field.gradient(tip[0], tip[1], tip[2], g);
+    if (d < 0) tip = addScaled(tip, [g[0]!, g[1]!, g[2]!], TIP_MARGIN_CM - d);
+  }
   const points = [...c.points.slice(0, k + 1), tip];
   return withChanges(c, {
     points,
@@ -129,7 +140,7 @@ export const cutTool: Tool = {
     }
     return mapClusters(style, (c) => {
       const at = cuts.get(c.id);
-      return at ? cutAt(c, at) : undefined;
+      return at ? cutAt(c, at, ctx.field) : undefined;
     });
   },
 };
