@@ -17,9 +17,11 @@ export interface Features {
   readonly straightness: number;
   /** Largest distance from the chord / chord, hooks trimmed. */
   readonly deviation: number;
+  /** Chord of the trimmed path, px. */
+  readonly chord: number;
   /** Signed turning in full turns (+ = clockwise on screen), hooks trimmed. */
   readonly turns: number;
-  /** Unsigned turning in full turns, measured at a coarse spacing (wobble does not add to it). */
+  /** Unsigned turning in full turns between the chords of 8 equal pieces (jitter does not add to it). */
   readonly bend: number;
   /** |signed| / unsigned turning: near 1 when it keeps turning one way, near 0 for zigzags. */
   readonly oneWay: number;
@@ -27,11 +29,17 @@ export interface Features {
   readonly centred: number;
   /** Extent of the looping part / (2 x its loop radius): about 1 for circles, more for a twirl. */
   readonly travel: number;
+  /** Median distance between points one full turn apart / loop radius: small when loops retrace one circle, about the advance per loop for a twirl. NaN below one full turn. */
+  readonly retrace: number;
+  /** Share of the turning done in the sharpest fifth of the path: high for zigzag corners, about 0.2-0.35 for round loops. */
+  readonly cornerShare: number;
   /** Self-crossings (see selfIntersections). */
   readonly crossings: number;
   /** Back-and-forth reversals and how straight the legs between them are. */
   readonly reversals: number;
   readonly legStraightness: number;
+  /** Share of the path spent going back and forth along the scribble axis. */
+  readonly backAndForth: number;
 }
 
 export interface Recognition {
@@ -41,8 +49,8 @@ export interface Recognition {
 
 function zeroFeatures(points: number, ext: number): Features {
   return {
-    points, extent: ext, length: 0, straightness: 1, deviation: 0, turns: 0, bend: 0, oneWay: 0,
-    centred: 0, travel: 0, crossings: 0, reversals: 0, legStraightness: 1,
+    points, extent: ext, length: 0, straightness: 1, deviation: 0, chord: 0, turns: 0, bend: 0, oneWay: 0,
+    centred: 0, travel: 0, retrace: NaN, cornerShare: 0, crossings: 0, reversals: 0, legStraightness: 1, backAndForth: 0,
   };
 }
 
@@ -67,6 +75,77 @@ function maxDeviation(q: readonly P2[]): number {
   return m / chord;
 }
 
+/** See Features.retrace. */
+function retrace(body: readonly P2[], radius: number): number {
+  if (!(radius > 0)) return NaN;
+  const q = resample2d(body, Math.max(1, radius / 6), true);
+  const n = q.length;
+  if (n < 4) return NaN;
+  const phi = new Float64Array(n - 1); // unwrapped heading of segment k
+  for (let k = 0; k < n - 1; k++) {
+    const h = Math.atan2(q[k + 1][1] - q[k][1], q[k + 1][0] - q[k][0]);
+    if (k === 0) phi[k] = h;
+    else {
+      let d = h - (phi[k - 1] % (2 * Math.PI));
+      d -= 2 * Math.PI * Math.round(d / (2 * Math.PI));
+      phi[k] = phi[k - 1] + d;
+    }
+  }
+  const sign = phi[n - 2] >= phi[0] ? 1 : -1;
+  const ds: number[] = [];
+  let m = 0;
+  for (let k = 0; k < n - 1; k++) {
+    if (m < k) m = k;
+    while (m < n - 1 && sign * (phi[m] - phi[k]) < 2 * Math.PI) m++;
+    if (m >= n - 1) break;
+    ds.push(dist(q[k], q[m]));
+  }
+  if (ds.length === 0) return NaN;
+  ds.sort((a, b) => a - b);
+  return ds[ds.length >> 1] / radius;
+}
+
+/**
+ * See Features.cornerShare. Headings are chords of `baseline` px over the path at 1 px
+ * spacing; the baseline grows with the distance between samples, so that the corners of a
+ * sparsely sampled (fast) round stroke do not count as sharp turns.
+ */
+function cornerShare(body: readonly P2[], baseline: number): number {
+  const q = resample2d(body, 1, true);
+  const inc: number[] = [];
+  let prev = NaN;
+  let m = 0;
+  for (let k = 0; k < q.length; k++) {
+    if (m <= k) m = k + 1;
+    while (m < q.length && dist(q[k], q[m]) < baseline) m++;
+    if (m >= q.length) break;
+    const h = Math.atan2(q[m][1] - q[k][1], q[m][0] - q[k][0]);
+    if (!Number.isNaN(prev)) {
+      let d = h - prev;
+      d -= 2 * Math.PI * Math.round(d / (2 * Math.PI));
+      inc.push(Math.abs(d));
+    }
+    prev = h;
+  }
+  const total = inc.reduce((a, b) => a + b, 0);
+  if (!(total > 0)) return 0;
+  inc.sort((a, b) => b - a);
+  let top = 0;
+  for (let k = 0; k < Math.ceil(inc.length / 5); k++) top += inc[k];
+  return top / total;
+}
+
+function medianStep(pts: readonly P2[]): number {
+  const d: number[] = [];
+  for (let k = 1; k < pts.length; k++) d.push(dist(pts[k - 1], pts[k]));
+  if (d.length === 0) return 0;
+  d.sort((a, b) => a - b);
+  return d[d.length >> 1];
+}
+
+/** Jitter that steps back by less than this adds no turning (see turning). */
+const TURN_BASELINE_PX = 5;
+
 export function features(stroke: Stroke): Features | null {
   const pts = pointsOf(stroke);
   if (pts.length === 0) return null;
@@ -75,10 +154,11 @@ export function features(stroke: Stroke): Features | null {
   const q = cleanPath(pts);
   const body = trimEnds(q);
   const length = pathLength(q);
-  const turnsSigned = turning(body) / (2 * Math.PI);
-  const coarse = resample2d(body, Math.max(1, pathLength(body) / 60), true);
-  const bend = absTurning(coarse) / (2 * Math.PI);
-  const unsigned = absTurning(body) / (2 * Math.PI);
+  const turnsSigned = turning(body, TURN_BASELINE_PX) / (2 * Math.PI);
+  const bodyLen = pathLength(body);
+  const pieces = Math.max(2, Math.min(8, Math.floor(bodyLen / 8)));
+  const bend = absTurning(resample2d(body, bodyLen / pieces, true)) / (2 * Math.PI);
+  const unsigned = absTurning(resample2d(body, Math.max(4, bodyLen / 150), true)) / (2 * Math.PI);
   const c = centroid(body);
   const wind = winding(body, c) / (2 * Math.PI);
   const loopRadius = pathLength(body) / Math.max(2 * Math.PI * Math.abs(turnsSigned), 1e-9);
@@ -89,26 +169,58 @@ export function features(stroke: Stroke): Features | null {
     length,
     straightness: straightness(body),
     deviation: maxDeviation(body),
+    chord: dist(body[0], body[body.length - 1]),
     turns: turnsSigned,
     bend,
     oneWay: unsigned > 0 ? Math.abs(turnsSigned) / unsigned : 0,
     centred: Math.abs(turnsSigned) > 0 ? Math.abs(wind) / Math.abs(turnsSigned) : 0,
     travel: extent(body) / (2 * Math.SQRT2 * loopRadius),
+    retrace: retrace(body, loopRadius),
+    cornerShare: cornerShare(body, Math.max(TURN_BASELINE_PX, 1.5 * medianStep(pts))),
     crossings: selfIntersections(pts).length,
     reversals: sc.reversals,
     legStraightness: sc.legStraightness,
+    backAndForth: sc.backAndForth,
   };
 }
 
+/** Thresholds of the decision (see README, "Stroke grammar"), set from the synthetic strokes. */
+export const THRESHOLDS = {
+  /** A scribble goes back and forth at least this many times ... */
+  scribbleReversals: 4,
+  /** ... spending most of its length going back and forth ... */
+  scribbleBackAndForth: 0.6,
+  /** ... with straight legs and sharp turns (legStraightness + cornerShare; round loops score about 1.1). */
+  scribbleSharpness: 1.5,
+  /** A looping stroke with this share of its turning in corners (and 2 more reversals) is a scribble too. */
+  scribbleCorners: 0.62,
+  /** Turning (in full turns, hooks trimmed) from which a stroke is a loop: a circle or a twirl. */
+  loopTurns: 0.72,
+  /** Loops that retrace themselves (a full turn later within this fraction of the radius) are a circle ... */
+  circleRetrace: 0.5,
+  /** ... and under one full turn, a loop that stays around its centre (travel below this). */
+  circleTravel: 1.3,
+  /** A straight stroke stays within this fraction of its length (plus pen noise) from its chord ... */
+  straightDeviation: 0.06,
+  straightNoisePx: 1.5,
+  /** ... and bends at most this much (full turns) at the scale of eighths of its length. */
+  straightBend: 0.26,
+} as const;
+
 export function classify(f: Features | null): Gesture {
+  const T = THRESHOLDS;
   if (!f || f.length === 0) return 'tap';
-  const loops = Math.abs(f.turns);
-  if (f.reversals >= 4 && f.oneWay < 0.45 && f.legStraightness >= 0.7) return 'scribble';
-  if (loops >= 0.8) {
-    if (f.centred >= 0.7 && f.travel < 1.4) return 'circle';
-    return f.crossings >= 1 ? 'twirl' : 'smooth';
+  const backAndForth = f.reversals >= T.scribbleReversals && f.backAndForth >= T.scribbleBackAndForth;
+  if (backAndForth && f.legStraightness + f.cornerShare >= T.scribbleSharpness) return 'scribble';
+  if (Math.abs(f.turns) >= T.loopTurns) {
+    // Loops with sharp corners are a scribble whose reversals happen to turn the same way.
+    if (backAndForth && f.reversals >= T.scribbleReversals + 2 && f.cornerShare >= T.scribbleCorners) return 'scribble';
+    const isCircle = Number.isFinite(f.retrace) ? f.retrace < T.circleRetrace : f.travel < T.circleTravel;
+    return isCircle ? 'circle' : 'twirl';
   }
-  if (f.deviation <= 0.07 && f.bend <= 0.18) return 'straight';
+  // Going back and forth many times without looping: a scribble, however wobbly its legs.
+  if (backAndForth && f.reversals >= T.scribbleReversals + 1) return 'scribble';
+  if (f.deviation <= T.straightDeviation + T.straightNoisePx / Math.max(f.chord, 1) && f.bend <= T.straightBend) return 'straight';
   return 'smooth';
 }
 
