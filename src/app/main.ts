@@ -13,7 +13,7 @@ import { createToolbar } from './toolbar.ts';
 import { createHelp } from './help.ts';
 import { cursorUpdater } from './cursor.ts';
 import { createInk } from './ink.ts';
-import { createStrandSource } from './strands.ts';
+import { StrandCache } from '../core/strands/cache.ts';
 import { downloadText, pickTextFile } from './files.ts';
 
 const app = document.getElementById('app')!;
@@ -28,7 +28,7 @@ await new Promise((r) => requestAnimationFrame(() => setTimeout(r, 0)));
 const scene = defaultSurface();
 const view = createHairView(canvas);
 view.setSurface(scene.mesh);
-const strands = createStrandSource(scene.field);
+const strands = new StrandCache(scene.field);
 const ink = createInk(inkCanvas);
 const setCursor = cursorUpdater(canvas);
 const help = createHelp(app);
