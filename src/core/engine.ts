@@ -38,7 +38,7 @@ export const MAX_STROKE_SAMPLES = 20_000;
 const LIVE_EVERY_SAMPLE = 2_000;
 const LIVE_STRIDE = 32;
 /** Hair opacity while working on the scalp at level 3 (paper, 4.1). */
-export const LEVEL3_HAIR_OPACITY = 0.3;
+export const LEVEL3_HAIR_OPACITY = 0.15;
 /** Wheel zoom: factor e^(deltaY * this). */
 const WHEEL_ZOOM = 0.0015;
 
