@@ -15,7 +15,7 @@ import type { DistanceField } from './surface/distance-field.ts';
 import type { Sample, Stroke } from './sketch/sample.ts';
 import { levelIsFixed, levelOf, type Level } from './sketch/pressure.ts';
 import { geometryNear, nearestClusterEnd, pickCluster, pickSurface } from './sketch/picking.ts';
-import { chooseRow, mayAsk, type PenEnd, type Under } from './sketch/grammar.ts';
+import { GRAMMAR, chooseRow, type PenEnd, type Under } from './sketch/grammar.ts';
 import { recognize as recognizeGesture, type Gesture } from './sketch/gestures/recognize.ts';
 import { isDoubleTap } from './sketch/gestures/analysis.ts';
 import { tools as defaultTools, type ToolRegistry } from './tools/index.ts';
@@ -355,19 +355,26 @@ export class Engine {
     return { camera: this.cam, surface: this.surface, field: this.field, activeColour: this.colour };
   }
 
-  /** Live tools (density) act while the stroke is drawn, always against the pre-stroke style. */
+  /**
+   * Live tools (density) act while the stroke is drawn, always against the pre-stroke style. The
+   * stroke is not recognized on every sample (that would cost the recognizer's time per sample):
+   * the live tool whose grammar row allows this pen end, level and start is applied to the stroke
+   * so far, and it decides itself whether there is anything to do (density counts full circles).
+   * At pen up the finished stroke goes through the grammar like any other.
+   */
   private livePreview(d: StrokeDrag): void {
-    if (this.liveNames.size === 0 || !mayAsk(this.liveNames, d.eraser ? 'eraser' : 'tip', d.level)) return;
+    if (this.liveNames.size === 0) return;
     const n = d.samples.length;
     if (n > LIVE_EVERY_SAMPLE && n % LIVE_STRIDE !== 0) return;
-    const stroke = this.strokeOf(d);
-    const row = chooseRow({ gesture: this.recognize(stroke), end: d.eraser ? 'eraser' : 'tip', level: d.level, under: d.under, doubleTap: false });
-    const tool = row ? this.tools[row.tool] : undefined;
-    if (!tool?.live) {
+    const end: PenEnd = d.eraser ? 'eraser' : 'tip';
+    const rows = GRAMMAR.filter((r) => this.liveNames.has(r.tool) && r.gestures !== 'any' && (r.end === 'any' || r.end === end) && r.levels.includes(d.level) && (r.under === undefined || d.under.has(r.under)));
+    // the colour row takes every stroke starting in empty space: then nothing is live
+    if (rows.length !== 1 || chooseRow({ gesture: rows[0]!.gestures[0] as Gesture, end, level: d.level, under: d.under, doubleTap: false }) !== rows[0]) {
       this.preview = null;
       return;
     }
-    const out = this.runTool(tool, d.pre, stroke);
+    const tool = this.tools[rows[0]!.tool]!;
+    const out = this.runTool(tool, d.pre, this.strokeOf(d));
     this.preview = out.style === d.pre ? null : out.style;
   }
 

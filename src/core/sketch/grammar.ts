@@ -78,8 +78,3 @@ export function chooseRow(f: StrokeFacts, table: readonly GrammarRow[] = GRAMMAR
   for (const row of table) if (rowMatches(row, f)) return row;
   return null;
 }
-
-/** Whether some row with a tool in `names` could take strokes from this pen end at this level. */
-export function mayAsk(names: ReadonlySet<ToolName>, end: PenEnd, level: Level, table: readonly GrammarRow[] = GRAMMAR): boolean {
-  return table.some((r) => names.has(r.tool) && (r.end === 'any' || r.end === end) && r.levels.includes(level));
-}
