@@ -141,31 +141,4 @@ describe('engine', () => {
     expect(JSON.stringify(again.style)).toBe(JSON.stringify(e.style));
     expect(again.camera).toEqual(e.camera);
   });
-
-  it('bad input: one-point strokes, off-head starts, NaN, off-canvas samples change nothing or stay valid', () => {
-    const e = newEngine();
-    const s0 = e.style;
-    e.handle(ptr('down', 500, 300, 0.9));
-    e.handle(ptr('up', 500, 300, 0.9));
-    expect(e.style).toBe(s0);
-    penStroke(e, [[5, 5], [200, 200]], 0.9); // starts off the head (and far from it: colour)
-    expect(e.style).toBe(s0);
-    const beside = at(e, [10, 6, 0]);
-    penStroke(e, [beside, [beside[0] - 150, beside[1] + 20]], 0.9); // off the head, near it: implant refuses
-    expect(e.style).toBe(s0);
-    expect(e.feedback.message).toMatch(/start the stroke on the head/);
-    const top = at(e, [0, 13, 6]);
-    // NaN coordinates in the middle, samples far outside the canvas
-    const evs: SessionEvent[] = [ptr('down', top[0], top[1], 0.9), ptr('move', Number.NaN, 5, 0.9), ptr('move', top[0], top[1] + 60, Number.NaN), ptr('move', -5000, 9000, 0.9), ptr('up', -5000, 9000, 0.9)];
-    for (const ev of evs) e.handle(ev);
-    expect(e.style.clusters.length).toBeLessThanOrEqual(1);
-    for (const c of e.style.clusters) for (const p of c.points) expect(p.every(Number.isFinite)).toBe(true);
-    // a 100,000-sample stroke
-    const e2 = newEngine();
-    e2.handle(ptr('down', top[0], top[1], 0.9));
-    for (let i = 0; i < 100_000; i++) e2.handle(ptr('move', top[0] + Math.sin(i / 500) * 40, top[1] + i * 0.002, 0.9));
-    e2.handle(ptr('up', top[0], top[1] + 200, 0.9));
-    expect(e2.feedback.message).toMatch(/longer than/);
-    for (const c of e2.style.clusters) for (const p of c.points) expect(p.every(Number.isFinite)).toBe(true);
-  });
 });

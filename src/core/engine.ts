@@ -259,9 +259,12 @@ export class Engine {
   }
 
   private sampleOf(ev: PointerInput, eraser: boolean): Sample {
+    // with pointer capture a stroke may run off the canvas; far-off positions (a broken device,
+    // a bad log) are held a viewport's size beyond its edges so no stroke gets absurdly long
+    const w = this.cam.width, h = this.cam.height;
     return {
-      x: ev.x,
-      y: ev.y,
+      x: Math.min(2 * w, Math.max(-w, ev.x)),
+      y: Math.min(2 * h, Math.max(-h, ev.y)),
       pressure: ev.pressure === null ? Number.NaN : ev.pressure,
       pointerType: ev.pointerType,
       eraser,
