@@ -1,7 +1,7 @@
 // Which kind of stroke was drawn. Pure 2D: the grammar (grammar.ts) adds pen end, level and
 // what lies under the start to choose a tool.
 import type { Stroke } from '../sample.ts';
-import { type P2, centroid, cleanPath, cumulativeLengths, dist, extent, pathLength, pointsOf, resample2d } from './geometry.ts';
+import { type P2, centroid, cleanPath, cumulativeLengths, decimate, dist, extent, pathLength, pointsOf, resample2d, smooth2d } from './geometry.ts';
 import { TAP_RADIUS_PX, absTurning, scribble, selfIntersections, straightness, turning, winding } from './analysis.ts';
 
 export type Gesture = 'tap' | 'straight' | 'circle' | 'twirl' | 'scribble' | 'smooth';
@@ -19,12 +19,16 @@ export interface Features {
   readonly deviation: number;
   /** Chord of the trimmed path, px. */
   readonly chord: number;
+  /** Pen jitter estimate: RMS distance of the evenly resampled samples from their 3 px moving average, px. */
+  readonly jitter: number;
   /** Signed turning in full turns (+ = clockwise on screen), hooks trimmed. */
   readonly turns: number;
   /** Unsigned turning in full turns between the chords of 8 equal pieces (jitter does not add to it). */
   readonly bend: number;
   /** |signed| / unsigned turning: near 1 when it keeps turning one way, near 0 for zigzags. */
   readonly oneWay: number;
+  /** Full turns the whole (untrimmed) path sweeps around its centroid: about 1 per loop of a circle. */
+  readonly wound: number;
   /** Turns swept around the centroid / |turns|: near 1 for circles, well below for a travelling twirl. */
   readonly centred: number;
   /** Extent of the looping part / (2 x its loop radius): about 1 for circles, more for a twirl. */
@@ -49,8 +53,8 @@ export interface Recognition {
 
 function zeroFeatures(points: number, ext: number): Features {
   return {
-    points, extent: ext, length: 0, straightness: 1, deviation: 0, chord: 0, turns: 0, bend: 0, oneWay: 0,
-    centred: 0, travel: 0, retrace: NaN, cornerShare: 0, crossings: 0, reversals: 0, legStraightness: 1, backAndForth: 0,
+    points, extent: ext, length: 0, straightness: 1, deviation: 0, chord: 0, jitter: 0, turns: 0, bend: 0, oneWay: 0,
+    wound: 0, centred: 0, travel: 0, retrace: NaN, cornerShare: 0, crossings: 0, reversals: 0, legStraightness: 1, backAndForth: 0,
   };
 }
 
@@ -106,12 +110,12 @@ function retrace(body: readonly P2[], radius: number): number {
 }
 
 /**
- * See Features.cornerShare. Headings are chords of `baseline` px over the path at 1 px
- * spacing; the baseline grows with the distance between samples, so that the corners of a
+ * See Features.cornerShare. Headings are chords of `baseline` px over the path at a quarter
+ * of that spacing (at least 1 px); the baseline grows with the distance between samples, so that the corners of a
  * sparsely sampled (fast) round stroke do not count as sharp turns.
  */
 function cornerShare(body: readonly P2[], baseline: number): number {
-  const q = resample2d(body, 1, true);
+  const q = resample2d(body, Math.max(1, baseline / 4), true);
   const inc: number[] = [];
   let prev = NaN;
   let m = 0;
@@ -135,6 +139,16 @@ function cornerShare(body: readonly P2[], baseline: number): number {
   return top / total;
 }
 
+/** See Features.jitter. */
+function jitterOf(pts: readonly P2[]): number {
+  const spacing = Math.min(4, Math.max(1, extent(pts) / 120));
+  const raw = resample2d(decimate(pts, 2), spacing, true);
+  const sm = smooth2d(raw, Math.max(1, Math.round(3 / spacing)));
+  let sum = 0;
+  for (let k = 0; k < raw.length; k++) sum += (raw[k][0] - sm[k][0]) ** 2 + (raw[k][1] - sm[k][1]) ** 2;
+  return raw.length > 0 ? Math.sqrt(sum / raw.length) : 0;
+}
+
 function medianStep(pts: readonly P2[]): number {
   const d: number[] = [];
   for (let k = 1; k < pts.length; k++) d.push(dist(pts[k - 1], pts[k]));
@@ -156,7 +170,7 @@ export function features(stroke: Stroke): Features | null {
   const length = pathLength(q);
   const turnsSigned = turning(body, TURN_BASELINE_PX) / (2 * Math.PI);
   const bodyLen = pathLength(body);
-  const pieces = Math.max(2, Math.min(8, Math.floor(bodyLen / 8)));
+  const pieces = Math.max(2, Math.min(5, Math.floor(bodyLen / 12)));
   const bend = absTurning(resample2d(body, bodyLen / pieces, true)) / (2 * Math.PI);
   const unsigned = absTurning(resample2d(body, Math.max(4, bodyLen / 150), true)) / (2 * Math.PI);
   const c = centroid(body);
@@ -170,9 +184,11 @@ export function features(stroke: Stroke): Features | null {
     straightness: straightness(body),
     deviation: maxDeviation(body),
     chord: dist(body[0], body[body.length - 1]),
+    jitter: jitterOf(pts),
     turns: turnsSigned,
     bend,
     oneWay: unsigned > 0 ? Math.abs(turnsSigned) / unsigned : 0,
+    wound: Math.abs(winding(q, centroid(q))) / (2 * Math.PI),
     centred: Math.abs(turnsSigned) > 0 ? Math.abs(wind) / Math.abs(turnsSigned) : 0,
     travel: extent(body) / (2 * Math.SQRT2 * loopRadius),
     retrace: retrace(body, loopRadius),
@@ -191,18 +207,25 @@ export const THRESHOLDS = {
   /** ... spending most of its length going back and forth ... */
   scribbleBackAndForth: 0.6,
   /** ... with straight legs and sharp turns (legStraightness + cornerShare; round loops score about 1.1). */
-  scribbleSharpness: 1.5,
+  scribbleSharpness: 1.42,
   /** A looping stroke with this share of its turning in corners (and 2 more reversals) is a scribble too. */
   scribbleCorners: 0.62,
   /** Turning (in full turns, hooks trimmed) from which a stroke is a loop: a circle or a twirl. */
   loopTurns: 0.72,
+  /** ... or this much (hooks trimmed off a closed loop) when its whole path winds loopWound turns round its centroid and comes back (straightness < 0.5). */
+  loopTurnsClosed: 0.55,
+  loopWound: 0.9,
+  /** Loops turn about half a turn per reversal; a zigzag's turns cancel. */
+  loopTurnsPerReversal: 0.35,
   /** Loops that retrace themselves (a full turn later within this fraction of the radius) are a circle ... */
   circleRetrace: 0.5,
-  /** ... and under one full turn, a loop that stays around its centre (travel below this). */
-  circleTravel: 1.3,
-  /** A straight stroke stays within this fraction of its length (plus pen noise) from its chord ... */
-  straightDeviation: 0.06,
-  straightNoisePx: 1.5,
+  /** ... or within this when the stroke also winds around its centroid as often as it turns and stays in one loop's box; */
+  circleRetraceCentred: 0.75,
+  circleCentred: 0.9,
+  circleTravel: 1.2,
+  /** A straight stroke stays within this fraction of its length from its chord (plus pen noise: straightNoise x jitter) ... */
+  straightDeviation: 0.07,
+  straightNoise: 2.5,
   /** ... and bends at most this much (full turns) at the scale of eighths of its length. */
   straightBend: 0.26,
 } as const;
@@ -211,16 +234,27 @@ export function classify(f: Features | null): Gesture {
   const T = THRESHOLDS;
   if (!f || f.length === 0) return 'tap';
   const backAndForth = f.reversals >= T.scribbleReversals && f.backAndForth >= T.scribbleBackAndForth;
-  if (backAndForth && f.legStraightness + f.cornerShare >= T.scribbleSharpness) return 'scribble';
-  if (Math.abs(f.turns) >= T.loopTurns) {
+  // A stroke that keeps turning one way (about a full turn per two reversals) is looping,
+  // however narrow its loops: it is decided below, with the loops.
+  const looping =
+    Math.abs(f.turns) >= T.loopTurns ||
+    (Math.abs(f.turns) >= T.loopTurnsClosed && f.wound >= T.loopWound && f.straightness < 0.5);
+  const oneWay = looping && Math.abs(f.turns) >= T.loopTurnsPerReversal * f.reversals;
+  if (backAndForth && !oneWay && f.legStraightness + f.cornerShare >= T.scribbleSharpness) return 'scribble';
+  if (looping) {
     // Loops with sharp corners are a scribble whose reversals happen to turn the same way.
     if (backAndForth && f.reversals >= T.scribbleReversals + 2 && f.cornerShare >= T.scribbleCorners) return 'scribble';
-    const isCircle = Number.isFinite(f.retrace) ? f.retrace < T.circleRetrace : f.travel < T.circleTravel;
+    // Loops around one centre (the whole stroke winds around its centroid and stays within
+    // one loop's box) may drift more before they count as travelling.
+    const centred = f.centred >= T.circleCentred && f.travel < T.circleTravel;
+    const isCircle = Number.isFinite(f.retrace)
+      ? f.retrace < T.circleRetrace || (centred && f.retrace < T.circleRetraceCentred)
+      : centred || f.travel < T.circleTravel;
     return isCircle ? 'circle' : 'twirl';
   }
   // Going back and forth many times without looping: a scribble, however wobbly its legs.
   if (backAndForth && f.reversals >= T.scribbleReversals + 1) return 'scribble';
-  if (f.deviation <= T.straightDeviation + T.straightNoisePx / Math.max(f.chord, 1) && f.bend <= T.straightBend) return 'straight';
+  if (f.deviation <= T.straightDeviation + (T.straightNoise * f.jitter) / Math.max(f.chord, 1) && f.bend <= T.straightBend) return 'straight';
   return 'smooth';
 }
 
