@@ -89,11 +89,35 @@ function settle(points: readonly Vec3[], hold: number, lengthOf: (j: number) => 
   return p;
 }
 
+/**
+ * The field as relaxation needs it: where it has a bounding box (the grid field), a point
+ * outside the box is outside the surface by at least its distance to the box, so beyond the
+ * margin that lower bound is returned instead of an exact (slow, BVH) query: relaxation only
+ * asks "is it within the margin?" there.
+ */
+function boundedField(field: DistanceField): DistanceField {
+  const b = (field as { bounds?: { min: Vec3; max: Vec3 } }).bounds;
+  if (!b) return field;
+  const box = (x: number, y: number, z: number, out: Float64Array | number[] | null): number => {
+    const dx = x < b.min[0] ? x - b.min[0] : x > b.max[0] ? x - b.max[0] : 0;
+    const dy = y < b.min[1] ? y - b.min[1] : y > b.max[1] ? y - b.max[1] : 0;
+    const dz = z < b.min[2] ? z - b.min[2] : z > b.max[2] ? z - b.max[2] : 0;
+    const d = Math.sqrt(dx * dx + dy * dy + dz * dz);
+    if (out && d > 0) { out[0] = dx / d; out[1] = dy / d; out[2] = dz / d; }
+    return d;
+  };
+  return {
+    distance: (x, y, z) => { const d = box(x, y, z, null); return d >= COMB_MARGIN_CM ? d : field.distance(x, y, z); },
+    gradient: (x, y, z, out) => { const d = box(x, y, z, out); return d >= COMB_MARGIN_CM ? d : field.gradient(x, y, z, out); },
+  };
+}
+
 /** Index of the last control point that may not move: the root (0) or the outermost pin. */
 export const lastFixed = (c: Cluster): number => (c.pins.length ? c.pins[c.pins.length - 1]! : 0);
 
 /** c combed by the segments under view v; the same object when nothing moved. */
-export function combCluster(c: Cluster, segs: readonly CombSegment[], v: View, field: DistanceField, rho = COMB_SEGMENT_PX): Cluster {
+export function combCluster(c: Cluster, segs: readonly CombSegment[], v: View, exact: DistanceField, rho = COMB_SEGMENT_PX): Cluster {
+  const field = boundedField(exact);
   const fixed = lastFixed(c);
   const n = c.points.length;
   if (fixed >= n - 1) return c;

@@ -1,0 +1,59 @@
+// Styling-tool figures. comb_ms: a 40-segment (30 px each) comb stroke at level 2 over 10
+// clusters on the default head, from the stroke to regenerated strands of the clusters it moved
+// (what the engine's StrandCache does after a change).
+import { defaultSurface } from '../src/core/surface/default.ts';
+import { defaultCamera, project } from '../src/core/view/camera.ts';
+import { makeCluster, type Cluster } from '../src/core/hair/cluster.ts';
+import type { Hairstyle } from '../src/core/hair/hairstyle.ts';
+import type { Vec3 } from '../src/core/math/vec3.ts';
+import { combTool, combSegments } from '../src/core/tools/comb.ts';
+import { clustersAt, viewOf } from '../src/core/tools/screen.ts';
+import { generateClusterStrands } from '../src/core/strands/generate.ts';
+import type { Stroke } from '../src/core/sketch/sample.ts';
+import { keepOutside } from '../src/core/hair/curve.ts';
+import { medianMs } from './util.ts';
+
+export async function run(): Promise<Record<string, number>> {
+  const { surface, field } = defaultSurface();
+  // Ten clusters out of the head's right side at one height, one behind the other as seen from
+  // the front, so the ray through one pixel crosses all of them (level 2).
+  const y0 = 8;
+  const clusters: Cluster[] = [];
+  for (let i = 0; i < 10; i++) {
+    const z = -4 + i * 0.9;
+    const hit = surface.raycast([60, y0, z], [-1, 0, 0]);
+    if (!hit) throw new Error('bench: no head at the side');
+    const pts: Vec3[] = [];
+    for (let k = 0; k < 10; k++) pts.push([hit.point[0] + 2 * k, y0, z]);
+    clusters.push(makeCluster({ id: i + 1, points: keepOutside(pts, field), rootNormal: hit.normal, density: 0.5 }));
+  }
+  const style: Hairstyle = { surface: { kind: 'default-head' }, clusters, nextId: 11 };
+  const camera = { ...defaultCamera(1024, 768), eye: [0, y0, 62] as Vec3, target: [0, y0, 0] as Vec3 };
+  const ctx = { camera, surface, field, activeColour: [0.2, 0.1, 0.05] as const };
+  // The stroke starts on the clusters 8 cm out and winds down and back: 40 segments of 30 px.
+  const s0 = project(camera, [clusters[9]!.points[4]![0], y0, 0]);
+  const path: [number, number][] = [];
+  for (let i = 0; i <= 1200; i += 3) {
+    const a = i / 1200;
+    path.push([s0.x + 120 * Math.sin(a * 2 * Math.PI) + 60 * a, s0.y + 250 * Math.sin(a * 3 * Math.PI)]);
+  }
+  const stroke: Stroke = {
+    samples: path.map(([x, y], k) => ({ x, y, pressure: 0.5, pointerType: 'pen', eraser: false, t: k * 4 })),
+    eraser: false,
+    level: 2,
+  };
+  const segs = combSegments(path.map((p) => p as readonly [number, number]));
+  const targets = clustersAt(style, viewOf(camera), surface, path[0]![0], path[0]![1], 2);
+  if (targets.length !== 10) throw new Error(`bench: the comb should reach 10 clusters, reaches ${targets.length}`);
+  if (segs.length < 40) throw new Error(`bench: ${segs.length} comb segments`);
+  let moved = 0;
+  const comb_ms = await medianMs(() => {
+    const out = combTool.apply(style, stroke, ctx);
+    moved = 0;
+    out.clusters.forEach((c, i) => {
+      if (c !== style.clusters[i]) { generateClusterStrands(c, field); moved++; }
+    });
+  }, 21, 3);
+  if (moved !== 10) throw new Error(`bench: the comb moved ${moved} clusters, not 10`);
+  return { comb_ms };
+}
