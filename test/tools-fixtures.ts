@@ -116,3 +116,26 @@ export function allFinite(style: Hairstyle): boolean {
     c.points.every((p) => p.every(Number.isFinite)) && c.twist.every(Number.isFinite) &&
     [c.density, c.frizz, c.radius, ...c.colour].every(Number.isFinite));
 }
+
+/** A twirl: loops of radius r drifting down by `drift` px a loop, clockwise when dir = 1. */
+export function twirl(cx: number, cy: number, r: number, loops: number, dir: 1 | -1, drift = 10): [number, number][] {
+  const out: [number, number][] = [];
+  const per = 40;
+  for (let i = 0; i <= loops * per; i++) {
+    const a = (2 * Math.PI * i) / per;
+    out.push([cx + dir * r * Math.sin(a), cy - r * Math.cos(a) + r + (drift * i) / per]);
+  }
+  return out;
+}
+
+/** A zigzag across the travel direction: `legs` strokes of half-amplitude a (peak to peak 2a). */
+export function zigzag(cx: number, cy: number, a: number, legs = 8, step = 6): [number, number][] {
+  const out: [number, number][] = [[cx, cy]];
+  for (let i = 1; i <= legs; i++) {
+    const [x0, y0] = out[out.length - 1]!;
+    const x1 = cx + (i % 2 ? a : -a), y1 = cy + i * step;
+    for (let k = 1; k <= 8; k++) out.push([x0 + ((x1 - x0) * k) / 8, y0 + ((y1 - y0) * k) / 8]);
+  }
+  return out;
+}
+

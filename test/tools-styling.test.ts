@@ -8,24 +8,13 @@ import { selfIntersections, scribbleAmplitude } from '../src/core/sketch/gesture
 import { pointsOf } from '../src/core/sketch/gestures/geometry.ts';
 import { viewOf, projectPoints, closestControlPoint } from '../src/core/tools/screen.ts';
 import type { Cluster } from '../src/core/hair/cluster.ts';
-import { allFinite, circle, context, hanging, line, onSphere, px, stroke, styleOf } from './tools-fixtures.ts';
+import { allFinite, circle, context, hanging, line, onSphere, px, stroke, styleOf, twirl, zigzag } from './tools-fixtures.ts';
 
 const ctx = context();
 const byId = (s: { clusters: readonly Cluster[] }, id: number) => s.clusters.find((c) => c.id === id)!;
 const back = hanging(1, [0, 0.5, 0.866], 8);
 const front = hanging(2, [0, 0.3, 0.954], 8);
 const lone = hanging(3, [0.55, 0.45, 0.7], 8);
-
-/** A twirl: loops of radius r drifting down by `drift` px a loop, clockwise when dir = 1. */
-function twirl(cx: number, cy: number, r: number, loops: number, dir: 1 | -1, drift = 10): [number, number][] {
-  const out: [number, number][] = [];
-  const per = 40;
-  for (let i = 0; i <= loops * per; i++) {
-    const a = (2 * Math.PI * i) / per;
-    out.push([cx + dir * r * Math.sin(a), cy - r * Math.cos(a) + r + (drift * i) / per]);
-  }
-  return out;
-}
 
 describe('twist (paper 4.5)', () => {
   it('each overlap within the silhouette adds 15 degrees at the closest control point (clockwise)', () => {
@@ -79,17 +68,6 @@ describe('twist (paper 4.5)', () => {
     expect(twistTool.apply(style, stroke([[p.x, p.y]], 1), ctx)).toBe(style);
   });
 });
-
-/** A zigzag across the travel direction: `legs` strokes of half-amplitude a (peak to peak 2a). */
-function zigzag(cx: number, cy: number, a: number, legs = 8, step = 6): [number, number][] {
-  const out: [number, number][] = [[cx, cy]];
-  for (let i = 1; i <= legs; i++) {
-    const [x0, y0] = out[out.length - 1]!;
-    const x1 = cx + (i % 2 ? a : -a), y1 = cy + i * step;
-    for (let k = 1; k <= 8; k++) out.push([x0 + ((x1 - x0) * k) / 8, y0 + ((y1 - y0) * k) / 8]);
-  }
-  return out;
-}
 
 describe('frizz (paper 4.5)', () => {
   it('maps the amplitude: >= the projected diameter -> 1, <= a quarter -> 0, linear between', () => {

@@ -1,0 +1,74 @@
+// Browser-test helpers for the styling tools: open the page with a starting hairstyle, pen strokes
+// with real pressure over CDP, eraser strokes as synthesized PointerEvents (buttons 32, which CDP
+// cannot send), and reading the model back through window.hairsketch.
+import type { Page } from 'playwright-core';
+import type { Harness } from './harness.ts';
+import { pen, type Pen } from './sketch-pen.ts';
+import type { Hairstyle } from '../src/core/hair/hairstyle.ts';
+import type { SessionLog } from '../src/core/io/session.ts';
+import { startingLog, VIEW } from './tools-scene.ts';
+
+export const FORCE = { 1: 0.2, 2: 0.5, 3: 0.85 } as const;
+
+export interface ToolPage {
+  readonly page: Page;
+  readonly pen: Pen;
+  style(): Promise<Hairstyle>;
+  /** The hairstyle being shown (differs from style() while a live tool previews). */
+  shown(): Promise<Hairstyle>;
+  log(): Promise<SessionLog>;
+  lastStroke(): Promise<{ gesture: string; level: number; tool: string | null; changed: boolean; message: string | null } | null>;
+  activeColour(): Promise<[number, number, number]>;
+  load(log: SessionLog): Promise<void>;
+  undo(): Promise<void>;
+  /**
+   * An eraser stroke: PointerEvents with buttons 32 dispatched on the view. `down: false` goes on
+   * with a stroke already started, `up: false` keeps the pen down at the end.
+   */
+  eraser(points: readonly (readonly [number, number])[], pressure: number, opts?: { down?: boolean; up?: boolean }): Promise<void>;
+  /** A double tap with the pen tip. */
+  doubleTap(x: number, y: number, force: number): Promise<void>;
+}
+
+export async function openToolPage(h: Harness, log: SessionLog = startingLog()): Promise<ToolPage> {
+  const page = await h.newPage('/', VIEW);
+  await page.waitForFunction(() => (window as any).hairsketch?.ready === true, null, { timeout: 120_000 });
+  const p = await pen(page);
+  const tp: ToolPage = {
+    page,
+    pen: p,
+    style: () => page.evaluate(() => (window as any).hairsketch.state().style),
+    shown: () => page.evaluate(() => (window as any).hairsketch.state().shown),
+    log: () => page.evaluate(() => JSON.parse(JSON.stringify((window as any).hairsketch.sessionLog()))),
+    lastStroke: () => page.evaluate(() => (window as any).hairsketch.state().lastStroke),
+    activeColour: () => page.evaluate(() => [...(window as any).hairsketch.state().activeColour] as [number, number, number]),
+    load: (l) => page.evaluate((x) => (window as any).hairsketch.load(x), JSON.parse(JSON.stringify(l))),
+    undo: async () => { await page.keyboard.press('Control+z'); },
+    async eraser(points, pressure, opts = {}) {
+      await page.evaluate(async ({ points, pressure, down, up }) => {
+        const view = document.getElementById('view')!;
+        const fire = (type: string, x: number, y: number, buttons: number, button: number) =>
+          view.dispatchEvent(new PointerEvent(type, {
+            pointerId: 9, pointerType: 'pen', isPrimary: true, clientX: x, clientY: y, buttons, button,
+            pressure: buttons ? pressure : 0, tiltX: 5, tiltY: -8, bubbles: true, cancelable: true, composed: true,
+          }));
+        const [x0, y0] = points[0]!;
+        if (down) fire('pointerdown', x0, y0, 32, 5);
+        else fire('pointermove', x0, y0, 32, -1);
+        for (let i = 1; i < points.length; i++) {
+          fire('pointermove', points[i]![0], points[i]![1], 32, -1);
+          // spread the samples in time as a hand would (a few ms apart)
+          if (i % 4 === 0) await new Promise((r) => setTimeout(r, 4));
+        }
+        const [xe, ye] = points[points.length - 1]!;
+        if (up) fire('pointerup', xe, ye, 0, 5);
+      }, { points: points.map((q) => [q[0], q[1]] as [number, number]), pressure, down: opts.down ?? true, up: opts.up ?? true });
+    },
+    async doubleTap(x, y, force) {
+      await p.stroke([[x, y]], force);
+      await p.stroke([[x, y]], force);
+    },
+  };
+  await tp.load(log);
+  return tp;
+}
