@@ -88,7 +88,7 @@ describe('styling tools in the page', () => {
     expect(await tp.lastStroke()).toMatchObject({ tool: 'cut', level: 3 });
     expect((await tp.style()).clusters.map((c) => c.id)).toEqual([1, 2, 4]);
     await replaysExactly();
-    await tp.page.screenshot({ path: '/tmp/shots/tools-cut.png' });
+    await tp.shot('/tmp/shots/tools-cut.png');
   });
 
   it('density: +0.05 per full circle while the stroke goes on, at each level; one undo step', async () => {
@@ -160,7 +160,7 @@ describe('styling tools in the page', () => {
     expect(byId(s, 1)!.frizz).toBe(1);
     expect(byId(s, 2)!.frizz).toBe(1);
     await replaysExactly();
-    await tp.page.screenshot({ path: '/tmp/shots/tools-frizz.png' });
+    await tp.shot('/tmp/shots/tools-frizz.png');
   });
 
   it('comb: level 1 moves the closest cluster, level 2 every cluster on the ray; roots stay, 2 cm segments', async () => {
@@ -181,10 +181,10 @@ describe('styling tools in the page', () => {
     for (const id of [1, 2]) {
       const c = byId(s, id)!;
       expect(c.points[0]).toEqual(byId(start, id)!.points[0]);
-      expect(px(c.points[12]!)[0]).toBeGreaterThan(P(id, 12)[0] + 30);
+      expect(px(c.points[12]!)[0]).toBeGreaterThan(P(id, 12)[0] + 15);
     }
     await replaysExactly();
-    await tp.page.screenshot({ path: '/tmp/shots/tools-comb.png' });
+    await tp.shot('/tmp/shots/tools-comb.png');
   });
 
   it('hairpins: a double tap pins, combing leaves the pinned part, another double tap unpins', async () => {

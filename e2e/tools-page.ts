@@ -26,8 +26,14 @@ export interface ToolPage {
    * with a stroke already started, `up: false` keeps the pen down at the end.
    */
   eraser(points: readonly (readonly [number, number])[], pressure: number, opts?: { down?: boolean; up?: boolean }): Promise<void>;
-  /** A double tap with the pen tip. */
+  /** A double tap with the pen tip (in-page events: CDP round trips are too slow for the 350 ms window). */
   doubleTap(x: number, y: number, force: number): Promise<void>;
+  /**
+   * Draw the current state once and take a screenshot. Between screenshots the page's WebGL
+   * frames are skipped: SwiftShader takes a quarter of a second a frame here, and every pen
+   * event would wait for one; the model the tests check does not depend on drawing.
+   */
+  shot(path: string): Promise<void>;
 }
 
 export async function openToolPage(h: Harness, log: SessionLog = startingLog()): Promise<ToolPage> {
@@ -65,10 +71,35 @@ export async function openToolPage(h: Harness, log: SessionLog = startingLog()):
       }, { points: points.map((q) => [q[0], q[1]] as [number, number]), pressure, down: opts.down ?? true, up: opts.up ?? true });
     },
     async doubleTap(x, y, force) {
-      await p.stroke([[x, y]], force);
-      await p.stroke([[x, y]], force);
+      await page.evaluate(async ({ x, y, force }) => {
+        const view = document.getElementById('view')!;
+        const fire = (type: string, buttons: number) => view.dispatchEvent(new PointerEvent(type, {
+          pointerId: 10, pointerType: 'pen', isPrimary: true, clientX: x, clientY: y, buttons, button: 0,
+          pressure: buttons ? force : 0, tiltX: 5, tiltY: -8, bubbles: true, cancelable: true,
+        }));
+        for (let k = 0; k < 2; k++) {
+          fire('pointerdown', 1);
+          await new Promise((r) => setTimeout(r, 40));
+          fire('pointerup', 0);
+          await new Promise((r) => setTimeout(r, 80));
+        }
+      }, { x, y, force });
+    },
+    async shot(path) {
+      await page.evaluate(() => {
+        const hs = (window as any).hairsketch;
+        hs.view.render = hs.realRender;
+        hs.view.render();
+      });
+      await page.screenshot({ path });
+      await page.evaluate(() => { (window as any).hairsketch.view.render = () => {}; });
     },
   };
+  await page.evaluate(() => {
+    const hs = (window as any).hairsketch;
+    hs.realRender = hs.view.render.bind(hs.view);
+    hs.view.render = () => {};
+  });
   await tp.load(log);
   return tp;
 }

@@ -10,7 +10,7 @@ import { defaultSurface } from '../src/core/surface/default.ts';
 import { defaultCamera, type Camera } from '../src/core/view/camera.ts';
 import { SESSION_FORMAT, SESSION_VERSION, type SessionLog } from '../src/core/io/session.ts';
 
-export const VIEW = { width: 960, height: 720 };
+export const VIEW = { width: 640, height: 480 };
 export const camera: Camera = defaultCamera(VIEW.width, VIEW.height);
 
 /** A cluster from the head point hit by the ray, out 2 cm along the normal, then hanging down (exact 2 cm steps, kept 0.6 cm off the head). */
