@@ -1,0 +1,115 @@
+// USD export (.usda text): the surface as a Mesh and the hair as one BasisCurves prim
+// (cubic Catmull-Rom, pinned so each curve runs from its root to its tip), in centimetres
+// (metersPerUnit 0.01) with +Y up, as hairsketch itself works.
+import type { Hairstyle } from '../hair/hairstyle.ts';
+import type { ClusterStrands } from '../strands/types.ts';
+import type { TriMesh } from '../surface/mesh.ts';
+import { ByteWriter } from './byte-writer.ts';
+import { collectCurves, GUIDE_WIDTH_CM, STRAND_ROOT_WIDTH_CM, STRAND_TIP_WIDTH_CM, type CurveMode } from './curves.ts';
+
+export interface ExportInput {
+  readonly style: Hairstyle;
+  readonly mesh: TriMesh;
+  readonly mode: CurveMode;
+  /** Needed for mode 'strands': the generated strands by cluster id. */
+  readonly strands?: ReadonlyMap<number, ClusterStrands>;
+}
+
+const PER_LINE = 8; // values per line in long arrays: readable, and diffs stay small
+
+function writeVec3s(w: ByteWriter, a: ArrayLike<number>): void {
+  w.text('[');
+  for (let i = 0; i < a.length; i += 3) {
+    if (i) w.text((i / 3) % PER_LINE === 0 ? ',\n            ' : ', ');
+    w.byte(40).num(a[i]!).text(', ').num(a[i + 1]!).text(', ').num(a[i + 2]!).byte(41);
+  }
+  w.text(']');
+}
+
+function writeInts(w: ByteWriter, a: ArrayLike<number>): void {
+  w.text('[');
+  for (let i = 0; i < a.length; i++) {
+    if (i) w.text(i % (PER_LINE * 4) === 0 ? ',\n            ' : ', ');
+    w.int(a[i]!);
+  }
+  w.text(']');
+}
+
+function extent(a: ArrayLike<number>, pad: number): [number, number, number, number, number, number] {
+  let x0 = Infinity, y0 = Infinity, z0 = Infinity, x1 = -Infinity, y1 = -Infinity, z1 = -Infinity;
+  for (let i = 0; i < a.length; i += 3) {
+    const x = a[i]!, y = a[i + 1]!, z = a[i + 2]!;
+    if (x < x0) x0 = x;
+    if (x > x1) x1 = x;
+    if (y < y0) y0 = y;
+    if (y > y1) y1 = y;
+    if (z < z0) z0 = z;
+    if (z > z1) z1 = z;
+  }
+  // Rounded outwards so the written extent still contains every written point.
+  const lo = (v: number) => Math.floor((v - pad) * 1e4) / 1e4, hi = (v: number) => Math.ceil((v + pad) * 1e4) / 1e4;
+  return [lo(x0), lo(y0), lo(z0), hi(x1), hi(y1), hi(z1)];
+}
+
+function writeExtent(w: ByteWriter, a: ArrayLike<number>, pad: number, indent: string): void {
+  const e = extent(a, pad);
+  w.text(`${indent}float3[] extent = [(`).num(e[0]).text(', ').num(e[1]).text(', ').num(e[2]).text('), (');
+  w.num(e[3]).text(', ').num(e[4]).text(', ').num(e[5]).text(')]\n');
+}
+
+/** The .usda text as bytes (ASCII). */
+export function exportUsd(input: ExportInput): Uint8Array {
+  const { style, mesh, mode } = input;
+  const curves = collectCurves(style, mode, input.strands);
+  const nPoints = curves.points.length / 3;
+  const w = new ByteWriter(64 * 1024 + mesh.positions.length * 12 + mesh.indices.length * 8 + nPoints * 40);
+  w.text('#usda 1.0\n(\n');
+  w.text(`    doc = "hairsketch: ${curves.counts.length} ${mode === 'guides' ? 'guide curves' : 'strands'} of ${style.clusters.length} clusters"\n`);
+  w.text('    defaultPrim = "hairsketch"\n    metersPerUnit = 0.01\n    upAxis = "Y"\n)\n\n');
+  w.text('def Xform "hairsketch"\n{\n');
+
+  w.text('    def Mesh "surface"\n    {\n');
+  writeExtent(w, mesh.positions, 0, '        ');
+  const nt = mesh.indices.length / 3;
+  w.text('        int[] faceVertexCounts = [');
+  for (let i = 0; i < nt; i++) w.text(i ? (i % 32 === 0 ? ',\n            3' : ', 3') : '3');
+  w.text(']\n        int[] faceVertexIndices = ');
+  writeInts(w, mesh.indices);
+  w.text('\n        point3f[] points = ');
+  writeVec3s(w, mesh.positions);
+  w.text('\n        uniform token subdivisionScheme = "none"\n    }\n');
+
+  if (curves.counts.length > 0) {
+    const guides = mode === 'guides';
+    w.text(`\n    def BasisCurves "${guides ? 'guides' : 'hair'}"\n    {\n`);
+    w.text('        uniform token type = "cubic"\n        uniform token basis = "catmullRom"\n        uniform token wrap = "pinned"\n');
+    writeExtent(w, curves.points, guides ? GUIDE_WIDTH_CM / 2 : STRAND_ROOT_WIDTH_CM / 2, '        ');
+    w.text('        int[] curveVertexCounts = ');
+    writeInts(w, curves.counts);
+    w.text('\n        point3f[] points = ');
+    writeVec3s(w, curves.points);
+    w.text('\n        float[] widths = [');
+    let k = 0;
+    for (let c = 0; c < curves.counts.length; c++) {
+      const n = curves.counts[c]!;
+      for (let j = 0; j < n; j++, k++) {
+        if (k) w.text(k % (PER_LINE * 2) === 0 ? ',\n            ' : ', ');
+        w.num(guides ? GUIDE_WIDTH_CM : STRAND_ROOT_WIDTH_CM + ((STRAND_TIP_WIDTH_CM - STRAND_ROOT_WIDTH_CM) * j) / (n - 1));
+      }
+    }
+    w.text('] (\n            interpolation = "vertex"\n        )\n');
+    w.text('        color3f[] primvars:displayColor = [');
+    for (let c = 0; c < curves.counts.length; c++) {
+      if (c) w.text(c % PER_LINE === 0 ? ',\n            ' : ', ');
+      const col = curves.colours[curves.clusterIndex[c]!]!;
+      w.byte(40).num(col[0]).text(', ').num(col[1]).text(', ').num(col[2]).byte(41);
+    }
+    w.text('] (\n            interpolation = "uniform"\n        )\n');
+    w.text('        int[] primvars:clusterIndex = ');
+    writeInts(w, curves.clusterIndex);
+    w.text(' (\n            interpolation = "uniform"\n        )\n');
+    w.text('    }\n');
+  }
+  w.text('}\n');
+  return w.bytes();
+}
