@@ -58,7 +58,7 @@ const vec3 = z.tuple([coord, coord, coord]);
 const unit = z.number().min(0).max(1);
 const rgb = z.tuple([unit, unit, unit]);
 
-const clusterSchema = z
+export const clusterSchema = z
   .object({
     id: z.number().int().min(1).max(2 ** 31),
     points: z.array(vec3).min(2).max(L.maxControlPoints),
@@ -140,7 +140,7 @@ type ProjectJson = z.infer<typeof projectSchema>;
 
 // ---- save ---------------------------------------------------------------------------------
 
-const clusterJson = (c: Cluster): string =>
+export const clusterJson = (c: Cluster): string =>
   JSON.stringify({
     id: c.id,
     points: c.points,
@@ -215,7 +215,7 @@ function valueAt(root: unknown, path: readonly PropertyKey[]): unknown {
 const describe = (v: unknown): string =>
   v === undefined ? 'nothing' : v === null ? 'null' : Array.isArray(v) ? `an array of ${v.length}` : typeof v === 'string' ? `a string` : typeof v === 'object' ? 'an object' : `${typeof v} ${String(v)}`;
 
-function issueText(raw: unknown, issue: z.core.$ZodIssue): string {
+export function issueText(raw: unknown, issue: z.core.$ZodIssue): string {
   const where = formatPath(issue.path);
   const value = valueAt(raw, issue.path);
   if (issue.code === 'invalid_type' && typeof value === 'number' && !Number.isFinite(value)) return `${where}: expected a finite number, got ${value}`;
