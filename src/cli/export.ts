@@ -1,0 +1,73 @@
+// hairsketch export project.json --format usd|obj --guides|--strands -o file
+import { writeFileSync } from 'node:fs';
+import { exportObj } from '../core/io/obj.ts';
+import { surfaceField, surfaceMesh } from '../core/io/project-surface.ts';
+import { generateAllStrands } from '../core/io/strands-of.ts';
+import { exportUsd } from '../core/io/usd.ts';
+import { CliError, readProjectFile } from './info.ts';
+
+const USAGE = 'usage: hairsketch export project.hairsketch.json --format usd|obj [--strands|--guides] -o FILE (- for stdout)';
+
+interface ExportArgs {
+  readonly project: string;
+  readonly format: 'usd' | 'obj';
+  readonly mode: 'strands' | 'guides';
+  readonly out: string;
+}
+
+export function parseExportArgs(args: readonly string[]): ExportArgs {
+  let project: string | undefined, format: string | undefined, out: string | undefined, mode: 'strands' | 'guides' | undefined;
+  for (let i = 0; i < args.length; i++) {
+    const a = args[i]!;
+    const value = (): string => {
+      const v = args[++i];
+      if (v === undefined) throw new CliError(`${a} needs a value\n${USAGE}`, 2);
+      return v;
+    };
+    if (a === '--format' || a === '-f') format = value();
+    else if (a.startsWith('--format=')) format = a.slice(9);
+    else if (a === '-o' || a === '--output') out = value();
+    else if (a === '--strands' || a === '--guides') {
+      const m = a === '--strands' ? 'strands' : 'guides';
+      if (mode && mode !== m) throw new CliError('choose one of --strands and --guides', 2);
+      mode = m;
+    } else if (a.startsWith('-') && a !== '-') throw new CliError(`unknown option ${a}\n${USAGE}`, 2);
+    else if (project) throw new CliError(`one project at a time (got ${project} and ${a})\n${USAGE}`, 2);
+    else project = a;
+  }
+  if (!project) throw new CliError(`no project file given\n${USAGE}`, 2);
+  if (!out) throw new CliError(`no output file given (-o FILE)\n${USAGE}`, 2);
+  if (!format) {
+    if (/\.usda?$/i.test(out)) format = 'usd';
+    else if (/\.obj$/i.test(out)) format = 'obj';
+    else throw new CliError(`say --format usd or --format obj (cannot tell from "${out}")`, 2);
+  }
+  if (format !== 'usd' && format !== 'obj') throw new CliError(`unknown format "${format}"; expected usd or obj`, 2);
+  if (format === 'usd' && /\.(usdc|usdz)$/i.test(out)) throw new CliError('hairsketch writes USD as text: name the file .usda', 2);
+  return { project, format, mode: mode ?? 'strands', out };
+}
+
+export async function exportCommand(args: string[]): Promise<number> {
+  try {
+    const a = parseExportArgs(args);
+    const p = readProjectFile(a.project);
+    const mesh = surfaceMesh(p);
+    const strands = a.mode === 'strands' ? generateAllStrands(p.style, surfaceField(p)) : undefined;
+    const input = { style: p.style, mesh, mode: a.mode, strands };
+    const bytes = a.format === 'usd' ? exportUsd(input) : exportObj(input);
+    if (a.out === '-') process.stdout.write(bytes);
+    else {
+      try {
+        writeFileSync(a.out, bytes);
+      } catch (e) {
+        throw new CliError(`cannot write ${a.out} (${(e as NodeJS.ErrnoException).code ?? (e as Error).message})`);
+      }
+      const what = a.mode === 'guides' ? `${p.style.clusters.length} guide curves` : `${[...strands!.values()].reduce((n, s) => n + s.strandCount, 0)} strands`;
+      process.stderr.write(`wrote ${a.out}: ${what}, ${(bytes.length / 1048576).toFixed(1)} MB\n`);
+    }
+    return 0;
+  } catch (e) {
+    process.stderr.write(`hairsketch export: ${(e as Error).message}\n`);
+    return e instanceof CliError ? e.code : 1;
+  }
+}
