@@ -1,5 +1,15 @@
 // A growable ASCII byte buffer for writing large text exports quickly: numbers go straight in
 // as digits, with no intermediate strings (USD and OBJ files of 100,000 strands are ~50 MB).
+// 0000..9999 as ASCII, four bytes each, and how many digits a 4-digit fraction keeps once its
+// trailing zeros are dropped.
+const DIGITS = new Uint8Array(40000);
+const FRAC_LEN = new Uint8Array(10000);
+for (let i = 0; i < 10000; i++) {
+  const s = String(i).padStart(4, '0');
+  for (let k = 0; k < 4; k++) DIGITS[i * 4 + k] = s.charCodeAt(k);
+  FRAC_LEN[i] = s.replace(/0+$/, '').length;
+}
+
 export class ByteWriter {
   private buf: Uint8Array;
   private n = 0;
@@ -32,7 +42,7 @@ export class ByteWriter {
   }
 
   byte(c: number): this {
-    this.ensure(1);
+    if (this.n >= this.buf.length) this.ensure(1);
     this.buf[this.n++] = c;
     return this;
   }
@@ -71,34 +81,86 @@ export class ByteWriter {
    * for the fast path, or not finite, are written by String().
    */
   num(x: number): this {
+    const a = x < 0 ? -x : x;
+    if (!(a < 200000)) return this.slowNum(x);
+    if (this.n + 24 > this.buf.length) this.ensure(24);
+    const b = this.buf;
+    let n = this.n;
+    const r = (a * 10000 + 0.5) | 0; // fits an int32 below 214748
+    if (r === 0) {
+      b[n] = 48;
+      this.n = n + 1;
+      return this;
+    }
+    if (x < 0) b[n++] = 45;
+    const ip = (r / 10000) | 0;
+    const frac = r - ip * 10000;
+    if (ip < 10000) {
+      const o = ip << 2;
+      if (ip >= 1000) b[n++] = DIGITS[o]!;
+      if (ip >= 100) b[n++] = DIGITS[o + 1]!;
+      if (ip >= 10) b[n++] = DIGITS[o + 2]!;
+      b[n++] = DIGITS[o + 3]!;
+    } else {
+      this.n = n;
+      this.digits(ip);
+      n = this.n;
+    }
+    if (frac !== 0) {
+      b[n++] = 46;
+      const len = FRAC_LEN[frac]!, o = frac << 2;
+      b[n++] = DIGITS[o]!;
+      if (len > 1) b[n++] = DIGITS[o + 1]!;
+      if (len > 2) b[n++] = DIGITS[o + 2]!;
+      if (len > 3) b[n++] = DIGITS[o + 3]!;
+    }
+    this.n = n;
+    return this;
+  }
+
+  private slowNum(x: number): this {
     const a = Math.abs(x);
     if (!(a < 1e9)) return this.text(String(x));
     const r = Math.round(a * 10000);
-    this.ensure(24);
-    if (r === 0) {
-      this.buf[this.n++] = 48;
-      return this;
-    }
-    if (x < 0) this.buf[this.n++] = 45;
+    if (r === 0) return this.byte(48);
+    if (x < 0) this.byte(45);
     const ip = Math.floor(r / 10000);
-    let frac = r - ip * 10000;
-    this.digits(ip);
+    this.int(ip);
+    const frac = r - ip * 10000;
     if (frac !== 0) {
-      const b = this.buf;
-      b[this.n++] = 46;
-      let places = 4;
-      while (frac % 10 === 0) {
-        frac /= 10;
-        places--;
-      }
-      let p = this.n + places;
-      this.n = p;
-      for (let k = 0; k < places; k++) {
-        const q = Math.floor(frac / 10);
-        b[--p] = 48 + (frac - q * 10);
-        frac = q;
-      }
+      this.byte(46);
+      for (let k = 0; k < FRAC_LEN[frac]!; k++) this.byte(DIGITS[frac * 4 + k]!);
     }
+    return this;
+  }
+
+  /** "(x, y, z)" with num(). */
+  vec3(x: number, y: number, z: number): this {
+    if (this.n + 80 > this.buf.length) this.ensure(80);
+    const b = this.buf;
+    b[this.n++] = 40;
+    this.num(x);
+    b[this.n++] = 44;
+    b[this.n++] = 32;
+    this.num(y);
+    b[this.n++] = 44;
+    b[this.n++] = 32;
+    this.num(z);
+    b[this.n++] = 41;
+    return this;
+  }
+
+  /** Raw bytes (e.g. a row written once and repeated). */
+  raw(bytes: Uint8Array): this {
+    this.ensure(bytes.length);
+    const b = this.buf;
+    let n = this.n;
+    if (bytes.length < 128) for (let i = 0; i < bytes.length; i++) b[n++] = bytes[i]!;
+    else {
+      b.set(bytes, n);
+      n += bytes.length;
+    }
+    this.n = n;
     return this;
   }
 

@@ -17,11 +17,18 @@ export interface ExportInput {
 
 const PER_LINE = 8; // values per line in long arrays: readable, and diffs stay small
 
-function writeVec3s(w: ByteWriter, a: ArrayLike<number>): void {
+function writeVec3s(w: ByteWriter, a: ArrayLike<number>, counts?: Int32Array): void {
+  // one curve per line (or PER_LINE points per line for a mesh)
   w.text('[');
-  for (let i = 0; i < a.length; i += 3) {
-    if (i) w.text((i / 3) % PER_LINE === 0 ? ',\n            ' : ', ');
-    w.byte(40).num(a[i]!).text(', ').num(a[i + 1]!).text(', ').num(a[i + 2]!).byte(41);
+  let i = 0;
+  const nc = counts ? counts.length : Math.ceil(a.length / 3 / PER_LINE);
+  for (let c = 0; c < nc; c++) {
+    if (c) w.text(',\n            ');
+    const end = Math.min(a.length, i + (counts ? counts[c]! : PER_LINE) * 3);
+    for (let first = true; i < end; i += 3, first = false) {
+      if (!first) w.byte(44).byte(32);
+      w.vec3(a[i]!, a[i + 1]!, a[i + 2]!);
+    }
   }
   w.text(']');
 }
@@ -87,15 +94,24 @@ export function exportUsd(input: ExportInput): Uint8Array {
     w.text('        int[] curveVertexCounts = ');
     writeInts(w, curves.counts);
     w.text('\n        point3f[] points = ');
-    writeVec3s(w, curves.points);
+    writeVec3s(w, curves.points, curves.counts);
     w.text('\n        float[] widths = [');
-    let k = 0;
+    // Every curve of n points has the same widths: write each row once, then copy it.
+    const rows = new Map<number, Uint8Array>();
     for (let c = 0; c < curves.counts.length; c++) {
       const n = curves.counts[c]!;
-      for (let j = 0; j < n; j++, k++) {
-        if (k) w.text(k % (PER_LINE * 2) === 0 ? ',\n            ' : ', ');
-        w.num(guides ? GUIDE_WIDTH_CM : STRAND_ROOT_WIDTH_CM + ((STRAND_TIP_WIDTH_CM - STRAND_ROOT_WIDTH_CM) * j) / (n - 1));
+      let row = rows.get(n);
+      if (!row) {
+        const r = new ByteWriter(n * 8);
+        for (let j = 0; j < n; j++) {
+          if (j) r.byte(44).byte(32);
+          r.num(guides ? GUIDE_WIDTH_CM : STRAND_ROOT_WIDTH_CM + ((STRAND_TIP_WIDTH_CM - STRAND_ROOT_WIDTH_CM) * j) / (n - 1));
+        }
+        row = r.bytes().slice();
+        rows.set(n, row);
       }
+      if (c) w.text(',\n            ');
+      w.raw(row);
     }
     w.text('] (\n            interpolation = "vertex"\n        )\n');
     w.text('        color3f[] primvars:displayColor = [');

@@ -1,0 +1,31 @@
+// Project save and load, and the USD export, for a 100,000-strand project (196 full clusters of
+// 15 control points on the default head). load_ms counts parse + schema check + every strand
+// generated and ready to draw.
+import { sampleHairstyle } from '../src/core/hair/sample-style.ts';
+import { generateAllStrands } from '../src/core/io/strands-of.ts';
+import { loadProject, saveProject, type Project } from '../src/core/io/project.ts';
+import { exportUsd } from '../src/core/io/usd.ts';
+import { defaultSurface } from '../src/core/surface/default.ts';
+import { defaultCamera } from '../src/core/view/camera.ts';
+import { medianMs } from './util.ts';
+
+export async function run(): Promise<Record<string, number>> {
+  const { surface, field, mesh } = defaultSurface();
+  const style = sampleHairstyle(surface, field, 196, { points: 15 });
+  const project: Project = { style, camera: defaultCamera(), activeColour: [0.3, 0.2, 0.1] };
+  const text = saveProject(project);
+  const strands = generateAllStrands(style, field);
+  let n = 0;
+  for (const s of strands.values()) n += s.strandCount;
+  if (n < 100_000) throw new Error(`the bench project has ${n} strands, expected 100,000 or more`);
+
+  const save_ms = await medianMs(() => saveProject(project), 15, 3);
+  const load_ms = await medianMs(() => {
+    const r = loadProject(text);
+    if (!r.ok) throw new Error(r.error);
+    return generateAllStrands(r.project.style, field);
+  }, 7, 2);
+  const parse_ms = await medianMs(() => loadProject(text), 15, 3);
+  const export_usd_ms = await medianMs(() => exportUsd({ style, mesh, mode: 'strands', strands }), 5, 1);
+  return { save_ms, load_ms, load_parse_only_ms: parse_ms, export_usd_ms };
+}
