@@ -14,7 +14,11 @@ import { createHelp } from './help.ts';
 import { cursorUpdater } from './cursor.ts';
 import { createInk } from './ink.ts';
 import { createStrandSource } from './strands.ts';
-import { downloadText, pickTextFile } from './files.ts';
+import { downloadText } from './files.ts';
+import { createProjectFiles } from './project-files.ts';
+import { resumeFromAutosave, startAutosave } from './autosave.ts';
+import type { EmbeddedMesh } from '../core/io/project.ts';
+import type { Scene } from '../core/io/project-surface.ts';
 
 const app = document.getElementById('app')!;
 const canvas = document.getElementById('view') as HTMLCanvasElement;
@@ -25,15 +29,18 @@ canvas.tabIndex = 0;
 
 // let the "building" note paint before the head and its distance field are built
 await new Promise((r) => requestAnimationFrame(() => setTimeout(r, 0)));
-const scene = defaultSurface();
+// the work autosaved before a reload, a crash or a closed tab, or else the default head
+const resumed = await resumeFromAutosave(Math.max(1, innerWidth), Math.max(1, innerHeight));
+let scene: Scene = resumed && 'scene' in resumed ? resumed.scene : defaultSurface();
+let embedded: EmbeddedMesh | undefined = resumed && 'scene' in resumed ? resumed.embedded : undefined;
 const view = createHairView(canvas);
 view.setSurface(scene.mesh);
-const strands = createStrandSource(scene.field);
+let strands = createStrandSource(scene.field);
 const ink = createInk(inkCanvas);
 const setCursor = cursorUpdater(canvas);
 const help = createHelp(app);
 
-let engine = new Engine({ ...scene, camera: defaultCamera(Math.max(1, innerWidth), Math.max(1, innerHeight)) });
+let engine = resumed && 'engine' in resumed ? resumed.engine : new Engine({ ...scene, camera: defaultCamera(Math.max(1, innerWidth), Math.max(1, innerHeight)) });
 let unsubscribe = engine.subscribe(schedule);
 let shownStyle: Hairstyle | null = null;
 let shownStrands: ReadonlyMap<number, ClusterStrands> = new Map();
@@ -92,21 +99,34 @@ function draw(): void {
   frames++;
 }
 
-async function loadLog(): Promise<void> {
-  const text = await pickTextFile('.json,application/json');
-  if (text === null) return;
-  try {
+const autosave = startAutosave({ engine: () => engine, embedded: () => embedded, warn: (t) => console.warn(t) });
+const files = createProjectFiles(app, hud, {
+  engine: () => engine,
+  scene: () => scene,
+  embedded: () => embedded,
+  show(next, nextEngine, nextEmbedded) {
+    if (next !== scene) {
+      scene = next;
+      view.setSurface(next.mesh);
+      strands = createStrandSource(next.field);
+    }
+    embedded = nextEmbedded;
+    useEngine(nextEngine);
+    autosave.watch(nextEngine);
+  },
+  strands: (style) => strands.update(style),
+  replayLog: (text) => {
     useEngine(replay(parseSessionLog(text), scene));
-  } catch (e) {
-    alert((e as Error).message);
-  }
-}
+    autosave.watch(engine);
+  },
+  view,
+});
 
 const saveLog = (name: string): void => downloadText(name, stringifySessionLog(engine.sessionLog()));
 
 const toolbar = createToolbar(hud, app, {
-  load: () => void loadLog(),
-  save: () => saveLog('hairstyle.session.json'),
+  load: () => files.load(),
+  save: () => files.save(),
   newStyle: () => send({ type: 'command', name: 'new', t: stamp() }),
   undo: () => send({ type: 'command', name: 'undo', t: stamp() }),
   redo: () => send({ type: 'command', name: 'redo', t: stamp() }),
@@ -128,6 +148,8 @@ attachInput({
 addEventListener('resize', fit);
 fit();
 loading.remove();
+if (resumed && 'error' in resumed) files.notify(`Autosaved work could not be restored: ${resumed.error}`, true);
+else if (resumed) files.notify(resumed.note ? `Restored your work; ${resumed.note}.` : 'Restored your work from the autosave.');
 draw();
 
 // for tests and for people poking at a sketch from the console
@@ -151,5 +173,8 @@ draw();
   sessionLog: (): SessionLog => engine.sessionLog(),
   /** Replays a log (object or JSON text) into a fresh engine and shows it. */
   load: (log: unknown) => useEngine(replay(parseSessionLog(log), scene)),
+  files,
+  autosave,
+  resumed: resumed ? ('error' in resumed ? resumed.error : resumed.note ?? 'resumed') : null,
   ready: true,
 };

@@ -40,7 +40,7 @@ export function createToolbar(hud: HTMLElement, app: HTMLElement, act: ToolbarAc
   const levels = ([1, 2, 3] as Level[]).map((l) => button(String(l), `Level ${l} for mouse and touch (key ${l})`, () => act.level(l), `btn-level-${l}`));
   const eraser = button('Eraser', 'Eraser end for mouse and touch (E, or hold Alt)', act.eraser, 'btn-eraser');
   hud.append(
-    group(button('Load', 'Load a session log', act.load, 'btn-load'), button('Save', 'Save (session log)', act.save, 'btn-save'), button('New', 'Start a new hairstyle', act.newStyle, 'btn-new')),
+    group(button('Load', 'Open a project, a mesh (OBJ, glTF, GLB, PLY, STL) or a session log; or drop one on the page', act.load, 'btn-load'), button('Save', 'Save the project (.hairsketch.json)', act.save, 'btn-save'), button('New', 'Start a new hairstyle', act.newStyle, 'btn-new')),
     sep(),
     group(undo, redo),
     sep(),

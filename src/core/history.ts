@@ -34,6 +34,18 @@ export class History<T> {
     return true;
   }
 
+  /** Every step, for autosave: past and future each end with the step nearest the present. */
+  snapshot(): { past: readonly T[]; present: T; future: readonly T[] } {
+    return { past: this.past.slice(), present: this.current, future: this.future.slice() };
+  }
+
+  /** Puts back a snapshot (an autosaved session), trimmed to the limit. */
+  restore(s: { past: readonly T[]; present: T; future: readonly T[] }): void {
+    this.past = s.past.slice(-this.limit);
+    this.current = s.present;
+    this.future = s.future.slice(-this.limit);
+  }
+
   undo(): boolean {
     const prev = this.past.pop();
     if (prev === undefined) return false;

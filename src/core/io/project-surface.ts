@@ -7,6 +7,8 @@ import { defaultSurface } from '../surface/default.ts';
 import { buildDistanceField, type DistanceField } from '../surface/distance-field.ts';
 import type { TriMesh } from '../surface/mesh.ts';
 import { Surface } from '../surface/surface.ts';
+import type { Vec3 } from '../math/vec3.ts';
+import type { Camera } from '../view/camera.ts';
 import type { Project } from './project.ts';
 
 export function surfaceMesh(p: Project): TriMesh {
@@ -42,4 +44,37 @@ export function surfaceField(p: Project): DistanceField {
   const s = p.style.surface;
   if (s.kind === 'default-head' && (!s.params || Object.keys(s.params).length === 0)) return defaultSurface().field;
   return buildDistanceField(new Surface(surfaceMesh(p)));
+}
+
+export interface Scene {
+  readonly surface: Surface;
+  readonly field: DistanceField;
+  readonly mesh: TriMesh;
+}
+
+/** Surface, BVH and distance field for a project (the plain default head comes from the cache). */
+export function projectScene(p: Project): Scene {
+  const s = p.style.surface;
+  if (s.kind === 'default-head' && (!s.params || Object.keys(s.params).length === 0)) return defaultSurface();
+  return meshScene(surfaceMesh(p));
+}
+
+export function meshScene(mesh: TriMesh): Scene {
+  const surface = new Surface(mesh);
+  return { surface, field: buildDistanceField(surface), mesh: surface.mesh };
+}
+
+/** A camera looking at the whole mesh from its front (+Z), keeping the viewport and field of view. */
+export function framingCamera(mesh: TriMesh, cam: Camera): Camera {
+  const P = mesh.positions;
+  const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
+  for (let i = 0; i < P.length; i += 3)
+    for (let k = 0; k < 3; k++) {
+      lo[k] = Math.min(lo[k]!, P[i + k]!);
+      hi[k] = Math.max(hi[k]!, P[i + k]!);
+    }
+  const c: Vec3 = [(lo[0]! + hi[0]!) / 2, (lo[1]! + hi[1]!) / 2, (lo[2]! + hi[2]!) / 2];
+  const size = Math.max(hi[0]! - lo[0]!, hi[1]! - lo[1]!, hi[2]! - lo[2]!, 1e-3);
+  const dist = (size * 0.75) / Math.tan((cam.fovY * Math.PI) / 360) + size / 2;
+  return { ...cam, eye: [c[0], c[1] + size * 0.08, c[2] + dist], target: c, up: [0, 1, 0], near: Math.max(0.01, dist / 100), far: dist * 20 };
 }

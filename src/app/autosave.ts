@@ -1,0 +1,199 @@
+// Autosave: after every finished edit the whole project and its undo history go into IndexedDB,
+// so a reload, a crash or a closed tab brings the work back, undo included (up to
+// HISTORY_FILE_LIMITS.steps steps each way). Camera moves are saved too, a moment later.
+import { Engine } from '../core/engine.ts';
+import type { Hairstyle } from '../core/hair/hairstyle.ts';
+import { decodeHistory, encodeHistory, type HistorySnapshot } from '../core/io/history-file.ts';
+import { clusterJson, loadProject, saveProject, type EmbeddedMesh, type Project } from '../core/io/project.ts';
+import { projectScene, type Scene } from '../core/io/project-surface.ts';
+import { withViewport } from '../core/view/camera.ts';
+
+const DB = 'hairsketch';
+const STORE = 'autosave';
+const KEY = 'current';
+const CAMERA_DELAY_MS = 600;
+
+interface AutosaveRecord {
+  readonly savedAt: number;
+  readonly project: string;
+  readonly history: string;
+}
+
+function openDb(): Promise<IDBDatabase> {
+  return new Promise((resolve, reject) => {
+    const req = indexedDB.open(DB, 1);
+    req.onupgradeneeded = () => req.result.createObjectStore(STORE);
+    req.onsuccess = () => resolve(req.result);
+    req.onerror = () => reject(req.error ?? new Error('IndexedDB could not be opened'));
+  });
+}
+
+function request<T>(db: IDBDatabase, mode: IDBTransactionMode, f: (s: IDBObjectStore) => IDBRequest<T>): Promise<T> {
+  return new Promise((resolve, reject) => {
+    const tx = db.transaction(STORE, mode);
+    const req = f(tx.objectStore(STORE));
+    tx.oncomplete = () => resolve(req.result);
+    tx.onerror = () => reject(tx.error ?? new Error('IndexedDB transaction failed'));
+    tx.onabort = () => reject(tx.error ?? new Error('IndexedDB transaction aborted (the disk may be full)'));
+  });
+}
+
+export interface Restored {
+  readonly project: Project;
+  /** Undo history, with the project's hairstyle as its present; null if it could not be read. */
+  readonly history: HistorySnapshot | null;
+  readonly savedAt: number;
+  /** A problem with the history part, for the page to say. */
+  readonly note: string | null;
+}
+
+/** The autosaved work, null when there is none, or an error message when it is damaged. */
+export async function readAutosave(): Promise<Restored | null | { error: string }> {
+  let rec: AutosaveRecord | undefined;
+  try {
+    const db = await openDb();
+    rec = await request<AutosaveRecord | undefined>(db, 'readonly', (s) => s.get(KEY) as IDBRequest<AutosaveRecord | undefined>);
+    db.close();
+  } catch (e) {
+    return { error: `autosave could not be read: ${(e as Error).message}` };
+  }
+  if (!rec) return null;
+  const r = loadProject(rec.project);
+  if (!r.ok) return { error: `the autosaved work is damaged: ${r.error}` };
+  const h = decodeHistory(rec.history, r.project.style.surface);
+  if (!h.ok) return { project: r.project, history: null, savedAt: rec.savedAt, note: `undo history not restored (${h.error})` };
+  // The history's present must be the saved hairstyle; otherwise trust the project alone.
+  const same = sameStyle(h.history.present, r.project.style);
+  return {
+    project: same ? { ...r.project, style: h.history.present } : r.project,
+    history: same ? h.history : null,
+    savedAt: rec.savedAt,
+    note: same ? null : 'undo history not restored (it did not match the saved hairstyle)',
+  };
+}
+
+const sameStyle = (a: Hairstyle, b: Hairstyle): boolean =>
+  a.nextId === b.nextId && a.clusters.length === b.clusters.length && a.clusters.every((c, i) => clusterJson(c) === clusterJson(b.clusters[i]!));
+
+/**
+ * The page's starting point from the autosave: scene, engine with its undo history, and the
+ * embedded mesh; null when nothing was saved. `note` says what could not be brought back.
+ */
+export async function resumeFromAutosave(width: number, height: number): Promise<
+  { scene: Scene; engine: Engine; embedded: EmbeddedMesh | undefined; note: string | null } | { error: string } | null
+> {
+  const r = await readAutosave();
+  if (!r || 'error' in r) return r;
+  try {
+    const p = r.project;
+    const scene = projectScene(p);
+    const engine = new Engine({ ...scene, camera: withViewport(p.camera, width, height), style: p.style, activeColour: p.activeColour });
+    if (r.history) engine.history.restore(r.history);
+    return { scene, engine, embedded: p.mesh ? { ...p.mesh, mesh: scene.mesh } : undefined, note: r.note };
+  } catch (e) {
+    return { error: `the autosaved work could not be rebuilt: ${(e as Error).message}` };
+  }
+}
+
+export async function clearAutosave(): Promise<void> {
+  const db = await openDb();
+  await request(db, 'readwrite', (s) => s.delete(KEY));
+  db.close();
+}
+
+export interface AutosaveHost {
+  engine(): Engine;
+  embedded(): EmbeddedMesh | undefined;
+  /** Says a problem (a full disk) once. */
+  warn(text: string): void;
+}
+
+export interface Autosave {
+  /** Writes now if anything changed since the last write. */
+  flush(): Promise<void>;
+  /** Call when the page switches to another engine (a loaded project or mesh). */
+  watch(engine: Engine): void;
+  /** Writes done so far (tests wait on it). */
+  readonly writes: number;
+}
+
+export function startAutosave(host: AutosaveHost): Autosave {
+  let dbp: Promise<IDBDatabase> | null = null;
+  let last: { style: Hairstyle; camera: unknown; colour: unknown; engine: Engine } | null = null;
+  let writing: Promise<void> | null = null;
+  let again = false;
+  let timer: ReturnType<typeof setTimeout> | null = null;
+  let unsubscribe: (() => void) | null = null;
+  let warned = false;
+  let writes = 0;
+
+  const changed = (e: Engine): { style: boolean; any: boolean } => {
+    const style = !last || last.engine !== e || last.style !== e.committed;
+    return { style, any: style || last!.camera !== e.camera || last!.colour !== e.activeColour };
+  };
+
+  async function write(): Promise<void> {
+    const e = host.engine();
+    if (!changed(e).any) return;
+    const state = { style: e.committed, camera: e.camera, colour: e.activeColour, engine: e };
+    const embedded = host.embedded();
+    const p: Project = embedded
+      ? { style: state.style, camera: state.camera, activeColour: state.colour, mesh: embedded }
+      : { style: state.style, camera: state.camera, activeColour: state.colour };
+    const rec: AutosaveRecord = { savedAt: Date.now(), project: saveProject(p), history: encodeHistory(e.history.snapshot()) };
+    dbp ??= openDb();
+    const db = await dbp;
+    await request(db, 'readwrite', (s) => s.put(rec, KEY));
+    last = state;
+    writes++;
+  }
+
+  function run(): Promise<void> {
+    if (writing) {
+      again = true;
+      return writing;
+    }
+    writing = write()
+      .catch((err: Error) => {
+        if (!warned) host.warn(`autosave failed: ${err.message}`);
+        warned = true;
+      })
+      .finally(() => {
+        writing = null;
+        if (again) {
+          again = false;
+          void run();
+        }
+      });
+    return writing;
+  }
+
+  function onChange(): void {
+    const e = host.engine();
+    const c = changed(e);
+    if (!c.any) return;
+    if (timer) clearTimeout(timer);
+    timer = null;
+    // A finished edit is written at once; a camera move a moment after it stops.
+    if (c.style) void run();
+    else timer = setTimeout(() => void run(), CAMERA_DELAY_MS);
+  }
+
+  const api: Autosave = {
+    flush: run,
+    watch(engine) {
+      unsubscribe?.();
+      unsubscribe = engine.subscribe(onChange);
+      onChange();
+    },
+    get writes() {
+      return writes;
+    },
+  };
+  addEventListener('pagehide', () => void run());
+  document.addEventListener('visibilitychange', () => {
+    if (document.visibilityState === 'hidden') void run();
+  });
+  api.watch(host.engine());
+  return api;
+}

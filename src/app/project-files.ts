@@ -1,0 +1,272 @@
+// Project files and meshes in the page: Save downloads `name.hairsketch.json`; Load and
+// drag-and-drop open a project, a session log, or a mesh (OBJ, glTF/GLB, PLY, STL) to grow a
+// new hairstyle on; the Export buttons write USD, OBJ and PNG. A file that cannot be opened
+// is said in the page and changes nothing.
+import { Engine } from '../core/engine.ts';
+import type { Hairstyle } from '../core/hair/hairstyle.ts';
+import { emptyHairstyle } from '../core/hair/hairstyle.ts';
+import { meshHash } from '../core/io/mesh-hash.ts';
+import { describeLoadedMesh, MESH_EXTENSIONS, MESH_LIMITS, readMesh, type ReadOptions } from '../core/io/mesh-readers.ts';
+import { exportObj } from '../core/io/obj.ts';
+import { loadProject, PROJECT_EXTENSION, PROJECT_LIMITS, saveProject, type EmbeddedMesh, type Project } from '../core/io/project.ts';
+import { framingCamera, meshScene, projectScene, type Scene } from '../core/io/project-surface.ts';
+import { UNITS, UP_AXES, type Units, type UpAxis } from '../core/io/units.ts';
+import { exportUsd } from '../core/io/usd.ts';
+import type { ClusterStrands } from '../core/strands/types.ts';
+import { MeshError } from '../core/surface/mesh.ts';
+import { withViewport } from '../core/view/camera.ts';
+import type { HairView } from '../render/types.ts';
+
+export interface FilesHost {
+  engine(): Engine;
+  scene(): Scene;
+  embedded(): EmbeddedMesh | undefined;
+  /** Shows a new engine on a scene; `embedded` is the mesh saved with it (none for the default head). */
+  show(scene: Scene, engine: Engine, embedded: EmbeddedMesh | undefined): void;
+  /** Strands of a hairstyle as the page draws them. */
+  strands(style: Hairstyle): ReadonlyMap<number, ClusterStrands>;
+  /** Opens a session log (hairsketch-session JSON); throws with a message when it is bad. */
+  replayLog(text: string): void;
+  readonly view: HairView;
+}
+
+export interface ProjectFiles {
+  save(): void;
+  /** Asks for a file and opens it. */
+  load(): void;
+  open(file: File, opts?: ReadOptions): Promise<boolean>;
+  exportAs(kind: 'usd-strands' | 'usd-guides' | 'obj' | 'png'): Promise<void>;
+  /** Shows a message in the page. */
+  notify(text: string, error?: boolean): void;
+  /** The last message shown (tests read it). */
+  readonly message: { text: string; error: boolean } | null;
+}
+
+const CSS = `
+#io-message { position: absolute; left: 50%; top: 52px; transform: translateX(-50%); max-width: min(760px, 92vw);
+  padding: 7px 12px; border-radius: 6px; background: #2c3a4ee8; border: 1px solid #4f6a8f; font-size: 13px; line-height: 1.4; z-index: 5; }
+#io-message.error { background: #5a2c2ce8; border-color: #a05555; }
+#io-message[hidden] { display: none; }
+#io-message select { margin-left: 6px; background: #222; color: #eee; border: 1px solid #666; border-radius: 4px; }
+#io-message .close { margin-left: 10px; cursor: pointer; color: #bbb; }
+#io-drop { position: absolute; inset: 0; display: grid; place-items: center; background: #15306080; color: #fff; font-size: 20px;
+  border: 3px dashed #8fb3ff; pointer-events: none; z-index: 6; }
+#io-drop[hidden] { display: none; }
+`;
+
+const baseName = (name: string): string =>
+  name.replace(/\.hairsketch\.json$/i, '').replace(/\.[^.]+$/, '') || 'hairstyle';
+
+function download(name: string, blob: Blob): void {
+  const url = URL.createObjectURL(blob);
+  const a = Object.assign(document.createElement('a'), { href: url, download: name });
+  document.body.appendChild(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(url), 10_000);
+}
+
+const isMeshName = (name: string): boolean => MESH_EXTENSIONS.some((e) => name.toLowerCase().endsWith(e));
+
+export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: FilesHost): ProjectFiles {
+  const style = document.createElement('style');
+  style.textContent = CSS;
+  document.head.appendChild(style);
+  const box = Object.assign(document.createElement('div'), { id: 'io-message', hidden: true });
+  const drop = Object.assign(document.createElement('div'), { id: 'io-drop', hidden: true, textContent: 'Drop a project (.hairsketch.json) or a mesh (OBJ, glTF, GLB, PLY, STL)' });
+  app.append(box, drop);
+
+  let name = 'hairstyle';
+  let last: { text: string; error: boolean } | null = null;
+  let hideTimer: ReturnType<typeof setTimeout> | null = null;
+
+  function say(text: string, error = false, extra?: HTMLElement): void {
+    last = { text, error };
+    box.replaceChildren(document.createTextNode(text));
+    if (extra) box.append(extra);
+    const close = Object.assign(document.createElement('span'), { className: 'close', textContent: '✕', title: 'Dismiss' });
+    close.addEventListener('click', () => (box.hidden = true));
+    box.append(close);
+    box.classList.toggle('error', error);
+    box.hidden = false;
+    if (hideTimer) clearTimeout(hideTimer);
+    hideTimer = error || extra ? null : setTimeout(() => (box.hidden = true), 8000);
+  }
+
+  /** Units and up-axis choices after a mesh was opened: picking one reads the file again. */
+  function meshChoices(file: File, units: Units, guessed: boolean, up: UpAxis): HTMLElement {
+    const span = document.createElement('span');
+    const sel = (label: string, values: readonly string[], current: string, onPick: (v: string) => void): void => {
+      const s = document.createElement('select');
+      s.title = label;
+      for (const v of values) s.append(new Option(v === 'auto' ? `${label}: guess` : `${label}: ${v}`, v, false, v === current));
+      s.addEventListener('change', () => onPick(s.value));
+      span.append(s);
+    };
+    sel('units', ['auto', ...UNITS], guessed ? 'auto' : units, (v) => void open(file, { units: v as Units | 'auto', upAxis: up }, false));
+    sel('up', UP_AXES, up, (v) => void open(file, { units: guessed ? 'auto' : units, upAxis: v as UpAxis }, false));
+    span.id = 'io-mesh-choices';
+    return span;
+  }
+
+  function openProject(p: Project, fileName: string): void {
+    const scene = projectScene(p);
+    const cur = host.engine().camera;
+    const engine = new Engine({ ...scene, camera: withViewport(p.camera, cur.width, cur.height), style: p.style, activeColour: p.activeColour });
+    host.show(scene, engine, p.mesh ? { ...p.mesh, mesh: scene.mesh } : undefined);
+    name = baseName(fileName);
+    say(`Opened ${fileName}: ${p.style.clusters.length} clusters on ${p.mesh ? `"${p.mesh.name}"` : 'the default head'}.`);
+  }
+
+  async function openMesh(file: File, opts: ReadOptions, ask: boolean): Promise<boolean> {
+    const bytes = new Uint8Array(await file.arrayBuffer());
+    const m = await readMesh(bytes, file.name, opts);
+    const current = host.engine().committed;
+    if (ask && current.clusters.length > 0 &&
+      !confirm(`Start a new hairstyle on ${file.name}? The current ${current.clusters.length} clusters will be replaced (save first to keep them).`))
+      return false;
+    const scene = meshScene(m.mesh);
+    const ref = { kind: 'mesh' as const, name: file.name, hash: meshHash(scene.mesh) };
+    const engine = new Engine({
+      ...scene,
+      camera: framingCamera(scene.mesh, host.engine().camera),
+      style: emptyHairstyle(ref),
+      activeColour: host.engine().activeColour,
+    });
+    host.show(scene, engine, { mesh: scene.mesh, name: file.name, sourceUnits: m.units, sourceUpAxis: m.upAxis });
+    name = baseName(file.name);
+    say(`${describeLoadedMesh(m)}.`, false, meshChoices(file, m.units, m.unitsGuessed, m.upAxis));
+    return true;
+  }
+
+  async function open(file: File, opts: ReadOptions = {}, ask = true): Promise<boolean> {
+    const unchanged = ' Your work is unchanged.';
+    try {
+      if (isMeshName(file.name)) {
+        if (file.size > MESH_LIMITS.maxFileBytes)
+          throw new MeshError(`${file.name} is ${(file.size / 1048576).toFixed(0)} MB; the limit for a mesh is ${MESH_LIMITS.maxFileBytes / 1048576} MB`);
+        return await openMesh(file, opts, ask);
+      }
+      if (file.size > PROJECT_LIMITS.maxFileChars) {
+        say(`Could not open ${file.name}: it is ${(file.size / 1048576).toFixed(1)} MB; the limit for a project is ${PROJECT_LIMITS.maxFileChars / 1048576} MB.${unchanged}`, true);
+        return false;
+      }
+      const text = await file.text();
+      if (/^\s*\{\s*"format"\s*:\s*"hairsketch-session"/.test(text)) {
+        host.replayLog(text);
+        name = baseName(file.name.replace(/\.session\.json$/i, '.json'));
+        say(`Replayed the session log ${file.name}.`);
+        return true;
+      }
+      const r = loadProject(text);
+      if (!r.ok) {
+        say(`Could not open ${file.name}: ${r.error}.${unchanged}`, true);
+        return false;
+      }
+      if (ask && host.engine().committed.clusters.length > 0 &&
+        !confirm(`Open ${file.name}? The current hairstyle will be replaced (save first to keep it).`))
+        return false;
+      openProject(r.project, file.name);
+      return true;
+    } catch (e) {
+      say(`Could not open ${file.name}: ${(e as Error).message}.${unchanged}`, true);
+      return false;
+    }
+  }
+
+  function pick(): void {
+    const input = Object.assign(document.createElement('input'), {
+      type: 'file',
+      accept: [PROJECT_EXTENSION, '.json', ...MESH_EXTENSIONS].join(','),
+    });
+    input.addEventListener('change', () => {
+      const f = input.files?.[0];
+      if (f) void open(f);
+    });
+    input.click();
+  }
+
+  function save(): void {
+    const e = host.engine();
+    const embedded = host.embedded();
+    const p: Project = embedded
+      ? { style: e.committed, camera: e.camera, activeColour: e.activeColour, mesh: embedded }
+      : { style: e.committed, camera: e.camera, activeColour: e.activeColour };
+    download(`${name}${PROJECT_EXTENSION}`, new Blob([saveProject(p)], { type: 'application/json' }));
+    say(`Saved ${name}${PROJECT_EXTENSION}.`);
+  }
+
+  async function exportAs(kind: 'usd-strands' | 'usd-guides' | 'obj' | 'png'): Promise<void> {
+    try {
+      if (kind === 'png') {
+        download(`${name}.png`, await host.view.toPNG());
+        return;
+      }
+      const styleNow = host.engine().committed;
+      const mode = kind === 'usd-guides' ? 'guides' : 'strands';
+      const input = { style: styleNow, mesh: host.scene().mesh, mode, strands: mode === 'strands' ? host.strands(styleNow) : undefined } as const;
+      const bytes = kind === 'obj' ? exportObj(input) : exportUsd(input);
+      const file = kind === 'obj' ? `${name}.obj` : `${name}${kind === 'usd-guides' ? '-guides' : ''}.usda`;
+      download(file, new Blob([bytes as Uint8Array<ArrayBuffer>], { type: kind === 'obj' ? 'model/obj' : 'model/vnd.usda' }));
+      say(`Exported ${file} (${(bytes.length / 1048576).toFixed(1)} MB).`);
+    } catch (e) {
+      say(`Export failed: ${(e as Error).message}`, true);
+    }
+  }
+
+  // Export buttons, beside the page's own.
+  const group = document.createElement('div');
+  group.className = 'group';
+  group.id = 'io-export';
+  const exports: [string, string, Parameters<typeof exportAs>[0]][] = [
+    ['USD', 'Export every strand as USD (.usda): Blender, Houdini, Maya, Omniverse', 'usd-strands'],
+    ['USD guides', 'Export only each cluster\'s control curve as USD', 'usd-guides'],
+    ['OBJ', 'Export the head and every strand as OBJ polylines', 'obj'],
+    ['PNG', 'Save a picture of the current view', 'png'],
+  ];
+  for (const [label, title, kind] of exports) {
+    const b = document.createElement('button');
+    b.textContent = label;
+    b.title = title;
+    b.id = `btn-export-${kind}`;
+    b.addEventListener('click', (e) => {
+      e.preventDefault();
+      b.blur();
+      void exportAs(kind);
+    });
+    group.append(b);
+  }
+  const sep = Object.assign(document.createElement('div'), { className: 'sep' });
+  hud.append(sep, group);
+
+  // Drag and drop anywhere on the page.
+  let depth = 0;
+  addEventListener('dragenter', (e) => {
+    if (!e.dataTransfer?.types.includes('Files')) return;
+    depth++;
+    drop.hidden = false;
+  });
+  addEventListener('dragleave', () => {
+    depth = Math.max(0, depth - 1);
+    if (depth === 0) drop.hidden = true;
+  });
+  addEventListener('dragover', (e) => e.preventDefault());
+  addEventListener('drop', (e) => {
+    e.preventDefault();
+    depth = 0;
+    drop.hidden = true;
+    const f = e.dataTransfer?.files?.[0];
+    if (f) void open(f);
+  });
+
+  return {
+    save,
+    load: pick,
+    open,
+    exportAs,
+    notify: (text, error = false) => say(text, error),
+    get message() {
+      return last;
+    },
+  };
+}
