@@ -87,8 +87,13 @@ export async function resumeFromAutosave(width: number, height: number): Promise
   try {
     const p = r.project;
     const scene = projectScene(p);
-    const engine = new Engine({ ...scene, camera: withViewport(p.camera, width, height), style: p.style, activeColour: p.activeColour });
-    if (r.history) engine.history.restore(r.history);
+    const engine = new Engine({
+      ...scene,
+      camera: withViewport(p.camera, width, height),
+      style: p.style,
+      activeColour: p.activeColour,
+      ...(r.history ? { history: r.history } : {}),
+    });
     return { scene, engine, embedded: p.mesh ? { ...p.mesh, mesh: scene.mesh } : undefined, note: r.note };
   } catch (e) {
     return { error: `the autosaved work could not be rebuilt: ${(e as Error).message}` };

@@ -99,6 +99,18 @@ function draw(): void {
   frames++;
 }
 
+const toolbar = createToolbar(hud, app, {
+  load: () => files.load(),
+  save: () => files.save(),
+  newStyle: () => send({ type: 'command', name: 'new', t: stamp() }),
+  undo: () => send({ type: 'command', name: 'undo', t: stamp() }),
+  redo: () => send({ type: 'command', name: 'redo', t: stamp() }),
+  downloadLog: () => saveLog(`hairsketch-session-${new Date().toISOString().replace(/[:.]/g, '-')}.json`),
+  level: (level) => send({ type: 'command', name: 'level', level, t: stamp() }),
+  eraser: () => send({ type: 'command', name: 'eraser', t: stamp() }),
+  help: () => help.toggle(),
+});
+
 const autosave = startAutosave({ engine: () => engine, embedded: () => embedded, warn: (t) => console.warn(t) });
 const files = createProjectFiles(app, hud, {
   engine: () => engine,
@@ -123,18 +135,6 @@ const files = createProjectFiles(app, hud, {
 });
 
 const saveLog = (name: string): void => downloadText(name, stringifySessionLog(engine.sessionLog()));
-
-const toolbar = createToolbar(hud, app, {
-  load: () => files.load(),
-  save: () => files.save(),
-  newStyle: () => send({ type: 'command', name: 'new', t: stamp() }),
-  undo: () => send({ type: 'command', name: 'undo', t: stamp() }),
-  redo: () => send({ type: 'command', name: 'redo', t: stamp() }),
-  downloadLog: () => saveLog(`hairsketch-session-${new Date().toISOString().replace(/[:.]/g, '-')}.json`),
-  level: (level) => send({ type: 'command', name: 'level', level, t: stamp() }),
-  eraser: () => send({ type: 'command', name: 'eraser', t: stamp() }),
-  help: () => help.toggle(),
-});
 
 attachInput({
   canvas,
@@ -172,7 +172,10 @@ draw();
   surfaceHit: (origin: Vec3, dir: Vec3) => scene.surface.raycast(origin, dir)?.point ?? null,
   sessionLog: (): SessionLog => engine.sessionLog(),
   /** Replays a log (object or JSON text) into a fresh engine and shows it. */
-  load: (log: unknown) => useEngine(replay(parseSessionLog(log), scene)),
+  load: (log: unknown) => {
+    useEngine(replay(parseSessionLog(log), scene));
+    autosave.watch(engine);
+  },
   files,
   autosave,
   resumed: resumed ? ('error' in resumed ? resumed.error : resumed.note ?? 'resumed') : null,

@@ -77,6 +77,8 @@ export interface EngineOptions {
   readonly activeColour?: Colour;
   readonly tools?: ToolRegistry;
   readonly recognize?: (stroke: Stroke) => Gesture;
+  /** Undo and redo steps to start with (an autosaved session); its present is the style. */
+  readonly history?: { readonly past: readonly Hairstyle[]; readonly future: readonly Hairstyle[] };
 }
 
 interface StrokeDrag {
@@ -147,6 +149,7 @@ export class Engine {
     this.startSettings = { level: this.stickyLevel, eraser: this.eraserMode, activeColour: [...this.colour] as [number, number, number] };
     this.startStyle = opts.style;
     this.history = new History(opts.style ?? emptyHairstyle());
+    if (opts.history) this.history.restore({ past: opts.history.past, present: this.history.present, future: opts.history.future });
     this.liveNames = new Set(Object.values(this.tools).filter((t) => t?.live).map((t) => t!.name));
     this.fb = this.computeFeedback();
   }

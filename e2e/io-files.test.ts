@@ -1,0 +1,152 @@
+// Projects, meshes and autosave in the page: work survives a reload (undo included), a bad
+// file is refused with a message and changes nothing, and the two real heads carry hair.
+import { existsSync, mkdirSync, readFileSync } from 'node:fs';
+import { resolve } from 'node:path';
+import type { Page } from 'playwright-core';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { startHarness, type Harness } from './harness.ts';
+import { pen } from './sketch-pen.ts';
+
+let h: Harness;
+beforeAll(async () => {
+  h = await startHarness();
+  mkdirSync('/tmp/shots', { recursive: true });
+});
+afterAll(async () => {
+  await h?.close();
+});
+
+const ready = (page: Page) => page.waitForFunction(() => (window as any).hairsketch?.ready === true, null, { timeout: 120_000 });
+
+async function openApp(): Promise<Page> {
+  const page = await h.newPage('/', { width: 960, height: 720 });
+  page.on('dialog', (d) => void d.accept());
+  await ready(page);
+  return page;
+}
+
+/** The committed clusters as JSON (what must survive). */
+const clustersJson = (page: Page) => page.evaluate(() => JSON.stringify((window as any).hairsketch.state().style.clusters));
+const clusterCount = (page: Page) => page.evaluate(() => (window as any).hairsketch.state().style.clusters.length as number);
+
+/** Implants a cluster with a level-3 pen stroke starting where a downward ray from `above` meets the surface. */
+async function implantAt(page: Page, above: [number, number, number], drag: [number, number]): Promise<void> {
+  const p = await pen(page);
+  const xy = await page.evaluate((o) => {
+    const hs = (window as any).hairsketch;
+    const hit = hs.surfaceHit(o, [0, -1, 0]);
+    return hit ? hs.pixelOf(hit) : null;
+  }, above);
+  if (!xy) throw new Error(`no surface below ${above}`);
+  const [x, y] = xy as [number, number];
+  await p.stroke([[x, y], [x + drag[0] * 0.3, y + drag[1] * 0.4], [x + drag[0], y + drag[1]]], 0.9);
+}
+
+async function openFile(page: Page, name: string, buffer: Buffer): Promise<void> {
+  const chooser = page.waitForEvent('filechooser');
+  await page.click('#btn-load');
+  await (await chooser).setFiles({ name, mimeType: 'application/octet-stream', buffer });
+}
+
+describe('autosave', () => {
+  it('edit, reload: the hairstyle is back and undo still works', async () => {
+    const page = await openApp();
+    await implantAt(page, [0, 60, 6], [10, 150]);
+    await page.evaluate(() => (window as any).hairsketch.autosave.flush());
+    const one = await clustersJson(page);
+    await implantAt(page, [-5, 60, 2], [-60, 120]);
+    expect(await clusterCount(page)).toBe(2);
+    await page.evaluate(() => (window as any).hairsketch.autosave.flush());
+    const two = await clustersJson(page);
+
+    await page.reload();
+    await ready(page);
+    expect(await clustersJson(page)).toBe(two);
+    expect(await page.evaluate(() => (window as any).hairsketch.resumed)).toBe('resumed');
+    await page.screenshot({ path: '/tmp/shots/io-resumed.png' });
+    await page.click('#btn-undo');
+    expect(await clustersJson(page)).toBe(one);
+    await page.click('#btn-redo');
+    expect(await clustersJson(page)).toBe(two);
+    await page.close();
+  });
+});
+
+describe('opening files', () => {
+  it('a bad project or mesh: a message in the page, the work untouched', async () => {
+    const page = await openApp();
+    await implantAt(page, [0, 60, 6], [10, 150]);
+    const before = await clustersJson(page);
+    const bad = resolve(import.meta.dirname, '..', 'test', 'fixtures', 'bad-projects');
+    await openFile(page, 'broken.hairsketch.json', readFileSync(resolve(bad, '01-truncated.hairsketch.json')));
+    await page.waitForSelector('#io-message.error:not([hidden])');
+    const msg = await page.textContent('#io-message');
+    expect(msg).toContain('Could not open broken.hairsketch.json: not valid JSON');
+    expect(msg).toContain('looks truncated');
+    expect(msg).toContain('Your work is unchanged');
+    await page.screenshot({ path: '/tmp/shots/io-bad-file.png' });
+    expect(await clustersJson(page)).toBe(before);
+
+    await openFile(page, 'ids.hairsketch.json', readFileSync(resolve(bad, '33-mesh-index-out-of-range.hairsketch.json')));
+    await page.waitForFunction(() => (window as any).hairsketch.files.message?.text.includes('uses vertex 9'));
+    await openFile(page, 'nan.obj', Buffer.from('v nan 0 0\nv 0 nan 0\nv 0 0 nan\nf 1 2 3\n'));
+    await page.waitForFunction(() => (window as any).hairsketch.files.message?.text.includes('every triangle has a NaN'));
+    expect(await clustersJson(page)).toBe(before);
+
+    // and the good path: save, then open what was saved
+    const download = page.waitForEvent('download');
+    await page.click('#btn-save');
+    const file = await (await download).path();
+    const saved = readFileSync(file!);
+    expect((await download).suggestedFilename()).toBe('hairstyle.hairsketch.json');
+    await page.click('#btn-new');
+    expect(await clusterCount(page)).toBe(0);
+    await openFile(page, 'hairstyle.hairsketch.json', saved);
+    await page.waitForFunction(() => (window as any).hairsketch.files.message?.text.startsWith('Opened'));
+    expect(await clustersJson(page)).toBe(before);
+
+    const png = page.waitForEvent('download');
+    await page.click('#btn-export-png');
+    expect((await png).suggestedFilename()).toBe('hairstyle.png');
+    const usd = page.waitForEvent('download');
+    await page.click('#btn-export-usd-strands');
+    const usdText = readFileSync((await (await usd).path())!, 'utf8');
+    expect(usdText).toContain('uniform token basis = "catmullRom"');
+    await page.close();
+  });
+});
+
+const HEADS = resolve(import.meta.dirname, '..', '..', 'shared', 'fixtures', 'heads');
+describe.skipIf(!existsSync(HEADS))('the two real heads', () => {
+  for (const [file, shot] of [['ict-facekit-head.obj', 'io-ict'], ['makehuman-head.obj', 'io-makehuman']] as const) {
+    it(`${file}: opened by dropping it, hair implanted on it`, async () => {
+      const page = await openApp();
+      const bytes = readFileSync(resolve(HEADS, file));
+      // a real drop event carrying the file
+      await page.evaluate(async ({ name, b64 }) => {
+        const bin = Uint8Array.from(atob(b64), (c) => c.charCodeAt(0));
+        const dt = new DataTransfer();
+        dt.items.add(new File([bin], name));
+        dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }));
+      }, { name: file, b64: bytes.toString('base64') });
+      await page.waitForFunction((n) => (window as any).hairsketch.files.message?.text.startsWith(n), file, { timeout: 60_000 });
+      const message = await page.textContent('#io-message');
+      console.log(message);
+      // the top of the head, from the mesh the page now uses
+      const top = await page.evaluate(() => {
+        const hs = (window as any).hairsketch;
+        const cam = hs.state().camera;
+        return [cam.target[0], cam.target[1] + 200, cam.target[2]] as [number, number, number];
+      });
+      for (const [dx, dz, drag] of [[0, 0, [0, 140]], [-4, 1, [-70, 120]], [4, 1, [70, 120]], [-2, -3, [-30, 150]], [2, -3, [30, 150]]] as const) {
+        await implantAt(page, [top[0] + dx, top[1], top[2] + dz], drag as unknown as [number, number]);
+      }
+      const n = await clusterCount(page);
+      await page.waitForTimeout(500);
+      await page.screenshot({ path: `/tmp/shots/${shot}.png` });
+      expect(n).toBeGreaterThanOrEqual(3);
+      expect(await page.evaluate(() => (window as any).hairsketch.state().style.surface.kind)).toBe('mesh');
+      await page.close();
+    });
+  }
+});
