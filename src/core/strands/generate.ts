@@ -1,6 +1,7 @@
 // Strand generation, exactly as the paper's Section 3:
 //   p_k = twist(c_k + d_k, theta_1 + ... + theta_k), a rotation about the axis c_{k-1} -> c_k,
-//   d_k = d_{k-1} + e,  e = y x,  x a random unit vector, y uniform in [0, min(L, sigma r)],
+//   d_k = d_{k-1} + e,  e = y x,  x a random unit vector, y uniform in [0, min(L, sigma r)]
+//   (x from a table of 65,536 evenly spread directions, y in 65,536 steps: one draw per point),
 //   L the distance along x from d_{k-1} to the cluster's cylinder (so |d_k| <= r),
 //   d_0 uniform in the disc of radius r around c_0 in the root normal's plane, and the root
 //   moved onto the surface with p_new = p_0 - d * gradient.
@@ -10,6 +11,7 @@
 import type { Cluster } from '../hair/cluster.ts';
 import { strandCount } from '../hair/cluster.ts';
 import { createRandom, mixSeed } from '../math/random.ts';
+import { unitDirections } from '../math/directions.ts';
 import { sincos } from '../math/trig.ts';
 import type { DistanceField } from '../surface/distance-field.ts';
 import type { ClusterStrands } from './types.ts';
@@ -19,7 +21,7 @@ export const STRAND_MARGIN_CM = 0.02;
 /** Control points are kept this far out of the surface (cm). */
 export const CONTROL_MARGIN_CM = 0.05;
 /** Roots are projected until the field says they are this close to the surface (cm). */
-const ROOT_TOLERANCE_CM = 1e-4;
+const ROOT_TOLERANCE_CM = 1e-3;
 
 /** The cluster data generation reads: a Cluster, or the same fields sent to a worker. */
 export type ClusterLike = Pick<Cluster, 'id' | 'points' | 'twist' | 'radius' | 'density' | 'frizz' | 'rootNormal' | 'seed'>;
@@ -37,10 +39,15 @@ function scratchFor(n: number): Float64Array {
   return scratch;
 }
 
-const inBox = (field: DistanceField, x: number, y: number, z: number, pad: number): boolean => {
+/**
+ * Whether a point is inside the field's box shrunk by `inset`. Generation only looks the field
+ * up inside its box: outside it the surface is far anyway, and a worker's copy of the grid
+ * (which has no closest-point fallback) then gives exactly the same strands.
+ */
+const inBox = (field: DistanceField, x: number, y: number, z: number, inset: number): boolean => {
   const b = field.bounds;
   if (!b) return true;
-  return x >= b.min[0] - pad && y >= b.min[1] - pad && z >= b.min[2] - pad && x <= b.max[0] + pad && y <= b.max[1] + pad && z <= b.max[2] + pad;
+  return x >= b.min[0] + inset && y >= b.min[1] + inset && z >= b.min[2] + inset && x <= b.max[0] - inset && y <= b.max[1] - inset && z <= b.max[2] - inset;
 };
 
 /** Generates one cluster's strands into a new Float32Array. */
@@ -105,7 +112,7 @@ export function generateInto(cluster: ClusterLike, field: DistanceField, out: Fl
       S[o + 6] = t * az * ax - s * ay; S[o + 7] = t * az * ay + s * ax; S[o + 8] = c + t * az * az;
     }
     const x = S[C + 3 * k]!, y = S[C + 3 * k + 1]!, z = S[C + 3 * k + 2]!;
-    S[NEAR + k] = inBox(field, x, y, z, r) && field.distance(x, y, z) < r + STRAND_MARGIN_CM + 0.05 ? 1 : 0;
+    S[NEAR + k] = inBox(field, x, y, z, 2 * r) && field.distance(x, y, z) < r + STRAND_MARGIN_CM + 0.05 ? 1 : 0;
   }
 
   // the root plane
@@ -127,6 +134,8 @@ export function generateInto(cluster: ClusterLike, field: DistanceField, out: Fl
   const c0x = S[C]!, c0y = S[C + 1]!, c0z = S[C + 2]!;
   const rootInBox = inBox(field, c0x, c0y, c0z, 2 * r);
   const r2 = r * r;
+  const inner2 = (r - step) * (r - step);
+  const DIRS = unitDirections();
   let w = offset;
   for (let s = 0; s < count; s++) {
     // d_0: uniform in the disc (rejection keeps it uniform and free of trigonometry)
@@ -150,23 +159,22 @@ export function generateInto(cluster: ClusterLike, field: DistanceField, out: Fl
     out[w++] = px; out[w++] = py; out[w++] = pz;
     for (let k = 1; k < n; k++) {
       if (step > 0) {
-        // x: a random unit vector (Marsaglia: a point in the unit disc lifted onto the sphere)
-        let ea: number, eb: number, e2: number;
-        do {
-          if (ni === BULK) { noiseRng.fill(noiseU); ni = 0; }
-          ea = 2 * noiseU[ni++]! - 1;
-          if (ni === BULK) { noiseRng.fill(noiseU); ni = 0; }
-          eb = 2 * noiseU[ni++]! - 1;
-          e2 = ea * ea + eb * eb;
-        } while (e2 >= 1);
-        const ef = 2 * Math.sqrt(1 - e2);
-        const ex = ea * ef, ey = eb * ef, ez = 1 - 2 * e2;
-        // L: how far d can go along x before leaving the cylinder (|d + L x| = r)
-        const bd = dx * ex + dy * ey + dz * ez;
-        const cd = dx * dx + dy * dy + dz * dz - r2;
-        const L = -bd + Math.sqrt(Math.max(0, bd * bd - cd));
+        // x: a random unit vector, from the direction table by the high 16 bits of one draw;
+        // the low 16 bits choose y within its range
         if (ni === BULK) { noiseRng.fill(noiseU); ni = 0; }
-        const y = noiseU[ni++]! * (L < step ? L : step);
+        const bits = noiseU[ni++]! * 4294967296; // the uint32 behind the uniform, exactly
+        const di = (bits >>> 16) * 3;
+        const ex = DIRS[di]!, ey = DIRS[di + 1]!, ez = DIRS[di + 2]!;
+        const frac = (bits & 0xffff) / 65536 + 1 / 131072; // centre of its 16-bit bin
+        // (L is at least r - |d|, so while |d| <= r - sigma r the range is just sigma r)
+        const d2 = dx * dx + dy * dy + dz * dz;
+        let span = step;
+        if (d2 > inner2) {
+          const bd = dx * ex + dy * ey + dz * ez;
+          const L = -bd + Math.sqrt(Math.max(0, bd * bd - (d2 - r2)));
+          if (L < step) span = L;
+        }
+        const y = frac * span;
         dx += y * ex; dy += y * ey; dz += y * ez;
         const dd = dx * dx + dy * dy + dz * dz;
         if (dd > r2) { const f = r / Math.sqrt(dd); dx *= f; dy *= f; dz *= f; } // rounding only
