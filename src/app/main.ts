@@ -13,7 +13,7 @@ import { createToolbar } from './toolbar.ts';
 import { createHelp } from './help.ts';
 import { cursorUpdater } from './cursor.ts';
 import { createInk } from './ink.ts';
-import { createStrandSource } from './strands.ts';
+import { StrandCache } from '../core/strands/cache.ts';
 import { downloadText } from './files.ts';
 import { createProjectFiles } from './project-files.ts';
 import { resumeFromAutosave, startAutosave } from './autosave.ts';
@@ -35,7 +35,7 @@ let scene: Scene = resumed && 'scene' in resumed ? resumed.scene : defaultSurfac
 let embedded: EmbeddedMesh | undefined = resumed && 'scene' in resumed ? resumed.embedded : undefined;
 const view = createHairView(canvas);
 view.setSurface(scene.mesh);
-let strands = createStrandSource(scene.field);
+let strands = new StrandCache(scene.field);
 const ink = createInk(inkCanvas);
 const setCursor = cursorUpdater(canvas);
 const help = createHelp(app);
@@ -46,6 +46,9 @@ let shownStyle: Hairstyle | null = null;
 let shownStrands: ReadonlyMap<number, ClusterStrands> = new Map();
 let frames = 0;
 let queued = false;
+let shownCamera: unknown = null;
+let shownOverlay = '';
+let redraw = true;
 
 const send = (ev: SessionEvent): void => engine.handle(ev);
 const t0 = performance.now();
@@ -61,6 +64,7 @@ function useEngine(next: Engine): void {
 }
 
 function fit(): void {
+  redraw = true;
   const w = Math.max(1, innerWidth), h = Math.max(1, innerHeight);
   view.resize(w, h, devicePixelRatio);
   ink.resize(w, h, devicePixelRatio);
@@ -88,15 +92,24 @@ function draw(): void {
     shownStrands = strands.update(style);
     view.setHair(style, shownStrands);
     shownStyle = style;
+    redraw = true;
   }
   const fb = engine.feedback;
-  view.setCamera(engine.camera);
-  view.setOverlay({ hairOpacity: fb.hairOpacity, highlightIds: fb.highlightIds, footprint: fb.footprint });
-  view.render();
+  const overlay = { hairOpacity: fb.hairOpacity, highlightIds: fb.highlightIds, footprint: fb.footprint };
+  const overlayKey = JSON.stringify(overlay);
+  // the 3D view only when the hair, the camera or the overlay changed (not for ink or the cursor)
+  if (redraw || engine.camera !== shownCamera || overlayKey !== shownOverlay) {
+    view.setCamera(engine.camera);
+    view.setOverlay(overlay);
+    view.render();
+    shownCamera = engine.camera;
+    shownOverlay = overlayKey;
+    redraw = false;
+    frames++;
+  }
   ink.draw(fb);
   setCursor(fb.cursor);
   toolbar.update(fb, { clusters: style.clusters.length, strands: strandTotal() });
-  frames++;
 }
 
 const toolbar = createToolbar(hud, app, {
@@ -120,7 +133,7 @@ const files = createProjectFiles(app, hud, {
     if (next !== scene) {
       scene = next;
       view.setSurface(next.mesh);
-      strands = createStrandSource(next.field);
+      strands = new StrandCache(next.field);
     }
     embedded = nextEmbedded;
     useEngine(nextEngine);
