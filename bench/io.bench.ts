@@ -1,7 +1,9 @@
 // Project save and load, and the USD export, for a 100,000-strand project (196 full clusters of
 // 15 control points on the default head). load_ms counts parse + schema check + every strand
-// generated and ready to draw.
+// generated and ready to draw, on the 2-worker strand pool the app uses (load_serial_ms: on
+// this thread alone).
 import { sampleHairstyle } from '../src/core/hair/sample-style.ts';
+import { createNodeStrandPool } from '../src/core/strands/parallel.ts';
 import { generateAllStrands } from '../src/core/io/strands-of.ts';
 import { loadProject, saveProject, type Project } from '../src/core/io/project.ts';
 import { exportUsd } from '../src/core/io/usd.ts';
@@ -20,12 +22,19 @@ export async function run(): Promise<Record<string, number>> {
   if (n < 100_000) throw new Error(`the bench project has ${n} strands, expected 100,000 or more`);
 
   const save_ms = await medianMs(() => saveProject(project), 15, 3);
-  const load_ms = await medianMs(() => {
+  const pool = createNodeStrandPool(field.grid, 2);
+  const load_ms = await medianMs(async () => {
+    const r = loadProject(text);
+    if (!r.ok) throw new Error(r.error);
+    return pool.generate(r.project.style.clusters);
+  }, 7, 2);
+  pool.close();
+  const load_serial_ms = await medianMs(() => {
     const r = loadProject(text);
     if (!r.ok) throw new Error(r.error);
     return generateAllStrands(r.project.style, field);
   }, 7, 2);
   const parse_ms = await medianMs(() => loadProject(text), 15, 3);
   const export_usd_ms = await medianMs(() => exportUsd({ style, mesh, mode: 'strands', strands }), 5, 1);
-  return { save_ms, load_ms, load_parse_only_ms: parse_ms, export_usd_ms };
+  return { save_ms, load_ms, load_serial_ms, load_parse_only_ms: parse_ms, export_usd_ms };
 }
