@@ -5,32 +5,17 @@ import { existsSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { afterAll, describe, expect, it } from 'vitest';
-import { strandCount, type Cluster } from '../src/core/hair/cluster.ts';
-import { demoProject } from '../src/core/io/demo-project.ts';
+import { strandCount } from '../src/core/hair/cluster.ts';
+import { sampleHairstyle } from '../src/core/hair/sample-style.ts';
+import { generateAllStrands } from '../src/core/io/strands-of.ts';
 import { exportUsd } from '../src/core/io/usd.ts';
-import type { ClusterStrands } from '../src/core/strands/types.ts';
+import { defaultSurface } from '../src/core/surface/default.ts';
 
 const PY = resolve(import.meta.dirname, '..', '.venv', 'bin', 'python');
 const CHECK = resolve(import.meta.dirname, 'usd_check.py');
 const hasUsd = existsSync(PY) && spawnSync(PY, ['-c', 'import pxr'], { stdio: 'ignore' }).status === 0;
 if (!hasUsd && process.env.CI === 'true') throw new Error(`CI needs usd-core in ${PY} (.ci/run creates it)`);
 if (!hasUsd) console.warn(`io-usd: skipped, no usd-core at ${PY} (python3 -m venv .venv && .venv/bin/pip install usd-core)`);
-
-/** Stand-in strands: each strand is its control curve shifted a little, count from density. */
-function standInStrands(c: Cluster): ClusterStrands {
-  const n = strandCount(c.density), m = c.points.length;
-  const positions = new Float32Array(n * m * 3);
-  for (let s = 0; s < n; s++) {
-    const dx = Math.cos(s) * 0.5, dz = Math.sin(s) * 0.5;
-    for (let j = 0; j < m; j++) {
-      const o = (s * m + j) * 3;
-      positions[o] = c.points[j]![0] + dx;
-      positions[o + 1] = c.points[j]![1];
-      positions[o + 2] = c.points[j]![2] + dz;
-    }
-  }
-  return { clusterId: c.id, strandCount: n, pointsPerStrand: m, positions };
-}
 
 const mesh = {
   positions: new Float32Array([0, 0, 0, 10, 0, 0, 0, 10, 0, 0, 0, 10, 5, 5, 5]),
@@ -48,13 +33,14 @@ function check(bytes: Uint8Array, expected: object): { status: number; found: Re
 }
 
 describe.skipIf(!hasUsd)('USD export, checked by usd-core', () => {
-  const p = demoProject({ clusters: 12, points: 7, density: 0.1 });
-  const strands = new Map(p.style.clusters.map((c) => [c.id, standInStrands(c)]));
+  const p = { style: sampleHairstyle(defaultSurface().surface, defaultSurface().field, 12, { points: 7, density: 0.1 }) };
   const nStrands = p.style.clusters.reduce((a, c) => a + strandCount(c.density), 0);
 
-  it('every strand: validators pass, one curve per strand, one point per control point', () => {
-    const r = check(exportUsd({ style: p.style, mesh, mode: 'strands', strands }), {
-      meshPoints: 5, meshFaces: 6, curvesPrim: '/hairsketch/hair', curves: nStrands, curvePoints: nStrands * 7,
+  it('every strand on the default head: validators pass, one curve per strand, one point per control point', () => {
+    const head = defaultSurface().mesh;
+    const strands = generateAllStrands(p.style, defaultSurface().field);
+    const r = check(exportUsd({ style: p.style, mesh: head, mode: 'strands', strands }), {
+      meshPoints: head.positions.length / 3, meshFaces: head.indices.length / 3, curvesPrim: '/hairsketch/hair', curves: nStrands, curvePoints: nStrands * 7,
     });
     expect(r.found.validationErrors).toEqual([]);
     expect(r.found.problems).toEqual([]);
