@@ -185,22 +185,41 @@ function triangleSoup(root: Object3D, maxTriangles: number): Float64Array {
  */
 export function weld(soup: Float64Array, tol: number): { positions: Float32Array; indices: Uint32Array } {
   const n = soup.length / 3;
-  const map = new Map<string, number>();
-  const indices = new Uint32Array(n);
-  const pos: number[] = [];
   const inv = 1 / tol;
+  let cap = 1024;
+  while (cap < n * 2) cap *= 2;
+  const table = new Int32Array(cap).fill(-1); // open addressing on the quantized corner
+  const keys = new Float64Array(n * 3);
+  const pos = new Float32Array(n * 3);
+  const indices = new Uint32Array(n);
+  let count = 0;
   for (let i = 0; i < n; i++) {
     const x = soup[i * 3]!, y = soup[i * 3 + 1]!, z = soup[i * 3 + 2]!;
-    const key = `${Math.round(x * inv)},${Math.round(y * inv)},${Math.round(z * inv)}`;
-    let id = map.get(key);
-    if (id === undefined) {
-      id = pos.length / 3;
-      map.set(key, id);
-      pos.push(x, y, z);
+    const qx = Math.round(x * inv), qy = Math.round(y * inv), qz = Math.round(z * inv);
+    let h = (Math.imul(qx | 0, 73856093) ^ Math.imul(qy | 0, 19349663) ^ Math.imul(qz | 0, 83492791)) & (cap - 1);
+    let id = -1;
+    for (;;) {
+      const t = table[h]!;
+      if (t < 0) break;
+      if (keys[t * 3] === qx && keys[t * 3 + 1] === qy && keys[t * 3 + 2] === qz) {
+        id = t;
+        break;
+      }
+      h = (h + 1) & (cap - 1);
+    }
+    if (id < 0) {
+      id = count++;
+      table[h] = id;
+      keys[id * 3] = qx;
+      keys[id * 3 + 1] = qy;
+      keys[id * 3 + 2] = qz;
+      pos[id * 3] = x;
+      pos[id * 3 + 1] = y;
+      pos[id * 3 + 2] = z;
     }
     indices[i] = id;
   }
-  return { positions: Float32Array.from(pos), indices };
+  return { positions: pos.slice(0, count * 3), indices };
 }
 
 /** Units that make a model of this height (in file units) about a head's 25 cm tall. */
