@@ -1,8 +1,12 @@
 // hairsketch command line: replay | export | info. Each subcommand lives in its own file.
+import { exportCommand } from './export.ts';
+import { infoCommand } from './info.ts';
 import { replayCommand } from './replay.ts';
 
 const COMMANDS: Record<string, (args: string[]) => Promise<number>> = {
   replay: replayCommand,
+  export: exportCommand,
+  info: infoCommand,
 };
 
 export async function main(argv: string[]): Promise<number> {

@@ -1,0 +1,80 @@
+// The mesh a loaded project's hair grows on: the default head rebuilt from its parameters,
+// or the mesh embedded in the file.
+import { strandCount } from '../hair/cluster.ts';
+import type { Hairstyle } from '../hair/hairstyle.ts';
+import { createDefaultHead, type HeadParams } from '../surface/default-head.ts';
+import { defaultSurface } from '../surface/default.ts';
+import { buildDistanceField, type DistanceField } from '../surface/distance-field.ts';
+import type { TriMesh } from '../surface/mesh.ts';
+import { Surface } from '../surface/surface.ts';
+import type { Vec3 } from '../math/vec3.ts';
+import type { Camera } from '../view/camera.ts';
+import type { Project } from './project.ts';
+
+export function surfaceMesh(p: Project): TriMesh {
+  const s = p.style.surface;
+  if (s.kind === 'mesh') {
+    if (!p.mesh) throw new Error(`the project's surface "${s.name}" is not embedded in it`);
+    return p.mesh.mesh;
+  }
+  return createDefaultHead((s.params ?? {}) as HeadParams);
+}
+
+export function describeSurface(p: Project): string {
+  const s = p.style.surface;
+  if (s.kind === 'mesh') return `mesh "${s.name}" (read as ${p.mesh?.sourceUnits ?? '?'}, ${p.mesh?.sourceUpAxis ?? '?'} up)`;
+  const params = s.params && Object.keys(s.params).length ? ` ${JSON.stringify(s.params)}` : '';
+  return `default head${params}`;
+}
+
+/** Strands and points a hairstyle has (one point per control point per strand). */
+export function hairCounts(style: Hairstyle): { clusters: number; strands: number; points: number; controlPoints: number } {
+  let strands = 0, points = 0, controlPoints = 0;
+  for (const c of style.clusters) {
+    const n = strandCount(c.density);
+    strands += n;
+    points += n * c.points.length;
+    controlPoints += c.points.length;
+  }
+  return { clusters: style.clusters.length, strands, points, controlPoints };
+}
+
+/** The distance field strands are generated against (the default head's is built once and cached). */
+export function surfaceField(p: Project): DistanceField {
+  const s = p.style.surface;
+  if (s.kind === 'default-head' && (!s.params || Object.keys(s.params).length === 0)) return defaultSurface().field;
+  return buildDistanceField(new Surface(surfaceMesh(p)));
+}
+
+export interface Scene {
+  readonly surface: Surface;
+  readonly field: DistanceField;
+  readonly mesh: TriMesh;
+}
+
+/** Surface, BVH and distance field for a project (the plain default head comes from the cache). */
+export function projectScene(p: Project): Scene {
+  const s = p.style.surface;
+  if (s.kind === 'default-head' && (!s.params || Object.keys(s.params).length === 0)) return defaultSurface();
+  return meshScene(surfaceMesh(p));
+}
+
+export function meshScene(mesh: TriMesh): Scene {
+  const surface = new Surface(mesh);
+  return { surface, field: buildDistanceField(surface), mesh: surface.mesh };
+}
+
+/** A camera looking at the whole mesh from its front (+Z), keeping the viewport and field of view. */
+export function framingCamera(mesh: TriMesh, cam: Camera): Camera {
+  const P = mesh.positions;
+  const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
+  for (let i = 0; i < P.length; i += 3)
+    for (let k = 0; k < 3; k++) {
+      lo[k] = Math.min(lo[k]!, P[i + k]!);
+      hi[k] = Math.max(hi[k]!, P[i + k]!);
+    }
+  const c: Vec3 = [(lo[0]! + hi[0]!) / 2, (lo[1]! + hi[1]!) / 2, (lo[2]! + hi[2]!) / 2];
+  const size = Math.max(hi[0]! - lo[0]!, hi[1]! - lo[1]!, hi[2]! - lo[2]!, 1e-3);
+  const dist = (size * 0.75) / Math.tan((cam.fovY * Math.PI) / 360) + size / 2;
+  return { ...cam, eye: [c[0], c[1] + size * 0.08, c[2] + dist], target: c, up: [0, 1, 0], near: Math.max(0.01, dist / 100), far: dist * 20 };
+}
