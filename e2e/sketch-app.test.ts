@@ -84,7 +84,7 @@ describe('the sketching page', () => {
     const spots: [number, number, number, number][] = [[-4, 5, -40, 130], [4, 5, 40, 130], [-7, 0, -50, 150], [7, 0, 50, 150], [-2, 7, -15, 120], [2, 7, 15, 120], [-6, -3, -45, 170], [6, -3, 45, 170]];
     for (const [side, fw, dx, dy] of spots) {
       const [x, y] = await scalp(side, fw);
-      await p.stroke([[x, y], [x + dx * 0.3, y + dy * 0.4], [x + dx, y + dy]], 0.95);
+      await p.stroke([[x, y], [x + dx * 0.3, y + dy * 0.4], [x + dx, y + dy]], 0.95, 12);
     }
     await settle();
     const s = await state();
@@ -93,7 +93,7 @@ describe('the sketching page', () => {
   });
 
   it('implanting feedback: hair turns semi-transparent and the footprint shows before the stroke', async () => {
-    const [x, y] = await scalp(-3, 2);
+    const [x, y] = await scalp(-4.5, 6.5);
     // pen down at level 3, not moved yet: the stroke has not begun
     await p.cdp.send('Input.dispatchMouseEvent', { type: 'mouseMoved', x, y, pointerType: 'pen', force: 0, tiltX: 5, tiltY: -8, buttons: 0 } as never);
     await p.cdp.send('Input.dispatchMouseEvent', { type: 'mousePressed', x, y, pointerType: 'pen', force: 0.9, tiltX: 5, tiltY: -8, button: 'left', buttons: 1, clickCount: 1 } as never);
@@ -106,6 +106,28 @@ describe('the sketching page', () => {
     await p.cdp.send('Input.dispatchMouseEvent', { type: 'mouseReleased', x, y, pointerType: 'pen', force: 0, tiltX: 5, tiltY: -8, button: 'left', buttons: 0, clickCount: 1 } as never);
     await settle();
     expect((await state()).feedback.hairOpacity).toBe(1);
+  });
+
+  it('the help overlay lists every control and the cursors; the cursor shows what a stroke will do', async () => {
+    await page.keyboard.press('?');
+    const text = await page.evaluate(() => document.getElementById('help')!.hidden ? '' : document.getElementById('help')!.innerText);
+    for (const want of ['Ctrl+Z', 'Ctrl+Shift+Z', 'barrel', 'Wheel', '1 / 2 / 3', 'Alt', 'implant', 'lengthen', 'cut', 'density', 'twist', 'frizz', 'comb', 'hairpin', 'colour']) expect(text).toContain(want);
+    await page.screenshot({ path: '/tmp/shots/sketch-help.png' });
+    await page.keyboard.press('?');
+    // the mouse at level 3 over the scalp: implanting cursor and the footprint, before any stroke
+    const [x, y] = await scalp(4, 6);
+    await page.mouse.move(x, y);
+    await settle();
+    const fb = (await state()).feedback;
+    expect(fb.cursor).toBe('implant');
+    expect(fb.footprint).not.toBeNull();
+    expect(await page.evaluate(() => document.getElementById('view')!.dataset.cursor)).toBe('implant');
+    await page.keyboard.press('1');
+    await page.mouse.move(20, 600);
+    await settle();
+    expect(await page.evaluate(() => document.getElementById('view')!.dataset.cursor)).toBe('colour');
+    expect(await page.evaluate(() => document.getElementById('status')!.textContent)).toContain('Level 1');
+    await page.keyboard.press('3');
   });
 
   it('the right button and a pen with its barrel button (buttons = 2) rotate the view', async () => {
@@ -121,7 +143,7 @@ describe('the sketching page', () => {
         pointerId: 9, pointerType: 'pen', isPrimary: true, clientX: x, clientY: 300, buttons, button: type === 'pointermove' ? -1 : 2, pressure: 0.3, bubbles: true,
       }));
       ev('pointerdown', 480, 2);
-      for (let x = 490; x <= 580; x += 10) ev('pointermove', x, 2);
+      for (let x = 510; x <= 580; x += 35) ev("pointermove", x, 2);
       ev('pointerup', 580, 0);
       return (window as any).hairsketch.state().camera.eye;
     });

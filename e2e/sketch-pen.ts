@@ -29,7 +29,7 @@ export async function pen(page: Page): Promise<Pen> {
       const [xe, ye] = points[points.length - 1]!;
       await send('mouseReleased', xe, ye, { button: 'left', buttons: 0, clickCount: 1, force: 0 });
     },
-    async rightDrag(from, to, steps = 12) {
+    async rightDrag(from, to, steps = 5) {
       const mouse = (type: string, x: number, y: number, extra: Record<string, unknown>) =>
         cdp.send('Input.dispatchMouseEvent', { type, x, y, pointerType: 'mouse', ...extra } as never);
       await mouse('mouseMoved', from[0], from[1], { buttons: 0 });
