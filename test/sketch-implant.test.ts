@@ -92,6 +92,31 @@ describe('implanting', () => {
     expect(backAlone).toBeLessThan(0.5 * back2);
   });
 
+  it("b_i: the neighbour's depth slope, weighted, per cm across the view (or per 3D cm, the paper's form)", () => {
+    // a neighbour running down and away from the front camera at 45 degrees, 1 cm to the side
+    const nb = makeCluster({ id: 9, points: [0, 1, 2, 3, 4, 5].map((k) => [1, 12 - k * Math.SQRT2, 8 - k * Math.SQRT2] as Vec3) });
+    const start: Vec3 = [0, 12, 8];
+    const p0 = project(front, start);
+    // a stroke straight down the screen, 40 px per segment
+    const poly = [0, 1, 2].map((k) => ({ x: p0.x, y: p0.y + 40 * k }));
+    const depth = (p: Vec3) => project(front, p).depth;
+    const across = liftPolyline(poly, start, front, [nb]);
+    const paper = liftPolyline(poly, start, front, [nb], undefined, 'paper');
+    const flat = liftPolyline(poly, start, front, []);
+    const cm1 = (40 * depth(start)) / (front.height / 2 / Math.tan((front.fovY * Math.PI) / 360)); // first segment in cm
+    const d1 = (pts: Vec3[]) => depth(pts[1]!) - depth(start);
+    expect(d1(flat)).toBeCloseTo(0, 9);
+    // one neighbour: the weights cancel, b = cos(theta) * slope; theta is small but not 0 (perspective)
+    expect(d1(across) / cm1).toBeGreaterThan(0.9);
+    expect(d1(across) / cm1).toBeLessThan(1.1);
+    expect(d1(paper) / cm1).toBeGreaterThan(0.62);
+    expect(d1(paper) / cm1).toBeLessThan(0.75);
+    expect(d1(paper) / d1(across)).toBeCloseTo(Math.SQRT1_2, 1);
+    // a stroke at right angles on screen is not steered by it (30 degree filter)
+    const sideways = liftPolyline([0, 1, 2].map((k) => ({ x: p0.x + 40 * k, y: p0.y })), start, front, [nb]);
+    expect(depth(sideways[1]!) - depth(start)).toBeCloseTo(0, 9);
+  });
+
   it('lifted points project back onto the 2D polyline (property)', () => {
     const nb = makeCluster({ id: 9, points: [[2, 14, 4], [2, 12.5, 2.7], [2, 11, 1.4], [2, 9.5, 0.1]] });
     fc.assert(
