@@ -124,6 +124,23 @@ describe('engine', () => {
     expect(e.feedback.highlightIds).toEqual([]);
   });
 
+  it('an engine resumed with a hairstyle and undo steps records them, so undo replays too', () => {
+    const a = newEngine();
+    const top = at(a, [0, 13, 6]);
+    penStroke(a, [top, [top[0] + 10, top[1] + 120]], 0.9);
+    const side = at(a, [-5, 11, 6]);
+    penStroke(a, [side, [side[0] - 10, side[1] + 120]], 0.9);
+    const snap = a.history.snapshot();
+    const b = new Engine({ ...scene, camera: a.camera, style: snap.present, history: { past: snap.past, future: snap.future }, level: 1 });
+    b.handle({ type: 'command', name: 'undo', t: (clock += 10) });
+    b.handle({ type: 'command', name: 'undo', t: (clock += 10) });
+    expect(b.committed.clusters).toHaveLength(0);
+    const again = replay(parseSessionLog(stringifySessionLog(b.sessionLog())), scene);
+    expect(JSON.stringify(again.committed)).toBe(JSON.stringify(b.committed));
+    again.handle({ type: 'command', name: 'redo', t: (clock += 10) });
+    expect(again.committed.clusters).toHaveLength(1);
+  });
+
   it('a session log replays to the identical hairstyle, through JSON', () => {
     const e = newEngine();
     const top = at(e, [0, 13, 6]);

@@ -118,6 +118,7 @@ export class Engine {
   private readonly startCamera: Camera;
   private readonly startSettings: SessionLog['settings'];
   private readonly startStyle: Hairstyle | undefined;
+  private readonly startHistory: EngineOptions['history'];
   private readonly recorded: SessionEvent[] = [];
   private readonly listeners = new Set<() => void>();
 
@@ -149,6 +150,7 @@ export class Engine {
     this.startSettings = { level: this.stickyLevel, eraser: this.eraserMode, activeColour: [...this.colour] as [number, number, number] };
     this.startStyle = opts.style;
     this.history = new History(opts.style ?? emptyHairstyle());
+    this.startHistory = opts.history;
     if (opts.history) this.history.restore({ past: opts.history.past, present: this.history.present, future: opts.history.future });
     this.liveNames = new Set(Object.values(this.tools).filter((t) => t?.live).map((t) => t!.name));
     this.fb = this.computeFeedback();
@@ -197,6 +199,7 @@ export class Engine {
       camera: this.startCamera,
       settings: this.startSettings,
       ...(this.startStyle ? { style: this.startStyle } : {}),
+      ...(this.startHistory ? { history: { past: this.startHistory.past, future: this.startHistory.future } } : {}),
       events: this.recorded.slice(),
     };
   }
@@ -514,6 +517,7 @@ export function replay(log: SessionLog, scene: { surface: Surface; field: Distan
     field: scene.field,
     camera: withViewport(log.camera, log.viewport.width, log.viewport.height),
     style: log.style,
+    history: log.history,
     level: log.settings.level,
     eraser: log.settings.eraser,
     activeColour: log.settings.activeColour,

@@ -122,12 +122,15 @@ export const SessionLogSchema = z.object({
   }),
   /** The hairstyle when recording started (a loaded project); absent: a bald head. */
   style: HairstyleSchema.optional(),
+  /** Undo and redo steps the engine started with (a resumed autosave), nearest the present last. */
+  history: z.object({ past: z.array(HairstyleSchema), future: z.array(HairstyleSchema) }).optional(),
   events: z.array(SessionEventSchema),
 });
 
-export type SessionLog = Omit<z.infer<typeof SessionLogSchema>, 'camera' | 'style'> & {
+export type SessionLog = Omit<z.infer<typeof SessionLogSchema>, 'camera' | 'style' | 'history'> & {
   camera: Camera;
   style?: Hairstyle;
+  history?: { past: readonly Hairstyle[]; future: readonly Hairstyle[] };
 };
 
 export class SessionLogError extends Error {
@@ -156,20 +159,28 @@ export function parseSessionLog(input: unknown): SessionLog {
     throw new SessionLogError(`session log is malformed: ${first.join('; ')}${more}`);
   }
   const log = r.data;
-  let style: Hairstyle | undefined;
-  if (log.style) {
+  const rebuild = (raw: z.infer<typeof HairstyleSchema>, what: string): Hairstyle => {
+    let st: Hairstyle;
     try {
-      style = { ...log.style, clusters: log.style.clusters.map((c) => makeCluster(c)) };
+      st = { ...raw, clusters: raw.clusters.map((c) => makeCluster(c)) };
     } catch (e) {
-      throw new SessionLogError(`session log's starting hairstyle is invalid: ${(e as Error).message}`);
+      throw new SessionLogError(`session log's ${what} is invalid: ${(e as Error).message}`);
     }
     const ids = new Set<number>();
-    for (const c of style.clusters) {
-      if (ids.has(c.id) || c.id >= style.nextId) throw new SessionLogError(`session log's starting hairstyle reuses cluster id ${c.id}`);
+    for (const c of st.clusters) {
+      if (ids.has(c.id) || c.id >= st.nextId) throw new SessionLogError(`session log's ${what} reuses cluster id ${c.id}`);
       ids.add(c.id);
     }
-  }
-  return { ...log, camera: log.camera, style } as SessionLog;
+    return st;
+  };
+  const style = log.style ? rebuild(log.style, 'starting hairstyle') : undefined;
+  const history = log.history
+    ? {
+        past: log.history.past.map((h, i) => rebuild(h, `undo step ${i}`)),
+        future: log.history.future.map((h, i) => rebuild(h, `redo step ${i}`)),
+      }
+    : undefined;
+  return { ...log, camera: log.camera, style, history } as SessionLog;
 }
 
 /** JSON text of a log: pressure NaN becomes null; stable field order. */
