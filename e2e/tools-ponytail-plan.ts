@@ -31,6 +31,9 @@ export const GATHERING: readonly PlanStroke[] = [
   { what: 'comb', kind: 'pen', force: 0.2, points: path([495, 360], [480, 372], GATHER) },
 ];
 
+/** After pinning, each tail is combed from below its pin towards this point. */
+export const TAIL_END: Pt = [505, 455];
+
 /** After pinning: the tails below the band combed together, down and to the right (level 2). */
 export const TAILS: PlanStroke = { what: 'comb tails', kind: 'pen', force: 0.5, points: path([GATHER[0], GATHER[1] + 10], [490, 430], [520, 470]) };
 

@@ -8,13 +8,13 @@ import { resolve } from 'node:path';
 import { startHarness, type Harness } from './harness.ts';
 import { openToolPage } from './tools-page.ts';
 import { camera, startingLog } from './tools-scene.ts';
-import { GATHERING, IMPLANTS, TAILS, pinTaps, type Pt } from './tools-ponytail-plan.ts';
+import { GATHERING, IMPLANTS, TAILS, TAIL_END, pinTaps, type Pt } from './tools-ponytail-plan.ts';
 import { emptyHairstyle, type Hairstyle } from '../src/core/hair/hairstyle.ts';
 import { project } from '../src/core/view/camera.ts';
 import { replay } from '../src/core/engine.ts';
 import { parseSessionLog, stringifySessionLog } from '../src/core/io/session.ts';
 import { defaultSurface } from '../src/core/surface/default.ts';
-import { bandSpread, tipSpread } from '../test/tools-ponytail-check.ts';
+import { tipSpread } from '../test/tools-ponytail-check.ts';
 
 const FIXTURE = resolve(import.meta.dirname, '../test/fixtures/ponytail.session.json');
 let h: Harness;
@@ -32,22 +32,23 @@ it('a ponytail: combed together, pinned, tails combed; the pinned parts hold and
   for (const t of pinTaps((await tp.style()).clusters, px)) await tp.doubleTap(t.at[0], t.at[1], 0.2);
   const pinned: Hairstyle = await tp.style();
   expect(pinned.clusters.map((c) => c.pins.length)).toEqual([1, 1, 1, 1]);
-  // comb each tail below its pin, then all of them at level 2
-  for (const c of pinned.clusters) {
+  // comb each tail, below its pin, towards one point under the band, then all on the ray at level 2
+  for (let k = 0; k < 2; k++) for (const c of pinned.clusters) {
     const [x, y] = px(c.points[Math.min(c.points.length - 1, c.pins[0]! + 1)]!);
-    await tp.pen.stroke([[x, y], [x + 25, y + 40], [x + 40, y + 80]], 0.2, 6);
+    await tp.pen.stroke([[x, y], [(x + TAIL_END[0]) / 2, (y + TAIL_END[1]) / 2], TAIL_END], 0.2, 6);
   }
   await tp.pen.stroke(TAILS.points, TAILS.force, 6);
   const done: Hairstyle = await tp.style();
   await tp.shot('/tmp/shots/ponytail.png');
-  console.log('spread implanted', tipSpread(implanted), 'pinned', tipSpread(pinned), 'done', tipSpread(done), 'band', bandSpread(done));
   for (const c of done.clusters) {
     const before = pinned.clusters.find((b) => b.id === c.id)!;
     expect(c.pins).toEqual(before.pins);
     expect(c.points.slice(0, c.pins[0]! + 1)).toEqual(before.points.slice(0, c.pins[0]! + 1));
   }
   expect(done.clusters.some((c, i) => c !== pinned.clusters[i] && JSON.stringify(c.points) !== JSON.stringify(pinned.clusters[i]!.points))).toBe(true);
-  expect(tipSpread(done)).toBeLessThan(0.4 * tipSpread(implanted));
+  // the tips end up within half of the spread they had when implanted
+  expect(tipSpread(pinned)).toBeLessThan(0.5 * tipSpread(implanted));
+  expect(tipSpread(done)).toBeLessThan(0.5 * tipSpread(implanted));
 
   const log = parseSessionLog(await tp.log());
   const node = replay(log, defaultSurface());

@@ -10,10 +10,3 @@ export function tipSpread(style: Hairstyle): number {
   return d;
 }
 
-/** Largest distance (cm) between two clusters' outermost pinned points (the band of the ponytail). */
-export function bandSpread(style: Hairstyle): number {
-  const band = style.clusters.filter((c) => c.pins.length).map((c) => c.points[c.pins[c.pins.length - 1]!]!);
-  let d = 0;
-  for (const a of band) for (const b of band) d = Math.max(d, distance(a, b));
-  return d;
-}
