@@ -4,6 +4,7 @@ import { existsSync, mkdirSync, readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { loadProject } from '../src/core/io/project.ts';
 import { startHarness, type Harness } from './harness.ts';
 import { pen } from './sketch-pen.ts';
 
@@ -146,6 +147,21 @@ describe.skipIf(!existsSync(HEADS))('the two real heads', () => {
       await page.screenshot({ path: `/tmp/shots/${shot}.png` });
       expect(n).toBeGreaterThanOrEqual(3);
       expect(await page.evaluate(() => (window as any).hairsketch.state().style.surface.kind)).toBe('mesh');
+      // the project file carries the mesh and the hair, and reads back
+      const download = page.waitForEvent('download');
+      await page.click('#btn-save');
+      const saved = loadProject(readFileSync((await (await download).path())!, 'utf8'));
+      if (!saved.ok) throw new Error(saved.error);
+      expect(saved.project.style.clusters.length).toBe(n);
+      expect(saved.project.mesh?.name).toBe(file);
+      expect(saved.project.mesh?.mesh.positions.length).toBe(file.startsWith('ict') ? 11_248 * 3 : 4_244 * 3);
+      // and the autosave brings it back after a reload
+      await page.evaluate(() => (window as any).hairsketch.autosave.flush());
+      const before = await clustersJson(page);
+      await page.reload();
+      await ready(page);
+      expect(await clustersJson(page)).toBe(before);
+      expect(await page.evaluate(() => (window as any).hairsketch.state().style.surface.name)).toBe(file);
       await page.close();
     });
   }

@@ -94,7 +94,7 @@ export async function resumeFromAutosave(width: number, height: number): Promise
       activeColour: p.activeColour,
       ...(r.history ? { history: r.history } : {}),
     });
-    return { scene, engine, embedded: p.mesh ? { ...p.mesh, mesh: scene.mesh } : undefined, note: r.note };
+    return { scene, engine, embedded: p.mesh, note: r.note };
   } catch (e) {
     return { error: `the autosaved work could not be rebuilt: ${(e as Error).message}` };
   }

@@ -21,7 +21,10 @@ export interface FilesHost {
   engine(): Engine;
   scene(): Scene;
   embedded(): EmbeddedMesh | undefined;
-  /** Shows a new engine on a scene; `embedded` is the mesh saved with it (none for the default head). */
+  /**
+   * Shows a new engine on a scene; `embedded` is the mesh saved with it (none for the default
+   * head), kept as read: the scene's copy has its triangles in BVH order, which hashes differently.
+   */
   show(scene: Scene, engine: Engine, embedded: EmbeddedMesh | undefined): void;
   /** Strands of a hairstyle as the page draws them. */
   strands(style: Hairstyle): ReadonlyMap<number, ClusterStrands>;
@@ -113,7 +116,7 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
     const scene = projectScene(p);
     const cur = host.engine().camera;
     const engine = new Engine({ ...scene, camera: withViewport(p.camera, cur.width, cur.height), style: p.style, activeColour: p.activeColour });
-    host.show(scene, engine, p.mesh ? { ...p.mesh, mesh: scene.mesh } : undefined);
+    host.show(scene, engine, p.mesh);
     name = baseName(fileName);
     say(`Opened ${fileName}: ${p.style.clusters.length} clusters on ${p.mesh ? `"${p.mesh.name}"` : 'the default head'}.`);
   }
@@ -126,14 +129,14 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
       !confirm(`Start a new hairstyle on ${file.name}? The current ${current.clusters.length} clusters will be replaced (save first to keep them).`))
       return false;
     const scene = meshScene(m.mesh);
-    const ref = { kind: 'mesh' as const, name: file.name, hash: meshHash(scene.mesh) };
+    const ref = { kind: 'mesh' as const, name: file.name, hash: meshHash(m.mesh) };
     const engine = new Engine({
       ...scene,
       camera: framingCamera(scene.mesh, host.engine().camera),
       style: emptyHairstyle(ref),
       activeColour: host.engine().activeColour,
     });
-    host.show(scene, engine, { mesh: scene.mesh, name: file.name, sourceUnits: m.units, sourceUpAxis: m.upAxis });
+    host.show(scene, engine, { mesh: m.mesh, name: file.name, sourceUnits: m.units, sourceUpAxis: m.upAxis });
     name = baseName(file.name);
     say(`${describeLoadedMesh(m)}.`, false, meshChoices(file, m.units, m.unitsGuessed, m.upAxis));
     return true;
@@ -152,7 +155,7 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
         return false;
       }
       const text = await file.text();
-      if (/^\s*\{\s*"format"\s*:\s*"hairsketch-session"/.test(text)) {
+      if (/"format"\s*:\s*"hairsketch-session"/.test(text.slice(0, 4096))) {
         host.replayLog(text);
         name = baseName(file.name.replace(/\.session\.json$/i, '.json'));
         say(`Replayed the session log ${file.name}.`);

@@ -1,7 +1,7 @@
 // hairsketch export project.json --format usd|obj --guides|--strands -o file
 import { writeFileSync } from 'node:fs';
 import { exportObj } from '../core/io/obj.ts';
-import { surfaceField, surfaceMesh } from '../core/io/project-surface.ts';
+import { projectScene, surfaceMesh } from '../core/io/project-surface.ts';
 import { generateAllStrands } from '../core/io/strands-of.ts';
 import { exportUsd } from '../core/io/usd.ts';
 import { CliError, readProjectFile } from './info.ts';
@@ -51,8 +51,10 @@ export async function exportCommand(args: string[]): Promise<number> {
   try {
     const a = parseExportArgs(args);
     const p = readProjectFile(a.project);
-    const mesh = surfaceMesh(p);
-    const strands = a.mode === 'strands' ? generateAllStrands(p.style, surfaceField(p)) : undefined;
+    // strands need the distance field (a second or so to build); guides only the mesh
+    const scene = a.mode === 'strands' ? projectScene(p) : null;
+    const mesh = scene ? scene.mesh : surfaceMesh(p);
+    const strands = scene ? generateAllStrands(p.style, scene.field) : undefined;
     const input = { style: p.style, mesh, mode: a.mode, strands };
     const bytes = a.format === 'usd' ? exportUsd(input) : exportObj(input);
     if (a.out === '-') process.stdout.write(bytes);

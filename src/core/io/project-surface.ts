@@ -39,13 +39,6 @@ export function hairCounts(style: Hairstyle): { clusters: number; strands: numbe
   return { clusters: style.clusters.length, strands, points, controlPoints };
 }
 
-/** The distance field strands are generated against (the default head's is built once and cached). */
-export function surfaceField(p: Project): DistanceField {
-  const s = p.style.surface;
-  if (s.kind === 'default-head' && (!s.params || Object.keys(s.params).length === 0)) return defaultSurface().field;
-  return buildDistanceField(new Surface(surfaceMesh(p)));
-}
-
 export interface Scene {
   readonly surface: Surface;
   readonly field: DistanceField;
