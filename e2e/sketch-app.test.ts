@@ -63,7 +63,15 @@ describe('the sketching page', () => {
     const before = (await state()).clusters[0];
     const end: XY = await page.evaluate((pt) => (window as any).hairsketch.pixelOf(pt), before.points[before.points.length - 1]);
     const [x, y] = [end[0] + 4, end[1] + 2];
-    await p.stroke([[x, y], [x + 10, y + 40], [x + 20, y + 110]], 0.15);
+    // as soon as the pen presses lightly near the end, that cluster is tinted green
+    const ev = (type: string, px: number, py: number, force: number, buttons: number) =>
+      p.cdp.send('Input.dispatchMouseEvent', { type, x: px, y: py, pointerType: 'pen', force, tiltX: 5, tiltY: -8, button: 'left', buttons, clickCount: type === 'mouseMoved' ? 0 : 1 } as never);
+    await ev('mousePressed', x, y, 0.15, 1);
+    await settle();
+    expect((await state()).feedback.highlightIds).toEqual([before.id]);
+    await page.screenshot({ path: '/tmp/shots/sketch-lengthen-target.png' });
+    for (let k = 1; k <= 12; k++) await ev('mouseMoved', x + (20 * k) / 12, y + (110 * k) / 12, 0.15, 1);
+    await ev('mouseReleased', x + 20, y + 110, 0, 0);
     const s = await state();
     expect(s.lastStroke).toMatchObject({ tool: 'lengthen', level: 1, changed: true });
     expect(s.clusters[0].id).toBe(before.id);

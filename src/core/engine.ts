@@ -461,10 +461,8 @@ export class Engine {
       else if (eraser) cursor = 'cut';
       else if (level === 3 && under.has('surface')) cursor = 'implant';
       else if (level !== 3 && under.has('cluster')) cursor = 'style';
-      if (level3 && !eraser && !stroke?.levelFixed) {
-        const hit = pickSurface(this.cam, this.surface, x, y);
-        if (hit) footprint = { centre: hit.point, normal: hit.normal, radius: CLUSTER_RADIUS_CM };
-      } else if (stroke && level === 3 && !eraser) {
+      // the new cluster's footprint: under the cursor before the stroke, at its root while drawing
+      if (level3) {
         const hit = pickSurface(this.cam, this.surface, x, y);
         if (hit) footprint = { centre: hit.point, normal: hit.normal, radius: CLUSTER_RADIUS_CM };
       }
