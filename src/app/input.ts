@@ -55,6 +55,10 @@ export function attachInput(opts: InputOptions): () => void {
     try { canvas.releasePointerCapture(e.pointerId); } catch { /* not captured */ }
   };
   const cancel = (e: PointerEvent): void => send(toEvent(e, 'cancel'));
+  // leaving the view while hovering: no more cursor feedback (a captured drag never leaves)
+  const leave = (e: PointerEvent): void => {
+    if (e.buttons === 0 && !canvas.hasPointerCapture(e.pointerId)) send(toEvent(e, 'cancel'));
+  };
   const wheel = (e: WheelEvent): void => {
     e.preventDefault();
     const r = canvas.getBoundingClientRect();
@@ -78,6 +82,7 @@ export function attachInput(opts: InputOptions): () => void {
   canvas.addEventListener('pointermove', move);
   canvas.addEventListener('pointerup', up);
   canvas.addEventListener('pointercancel', cancel);
+  canvas.addEventListener('pointerleave', leave);
   canvas.addEventListener('wheel', wheel, { passive: false });
   canvas.addEventListener('contextmenu', menu);
   window.addEventListener('keydown', key);
@@ -86,6 +91,7 @@ export function attachInput(opts: InputOptions): () => void {
     canvas.removeEventListener('pointermove', move);
     canvas.removeEventListener('pointerup', up);
     canvas.removeEventListener('pointercancel', cancel);
+    canvas.removeEventListener('pointerleave', leave);
     canvas.removeEventListener('wheel', wheel);
     canvas.removeEventListener('contextmenu', menu);
     window.removeEventListener('keydown', key);

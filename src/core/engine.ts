@@ -283,7 +283,11 @@ export class Engine {
     if (ev.phase !== 'up' && ev.phase !== 'cancel') this.hover = pos ? { x: ev.x, y: ev.y, pointerType: ev.pointerType } : null;
     if (ev.phase === 'down') return this.onDown(ev);
     const d = this.drag;
-    if (ev.phase === 'cancel') return this.cancelDrag();
+    if (ev.phase === 'cancel') {
+      // a cancelled pointer (or one that left the view) neither draws nor hovers any more
+      this.hover = null;
+      return this.cancelDrag();
+    }
     if (!d) return;
     if (d.kind !== 'stroke') {
       if (pos) {
