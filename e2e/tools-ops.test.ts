@@ -232,4 +232,45 @@ describe('styling tools in the page', () => {
     expect(s.clusters[4]!.colour).toEqual([...chosen]);
     await replaysExactly();
   });
+
+  it('colour wheel overlay: semi-transparent and following away from geometry, opaque and fixed at level 2', async () => {
+    await fresh();
+    // the page does not mount the wheel itself yet: mount it as the page would (a string, so
+    // the test runner leaves the module import to the browser)
+    await tp.page.evaluate(`(async () => {
+      const m = await import('/src/app/colour-wheel.ts');
+      const hs = window.hairsketch;
+      m.attachColourWheel(document.getElementById('app'), document.getElementById('view'), {
+        colourHere: () => hs.state().feedback.cursor === 'colour',
+        strokeLevel: () => (hs.state().feedback.ink.length ? hs.state().feedback.level : null),
+        activeColour: () => hs.state().activeColour,
+      });
+    })()`);
+    const wheel = () => tp.page.evaluate(() => {
+      const el = document.querySelector('canvas.colour-wheel') as HTMLCanvasElement;
+      const r = el.getBoundingClientRect();
+      return { display: el.style.display, opacity: el.style.opacity, fixed: el.dataset.fixed, cx: r.left + r.width / 2, cy: r.top + r.height / 2 };
+    });
+    const send = (type: string, x: number, y: number, force: number, buttons: number) =>
+      tp.pen.cdp.send('Input.dispatchMouseEvent', { type, x, y, pointerType: 'pen', tiltX: 5, tiltY: -8, force, buttons, button: 'left', clickCount: 1 } as never);
+    await tp.pen.hover(90, 110);
+    expect(await wheel()).toMatchObject({ display: 'block', opacity: '0.5', fixed: 'false', cx: 90, cy: 110 });
+    await tp.pen.hover(100, 120);
+    expect(await wheel()).toMatchObject({ cx: 100, cy: 120 });
+    // over the head: no wheel
+    const [hx, hy] = px(byId(start, 4)!.points[0]!);
+    await tp.pen.hover(hx, hy + 40);
+    expect((await wheel()).display).toBe('none');
+    // press hard away from geometry and move: the wheel stays where the pen went down, opaque
+    await tp.pen.hover(100, 120);
+    await send('mousePressed', 100, 120, FORCE[2], 1);
+    for (let k = 1; k <= 8; k++) await send('mouseMoved', 100 + 5 * k, 120 - 2 * k, FORCE[2], 1);
+    expect(await wheel()).toMatchObject({ display: 'block', opacity: '1', fixed: 'true', cx: 100, cy: 120 });
+    await tp.shot('/tmp/shots/tools-colour-wheel.png');
+    await send('mouseReleased', 140, 104, 0, 0);
+    expect(await tp.lastStroke()).toMatchObject({ tool: 'colour', level: 2 });
+    expect(await tp.activeColour()).toEqual([...colourAt(40, -16)!]);
+    await tp.shot('/tmp/shots/tools-colour-chosen.png');
+    await replaysExactly();
+  });
 });
