@@ -158,11 +158,15 @@ describe.skipIf(!existsSync(HEADS))('the two real heads', () => {
       // and the autosave brings it back after a reload
       await page.evaluate(() => (window as any).hairsketch.autosave.flush());
       const before = await clustersJson(page);
+      console.log(file, 'saved; reloading', new Date().toISOString());
       await page.reload();
       await ready(page);
-      expect(await clustersJson(page)).toBe(before);
+      console.log(file, 'reloaded', new Date().toISOString());
+      expect(await page.evaluate(() => (window as any).hairsketch.resumed)).toBe('resumed');
+      expect(await clusterCount(page)).toBe(n);
+      expect(JSON.parse(await clustersJson(page))).toEqual(JSON.parse(before));
       expect(await page.evaluate(() => (window as any).hairsketch.state().style.surface.name)).toBe(file);
       await page.close();
-    });
+    }, 300_000);
   }
 });

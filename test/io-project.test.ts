@@ -17,9 +17,9 @@ function mustLoad(text: string): Project {
   return r.project;
 }
 
-const num = fc.double({ min: -500, max: 500, noNaN: true, noDefaultInfinity: true }).map((v) => (Object.is(v, -0) ? 0 : v));
+const num = fc.double({ min: -500, max: 500, noNaN: true, noDefaultInfinity: true });
 const point = fc.tuple(num, num, num) as fc.Arbitrary<Vec3>;
-const unit = fc.double({ min: 0, max: 1, noNaN: true }).map((v) => (Object.is(v, -0) ? 0 : v));
+const unit = fc.double({ min: 0, max: 1, noNaN: true });
 const cluster = (id: number) =>
   fc
     .record({
@@ -30,9 +30,10 @@ const cluster = (id: number) =>
       frizz: unit,
       colour: fc.tuple(unit, unit, unit),
       pins: fc.array(fc.integer({ min: 1, max: 19 }), { maxLength: 5 }),
+      rootNormal: point.filter((p) => Math.hypot(...p) > 1e-3),
       seed: fc.nat(),
     })
-    .map((r) => makeCluster({ id, ...r, twist: r.twist.map((t) => (Object.is(t, -0) ? 0 : t)) }));
+    .map((r) => makeCluster({ id, ...r }));
 const project = fc.integer({ min: 0, max: 6 }).chain((n) =>
   fc.tuple(...Array.from({ length: n }, (_, i) => cluster(i + 1)), unit).map((arr) => {
     const clusters = arr.slice(0, n) as ReturnType<typeof makeCluster>[];
@@ -41,7 +42,7 @@ const project = fc.integer({ min: 0, max: 6 }).chain((n) =>
 );
 
 describe('project files', () => {
-  it('save -> load reproduces every number bit for bit, and save again gives the same bytes', () => {
+  it('save -> load reproduces every number bit for bit (-0 included), and save again gives the same bytes', () => {
     fc.assert(
       fc.property(project, (p) => {
         const text = saveProject(p);

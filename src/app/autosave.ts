@@ -125,8 +125,6 @@ export interface Autosave {
 export function startAutosave(host: AutosaveHost): Autosave {
   let dbp: Promise<IDBDatabase> | null = null;
   let last: { style: Hairstyle; camera: unknown; colour: unknown; engine: Engine } | null = null;
-  let writing: Promise<void> | null = null;
-  let again = false;
   let timer: ReturnType<typeof setTimeout> | null = null;
   let unsubscribe: (() => void) | null = null;
   let warned = false;
@@ -153,24 +151,23 @@ export function startAutosave(host: AutosaveHost): Autosave {
     writes++;
   }
 
+  // Writes run one after another; a call while one is waiting to start joins it, so the promise
+  // returned resolves only once everything up to this call is stored.
+  let chain: Promise<void> = Promise.resolve();
+  let queued = false;
   function run(): Promise<void> {
-    if (writing) {
-      again = true;
-      return writing;
-    }
-    writing = write()
+    if (queued) return chain;
+    queued = true;
+    chain = chain
+      .then(() => {
+        queued = false;
+        return write();
+      })
       .catch((err: Error) => {
         if (!warned) host.warn(`autosave failed: ${err.message}`);
         warned = true;
-      })
-      .finally(() => {
-        writing = null;
-        if (again) {
-          again = false;
-          void run();
-        }
       });
-    return writing;
+    return chain;
   }
 
   function onChange(): void {

@@ -4,9 +4,8 @@
 // cache and the GPU upload rely on that identity).
 import { z } from 'zod';
 import type { Cluster } from '../hair/cluster.ts';
-import { makeCluster } from '../hair/cluster.ts';
 import type { Hairstyle, SurfaceRef } from '../hair/hairstyle.ts';
-import { clusterJson, clusterSchema, issueText, PROJECT_LIMITS } from './project.ts';
+import { clusterFromJson, clusterJson, clusterSchema, issueText, PROJECT_LIMITS } from './project.ts';
 
 export const HISTORY_FORMAT = 'hairsketch-history';
 /** Undo and redo steps kept by autosave (each side), and distinct clusters over all of them. */
@@ -71,7 +70,7 @@ export function decodeHistory(text: string, surface: SurfaceRef): { ok: true; hi
   }
   const r = historySchema.safeParse(raw);
   if (!r.success) return { ok: false, error: `history: ${r.error.issues.slice(0, 3).map((i) => issueText(raw, i)).join('; ')}` };
-  const clusters = r.data.clusters.map((c) => makeCluster(c));
+  const clusters = r.data.clusters.map(clusterFromJson);
   const build = (s: z.infer<typeof stepSchema>, where: string): Hairstyle | string => {
     const out: Cluster[] = [];
     const seen = new Set<number>();

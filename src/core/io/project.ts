@@ -1,10 +1,10 @@
 // Project files (`name.hairsketch.json`): the whole of a person's work as one JSON text.
 // Numbers are written by JSON.stringify (shortest text that parses back to the same double),
-// so a loaded hairstyle is bit-exact, except that -0 comes back as 0. Mesh buffers are base64
+// and -0 as "-0" (JSON.stringify would write 0), so a loaded hairstyle is bit-exact. Mesh buffers are base64
 // of little-endian Float32/Uint32 arrays: exact as well, and a third of the size of number lists.
 import { z } from 'zod';
 import type { Cluster, Colour } from '../hair/cluster.ts';
-import { makeCluster } from '../hair/cluster.ts';
+import { MAX_RADIUS_CM, MAX_TWIST_DEG, MIN_RADIUS_CM } from '../hair/cluster.ts';
 import { MAX_CONTROL_POINTS } from '../hair/constants.ts';
 import type { Hairstyle, SurfaceRef } from '../hair/hairstyle.ts';
 import type { TriMesh } from '../surface/mesh.ts';
@@ -62,8 +62,8 @@ export const clusterSchema = z
   .object({
     id: z.number().int().min(1).max(2 ** 31),
     points: z.array(vec3).min(2).max(L.maxControlPoints),
-    twist: z.array(z.number().min(-1e6).max(1e6)).max(L.maxControlPoints),
-    radius: z.number().gt(0).max(100),
+    twist: z.array(z.number().min(-MAX_TWIST_DEG).max(MAX_TWIST_DEG)).max(L.maxControlPoints),
+    radius: z.number().min(MIN_RADIUS_CM).max(MAX_RADIUS_CM),
     density: unit,
     frizz: unit,
     colour: rgb,
@@ -77,6 +77,9 @@ export const clusterSchema = z
     if (c.twist.length !== n)
       ctx.addIssue({ code: 'custom', path: ['twist'], message: `expected ${n} values (one per control point), got ${c.twist.length}` });
     else if (c.twist[0] !== 0) ctx.addIssue({ code: 'custom', path: ['twist', 0], message: 'the root twist must be 0' });
+    const [nx, ny, nz] = c.rootNormal;
+    if (!(Math.abs(Math.hypot(nx, ny, nz) - 1) < 1e-9))
+      ctx.addIssue({ code: 'custom', path: ['rootNormal'], message: `expected a unit vector, got length ${Math.hypot(nx, ny, nz)}` });
     for (let i = 0; i < c.pins.length; i++) {
       const p = c.pins[i]!;
       if (p >= n) ctx.addIssue({ code: 'custom', path: ['pins', i], message: `pin ${p} is not a control point (the cluster has ${n})` });
@@ -138,10 +141,42 @@ const projectSchema = z
 
 type ProjectJson = z.infer<typeof projectSchema>;
 
+/**
+ * A checked cluster as a Cluster, every number exactly as written. Not through makeCluster:
+ * it re-normalizes the root normal, which can move its last bit; the schema has already
+ * enforced every rule makeCluster would.
+ */
+export function clusterFromJson(c: z.infer<typeof clusterSchema>): Cluster {
+  return {
+    id: c.id,
+    points: c.points.map((p) => [p[0], p[1], p[2]] as const),
+    twist: c.twist.slice(),
+    radius: c.radius,
+    density: c.density,
+    frizz: c.frizz,
+    colour: [c.colour[0], c.colour[1], c.colour[2]],
+    pins: c.pins.slice(),
+    rootNormal: [c.rootNormal[0], c.rootNormal[1], c.rootNormal[2]],
+    seed: c.seed,
+  };
+}
+
 // ---- save ---------------------------------------------------------------------------------
 
+// JSON.stringify writes -0 as 0; mark it and put "-0" back (JSON.parse reads that as -0).
+const NEG0 = '\u0000-0';
+const NEG0_TEXT = JSON.stringify(NEG0);
+let sawNeg0 = false;
+const markNeg0 = (_k: string, v: unknown): unknown => (v === 0 && Object.is(v, -0) ? ((sawNeg0 = true), NEG0) : v);
+/** JSON text with every double exact, -0 included. */
+export function exactJson(v: unknown): string {
+  sawNeg0 = false;
+  const s = JSON.stringify(v, markNeg0);
+  return sawNeg0 ? s.replaceAll(NEG0_TEXT, '-0') : s;
+}
+
 export const clusterJson = (c: Cluster): string =>
-  JSON.stringify({
+  exactJson({
     id: c.id,
     points: c.points,
     twist: c.twist,
@@ -183,9 +218,9 @@ export function saveProject(p: Project): string {
   const camera = { eye: c.eye, target: c.target, up: c.up, fovY: c.fovY, near: c.near, far: c.far, width: c.width, height: c.height };
   const head =
     `{"format":${JSON.stringify(PROJECT_FORMAT)},"version":${PROJECT_VERSION},\n` +
-    `"surface":${JSON.stringify(surfaceJson(p))},\n` +
-    `"camera":${JSON.stringify(camera)},\n` +
-    `"activeColour":${JSON.stringify(p.activeColour)},\n` +
+    `"surface":${exactJson(surfaceJson(p))},\n` +
+    `"camera":${exactJson(camera)},\n` +
+    `"activeColour":${exactJson(p.activeColour)},\n` +
     `"nextId":${JSON.stringify(p.style.nextId)},\n` +
     `"clusters":[`;
   const body = p.style.clusters.map(clusterJson).join(',\n');
@@ -308,7 +343,7 @@ export function loadProject(text: string): LoadResult {
     if (ids.has(c.id)) return fail(`clusters[${i}].id: id ${c.id} is used by an earlier cluster`);
     if (c.id >= j.nextId) return fail(`clusters[${i}].id: id ${c.id} is not below nextId ${j.nextId}`);
     ids.add(c.id);
-    clusters.push(makeCluster(c));
+    clusters.push(clusterFromJson(c));
   }
 
   let surface: SurfaceRef;
