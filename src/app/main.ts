@@ -1,3 +1,196 @@
-// The page: placeholder until the app and renderer land.
-const root = document.getElementById('app')!;
-root.textContent = 'hairsketch';
+// The page: one perspective view of the head, the buttons, the help, and the engine fed by the
+// pointer. Small on purpose: each part lives in its own module and is wired here.
+import { Engine, replay } from '../core/engine.ts';
+import type { Hairstyle } from '../core/hair/hairstyle.ts';
+import { parseSessionLog, stringifySessionLog, type SessionEvent, type SessionLog } from '../core/io/session.ts';
+import { defaultSurface } from '../core/surface/default.ts';
+import { defaultCamera, project } from '../core/view/camera.ts';
+import type { Vec3 } from '../core/math/vec3.ts';
+import type { ClusterStrands } from '../core/strands/types.ts';
+import { createHairView } from '../render/hair-view.ts';
+import { attachInput } from './input.ts';
+import { createToolbar } from './toolbar.ts';
+import { createHelp } from './help.ts';
+import { cursorUpdater } from './cursor.ts';
+import { createInk } from './ink.ts';
+import { StrandCache } from '../core/strands/cache.ts';
+import { downloadText } from './files.ts';
+import { createProjectFiles } from './project-files.ts';
+import { resumeFromAutosave, startAutosave } from './autosave.ts';
+import type { EmbeddedMesh } from '../core/io/project.ts';
+import type { Scene } from '../core/io/project-surface.ts';
+
+const app = document.getElementById('app')!;
+const canvas = document.getElementById('view') as HTMLCanvasElement;
+const inkCanvas = document.getElementById('ink') as HTMLCanvasElement;
+const hud = document.getElementById('hud')!;
+const loading = document.getElementById('loading')!;
+canvas.tabIndex = 0;
+
+// let the "building" note paint before the head and its distance field are built
+await new Promise((r) => requestAnimationFrame(() => setTimeout(r, 0)));
+// the work autosaved before a reload, a crash or a closed tab, or else the default head
+const resumed = await resumeFromAutosave(Math.max(1, innerWidth), Math.max(1, innerHeight));
+let scene: Scene = resumed && 'scene' in resumed ? resumed.scene : defaultSurface();
+let embedded: EmbeddedMesh | undefined = resumed && 'scene' in resumed ? resumed.embedded : undefined;
+const view = createHairView(canvas);
+view.setSurface(scene.mesh);
+let strands = new StrandCache(scene.field);
+const ink = createInk(inkCanvas);
+const setCursor = cursorUpdater(canvas);
+const help = createHelp(app);
+
+let engine = resumed && 'engine' in resumed ? resumed.engine : new Engine({ ...scene, camera: defaultCamera(Math.max(1, innerWidth), Math.max(1, innerHeight)) });
+let unsubscribe = engine.subscribe(schedule);
+let shownStyle: Hairstyle | null = null;
+let shownStrands: ReadonlyMap<number, ClusterStrands> = new Map();
+let frames = 0;
+let queued = false;
+let shownCamera: unknown = null;
+let shownOverlay = '';
+let redraw = true;
+
+const send = (ev: SessionEvent): void => engine.handle(ev);
+const t0 = performance.now();
+const stamp = (): number => Math.round((performance.now() - t0) * 1000) / 1000;
+
+function useEngine(next: Engine): void {
+  unsubscribe();
+  engine = next;
+  unsubscribe = engine.subscribe(schedule);
+  shownStyle = null;
+  fit();
+  schedule();
+}
+
+function fit(): void {
+  redraw = true;
+  const w = Math.max(1, innerWidth), h = Math.max(1, innerHeight);
+  view.resize(w, h, devicePixelRatio);
+  ink.resize(w, h, devicePixelRatio);
+  if (engine.camera.width !== w || engine.camera.height !== h) send({ type: 'resize', width: w, height: h, t: stamp() });
+  schedule();
+}
+
+function schedule(): void {
+  if (queued) return;
+  queued = true;
+  requestAnimationFrame(draw);
+}
+
+function strandTotal(): number {
+  let n = 0;
+  for (const s of shownStrands.values()) n += s.strandCount;
+  return n;
+}
+
+// render only when something changed (the engine says so through subscribe)
+function draw(): void {
+  queued = false;
+  const style = engine.style;
+  if (style !== shownStyle) {
+    shownStrands = strands.update(style);
+    view.setHair(style, shownStrands);
+    shownStyle = style;
+    redraw = true;
+  }
+  const fb = engine.feedback;
+  const overlay = { hairOpacity: fb.hairOpacity, highlightIds: fb.highlightIds, footprint: fb.footprint };
+  const overlayKey = JSON.stringify(overlay);
+  // the 3D view only when the hair, the camera or the overlay changed (not for ink or the cursor)
+  if (redraw || engine.camera !== shownCamera || overlayKey !== shownOverlay) {
+    view.setCamera(engine.camera);
+    view.setOverlay(overlay);
+    view.render();
+    shownCamera = engine.camera;
+    shownOverlay = overlayKey;
+    redraw = false;
+    frames++;
+  }
+  ink.draw(fb);
+  setCursor(fb.cursor);
+  toolbar.update(fb, { clusters: style.clusters.length, strands: strandTotal() });
+}
+
+const toolbar = createToolbar(hud, app, {
+  load: () => files.load(),
+  save: () => files.save(),
+  newStyle: () => send({ type: 'command', name: 'new', t: stamp() }),
+  undo: () => send({ type: 'command', name: 'undo', t: stamp() }),
+  redo: () => send({ type: 'command', name: 'redo', t: stamp() }),
+  downloadLog: () => saveLog(`hairsketch-session-${new Date().toISOString().replace(/[:.]/g, '-')}.json`),
+  level: (level) => send({ type: 'command', name: 'level', level, t: stamp() }),
+  eraser: () => send({ type: 'command', name: 'eraser', t: stamp() }),
+  help: () => help.toggle(),
+});
+
+const autosave = startAutosave({ engine: () => engine, embedded: () => embedded, warn: (t) => console.warn(t) });
+const files = createProjectFiles(app, hud, {
+  engine: () => engine,
+  scene: () => scene,
+  embedded: () => embedded,
+  show(next, nextEngine, nextEmbedded) {
+    if (next !== scene) {
+      scene = next;
+      view.setSurface(next.mesh);
+      strands = new StrandCache(next.field);
+    }
+    embedded = nextEmbedded;
+    useEngine(nextEngine);
+    autosave.watch(nextEngine);
+  },
+  strands: (style) => strands.update(style),
+  replayLog: (text) => {
+    useEngine(replay(parseSessionLog(text), scene));
+    autosave.watch(engine);
+  },
+  view,
+});
+
+const saveLog = (name: string): void => downloadText(name, stringifySessionLog(engine.sessionLog()));
+
+attachInput({
+  canvas,
+  send,
+  onPageKey: (e) => {
+    if (e.key === '?') { help.toggle(); return true; }
+    if (e.key === 'Escape' && help.shown) { help.toggle(false); return true; }
+    return false;
+  },
+});
+addEventListener('resize', fit);
+fit();
+loading.remove();
+if (resumed && 'error' in resumed) files.notify(`Autosaved work could not be restored: ${resumed.error}`, true);
+else if (resumed) files.notify(resumed.note ? `Restored your work; ${resumed.note}.` : 'Restored your work from the autosave.');
+draw();
+
+// for tests and for people poking at a sketch from the console
+(window as unknown as { hairsketch: unknown }).hairsketch = {
+  get engine() { return engine; },
+  view,
+  state: () => ({
+    style: engine.committed,
+    shown: engine.style,
+    camera: engine.camera,
+    feedback: engine.feedback,
+    activeColour: engine.activeColour,
+    lastStroke: engine.lastStroke,
+  }),
+  strands: () => ({ clusters: shownStrands.size, strands: strandTotal(), byCluster: shownStrands }),
+  frames: () => frames,
+  /** Where a world point shows on screen (CSS px). */
+  pixelOf: (p: Vec3) => { const q = project(engine.camera, p); return [q.x, q.y]; },
+  /** First hit of a ray with the head, or null. */
+  surfaceHit: (origin: Vec3, dir: Vec3) => scene.surface.raycast(origin, dir)?.point ?? null,
+  sessionLog: (): SessionLog => engine.sessionLog(),
+  /** Replays a log (object or JSON text) into a fresh engine and shows it. */
+  load: (log: unknown) => {
+    useEngine(replay(parseSessionLog(log), scene));
+    autosave.watch(engine);
+  },
+  files,
+  autosave,
+  resumed: resumed ? ('error' in resumed ? resumed.error : resumed.note ?? 'resumed') : null,
+  ready: true,
+};
