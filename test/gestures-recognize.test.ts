@@ -133,6 +133,12 @@ describe('recognize on bad input', () => {
     expect(recognize(strokeOf(line))).toBe('straight');
   });
 
+  it('a huge stroke of scattered off-canvas samples still gives a gesture (paths are capped in points)', () => {
+    const r = createRandom(9);
+    const wild = strokeOf(Array.from({ length: 2000 }, (_, k) => sample((r.next() - 0.5) * 2e6, (r.next() - 0.5) * 2e6, k)));
+    expect(KINDS).toContain(recognize(wild));
+  });
+
   it('two far-apart samples are a straight stroke', () => {
     expect(recognize(strokeOf([sample(0, 0), sample(200, 50, 30)]))).toBe('straight');
   });

@@ -1,7 +1,7 @@
 // Measurements of a drawn 2D stroke that the recognizer and the tools share.
 // Points are screen pixels with y down, so a positive cross product turns clockwise as seen.
 import type { Stroke } from '../sample.ts';
-import { type P2, cleanPath, cumulativeLengths, centroid, decimate, dist, extent, pathLength, pointsOf, resample2d, smooth2d } from './geometry.ts';
+import { type P2, boundedSpacing, cleanPath, cumulativeLengths, centroid, decimate, dist, extent, pathLength, pointsOf, resample2d, smooth2d } from './geometry.ts';
 
 /** A tap stays within this many px of where it started ... */
 export const TAP_RADIUS_PX = 10;
@@ -270,7 +270,8 @@ function partialWinding(q: readonly P2[], c: P2): Float64Array {
  * `centre` and `radius` describe the whole path (centroid, mean distance).
  */
 export function circles(pts: readonly P2[]): Circles {
-  const path = resample2d(decimate(pts, 2), 2, true);
+  const kept = decimate(pts, 2);
+  const path = resample2d(kept, boundedSpacing(kept, 2), true);
   // Where the pen lands it may wobble in place: count from where it first leaves 5 px.
   let from = 0;
   while (from < path.length && dist(path[from], path[0]) < 5) from++;
@@ -324,7 +325,8 @@ export function scribble(pts: readonly P2[]): Scribble {
   // Reversals are found on a lightly averaged path; the amplitude is then read from the path
   // before averaging, near each reversal, because averaging shaves sharp corners.
   const spacing = Math.min(4, Math.max(1, extent(pts) / 120));
-  const raw = resample2d(decimate(pts, 2), spacing, true);
+  const kept = decimate(pts, 2);
+  const raw = resample2d(kept, boundedSpacing(kept, spacing), true);
   const k = Math.max(1, Math.round(1.5 / spacing));
   const q = smooth2d(raw, k);
   const none: Scribble = { amplitude: 0, reversals: 0, axis: [1, 0], legStraightness: 1, hysteresis: 0, backAndForth: 0 };

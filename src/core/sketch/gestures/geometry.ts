@@ -127,6 +127,14 @@ export function extent(pts: readonly P2[]): number {
   return Math.hypot(b.maxX - b.minX, b.maxY - b.minY);
 }
 
+/** Most points a measuring path gets: a huge or wildly long stroke is sampled more coarsely. */
+export const MAX_PATH_POINTS = 3000;
+
+/** `spacing`, or coarser when the path would get more than MAX_PATH_POINTS points. */
+export function boundedSpacing(pts: readonly P2[], spacing: number): number {
+  return Math.max(spacing, pathLength(pts) / MAX_PATH_POINTS);
+}
+
 /**
  * Keeps a point only once it is at least `step` px from the last one kept (and always the
  * last point), so a pen resting in place does not leave a knot of jittered samples.
@@ -146,12 +154,13 @@ export function decimate(pts: readonly P2[], step: number): P2[] {
  * weigh more) and a light moving average (so pen jitter does not add turning or length).
  * Samples closer than 2 px to the previous one kept are dropped first (a resting pen, jitter
  * knots). spacing defaults to 1/120 of the stroke's extent, kept within 1..4 px; the
- * average spans about `span` px (default 3).
+ * average spans about `span` px (default 3). At most about MAX_PATH_POINTS points come out.
  */
 export function cleanPath(pts: readonly P2[], spacing?: number, span = 3): P2[] {
   if (pts.length < 2) return pts.slice();
   const s = spacing ?? Math.min(4, Math.max(1, extent(pts) / 120));
-  const res = resample2d(decimate(pts, 2), s, true);
+  const kept = decimate(pts, 2);
+  const res = resample2d(kept, boundedSpacing(kept, s), true);
   const k = Math.max(1, Math.round(span / s));
   return smooth2d(res, k);
 }

@@ -1,7 +1,7 @@
 // Which kind of stroke was drawn. Pure 2D: the grammar (grammar.ts) adds pen end, level and
 // what lies under the start to choose a tool.
 import type { Stroke } from '../sample.ts';
-import { type P2, centroid, cleanPath, cumulativeLengths, decimate, dist, extent, pathLength, pointsOf, resample2d, smooth2d } from './geometry.ts';
+import { type P2, boundedSpacing, centroid, cleanPath, cumulativeLengths, decimate, dist, extent, pathLength, pointsOf, resample2d, smooth2d } from './geometry.ts';
 import { TAP_RADIUS_PX, absTurning, scribble, selfIntersections, straightness, turning, winding } from './analysis.ts';
 
 export type Gesture = 'tap' | 'straight' | 'circle' | 'twirl' | 'scribble' | 'smooth';
@@ -80,7 +80,7 @@ function maxDeviation(q: readonly P2[]): number {
 /** See Features.retrace. */
 function retrace(body: readonly P2[], radius: number): number {
   if (!(radius > 0)) return NaN;
-  const q = resample2d(body, Math.max(1, radius / 6), true);
+  const q = resample2d(body, boundedSpacing(body, Math.max(1, radius / 6)), true);
   const n = q.length;
   if (n < 4) return NaN;
   const phi = new Float64Array(n - 1); // unwrapped heading of segment k
@@ -113,7 +113,7 @@ function retrace(body: readonly P2[], radius: number): number {
  * sparsely sampled (fast) round stroke do not count as sharp turns.
  */
 function cornerShare(body: readonly P2[], baseline: number): number {
-  const q = resample2d(body, Math.max(1, baseline / 4), true);
+  const q = resample2d(body, boundedSpacing(body, Math.max(1, baseline / 4)), true);
   const inc: number[] = [];
   let prev = NaN;
   let m = 0;
@@ -140,7 +140,8 @@ function cornerShare(body: readonly P2[], baseline: number): number {
 /** See Features.jitter. */
 function jitterOf(pts: readonly P2[]): number {
   const spacing = Math.min(4, Math.max(1, extent(pts) / 120));
-  const raw = resample2d(decimate(pts, 2), spacing, true);
+  const kept = decimate(pts, 2);
+  const raw = resample2d(kept, boundedSpacing(kept, spacing), true);
   const sm = smooth2d(raw, Math.max(1, Math.round(3 / spacing)));
   let sum = 0;
   for (let k = 0; k < raw.length; k++) sum += (raw[k][0] - sm[k][0]) ** 2 + (raw[k][1] - sm[k][1]) ** 2;
