@@ -68,3 +68,46 @@ it('an edit near 100,000 strands uploads only the edited cluster', async () => {
   expect(r.removed.drawCalls).toBeLessThanOrEqual(195 + 1);
   await page.close();
 });
+
+it('shadow maps are re-rendered only when the hair or the light changes', async () => {
+  const page = await h.newPage('/bench.html', { width: 64, height: 64 });
+  await page.waitForFunction(() => !!window.hairRender);
+  const r = await page.evaluate(() => {
+    const R = window.hairRender!;
+    const canvas = document.createElement('canvas');
+    document.body.appendChild(canvas);
+    const view = R.createHairView(canvas);
+    view.resize(64, 64, 1);
+    const cam = R.defaultCamera(64, 64);
+    view.setCamera(cam);
+    const style = R.emptyHairstyle();
+    const clusters = R.syntheticStrands(1024);
+    const map = new Map(clusters.map((c) => [c.clusterId, c]));
+    view.setHair(style, map);
+    view.render();
+    const counts: number[] = [view.stats().shadowUpdates];
+    // What the app does on every pointer move: same camera, new overlay, same hair.
+    for (let i = 0; i < 3; i++) {
+      view.setCamera({ ...cam });
+      view.setOverlay({ highlightIds: [i + 1], footprint: { centre: [0, 17, 0], normal: [0, 1, 0], radius: 1 + i * 0.1 } });
+      view.setHair(style, new Map(map));
+      view.render();
+    }
+    counts.push(view.stats().shadowUpdates);
+    view.setCamera({ ...cam, eye: [0, 7.2, 37.2] }); // a zoom towards the target: the light keeps its direction
+    view.render();
+    counts.push(view.stats().shadowUpdates);
+    view.setCamera({ ...cam, eye: [40, 8, 30] }); // a turn: the light turns with the camera
+    view.render();
+    counts.push(view.stats().shadowUpdates);
+    const c1 = map.get(1)!;
+    map.set(1, { ...c1, positions: c1.positions.map((v) => v + 0.1) }); // an edit
+    view.setHair(style, new Map(map));
+    view.render();
+    counts.push(view.stats().shadowUpdates);
+    view.dispose();
+    return counts;
+  });
+  expect(r).toEqual([1, 1, 1, 2, 3]);
+  await page.close();
+});

@@ -366,8 +366,11 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
       camera.updateProjectionMatrix();
       camera.updateMatrixWorld(true);
       eye.copy(camera.position);
+      const lx = lightDir.x, ly = lightDir.y, lz = lightDir.z;
       updateLight();
-      shadowDirty = true;
+      // The shadow maps depend on the light only, which turns with the camera: a camera that was
+      // set again unchanged (or only moved, zoomed or resized) keeps them.
+      if (Math.abs(lightDir.x - lx) + Math.abs(lightDir.y - ly) + Math.abs(lightDir.z - lz) > 1e-7) shadowDirty = true;
     },
 
     setHair(style: Hairstyle, strands: ReadonlyMap<number, ClusterStrands>): void {
