@@ -206,6 +206,13 @@ describe('styling tools in the page', () => {
     expect(byId(s, 3)!.points[12]).not.toEqual(byId(start, 3)!.points[12]);
     await tp.doubleTap(x, y, FORCE[1]);
     expect(byId(await tp.style(), 3)!.pins).toEqual([]);
+    // level 2 (a firmer tap, a few samples in place): every cluster on the ray, here 1 and 2
+    const [x1, y1] = P(1, 7);
+    await tp.doubleTap(x1, y1, FORCE[2], 3);
+    expect(await tp.lastStroke()).toMatchObject({ tool: 'hairpin', level: 2, changed: true });
+    s = await tp.style();
+    expect(byId(s, 1)!.pins.length).toBe(1);
+    expect(byId(s, 2)!.pins.length).toBe(1);
     // a double tap on nothing does nothing
     const before = await tp.style();
     await tp.doubleTap(120, 650, FORCE[1]);
@@ -213,7 +220,7 @@ describe('styling tools in the page', () => {
     await replaysExactly();
   });
 
-  it('colour wheel: level 2 away from geometry chooses the colour under the pen; the next cluster takes it', async () => {
+  it('colour wheel: level 2 or 3 away from geometry chooses the colour under the pen, level 1 nothing; the next cluster takes it', async () => {
     await fresh();
     await tp.pen.stroke(line([60, 90], [100, 70], 10), FORCE[2], 2);
     expect(await tp.lastStroke()).toMatchObject({ tool: 'colour', level: 2 });
@@ -223,13 +230,20 @@ describe('styling tools in the page', () => {
     expect(await tp.activeColour()).toEqual([...chosen]);
     // level 1 (the wheel follows the pen) chooses nothing
     await tp.pen.stroke(line([60, 90], [100, 70], 10), FORCE[1], 2);
+    expect(await tp.lastStroke()).toMatchObject({ tool: 'colour', level: 1 });
     expect(await tp.activeColour()).toEqual([...chosen]);
+    // level 3 chooses like level 2
+    await tp.pen.stroke(line([60, 90], [40, 120], 10), FORCE[3], 2);
+    expect(await tp.lastStroke()).toMatchObject({ tool: 'colour', level: 3 });
+    const s3 = await lastLoggedStroke();
+    const third = colourAt(s3.samples[s3.samples.length - 1]!.x - s3.samples[0]!.x, s3.samples[s3.samples.length - 1]!.y - s3.samples[0]!.y)!;
+    expect(await tp.activeColour()).toEqual([...third]);
     // implant on the crown: the new cluster has the chosen colour
     const [x, y] = px(defaultSurface().surface.raycast([3, 60, 2], [0, -1, 0])!.point);
     await tp.pen.stroke([[x, y], [x + 20, y + 60], [x + 60, y + 150]], FORCE[3], 3);
     const s = await tp.style();
     expect(s.clusters.length).toBe(5);
-    expect(s.clusters[4]!.colour).toEqual([...chosen]);
+    expect(s.clusters[4]!.colour).toEqual([...third]);
     await replaysExactly();
   });
 

@@ -27,7 +27,7 @@ export interface ToolPage {
    */
   eraser(points: readonly (readonly [number, number])[], pressure: number, opts?: { down?: boolean; up?: boolean }): Promise<void>;
   /** A double tap with the pen tip (in-page events: CDP round trips are too slow for the 350 ms window). */
-  doubleTap(x: number, y: number, force: number): Promise<void>;
+  doubleTap(x: number, y: number, force: number, moves?: number): Promise<void>;
   /**
    * Draw the current state once and take a screenshot. Between screenshots the page's WebGL
    * frames are skipped: SwiftShader takes a quarter of a second a frame here, and every pen
@@ -70,8 +70,8 @@ export async function openToolPage(h: Harness, log: SessionLog = startingLog()):
         if (up) fire('pointerup', xe, ye, 0, 5);
       }, { points: points.map((q) => [q[0], q[1]] as [number, number]), pressure, down: opts.down ?? true, up: opts.up ?? true });
     },
-    async doubleTap(x, y, force) {
-      await page.evaluate(async ({ x, y, force }) => {
+    async doubleTap(x, y, force, moves = 0) {
+      await page.evaluate(async ({ x, y, force, moves }) => {
         const view = document.getElementById('view')!;
         const fire = (type: string, buttons: number) => view.dispatchEvent(new PointerEvent(type, {
           pointerId: 10, pointerType: 'pen', isPrimary: true, clientX: x, clientY: y, buttons, button: 0,
@@ -79,11 +79,13 @@ export async function openToolPage(h: Harness, log: SessionLog = startingLog()):
         }));
         for (let k = 0; k < 2; k++) {
           fire('pointerdown', 1);
+          // a pen held down reports a few samples in place before it lifts
+          for (let m = 0; m < moves; m++) { await new Promise((r) => setTimeout(r, 10)); fire('pointermove', 1); }
           await new Promise((r) => setTimeout(r, 40));
           fire('pointerup', 0);
           await new Promise((r) => setTimeout(r, 80));
         }
-      }, { x, y, force });
+      }, { x, y, force, moves });
     },
     async shot(path) {
       await page.evaluate(() => {

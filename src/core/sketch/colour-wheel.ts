@@ -34,7 +34,11 @@ export function colourAt(dx: number, dy: number, radius = WHEEL_RADIUS_PX, hole 
   if (!Number.isFinite(r) || r < hole || r > radius) return null;
   const t = (r - hole) / (radius - hole);
   const hue = (Math.atan2(-dy, dx) * 180) / Math.PI;
-  return hsvToRgb(hue, t, 0.92 - 0.62 * t);
+  // Rounded to 1/65535: browsers and Node may differ in the last bit of atan2, and a replayed
+  // session log must choose exactly the colour the page chose.
+  const [r0, g0, b0] = hsvToRgb(hue, t, 0.92 - 0.62 * t);
+  const q = (v: number): number => Math.round(v * 65535) / 65535;
+  return [q(r0), q(g0), q(b0)];
 }
 
 export interface WheelState {
