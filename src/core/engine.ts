@@ -283,7 +283,11 @@ export class Engine {
     if (ev.phase !== 'up' && ev.phase !== 'cancel') this.hover = pos ? { x: ev.x, y: ev.y, pointerType: ev.pointerType } : null;
     if (ev.phase === 'down') return this.onDown(ev);
     const d = this.drag;
-    if (ev.phase === 'cancel') return this.cancelDrag();
+    if (ev.phase === 'cancel') {
+      // a cancelled pointer (or one that left the view) neither draws nor hovers any more
+      this.hover = null;
+      return this.cancelDrag();
+    }
     if (!d) return;
     if (d.kind !== 'stroke') {
       if (pos) {
@@ -461,10 +465,8 @@ export class Engine {
       else if (eraser) cursor = 'cut';
       else if (level === 3 && under.has('surface')) cursor = 'implant';
       else if (level !== 3 && under.has('cluster')) cursor = 'style';
-      if (level3 && !eraser && !stroke?.levelFixed) {
-        const hit = pickSurface(this.cam, this.surface, x, y);
-        if (hit) footprint = { centre: hit.point, normal: hit.normal, radius: CLUSTER_RADIUS_CM };
-      } else if (stroke && level === 3 && !eraser) {
+      // the new cluster's footprint: under the cursor before the stroke, at its root while drawing
+      if (level3) {
         const hit = pickSurface(this.cam, this.surface, x, y);
         if (hit) footprint = { centre: hit.point, normal: hit.normal, radius: CLUSTER_RADIUS_CM };
       }
