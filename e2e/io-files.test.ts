@@ -79,7 +79,7 @@ describe('opening files', () => {
     await implantAt(page, [0, 60, 6], [10, 150]);
     const before = await clustersJson(page);
     const bad = resolve(import.meta.dirname, '..', 'test', 'fixtures', 'bad-projects');
-    await openFile(page, 'broken.hairsketch.json', readFileSync(resolve(bad, '01-truncated.hairsketch.json')));
+    await openFile(page, 'broken.hairsketch.json', readFileSync(resolve(bad, 'truncated.hairsketch.json')));
     await page.waitForSelector('#io-message.error:not([hidden])');
     const msg = await page.textContent('#io-message');
     expect(msg).toContain('Could not open broken.hairsketch.json: not valid JSON');
@@ -88,7 +88,7 @@ describe('opening files', () => {
     await page.screenshot({ path: '/tmp/shots/io-bad-file.png' });
     expect(await clustersJson(page)).toBe(before);
 
-    await openFile(page, 'ids.hairsketch.json', readFileSync(resolve(bad, '33-mesh-index-out-of-range.hairsketch.json')));
+    await openFile(page, 'ids.hairsketch.json', readFileSync(resolve(bad, 'mesh-index-out-of-range.hairsketch.json')));
     await page.waitForFunction(() => (window as any).hairsketch.files.message?.text.includes('uses vertex 9'));
     await openFile(page, 'nan.obj', Buffer.from('v nan 0 0\nv 0 nan 0\nv 0 0 nan\nf 1 2 3\n'));
     await page.waitForFunction(() => (window as any).hairsketch.files.message?.text.includes('every triangle has a NaN'));

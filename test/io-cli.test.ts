@@ -30,7 +30,7 @@ describe('hairsketch info', () => {
   });
 
   it('a bad file: its message and exit code 1; bad usage: exit code 2', () => {
-    const bad = resolve(import.meta.dirname, 'fixtures', 'bad-projects', '33-mesh-index-out-of-range.hairsketch.json');
+    const bad = resolve(import.meta.dirname, 'fixtures', 'bad-projects', 'mesh-index-out-of-range.hairsketch.json');
     const r = run('info', bad);
     expect(r.code).toBe(1);
     expect(r.err).toContain('surface.indices: triangle 2 uses vertex 9, but the mesh has 4 vertices');
@@ -72,7 +72,7 @@ describe('hairsketch export', () => {
       expect(r.code, args.join(' ')).toBe(2);
       expect(r.err, args.join(' ')).toMatch(/^hairsketch export: \S/);
     }
-    const bad = resolve(import.meta.dirname, 'fixtures', 'bad-projects', '01-truncated.hairsketch.json');
+    const bad = resolve(import.meta.dirname, 'fixtures', 'bad-projects', 'truncated.hairsketch.json');
     const r = run('export', bad, '-o', 'x.usda');
     expect(r.code).toBe(1);
     expect(r.err).toContain('looks truncated');
