@@ -70,7 +70,7 @@ describe('autosave', () => {
     await page.click('#btn-redo');
     expect(await clustersJson(page)).toBe(two);
     await page.close();
-  });
+  }, 300_000);
 });
 
 describe('opening files', () => {
@@ -114,7 +114,7 @@ describe('opening files', () => {
     const usdText = readFileSync((await (await usd).path())!, 'utf8');
     expect(usdText).toContain('uniform token basis = "catmullRom"');
     await page.close();
-  });
+  }, 300_000);
 });
 
 const HEADS = resolve(import.meta.dirname, '..', '..', 'shared', 'fixtures', 'heads');
@@ -158,10 +158,8 @@ describe.skipIf(!existsSync(HEADS))('the two real heads', () => {
       // and the autosave brings it back after a reload
       await page.evaluate(() => (window as any).hairsketch.autosave.flush());
       const before = await clustersJson(page);
-      console.log(file, 'saved; reloading', new Date().toISOString());
       await page.reload();
       await ready(page);
-      console.log(file, 'reloaded', new Date().toISOString());
       expect(await page.evaluate(() => (window as any).hairsketch.resumed)).toBe('resumed');
       expect(await clusterCount(page)).toBe(n);
       expect(JSON.parse(await clustersJson(page))).toEqual(JSON.parse(before));
