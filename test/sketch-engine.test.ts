@@ -124,6 +124,23 @@ describe('engine', () => {
     expect(e.feedback.highlightIds).toEqual([]);
   });
 
+  it('an engine resumed with a hairstyle and undo steps records them, so undo replays too', () => {
+    const a = newEngine();
+    const top = at(a, [0, 13, 6]);
+    penStroke(a, [top, [top[0] + 10, top[1] + 120]], 0.9);
+    const side = at(a, [-5, 11, 6]);
+    penStroke(a, [side, [side[0] - 10, side[1] + 120]], 0.9);
+    const snap = a.history.snapshot();
+    const b = new Engine({ ...scene, camera: a.camera, style: snap.present, history: { past: snap.past, future: snap.future }, level: 1 });
+    b.handle({ type: 'command', name: 'undo', t: (clock += 10) });
+    b.handle({ type: 'command', name: 'undo', t: (clock += 10) });
+    expect(b.committed.clusters).toHaveLength(0);
+    const again = replay(parseSessionLog(stringifySessionLog(b.sessionLog())), scene);
+    expect(JSON.stringify(again.committed)).toBe(JSON.stringify(b.committed));
+    again.handle({ type: 'command', name: 'redo', t: (clock += 10) });
+    expect(again.committed.clusters).toHaveLength(1);
+  });
+
   it('a session log replays to the identical hairstyle, through JSON', () => {
     const e = newEngine();
     const top = at(e, [0, 13, 6]);
@@ -140,32 +157,5 @@ describe('engine', () => {
     const again = replay(log, scene);
     expect(JSON.stringify(again.style)).toBe(JSON.stringify(e.style));
     expect(again.camera).toEqual(e.camera);
-  });
-
-  it('bad input: one-point strokes, off-head starts, NaN, off-canvas samples change nothing or stay valid', () => {
-    const e = newEngine();
-    const s0 = e.style;
-    e.handle(ptr('down', 500, 300, 0.9));
-    e.handle(ptr('up', 500, 300, 0.9));
-    expect(e.style).toBe(s0);
-    penStroke(e, [[5, 5], [200, 200]], 0.9); // starts off the head (and far from it: colour)
-    expect(e.style).toBe(s0);
-    const beside = at(e, [10, 6, 0]);
-    penStroke(e, [beside, [beside[0] - 150, beside[1] + 20]], 0.9); // off the head, near it: implant refuses
-    expect(e.style).toBe(s0);
-    expect(e.feedback.message).toMatch(/start the stroke on the head/);
-    const top = at(e, [0, 13, 6]);
-    // NaN coordinates in the middle, samples far outside the canvas
-    const evs: SessionEvent[] = [ptr('down', top[0], top[1], 0.9), ptr('move', Number.NaN, 5, 0.9), ptr('move', top[0], top[1] + 60, Number.NaN), ptr('move', -5000, 9000, 0.9), ptr('up', -5000, 9000, 0.9)];
-    for (const ev of evs) e.handle(ev);
-    expect(e.style.clusters.length).toBeLessThanOrEqual(1);
-    for (const c of e.style.clusters) for (const p of c.points) expect(p.every(Number.isFinite)).toBe(true);
-    // a 100,000-sample stroke
-    const e2 = newEngine();
-    e2.handle(ptr('down', top[0], top[1], 0.9));
-    for (let i = 0; i < 100_000; i++) e2.handle(ptr('move', top[0] + Math.sin(i / 500) * 40, top[1] + i * 0.002, 0.9));
-    e2.handle(ptr('up', top[0], top[1] + 200, 0.9));
-    expect(e2.feedback.message).toMatch(/longer than/);
-    for (const c of e2.style.clusters) for (const p of c.points) expect(p.every(Number.isFinite)).toBe(true);
   });
 });

@@ -15,7 +15,7 @@ import type { DistanceField } from './surface/distance-field.ts';
 import type { Sample, Stroke } from './sketch/sample.ts';
 import { levelIsFixed, levelOf, type Level } from './sketch/pressure.ts';
 import { geometryNear, nearestClusterEnd, pickCluster, pickSurface } from './sketch/picking.ts';
-import { chooseRow, mayAsk, type PenEnd, type Under } from './sketch/grammar.ts';
+import { GRAMMAR, chooseRow, type PenEnd, type Under } from './sketch/grammar.ts';
 import { recognize as recognizeGesture, type Gesture } from './sketch/gestures/recognize.ts';
 import { isDoubleTap } from './sketch/gestures/analysis.ts';
 import { tools as defaultTools, type ToolRegistry } from './tools/index.ts';
@@ -118,6 +118,7 @@ export class Engine {
   private readonly startCamera: Camera;
   private readonly startSettings: SessionLog['settings'];
   private readonly startStyle: Hairstyle | undefined;
+  private readonly startHistory: EngineOptions['history'];
   private readonly recorded: SessionEvent[] = [];
   private readonly listeners = new Set<() => void>();
 
@@ -149,6 +150,7 @@ export class Engine {
     this.startSettings = { level: this.stickyLevel, eraser: this.eraserMode, activeColour: [...this.colour] as [number, number, number] };
     this.startStyle = opts.style;
     this.history = new History(opts.style ?? emptyHairstyle());
+    this.startHistory = opts.history;
     if (opts.history) this.history.restore({ past: opts.history.past, present: this.history.present, future: opts.history.future });
     this.liveNames = new Set(Object.values(this.tools).filter((t) => t?.live).map((t) => t!.name));
     this.fb = this.computeFeedback();
@@ -197,6 +199,7 @@ export class Engine {
       camera: this.startCamera,
       settings: this.startSettings,
       ...(this.startStyle ? { style: this.startStyle } : {}),
+      ...(this.startHistory ? { history: { past: this.startHistory.past, future: this.startHistory.future } } : {}),
       events: this.recorded.slice(),
     };
   }
@@ -262,9 +265,12 @@ export class Engine {
   }
 
   private sampleOf(ev: PointerInput, eraser: boolean): Sample {
+    // with pointer capture a stroke may run off the canvas; far-off positions (a broken device,
+    // a bad log) are held a viewport's size beyond its edges so no stroke gets absurdly long
+    const w = this.cam.width, h = this.cam.height;
     return {
-      x: ev.x,
-      y: ev.y,
+      x: Math.min(2 * w, Math.max(-w, ev.x)),
+      y: Math.min(2 * h, Math.max(-h, ev.y)),
       pressure: ev.pressure === null ? Number.NaN : ev.pressure,
       pointerType: ev.pointerType,
       eraser,
@@ -277,7 +283,11 @@ export class Engine {
     if (ev.phase !== 'up' && ev.phase !== 'cancel') this.hover = pos ? { x: ev.x, y: ev.y, pointerType: ev.pointerType } : null;
     if (ev.phase === 'down') return this.onDown(ev);
     const d = this.drag;
-    if (ev.phase === 'cancel') return this.cancelDrag();
+    if (ev.phase === 'cancel') {
+      // a cancelled pointer (or one that left the view) neither draws nor hovers any more
+      this.hover = null;
+      return this.cancelDrag();
+    }
     if (!d) return;
     if (d.kind !== 'stroke') {
       if (pos) {
@@ -358,19 +368,26 @@ export class Engine {
     return { camera: this.cam, surface: this.surface, field: this.field, activeColour: this.colour };
   }
 
-  /** Live tools (density) act while the stroke is drawn, always against the pre-stroke style. */
+  /**
+   * Live tools (density) act while the stroke is drawn, always against the pre-stroke style. The
+   * stroke is not recognized on every sample (that would cost the recognizer's time per sample):
+   * the live tool whose grammar row allows this pen end, level and start is applied to the stroke
+   * so far, and it decides itself whether there is anything to do (density counts full circles).
+   * At pen up the finished stroke goes through the grammar like any other.
+   */
   private livePreview(d: StrokeDrag): void {
-    if (this.liveNames.size === 0 || !mayAsk(this.liveNames, d.eraser ? 'eraser' : 'tip', d.level)) return;
+    if (this.liveNames.size === 0) return;
     const n = d.samples.length;
     if (n > LIVE_EVERY_SAMPLE && n % LIVE_STRIDE !== 0) return;
-    const stroke = this.strokeOf(d);
-    const row = chooseRow({ gesture: this.recognize(stroke), end: d.eraser ? 'eraser' : 'tip', level: d.level, under: d.under, doubleTap: false });
-    const tool = row ? this.tools[row.tool] : undefined;
-    if (!tool?.live) {
+    const end: PenEnd = d.eraser ? 'eraser' : 'tip';
+    const rows = GRAMMAR.filter((r) => this.liveNames.has(r.tool) && r.gestures !== 'any' && (r.end === 'any' || r.end === end) && r.levels.includes(d.level) && (r.under === undefined || d.under.has(r.under)));
+    // the colour row takes every stroke starting in empty space: then nothing is live
+    if (rows.length !== 1 || chooseRow({ gesture: rows[0]!.gestures[0] as Gesture, end, level: d.level, under: d.under, doubleTap: false }) !== rows[0]) {
       this.preview = null;
       return;
     }
-    const out = this.runTool(tool, d.pre, stroke);
+    const tool = this.tools[rows[0]!.tool]!;
+    const out = this.runTool(tool, d.pre, this.strokeOf(d));
     this.preview = out.style === d.pre ? null : out.style;
   }
 
@@ -448,10 +465,8 @@ export class Engine {
       else if (eraser) cursor = 'cut';
       else if (level === 3 && under.has('surface')) cursor = 'implant';
       else if (level !== 3 && under.has('cluster')) cursor = 'style';
-      if (level3 && !eraser && !stroke?.levelFixed) {
-        const hit = pickSurface(this.cam, this.surface, x, y);
-        if (hit) footprint = { centre: hit.point, normal: hit.normal, radius: CLUSTER_RADIUS_CM };
-      } else if (stroke && level === 3 && !eraser) {
+      // the new cluster's footprint: under the cursor before the stroke, at its root while drawing
+      if (level3) {
         const hit = pickSurface(this.cam, this.surface, x, y);
         if (hit) footprint = { centre: hit.point, normal: hit.normal, radius: CLUSTER_RADIUS_CM };
       }
@@ -504,6 +519,7 @@ export function replay(log: SessionLog, scene: { surface: Surface; field: Distan
     field: scene.field,
     camera: withViewport(log.camera, log.viewport.width, log.viewport.height),
     style: log.style,
+    history: log.history,
     level: log.settings.level,
     eraser: log.settings.eraser,
     activeColour: log.settings.activeColour,

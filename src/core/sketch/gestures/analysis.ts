@@ -32,7 +32,7 @@ export interface CrossingOptions {
  */
 function cleanIndexed(pts: readonly P2[]): { q: P2[]; src: number[] } {
   const len = pathLength(pts);
-  const spacing = Math.max(1, Math.min(4, extent(pts) / 150), len / 4000);
+  const spacing = Math.max(1, Math.min(4, extent(pts) / 150), len / 1500);
   const q: P2[] = [pts[0]];
   const src: number[] = [0];
   let need = spacing;
@@ -76,35 +76,53 @@ export function selfIntersections(pts: readonly P2[], opts: CrossingOptions = {}
   const cum = cumulativeLengths(q);
   type Hit = { point: P2; i: number; j: number; si: number; sj: number };
   const hits: Hit[] = [];
-  for (let j = 2; j < n - 1; j++) {
+  // Segments go into a uniform grid as they are drawn; each new one is tested against the
+  // earlier ones sharing a cell (non-adjacent only).
+  const cell = Math.max(8, 4 * dist(q[0], q[1] ?? q[0]));
+  const grid = new Map<number, number[]>();
+  const stamp = new Int32Array(n).fill(-1);
+  const cellsOf = (k: number, visit: (list: number[] | undefined, key: number) => void): void => {
+    const a = q[k];
+    const b = q[k + 1];
+    const x0 = Math.floor(Math.min(a[0], b[0]) / cell), x1 = Math.floor(Math.max(a[0], b[0]) / cell);
+    const y0 = Math.floor(Math.min(a[1], b[1]) / cell), y1 = Math.floor(Math.max(a[1], b[1]) / cell);
+    for (let cx = x0; cx <= x1; cx++) for (let cy = y0; cy <= y1; cy++) {
+      const key = cx * 4194304 + cy;
+      visit(grid.get(key), key);
+    }
+  };
+  for (let j = 0; j < n - 1; j++) {
     const c = q[j];
     const d = q[j + 1];
     const sx = d[0] - c[0];
     const sy = d[1] - c[1];
-    const jMinX = Math.min(c[0], d[0]);
-    const jMaxX = Math.max(c[0], d[0]);
-    const jMinY = Math.min(c[1], d[1]);
-    const jMaxY = Math.max(c[1], d[1]);
-    for (let i = 0; i <= j - 2; i++) {
-      const a = q[i];
-      const b = q[i + 1];
-      if (Math.max(a[0], b[0]) < jMinX || Math.min(a[0], b[0]) > jMaxX) continue;
-      if (Math.max(a[1], b[1]) < jMinY || Math.min(a[1], b[1]) > jMaxY) continue;
-      const rx = b[0] - a[0];
-      const ry = b[1] - a[1];
-      const den = rx * sy - ry * sx;
-      if (Math.abs(den) < 1e-12) continue; // parallel or collinear: not a crossing
-      const ax = c[0] - a[0];
-      const ay = c[1] - a[1];
-      const t = (ax * sy - ay * sx) / den;
-      const u = (ax * ry - ay * rx) / den;
-      // Half-open so a crossing through a shared vertex is found once.
-      if (t < 0 || t >= 1 || u < 0 || u >= 1) continue;
-      const si = cum[i] + t * Math.hypot(rx, ry);
-      const sj = cum[j] + u * Math.hypot(sx, sy);
-      if (sj - si < minLoop) continue;
-      hits.push({ point: [a[0] + rx * t, a[1] + ry * t], i: src[i], j: src[j], si, sj });
-    }
+    cellsOf(j, (list) => {
+      if (!list) return;
+      for (const i of list) {
+        if (i > j - 2 || stamp[i] === j) continue;
+        stamp[i] = j;
+        const a = q[i];
+        const b = q[i + 1];
+        const rx = b[0] - a[0];
+        const ry = b[1] - a[1];
+        const den = rx * sy - ry * sx;
+        if (Math.abs(den) < 1e-12) continue; // parallel or collinear: not a crossing
+        const ax = c[0] - a[0];
+        const ay = c[1] - a[1];
+        const t = (ax * sy - ay * sx) / den;
+        const u = (ax * ry - ay * rx) / den;
+        // Half-open so a crossing through a shared vertex is found once.
+        if (t < 0 || t >= 1 || u < 0 || u >= 1) continue;
+        const si = cum[i] + t * Math.hypot(rx, ry);
+        const sj = cum[j] + u * Math.hypot(sx, sy);
+        if (sj - si < minLoop) continue;
+        hits.push({ point: [a[0] + rx * t, a[1] + ry * t], i: src[i], j: src[j], si, sj });
+      }
+    });
+    cellsOf(j, (list, key) => {
+      if (list) list.push(j);
+      else grid.set(key, [j]);
+    });
   }
   hits.sort((h, k) => h.sj - k.sj || h.si - k.si);
   // Group near-duplicates (same place, same two stretches of path) and keep each group's middle.
@@ -135,12 +153,13 @@ export function selfIntersections(pts: readonly P2[], opts: CrossingOptions = {}
 }
 
 /**
- * Total signed turning of the polyline in radians; positive = clockwise on screen (y down).
- * With baseline > 0 the heading at each point is the chord to the first later point at least
- * baseline px away, so jitter that steps back and forth by less than that adds no turning
- * (a genuine loop must be a few times larger than the baseline).
+ * Total signed turning of the path in radians; positive = clockwise on screen (y down).
+ * The heading at each point is the chord to the first later point at least `baseline` px
+ * away (default 5), so pen jitter that steps back and forth by less than that adds no turning
+ * (loops must be a few times larger than the baseline to count). baseline = 0 gives the exact
+ * sum of the polyline's turns.
  */
-export function turning(pts: readonly P2[], baseline = 0): number {
+export function turning(pts: readonly P2[], baseline = 5): number {
   if (baseline > 0) {
     let total = 0;
     let prev = NaN;
@@ -214,7 +233,7 @@ export function winding(pts: readonly P2[], c: P2): number {
 }
 
 export interface Circles {
-  /** Full turns completed so far (a turn that stops short by up to 15 degrees counts). */
+  /** Full turns completed so far (a turn that stops short by up to 25 degrees counts). */
   readonly count: number;
   /** 1 = clockwise on screen, -1 = counter-clockwise (1 when there is no turn at all). */
   readonly direction: 1 | -1;
@@ -224,26 +243,57 @@ export interface Circles {
 }
 
 /** How far short of 360 degrees a turn may stop and still count as a full circle. */
-const CIRCLE_SLACK = Math.PI / 12;
+const CIRCLE_SLACK = (25 * Math.PI) / 180;
+
+/** Cumulative signed angle around c after each point of q (first entry 0). */
+function partialWinding(q: readonly P2[], c: P2): Float64Array {
+  const out = new Float64Array(q.length);
+  let prev = Math.atan2(q[0][1] - c[1], q[0][0] - c[0]);
+  for (let k = 1; k < q.length; k++) {
+    const a = Math.atan2(q[k][1] - c[1], q[k][0] - c[0]);
+    let d = a - prev;
+    d -= 2 * Math.PI * Math.round(d / (2 * Math.PI));
+    out[k] = out[k - 1] + d;
+    prev = a;
+  }
+  return out;
+}
 
 /**
- * Full circles drawn so far around the stroke's centre. The centre is the centroid of the
- * path resampled at equal spacing (so slow stretches do not pull it); the count is the angle
- * the path sweeps around it divided by 360 degrees. Meant to be called on the stroke so far:
- * the count only grows as more of the same circling is drawn.
+ * Full circles drawn so far, counted as the angle the path sweeps around a centre. The path
+ * is taken at 2 px spacing without averaging, so a longer stroke extends the same points;
+ * the first 5 px from where the pen landed are left out.
+ * The centre for counting is the centroid of the first full loop (found around the centroid
+ * of the whole path): once a loop is drawn it stays put, so calling this on the stroke so
+ * far counts each new loop once, even when the circles drift or spiral, and a hook at the end
+ * that turns back does not take a loop away (the count is the most reached along the path).
+ * `centre` and `radius` describe the whole path (centroid, mean distance).
  */
 export function circles(pts: readonly P2[]): Circles {
-  const q = cleanPath(pts);
+  const path = resample2d(decimate(pts, 2), 2, true);
+  // Where the pen lands it may wobble in place: count from where it first leaves 5 px.
+  let from = 0;
+  while (from < path.length && dist(path[from], path[0]) < 5) from++;
+  const q = path.slice(Math.max(0, from - 1));
   if (q.length < 3) return { count: 0, direction: 1, centre: q[0] ?? [0, 0], radius: 0 };
-  const c = centroid(q);
-  const w = winding(q, c);
+  const all = centroid(q);
   let r = 0;
-  for (const p of q) r += dist(p, c);
+  for (const p of q) r += dist(p, all);
+  const radius = r / q.length;
+  const full = 2 * Math.PI - CIRCLE_SLACK;
+  const w0 = partialWinding(q, all);
+  let end = -1;
+  for (let k = 0; k < q.length; k++) if (Math.abs(w0[k]) >= full) { end = k; break; }
+  const centre0 = end < 0 ? all : centroid(q.slice(0, end + 1));
+  const w = end < 0 ? w0 : partialWinding(q, centre0);
+  const sign = w[w.length - 1] < 0 ? -1 : 1;
+  let most = 0;
+  for (let k = 0; k < w.length; k++) most = Math.max(most, sign * w[k]);
   return {
-    count: Math.max(0, Math.floor((Math.abs(w) + CIRCLE_SLACK) / (2 * Math.PI))),
-    direction: w < 0 ? -1 : 1,
-    centre: c,
-    radius: r / q.length,
+    count: Math.max(0, Math.floor((most + CIRCLE_SLACK) / (2 * Math.PI))),
+    direction: sign,
+    centre: all,
+    radius,
   };
 }
 
