@@ -48,6 +48,18 @@ describe('pressure levels', () => {
     expect(levelOf([], 2)).toBe(2);
   });
 
+  it('a quick tap at level-2 pressure stays level 2: its zero-pressure release does not count', () => {
+    // a pen tap as the browser delivers it: down, two moves within 1 px, then pointerup at pressure 0
+    const tap = [pen(200, 150, 0.5, 0), pen(200.4, 150.2, 0.52, 16), pen(200.5, 150.3, 0.5, 33), pen(200.5, 150.3, 0, 50)];
+    expect(levelOf(tap)).toBe(2);
+    // the shortest tap: one down sample and the release
+    expect(levelOf([pen(10, 10, 0.55, 0), pen(10, 10, 0, 40)])).toBe(2);
+    // a zero-pressure touch-down before the pressure arrives does not count either
+    expect(levelOf([pen(10, 10, 0, 0), pen(10.3, 10, 0.8, 8), pen(10.3, 10, 0.8, 16), pen(10.3, 10, 0, 30)])).toBe(3);
+    // only zeros (a pen that never pressed): level 1, whatever level was chosen
+    expect(levelOf([pen(10, 10, 0, 0), pen(10, 10, 0, 30)], 3)).toBe(1);
+  });
+
   it('the level depends only on the start run (property)', () => {
     fc.assert(
       fc.property(
@@ -56,7 +68,9 @@ describe('pressure levels', () => {
         (startP, restP) => {
           const start = startP.map((p, i) => pen(50 + (i % 2) * 0.5, 50, p));
           const rest = restP.map((p, i) => pen(60 + i * 5, 50, p));
-          const mean = startP.reduce((a, b) => a + b, 0) / startP.length;
+          // zeros (release, touch-down) count only when nothing else was pressed
+          const pressed = startP.filter((p) => p > 0);
+          const mean = pressed.length ? pressed.reduce((a, b) => a + b, 0) / pressed.length : 0;
           expect(levelOf([...start, ...rest])).toBe(levelOfPressure(mean));
         },
       ),

@@ -37,21 +37,25 @@ export const levelIsFixed = (samples: readonly Sample[]): boolean => startRunLen
 
 /**
  * The pressure level of a stroke. Pen strokes use the mean pressure of the start run (finite
- * pressures only, clamped to [0, 1]). A mouse or touch reports no real pressure (0.5 while a
- * button is down), and a pen may report none (NaN or missing): those strokes take `fallback`,
- * the level the person chose with the keys.
+ * pressures only, clamped to [0, 1]). A zero pressure from a pen is no pressure the hand chose:
+ * the release sample (pointerup always reports 0) and a pen touching down before its pressure
+ * arrives. So zeros count only when the start run has nothing else; otherwise a quick tap, all
+ * of whose samples lie in the start run, would be pulled down to level 1 by its own lift-off.
+ * A mouse or touch reports no real pressure (0.5 while a button is down), and a pen may report
+ * none (NaN or missing): those strokes take `fallback`, the level the person chose with the keys.
  */
 export function levelOf(samples: readonly Sample[], fallback: Level = 1): Level {
   if (samples.length === 0 || samples[0]!.pointerType !== 'pen') return fallback;
   const n = startRunLength(samples);
-  let sum = 0, count = 0;
+  let sum = 0, count = 0, zeros = 0;
   for (let i = 0; i < n; i++) {
     const p = samples[i]!.pressure;
     if (typeof p === 'number' && Number.isFinite(p)) {
-      sum += Math.min(1, Math.max(0, p));
-      count++;
+      const q = Math.min(1, Math.max(0, p));
+      if (q === 0) zeros++;
+      else { sum += q; count++; }
     }
   }
-  if (count === 0) return fallback;
+  if (count === 0) return zeros > 0 ? 1 : fallback;
   return levelOfPressure(sum / count) ?? fallback;
 }
