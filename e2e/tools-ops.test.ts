@@ -249,17 +249,6 @@ describe('styling tools in the page', () => {
 
   it('colour wheel overlay: semi-transparent and following away from geometry, opaque and fixed at level 2', async () => {
     await fresh();
-    // the page does not mount the wheel itself yet: mount it as the page would (a string, so
-    // the test runner leaves the module import to the browser)
-    await tp.page.evaluate(`(async () => {
-      const m = await import('/src/app/colour-wheel.ts');
-      const hs = window.hairsketch;
-      m.attachColourWheel(document.getElementById('app'), document.getElementById('view'), {
-        colourHere: () => hs.state().feedback.cursor === 'colour',
-        strokeLevel: () => (hs.state().feedback.ink.length ? hs.state().feedback.level : null),
-        activeColour: () => hs.state().activeColour,
-      });
-    })()`);
     const wheel = () => tp.page.evaluate(() => {
       const el = document.querySelector('canvas.colour-wheel') as HTMLCanvasElement;
       const r = el.getBoundingClientRect();

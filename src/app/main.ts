@@ -9,6 +9,7 @@ import type { Vec3 } from '../core/math/vec3.ts';
 import type { ClusterStrands } from '../core/strands/types.ts';
 import { createHairView } from '../render/hair-view.ts';
 import { attachInput } from './input.ts';
+import { attachColourWheel } from './colour-wheel.ts';
 import { createToolbar } from './toolbar.ts';
 import { createHelp } from './help.ts';
 import { cursorUpdater } from './cursor.ts';
@@ -157,6 +158,12 @@ attachInput({
     if (e.key === 'Escape' && help.shown) { help.toggle(false); return true; }
     return false;
   },
+});
+// after the input handlers, so the engine has seen each pointer event before the wheel reads it
+attachColourWheel(app, canvas, {
+  colourHere: () => engine.feedback.cursor === 'colour',
+  strokeLevel: () => (engine.feedback.ink.length ? engine.feedback.level : null),
+  activeColour: () => engine.activeColour,
 });
 addEventListener('resize', fit);
 fit();
