@@ -26,10 +26,23 @@ describe('the stroke grammar', () => {
     expect(tool({ gesture: 'tap', level: 3, under: ['nothing'] })).toBe('colour');
   });
 
+  it('the pen end settles what the recognizer cannot: circle or twirl, straight or smooth cut', () => {
+    // eraser: a smooth stroke is a cut (the cut tool still requires crossing a cluster), a twirl is density
+    expect(tool({ end: 'eraser', gesture: 'smooth' })).toBe('cut');
+    expect(tool({ end: 'eraser', gesture: 'smooth', level: 3, under: ['surface'] })).toBe('cut');
+    expect(tool({ end: 'eraser', gesture: 'twirl', level: 1 })).toBe('density');
+    expect(tool({ end: 'eraser', gesture: 'twirl', level: 3, under: ['surface'] })).toBe('density');
+    // tip: a circle is a twist at levels 1-2; level 3 circles still do nothing
+    expect(tool({ gesture: 'circle', level: 1 })).toBe('twist');
+    expect(tool({ gesture: 'circle', level: 2 })).toBe('twist');
+    expect(tool({ gesture: 'circle', level: 3, under: ['surface'] })).toBeNull();
+  });
+
   it('leaves strokes with no meaning alone', () => {
     expect(tool({ gesture: 'tap' })).toBeNull(); // a single tap
     expect(tool({ gesture: 'scribble', level: 3, under: ['surface'] })).toBeNull();
-    expect(tool({ end: 'eraser', gesture: 'smooth' })).toBeNull();
+    expect(tool({ end: 'eraser', gesture: 'scribble' })).toBeNull();
+    expect(tool({ end: 'eraser', gesture: 'tap' })).toBeNull();
     expect(tool({ gesture: 'smooth', level: 2, under: ['cluster-end'] })).toBe('comb'); // lengthen is level 1 only
   });
 

@@ -47,12 +47,16 @@ export const GRAMMAR: readonly GrammarRow[] = [
     says: 'any stroke with no hair or head within 30 px of its start: colour wheel (level 1 follows the cursor, 2-3 holds it still)' },
   { tool: 'hairpin', gestures: ['tap'], end: 'tip', levels: ALL, doubleTap: true,
     says: 'double tap with the tip on a cluster: pin its closest control point (on a pin: remove it)' },
-  { tool: 'cut', gestures: ['straight'], end: 'eraser', levels: ALL,
-    says: 'eraser, fairly straight stroke across a cluster: cut (1 closest, 2 all down to the scalp, 3 remove clusters rooted under it)' },
-  { tool: 'density', gestures: ['circle'], end: 'eraser', levels: ALL,
-    says: 'eraser, circles: density +-0.05 per full circle (clockwise thickens)' },
-  { tool: 'twist', gestures: ['twirl'], end: 'tip', levels: [1, 2],
-    says: 'tip, twirl (self-overlapping loops): twist 15 degrees per overlap' },
+  // an eraser stroke that bends a little still reads as a cut; the cut tool itself requires
+  // that it crosses a cluster
+  { tool: 'cut', gestures: ['straight', 'smooth'], end: 'eraser', levels: ALL,
+    says: 'eraser, straight or smooth stroke across a cluster: cut (1 closest, 2 all down to the scalp, 3 remove clusters rooted under it)' },
+  // a drifting circle can read as a twirl: with the eraser only circles mean something
+  { tool: 'density', gestures: ['circle', 'twirl'], end: 'eraser', levels: ALL,
+    says: 'eraser, circles (or a twirl): density +-0.05 per full circle (clockwise thickens)' },
+  // and with the tip only twirls: a twirl that hardly advances reads as a circle
+  { tool: 'twist', gestures: ['twirl', 'circle'], end: 'tip', levels: [1, 2],
+    says: 'tip, twirl (self-overlapping loops, or a circle): twist 15 degrees per overlap' },
   { tool: 'frizz', gestures: ['scribble'], end: 'tip', levels: [1, 2],
     says: 'tip, scribble: frizz by the scribble amplitude' },
   { tool: 'lengthen', gestures: DRAW, end: 'tip', levels: [1], under: 'cluster-end',
