@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { createRandom } from '../src/core/math/random.ts';
 import type { Sample, Stroke } from '../src/core/sketch/sample.ts';
-import { type Gesture, recognize, recognizeWithScores } from '../src/core/sketch/gestures/recognize.ts';
+import { type Gesture, classify, features, recognize, recognizeWithScores } from '../src/core/sketch/gestures/recognize.ts';
 import { synthStroke } from '../src/core/sketch/gestures/synth.ts';
 
 const KINDS: readonly Gesture[] = ['tap', 'straight', 'smooth', 'circle', 'twirl', 'scribble'];
@@ -170,5 +170,22 @@ describe('recognizeWithScores', () => {
     expect(line.features!.straightness).toBeGreaterThan(0.99);
     expect(line.features!.crossings).toBe(0);
     expect(recognizeWithScores(strokeOf([])).features).toBeNull();
+  });
+});
+
+describe('recognize skips what the decision does not use', () => {
+  it('self-crossings are counted only when asked for, and the gesture is the same either way', () => {
+    const r = createRandom(31);
+    for (const kind of SHAPES) {
+      for (let k = 0; k < 20; k++) {
+        const s = synthStroke(kind, r, { loops: 1 + (k % 6) });
+        const full = features(s)!;
+        const lean = features(s, false)!;
+        expect(Number.isFinite(full.crossings)).toBe(true);
+        expect(lean.crossings).toBeNaN();
+        expect({ ...lean, crossings: full.crossings }).toEqual(full);
+        expect(recognize(s)).toBe(classify(full));
+      }
+    }
   });
 });

@@ -35,7 +35,10 @@ export interface Features {
   readonly retrace: number;
   /** Share of the turning done in the sharpest fifth of the path: high for zigzag corners, about 0.2-0.35 for round loops. */
   readonly cornerShare: number;
-  /** Self-crossings (see selfIntersections); reported for debugging, not used in the decision. */
+  /**
+   * Self-crossings (see selfIntersections); reported for debugging, not used in the decision.
+   * NaN unless asked for: on a retraced circle finding them costs more than all else together.
+   */
   readonly crossings: number;
   /** Back-and-forth reversals and how straight the legs between them are. */
   readonly reversals: number;
@@ -159,7 +162,8 @@ function medianStep(pts: readonly P2[]): number {
 /** Jitter that steps back by less than this adds no turning (see turning). */
 const TURN_BASELINE_PX = 5;
 
-export function features(stroke: Stroke): Features | null {
+/** The features of a stroke; `withCrossings` also counts its self-crossings (the decision does not need them). */
+export function features(stroke: Stroke, withCrossings = true): Features | null {
   const pts = pointsOf(stroke);
   if (pts.length === 0) return null;
   const ext = extent(pts);
@@ -190,7 +194,7 @@ export function features(stroke: Stroke): Features | null {
     travel: extent(body) / (2 * Math.SQRT2 * loopRadius),
     retrace: retrace(body, loopRadius),
     cornerShare: cornerShare(body, Math.max(TURN_BASELINE_PX, 1.5 * medianStep(pts))),
-    crossings: selfIntersections(pts).length,
+    crossings: withCrossings ? selfIntersections(pts).length : NaN,
     reversals: sc.reversals,
     legStraightness: sc.legStraightness,
     backAndForth: sc.backAndForth,
@@ -262,5 +266,5 @@ export function recognizeWithScores(stroke: Stroke): Recognition {
 
 /** The gesture of a finished stroke; 'tap' for a stroke with no usable geometry (empty, NaN, one point). */
 export function recognize(stroke: Stroke): Gesture {
-  return classify(features(stroke));
+  return classify(features(stroke, false));
 }
