@@ -6,7 +6,7 @@ import { defaultCamera, project, type Camera } from '../src/core/view/camera.ts'
 import { implant, neighbourDensity } from '../src/core/tools/implant.ts';
 import { lengthen, LENGTHEN_RADIUS_PX } from '../src/core/tools/lengthen.ts';
 import { ToolMessage, type ToolContext } from '../src/core/tools/tool.ts';
-import { equalSegments2D, liftPolyline } from '../src/core/sketch/depth.ts';
+import { OUTSIDE_MARGIN_CM, equalSegments2D, liftPolyline } from '../src/core/sketch/depth.ts';
 import type { Stroke } from '../src/core/sketch/sample.ts';
 import { distance, type Vec3 } from '../src/core/math/vec3.ts';
 import { penPath, sphereScene } from './sketch-fixtures.ts';
@@ -34,6 +34,26 @@ describe('implanting', () => {
     expect(c.density).toBe(0.5);
     expect(c.id).toBe(1);
     expect(s.nextId).toBe(2);
+  });
+
+  it('strokes drawn across the head: every segment exactly 2 cm and every point 0.2 cm outside (property)', () => {
+    // the view plane at the root's depth runs through the head here: the curve is pushed out of it
+    fc.assert(
+      fc.property(
+        fc.double({ min: -5, max: 5, noNaN: true }), fc.double({ min: 2, max: 6, noNaN: true }),
+        fc.double({ min: -250, max: 250, noNaN: true }), fc.double({ min: 150, max: 400, noNaN: true }),
+        (x0, z0, dx, dy) => {
+          // a point on the front of the crown of the test sphere (radius 9 round (0, 6, 0))
+          const rootOnTop: Vec3 = [x0, 6 + Math.sqrt(81 - x0 * x0 - z0 * z0), z0];
+          const [sx, sy] = screen(front, rootOnTop);
+          const s = implant.apply(emptyHairstyle(), stroke([[sx, sy], [sx + dx / 3, sy + dy / 3], [sx + dx, sy + dy]]), ctxFor(front));
+          const c = s.clusters[0]!;
+          for (const l of seg(c)) expect(Math.abs(l - 2)).toBeLessThan(1e-6);
+          for (const p of c.points.slice(1)) expect(field.distance(...p)).toBeGreaterThan(OUTSIDE_MARGIN_CM - 0.01);
+        },
+      ),
+      { numRuns: 60, seed: 4141 },
+    );
   });
 
   it('refuses strokes that start off the head, single points and tiny strokes', () => {

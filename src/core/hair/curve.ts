@@ -217,6 +217,49 @@ export function keepOutside(points: readonly Vec3[], field: DistanceField, margi
   return out;
 }
 
+/**
+ * Makes every segment exactly `segment` long while keeping each point at least `margin` outside
+ * the field, walking out from the root (which stays): each point goes `segment` from the new
+ * position of its predecessor, towards where it was; one that lands closer than `margin` to the
+ * surface is turned about its predecessor, along the field's gradient, until it is out (keepOutside
+ * alone pushes straight out and so stretches the segment). Where turning cannot get it out (a
+ * segment aimed straight into the head), it points straight away from the surface. The shape
+ * follows the input; points after a turned one are carried with it.
+ */
+export function chainOutside(points: readonly Vec3[], field: DistanceField, segment: number = SEGMENT_CM, margin = 0.05): Vec3[] {
+  const pts = points.filter(isFiniteVec);
+  if (pts.length === 0) return [];
+  const seg = Number.isFinite(segment) && segment > 0 ? segment : SEGMENT_CM;
+  const out: Vec3[] = [[pts[0]![0], pts[0]![1], pts[0]![2]]];
+  const g = new Float64Array(3);
+  let ux = 0, uy = -1, uz = 0; // direction of the previous segment (hair hangs down by default)
+  for (let i = 1; i < pts.length; i++) {
+    const a = out[i - 1]!, p = pts[i]!;
+    let dx = p[0] - a[0], dy = p[1] - a[1], dz = p[2] - a[2];
+    let l = Math.sqrt(dx * dx + dy * dy + dz * dz);
+    if (l < 1e-9) { dx = ux; dy = uy; dz = uz; l = 1; }
+    ux = dx / l; uy = dy / l; uz = dz / l;
+    let inside = true;
+    for (let it = 0; it < 24; it++) {
+      const d = field.gradient(a[0] + ux * seg, a[1] + uy * seg, a[2] + uz * seg, g);
+      if (!(d < margin)) { inside = false; break; }
+      // move the end out along the gradient by the shortfall, then back onto the sphere
+      const s = margin - d + 1e-3;
+      dx = ux * seg + g[0]! * s; dy = uy * seg + g[1]! * s; dz = uz * seg + g[2]! * s;
+      l = Math.sqrt(dx * dx + dy * dy + dz * dz);
+      if (l < 1e-9) break;
+      ux = dx / l; uy = dy / l; uz = dz / l;
+    }
+    if (inside) {
+      field.gradient(a[0], a[1], a[2], g);
+      const gl = Math.hypot(g[0]!, g[1]!, g[2]!);
+      if (gl > 1e-9) { ux = g[0]! / gl; uy = g[1]! / gl; uz = g[2]! / gl; }
+    }
+    out.push([a[0] + ux * seg, a[1] + uy * seg, a[2] + uz * seg]);
+  }
+  return out;
+}
+
 function dist(a: Vec3, b: Vec3): number {
   const dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
   return Math.sqrt(dx * dx + dy * dy + dz * dz);

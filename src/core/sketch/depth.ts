@@ -3,7 +3,7 @@
 // Shared by implanting and lengthening.
 import type { Vec3 } from '../math/vec3.ts';
 import { distance } from '../math/vec3.ts';
-import { keepOutside, resample } from '../hair/curve.ts';
+import { chainOutside, keepOutside, resample } from '../hair/curve.ts';
 import type { Cluster } from '../hair/cluster.ts';
 import type { Camera } from '../view/camera.ts';
 import { basis, project, unproject } from '../view/camera.ts';
@@ -168,9 +168,14 @@ export function smoothPolyline(points: readonly Vec3[], fixed = 1, passes = 2): 
 /** How far outside the head new control points are kept (cm). */
 export const OUTSIDE_MARGIN_CM = 0.2;
 
-/** Final shaping of a new curve: 2 cm control segments, kept outside the head. */
+/**
+ * Final shaping of a new curve: control segments of exactly `segment` (2 cm), every point kept
+ * OUTSIDE_MARGIN_CM outside the head. points[0] (the root, or the end a lengthening grows from)
+ * stays. Resampling then pushing out stretches segments (up to 2.2 cm), so the pushed curve is
+ * walked again from the root with exact segments, turning each point out of the head about its
+ * predecessor (chainOutside): both hold at the end.
+ */
 export function finishCurve(points: readonly Vec3[], field: DistanceField, segment: number): Vec3[] {
-  // pushing out stretches segments; a second resample and push mostly evens them out again
   const once = keepOutside(resample(points, segment), field, OUTSIDE_MARGIN_CM);
-  return keepOutside(resample(once, segment), field, OUTSIDE_MARGIN_CM).slice();
+  return chainOutside(once, field, segment, OUTSIDE_MARGIN_CM);
 }
