@@ -172,13 +172,38 @@ describe('lengthening', () => {
     expect(d.id).toBe(c.id);
     expect(d.points.length).toBeGreaterThan(c.points.length + 3);
     c.points.forEach((p, i) => expect(d.points[i]).toEqual(p));
-    // 2 cm segments, give or take what keeping the curve outside the head stretches
-    for (const l of seg(d)) expect(l).toBeLessThan(2.4);
-    for (const l of seg(d)) expect(l).toBeGreaterThan(1.6);
+    // 2 cm segments (the implanted ones and the new ones)
+    for (const l of seg(d)) expect(Math.abs(l - 2)).toBeLessThan(1e-6);
     expect(d.twist).toHaveLength(d.points.length);
     // the new tip is where the stroke ended, on screen
     const tip = screen(front, d.points[d.points.length - 1]!);
     expect(Math.hypot(tip[0] - (start[0] + 60), tip[1] - (start[1] + 160))).toBeLessThan(45);
+  });
+
+  it('a cut cluster regrows from before its short tip: every segment but the last is 2 cm', () => {
+    const s = base();
+    const c = s.clusters[0]!;
+    const n = c.points.length;
+    // cut 0.015 cm past the second-to-last point, as a cut near a control point leaves it
+    const a = c.points[n - 2]!, e = c.points[n - 1]!;
+    const t = 0.015 / distance(a, e);
+    const cutTip: Vec3 = [a[0] + (e[0] - a[0]) * t, a[1] + (e[1] - a[1]) * t, a[2] + (e[2] - a[2]) * t];
+    const cut = makeCluster({ ...c, points: [...c.points.slice(0, -1), cutTip], twist: c.twist, pins: [n - 1] });
+    const style: Hairstyle = { ...s, clusters: [cut] };
+    const end = screen(front, cutTip);
+    const start: [number, number] = [end[0] + 3, end[1] + 2];
+    const out = lengthen.apply(style, stroke([start, [start[0] + 30, start[1] + 70], [start[0] + 50, start[1] + 170]], 1), ctxFor(front));
+    const d = out.clusters[0]!;
+    expect(d.points.length).toBeGreaterThan(n + 2);
+    // the old points up to the one before the tip stay exactly
+    cut.points.slice(0, -1).forEach((p, i) => expect(d.points[i]).toEqual(p));
+    const ls = seg(d);
+    for (const l of ls.slice(0, -1)) expect(Math.abs(l - 2)).toBeLessThan(1e-6);
+    expect(ls[ls.length - 1]!).toBeLessThanOrEqual(2 + 1e-6);
+    // the first new point takes over the tip's index, and its pin
+    expect(d.pins).toEqual([n - 1]);
+    expect(d.twist).toHaveLength(d.points.length);
+    for (const p of d.points.slice(1)) expect(field.distance(...p)).toBeGreaterThan(OUTSIDE_MARGIN_CM - 0.01);
   });
 
   it('a stroke far from every end is refused', () => {

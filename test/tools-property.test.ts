@@ -25,27 +25,8 @@ export const INSIDE_TOL_CM = 0.05;
 export const SEGMENT_TOL_CM = 0.1;
 const ROOT_TOL_CM = 1e-3;
 
-/**
- * Implanting and lengthening (the sketch tools) push their curves out of the head after
- * resampling, which stretches some segments beyond SEGMENT_TOL_CM, and lengthening a cut cluster
- * keeps its short cut tip as an inner segment. Those segments are noted here, by their exact end
- * points, and only required to have a positive length (the worst is printed) until a styling tool
- * moves one of their ends; every segment a styling tool makes or moves meets SEGMENT_TOL_CM.
- */
-const looseSegments = new Set<string>();
-const segKey = (a: readonly number[], b: readonly number[]): string => `${a.join()}|${b.join()}`;
-let worstImplantSegment = 0;
-function noteLooseSegments(style: Hairstyle): void {
-  for (const c of style.clusters) {
-    for (let i = 1; i < c.points.length; i++) {
-      const l = distance(c.points[i]!, c.points[i - 1]!);
-      if (Math.abs(l - SEGMENT_CM) > SEGMENT_TOL_CM) {
-        looseSegments.add(segKey(c.points[i - 1]!, c.points[i]!));
-        if (i < c.points.length - 1) worstImplantSegment = Math.max(worstImplantSegment, Math.abs(l - SEGMENT_CM));
-      }
-    }
-  }
-}
+/** The largest difference from 2 cm of any inner segment seen (printed at the end). */
+let worstSegment = 0;
 
 /** Every way a hairstyle can be wrong, as messages (empty: valid). */
 function problems(style: Hairstyle): string[] {
@@ -72,9 +53,10 @@ function problems(style: Hairstyle): string[] {
       const d = field.distance(p[0], p[1], p[2]);
       if (d < -INSIDE_TOL_CM) out.push(`${tag}: point ${i} is ${(-d).toFixed(3)} cm inside the head`);
       const l = distance(p, c.points[i - 1]!);
-      // Every segment is 2 cm; the last may be shorter (a cut ends where the stroke crossed).
-      const loose = looseSegments.has(segKey(c.points[i - 1]!, p));
-      const ok = loose ? l > 0 : i === n - 1 ? l > 0 && l <= SEGMENT_CM + SEGMENT_TOL_CM : Math.abs(l - SEGMENT_CM) <= SEGMENT_TOL_CM;
+      // Every segment of every cluster is 2 cm within SEGMENT_TOL_CM (implanted, lengthened and
+      // styled alike); the last may be shorter (a cut ends where the stroke crossed).
+      if (i < n - 1) worstSegment = Math.max(worstSegment, Math.abs(l - SEGMENT_CM));
+      const ok = i === n - 1 ? l > 0 && l <= SEGMENT_CM + SEGMENT_TOL_CM : Math.abs(l - SEGMENT_CM) <= SEGMENT_TOL_CM;
       if (!ok) out.push(`${tag}: segment ${i} is ${l.toFixed(4)} cm`);
     }
   }
@@ -200,7 +182,6 @@ function startingStyle(seed: number): Hairstyle {
     if (k % 4 === 3) dragCamera(e, (r.next() - 0.5) * 300, (r.next() - 0.5) * 100);
     step(e, 'implant', 3, r);
   }
-  noteLooseSegments(e.committed);
   return e.committed;
 }
 
@@ -227,7 +208,6 @@ describe('styling tools: long random sessions through the engine', () => {
               stats.set(k, (stats.get(k) ?? 0) + 1);
               lastSeen = last;
             }
-            if (last?.changed && (last.tool === 'implant' || last.tool === 'lengthen')) noteLooseSegments(e.committed);
             const bad = problems(e.committed);
             if (bad.length && process.env.TOOLS_DUMP) writeFileSync(process.env.TOOLS_DUMP, JSON.stringify({ before, after: e.committed, cam, events: e.events.slice(nEvents) }));
             if (bad.length) throw new Error(`after ${s.kind} at level ${s.level} (${JSON.stringify(last)}): ${bad.slice(0, 4).join("; ")}`);
@@ -239,7 +219,7 @@ describe('styling tools: long random sessions through the engine', () => {
       ),
       { numRuns: 12, seed: 20261214, endOnFailure: true },
     );
-    console.log(`strokes: ${strokes}; outcomes: ${JSON.stringify(Object.fromEntries([...stats].sort()))}; worst implanted segment off by ${worstImplantSegment.toFixed(3)} cm`);
+    console.log(`strokes: ${strokes}; outcomes: ${JSON.stringify(Object.fromEntries([...stats].sort()))}; worst inner segment off 2 cm by ${worstSegment.toFixed(4)} cm`);
     expect(strokes).toBeGreaterThan(2000);
   });
 });

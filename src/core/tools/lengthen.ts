@@ -1,6 +1,7 @@
 // Lengthening (paper, 4.2): a level-1 tip stroke that starts near the end of a cluster grows
 // that cluster along the stroke, with the same depth estimation as implanting.
 import { withChanges } from '../hair/cluster.ts';
+import { distance } from '../math/vec3.ts';
 import type { Hairstyle } from '../hair/hairstyle.ts';
 import { MAX_CONTROL_POINTS, SEGMENT_CM } from '../hair/constants.ts';
 import { basis, project } from '../view/camera.ts';
@@ -13,6 +14,9 @@ import { finiteSamples } from './implant.ts';
 /** A lengthening stroke must start within this many pixels of a cluster's projected end. */
 export const LENGTHEN_RADIUS_PX = 16;
 
+/** A last segment shorter than 2 cm by more than this (cm) is a cut tip: lengthening regrows it. */
+export const SHORT_TIP_TOL_CM = 1e-3;
+
 export const lengthen: Tool = {
   name: 'lengthen',
   apply(style, stroke, ctx): Hairstyle {
@@ -23,23 +27,31 @@ export const lengthen: Tool = {
     const end = nearestClusterEnd(style, cam, start.x, start.y, LENGTHEN_RADIUS_PX);
     if (!end) throw new ToolMessage(`lengthen: start within ${LENGTHEN_RADIUS_PX} px of a cluster's end`);
     const c = style.clusters.find((k) => k.id === end.clusterId)!;
-    const room = MAX_CONTROL_POINTS - c.points.length;
+    // A cut cluster ends in a short segment. Grown as it is, that short piece would become an
+    // inner segment (every inner segment is 2 cm), so its tip is dropped and the new part grows
+    // from the point before it, through where the tip was (on screen); the first new point takes
+    // over the tip's index (and a pin on it).
+    const n0 = c.points.length;
+    const short = n0 > 1 && distance(c.points[n0 - 1]!, c.points[n0 - 2]!) < SEGMENT_CM - SHORT_TIP_TOL_CM;
+    const kept = short ? c.points.slice(0, -1) : c.points;
+    const room = MAX_CONTROL_POINTS - kept.length;
     if (room <= 0) throw new ToolMessage(`lengthen: the cluster already has ${MAX_CONTROL_POINTS} control points`);
-    const tip = c.points[c.points.length - 1]!;
+    const tip = kept[kept.length - 1]!;
     const tp = project(cam, tip, b);
     const stepPx = (SEGMENT_CM * b.focal) / tp.depth;
-    // the new part starts at the cluster's end and then follows the stroke
-    const path: Pt2[] = [{ x: tp.x, y: tp.y }, ...samples.map((s) => ({ x: s.x, y: s.y }))];
+    // the new part starts at the cluster's end (through the dropped tip) and then follows the stroke
+    const via: Pt2[] = short ? [project(cam, c.points[n0 - 1]!, b)].map((q) => ({ x: q.x, y: q.y })) : [];
+    const path: Pt2[] = [{ x: tp.x, y: tp.y }, ...via, ...samples.map((s) => ({ x: s.x, y: s.y }))];
     const poly = equalSegments2D(path, stepPx, room);
     if (poly.length < 2) throw new ToolMessage(`lengthen: the stroke is shorter than one 2 cm segment (${stepPx.toFixed(0)} px here)`);
     const others = style.clusters.filter((k) => k.id !== c.id);
     const lifted = liftPolyline(poly, tip, cam, others);
     // smooth across the joint (the old curve's last segment steers it) but move no old point
-    const joined = smoothPolyline([...c.points, ...lifted.slice(1)], c.points.length);
-    const tail = finishCurve(joined.slice(c.points.length - 1), ctx.field, SEGMENT_CM).slice(1, room + 1);
+    const joined = smoothPolyline([...kept, ...lifted.slice(1)], kept.length);
+    const tail = finishCurve(joined.slice(kept.length - 1), ctx.field, SEGMENT_CM).slice(1, room + 1);
     if (tail.length === 0) throw new ToolMessage('lengthen: the stroke is too short to add a segment');
-    const points = [...c.points, ...tail];
-    const twist = [...c.twist, ...tail.map(() => 0)];
+    const points = [...kept, ...tail];
+    const twist = [...c.twist.slice(0, kept.length), ...tail.map(() => 0)];
     return { ...style, clusters: style.clusters.map((k) => (k === c ? withChanges(c, { points, twist }) : k)) };
   },
 };
