@@ -15,6 +15,9 @@ describe('the stroke grammar', () => {
     expect(tool({ end: 'eraser', gesture: 'straight', level: 3, under: ['surface'] })).toBe('cut');
     expect(tool({ end: 'eraser', gesture: 'circle', level: 2 })).toBe('density');
     expect(tool({ gesture: 'twirl' })).toBe('twist');
+    // level 3 twirls and scribbles act on the surface: the clusters rooted under the start
+    expect(tool({ gesture: 'twirl', level: 3, under: ['surface'] })).toBe('twist');
+    expect(tool({ gesture: 'scribble', level: 3, under: ['surface'] })).toBe('frizz');
     expect(tool({ gesture: 'scribble', level: 2 })).toBe('frizz');
     expect(tool({ gesture: 'smooth', level: 1 })).toBe('comb');
     expect(tool({ gesture: 'smooth', level: 2 })).toBe('comb');
@@ -32,15 +35,14 @@ describe('the stroke grammar', () => {
     expect(tool({ end: 'eraser', gesture: 'smooth', level: 3, under: ['surface'] })).toBe('cut');
     expect(tool({ end: 'eraser', gesture: 'twirl', level: 1 })).toBe('density');
     expect(tool({ end: 'eraser', gesture: 'twirl', level: 3, under: ['surface'] })).toBe('density');
-    // tip: a circle is a twist at levels 1-2; level 3 circles still do nothing
+    // tip: a circle is a twist
     expect(tool({ gesture: 'circle', level: 1 })).toBe('twist');
     expect(tool({ gesture: 'circle', level: 2 })).toBe('twist');
-    expect(tool({ gesture: 'circle', level: 3, under: ['surface'] })).toBeNull();
+    expect(tool({ gesture: 'circle', level: 3, under: ['surface'] })).toBe('twist');
   });
 
   it('leaves strokes with no meaning alone', () => {
     expect(tool({ gesture: 'tap' })).toBeNull(); // a single tap
-    expect(tool({ gesture: 'scribble', level: 3, under: ['surface'] })).toBeNull();
     expect(tool({ end: 'eraser', gesture: 'scribble' })).toBeNull();
     expect(tool({ end: 'eraser', gesture: 'tap' })).toBeNull();
     expect(tool({ gesture: 'smooth', level: 2, under: ['cluster-end'] })).toBe('comb'); // lengthen is level 1 only

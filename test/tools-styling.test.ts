@@ -98,6 +98,18 @@ describe('frizz (paper 4.5)', () => {
     expect(f).toBeLessThan(0.9);
   });
 
+  it('level 3 frizzes the clusters rooted under the start, and only those', () => {
+    const r = px(ctx, lone.points[0]!);
+    const out = frizzTool.apply(styleOf([back, front, lone]), stroke(zigzag(r.x, r.y, 90), 3), ctx);
+    expect(byId(out, 3).frizz).toBe(1);
+    expect(byId(out, 1)).toBe(back);
+    expect(byId(out, 2)).toBe(front);
+    // a scribble starting on bare scalp, away from every root, changes nothing
+    const bare = px(ctx, onSphere([-0.6, 0.5, 0.62]));
+    const style = styleOf([back, front, lone]);
+    expect(frizzTool.apply(style, stroke(zigzag(bare.x, bare.y, 90), 3), ctx)).toBe(style);
+  });
+
   it('level 1 frizzes the front cluster, level 2 both; nothing under the start: no-op', () => {
     const p = px(ctx, front.points[4]!);
     const s = zigzag(p.x, p.y, 90);

@@ -55,10 +55,11 @@ export const GRAMMAR: readonly GrammarRow[] = [
   { tool: 'density', gestures: ['circle', 'twirl'], end: 'eraser', levels: ALL,
     says: 'eraser, circles (or a twirl): density +-0.05 per full circle (clockwise thickens)' },
   // and with the tip only twirls: a twirl that hardly advances reads as a circle
-  { tool: 'twist', gestures: ['twirl', 'circle'], end: 'tip', levels: [1, 2],
-    says: 'tip, twirl (self-overlapping loops, or a circle): twist 15 degrees per overlap' },
-  { tool: 'frizz', gestures: ['scribble'], end: 'tip', levels: [1, 2],
-    says: 'tip, scribble: frizz by the scribble amplitude' },
+  // level 3 acts on the surface, as density's does: the clusters rooted under the start
+  { tool: 'twist', gestures: ['twirl', 'circle'], end: 'tip', levels: ALL,
+    says: 'tip, twirl (self-overlapping loops, or a circle): twist 15 degrees per overlap (1 closest, 2 all on the ray, 3 clusters rooted under the start)' },
+  { tool: 'frizz', gestures: ['scribble'], end: 'tip', levels: ALL,
+    says: 'tip, scribble: frizz by the scribble amplitude (1 closest, 2 all on the ray, 3 clusters rooted under the start)' },
   { tool: 'lengthen', gestures: DRAW, end: 'tip', levels: [1], under: 'cluster-end',
     says: "tip, level 1, smooth stroke from near a cluster's end: lengthen it along the stroke" },
   { tool: 'comb', gestures: DRAW, end: 'tip', levels: [1, 2],
