@@ -1,6 +1,6 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { heldByPins, keepOutside, polylineLength, relax, resample } from '../src/core/hair/curve.ts';
+import { chainOutside, heldByPins, keepOutside, polylineLength, relax, resample } from '../src/core/hair/curve.ts';
 import type { Vec3 } from '../src/core/math/vec3.ts';
 import type { DistanceField } from '../src/core/surface/distance-field.ts';
 
@@ -136,5 +136,31 @@ describe('keepOutside', () => {
     const pts: Vec3[] = [[0, 8, 0], [0, 11, 0], [0, 13, 0]];
     expect(keepOutside(pts, sphere)).toBe(pts);
     expect(polylineLength(pts)).toBeCloseTo(5, 12);
+  });
+});
+
+describe('chainOutside', () => {
+  it('exact segments from the root, every other point outside by the margin, even for curves through the surface (property)', () => {
+    // roots on the sphere, curves going anywhere (into it, through it, straight at its centre)
+    const dir = fc.tuple(coord, coord, coord).filter((v) => Math.hypot(...v) > 1e-3);
+    fc.assert(
+      fc.property(dir, fc.array(point, { minLength: 1, maxLength: 15 }), (n, rest) => {
+        const l = Math.hypot(...n);
+        const root: Vec3 = [(8 * n[0]) / l, (8 * n[1]) / l, (8 * n[2]) / l];
+        const out = chainOutside([root, ...rest], sphere, 2, 0.2);
+        expect(out).toHaveLength(rest.length + 1);
+        expect(out[0]).toEqual(root);
+        for (let i = 1; i < out.length; i++) {
+          expect(Math.abs(len(out[i]!, out[i - 1]!) - 2)).toBeLessThan(1e-9);
+          expect(sphere.distance(...out[i]!)).toBeGreaterThanOrEqual(0.2 - 1e-6);
+        }
+      }),
+    );
+  });
+
+  it('leaves a curve that is already outside with 2 cm segments where it was', () => {
+    const pts: Vec3[] = [[0, 8, 0], [0, 10, 0], [2, 10, 0], [2, 10, 2]];
+    const out = chainOutside(pts, sphere, 2, 0.2);
+    out.forEach((p, i) => p.forEach((x, k) => expect(x).toBeCloseTo(pts[i]![k]!, 12)));
   });
 });
