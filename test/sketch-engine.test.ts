@@ -27,6 +27,22 @@ function penStroke(e: Engine, pts: [number, number][], pressure: number | null, 
 const at = (e: Engine, p: Vec3): [number, number] => { const q = project(e.camera, p); return [q.x, q.y]; };
 
 describe('engine', () => {
+  it('a quick pen double tap at level-2 pressure is a level-2 tap: the zero-pressure release does not count', () => {
+    const e = newEngine();
+    const top = at(e, [0, 13, 6]);
+    penStroke(e, [top, [top[0] + 20, top[1] + 40], [top[0] + 90, top[1] + 110]], 0.9);
+    const c = e.style.clusters[0]!;
+    const [x, y] = at(e, c.points[2]!);
+    for (let k = 0; k < 2; k++) {
+      // as a browser sends a pen tap: down and a move at the hand's pressure, then pointerup at 0
+      e.handle(ptr('down', x, y, 0.45));
+      e.handle(ptr('move', x + 0.4, y + 0.2, 0.47));
+      e.handle(ptr('up', x + 0.4, y + 0.2, 0));
+      expect(e.lastStroke).toMatchObject({ gesture: 'tap', level: 2 });
+    }
+    expect(e.lastStroke?.tool).toBe('hairpin');
+  });
+
   it('a heavy pen stroke from the head implants; a light one from its end lengthens it', () => {
     const e = newEngine();
     const top = at(e, [0, 13, 6]);
