@@ -22,30 +22,33 @@ it('an edit near 100,000 strands uploads only the edited cluster', async () => {
     const style = R.emptyHairstyle();
     const clusters = R.syntheticStrands(196 * 512);
     const map = new Map(clusters.map((c) => [c.clusterId, c]));
+    // Textures are uploaded by setHair itself; the first frame adds each cluster's small index
+    // buffer. Later steps need no (slow, software) frame until the last.
+    const gl = view.renderer.getContext();
+    const finish = (): void => gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
     view.setHair(style, map);
     view.render();
+    finish();
     const full = view.stats();
     // Same map again: nothing to upload.
     view.setHair(style, new Map(map));
-    view.render();
     const same = view.stats();
     // One cluster edited (a new object of the same size), as the strand cache hands it over.
     const old = map.get(100)!;
     const moved = old.positions.map((v, i) => (i % 3 === 1 ? v - 0.5 : v));
     map.set(100, { ...old, positions: moved });
     view.setHair(style, new Map(map));
-    view.render();
     const edit = view.stats();
     // One cluster thinned (fewer strands: a new, smaller texture for that cluster only).
     const thin = map.get(50)!;
     map.set(50, { ...thin, strandCount: 256, positions: thin.positions.slice(0, 256 * thin.pointsPerStrand * 3) });
     view.setHair(style, new Map(map));
-    view.render();
     const thinned = view.stats();
     // One cluster removed: nothing uploaded.
     map.delete(7);
     view.setHair(style, new Map(map));
     view.render();
+    finish();
     const removed = view.stats();
     const bytesPerCluster = 512 * old.pointsPerStrand * 16;
     view.dispose();

@@ -289,6 +289,8 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
     }
     c.bounds = packStrands(cs, rows, tex.image.data as Float32Array);
     tex.needsUpdate = true;
+    // Upload now rather than at the next draw, so the cost lands on the edit, not on a frame.
+    renderer.initTexture(tex);
   }
 
   function recomputeBounds(): void {
