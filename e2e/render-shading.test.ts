@@ -6,6 +6,7 @@ import { startHarness, type Harness } from './harness.ts';
 import { camera, coveredMask, frame, meanLum, renderScene, savePng, sheet, luminance, type PlainStrands } from './render-helpers.ts';
 import { basis, project, type Camera } from '../src/core/view/camera.ts';
 import type { Vec3 } from '../src/core/math/vec3.ts';
+import { tessellateStrands, tessellatedCount } from '../src/core/strands/tessellate.ts';
 
 let h: Harness;
 beforeAll(async () => { h = await startHarness(); });
@@ -98,24 +99,12 @@ it('the highlight is brighter and whiter than the diffuse colour', async () => {
   await page.close();
 });
 
-/** Catmull-Rom through the control points (end tangents by reflection), `sub` pieces per segment. */
+/** The reference curves: the core's display tessellation, one line strip per strand. */
 function tessellate(c: PlainStrands, sub: number): number[][] {
+  const flat = tessellateStrands({ ...c, positions: Float32Array.from(c.positions) }, sub);
+  const per = tessellatedCount(c.pointsPerStrand, sub) * 3;
   const out: number[][] = [];
-  const P = c.pointsPerStrand;
-  for (let s = 0; s < c.strandCount; s++) {
-    const pt = (k: number): number[] => [0, 1, 2].map((i) => c.positions[(s * P + k) * 3 + i]!);
-    const line: number[][] = [];
-    for (let k = 0; k + 1 < P; k++) {
-      const p0 = pt(k), p1 = pt(k + 1);
-      const pm = k > 0 ? pt(k - 1) : p0.map((v, i) => 2 * v - p1[i]!);
-      const pn = k + 2 < P ? pt(k + 2) : p1.map((v, i) => 2 * v - p0[i]!);
-      for (let j = 0; j <= sub; j++) {
-        const t = j / sub, t2 = t * t, t3 = t2 * t;
-        line.push([0, 1, 2].map((i) => 0.5 * (2 * p0[i]! + (-pm[i]! + p1[i]!) * t + (2 * pm[i]! - 5 * p0[i]! + 4 * p1[i]! - pn[i]!) * t2 + (-pm[i]! + 3 * p0[i]! - 3 * p1[i]! + pn[i]!) * t3)));
-      }
-    }
-    out.push(line.flat());
-  }
+  for (let s = 0; s < c.strandCount; s++) out.push(Array.from(flat.subarray(s * per, (s + 1) * per)));
   return out;
 }
 

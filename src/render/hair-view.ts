@@ -126,7 +126,7 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
     uSub: { value: MAX_SUB },
     uOpacity: { value: 1 },
     uSpec: { value: new THREE.Vector4(-0.12, 90, 0.12, 24) },
-    uSpecGain: { value: new THREE.Vector2(0.45, 0.5) },
+    uSpecGain: { value: new THREE.Vector2(0.6, 0.5) },
   };
   const lightHairUniforms = {
     uViewport: { value: shadows.mapSize },

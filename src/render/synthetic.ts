@@ -8,8 +8,6 @@ import { createRandom } from '../core/math/random.ts';
 
 export const SYNTH_CENTRE: Vec3 = [0, 7, 0];
 export const SYNTH_RADII: Vec3 = [7.5, 10, 9.5];
-/** An ellipsoid close to the default head's cranium, for synthetic strands on that head. */
-export const HEAD_FIT = { centre: [0, 7.2, -0.4] as Vec3, radii: [7.9, 9.8, 10.2] as Vec3 };
 
 /** A UV-sphere ellipsoid standing in for a head; scalp weight 1 on the upper back part. */
 export function ellipsoidHead(rings = 48, segments = 64, centre: Vec3 = SYNTH_CENTRE, radii: Vec3 = SYNTH_RADII): TriMesh {
