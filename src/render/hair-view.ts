@@ -126,7 +126,7 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
     uSub: { value: MAX_SUB },
     uOpacity: { value: 1 },
     uSpec: { value: new THREE.Vector4(-0.12, 90, 0.12, 24) },
-    uSpecGain: { value: new THREE.Vector2(0.45, 0.5) },
+    uSpecGain: { value: new THREE.Vector2(0.6, 0.5) },
   };
   const lightHairUniforms = {
     uViewport: { value: shadows.mapSize },
@@ -289,6 +289,8 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
     }
     c.bounds = packStrands(cs, rows, tex.image.data as Float32Array);
     tex.needsUpdate = true;
+    // Upload now rather than at the next draw, so the cost lands on the edit, not on a frame.
+    renderer.initTexture(tex);
   }
 
   function recomputeBounds(): void {
