@@ -15,5 +15,11 @@ export default defineConfig({
       },
     },
   },
+  // Scan every page and pre-bundle the big dependencies at start-up, so a first visit never
+  // triggers a re-optimization reload (browser tests open several pages at once).
+  optimizeDeps: {
+    entries: ['index.html', 'bench.html', 'demo.html'],
+    include: ['three', 'three-mesh-bvh', 'zod'],
+  },
   worker: { format: 'es' },
 });
