@@ -20,6 +20,20 @@ describe('number writing', () => {
       { numRuns: 2000 },
     );
   });
+  it('a run of points writes the same text as point after point', () => {
+    fc.assert(
+      fc.property(fc.array(fc.double({ min: -3e5, max: 3e5, noNaN: true }), { minLength: 3, maxLength: 60 }), (xs) => {
+        const a = xs.slice(0, xs.length - (xs.length % 3));
+        const one = new ByteWriter(8), each = new ByteWriter(8);
+        one.vec3s(a, 0, a.length / 3);
+        for (let i = 0; i < a.length; i += 3) {
+          if (i) each.text(', ');
+          each.vec3(a[i]!, a[i + 1]!, a[i + 2]!);
+        }
+        expect(one.toString()).toBe(each.toString());
+      }),
+    );
+  });
   it('falls back to String() for huge or non-finite numbers', () => {
     expect(new ByteWriter().num(1e12).byte(32).num(-Infinity).toString()).toBe('1000000000000 -Infinity');
     expect(new ByteWriter().num(-0.00001).byte(32).num(-0.25).toString()).toBe('0 -0.25');

@@ -10,6 +10,47 @@ for (let i = 0; i < 10000; i++) {
   FRAC_LEN[i] = s.replace(/0+$/, '').length;
 }
 
+/**
+ * Writes x rounded to 4 decimals into b at n (room for 12 bytes assumed), returns the new end;
+ * -1 when |x| is too large for this path (>= 200000) or not a number.
+ */
+function fastNum(b: Uint8Array, n: number, x: number): number {
+  const a = x < 0 ? -x : x;
+  if (!(a < 200000)) return -1;
+  const r = (a * 10000 + 0.5) | 0; // fits an int32 below 214748
+  if (r === 0) {
+    b[n] = 48;
+    return n + 1;
+  }
+  if (x < 0) b[n++] = 45;
+  const ip = (r / 10000) | 0;
+  const frac = r - ip * 10000;
+  const o = ip << 2;
+  if (ip >= 10000) {
+    const hi = (ip / 10000) | 0, lo = (ip - hi * 10000) << 2;
+    if (hi >= 10) b[n++] = DIGITS[(hi << 2) + 2]!;
+    b[n++] = DIGITS[(hi << 2) + 3]!;
+    b[n++] = DIGITS[lo]!;
+    b[n++] = DIGITS[lo + 1]!;
+    b[n++] = DIGITS[lo + 2]!;
+    b[n++] = DIGITS[lo + 3]!;
+  } else {
+    if (ip >= 1000) b[n++] = DIGITS[o]!;
+    if (ip >= 100) b[n++] = DIGITS[o + 1]!;
+    if (ip >= 10) b[n++] = DIGITS[o + 2]!;
+    b[n++] = DIGITS[o + 3]!;
+  }
+  if (frac !== 0) {
+    b[n++] = 46;
+    const len = FRAC_LEN[frac]!, f = frac << 2;
+    b[n++] = DIGITS[f]!;
+    if (len > 1) b[n++] = DIGITS[f + 1]!;
+    if (len > 2) b[n++] = DIGITS[f + 2]!;
+    if (len > 3) b[n++] = DIGITS[f + 3]!;
+  }
+  return n;
+}
+
 export class ByteWriter {
   private buf: Uint8Array;
   private n = 0;
@@ -81,38 +122,42 @@ export class ByteWriter {
    * for the fast path, or not finite, are written by String().
    */
   num(x: number): this {
-    const a = x < 0 ? -x : x;
-    if (!(a < 200000)) return this.slowNum(x);
     if (this.n + 24 > this.buf.length) this.ensure(24);
+    const n = fastNum(this.buf, this.n, x);
+    if (n < 0) return this.slowNum(x);
+    this.n = n;
+    return this;
+  }
+
+  /**
+   * Points start..end (indices of xyz triples in a) as "(x, y, z), (x, y, z), ...": the hot loop
+   * of the USD export, kept in locals.
+   */
+  vec3s(a: ArrayLike<number>, start: number, end: number): this {
+    this.ensure((end - start) * 48);
     const b = this.buf;
     let n = this.n;
-    const r = (a * 10000 + 0.5) | 0; // fits an int32 below 214748
-    if (r === 0) {
-      b[n] = 48;
-      this.n = n + 1;
-      return this;
-    }
-    if (x < 0) b[n++] = 45;
-    const ip = (r / 10000) | 0;
-    const frac = r - ip * 10000;
-    if (ip < 10000) {
-      const o = ip << 2;
-      if (ip >= 1000) b[n++] = DIGITS[o]!;
-      if (ip >= 100) b[n++] = DIGITS[o + 1]!;
-      if (ip >= 10) b[n++] = DIGITS[o + 2]!;
-      b[n++] = DIGITS[o + 3]!;
-    } else {
-      this.n = n;
-      this.digits(ip);
-      n = this.n;
-    }
-    if (frac !== 0) {
-      b[n++] = 46;
-      const len = FRAC_LEN[frac]!, o = frac << 2;
-      b[n++] = DIGITS[o]!;
-      if (len > 1) b[n++] = DIGITS[o + 1]!;
-      if (len > 2) b[n++] = DIGITS[o + 2]!;
-      if (len > 3) b[n++] = DIGITS[o + 3]!;
+    for (let i = start; i < end; i++) {
+      if (i > start) {
+        b[n++] = 44;
+        b[n++] = 32;
+      }
+      b[n++] = 40;
+      for (let k = 0; k < 3; k++) {
+        if (k) {
+          b[n++] = 44;
+          b[n++] = 32;
+        }
+        const x = a[i * 3 + k]!;
+        const m = fastNum(b, n, x);
+        if (m >= 0) n = m;
+        else {
+          this.n = n;
+          this.slowNum(x);
+          n = this.n;
+        }
+      }
+      b[n++] = 41;
     }
     this.n = n;
     return this;

@@ -25,10 +25,8 @@ function writeVec3s(w: ByteWriter, a: ArrayLike<number>, counts?: Int32Array): v
   for (let c = 0; c < nc; c++) {
     if (c) w.text(',\n            ');
     const end = Math.min(a.length, i + (counts ? counts[c]! : PER_LINE) * 3);
-    for (let first = true; i < end; i += 3, first = false) {
-      if (!first) w.byte(44).byte(32);
-      w.vec3(a[i]!, a[i + 1]!, a[i + 2]!);
-    }
+    w.vec3s(a, i / 3, end / 3);
+    i = end;
   }
   w.text(']');
 }
