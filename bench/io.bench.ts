@@ -35,6 +35,6 @@ export async function run(): Promise<Record<string, number>> {
     return generateAllStrands(r.project.style, field);
   }, 7, 2);
   const parse_ms = await medianMs(() => loadProject(text), 15, 3);
-  const export_usd_ms = await medianMs(() => exportUsd({ style, mesh, mode: 'strands', strands }), 5, 1);
+  const export_usd_ms = await medianMs(() => exportUsd({ style, mesh, mode: 'strands', strands }), 9, 2);
   return { save_ms, load_ms, load_serial_ms, load_parse_only_ms: parse_ms, export_usd_ms };
 }
