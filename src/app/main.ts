@@ -124,7 +124,7 @@ const toolbar = createToolbar(hud, app, {
   help: () => help.toggle(),
 });
 
-const autosave = startAutosave({ engine: () => engine, embedded: () => embedded, warn: (t) => console.warn(t) });
+const autosave = startAutosave({ engine: () => engine, embedded: () => embedded, warn: (t) => files.notify(t, true) });
 const files = createProjectFiles(app, hud, {
   engine: () => engine,
   scene: () => scene,
