@@ -84,6 +84,16 @@ function strandTotal(): number {
   return n;
 }
 
+let pinsOf: { style: Hairstyle | null; pins: Vec3[] } = { style: null, pins: [] };
+function pinPositions(style: Hairstyle): Vec3[] {
+  if (pinsOf.style !== style) {
+    const pins: Vec3[] = [];
+    for (const c of style.clusters) for (const i of c.pins) pins.push(c.points[i]!);
+    pinsOf = { style, pins };
+  }
+  return pinsOf.pins;
+}
+
 // render only when something changed (the engine says so through subscribe)
 function draw(): void {
   queued = false;
@@ -95,7 +105,14 @@ function draw(): void {
     redraw = true;
   }
   const fb = engine.feedback;
-  const overlay = { hairOpacity: fb.hairOpacity, highlightIds: fb.highlightIds, footprint: fb.footprint };
+  // hairpins show as green highlights; the scalp outline shows while implanting (level 3)
+  const overlay = {
+    hairOpacity: fb.hairOpacity,
+    highlightIds: fb.highlightIds,
+    footprint: fb.footprint,
+    pins: pinPositions(style),
+    showScalp: fb.hairOpacity < 1,
+  };
   const overlayKey = JSON.stringify(overlay);
   // the 3D view only when the hair, the camera or the overlay changed (not for ink or the cursor)
   if (redraw || engine.camera !== shownCamera || overlayKey !== shownOverlay) {
