@@ -17,11 +17,10 @@ export async function run(): Promise<Record<string, number>> {
   const style = sampleHairstyle(surface, field, 196, { frizz: 0.3, twist: 10 });
   const one = style.clusters[98]!;
 
-  const cluster512 = await medianMs(() => generateClusterStrands(one, field), 301, 50);
-  const single = await medianMs(() => { for (const c of style.clusters) generateClusterStrands(c, field); }, 9, 2);
-
+  // The pools first: garbage the main thread piles up later (the one-thread runs below) makes
+  // its collector compete with the workers for the two cores.
   const pool = createNodeStrandPool(field.grid, 2);
-  const head100k = await medianMs(() => pool.generate(style.clusters), 21, 4);
+  const head100k = await medianMs(() => pool.generate(style.clusters), 21, 6); // warm-up includes the workers' start
   // CPU time of all threads of the process (workers included) per head: the work itself, which
   // on a busy machine can take longer than it would on two free cores
   const cpu: number[] = [];
@@ -35,8 +34,11 @@ export async function run(): Promise<Record<string, number>> {
   pool.close();
   // one worker plus the calling thread: both cores, no third thread
   const shared = createNodeStrandPool(field.grid, 1, field);
-  const head100kShared = await medianMs(() => shared.generate(style.clusters), 21, 4);
+  const head100kShared = await medianMs(() => shared.generate(style.clusters), 21, 6);
   shared.close();
+
+  const cluster512 = await medianMs(() => generateClusterStrands(one, field), 301, 50);
+  const single = await medianMs(() => { for (const c of style.clusters) generateClusterStrands(c, field); }, 9, 2);
 
   const cache = new StrandCache(field);
   cache.update(style);
