@@ -7,6 +7,7 @@ import type { Vec3 } from '../src/core/math/vec3.ts';
 import { addScaled, normalize, sub, length } from '../src/core/math/vec3.ts';
 import type { TriMesh } from '../src/core/surface/mesh.ts';
 import { Surface } from '../src/core/surface/surface.ts';
+import { sphereField as sketchSphereField, sphereMesh as sketchSphereMesh } from './sketch-fixtures.ts';
 import type { DistanceField } from '../src/core/surface/distance-field.ts';
 import type { Stroke, Sample } from '../src/core/sketch/sample.ts';
 import type { ToolContext } from '../src/core/tools/tool.ts';
@@ -16,36 +17,9 @@ import { defaultCamera, project } from '../src/core/view/camera.ts';
 export const CENTRE: Vec3 = [0, 6, 0];
 export const RADIUS = 8;
 
-export function sphereMesh(c: Vec3 = CENTRE, r = RADIUS, nu = 64, nv = 40): TriMesh {
-  const pos: number[] = [];
-  for (let j = 0; j <= nv; j++) {
-    const th = (Math.PI * j) / nv;
-    for (let i = 0; i < nu; i++) {
-      const ph = (2 * Math.PI * i) / nu;
-      pos.push(c[0] + r * Math.sin(th) * Math.cos(ph), c[1] + r * Math.cos(th), c[2] + r * Math.sin(th) * Math.sin(ph));
-    }
-  }
-  const idx: number[] = [];
-  for (let j = 0; j < nv; j++) {
-    for (let i = 0; i < nu; i++) {
-      const a = j * nu + i, b = j * nu + ((i + 1) % nu), d = (j + 1) * nu + i, e = (j + 1) * nu + ((i + 1) % nu);
-      idx.push(a, d, b, b, d, e);
-    }
-  }
-  return { positions: Float32Array.from(pos), indices: Uint32Array.from(idx) };
-}
-
-export function sphereField(c: Vec3 = CENTRE, r = RADIUS): DistanceField {
-  return {
-    distance: (x, y, z) => Math.hypot(x - c[0], y - c[1], z - c[2]) - r,
-    gradient(x, y, z, out) {
-      const d = sub([x, y, z], c);
-      const n = normalize(d);
-      out[0] = n[0]; out[1] = n[1]; out[2] = n[2];
-      return length(d) - r;
-    },
-  };
-}
+// the same analytic sphere as the sketch tests, centred and sized for these scenes
+export const sphereMesh = (c: Vec3 = CENTRE, r = RADIUS, nu = 64, nv = 40): TriMesh => sketchSphereMesh(r, c, nv, nu);
+export const sphereField = (c: Vec3 = CENTRE, r = RADIUS): DistanceField => sketchSphereField(r, c);
 
 let cachedSurface: Surface | null = null;
 export const sphereSurface = (): Surface => (cachedSurface ??= new Surface(sphereMesh()));
