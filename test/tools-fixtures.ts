@@ -4,7 +4,7 @@ import type { Cluster } from '../src/core/hair/cluster.ts';
 import { makeCluster, DEFAULT_COLOUR } from '../src/core/hair/cluster.ts';
 import type { Hairstyle } from '../src/core/hair/hairstyle.ts';
 import type { Vec3 } from '../src/core/math/vec3.ts';
-import { addScaled, normalize, sub, length } from '../src/core/math/vec3.ts';
+import { addScaled, normalize } from '../src/core/math/vec3.ts';
 import type { TriMesh } from '../src/core/surface/mesh.ts';
 import { Surface } from '../src/core/surface/surface.ts';
 import { sphereField as sketchSphereField, sphereMesh as sketchSphereMesh } from './sketch-fixtures.ts';
