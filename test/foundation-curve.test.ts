@@ -31,7 +31,8 @@ describe('resample', () => {
       fc.property(polyline, fc.double({ min: 0.5, max: 4, noNaN: true }), (pts, seg) => {
         const out = resample(pts, seg);
         expect(out[0]).toEqual(pts[0]);
-        for (let i = 1; i < out.length; i++) expect(len(out[i - 1]!, out[i]!)).toBeCloseTo(seg, 9);
+        // 1e-7 cm: the sphere-segment intersection loses a few digits when nearly tangent
+        for (let i = 1; i < out.length; i++) expect(Math.abs(len(out[i - 1]!, out[i]!) - seg)).toBeLessThan(1e-7);
       }),
     );
   });
