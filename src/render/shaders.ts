@@ -4,7 +4,11 @@
 // evaluates the Catmull-Rom spline between them (the same curve as core/strands/tessellate.ts)
 // and expands it into a camera-facing ribbon, so display tessellation costs no memory or upload.
 
-/** Deep opacity map lookup (Yuksel and Keyser 2008): 4 layers behind the first hair from the light. */
+/**
+ * Deep opacity map lookup (Yuksel and Keyser 2008): 4 layers behind the first hair from the light.
+ * Every lookup blends the transmittance of the four nearest texels bilinearly (the depth map is
+ * nearest-only), so a shadow edge is continuous instead of following the texel grid.
+ */
 export const SHADOW_LOOKUP = /* glsl */ `
 uniform sampler2D uDepthMap;
 uniform sampler2D uOpacityMap;
@@ -13,35 +17,73 @@ uniform vec4 uLayers;      // layer ends in cm past the first occluder
 uniform float uDepthRange; // light camera far - near, cm
 uniform float uKappa;      // opacity -> attenuation
 uniform float uShadowOn;
+uniform vec3 uLightX;      // light-space axes in world (unit)
+uniform vec3 uLightY;
+uniform vec2 uMapCm;       // the map's extent along them, cm
+uniform float uSoftCm;     // head shadow filter radius, cm
 
+float layerOpacity(vec4 o, float dd) {
+  if (dd <= 0.0) return 0.0;
+  if (dd < uLayers.x) return o.x * dd / uLayers.x;
+  if (dd < uLayers.y) return mix(o.x, o.y, (dd - uLayers.x) / (uLayers.y - uLayers.x));
+  if (dd < uLayers.z) return mix(o.y, o.z, (dd - uLayers.y) / (uLayers.z - uLayers.y));
+  if (dd < uLayers.w) return mix(o.z, o.w, (dd - uLayers.z) / (uLayers.w - uLayers.z));
+  return o.w;
+}
+// One texel's transmittance for a receiver at map depth z (0..1), moved towards the light by bias cm.
+float texelTrans(ivec2 t, ivec2 last, float z, float bias) {
+  t = clamp(t, ivec2(0), last);
+  float dd = (z - texelFetch(uDepthMap, t, 0).r) * uDepthRange - bias;
+  return exp(-uKappa * layerOpacity(texelFetch(uOpacityMap, t, 0), dd));
+}
+// Bilinear blend of the four texels around uv.
+float bilinearTrans(vec2 uv, float z, float bias) {
+  if (uv.x <= 0.0 || uv.y <= 0.0 || uv.x >= 1.0 || uv.y >= 1.0) return 1.0;
+  ivec2 size = textureSize(uDepthMap, 0);
+  vec2 p = uv * vec2(size) - 0.5;
+  vec2 f = fract(p);
+  ivec2 i = ivec2(floor(p)), last = size - 1;
+  float a = texelTrans(i, last, z, bias), b = texelTrans(i + ivec2(1, 0), last, z, bias);
+  float c = texelTrans(i + ivec2(0, 1), last, z, bias), d = texelTrans(i + ivec2(1, 1), last, z, bias);
+  return mix(mix(a, b, f.x), mix(c, d, f.x), f.y);
+}
+vec3 lightCoord(vec3 world) {
+  vec4 lc = uLightViewProj * vec4(world, 1.0);
+  return (lc.xyz / lc.w) * 0.5 + 0.5; // orthographic: w = 1
+}
 float transmittance(vec3 world) {
   if (uShadowOn < 0.5) return 1.0;
-  vec4 lc = uLightViewProj * vec4(world, 1.0);
-  vec3 ndc = lc.xyz / lc.w;
-  vec2 uv = ndc.xy * 0.5 + 0.5;
-  if (uv.x <= 0.0 || uv.y <= 0.0 || uv.x >= 1.0 || uv.y >= 1.0) return 1.0;
-  float z0 = texture(uDepthMap, uv).r;
-  float dd = ((ndc.z * 0.5 + 0.5) - z0) * uDepthRange - 0.08;
-  vec4 o = texture(uOpacityMap, uv);
-  float op;
-  if (dd <= 0.0) op = 0.0;
-  else if (dd < uLayers.x) op = o.x * dd / uLayers.x;
-  else if (dd < uLayers.y) op = mix(o.x, o.y, (dd - uLayers.x) / (uLayers.y - uLayers.x));
-  else if (dd < uLayers.z) op = mix(o.y, o.z, (dd - uLayers.y) / (uLayers.z - uLayers.y));
-  else if (dd < uLayers.w) op = mix(o.z, o.w, (dd - uLayers.z) / (uLayers.w - uLayers.z));
-  else op = o.w;
-  return exp(-uKappa * op);
+  vec3 c = lightCoord(world);
+  return bilinearTrans(c.xy, c.z, 0.08);
 }
-/** Four taps half a texel apart: soft edges where a sharp occluder (the head) casts shadow. */
-float transmittanceSoft(vec3 world) {
+// Poisson disc on the unit circle (12 taps, evenly spread, no two close).
+const vec2 DISC[12] = vec2[12](
+  vec2(-0.326, -0.406), vec2(-0.840, -0.074), vec2(-0.696, 0.457), vec2(-0.203, 0.621),
+  vec2(0.962, -0.195), vec2(0.473, -0.480), vec2(0.519, 0.767), vec2(0.185, -0.893),
+  vec2(0.507, 0.064), vec2(0.896, 0.412), vec2(-0.322, -0.933), vec2(-0.792, -0.598));
+/**
+ * Soft shadow for a surface point with normal N (ndl = N.L): percentage-closer filtering over a
+ * Poisson disc of radius uSoftCm in the light's plane. Each tap's receiver depth follows the
+ * surface's own tangent plane (receiver-plane bias), the lookup starts a texel off the surface
+ * along N (normal offset) and a slope-scaled bias covers the bilinear texels, so a smooth surface
+ * does not shadow itself in stripes at grazing light.
+ */
+float transmittanceSoft(vec3 world, vec3 N, float ndl) {
   if (uShadowOn < 0.5) return 1.0;
-  vec3 du = vec3(uLightViewProj[0][0], uLightViewProj[1][0], uLightViewProj[2][0]);
-  vec3 dv = vec3(uLightViewProj[0][1], uLightViewProj[1][1], uLightViewProj[2][1]);
-  // World offsets that move 0.75 texel in the light's u and v (orthographic: constant).
-  float tu = 1.5 / (float(textureSize(uDepthMap, 0).x) * dot(du, du));
-  float tv = 1.5 / (float(textureSize(uDepthMap, 0).y) * dot(dv, dv));
-  vec3 a = du * tu, b = dv * tv;
-  return 0.25 * (transmittance(world + a + b) + transmittance(world + a - b) + transmittance(world - a + b) + transmittance(world - a - b));
+  float texel = max(uMapCm.x, uMapCm.y) / float(textureSize(uDepthMap, 0).x);
+  float c = max(abs(ndl), 0.12);
+  float tanT = sqrt(1.0 - c * c) / c;
+  vec3 p = lightCoord(world + N * texel * (1.0 + 1.5 * (1.0 - abs(ndl))));
+  // Depth (cm, away from the light) of the tangent plane per cm along the light's x and y.
+  vec2 slope = vec2(dot(N, uLightX), dot(N, uLightY)) / (sign(ndl + 1e-6) * c);
+  float bias = 0.05 + 1.5 * texel * tanT;
+  float sum = 0.0;
+  for (int i = 0; i < 12; i++) {
+    vec2 o = DISC[i] * uSoftCm;
+    float z = p.z + clamp(dot(o, slope), -2.0, 2.0) / uDepthRange;
+    sum += bilinearTrans(p.xy + o / uMapCm, z, bias);
+  }
+  return sum / 12.0;
 }
 `;
 
@@ -233,7 +275,10 @@ void main() {
   if (dot(N, V) < 0.0) N = -N; // open meshes: inside faces shade like outside ones
   vec3 L = uLightDir;
   float ndl = dot(N, L);
-  float sh = transmittanceSoft(vWorld);
+  // Self-shadowing is meaningful only where the surface faces the light: fading the shadow in
+  // with N.L keeps the terminator (already darkened by the wrapped diffuse) free of the map's
+  // grazing-angle stripes, while cast shadows (nose, hair) stay wherever the surface is lit.
+  float sh = mix(1.0, transmittanceSoft(vWorld, N, ndl), smoothstep(0.0, 0.3, ndl));
   // Matte skin: wrapped diffuse, a warm band at the terminator (light scattered under the skin),
   // a faint broad sheen, and sky/ground ambient.
   float wrapD = max(0.0, (ndl + 0.25) / 1.25);

@@ -21,6 +21,12 @@ export class DeepOpacityMaps {
     uDepthRange: { value: 10 },
     uKappa: { value: 0.9 },
     uShadowOn: { value: 1 },
+    /** Light-space x and y axes (unit, world) and the map's extent along them, cm. */
+    uLightX: { value: new THREE.Vector3(1, 0, 0) },
+    uLightY: { value: new THREE.Vector3(0, 1, 0) },
+    uMapCm: { value: new THREE.Vector2(40, 40) },
+    /** Radius of the head's soft shadow filter, cm: a broad studio key light, not a point. */
+    uSoftCm: { value: 0.22 },
   };
   readonly mapSize = new THREE.Vector2(SHADOW_SIZE, SHADOW_SIZE);
   private readonly centre = new THREE.Vector3();
@@ -42,24 +48,41 @@ export class DeepOpacityMaps {
     this.uniforms.uOpacityMap.value = this.opacityTarget.texture;
   }
 
-  /** Points the orthographic light camera along -lightDir at the sphere around `b`. */
+  /**
+   * Points the orthographic light camera along -lightDir and fits it to `b` as seen from the
+   * light (the box's corners in light space, not its bounding sphere), so that the map's texels
+   * are as small as the scene allows.
+   */
   fit(b: Bounds, lightDir: THREE.Vector3): void {
-    let r = 20;
-    if (b.valid) {
-      this.centre.set((b.min[0] + b.max[0]) / 2, (b.min[1] + b.max[1]) / 2, (b.min[2] + b.max[2]) / 2);
-      r = Math.max(1, 0.5 * Math.hypot(b.max[0] - b.min[0], b.max[1] - b.min[1], b.max[2] - b.min[2]));
-    } else this.centre.set(0, 0, 0);
+    const lo = new THREE.Vector3(-10, -10, -10), hi = new THREE.Vector3(10, 10, 10);
+    if (b.valid) { lo.set(b.min[0], b.min[1], b.min[2]); hi.set(b.max[0], b.max[1], b.max[2]); }
+    this.centre.addVectors(lo, hi).multiplyScalar(0.5);
+    const r = Math.max(1, 0.5 * lo.distanceTo(hi));
     const cam = this.camera;
     cam.position.copy(this.centre).addScaledVector(lightDir, 2 * r);
     cam.up.set(0, 1, 0);
     if (Math.abs(lightDir.y) > 0.99) cam.up.set(0, 0, 1);
     cam.lookAt(this.centre);
-    cam.left = -r; cam.right = r; cam.top = r; cam.bottom = -r;
+    cam.updateMatrixWorld(true);
+    // Extent of the box's corners along the light camera's axes (square texels: one half-size).
+    const x = new THREE.Vector3().setFromMatrixColumn(cam.matrixWorld, 0);
+    const y = new THREE.Vector3().setFromMatrixColumn(cam.matrixWorld, 1);
+    let half = 0;
+    const c = new THREE.Vector3();
+    for (let i = 0; i < 8; i++) {
+      c.set(i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z).sub(this.centre);
+      half = Math.max(half, Math.abs(c.dot(x)), Math.abs(c.dot(y)));
+    }
+    // A margin for the soft filter's reach and for ribbons wider than a texel at the edge.
+    half = Math.max(1, half + 1);
+    cam.left = -half; cam.right = half; cam.top = half; cam.bottom = -half;
     cam.near = r * 0.9; cam.far = r * 3.1;
     cam.updateProjectionMatrix();
-    cam.updateMatrixWorld(true);
     this.uniforms.uLightViewProj.value.multiplyMatrices(cam.projectionMatrix, cam.matrixWorldInverse);
     this.uniforms.uDepthRange.value = cam.far - cam.near;
+    this.uniforms.uLightX.value.copy(x);
+    this.uniforms.uLightY.value.copy(y);
+    this.uniforms.uMapCm.value.set(2 * half, 2 * half);
   }
 
   render(renderer: THREE.WebGLRenderer, depthScene: THREE.Scene, opacityScene: THREE.Scene): void {
