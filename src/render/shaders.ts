@@ -5,6 +5,18 @@
 // and expands it into a camera-facing ribbon, so display tessellation costs no memory or upload.
 
 /**
+ * Taps of the head's soft shadow filter on the unit disc: a Vogel spiral (golden-angle steps,
+ * radius sqrt(i / n)), whose taps spread evenly along every direction, so that with each tap
+ * bilinear the penumbra is a smooth ramp rather than a few visible bands.
+ */
+const DISC_TAPS = 16;
+const DISC_GLSL = `const int DISC_TAPS = ${DISC_TAPS};
+const vec2 DISC[${DISC_TAPS}] = vec2[${DISC_TAPS}](${Array.from({ length: DISC_TAPS }, (_, i) => {
+  const r = Math.sqrt((i + 0.5) / DISC_TAPS), a = i * 2.399963;
+  return `vec2(${(r * Math.cos(a)).toFixed(4)}, ${(r * Math.sin(a)).toFixed(4)})`;
+}).join(', ')});`;
+
+/**
  * Deep opacity map lookup (Yuksel and Keyser 2008): 4 layers behind the first hair from the light.
  * Every lookup blends the transmittance of the four nearest texels bilinearly (the depth map is
  * nearest-only), so a shadow edge is continuous instead of following the texel grid.
@@ -56,14 +68,10 @@ float transmittance(vec3 world) {
   vec3 c = lightCoord(world);
   return bilinearTrans(c.xy, c.z, 0.08);
 }
-// Poisson disc on the unit circle (12 taps, evenly spread, no two close).
-const vec2 DISC[12] = vec2[12](
-  vec2(-0.326, -0.406), vec2(-0.840, -0.074), vec2(-0.696, 0.457), vec2(-0.203, 0.621),
-  vec2(0.962, -0.195), vec2(0.473, -0.480), vec2(0.519, 0.767), vec2(0.185, -0.893),
-  vec2(0.507, 0.064), vec2(0.896, 0.412), vec2(-0.322, -0.933), vec2(-0.792, -0.598));
+${DISC_GLSL}
 /**
  * Soft shadow for a surface point with normal N (ndl = N.L): percentage-closer filtering over a
- * Poisson disc of radius uSoftCm in the light's plane. Each tap's receiver depth follows the
+ * 16-tap disc of radius uSoftCm in the light's plane. Each tap's receiver depth follows the
  * surface's own tangent plane (receiver-plane bias), the lookup starts a texel off the surface
  * along N (normal offset) and a slope-scaled bias covers the bilinear texels, so a smooth surface
  * does not shadow itself in stripes at grazing light.
@@ -73,17 +81,17 @@ float transmittanceSoft(vec3 world, vec3 N, float ndl) {
   float texel = max(uMapCm.x, uMapCm.y) / float(textureSize(uDepthMap, 0).x);
   float c = max(abs(ndl), 0.12);
   float tanT = sqrt(1.0 - c * c) / c;
-  vec3 p = lightCoord(world + N * texel * (1.0 + 1.5 * (1.0 - abs(ndl))));
+  vec3 p = lightCoord(world + N * (texel + 0.3 * clamp(1.0 - ndl, 0.0, 1.0)));
   // Depth (cm, away from the light) of the tangent plane per cm along the light's x and y.
   vec2 slope = vec2(dot(N, uLightX), dot(N, uLightY)) / (sign(ndl + 1e-6) * c);
   float bias = 0.05 + 1.5 * texel * tanT;
   float sum = 0.0;
-  for (int i = 0; i < 12; i++) {
+  for (int i = 0; i < DISC_TAPS; i++) {
     vec2 o = DISC[i] * uSoftCm;
     float z = p.z + clamp(dot(o, slope), -2.0, 2.0) / uDepthRange;
     sum += bilinearTrans(p.xy + o / uMapCm, z, bias);
   }
-  return sum / 12.0;
+  return sum / float(DISC_TAPS);
 }
 `;
 
@@ -278,7 +286,7 @@ void main() {
   // Self-shadowing is meaningful only where the surface faces the light: fading the shadow in
   // with N.L keeps the terminator (already darkened by the wrapped diffuse) free of the map's
   // grazing-angle stripes, while cast shadows (nose, hair) stay wherever the surface is lit.
-  float sh = mix(1.0, transmittanceSoft(vWorld, N, ndl), smoothstep(0.0, 0.3, ndl));
+  float sh = mix(1.0, transmittanceSoft(vWorld, N, ndl), smoothstep(-0.25, 0.05, ndl));
   // Matte skin: wrapped diffuse, a warm band at the terminator (light scattered under the skin),
   // a faint broad sheen, and sky/ground ambient.
   float wrapD = max(0.0, (ndl + 0.25) / 1.25);
