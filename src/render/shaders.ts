@@ -46,6 +46,7 @@ float layerOpacity(vec4 o, float dd) {
 float texelTrans(ivec2 t, ivec2 last, float z, float bias) {
   t = clamp(t, ivec2(0), last);
   float dd = (z - texelFetch(uDepthMap, t, 0).r) * uDepthRange - bias;
+  if (dd <= 0.0) return 1.0; // in front of every occluder: the opacity texel is not needed
   return exp(-uKappa * layerOpacity(texelFetch(uOpacityMap, t, 0), dd));
 }
 // Bilinear blend of the four texels around uv.
