@@ -18,8 +18,8 @@ const vec2 DISC[${DISC_TAPS}] = vec2[${DISC_TAPS}](${Array.from({ length: DISC_T
 
 /**
  * Deep opacity map lookup (Yuksel and Keyser 2008): 4 layers behind the first hair from the light.
- * Every lookup blends the transmittance of the four nearest texels bilinearly (the depth map is
- * nearest-only), so a shadow edge is continuous instead of following the texel grid.
+ * Every lookup blends the depth tests of the four nearest texels bilinearly (a depth map cannot
+ * be filtered), so a shadow edge is continuous instead of following the texel grid.
  */
 export const SHADOW_LOOKUP = /* glsl */ `
 uniform sampler2D uDepthMap;
@@ -42,22 +42,23 @@ float layerOpacity(vec4 o, float dd) {
   if (dd < uLayers.w) return mix(o.z, o.w, (dd - uLayers.z) / (uLayers.w - uLayers.z));
   return o.w;
 }
-// One texel's transmittance for a receiver at map depth z (0..1), moved towards the light by bias cm.
-float texelTrans(ivec2 t, ivec2 last, float z, float bias) {
-  t = clamp(t, ivec2(0), last);
-  float dd = (z - texelFetch(uDepthMap, t, 0).r) * uDepthRange - bias;
-  if (dd <= 0.0) return 1.0; // in front of every occluder: the opacity texel is not needed
-  return exp(-uKappa * layerOpacity(texelFetch(uOpacityMap, t, 0), dd));
+// Transmittance behind depth texel t for a receiver at map depth z (0..1), moved towards the light
+// by bias cm, with the layer opacities o.
+float texelTrans(ivec2 t, ivec2 last, float z, float bias, vec4 o) {
+  float dd = (z - texelFetch(uDepthMap, clamp(t, ivec2(0), last), 0).r) * uDepthRange - bias;
+  return dd <= 0.0 ? 1.0 : exp(-uKappa * layerOpacity(o, dd));
 }
-// Bilinear blend of the four texels around uv.
+// Bilinear blend of the depth tests of the four texels around uv (the opacity layers are smooth
+// already: one filtered sample serves all four).
 float bilinearTrans(vec2 uv, float z, float bias) {
   if (uv.x <= 0.0 || uv.y <= 0.0 || uv.x >= 1.0 || uv.y >= 1.0) return 1.0;
   ivec2 size = textureSize(uDepthMap, 0);
   vec2 p = uv * vec2(size) - 0.5;
   vec2 f = fract(p);
   ivec2 i = ivec2(floor(p)), last = size - 1;
-  float a = texelTrans(i, last, z, bias), b = texelTrans(i + ivec2(1, 0), last, z, bias);
-  float c = texelTrans(i + ivec2(0, 1), last, z, bias), d = texelTrans(i + ivec2(1, 1), last, z, bias);
+  vec4 o = texture(uOpacityMap, uv);
+  float a = texelTrans(i, last, z, bias, o), b = texelTrans(i + ivec2(1, 0), last, z, bias, o);
+  float c = texelTrans(i + ivec2(0, 1), last, z, bias, o), d = texelTrans(i + ivec2(1, 1), last, z, bias, o);
   return mix(mix(a, b, f.x), mix(c, d, f.x), f.y);
 }
 vec3 lightCoord(vec3 world) {
