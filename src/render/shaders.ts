@@ -4,7 +4,23 @@
 // evaluates the Catmull-Rom spline between them (the same curve as core/strands/tessellate.ts)
 // and expands it into a camera-facing ribbon, so display tessellation costs no memory or upload.
 
-/** Deep opacity map lookup (Yuksel and Keyser 2008): 4 layers behind the first hair from the light. */
+/**
+ * Taps of the head's soft shadow filter on the unit disc: a Vogel spiral (golden-angle steps,
+ * radius sqrt(i / n)), whose taps spread evenly along every direction, so that with each tap
+ * bilinear the penumbra is a smooth ramp rather than a few visible bands.
+ */
+const DISC_TAPS = 16;
+const DISC_GLSL = `const int DISC_TAPS = ${DISC_TAPS};
+const vec2 DISC[${DISC_TAPS}] = vec2[${DISC_TAPS}](${Array.from({ length: DISC_TAPS }, (_, i) => {
+  const r = Math.sqrt((i + 0.5) / DISC_TAPS), a = i * 2.399963;
+  return `vec2(${(r * Math.cos(a)).toFixed(4)}, ${(r * Math.sin(a)).toFixed(4)})`;
+}).join(', ')});`;
+
+/**
+ * Deep opacity map lookup (Yuksel and Keyser 2008): 4 layers behind the first hair from the light.
+ * Every lookup blends the depth tests of the four nearest texels bilinearly (a depth map cannot
+ * be filtered), so a shadow edge is continuous instead of following the texel grid.
+ */
 export const SHADOW_LOOKUP = /* glsl */ `
 uniform sampler2D uDepthMap;
 uniform sampler2D uOpacityMap;
@@ -13,35 +29,71 @@ uniform vec4 uLayers;      // layer ends in cm past the first occluder
 uniform float uDepthRange; // light camera far - near, cm
 uniform float uKappa;      // opacity -> attenuation
 uniform float uShadowOn;
+uniform vec3 uLightX;      // light-space axes in world (unit)
+uniform vec3 uLightY;
+uniform vec2 uMapCm;       // the map's extent along them, cm
+uniform float uSoftCm;     // head shadow filter radius, cm
 
+float layerOpacity(vec4 o, float dd) {
+  if (dd <= 0.0) return 0.0;
+  if (dd < uLayers.x) return o.x * dd / uLayers.x;
+  if (dd < uLayers.y) return mix(o.x, o.y, (dd - uLayers.x) / (uLayers.y - uLayers.x));
+  if (dd < uLayers.z) return mix(o.y, o.z, (dd - uLayers.y) / (uLayers.z - uLayers.y));
+  if (dd < uLayers.w) return mix(o.z, o.w, (dd - uLayers.z) / (uLayers.w - uLayers.z));
+  return o.w;
+}
+// Transmittance behind depth texel t for a receiver at map depth z (0..1), moved towards the light
+// by bias cm, with the layer opacities o.
+float texelTrans(ivec2 t, ivec2 last, float z, float bias, vec4 o) {
+  float dd = (z - texelFetch(uDepthMap, clamp(t, ivec2(0), last), 0).r) * uDepthRange - bias;
+  return dd <= 0.0 ? 1.0 : exp(-uKappa * layerOpacity(o, dd));
+}
+// Bilinear blend of the depth tests of the four texels around uv (the opacity layers are smooth
+// already: one filtered sample serves all four).
+float bilinearTrans(vec2 uv, float z, float bias) {
+  if (uv.x <= 0.0 || uv.y <= 0.0 || uv.x >= 1.0 || uv.y >= 1.0) return 1.0;
+  ivec2 size = textureSize(uDepthMap, 0);
+  vec2 p = uv * vec2(size) - 0.5;
+  vec2 f = fract(p);
+  ivec2 i = ivec2(floor(p)), last = size - 1;
+  vec4 o = texture(uOpacityMap, uv);
+  float a = texelTrans(i, last, z, bias, o), b = texelTrans(i + ivec2(1, 0), last, z, bias, o);
+  float c = texelTrans(i + ivec2(0, 1), last, z, bias, o), d = texelTrans(i + ivec2(1, 1), last, z, bias, o);
+  return mix(mix(a, b, f.x), mix(c, d, f.x), f.y);
+}
+vec3 lightCoord(vec3 world) {
+  vec4 lc = uLightViewProj * vec4(world, 1.0);
+  return (lc.xyz / lc.w) * 0.5 + 0.5; // orthographic: w = 1
+}
 float transmittance(vec3 world) {
   if (uShadowOn < 0.5) return 1.0;
-  vec4 lc = uLightViewProj * vec4(world, 1.0);
-  vec3 ndc = lc.xyz / lc.w;
-  vec2 uv = ndc.xy * 0.5 + 0.5;
-  if (uv.x <= 0.0 || uv.y <= 0.0 || uv.x >= 1.0 || uv.y >= 1.0) return 1.0;
-  float z0 = texture(uDepthMap, uv).r;
-  float dd = ((ndc.z * 0.5 + 0.5) - z0) * uDepthRange - 0.08;
-  vec4 o = texture(uOpacityMap, uv);
-  float op;
-  if (dd <= 0.0) op = 0.0;
-  else if (dd < uLayers.x) op = o.x * dd / uLayers.x;
-  else if (dd < uLayers.y) op = mix(o.x, o.y, (dd - uLayers.x) / (uLayers.y - uLayers.x));
-  else if (dd < uLayers.z) op = mix(o.y, o.z, (dd - uLayers.y) / (uLayers.z - uLayers.y));
-  else if (dd < uLayers.w) op = mix(o.z, o.w, (dd - uLayers.z) / (uLayers.w - uLayers.z));
-  else op = o.w;
-  return exp(-uKappa * op);
+  vec3 c = lightCoord(world);
+  return bilinearTrans(c.xy, c.z, 0.08);
 }
-/** Four taps half a texel apart: soft edges where a sharp occluder (the head) casts shadow. */
-float transmittanceSoft(vec3 world) {
+${DISC_GLSL}
+/**
+ * Soft shadow for a surface point with normal N (ndl = N.L): percentage-closer filtering over a
+ * 16-tap disc of radius uSoftCm in the light's plane. Each tap's receiver depth follows the
+ * surface's own tangent plane (receiver-plane bias), the lookup starts a texel off the surface
+ * along N (normal offset) and a slope-scaled bias covers the bilinear texels, so a smooth surface
+ * does not shadow itself in stripes at grazing light.
+ */
+float transmittanceSoft(vec3 world, vec3 N, float ndl) {
   if (uShadowOn < 0.5) return 1.0;
-  vec3 du = vec3(uLightViewProj[0][0], uLightViewProj[1][0], uLightViewProj[2][0]);
-  vec3 dv = vec3(uLightViewProj[0][1], uLightViewProj[1][1], uLightViewProj[2][1]);
-  // World offsets that move 0.75 texel in the light's u and v (orthographic: constant).
-  float tu = 1.5 / (float(textureSize(uDepthMap, 0).x) * dot(du, du));
-  float tv = 1.5 / (float(textureSize(uDepthMap, 0).y) * dot(dv, dv));
-  vec3 a = du * tu, b = dv * tv;
-  return 0.25 * (transmittance(world + a + b) + transmittance(world + a - b) + transmittance(world - a + b) + transmittance(world - a - b));
+  float texel = max(uMapCm.x, uMapCm.y) / float(textureSize(uDepthMap, 0).x);
+  float c = max(abs(ndl), 0.12);
+  float tanT = sqrt(1.0 - c * c) / c;
+  vec3 p = lightCoord(world + N * (texel + 0.3 * clamp(1.0 - ndl, 0.0, 1.0)));
+  // Depth (cm, away from the light) of the tangent plane per cm along the light's x and y.
+  vec2 slope = vec2(dot(N, uLightX), dot(N, uLightY)) / (sign(ndl + 1e-6) * c);
+  float bias = 0.05 + 1.5 * texel * tanT;
+  float sum = 0.0;
+  for (int i = 0; i < DISC_TAPS; i++) {
+    vec2 o = DISC[i] * uSoftCm;
+    float z = p.z + clamp(dot(o, slope), -2.0, 2.0) / uDepthRange;
+    sum += bilinearTrans(p.xy + o / uMapCm, z, bias);
+  }
+  return sum / float(DISC_TAPS);
 }
 `;
 
@@ -233,7 +285,10 @@ void main() {
   if (dot(N, V) < 0.0) N = -N; // open meshes: inside faces shade like outside ones
   vec3 L = uLightDir;
   float ndl = dot(N, L);
-  float sh = transmittanceSoft(vWorld);
+  // Self-shadowing is meaningful only where the surface faces the light: fading the shadow in
+  // with N.L keeps the terminator (already darkened by the wrapped diffuse) free of the map's
+  // grazing-angle stripes, while cast shadows (nose, hair) stay wherever the surface is lit.
+  float sh = mix(1.0, transmittanceSoft(vWorld, N, ndl), smoothstep(-0.25, 0.05, ndl));
   // Matte skin: wrapped diffuse, a warm band at the terminator (light scattered under the skin),
   // a faint broad sheen, and sky/ground ambient.
   float wrapD = max(0.0, (ndl + 0.25) / 1.25);
