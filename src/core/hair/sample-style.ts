@@ -44,21 +44,31 @@ export function scalpRoots(surface: Surface, count: number, centre: Vec3 = [0, 7
   return [];
 }
 
-/** A control curve that leaves the root along its normal and bends over to hang down. */
+/**
+ * A control curve that lifts off the root, flows over the head along its surface (the fall
+ * direction with the component into the head taken out) and hangs down once past it.
+ */
 export function fallingCurve(root: ScalpRoot, field: DistanceField, points = 15, clearance = 1.1): Vec3[] {
   const [x0, , z0] = root.point;
   const h = Math.hypot(x0, z0 + 1) || 1;
-  // hang outward and down; hair from the front half is combed back, off the face
-  const fall = normalize3([(x0 / h) * 0.35, -1, z0 > 0 ? -0.9 : ((z0 + 1) / h) * 0.35]);
+  // hang outward and down; hair from the front half is first combed back over the head, off the face
+  const hang = normalize3([(x0 / h) * 0.35, -1, z0 > 0 ? -0.3 : ((z0 + 1) / h) * 0.35]);
+  const start = z0 > 0 ? normalize3([(x0 / h) * 0.35, -0.2, -1]) : hang;
   const pts: Vec3[] = [root.point];
   const g = new Float64Array(3);
   let p = root.point;
   for (let k = 1; k < points; k++) {
-    const t = Math.min(1, k / 5);
+    const fall = normalize3(lerp3(start, hang, Math.min(1, (k - 1) / 6)));
+    const d0 = field.gradient(p[0], p[1], p[2], g);
+    // near the head, keep only the part of the fall that runs along the surface
+    const into = Math.min(0, fall[0] * g[0]! + fall[1] * g[1]! + fall[2] * g[2]!);
+    const hug = d0 < 3 ? 1 : 0;
+    const along: Vec3 = [fall[0] - g[0]! * into * hug, fall[1] - g[1]! * into * hug, fall[2] - g[2]! * into * hug];
+    const lift = k === 1 ? 0.8 : 0;
     const dir = normalize3([
-      root.normal[0] * (1 - t) + fall[0] * t,
-      root.normal[1] * (1 - t) + fall[1] * t,
-      root.normal[2] * (1 - t) + fall[2] * t,
+      along[0] + root.normal[0] * lift,
+      along[1] + root.normal[1] * lift,
+      along[2] + root.normal[2] * lift,
     ]);
     let q: Vec3 = [p[0] + dir[0] * SEGMENT_CM, p[1] + dir[1] * SEGMENT_CM, p[2] + dir[2] * SEGMENT_CM];
     // hold the curve off the head, then restore the 2 cm step
@@ -92,6 +102,8 @@ export function sampleHairstyle(surface: Surface, field: DistanceField, count = 
   });
   return { ...emptyHairstyle(), clusters, nextId: clusters.length + 1 };
 }
+
+const lerp3 = (a: Vec3, b: Vec3, t: number): Vec3 => [a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t, a[2] + (b[2] - a[2]) * t];
 
 function normalize3(v: Vec3): Vec3 {
   const l = Math.hypot(v[0], v[1], v[2]);
