@@ -178,24 +178,16 @@ export function turning(pts: readonly P2[], baseline = 5): number {
     }
     return total;
   }
-  let total = 0;
-  let px = 0;
-  let py = 0;
-  let have = false;
-  for (let k = 1; k < pts.length; k++) {
-    const dx = pts[k][0] - pts[k - 1][0];
-    const dy = pts[k][1] - pts[k - 1][1];
-    if (dx === 0 && dy === 0) continue;
-    if (have) total += Math.atan2(px * dy - py * dx, px * dx + py * dy);
-    px = dx;
-    py = dy;
-    have = true;
-  }
-  return total;
+  return polylineTurns(pts, false);
 }
 
 /** Sum of |turn| in radians (how much the stroke bends, whichever way). */
 export function absTurning(pts: readonly P2[]): number {
+  return polylineTurns(pts, true);
+}
+
+/** Sum of the turns between successive non-zero polyline segments, signed or absolute. */
+function polylineTurns(pts: readonly P2[], absolute: boolean): number {
   let total = 0;
   let px = 0;
   let py = 0;
@@ -204,7 +196,10 @@ export function absTurning(pts: readonly P2[]): number {
     const dx = pts[k][0] - pts[k - 1][0];
     const dy = pts[k][1] - pts[k - 1][1];
     if (dx === 0 && dy === 0) continue;
-    if (have) total += Math.abs(Math.atan2(px * dy - py * dx, px * dx + py * dy));
+    if (have) {
+      const a = Math.atan2(px * dy - py * dx, px * dx + py * dy);
+      total += absolute ? Math.abs(a) : a;
+    }
     px = dx;
     py = dy;
     have = true;
