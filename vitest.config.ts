@@ -1,13 +1,17 @@
 import { defineConfig } from 'vitest/config';
 
-// Unit and property tests run in Node; e2e/ holds the browser tests (also run by `npm test`).
+// Two projects: `unit` (Node only, test/) and `browser` (e2e/, headless Chromium). `npm test`
+// runs both; `npm run test:unit` the first.
 export default defineConfig({
   test: {
-    include: ['test/**/*.test.ts', 'e2e/**/*.test.ts'],
     setupFiles: ['test/setup.ts'],
     testTimeout: 120_000,
     hookTimeout: 180_000,
     fileParallelism: true,
     maxWorkers: 2,
+    projects: [
+      { extends: true, test: { name: 'unit', include: ['test/**/*.test.ts'] } },
+      { extends: true, test: { name: 'browser', include: ['e2e/**/*.test.ts'] } },
+    ],
   },
 });

@@ -38,16 +38,29 @@ export async function run(): Promise<Record<string, number>> {
   shared.close();
 
   const cluster512 = await medianMs(() => generateClusterStrands(one, field), 301, 50);
-  const single = await medianMs(() => { for (const c of style.clusters) generateClusterStrands(c, field); }, 9, 2);
+  const single = await medianMs(
+    () => {
+      for (const c of style.clusters) generateClusterStrands(c, field);
+    },
+    9,
+    2,
+  );
 
   const cache = new StrandCache(field);
   cache.update(style);
-  let current = style, k = 0;
-  const regen = await medianMs(() => {
-    const id = style.clusters[k++ % style.clusters.length]!.id;
-    current = mapClusters(current, (c) => (c.id === id ? withChanges(c, { frizz: (c.frizz + 0.05) % 1 }) : undefined));
-    cache.update(current);
-  }, 51, 5);
+  let current = style,
+    k = 0;
+  const regen = await medianMs(
+    () => {
+      const id = style.clusters[k++ % style.clusters.length]!.id;
+      current = mapClusters(current, (c) =>
+        c.id === id ? withChanges(c, { frizz: (c.frizz + 0.05) % 1 }) : undefined,
+      );
+      cache.update(current);
+    },
+    51,
+    5,
+  );
 
   const df = await medianMs(() => buildDistanceField(surface), 5, 1);
 
@@ -55,7 +68,9 @@ export async function run(): Promise<Record<string, number>> {
   const rnd = createRandom(7);
   const times: number[] = [];
   for (let i = 0; i < 4000; i++) {
-    const z = 2 * rnd.next() - 1, a = 2 * Math.PI * rnd.next(), s = Math.sqrt(1 - z * z);
+    const z = 2 * rnd.next() - 1,
+      a = 2 * Math.PI * rnd.next(),
+      s = Math.sqrt(1 - z * z);
     const o: Vec3 = [60 * s * Math.cos(a), 6 + 60 * z, 60 * s * Math.sin(a)];
     const t: Vec3 = [8 * (rnd.next() - 0.5), 6 + 16 * (rnd.next() - 0.5), 8 * (rnd.next() - 0.5)];
     const d: Vec3 = [t[0] - o[0], t[1] - o[1], t[2] - o[2]];

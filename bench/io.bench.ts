@@ -23,17 +23,25 @@ export async function run(): Promise<Record<string, number>> {
 
   const save_ms = await medianMs(() => saveProject(project), 15, 3);
   const pool = createNodeStrandPool(field.grid, 2);
-  const load_ms = await medianMs(async () => {
-    const r = loadProject(text);
-    if (!r.ok) throw new Error(r.error);
-    return pool.generate(r.project.style.clusters);
-  }, 7, 2);
+  const load_ms = await medianMs(
+    async () => {
+      const r = loadProject(text);
+      if (!r.ok) throw new Error(r.error);
+      return pool.generate(r.project.style.clusters);
+    },
+    7,
+    2,
+  );
   pool.close();
-  const load_serial_ms = await medianMs(() => {
-    const r = loadProject(text);
-    if (!r.ok) throw new Error(r.error);
-    return generateAllStrands(r.project.style, field);
-  }, 7, 2);
+  const load_serial_ms = await medianMs(
+    () => {
+      const r = loadProject(text);
+      if (!r.ok) throw new Error(r.error);
+      return generateAllStrands(r.project.style, field);
+    },
+    7,
+    2,
+  );
   const parse_ms = await medianMs(() => loadProject(text), 15, 3);
   const export_usd_ms = await medianMs(() => exportUsd({ style, mesh, mode: 'strands', strands }), 9, 2);
   return { save_ms, load_ms, load_serial_ms, load_parse_only_ms: parse_ms, export_usd_ms };

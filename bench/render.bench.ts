@@ -6,14 +6,21 @@ import { startHarness } from '../e2e/harness.ts';
 import type { BenchResult } from '../src/render/bench-page.ts';
 
 // [name, strands, still frames, shadow frames]: few frames, since software WebGL is slow.
-const SIZES: [string, number, number, number][] = [['10k', 10_000, 3, 0], ['50k', 50_000, 1, 0], ['100k', 100_000, 1, 1]];
+const SIZES: [string, number, number, number][] = [
+  ['10k', 10_000, 3, 0],
+  ['50k', 50_000, 1, 0],
+  ['100k', 100_000, 1, 1],
+];
 
 export async function run(): Promise<Record<string, number>> {
   const h = await startHarness();
   const out: Record<string, number> = {};
   try {
     for (const [name, n, frames, shadowFrames] of SIZES) {
-      const page = await h.newPage(`/bench.html?strands=${n}&frames=${frames}&shadowFrames=${shadowFrames}&w=320&h=240`, { width: 320, height: 280 });
+      const page = await h.newPage(
+        `/bench.html?strands=${n}&frames=${frames}&shadowFrames=${shadowFrames}&w=320&h=240`,
+        { width: 320, height: 280 },
+      );
       await page.waitForFunction(() => window.benchResult || window.benchError, null, { timeout: 600_000 });
       const r = await page.evaluate(() => window.benchResult ?? window.benchError);
       if (!r || typeof r === 'string') throw new Error(`render bench at ${n} strands: ${r}`);

@@ -10,7 +10,16 @@ import type { Vec3 } from '../src/core/math/vec3.ts';
 
 let t = 0;
 const ptr = (phase: PointerInput['phase'], x: number, y: number): PointerInput => ({
-  type: 'pointer', phase, x, y, pressure: 0.9, pointerType: 'pen', eraser: false, barrel: false, buttons: phase === 'up' ? 0 : 1, t: (t += 4),
+  type: 'pointer',
+  phase,
+  x,
+  y,
+  pressure: 0.9,
+  pointerType: 'pen',
+  eraser: false,
+  barrel: false,
+  buttons: phase === 'up' ? 0 : 1,
+  t: (t += 4),
 });
 
 function strokeEvents(e: Engine, side: number, forward: number): PointerInput[] {
@@ -51,7 +60,8 @@ export async function run(): Promise<Record<string, number>> {
     e.handle(evs[evs.length - 1]!);
     cache.update(e.committed);
     const t1 = performance.now();
-    if (e.lastStroke?.tool !== 'implant' || !e.lastStroke.changed) throw new Error(`the stroke did not implant: ${e.lastStroke?.message}`);
+    if (e.lastStroke?.tool !== 'implant' || !e.lastStroke.changed)
+      throw new Error(`the stroke did not implant: ${e.lastStroke?.message}`);
     if (run >= 3) times.push(t1 - t0); // 3 warm-up runs
     e.handle({ type: 'command', name: 'undo', t: (t += 1) });
     cache.update(e.committed);

@@ -47,13 +47,20 @@ export async function run(): Promise<Record<string, number>> {
   if (targets.length !== 10) throw new Error(`bench: the comb should reach 10 clusters, reaches ${targets.length}`);
   if (segs.length < 40) throw new Error(`bench: ${segs.length} comb segments`);
   let moved = 0;
-  const comb_ms = await medianMs(() => {
-    const out = combTool.apply(style, stroke, ctx);
-    moved = 0;
-    out.clusters.forEach((c, i) => {
-      if (c !== style.clusters[i]) { generateClusterStrands(c, field); moved++; }
-    });
-  }, 21, 3);
+  const comb_ms = await medianMs(
+    () => {
+      const out = combTool.apply(style, stroke, ctx);
+      moved = 0;
+      out.clusters.forEach((c, i) => {
+        if (c !== style.clusters[i]) {
+          generateClusterStrands(c, field);
+          moved++;
+        }
+      });
+    },
+    21,
+    3,
+  );
   if (moved !== 10) throw new Error(`bench: the comb moved ${moved} clusters, not 10`);
   return { comb_ms };
 }

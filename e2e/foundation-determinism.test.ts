@@ -7,8 +7,12 @@ import { createDefaultHead } from '../src/core/surface/default-head.ts';
 import { startHarness, type Harness } from './harness.ts';
 
 let h: Harness;
-beforeAll(async () => { h = await startHarness(); });
-afterAll(async () => { await h?.close(); });
+beforeAll(async () => {
+  h = await startHarness();
+});
+afterAll(async () => {
+  await h?.close();
+});
 
 /** FNV-1a over the bytes of a typed array, as hex. */
 function fnv(a: ArrayBufferView): string {
@@ -27,7 +31,12 @@ const CLUSTERS = [
 it('generates bit-identical strands and the same default head in Chromium and Node', async () => {
   const plane = {
     distance: (_x: number, y: number) => y,
-    gradient: (_x: number, y: number, _z: number, o: Float64Array | number[]) => { o[0] = 0; o[1] = 1; o[2] = 0; return y; },
+    gradient: (_x: number, y: number, _z: number, o: Float64Array | number[]) => {
+      o[0] = 0;
+      o[1] = 1;
+      o[2] = 0;
+      return y;
+    },
   };
   const node = CLUSTERS.map((p) => {
     const points = Array.from({ length: 15 }, (_, k) => [Math.sin(k * 0.4) * 3, 2 * k * 0.9, k * 0.8] as const);

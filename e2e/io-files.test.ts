@@ -17,7 +17,8 @@ afterAll(async () => {
   await h?.close();
 });
 
-const ready = (page: Page) => page.waitForFunction(() => (window as any).hairsketch?.ready === true, null, { timeout: 120_000 });
+const ready = (page: Page) =>
+  page.waitForFunction(() => (window as any).hairsketch?.ready === true, null, { timeout: 120_000 });
 
 async function openApp(): Promise<Page> {
   const page = await h.newPage('/', { width: 960, height: 720 });
@@ -27,8 +28,10 @@ async function openApp(): Promise<Page> {
 }
 
 /** The committed clusters as JSON (what must survive). */
-const clustersJson = (page: Page) => page.evaluate(() => JSON.stringify((window as any).hairsketch.state().style.clusters));
-const clusterCount = (page: Page) => page.evaluate(() => (window as any).hairsketch.state().style.clusters.length as number);
+const clustersJson = (page: Page) =>
+  page.evaluate(() => JSON.stringify((window as any).hairsketch.state().style.clusters));
+const clusterCount = (page: Page) =>
+  page.evaluate(() => (window as any).hairsketch.state().style.clusters.length as number);
 
 /** Implants a cluster with a level-3 pen stroke starting where a downward ray from `above` meets the surface. */
 async function implantAt(page: Page, above: [number, number, number], drag: [number, number]): Promise<void> {
@@ -40,7 +43,14 @@ async function implantAt(page: Page, above: [number, number, number], drag: [num
   }, above);
   if (!xy) throw new Error(`no surface below ${above}`);
   const [x, y] = xy as [number, number];
-  await p.stroke([[x, y], [x + drag[0] * 0.3, y + drag[1] * 0.4], [x + drag[0], y + drag[1]]], 0.9);
+  await p.stroke(
+    [
+      [x, y],
+      [x + drag[0] * 0.3, y + drag[1] * 0.4],
+      [x + drag[0], y + drag[1]],
+    ],
+    0.9,
+  );
 }
 
 async function openFile(page: Page, name: string, buffer: Buffer): Promise<void> {
@@ -91,7 +101,9 @@ describe('opening files', () => {
     await openFile(page, 'ids.hairsketch.json', readFileSync(resolve(bad, 'mesh-index-out-of-range.hairsketch.json')));
     await page.waitForFunction(() => (window as any).hairsketch.files.message?.text.includes('uses vertex 9'));
     await openFile(page, 'nan.obj', Buffer.from('v nan 0 0\nv 0 nan 0\nv 0 0 nan\nf 1 2 3\n'));
-    await page.waitForFunction(() => (window as any).hairsketch.files.message?.text.includes('every triangle has a NaN'));
+    await page.waitForFunction(() =>
+      (window as any).hairsketch.files.message?.text.includes('every triangle has a NaN'),
+    );
     expect(await clustersJson(page)).toBe(before);
 
     // and the good path: save, then open what was saved
@@ -119,18 +131,26 @@ describe('opening files', () => {
 
 const HEADS = resolve(import.meta.dirname, '..', '..', 'shared', 'fixtures', 'heads');
 describe.skipIf(!existsSync(HEADS))('the two real heads', () => {
-  for (const [file, shot] of [['ict-facekit-head.obj', 'io-ict'], ['makehuman-head.obj', 'io-makehuman']] as const) {
+  for (const [file, shot] of [
+    ['ict-facekit-head.obj', 'io-ict'],
+    ['makehuman-head.obj', 'io-makehuman'],
+  ] as const) {
     it(`${file}: opened by dropping it, hair implanted on it`, async () => {
       const page = await openApp();
       const bytes = readFileSync(resolve(HEADS, file));
       // a real drop event carrying the file
-      await page.evaluate(async ({ name, b64 }) => {
-        const bin = Uint8Array.from(atob(b64), (c) => c.charCodeAt(0));
-        const dt = new DataTransfer();
-        dt.items.add(new File([bin], name));
-        dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }));
-      }, { name: file, b64: bytes.toString('base64') });
-      await page.waitForFunction((n) => (window as any).hairsketch.files.message?.text.startsWith(n), file, { timeout: 60_000 });
+      await page.evaluate(
+        async ({ name, b64 }) => {
+          const bin = Uint8Array.from(atob(b64), (c) => c.charCodeAt(0));
+          const dt = new DataTransfer();
+          dt.items.add(new File([bin], name));
+          dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }));
+        },
+        { name: file, b64: bytes.toString('base64') },
+      );
+      await page.waitForFunction((n) => (window as any).hairsketch.files.message?.text.startsWith(n), file, {
+        timeout: 60_000,
+      });
       const message = await page.textContent('#io-message');
       console.log(message);
       // the top of the head, from the mesh the page now uses
@@ -139,7 +159,13 @@ describe.skipIf(!existsSync(HEADS))('the two real heads', () => {
         const cam = hs.state().camera;
         return [cam.target[0], cam.target[1] + 200, cam.target[2]] as [number, number, number];
       });
-      for (const [dx, dz, drag] of [[0, 0, [0, 140]], [-4, 1, [-70, 120]], [4, 1, [70, 120]], [-2, -3, [-30, 150]], [2, -3, [30, 150]]] as const) {
+      for (const [dx, dz, drag] of [
+        [0, 0, [0, 140]],
+        [-4, 1, [-70, 120]],
+        [4, 1, [70, 120]],
+        [-2, -3, [-30, 150]],
+        [2, -3, [30, 150]],
+      ] as const) {
         await implantAt(page, [top[0] + dx, top[1], top[2] + dz], drag as unknown as [number, number]);
       }
       const n = await clusterCount(page);

@@ -12,34 +12,66 @@ import { camera, frame, luminance, renderScene, savePng, type Frame } from './re
 import { SYNTH_CENTRE, SYNTH_RADII } from '../src/render/synthetic.ts';
 
 let h: Harness;
-beforeAll(async () => { h = await startHarness(); });
-afterAll(async () => { await h?.close(); });
+beforeAll(async () => {
+  h = await startHarness();
+});
+afterAll(async () => {
+  await h?.close();
+});
 
-interface Shot { width: number; height: number; lum: Float32Array; mask: Uint8Array }
+interface Shot {
+  width: number;
+  height: number;
+  lum: Float32Array;
+  mask: Uint8Array;
+}
 
 /** Renders the app's view from the default camera turned by `turnDeg` about the head's up axis. */
 async function shoot(page: Page, turnDeg: number, shadows: boolean): Promise<Shot> {
-  const r = await page.evaluate(([deg, shadows]) => {
-    const hs = (window as unknown as { hairsketch: { engine: { camera: Camera }; view: {
-      setCamera(c: Camera): void; setShadows(on: boolean): void; setOverlay(o: object): void; readPixels(): { width: number; height: number; data: Uint8Array };
-    } } }).hairsketch;
-    const c = hs.engine.camera;
-    const a = (deg * Math.PI) / 180;
-    const dx = c.eye[0] - c.target[0], dz = c.eye[2] - c.target[2];
-    hs.view.setShadows(shadows);
-    hs.view.setOverlay({ showScalp: false, footprint: null, pins: [], highlightIds: [] });
-    hs.view.setCamera({ ...c, eye: [c.target[0] + dx * Math.cos(a) + dz * Math.sin(a), c.eye[1], c.target[2] - dx * Math.sin(a) + dz * Math.cos(a)] });
-    const px = hs.view.readPixels();
-    let s = '';
-    for (let i = 0; i < px.data.length; i++) s += String.fromCharCode(px.data[i]!);
-    return { width: px.width, height: px.height, b64: btoa(s) };
-  }, [turnDeg, shadows] as const);
+  const r = await page.evaluate(
+    ([deg, shadows]) => {
+      const hs = (
+        window as unknown as {
+          hairsketch: {
+            engine: { camera: Camera };
+            view: {
+              setCamera(c: Camera): void;
+              setShadows(on: boolean): void;
+              setOverlay(o: object): void;
+              readPixels(): { width: number; height: number; data: Uint8Array };
+            };
+          };
+        }
+      ).hairsketch;
+      const c = hs.engine.camera;
+      const a = (deg * Math.PI) / 180;
+      const dx = c.eye[0] - c.target[0],
+        dz = c.eye[2] - c.target[2];
+      hs.view.setShadows(shadows);
+      hs.view.setOverlay({ showScalp: false, footprint: null, pins: [], highlightIds: [] });
+      hs.view.setCamera({
+        ...c,
+        eye: [
+          c.target[0] + dx * Math.cos(a) + dz * Math.sin(a),
+          c.eye[1],
+          c.target[2] - dx * Math.sin(a) + dz * Math.cos(a),
+        ],
+      });
+      const px = hs.view.readPixels();
+      let s = '';
+      for (let i = 0; i < px.data.length; i++) s += String.fromCharCode(px.data[i]!);
+      return { width: px.width, height: px.height, b64: btoa(s) };
+    },
+    [turnDeg, shadows] as const,
+  );
   const d = new Uint8Array(Buffer.from(r.b64, 'base64'));
   const n = r.width * r.height;
-  const lum = new Float32Array(n), mask = new Uint8Array(n);
+  const lum = new Float32Array(n),
+    mask = new Uint8Array(n);
   for (let i = 0; i < n; i++) {
     lum[i] = 0.2126 * d[i * 4]! + 0.7152 * d[i * 4 + 1]! + 0.0722 * d[i * 4 + 2]!;
-    mask[i] = Math.abs(d[i * 4]! - d[0]!) + Math.abs(d[i * 4 + 1]! - d[1]!) + Math.abs(d[i * 4 + 2]! - d[2]!) > 30 ? 1 : 0;
+    mask[i] =
+      Math.abs(d[i * 4]! - d[0]!) + Math.abs(d[i * 4 + 1]! - d[1]!) + Math.abs(d[i * 4 + 2]! - d[2]!) > 30 ? 1 : 0;
   }
   return { width: r.width, height: r.height, lum, mask };
 }
@@ -53,20 +85,27 @@ async function shoot(page: Page, turnDeg: number, shadows: boolean): Promise<Sho
 function steepReversals(s: Shot, step = 6, span = 6): number[] {
   const { width: W, height: H, lum, mask } = s;
   const inside = (x: number, y: number): boolean => {
-    for (let dy = -3; dy <= 3; dy++) for (let dx = -3; dx <= 3; dx++) {
-      const xx = x + dx, yy = y + dy;
-      if (xx < 0 || yy < 0 || xx >= W || yy >= H || !mask[yy * W + xx]) return false;
-    }
+    for (let dy = -3; dy <= 3; dy++)
+      for (let dx = -3; dx <= 3; dx++) {
+        const xx = x + dx,
+          yy = y + dy;
+        if (xx < 0 || yy < 0 || xx >= W || yy >= H || !mask[yy * W + xx]) return false;
+      }
     return true;
   };
   const ok = new Uint8Array(W * H);
   for (let y = 0; y < H; y++) for (let x = 0; x < W; x++) ok[y * W + x] = inside(x, y) ? 1 : 0;
   const hits: number[] = [];
   const line = (at: (k: number) => number, n: number): void => {
-    let lastSign = 0, lastK = -1e9;
+    let lastSign = 0,
+      lastK = -1e9;
     for (let k = 0; k + 1 < n; k++) {
-      const i = at(k), j = at(k + 1);
-      if (!ok[i] || !ok[j]) { lastSign = 0; continue; }
+      const i = at(k),
+        j = at(k + 1);
+      if (!ok[i] || !ok[j]) {
+        lastSign = 0;
+        continue;
+      }
       const d = lum[j]! - lum[i]!;
       if (Math.abs(d) <= step) continue;
       const sg = Math.sign(d);
@@ -82,12 +121,15 @@ function steepReversals(s: Shot, step = 6, span = 6): number[] {
 
 it('the bald head is shaded softly: no jagged shadow edges or acne from the key light, front or side', async () => {
   const page = await h.newPage('/', { width: 900, height: 700 });
-  await page.waitForFunction(() => (window as unknown as { hairsketch?: { ready: boolean } }).hairsketch?.ready, null, { timeout: 120_000 });
+  await page.waitForFunction(() => (window as unknown as { hairsketch?: { ready: boolean } }).hairsketch?.ready, null, {
+    timeout: 120_000,
+  });
   for (const turn of [0, 80]) {
     // The head's creases give steep reversals without any shadow: only those the shadow adds count.
     const off = await shoot(page, turn, false);
     const crease = new Set<number>();
-    for (const i of steepReversals(off)) for (let dy = -2; dy <= 2; dy++) for (let dx = -2; dx <= 2; dx++) crease.add(i + dy * off.width + dx);
+    for (const i of steepReversals(off))
+      for (let dy = -2; dy <= 2; dy++) for (let dx = -2; dx <= 2; dx++) crease.add(i + dy * off.width + dx);
     const on = await shoot(page, turn, true);
     let n = 0;
     for (const m of on.mask) n += m;
@@ -109,13 +151,19 @@ function keyLight(cam: Camera): Vec3 {
 }
 
 it('the head shows the shadow of hair between it and the light, and the soft filter keeps it dark', async () => {
-  const W = 320, H = 320;
+  const W = 320,
+    H = 320;
   const cam = camera([0, 7, 55], [0, 7, 0], W, H);
   const L = keyLight(cam);
   // The point of the synthetic ellipsoid head in the light's direction, and a 3 x 3 cm patch of
   // 200 strands 5 cm towards the light from it, spanning two axes across the light.
-  const P: Vec3 = [SYNTH_CENTRE[0] + SYNTH_RADII[0] * L[0], SYNTH_CENTRE[1] + SYNTH_RADII[1] * L[1], SYNTH_CENTRE[2] + SYNTH_RADII[2] * L[2]];
-  const ax = norm(cross(L, [0, 0, 1])), ay = cross(L, ax);
+  const P: Vec3 = [
+    SYNTH_CENTRE[0] + SYNTH_RADII[0] * L[0],
+    SYNTH_CENTRE[1] + SYNTH_RADII[1] * L[1],
+    SYNTH_CENTRE[2] + SYNTH_RADII[2] * L[2],
+  ];
+  const ax = norm(cross(L, [0, 0, 1])),
+    ay = cross(L, ax);
   const positions: number[] = [];
   const strands = 200;
   for (let s = 0; s < strands; s++) {
@@ -126,19 +174,30 @@ it('the head shows the shadow of hair between it and the light, and the soft fil
     }
   }
   const page = await h.newPage('/bench.html', { width: W, height: H });
-  const spec = { width: W, height: H, camera: cam, head: true, clusters: [{ clusterId: 1, strandCount: strands, pointsPerStrand: 3, positions }] };
+  const spec = {
+    width: W,
+    height: H,
+    camera: cam,
+    head: true,
+    clusters: [{ clusterId: 1, strandCount: strands, pointsPerStrand: 3, positions }],
+  };
   const on = await renderScene(page, { ...spec, shadows: true });
   await savePng(page, '/tmp/shots/render-test-head-hair-shadow.png');
-  await page.evaluate(() => (window as unknown as { __view: { setShadows(b: boolean): void } }).__view.setShadows(false));
+  await page.evaluate(() =>
+    (window as unknown as { __view: { setShadows(b: boolean): void } }).__view.setShadows(false),
+  );
   const off = await frame(page);
   const at = (f: Frame, p: Vec3): number => {
     const q = project(cam, p);
     let sum = 0;
-    for (let dy = -2; dy <= 2; dy++) for (let dx = -2; dx <= 2; dx++) sum += luminance(f.data, (Math.round(q.y) + dy) * f.width + Math.round(q.x) + dx);
+    for (let dy = -2; dy <= 2; dy++)
+      for (let dx = -2; dx <= 2; dx++)
+        sum += luminance(f.data, (Math.round(q.y) + dy) * f.width + Math.round(q.x) + dx);
     return sum / 25;
   };
   // On screen the patch lies away from its shadow: P itself shows the head, not the hair.
-  const hairOnScreen = project(cam, [P[0] + 5 * L[0], P[1] + 5 * L[1], P[2] + 5 * L[2]]), pOnScreen = project(cam, P);
+  const hairOnScreen = project(cam, [P[0] + 5 * L[0], P[1] + 5 * L[1], P[2] + 5 * L[2]]),
+    pOnScreen = project(cam, P);
   expect(Math.hypot(hairOnScreen.x - pOnScreen.x, hairOnScreen.y - pOnScreen.y)).toBeGreaterThan(30);
   expect(at(on, P)).toBeLessThan(0.75 * at(off, P));
   // Head the patch does not shade (the lower front) looks the same either way.
@@ -147,5 +206,12 @@ it('the head shows the shadow of hair between it and the light, and the soft fil
   await page.close();
 });
 
-const cross = (a: Vec3, b: Vec3): Vec3 => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
-const norm = (a: Vec3): Vec3 => { const l = Math.hypot(a[0], a[1], a[2]); return [a[0] / l, a[1] / l, a[2] / l]; };
+const cross = (a: Vec3, b: Vec3): Vec3 => [
+  a[1] * b[2] - a[2] * b[1],
+  a[2] * b[0] - a[0] * b[2],
+  a[0] * b[1] - a[1] * b[0],
+];
+const norm = (a: Vec3): Vec3 => {
+  const l = Math.hypot(a[0], a[1], a[2]);
+  return [a[0] / l, a[1] / l, a[2] / l];
+};

@@ -32,8 +32,20 @@ export interface Frame {
   glError: number;
 }
 
-export const camera = (eye: [number, number, number], target: [number, number, number], width: number, height: number): Camera => ({
-  eye, target, up: [0, 1, 0], fovY: 35, near: 1, far: 500, width, height,
+export const camera = (
+  eye: [number, number, number],
+  target: [number, number, number],
+  width: number,
+  height: number,
+): Camera => ({
+  eye,
+  target,
+  up: [0, 1, 0],
+  fovY: 35,
+  near: 1,
+  far: 500,
+  width,
+  height,
 });
 
 /** Sets up window.__view on the page with the scene and returns its first frame. */
@@ -49,7 +61,11 @@ export async function renderScene(page: Page, spec: SceneSpec): Promise<Frame> {
     if (s.head) view.setSurface(R.ellipsoidHead());
     view.setCamera(s.camera);
     const map = new Map(s.clusters.map((c) => [c.clusterId, { ...c, positions: new Float32Array(c.positions) }]));
-    const clusters = s.clusters.map((c) => ({ id: c.clusterId, colour: s.colours?.[c.clusterId] ?? [0.3, 0.2, 0.1], seed: c.clusterId }));
+    const clusters = s.clusters.map((c) => ({
+      id: c.clusterId,
+      colour: s.colours?.[c.clusterId] ?? [0.3, 0.2, 0.1],
+      seed: c.clusterId,
+    }));
     view.setHair({ ...R.emptyHairstyle(), clusters } as unknown as Parameters<typeof view.setHair>[0], map);
     view.setShadows(s.shadows ?? true);
     if (s.overlay) view.setOverlay(s.overlay);
@@ -62,33 +78,53 @@ export async function renderScene(page: Page, spec: SceneSpec): Promise<Frame> {
 /** A fresh render of window.__view. */
 export async function frame(page: Page): Promise<Frame> {
   const r = await page.evaluate(() => {
-    const view = (window as unknown as { __view: ReturnType<NonNullable<typeof window.hairRender>['createHairView']> }).__view;
+    const view = (window as unknown as { __view: ReturnType<NonNullable<typeof window.hairRender>['createHairView']> })
+      .__view;
     const px = view.readPixels();
     const gl = view.renderer.getContext();
     let s = '';
     for (let i = 0; i < px.data.length; i++) s += String.fromCharCode(px.data[i]!);
     return { width: px.width, height: px.height, b64: btoa(s), stats: view.stats(), glError: gl.getError() };
   });
-  return { width: r.width, height: r.height, data: new Uint8Array(Buffer.from(r.b64, 'base64')), stats: r.stats, glError: r.glError };
+  return {
+    width: r.width,
+    height: r.height,
+    data: new Uint8Array(Buffer.from(r.b64, 'base64')),
+    stats: r.stats,
+    glError: r.glError,
+  };
 }
 
-export const luminance = (d: Uint8Array, i: number): number => 0.2126 * d[i * 4]! + 0.7152 * d[i * 4 + 1]! + 0.0722 * d[i * 4 + 2]!;
+export const luminance = (d: Uint8Array, i: number): number =>
+  0.2126 * d[i * 4]! + 0.7152 * d[i * 4 + 1]! + 0.0722 * d[i * 4 + 2]!;
 
 /** Pixels that differ from the background colour (read at the corner) by more than `tol`. */
 export function coveredMask(f: Frame, tol = 12): Uint8Array {
   const d = f.data;
-  const br = d[0]!, bg = d[1]!, bb = d[2]!;
+  const br = d[0]!,
+    bg = d[1]!,
+    bb = d[2]!;
   const m = new Uint8Array(f.width * f.height);
   for (let i = 0; i < m.length; i++) {
-    const dr = Math.abs(d[i * 4]! - br), dg = Math.abs(d[i * 4 + 1]! - bg), db = Math.abs(d[i * 4 + 2]! - bb);
+    const dr = Math.abs(d[i * 4]! - br),
+      dg = Math.abs(d[i * 4 + 1]! - bg),
+      db = Math.abs(d[i * 4 + 2]! - bb);
     m[i] = dr + dg + db > tol ? 1 : 0;
   }
   return m;
 }
 
 /** Mean luminance of covered pixels inside the rectangle [x0, x1) x [y0, y1). */
-export function meanLum(f: Frame, mask: Uint8Array, x0: number, y0: number, x1: number, y1: number): { mean: number; n: number } {
-  let sum = 0, n = 0;
+export function meanLum(
+  f: Frame,
+  mask: Uint8Array,
+  x0: number,
+  y0: number,
+  x1: number,
+  y1: number,
+): { mean: number; n: number } {
+  let sum = 0,
+    n = 0;
   for (let y = Math.max(0, y0); y < Math.min(f.height, y1); y++) {
     for (let x = Math.max(0, x0); x < Math.min(f.width, x1); x++) {
       const i = y * f.width + x;
@@ -104,7 +140,16 @@ export function meanLum(f: Frame, mask: Uint8Array, x0: number, y0: number, x1: 
  * A sheet of `n` straight strands running along x at height y, spread over depth z0..z1;
  * `seed` shifts the jitter.
  */
-export function sheet(id: number, y: number, z0: number, z1: number, n: number, x0 = -4, points = 5, seed = 1): PlainStrands {
+export function sheet(
+  id: number,
+  y: number,
+  z0: number,
+  z1: number,
+  n: number,
+  x0 = -4,
+  points = 5,
+  seed = 1,
+): PlainStrands {
   const positions: number[] = [];
   for (let s = 0; s < n; s++) {
     const f = (s + 0.5) / n;

@@ -7,10 +7,15 @@ import { startHarness, type Harness } from './harness.ts';
 import { camera, coveredMask, frame, renderScene, type PlainStrands } from './render-helpers.ts';
 
 let h: Harness;
-beforeAll(async () => { h = await startHarness(); });
-afterAll(async () => { await h?.close(); });
+beforeAll(async () => {
+  h = await startHarness();
+});
+afterAll(async () => {
+  await h?.close();
+});
 
-const W = 160, H = 160;
+const W = 160,
+  H = 160;
 const headCam = camera([0, 8, 62], [0, 6, 0], W, H);
 
 /** Opens the test page and collects page errors and WebGL/three.js errors from the console. */
@@ -35,7 +40,10 @@ function strand(id: number, n: number, P: number, f: (s: number, k: number) => [
 it('zero strands: the head alone renders', async () => {
   const { page, errors } = await open();
   const f = await renderScene(page, {
-    width: W, height: H, camera: headCam, head: true,
+    width: W,
+    height: H,
+    camera: headCam,
+    head: true,
     clusters: [{ clusterId: 1, strandCount: 0, pointsPerStrand: 8, positions: [] }],
   });
   expect(f.glError).toBe(0);
@@ -58,7 +66,9 @@ it('one strand is drawn', async () => {
   const { page, errors } = await open();
   const cam = camera([0, 0, 30], [0, 0, 0], W, H);
   const f = await renderScene(page, {
-    width: W, height: H, camera: cam,
+    width: W,
+    height: H,
+    camera: cam,
     clusters: [strand(1, 1, 6, (_s, k) => [-5 + 2 * k, 0.3 * Math.sin(k), 0])],
     colours: { 1: [0.8, 0.7, 0.5] },
   });
@@ -74,7 +84,9 @@ it('a cluster of 512 strands on exactly the same curve renders like one strand, 
   const { page, errors } = await open();
   const cam = camera([0, 0, 30], [0, 0, 0], W, H);
   const f = await renderScene(page, {
-    width: W, height: H, camera: cam,
+    width: W,
+    height: H,
+    camera: cam,
     clusters: [strand(1, 512, 6, (_s, k) => [-5 + 2 * k, 0.3 * Math.sin(k), 0])],
     colours: { 1: [0.8, 0.7, 0.5] },
   });
@@ -92,8 +104,11 @@ it('broken strand arrays (NaN points, fewer points than the header says, one poi
   const short: PlainStrands = { clusterId: 2, strandCount: 100, pointsPerStrand: 6, positions: [0, 0, 0, 1, 1, 1] };
   const single = strand(4, 10, 1, (s) => [s, 2, 0]);
   const f = await renderScene(page, {
-    width: W, height: H, camera: camera([0, 0, 30], [0, 0, 0], W, H),
-    clusters: [nan, short, ok, single], colours: { 3: [0.8, 0.7, 0.5] },
+    width: W,
+    height: H,
+    camera: camera([0, 0, 30], [0, 0, 0], W, H),
+    clusters: [nan, short, ok, single],
+    colours: { 3: [0.8, 0.7, 0.5] },
   });
   expect(f.glError).toBe(0);
   expect(count(coveredMask(f))).toBeGreaterThan(100);
@@ -103,35 +118,52 @@ it('broken strand arrays (NaN points, fewer points than the header says, one poi
 
 it('a 1x1 and an 8000x8000 view render; the big one is clamped to what the GPU allows', async () => {
   const { page, errors } = await open();
-  const clusters = await page.evaluate(() => window.hairRender!.syntheticStrands(2048).map((c) => ({ ...c, positions: Array.from(c.positions) })));
+  const clusters = await page.evaluate(() =>
+    window.hairRender!.syntheticStrands(2048).map((c) => ({ ...c, positions: Array.from(c.positions) })),
+  );
   await renderScene(page, { width: W, height: H, camera: headCam, head: true, clusters });
-  const probe = (w: number, h: number) => page.evaluate(({ w, h }) => {
-    const v = (window as unknown as { __view: ReturnType<NonNullable<typeof window.hairRender>['createHairView']> }).__view;
-    v.resize(w, h, 1);
-    v.setCamera({ ...window.hairRender!.defaultCamera(w, h), eye: [0, 8, 62], target: [0, 6, 0] });
-    const px = v.readPixels();
-    const gl = v.renderer.getContext();
-    const bg = [px.data[0]!, px.data[1]!, px.data[2]!];
-    let covered = 0, seen = 0;
-    const cx = (px.height >> 1) * px.width + (px.width >> 1);
-    const centre = [px.data[cx * 4]!, px.data[cx * 4 + 1]!, px.data[cx * 4 + 2]!];
-    // Every 7th pixel is enough to tell a blank frame from a drawn one.
-    for (let i = 0; i < px.width * px.height; i += 7) {
-      seen++;
-      const d = Math.abs(px.data[i * 4]! - bg[0]!) + Math.abs(px.data[i * 4 + 1]! - bg[1]!) + Math.abs(px.data[i * 4 + 2]! - bg[2]!);
-      if (d > 12) covered++;
-    }
-    const vp = gl.getParameter(gl.MAX_VIEWPORT_DIMS) as Int32Array;
-    return {
-      width: px.width, height: px.height, covered: covered / seen, centre, glError: gl.getError(),
-      canvas: [v.renderer.domElement.width, v.renderer.domElement.height],
-      maxSide: Math.min(vp[0]!, vp[1]!, gl.getParameter(gl.MAX_RENDERBUFFER_SIZE) as number),
-    };
-  }, { w, h });
+  const probe = (w: number, h: number) =>
+    page.evaluate(
+      ({ w, h }) => {
+        const v = (window as unknown as { __view: ReturnType<NonNullable<typeof window.hairRender>['createHairView']> })
+          .__view;
+        v.resize(w, h, 1);
+        v.setCamera({ ...window.hairRender!.defaultCamera(w, h), eye: [0, 8, 62], target: [0, 6, 0] });
+        const px = v.readPixels();
+        const gl = v.renderer.getContext();
+        const bg = [px.data[0]!, px.data[1]!, px.data[2]!];
+        let covered = 0,
+          seen = 0;
+        const cx = (px.height >> 1) * px.width + (px.width >> 1);
+        const centre = [px.data[cx * 4]!, px.data[cx * 4 + 1]!, px.data[cx * 4 + 2]!];
+        // Every 7th pixel is enough to tell a blank frame from a drawn one.
+        for (let i = 0; i < px.width * px.height; i += 7) {
+          seen++;
+          const d =
+            Math.abs(px.data[i * 4]! - bg[0]!) +
+            Math.abs(px.data[i * 4 + 1]! - bg[1]!) +
+            Math.abs(px.data[i * 4 + 2]! - bg[2]!);
+          if (d > 12) covered++;
+        }
+        const vp = gl.getParameter(gl.MAX_VIEWPORT_DIMS) as Int32Array;
+        return {
+          width: px.width,
+          height: px.height,
+          covered: covered / seen,
+          centre,
+          glError: gl.getError(),
+          canvas: [v.renderer.domElement.width, v.renderer.domElement.height],
+          maxSide: Math.min(vp[0]!, vp[1]!, gl.getParameter(gl.MAX_RENDERBUFFER_SIZE) as number),
+        };
+      },
+      { w, h },
+    );
   const tiny = await probe(1, 1);
   expect(tiny).toMatchObject({ width: 1, height: 1, glError: 0 });
   // The one pixel looks at the head, not at the background colour (about 51, 54, 59).
-  expect(Math.abs(tiny.centre[0]! - 51) + Math.abs(tiny.centre[1]! - 54) + Math.abs(tiny.centre[2]! - 59)).toBeGreaterThan(12);
+  expect(
+    Math.abs(tiny.centre[0]! - 51) + Math.abs(tiny.centre[1]! - 54) + Math.abs(tiny.centre[2]! - 59),
+  ).toBeGreaterThan(12);
   const big = await probe(8000, 8000);
   expect(big.glError).toBe(0);
   expect(big.width).toBeLessThanOrEqual(big.maxSide);

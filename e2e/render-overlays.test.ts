@@ -7,10 +7,15 @@ import { project } from '../src/core/view/camera.ts';
 import { SYNTH_CENTRE, SYNTH_RADII } from '../src/render/synthetic.ts';
 
 let h: Harness;
-beforeAll(async () => { h = await startHarness(); });
-afterAll(async () => { await h?.close(); });
+beforeAll(async () => {
+  h = await startHarness();
+});
+afterAll(async () => {
+  await h?.close();
+});
 
-const W = 200, H = 200;
+const W = 200,
+  H = 200;
 
 /** Pixels matching a colour test. */
 function countWhere(f: Frame, test: (r: number, g: number, b: number) => boolean): number {
@@ -26,9 +31,20 @@ it('overlays change the pixels they should', async () => {
   const cam = camera([0, 30, 50], [0, 6, 0], W, H);
   const page = await h.newPage('/bench.html', { width: W, height: H });
   await page.waitForFunction(() => !!window.hairRender);
-  const clusters = await page.evaluate(() => window.hairRender!.syntheticStrands(1024, { perCluster: 256 }).map((c) => ({ ...c, positions: Array.from(c.positions) })));
+  const clusters = await page.evaluate(() =>
+    window
+      .hairRender!.syntheticStrands(1024, { perCluster: 256 })
+      .map((c) => ({ ...c, positions: Array.from(c.positions) })),
+  );
   const dark: [number, number, number] = [0.04, 0.03, 0.02];
-  const base = await renderScene(page, { width: W, height: H, camera: cam, head: true, clusters, colours: Object.fromEntries(clusters.map((c) => [c.clusterId, dark])) });
+  const base = await renderScene(page, {
+    width: W,
+    height: H,
+    camera: cam,
+    head: true,
+    clusters,
+    colours: Object.fromEntries(clusters.map((c) => [c.clusterId, dark])),
+  });
   const greenish = (r: number, g: number, b: number): boolean => g > r + 40 && g > b + 40;
   expect(countWhere(base, greenish)).toBe(0);
 
@@ -43,13 +59,19 @@ it('overlays change the pixels they should', async () => {
   const seeThrough = await frame(page);
   await savePng(page, '/tmp/shots/render-test-level3.png');
   // Where the opaque render shows hair over the head (dark, not background), red rises towards skin.
-  let before = 0, after = 0, n = 0;
+  let before = 0,
+    after = 0,
+    n = 0;
   const bg = [base.data[0]!, base.data[1]!, base.data[2]!];
   for (let i = 0; i < W * H; i++) {
-    const r = base.data[i * 4]!, g = base.data[i * 4 + 1]!, b = base.data[i * 4 + 2]!;
+    const r = base.data[i * 4]!,
+      g = base.data[i * 4 + 1]!,
+      b = base.data[i * 4 + 2]!;
     const isBg = Math.abs(r - bg[0]!) + Math.abs(g - bg[1]!) + Math.abs(b - bg[2]!) < 12;
     if (isBg || r > 45) continue;
-    before += r; after += seeThrough.data[i * 4]!; n++;
+    before += r;
+    after += seeThrough.data[i * 4]!;
+    n++;
   }
   expect(n).toBeGreaterThan(500);
   expect(after / n).toBeGreaterThan(before / n + 30);

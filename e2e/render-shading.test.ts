@@ -3,14 +3,28 @@
 // a reference rendering of the same curves as plain lines covers.
 import { afterAll, beforeAll, expect, it } from 'vitest';
 import { startHarness, type Harness } from './harness.ts';
-import { camera, coveredMask, frame, meanLum, renderScene, savePng, sheet, luminance, type PlainStrands } from './render-helpers.ts';
+import {
+  camera,
+  coveredMask,
+  frame,
+  meanLum,
+  renderScene,
+  savePng,
+  sheet,
+  luminance,
+  type PlainStrands,
+} from './render-helpers.ts';
 import { basis, project, type Camera } from '../src/core/view/camera.ts';
 import type { Vec3 } from '../src/core/math/vec3.ts';
 import { tessellateStrands, tessellatedCount } from '../src/core/strands/tessellate.ts';
 
 let h: Harness;
-beforeAll(async () => { h = await startHarness(); });
-afterAll(async () => { await h?.close(); });
+beforeAll(async () => {
+  h = await startHarness();
+});
+afterAll(async () => {
+  await h?.close();
+});
 
 /** The renderer's key light: above, left and in front of the viewer (see hair-view.ts). */
 function keyLight(cam: Camera): Vec3 {
@@ -21,16 +35,23 @@ function keyLight(cam: Camera): Vec3 {
 }
 
 function screenBox(cam: Camera, c: PlainStrands, shrink = 2): [number, number, number, number] {
-  let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
+  let x0 = Infinity,
+    y0 = Infinity,
+    x1 = -Infinity,
+    y1 = -Infinity;
   for (let i = 0; i < c.positions.length; i += 3) {
     const p = project(cam, [c.positions[i]!, c.positions[i + 1]!, c.positions[i + 2]!]);
-    x0 = Math.min(x0, p.x); y0 = Math.min(y0, p.y); x1 = Math.max(x1, p.x); y1 = Math.max(y1, p.y);
+    x0 = Math.min(x0, p.x);
+    y0 = Math.min(y0, p.y);
+    x1 = Math.max(x1, p.x);
+    y1 = Math.max(y1, p.y);
   }
   return [Math.ceil(x0 + shrink), Math.ceil(y0 + shrink), Math.floor(x1 - shrink), Math.floor(y1 - shrink)];
 }
 
 it('hair under other hair (towards the light) is darker than hair on top, and only with shadows on', async () => {
-  const W = 240, H = 240;
+  const W = 240,
+    H = 240;
   // Above the renderer's default head centre (0, 6, 0), so that both sheets face the light.
   const cam = camera([0, 35, 35], [0, 10, 0], W, H);
   const L = keyLight(cam);
@@ -38,17 +59,29 @@ it('hair under other hair (towards the light) is darker than hair on top, and on
   const upper: PlainStrands = { ...sheet(2, 8, -1.5, 1.5, 256, -4, 5, 7), clusterId: 2 };
   upper.positions = upper.positions.map((v, i) => v + 5 * L[i % 3]!);
   const page = await h.newPage('/bench.html', { width: W, height: H });
-  const spec = { width: W, height: H, camera: cam, clusters: [lower, upper], colours: { 1: [0.5, 0.35, 0.2] as [number, number, number], 2: [0.5, 0.35, 0.2] as [number, number, number] } };
+  const spec = {
+    width: W,
+    height: H,
+    camera: cam,
+    clusters: [lower, upper],
+    colours: { 1: [0.5, 0.35, 0.2] as [number, number, number], 2: [0.5, 0.35, 0.2] as [number, number, number] },
+  };
   const on = await renderScene(page, { ...spec, shadows: true });
   await savePng(page, '/tmp/shots/render-test-shadow-on.png');
-  await page.evaluate(() => (window as unknown as { __view: { setShadows(b: boolean): void } }).__view.setShadows(false));
+  await page.evaluate(() =>
+    (window as unknown as { __view: { setShadows(b: boolean): void } }).__view.setShadows(false),
+  );
   const off = await frame(page);
-  const bl = screenBox(cam, lower), bu = screenBox(cam, upper);
+  const bl = screenBox(cam, lower),
+    bu = screenBox(cam, upper);
   // The two sheets must not overlap on screen, so each box reads one sheet.
   expect(bl[1] > bu[3] || bu[1] > bl[3] || bl[0] > bu[2] || bu[0] > bl[2]).toBe(true);
-  const mOn = coveredMask(on), mOff = coveredMask(off);
-  const lowOn = meanLum(on, mOn, ...bl), lowOff = meanLum(off, mOff, ...bl);
-  const upOn = meanLum(on, mOn, ...bu), upOff = meanLum(off, mOff, ...bu);
+  const mOn = coveredMask(on),
+    mOff = coveredMask(off);
+  const lowOn = meanLum(on, mOn, ...bl),
+    lowOff = meanLum(off, mOff, ...bl);
+  const upOn = meanLum(on, mOn, ...bu),
+    upOff = meanLum(off, mOff, ...bu);
   expect(lowOn.n).toBeGreaterThan(200);
   expect(upOn.n).toBeGreaterThan(200);
   // Under the upper sheet: clearly darker than the same strands unshadowed, and than the upper sheet.
@@ -60,14 +93,17 @@ it('hair under other hair (towards the light) is darker than hair on top, and on
 });
 
 it('the highlight is brighter and whiter than the diffuse colour', async () => {
-  const W = 200, H = 200;
+  const W = 200,
+    H = 200;
   const cam = camera([0, 0, 40], [0, 0, 0], W, H);
   // An arch of strands in the view plane: its tangents turn through every direction, so the
   // highlight (tangent perpendicular to the shifted half vector) lies somewhere on it.
-  const n = 200, P = 9;
+  const n = 200,
+    P = 9;
   const positions: number[] = [];
   for (let s = 0; s < n; s++) {
-    const r = 5 + (s / n) * 1.5, z = Math.sin(s * 3.1) * 0.5;
+    const r = 5 + (s / n) * 1.5,
+      z = Math.sin(s * 3.1) * 0.5;
     for (let k = 0; k < P; k++) {
       const a = Math.PI * (k / (P - 1));
       positions.push(-r * Math.cos(a), r * Math.sin(a) - 2, z);
@@ -75,7 +111,10 @@ it('the highlight is brighter and whiter than the diffuse colour', async () => {
   }
   const page = await h.newPage('/bench.html', { width: W, height: H });
   const f = await renderScene(page, {
-    width: W, height: H, camera: cam, shadows: false,
+    width: W,
+    height: H,
+    camera: cam,
+    shadows: false,
     clusters: [{ clusterId: 1, strandCount: n, pointsPerStrand: P, positions }],
     colours: { 1: [0.35, 0.12, 0.04] },
   });
@@ -84,8 +123,11 @@ it('the highlight is brighter and whiter than the diffuse colour', async () => {
   const hair: { l: number; sat: number }[] = [];
   for (let i = 0; i < m.length; i++) {
     if (!m[i]) continue;
-    const r = f.data[i * 4]!, g = f.data[i * 4 + 1]!, b = f.data[i * 4 + 2]!;
-    const mx = Math.max(r, g, b), mn = Math.min(r, g, b);
+    const r = f.data[i * 4]!,
+      g = f.data[i * 4 + 1]!,
+      b = f.data[i * 4 + 2]!;
+    const mx = Math.max(r, g, b),
+      mn = Math.min(r, g, b);
     hair.push({ l: luminance(f.data, i), sat: mx > 0 ? (mx - mn) / mx : 0 });
   }
   expect(hair.length).toBeGreaterThan(1000);
@@ -109,52 +151,66 @@ function tessellate(c: PlainStrands, sub: number): number[][] {
 }
 
 it('no hair is missing: ribbons cover every pixel a reference line rendering of the same curves covers', async () => {
-  const W = 240, H = 240;
+  const W = 240,
+    H = 240;
   const cam = camera([0, 6, 45], [0, 4, 0], W, H);
   const page = await h.newPage('/bench.html', { width: W, height: H });
   await page.waitForFunction(() => !!window.hairRender);
-  const clusters = await page.evaluate(() => window.hairRender!.syntheticStrands(48, { perCluster: 12 }).map((c) => ({ ...c, positions: Array.from(c.positions) })));
+  const clusters = await page.evaluate(() =>
+    window
+      .hairRender!.syntheticStrands(48, { perCluster: 12 })
+      .map((c) => ({ ...c, positions: Array.from(c.positions) })),
+  );
   const colours = Object.fromEntries(clusters.map((c) => [c.clusterId, [0.8, 0.7, 0.5] as [number, number, number]]));
   const ribbons = await renderScene(page, { width: W, height: H, camera: cam, clusters, colours, shadows: false });
   const lines = clusters.flatMap((c) => tessellate(c, 8));
-  const ref = await page.evaluate(({ lines, cam, W, H }) => {
-    const T = window.hairRender!.THREE;
-    const canvas = document.createElement('canvas');
-    const r = new T.WebGLRenderer({ canvas, antialias: false });
-    r.setPixelRatio(1);
-    r.setSize(W, H, false);
-    r.setClearColor(0x000000, 1);
-    const scene = new T.Scene();
-    const seg: number[] = [];
-    for (const l of lines) for (let i = 0; i + 5 < l.length; i += 3) seg.push(l[i]!, l[i + 1]!, l[i + 2]!, l[i + 3]!, l[i + 4]!, l[i + 5]!);
-    const g = new T.BufferGeometry();
-    g.setAttribute('position', new T.Float32BufferAttribute(seg, 3));
-    scene.add(new T.LineSegments(g, new T.LineBasicMaterial({ color: 0xffffff })));
-    const c = new T.PerspectiveCamera(cam.fovY, cam.width / cam.height, cam.near, cam.far);
-    c.position.set(...cam.eye);
-    c.up.set(...cam.up);
-    c.lookAt(...cam.target);
-    r.render(scene, c);
-    const gl = r.getContext();
-    const px = new Uint8Array(W * H * 4);
-    gl.readPixels(0, 0, W, H, gl.RGBA, gl.UNSIGNED_BYTE, px);
-    const mask: number[] = [];
-    for (let y = H - 1; y >= 0; y--) for (let x = 0; x < W; x++) mask.push(px[(y * W + x) * 4]! > 128 ? 1 : 0);
-    r.dispose();
-    return mask;
-  }, { lines, cam, W, H });
+  const ref = await page.evaluate(
+    ({ lines, cam, W, H }) => {
+      const T = window.hairRender!.THREE;
+      const canvas = document.createElement('canvas');
+      const r = new T.WebGLRenderer({ canvas, antialias: false });
+      r.setPixelRatio(1);
+      r.setSize(W, H, false);
+      r.setClearColor(0x000000, 1);
+      const scene = new T.Scene();
+      const seg: number[] = [];
+      for (const l of lines)
+        for (let i = 0; i + 5 < l.length; i += 3)
+          seg.push(l[i]!, l[i + 1]!, l[i + 2]!, l[i + 3]!, l[i + 4]!, l[i + 5]!);
+      const g = new T.BufferGeometry();
+      g.setAttribute('position', new T.Float32BufferAttribute(seg, 3));
+      scene.add(new T.LineSegments(g, new T.LineBasicMaterial({ color: 0xffffff })));
+      const c = new T.PerspectiveCamera(cam.fovY, cam.width / cam.height, cam.near, cam.far);
+      c.position.set(...cam.eye);
+      c.up.set(...cam.up);
+      c.lookAt(...cam.target);
+      r.render(scene, c);
+      const gl = r.getContext();
+      const px = new Uint8Array(W * H * 4);
+      gl.readPixels(0, 0, W, H, gl.RGBA, gl.UNSIGNED_BYTE, px);
+      const mask: number[] = [];
+      for (let y = H - 1; y >= 0; y--) for (let x = 0; x < W; x++) mask.push(px[(y * W + x) * 4]! > 128 ? 1 : 0);
+      r.dispose();
+      return mask;
+    },
+    { lines, cam, W, H },
+  );
   const got = coveredMask(ribbons);
-  let refCount = 0, missing = 0, gotCount = 0;
+  let refCount = 0,
+    missing = 0,
+    gotCount = 0;
   for (let y = 0; y < H; y++) {
     for (let x = 0; x < W; x++) {
       gotCount += got[y * W + x]!;
       if (!ref[y * W + x]) continue;
       refCount++;
       let near = false;
-      for (let dy = -1; dy <= 1 && !near; dy++) for (let dx = -1; dx <= 1 && !near; dx++) {
-        const xx = x + dx, yy = y + dy;
-        if (xx >= 0 && yy >= 0 && xx < W && yy < H && got[yy * W + xx]) near = true;
-      }
+      for (let dy = -1; dy <= 1 && !near; dy++)
+        for (let dx = -1; dx <= 1 && !near; dx++) {
+          const xx = x + dx,
+            yy = y + dy;
+          if (xx >= 0 && yy >= 0 && xx < W && yy < H && got[yy * W + xx]) near = true;
+        }
       if (!near) missing++;
     }
   }

@@ -5,8 +5,12 @@ import { afterAll, beforeAll, expect, it } from 'vitest';
 import { startHarness, type Harness } from './harness.ts';
 
 let h: Harness;
-beforeAll(async () => { h = await startHarness(); });
-afterAll(async () => { await h?.close(); });
+beforeAll(async () => {
+  h = await startHarness();
+});
+afterAll(async () => {
+  await h?.close();
+});
 
 it('an edit near 100,000 strands uploads only the edited cluster', async () => {
   const page = await h.newPage('/bench.html', { width: 64, height: 64 });
@@ -92,7 +96,10 @@ it('shadow maps are re-rendered only when the hair or the light changes', async 
     // What the app does on every pointer move: same camera, new overlay, same hair.
     for (let i = 0; i < 3; i++) {
       view.setCamera({ ...cam });
-      view.setOverlay({ highlightIds: [i + 1], footprint: { centre: [0, 17, 0], normal: [0, 1, 0], radius: 1 + i * 0.1 } });
+      view.setOverlay({
+        highlightIds: [i + 1],
+        footprint: { centre: [0, 17, 0], normal: [0, 1, 0], radius: 1 + i * 0.1 },
+      });
       view.setHair(style, new Map(map));
       view.render();
     }

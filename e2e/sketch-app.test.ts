@@ -21,32 +21,62 @@ beforeAll(async () => {
   await page.waitForFunction(() => (window as any).hairsketch?.ready === true, null, { timeout: 150_000 });
   p = await pen(page);
 });
-afterAll(async () => { await h?.close(); });
-
-const state = () => page.evaluate(() => {
-  const s = (window as any).hairsketch.state();
-  return { style: JSON.stringify(s.style), clusters: s.style.clusters, camera: s.camera, feedback: s.feedback, lastStroke: s.lastStroke };
+afterAll(async () => {
+  await h?.close();
 });
+
+const state = () =>
+  page.evaluate(() => {
+    const s = (window as any).hairsketch.state();
+    return {
+      style: JSON.stringify(s.style),
+      clusters: s.style.clusters,
+      camera: s.camera,
+      feedback: s.feedback,
+      lastStroke: s.lastStroke,
+    };
+  });
 /** The screen position of a scalp point: straight down onto the head at (side, forward). */
 const scalp = (side: number, forward: number): Promise<XY> =>
-  page.evaluate(([sd, fw]) => { const hs = (window as any).hairsketch; return hs.pixelOf(hs.surfaceHit([sd, 60, fw], [0, -1, 0])); }, [side, forward] as const);
+  page.evaluate(
+    ([sd, fw]) => {
+      const hs = (window as any).hairsketch;
+      return hs.pixelOf(hs.surfaceHit([sd, 60, fw], [0, -1, 0]));
+    },
+    [side, forward] as const,
+  );
 /** Waits until the page has drawn what the engine holds. */
 const settle = () => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
 /** How many pixels of the WebGL view differ from a snapshot taken by `snap`. */
-const snap = () => page.evaluate(() => { const px = (window as any).hairsketch.view.readPixels(); (window as any).__snap = px.data; return px.data.length; });
-const changedPixels = () => page.evaluate(() => {
-  const a: Uint8Array = (window as any).__snap, b: Uint8Array = (window as any).hairsketch.view.readPixels().data;
-  let n = 0;
-  for (let i = 0; i < a.length; i += 4) if (Math.abs(a[i]! - b[i]!) + Math.abs(a[i + 1]! - b[i + 1]!) + Math.abs(a[i + 2]! - b[i + 2]!) > 24) n++;
-  return n;
-});
+const snap = () =>
+  page.evaluate(() => {
+    const px = (window as any).hairsketch.view.readPixels();
+    (window as any).__snap = px.data;
+    return px.data.length;
+  });
+const changedPixels = () =>
+  page.evaluate(() => {
+    const a: Uint8Array = (window as any).__snap,
+      b: Uint8Array = (window as any).hairsketch.view.readPixels().data;
+    let n = 0;
+    for (let i = 0; i < a.length; i += 4)
+      if (Math.abs(a[i]! - b[i]!) + Math.abs(a[i + 1]! - b[i + 1]!) + Math.abs(a[i + 2]! - b[i + 2]!) > 24) n++;
+    return n;
+  });
 
 describe('the sketching page', () => {
   it('a level-3 pen stroke implants a cluster whose strands are drawn', async () => {
     await page.screenshot({ path: '/tmp/shots/sketch-bald.png' });
     await snap();
     const [x, y] = await scalp(0, 6);
-    await p.stroke([[x, y], [x + 8, y + 50], [x + 30, y + 140]], 0.9);
+    await p.stroke(
+      [
+        [x, y],
+        [x + 8, y + 50],
+        [x + 30, y + 140],
+      ],
+      0.9,
+    );
     await settle();
     const s = await state();
     expect(s.lastStroke).toMatchObject({ tool: 'implant', level: 3, changed: true });
@@ -61,11 +91,25 @@ describe('the sketching page', () => {
 
   it('a level-1 stroke from near its end lengthens it', async () => {
     const before = (await state()).clusters[0];
-    const end: XY = await page.evaluate((pt) => (window as any).hairsketch.pixelOf(pt), before.points[before.points.length - 1]);
+    const end: XY = await page.evaluate(
+      (pt) => (window as any).hairsketch.pixelOf(pt),
+      before.points[before.points.length - 1],
+    );
     const [x, y] = [end[0] + 4, end[1] + 2];
     // as soon as the pen presses lightly near the end, that cluster is tinted green
     const ev = (type: string, px: number, py: number, force: number, buttons: number) =>
-      p.cdp.send('Input.dispatchMouseEvent', { type, x: px, y: py, pointerType: 'pen', force, tiltX: 5, tiltY: -8, button: 'left', buttons, clickCount: type === 'mouseMoved' ? 0 : 1 } as never);
+      p.cdp.send('Input.dispatchMouseEvent', {
+        type,
+        x: px,
+        y: py,
+        pointerType: 'pen',
+        force,
+        tiltX: 5,
+        tiltY: -8,
+        button: 'left',
+        buttons,
+        clickCount: type === 'mouseMoved' ? 0 : 1,
+      } as never);
     await ev('mousePressed', x, y, 0.15, 1);
     await settle();
     expect((await state()).feedback.highlightIds).toEqual([before.id]);
@@ -89,10 +133,27 @@ describe('the sketching page', () => {
   });
 
   it('several clusters around the head', async () => {
-    const spots: [number, number, number, number][] = [[-4, 5, -40, 130], [4, 5, 40, 130], [-7, 0, -50, 150], [7, 0, 50, 150], [-2, 7, -15, 120], [2, 7, 15, 120], [-6, -3, -45, 170], [6, -3, 45, 170]];
+    const spots: [number, number, number, number][] = [
+      [-4, 5, -40, 130],
+      [4, 5, 40, 130],
+      [-7, 0, -50, 150],
+      [7, 0, 50, 150],
+      [-2, 7, -15, 120],
+      [2, 7, 15, 120],
+      [-6, -3, -45, 170],
+      [6, -3, 45, 170],
+    ];
     for (const [side, fw, dx, dy] of spots) {
       const [x, y] = await scalp(side, fw);
-      await p.stroke([[x, y], [x + dx * 0.3, y + dy * 0.4], [x + dx, y + dy]], 0.95, 12);
+      await p.stroke(
+        [
+          [x, y],
+          [x + dx * 0.3, y + dy * 0.4],
+          [x + dx, y + dy],
+        ],
+        0.95,
+        12,
+      );
     }
     await settle();
     const s = await state();
@@ -103,23 +164,76 @@ describe('the sketching page', () => {
   it('implanting feedback: hair turns semi-transparent and the footprint shows before the stroke', async () => {
     const [x, y] = await scalp(-4.5, 6.5);
     // pen down at level 3, not moved yet: the stroke has not begun
-    await p.cdp.send('Input.dispatchMouseEvent', { type: 'mouseMoved', x, y, pointerType: 'pen', force: 0, tiltX: 5, tiltY: -8, buttons: 0 } as never);
-    await p.cdp.send('Input.dispatchMouseEvent', { type: 'mousePressed', x, y, pointerType: 'pen', force: 0.9, tiltX: 5, tiltY: -8, button: 'left', buttons: 1, clickCount: 1 } as never);
+    await p.cdp.send('Input.dispatchMouseEvent', {
+      type: 'mouseMoved',
+      x,
+      y,
+      pointerType: 'pen',
+      force: 0,
+      tiltX: 5,
+      tiltY: -8,
+      buttons: 0,
+    } as never);
+    await p.cdp.send('Input.dispatchMouseEvent', {
+      type: 'mousePressed',
+      x,
+      y,
+      pointerType: 'pen',
+      force: 0.9,
+      tiltX: 5,
+      tiltY: -8,
+      button: 'left',
+      buttons: 1,
+      clickCount: 1,
+    } as never);
     await settle();
     const fb = (await state()).feedback;
     expect(fb.hairOpacity).toBeLessThan(1);
     expect(fb.footprint).not.toBeNull();
     expect(fb.cursor).toBe('implant');
     await page.screenshot({ path: '/tmp/shots/sketch-implant-feedback.png' });
-    await p.cdp.send('Input.dispatchMouseEvent', { type: 'mouseReleased', x, y, pointerType: 'pen', force: 0, tiltX: 5, tiltY: -8, button: 'left', buttons: 0, clickCount: 1 } as never);
+    await p.cdp.send('Input.dispatchMouseEvent', {
+      type: 'mouseReleased',
+      x,
+      y,
+      pointerType: 'pen',
+      force: 0,
+      tiltX: 5,
+      tiltY: -8,
+      button: 'left',
+      buttons: 0,
+      clickCount: 1,
+    } as never);
     await settle();
     expect((await state()).feedback.hairOpacity).toBe(1);
   });
 
   it('the help overlay lists every control and the cursors; the cursor shows what a stroke will do', async () => {
     await page.keyboard.press('?');
-    const text = await page.evaluate(() => document.getElementById('help')!.hidden ? '' : document.getElementById('help')!.innerText);
-    for (const want of ['Ctrl+Z', 'Ctrl+Shift+Z', 'barrel', 'Wheel', '1 / 2 / 3', 'Alt', 'implant', 'lengthen', 'cut', 'density', 'twist', 'frizz', 'comb', 'hairpin', 'colour']) expect(text).toContain(want);
+    const text = await page.evaluate(() =>
+      document.getElementById('help')!.hidden
+        ? ''
+        : // biome-ignore lint/performance/useDomNodeTextContent: the text as shown, hidden parts left out
+          document.getElementById('help')!.innerText,
+    );
+    for (const want of [
+      'Ctrl+Z',
+      'Ctrl+Shift+Z',
+      'barrel',
+      'Wheel',
+      '1 / 2 / 3',
+      'Alt',
+      'implant',
+      'lengthen',
+      'cut',
+      'density',
+      'twist',
+      'frizz',
+      'comb',
+      'hairpin',
+      'colour',
+    ])
+      expect(text).toContain(want);
     await page.screenshot({ path: '/tmp/shots/sketch-help.png' });
     await page.keyboard.press('?');
     // the mouse at level 3 over the scalp: implanting cursor and the footprint, before any stroke
@@ -147,11 +261,22 @@ describe('the sketching page', () => {
     // the barrel button cannot be pressed over CDP: synthesize the pen's PointerEvents in the page
     const eye = await page.evaluate(() => {
       const c = document.getElementById('view')!;
-      const ev = (type: string, x: number, buttons: number) => c.dispatchEvent(new PointerEvent(type, {
-        pointerId: 9, pointerType: 'pen', isPrimary: true, clientX: x, clientY: 300, buttons, button: type === 'pointermove' ? -1 : 2, pressure: 0.3, bubbles: true,
-      }));
+      const ev = (type: string, x: number, buttons: number) =>
+        c.dispatchEvent(
+          new PointerEvent(type, {
+            pointerId: 9,
+            pointerType: 'pen',
+            isPrimary: true,
+            clientX: x,
+            clientY: 300,
+            buttons,
+            button: type === 'pointermove' ? -1 : 2,
+            pressure: 0.3,
+            bubbles: true,
+          }),
+        );
       ev('pointerdown', 480, 2);
-      for (let x = 510; x <= 580; x += 35) ev("pointermove", x, 2);
+      for (let x = 510; x <= 580; x += 35) ev('pointermove', x, 2);
       ev('pointerup', 580, 0);
       return (window as any).hairsketch.state().camera.eye;
     });
@@ -163,7 +288,14 @@ describe('the sketching page', () => {
   it('the recorded session log replays in Node to the identical hairstyle', async () => {
     // one more stroke from the turned view, then compare
     const [x, y] = await scalp(5, -2);
-    await p.stroke([[x, y], [x + 30, y + 60], [x + 50, y + 150]], 0.9);
+    await p.stroke(
+      [
+        [x, y],
+        [x + 30, y + 60],
+        [x + 50, y + 150],
+      ],
+      0.9,
+    );
     const { log, style } = await page.evaluate(() => {
       const hs = (window as any).hairsketch;
       return { log: JSON.stringify(hs.sessionLog()), style: JSON.stringify(hs.state().style) };

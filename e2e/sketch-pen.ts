@@ -22,9 +22,15 @@ export async function pen(page: Page): Promise<Pen> {
       await send('mouseMoved', x0, y0, { force: 0, buttons: 0 });
       await send('mousePressed', x0, y0, { button: 'left', buttons: 1, clickCount: 1, force });
       for (let i = 1; i < points.length; i++) {
-        const [ax, ay] = points[i - 1]!, [bx, by] = points[i]!;
+        const [ax, ay] = points[i - 1]!,
+          [bx, by] = points[i]!;
         const n = Math.max(1, Math.ceil(Math.hypot(bx - ax, by - ay) / step));
-        for (let k = 1; k <= n; k++) await send('mouseMoved', ax + ((bx - ax) * k) / n, ay + ((by - ay) * k) / n, { button: 'left', buttons: 1, force });
+        for (let k = 1; k <= n; k++)
+          await send('mouseMoved', ax + ((bx - ax) * k) / n, ay + ((by - ay) * k) / n, {
+            button: 'left',
+            buttons: 1,
+            force,
+          });
       }
       const [xe, ye] = points[points.length - 1]!;
       await send('mouseReleased', xe, ye, { button: 'left', buttons: 0, clickCount: 1, force: 0 });
@@ -35,7 +41,12 @@ export async function pen(page: Page): Promise<Pen> {
       await mouse('mouseMoved', from[0], from[1], { buttons: 0 });
       await mouse('mousePressed', from[0], from[1], { button: 'right', buttons: 2, clickCount: 1 });
       for (let k = 1; k <= steps; k++) {
-        await mouse('mouseMoved', from[0] + ((to[0] - from[0]) * k) / steps, from[1] + ((to[1] - from[1]) * k) / steps, { button: 'right', buttons: 2 });
+        await mouse(
+          'mouseMoved',
+          from[0] + ((to[0] - from[0]) * k) / steps,
+          from[1] + ((to[1] - from[1]) * k) / steps,
+          { button: 'right', buttons: 2 },
+        );
       }
       await mouse('mouseReleased', to[0], to[1], { button: 'right', buttons: 0, clickCount: 1 });
     },

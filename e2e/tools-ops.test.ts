@@ -29,10 +29,15 @@ beforeAll(async () => {
   mkdirSync('/tmp/shots', { recursive: true });
   tp = await openToolPage(h);
 });
-afterAll(async () => { await h?.close(); });
+afterAll(async () => {
+  await h?.close();
+});
 
 const byId = (s: Hairstyle, id: number): Cluster | undefined => s.clusters.find((c) => c.id === id);
-const px = (p: Vec3): [number, number] => { const q = project(camera, p); return [q.x, q.y]; };
+const px = (p: Vec3): [number, number] => {
+  const q = project(camera, p);
+  return [q.x, q.y];
+};
 const P = (id: number, i: number): [number, number] => px(byId(start, id)!.points[i]!);
 const lengths = (c: Cluster) => c.points.slice(1).map((p, i) => distance(p, c.points[i]!));
 
@@ -49,8 +54,17 @@ async function lastLoggedStroke(): Promise<Stroke> {
   const evs = (await tp.log()).events.filter((e) => e.type === 'pointer');
   let i = evs.length - 1;
   while (i > 0 && (evs[i] as { phase: string }).phase !== 'down') i--;
-  const s = evs.slice(i).filter((e) => Number.isFinite((e as { x: number }).x)) as { x: number; y: number; pressure: number | null; t: number }[];
-  return { samples: s.map((e) => ({ x: e.x, y: e.y, pressure: e.pressure ?? NaN, pointerType: 'pen', eraser: false, t: e.t })), eraser: false, level: 1 };
+  const s = evs.slice(i).filter((e) => Number.isFinite((e as { x: number }).x)) as {
+    x: number;
+    y: number;
+    pressure: number | null;
+    t: number;
+  }[];
+  return {
+    samples: s.map((e) => ({ x: e.x, y: e.y, pressure: e.pressure ?? NaN, pointerType: 'pen', eraser: false, t: e.t })),
+    eraser: false,
+    level: 1,
+  };
 }
 
 async function fresh(): Promise<void> {
@@ -150,7 +164,10 @@ describe('styling tools in the page', () => {
     expect(await tp.lastStroke()).toMatchObject({ tool: 'frizz', level: 1, changed: true });
     const stroke = await lastLoggedStroke();
     const first = stroke.samples[0]!;
-    const want = frizzFor(scribbleAmplitude(pointsOf(stroke)), projectedDiameter(viewOf(camera), byId(start, 3)!, first.x, first.y));
+    const want = frizzFor(
+      scribbleAmplitude(pointsOf(stroke)),
+      projectedDiameter(viewOf(camera), byId(start, 3)!, first.x, first.y),
+    );
     expect(byId(await tp.style(), 3)!.frizz).toBe(want);
     expect(want).toBeGreaterThan(0);
     const [x1, y1] = P(1, 6);
@@ -225,7 +242,8 @@ describe('styling tools in the page', () => {
     await tp.pen.stroke(line([60, 90], [100, 70], 10), FORCE[2], 2);
     expect(await tp.lastStroke()).toMatchObject({ tool: 'colour', level: 2 });
     const stroke = await lastLoggedStroke();
-    const a = stroke.samples[0]!, b = stroke.samples[stroke.samples.length - 1]!;
+    const a = stroke.samples[0]!,
+      b = stroke.samples[stroke.samples.length - 1]!;
     const chosen = colourAt(b.x - a.x, b.y - a.y)!;
     expect(await tp.activeColour()).toEqual([...chosen]);
     // level 1 (the wheel follows the pen) chooses nothing
@@ -236,11 +254,22 @@ describe('styling tools in the page', () => {
     await tp.pen.stroke(line([60, 90], [40, 120], 10), FORCE[3], 2);
     expect(await tp.lastStroke()).toMatchObject({ tool: 'colour', level: 3 });
     const s3 = await lastLoggedStroke();
-    const third = colourAt(s3.samples[s3.samples.length - 1]!.x - s3.samples[0]!.x, s3.samples[s3.samples.length - 1]!.y - s3.samples[0]!.y)!;
+    const third = colourAt(
+      s3.samples[s3.samples.length - 1]!.x - s3.samples[0]!.x,
+      s3.samples[s3.samples.length - 1]!.y - s3.samples[0]!.y,
+    )!;
     expect(await tp.activeColour()).toEqual([...third]);
     // implant on the crown: the new cluster has the chosen colour
     const [x, y] = px(defaultSurface().surface.raycast([3, 60, 2], [0, -1, 0])!.point);
-    await tp.pen.stroke([[x, y], [x + 20, y + 60], [x + 60, y + 150]], FORCE[3], 3);
+    await tp.pen.stroke(
+      [
+        [x, y],
+        [x + 20, y + 60],
+        [x + 60, y + 150],
+      ],
+      FORCE[3],
+      3,
+    );
     const s = await tp.style();
     expect(s.clusters.length).toBe(5);
     expect(s.clusters[4]!.colour).toEqual([...third]);
@@ -249,13 +278,31 @@ describe('styling tools in the page', () => {
 
   it('colour wheel overlay: semi-transparent and following away from geometry, opaque and fixed at level 2', async () => {
     await fresh();
-    const wheel = () => tp.page.evaluate(() => {
-      const el = document.querySelector('canvas.colour-wheel') as HTMLCanvasElement;
-      const r = el.getBoundingClientRect();
-      return { display: el.style.display, opacity: el.style.opacity, fixed: el.dataset.fixed, cx: r.left + r.width / 2, cy: r.top + r.height / 2 };
-    });
+    const wheel = () =>
+      tp.page.evaluate(() => {
+        const el = document.querySelector('canvas.colour-wheel') as HTMLCanvasElement;
+        const r = el.getBoundingClientRect();
+        return {
+          display: el.style.display,
+          opacity: el.style.opacity,
+          fixed: el.dataset.fixed,
+          cx: r.left + r.width / 2,
+          cy: r.top + r.height / 2,
+        };
+      });
     const send = (type: string, x: number, y: number, force: number, buttons: number) =>
-      tp.pen.cdp.send('Input.dispatchMouseEvent', { type, x, y, pointerType: 'pen', tiltX: 5, tiltY: -8, force, buttons, button: 'left', clickCount: 1 } as never);
+      tp.pen.cdp.send('Input.dispatchMouseEvent', {
+        type,
+        x,
+        y,
+        pointerType: 'pen',
+        tiltX: 5,
+        tiltY: -8,
+        force,
+        buttons,
+        button: 'left',
+        clickCount: 1,
+      } as never);
     await tp.pen.hover(90, 110);
     expect(await wheel()).toMatchObject({ display: 'block', opacity: '0.5', fixed: 'false', cx: 90, cy: 110 });
     await tp.pen.hover(100, 120);

@@ -17,7 +17,13 @@ export interface ToolPage {
   /** The hairstyle being shown (differs from style() while a live tool previews). */
   shown(): Promise<Hairstyle>;
   log(): Promise<SessionLog>;
-  lastStroke(): Promise<{ gesture: string; level: number; tool: string | null; changed: boolean; message: string | null } | null>;
+  lastStroke(): Promise<{
+    gesture: string;
+    level: number;
+    tool: string | null;
+    changed: boolean;
+    message: string | null;
+  } | null>;
   activeColour(): Promise<[number, number, number]>;
   load(log: SessionLog): Promise<void>;
   undo(): Promise<void>;
@@ -25,7 +31,11 @@ export interface ToolPage {
    * An eraser stroke: PointerEvents with buttons 32 dispatched on the view. `down: false` goes on
    * with a stroke already started, `up: false` keeps the pen down at the end.
    */
-  eraser(points: readonly (readonly [number, number])[], pressure: number, opts?: { down?: boolean; up?: boolean }): Promise<void>;
+  eraser(
+    points: readonly (readonly [number, number])[],
+    pressure: number,
+    opts?: { down?: boolean; up?: boolean },
+  ): Promise<void>;
   /** A double tap with the pen tip (in-page events: CDP round trips are too slow for the 350 ms window). */
   doubleTap(x: number, y: number, force: number, moves?: number): Promise<void>;
   /**
@@ -47,45 +57,88 @@ export async function openToolPage(h: Harness, log: SessionLog = startingLog()):
     shown: () => page.evaluate(() => (window as any).hairsketch.state().shown),
     log: () => page.evaluate(() => JSON.parse(JSON.stringify((window as any).hairsketch.sessionLog()))),
     lastStroke: () => page.evaluate(() => (window as any).hairsketch.state().lastStroke),
-    activeColour: () => page.evaluate(() => [...(window as any).hairsketch.state().activeColour] as [number, number, number]),
+    activeColour: () =>
+      page.evaluate(() => [...(window as any).hairsketch.state().activeColour] as [number, number, number]),
     load: (l) => page.evaluate((x) => (window as any).hairsketch.load(x), JSON.parse(JSON.stringify(l))),
-    undo: async () => { await page.keyboard.press('Control+z'); },
+    undo: async () => {
+      await page.keyboard.press('Control+z');
+    },
     async eraser(points, pressure, opts = {}) {
-      await page.evaluate(async ({ points, pressure, down, up }) => {
-        const view = document.getElementById('view')!;
-        const fire = (type: string, x: number, y: number, buttons: number, button: number) =>
-          view.dispatchEvent(new PointerEvent(type, {
-            pointerId: 9, pointerType: 'pen', isPrimary: true, clientX: x, clientY: y, buttons, button,
-            pressure: buttons ? pressure : 0, tiltX: 5, tiltY: -8, bubbles: true, cancelable: true, composed: true,
-          }));
-        const [x0, y0] = points[0]!;
-        if (down) fire('pointerdown', x0, y0, 32, 5);
-        else fire('pointermove', x0, y0, 32, -1);
-        for (let i = 1; i < points.length; i++) {
-          fire('pointermove', points[i]![0], points[i]![1], 32, -1);
-          // spread the samples in time as a hand would (a few ms apart)
-          if (i % 4 === 0) await new Promise((r) => setTimeout(r, 4));
-        }
-        const [xe, ye] = points[points.length - 1]!;
-        if (up) fire('pointerup', xe, ye, 0, 5);
-      }, { points: points.map((q) => [q[0], q[1]] as [number, number]), pressure, down: opts.down ?? true, up: opts.up ?? true });
+      await page.evaluate(
+        async ({ points, pressure, down, up }) => {
+          const view = document.getElementById('view')!;
+          const fire = (type: string, x: number, y: number, buttons: number, button: number) =>
+            view.dispatchEvent(
+              new PointerEvent(type, {
+                pointerId: 9,
+                pointerType: 'pen',
+                isPrimary: true,
+                clientX: x,
+                clientY: y,
+                buttons,
+                button,
+                pressure: buttons ? pressure : 0,
+                tiltX: 5,
+                tiltY: -8,
+                bubbles: true,
+                cancelable: true,
+                composed: true,
+              }),
+            );
+          const [x0, y0] = points[0]!;
+          if (down) fire('pointerdown', x0, y0, 32, 5);
+          else fire('pointermove', x0, y0, 32, -1);
+          for (let i = 1; i < points.length; i++) {
+            fire('pointermove', points[i]![0], points[i]![1], 32, -1);
+            // spread the samples in time as a hand would (a few ms apart)
+            if (i % 4 === 0) await new Promise((r) => setTimeout(r, 4));
+          }
+          const [xe, ye] = points[points.length - 1]!;
+          if (up) fire('pointerup', xe, ye, 0, 5);
+        },
+        {
+          points: points.map((q) => [q[0], q[1]] as [number, number]),
+          pressure,
+          down: opts.down ?? true,
+          up: opts.up ?? true,
+        },
+      );
     },
     async doubleTap(x, y, force, moves = 0) {
-      await page.evaluate(async ({ x, y, force, moves }) => {
-        const view = document.getElementById('view')!;
-        const fire = (type: string, buttons: number) => view.dispatchEvent(new PointerEvent(type, {
-          pointerId: 10, pointerType: 'pen', isPrimary: true, clientX: x, clientY: y, buttons, button: 0,
-          pressure: buttons ? force : 0, tiltX: 5, tiltY: -8, bubbles: true, cancelable: true,
-        }));
-        for (let k = 0; k < 2; k++) {
-          fire('pointerdown', 1);
-          // a pen held down reports a few samples in place before it lifts
-          for (let m = 0; m < moves; m++) { await new Promise((r) => setTimeout(r, 10)); fire('pointermove', 1); }
-          await new Promise((r) => setTimeout(r, 40));
-          fire('pointerup', 0);
-          await new Promise((r) => setTimeout(r, 80));
-        }
-      }, { x, y, force, moves });
+      await page.evaluate(
+        async ({ x, y, force, moves }) => {
+          const view = document.getElementById('view')!;
+          const fire = (type: string, buttons: number) =>
+            view.dispatchEvent(
+              new PointerEvent(type, {
+                pointerId: 10,
+                pointerType: 'pen',
+                isPrimary: true,
+                clientX: x,
+                clientY: y,
+                buttons,
+                button: 0,
+                pressure: buttons ? force : 0,
+                tiltX: 5,
+                tiltY: -8,
+                bubbles: true,
+                cancelable: true,
+              }),
+            );
+          for (let k = 0; k < 2; k++) {
+            fire('pointerdown', 1);
+            // a pen held down reports a few samples in place before it lifts
+            for (let m = 0; m < moves; m++) {
+              await new Promise((r) => setTimeout(r, 10));
+              fire('pointermove', 1);
+            }
+            await new Promise((r) => setTimeout(r, 40));
+            fire('pointerup', 0);
+            await new Promise((r) => setTimeout(r, 80));
+          }
+        },
+        { x, y, force, moves },
+      );
     },
     async shot(path) {
       await page.evaluate(() => {
@@ -94,7 +147,9 @@ export async function openToolPage(h: Harness, log: SessionLog = startingLog()):
         hs.view.render();
       });
       await page.screenshot({ path });
-      await page.evaluate(() => { (window as any).hairsketch.view.render = () => {}; });
+      await page.evaluate(() => {
+        (window as any).hairsketch.view.render = () => {};
+      });
     },
   };
   await page.evaluate(() => {

@@ -10,7 +10,8 @@ export interface PlanStroke {
   readonly points: readonly Pt[];
 }
 
-const seg = (a: Pt, b: Pt, n = 10): Pt[] => Array.from({ length: n + 1 }, (_, i) => [a[0] + ((b[0] - a[0]) * i) / n, a[1] + ((b[1] - a[1]) * i) / n] as Pt);
+const seg = (a: Pt, b: Pt, n = 10): Pt[] =>
+  Array.from({ length: n + 1 }, (_, i) => [a[0] + ((b[0] - a[0]) * i) / n, a[1] + ((b[1] - a[1]) * i) / n] as Pt);
 const path = (...pts: Pt[]): Pt[] => pts.slice(1).flatMap((p, i) => seg(pts[i]!, p).slice(i === 0 ? 0 : 1));
 
 /** Where the clusters are gathered and pinned. */
@@ -35,19 +36,30 @@ export const GATHERING: readonly PlanStroke[] = [
 export const TAIL_END: Pt = [505, 455];
 
 /** After pinning: the tails below the band combed together, down and to the right (level 2). */
-export const TAILS: PlanStroke = { what: 'comb tails', kind: 'pen', force: 0.5, points: path([GATHER[0], GATHER[1] + 10], [490, 430], [520, 470]) };
+export const TAILS: PlanStroke = {
+  what: 'comb tails',
+  kind: 'pen',
+  force: 0.5,
+  points: path([GATHER[0], GATHER[1] + 10], [490, 430], [520, 470]),
+};
 
 /**
  * Where to double-tap each cluster to pin it: its control point near the gathering point that
  * lies farthest (on screen) from every other cluster, so a light tap picks that cluster.
  */
-export function pinTaps(clusters: readonly { readonly id: number; readonly points: readonly (readonly [number, number, number])[] }[], toPx: (p: readonly [number, number, number]) => Pt): { id: number; index: number; at: Pt }[] {
+export function pinTaps(
+  clusters: readonly { readonly id: number; readonly points: readonly (readonly [number, number, number])[] }[],
+  toPx: (p: readonly [number, number, number]) => Pt,
+): { id: number; index: number; at: Pt }[] {
   const curves = clusters.map((c) => c.points.map(toPx));
   const distToCurve = (q: Pt, pts: readonly Pt[]): number => {
     let best = Infinity;
     for (let i = 0; i + 1 < pts.length; i++) {
-      const a = pts[i]!, b = pts[i + 1]!;
-      const dx = b[0] - a[0], dy = b[1] - a[1], l2 = dx * dx + dy * dy;
+      const a = pts[i]!,
+        b = pts[i + 1]!;
+      const dx = b[0] - a[0],
+        dy = b[1] - a[1],
+        l2 = dx * dx + dy * dy;
       const t = l2 > 0 ? Math.max(0, Math.min(1, ((q[0] - a[0]) * dx + (q[1] - a[1]) * dy) / l2)) : 0;
       best = Math.min(best, Math.hypot(a[0] + dx * t - q[0], a[1] + dy * t - q[1]));
     }

@@ -18,10 +18,18 @@ import { tipSpread } from '../test/tools-ponytail-check.ts';
 
 const FIXTURE = resolve(import.meta.dirname, '../test/fixtures/ponytail.session.json');
 let h: Harness;
-beforeAll(async () => { h = await startHarness(); mkdirSync('/tmp/shots', { recursive: true }); });
-afterAll(async () => { await h?.close(); });
+beforeAll(async () => {
+  h = await startHarness();
+  mkdirSync('/tmp/shots', { recursive: true });
+});
+afterAll(async () => {
+  await h?.close();
+});
 
-const px = (p: readonly [number, number, number]): Pt => { const q = project(camera, p); return [q.x, q.y]; };
+const px = (p: readonly [number, number, number]): Pt => {
+  const q = project(camera, p);
+  return [q.x, q.y];
+};
 
 it('a ponytail: combed together, pinned, tails combed; the pinned parts hold and the log replays exactly', async () => {
   const tp = await openToolPage(h, startingLog(emptyHairstyle()));
@@ -33,10 +41,11 @@ it('a ponytail: combed together, pinned, tails combed; the pinned parts hold and
   const pinned: Hairstyle = await tp.style();
   expect(pinned.clusters.map((c) => c.pins.length)).toEqual([1, 1, 1, 1]);
   // comb each tail, below its pin, towards one point under the band, then all on the ray at level 2
-  for (let k = 0; k < 2; k++) for (const c of pinned.clusters) {
-    const [x, y] = px(c.points[Math.min(c.points.length - 1, c.pins[0]! + 1)]!);
-    await tp.pen.stroke([[x, y], [(x + TAIL_END[0]) / 2, (y + TAIL_END[1]) / 2], TAIL_END], 0.2, 6);
-  }
+  for (let k = 0; k < 2; k++)
+    for (const c of pinned.clusters) {
+      const [x, y] = px(c.points[Math.min(c.points.length - 1, c.pins[0]! + 1)]!);
+      await tp.pen.stroke([[x, y], [(x + TAIL_END[0]) / 2, (y + TAIL_END[1]) / 2], TAIL_END], 0.2, 6);
+    }
   await tp.pen.stroke(TAILS.points, TAILS.force, 6);
   const done: Hairstyle = await tp.style();
   await tp.shot('/tmp/shots/ponytail.png');
@@ -45,7 +54,11 @@ it('a ponytail: combed together, pinned, tails combed; the pinned parts hold and
     expect(c.pins).toEqual(before.pins);
     expect(c.points.slice(0, c.pins[0]! + 1)).toEqual(before.points.slice(0, c.pins[0]! + 1));
   }
-  expect(done.clusters.some((c, i) => c !== pinned.clusters[i] && JSON.stringify(c.points) !== JSON.stringify(pinned.clusters[i]!.points))).toBe(true);
+  expect(
+    done.clusters.some(
+      (c, i) => c !== pinned.clusters[i] && JSON.stringify(c.points) !== JSON.stringify(pinned.clusters[i]!.points),
+    ),
+  ).toBe(true);
   // the tips end up within half of the spread they had when implanted
   expect(tipSpread(pinned)).toBeLessThan(0.5 * tipSpread(implanted));
   expect(tipSpread(done)).toBeLessThan(0.5 * tipSpread(implanted));

@@ -6,11 +6,16 @@ describe('camera', () => {
   it('unproject inverts project', () => {
     const cam = defaultCamera(800, 600);
     fc.assert(
-      fc.property(fc.double({ min: -20, max: 20, noNaN: true }), fc.double({ min: -20, max: 20, noNaN: true }), fc.double({ min: -20, max: 20, noNaN: true }), (x, y, z) => {
-        const p = project(cam, [x, y, z]);
-        const q = unproject(cam, p.x, p.y, p.depth);
-        expect(Math.hypot(q[0] - x, q[1] - y, q[2] - z)).toBeLessThan(1e-9);
-      }),
+      fc.property(
+        fc.double({ min: -20, max: 20, noNaN: true }),
+        fc.double({ min: -20, max: 20, noNaN: true }),
+        fc.double({ min: -20, max: 20, noNaN: true }),
+        (x, y, z) => {
+          const p = project(cam, [x, y, z]);
+          const q = unproject(cam, p.x, p.y, p.depth);
+          expect(Math.hypot(q[0] - x, q[1] - y, q[2] - z)).toBeLessThan(1e-9);
+        },
+      ),
     );
   });
   it('the ray through a projected point passes through it', () => {

@@ -10,7 +10,8 @@ const polyline = fc.array(point, { minLength: 2, maxLength: 25 });
 
 const len = (a: Vec3, b: Vec3): number => Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
 const angleDeg = (a: Vec3, b: Vec3, c: Vec3): number => {
-  const u = [b[0] - a[0], b[1] - a[1], b[2] - a[2]], v = [c[0] - b[0], c[1] - b[1], c[2] - b[2]];
+  const u = [b[0] - a[0], b[1] - a[1], b[2] - a[2]],
+    v = [c[0] - b[0], c[1] - b[1], c[2] - b[2]];
   const cos = (u[0]! * v[0]! + u[1]! * v[1]! + u[2]! * v[2]!) / (Math.hypot(...u) * Math.hypot(...v));
   return (Math.acos(Math.min(1, Math.max(-1, cos))) * 180) / Math.PI;
 };
@@ -20,7 +21,15 @@ const sphere: DistanceField = {
   distance: (x, y, z) => Math.hypot(x, y, z) - 8,
   gradient: (x, y, z, out) => {
     const l = Math.hypot(x, y, z);
-    if (l < 1e-9) { out[0] = 0; out[1] = 1; out[2] = 0; } else { out[0] = x / l; out[1] = y / l; out[2] = z / l; }
+    if (l < 1e-9) {
+      out[0] = 0;
+      out[1] = 1;
+      out[2] = 0;
+    } else {
+      out[0] = x / l;
+      out[1] = y / l;
+      out[2] = z / l;
+    }
     return l - 8;
   },
 };
@@ -44,7 +53,8 @@ describe('resample', () => {
         const onLine = (p: Vec3): boolean =>
           pts.slice(1).some((b, i) => {
             const a = pts[i]!;
-            const e = [b[0] - a[0], b[1] - a[1], b[2] - a[2]], w = [p[0] - a[0], p[1] - a[1], p[2] - a[2]];
+            const e = [b[0] - a[0], b[1] - a[1], b[2] - a[2]],
+              w = [p[0] - a[0], p[1] - a[1], p[2] - a[2]];
             const ee = e[0]! ** 2 + e[1]! ** 2 + e[2]! ** 2;
             const t = ee > 0 ? Math.min(1, Math.max(0, (e[0]! * w[0]! + e[1]! * w[1]! + e[2]! * w[2]!) / ee)) : 0;
             return Math.hypot(w[0]! - e[0]! * t, w[1]! - e[1]! * t, w[2]! - e[2]! * t) < 1e-6;
@@ -57,15 +67,23 @@ describe('resample', () => {
   it('gives a straight line its length rounded to whole segments', () => {
     fc.assert(
       fc.property(fc.double({ min: 0, max: 60, noNaN: true }), (L) => {
-        fc.pre(Math.abs((L / 2) % 1 - 0.5) > 1e-9); // exactly half a segment left over is a rounding tie
-        const out = resample([[0, 0, 0], [L * 0.3, 0, 0], [L, 0, 0]]);
+        fc.pre(Math.abs(((L / 2) % 1) - 0.5) > 1e-9); // exactly half a segment left over is a rounding tie
+        const out = resample([
+          [0, 0, 0],
+          [L * 0.3, 0, 0],
+          [L, 0, 0],
+        ]);
         expect(out.length - 1).toBe(L / 2 - Math.floor(L / 2) >= 0.5 ? Math.ceil(L / 2) : Math.floor(L / 2));
       }),
     );
   });
 
   it('skips non-finite points and never returns NaN', () => {
-    const out = resample([[0, 0, 0], [NaN, 1, 1], [0, -10, 0]]);
+    const out = resample([
+      [0, 0, 0],
+      [NaN, 1, 1],
+      [0, -10, 0],
+    ]);
     expect(out.length).toBe(6);
     expect(out.flat().every(Number.isFinite)).toBe(true);
     expect(resample([])).toEqual([]);
@@ -87,21 +105,28 @@ describe('relax', () => {
 
   it('with the root to the last pin held, free segments are 2 cm and free bends within the limit', () => {
     fc.assert(
-      fc.property(polyline, fc.array(fc.nat(30), { maxLength: 3 }), fc.integer({ min: 20, max: 90 }), (pts, pins, maxAngleDeg) => {
-        const held = heldByPins(pins.filter((i) => i < pts.length));
-        const out = relax(pts, held, { maxAngleDeg });
-        const lastHeld = held.length - 1;
-        for (let i = lastHeld + 1; i < out.length; i++) expect(len(out[i - 1]!, out[i]!)).toBeCloseTo(2, 6);
-        for (let i = Math.max(1, lastHeld); i < out.length - 1; i++)
-          if (len(out[i - 1]!, out[i]!) > 1e-9) expect(angleDeg(out[i - 1]!, out[i]!, out[i + 1]!)).toBeLessThanOrEqual(maxAngleDeg + 1e-6);
-      }),
+      fc.property(
+        polyline,
+        fc.array(fc.nat(30), { maxLength: 3 }),
+        fc.integer({ min: 20, max: 90 }),
+        (pts, pins, maxAngleDeg) => {
+          const held = heldByPins(pins.filter((i) => i < pts.length));
+          const out = relax(pts, held, { maxAngleDeg });
+          const lastHeld = held.length - 1;
+          for (let i = lastHeld + 1; i < out.length; i++) expect(len(out[i - 1]!, out[i]!)).toBeCloseTo(2, 6);
+          for (let i = Math.max(1, lastHeld); i < out.length - 1; i++)
+            if (len(out[i - 1]!, out[i]!) > 1e-9)
+              expect(angleDeg(out[i - 1]!, out[i]!, out[i + 1]!)).toBeLessThanOrEqual(maxAngleDeg + 1e-6);
+        },
+      ),
     );
   });
 
   it('takes out a sharp zigzag and leaves an already smooth curve nearly alone', () => {
     const zig: Vec3[] = Array.from({ length: 8 }, (_, i) => [i % 2 ? 1.9 : 0, -i * 0.6, 0]);
     const out = relax(zig);
-    for (let i = 1; i < out.length - 1; i++) expect(angleDeg(out[i - 1]!, out[i]!, out[i + 1]!)).toBeLessThanOrEqual(45 + 1e-6);
+    for (let i = 1; i < out.length - 1; i++)
+      expect(angleDeg(out[i - 1]!, out[i]!, out[i + 1]!)).toBeLessThanOrEqual(45 + 1e-6);
     const straight: Vec3[] = Array.from({ length: 6 }, (_, i) => [0, -2 * i, 0]);
     const again = relax(straight);
     for (let i = 0; i < 6; i++) expect(len(again[i]!, straight[i]!)).toBeLessThan(1e-9);
@@ -134,7 +159,11 @@ describe('keepOutside', () => {
   });
 
   it('returns the same array when nothing is inside', () => {
-    const pts: Vec3[] = [[0, 8, 0], [0, 11, 0], [0, 13, 0]];
+    const pts: Vec3[] = [
+      [0, 8, 0],
+      [0, 11, 0],
+      [0, 13, 0],
+    ];
     expect(keepOutside(pts, sphere)).toBe(pts);
     expect(polylineLength(pts)).toBeCloseTo(5, 12);
   });
@@ -160,8 +189,13 @@ describe('chainOutside', () => {
   });
 
   it('leaves a curve that is already outside with 2 cm segments where it was', () => {
-    const pts: Vec3[] = [[0, 8, 0], [0, 10, 0], [2, 10, 0], [2, 10, 2]];
+    const pts: Vec3[] = [
+      [0, 8, 0],
+      [0, 10, 0],
+      [2, 10, 0],
+      [2, 10, 2],
+    ];
     const out = chainOutside(pts, sphere, 2, 0.2);
-    out.forEach((p, i) => p.forEach((x, k) => expect(x).toBeCloseTo(pts[i]![k]!, 12)));
+    for (const [i, p] of out.entries()) for (const [k, x] of p.entries()) expect(x).toBeCloseTo(pts[i]![k]!, 12);
   });
 });

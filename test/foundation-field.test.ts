@@ -2,14 +2,20 @@ import { existsSync, readFileSync } from 'node:fs';
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { defaultSurface } from '../src/core/surface/default.ts';
-import { buildDistanceField, exactSignedDistance, GridDistanceField, type DistanceField } from '../src/core/surface/distance-field.ts';
+import {
+  buildDistanceField,
+  exactSignedDistance,
+  GridDistanceField,
+  type DistanceField,
+} from '../src/core/surface/distance-field.ts';
 import type { TriMesh } from '../src/core/surface/mesh.ts';
 import { buildPseudoNormals } from '../src/core/surface/pseudo-normals.ts';
 import { Surface } from '../src/core/surface/surface.ts';
 
 /** A UV sphere of radius r; `upTo` < PI leaves it open at the bottom (a cap, like a head without neck). */
 function sphereMesh(r: number, upTo = Math.PI, rings = 40, segs = 64): TriMesh {
-  const pos: number[] = [], idx: number[] = [];
+  const pos: number[] = [],
+    idx: number[] = [];
   pos.push(0, r, 0);
   for (let i = 1; i <= rings; i++) {
     const th = (upTo * i) / rings;
@@ -24,7 +30,10 @@ function sphereMesh(r: number, upTo = Math.PI, rings = 40, segs = 64): TriMesh {
   const last = closed ? rings - 1 : rings;
   for (let i = 1; i < last; i++)
     for (let j = 0; j < segs; j++) {
-      const a = ringStart(i) + j, b = ringStart(i) + ((j + 1) % segs), c = ringStart(i + 1) + j, d = ringStart(i + 1) + ((j + 1) % segs);
+      const a = ringStart(i) + j,
+        b = ringStart(i) + ((j + 1) % segs),
+        c = ringStart(i + 1) + j,
+        d = ringStart(i + 1) + ((j + 1) % segs);
       idx.push(a, c, d, a, d, b);
     }
   if (closed) {
@@ -38,7 +47,8 @@ function sphereMesh(r: number, upTo = Math.PI, rings = 40, segs = 64): TriMesh {
 }
 
 function readObj(path: string): TriMesh {
-  const pos: number[] = [], idx: number[] = [];
+  const pos: number[] = [],
+    idx: number[] = [];
   for (const line of readFileSync(path, 'utf8').split('\n')) {
     const p = line.trim().split(/\s+/);
     if (p[0] === 'v') pos.push(Number(p[1]), Number(p[2]), Number(p[3]));
@@ -75,11 +85,19 @@ function checkAgainstExact(c: Case, runs = 150): void {
   const u = fc.double({ min: 0, max: 1, noNaN: true });
   fc.assert(
     fc.property(u, u, u, (a, b, cc) => {
-      const x = min[0] + (max[0] - min[0]) * a, y = min[1] + (max[1] - min[1]) * b, z = min[2] + (max[2] - min[2]) * cc;
+      const x = min[0] + (max[0] - min[0]) * a,
+        y = min[1] + (max[1] - min[1]) * b,
+        z = min[2] + (max[2] - min[2]) * cc;
       const ref = exact(x, y, z);
       const got = c.field.distance(x, y, z);
-      const i = Math.floor((x - min[0]) / h), j = Math.floor((y - min[1]) / h), k = Math.floor((z - min[2]) / h);
-      const corners = [0, 1].flatMap((di) => [0, 1].flatMap((dj) => [0, 1].map((dk) => exact(min[0] + (i + di) * h, min[1] + (j + dj) * h, min[2] + (k + dk) * h))));
+      const i = Math.floor((x - min[0]) / h),
+        j = Math.floor((y - min[1]) / h),
+        k = Math.floor((z - min[2]) / h);
+      const corners = [0, 1].flatMap((di) =>
+        [0, 1].flatMap((dj) =>
+          [0, 1].map((dk) => exact(min[0] + (i + di) * h, min[1] + (j + dj) * h, min[2] + (k + dk) * h)),
+        ),
+      );
       fc.pre(corners.every((d) => d > 0) || corners.every((d) => d < 0));
       expect(Math.sign(got)).toBe(Math.sign(ref));
       // exact in the band, propagated closest points further out: within half a cell
@@ -116,7 +134,12 @@ describe('distance field', () => {
       const m = sphereMesh(8 * k);
       const fk = buildDistanceField(new Surface(m));
       expect(fk.grid.dims).toEqual(f.grid.dims);
-      for (const p of [[0, 0, 0], [3, 4, 5], [0, 10, 1], [-7, 2, 2]] as const)
+      for (const p of [
+        [0, 0, 0],
+        [3, 4, 5],
+        [0, 10, 1],
+        [-7, 2, 2],
+      ] as const)
         expect(fk.distance(p[0] * k, p[1] * k, p[2] * k) / k).toBeCloseTo(f.distance(p[0], p[1], p[2]), 3);
     }
   });
@@ -149,7 +172,12 @@ describe('distance field', () => {
 
   it('rebuilt from its grid alone (as a worker does) gives the same values inside the box', () => {
     const copy = new GridDistanceField(head.field.grid);
-    const pts: [number, number, number][] = [[0, 17, 0], [3, 2, 9], [-6, -10, -3], [0, 0, 0]];
+    const pts: [number, number, number][] = [
+      [0, 17, 0],
+      [3, 2, 9],
+      [-6, -10, -3],
+      [0, 0, 0],
+    ];
     for (const p of pts) expect(copy.distance(...p)).toBe(head.field.distance(...p));
     expect(copy.distance(0, 500, 0)).toBeGreaterThan(0);
   });

@@ -6,11 +6,17 @@ import { Surface } from '../src/core/surface/surface.ts';
 const head = createDefaultHead();
 
 function bounds(m: TriMesh, keep: (x: number, y: number, z: number) => boolean = () => true) {
-  const min = [Infinity, Infinity, Infinity], max = [-Infinity, -Infinity, -Infinity];
+  const min = [Infinity, Infinity, Infinity],
+    max = [-Infinity, -Infinity, -Infinity];
   for (let i = 0; i < m.positions.length; i += 3) {
-    const x = m.positions[i]!, y = m.positions[i + 1]!, z = m.positions[i + 2]!;
+    const x = m.positions[i]!,
+      y = m.positions[i + 1]!,
+      z = m.positions[i + 2]!;
     if (!keep(x, y, z)) continue;
-    [x, y, z].forEach((v, d) => { min[d] = Math.min(min[d]!, v); max[d] = Math.max(max[d]!, v); });
+    [x, y, z].forEach((v, d) => {
+      min[d] = Math.min(min[d]!, v);
+      max[d] = Math.max(max[d]!, v);
+    });
   }
   return { min, max };
 }
@@ -26,7 +32,8 @@ describe('default head', () => {
   it('is a head in centimetres: about 23 tall chin to crown, 15 wide, 19 deep, crown near y=17', () => {
     const all = bounds(head);
     const face = bounds(head, (x, _y, z) => z > 4 && Math.abs(x) < 2); // the chin is the lowest point of the face
-    const crown = all.max[1]!, chin = face.min[1]!;
+    const crown = all.max[1]!,
+      chin = face.min[1]!;
     expect(crown).toBeCloseTo(17, 0);
     expect(chin).toBeGreaterThan(-7);
     expect(chin).toBeLessThan(-5);
@@ -43,10 +50,12 @@ describe('default head', () => {
 
   it('is one surface closed everywhere but the open neck bottom, with normals pointing out', () => {
     const count = new Map<string, number>();
-    const I = head.indices, P = head.positions;
+    const I = head.indices,
+      P = head.positions;
     for (let t = 0; t < I.length; t += 3)
       for (let e = 0; e < 3; e++) {
-        const a = I[t + e]!, b = I[t + ((e + 1) % 3)]!;
+        const a = I[t + e]!,
+          b = I[t + ((e + 1) % 3)]!;
         const k = a < b ? `${a},${b}` : `${b},${a}`;
         count.set(k, (count.get(k) ?? 0) + 1);
       }
@@ -62,8 +71,14 @@ describe('default head', () => {
     // normals point out: the divergence-theorem volume, with the neck hole capped at its centre, is positive
     let vol = 0;
     for (let t = 0; t < I.length; t += 3) {
-      const a = I[t]! * 3, b = I[t + 1]! * 3, c = I[t + 2]! * 3;
-      vol += (P[a]! * (P[b + 1]! * P[c + 2]! - P[b + 2]! * P[c + 1]!) - P[a + 1]! * (P[b]! * P[c + 2]! - P[b + 2]! * P[c]!) + P[a + 2]! * (P[b]! * P[c + 1]! - P[b + 1]! * P[c]!)) / 6;
+      const a = I[t]! * 3,
+        b = I[t + 1]! * 3,
+        c = I[t + 2]! * 3;
+      vol +=
+        (P[a]! * (P[b + 1]! * P[c + 2]! - P[b + 2]! * P[c + 1]!) -
+          P[a + 1]! * (P[b]! * P[c + 2]! - P[b + 2]! * P[c]!) +
+          P[a + 2]! * (P[b]! * P[c + 1]! - P[b + 1]! * P[c]!)) /
+        6;
     }
     expect(vol).toBeGreaterThan(2500); // cm^3: a head and a neck
     const s = new Surface(head);
@@ -78,7 +93,12 @@ describe('default head', () => {
     const weightAt = (o: [number, number, number], d: [number, number, number]): number => {
       const hit = s.raycast(o, d)!;
       const i = s.mesh.indices; // face indices refer to the surface's (BVH-ordered) triangles
-      return (head.scalp![i[hit.faceIndex * 3]!]! + head.scalp![i[hit.faceIndex * 3 + 1]!]! + head.scalp![i[hit.faceIndex * 3 + 2]!]!) / 3;
+      return (
+        (head.scalp![i[hit.faceIndex * 3]!]! +
+          head.scalp![i[hit.faceIndex * 3 + 1]!]! +
+          head.scalp![i[hit.faceIndex * 3 + 2]!]!) /
+        3
+      );
     };
     expect(head.scalp!.length).toBe(head.positions.length / 3);
     expect(weightAt([0, 40, 0], [0, -1, 0])).toBe(1); // crown
@@ -101,11 +121,16 @@ describe('default head', () => {
 });
 
 describe('bad meshes', () => {
-  const tri = (positions: number[], indices: number[]): TriMesh => ({ positions: Float32Array.from(positions), indices: Uint32Array.from(indices) });
+  const tri = (positions: number[], indices: number[]): TriMesh => ({
+    positions: Float32Array.from(positions),
+    indices: Uint32Array.from(indices),
+  });
   it('names the problem', () => {
     expect(() => validateMesh(tri([0, 0, 0, 1, 0, 0, 0, 1, 0], []))).toThrow(new MeshError('mesh has no triangles'));
     expect(() => validateMesh(tri([], []))).toThrow(/no vertices/);
-    expect(() => validateMesh(tri([0, 0, 0, NaN, 0, 0, 0, 1, 0], [0, 1, 2]))).toThrow(/vertex 1 has a non-finite coordinate/);
+    expect(() => validateMesh(tri([0, 0, 0, NaN, 0, 0, 0, 1, 0], [0, 1, 2]))).toThrow(
+      /vertex 1 has a non-finite coordinate/,
+    );
     expect(() => validateMesh(tri([0, 0, 0, 1, 0, 0, 2, 0, 0], [0, 1, 2]))).toThrow(/degenerate/);
     expect(() => validateMesh(tri([0, 0, 0, 1, 0, 0, 0, 1, 0], [0, 1, 5]))).toThrow(/uses vertex 5/);
     expect(() => new Surface(tri([0, 0, 0, 1, 0, 0, 0, 1, 0], []))).toThrow(MeshError);
@@ -128,7 +153,10 @@ describe('scalp outline', () => {
     for (let i = 0; i < seg.length; i += 3) count.set(key(i), (count.get(key(i)) ?? 0) + 1);
     for (const c of count.values()) expect(c).toBe(2);
     // the outline runs above the face and below the crown
-    for (let i = 1; i < seg.length; i += 3) { expect(seg[i]).toBeGreaterThan(-1); expect(seg[i]).toBeLessThan(13.5); }
+    for (let i = 1; i < seg.length; i += 3) {
+      expect(seg[i]).toBeGreaterThan(-1);
+      expect(seg[i]).toBeLessThan(13.5);
+    }
     const s = new Surface(head);
     const top = s.raycast([0, 40, 0], [0, -1, 0])!;
     expect(scalpWeightOnFace(s.mesh, top.faceIndex, top.point)).toBe(1);

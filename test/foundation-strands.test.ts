@@ -18,7 +18,9 @@ import { buildPseudoNormals } from '../src/core/surface/pseudo-normals.ts';
 const plane: DistanceField = {
   distance: (_x, y) => y,
   gradient: (_x, y, _z, out) => {
-    out[0] = 0; out[1] = 1; out[2] = 0;
+    out[0] = 0;
+    out[1] = 1;
+    out[2] = 0;
     return y;
   },
 };
@@ -29,7 +31,8 @@ const risingCurve = fc.array(fc.tuple(unit, unit), { minLength: 1, maxLength: 15
   const pts: Vec3[] = [[0, 0, 0]];
   for (const [a, b] of steps) {
     const y = 0.6 + 0.4 * Math.abs(a * b);
-    const h = Math.sqrt(1 - y * y), l = Math.hypot(a, b) || 1;
+    const h = Math.sqrt(1 - y * y),
+      l = Math.hypot(a, b) || 1;
     const p = pts[pts.length - 1]!;
     pts.push([p[0] + (2 * h * a) / l, p[1] + 2 * y, p[2] + (2 * h * b) / l]);
   }
@@ -57,17 +60,37 @@ describe('strand generation (paper, Section 3)', () => {
       }),
       { numRuns: 40 },
     );
-    expect(generateClusterStrands(makeCluster({ id: 1, points: [[0, 0, 0], [0, 2, 0]], density: 1 }), plane).strandCount).toBe(512);
+    expect(
+      generateClusterStrands(
+        makeCluster({
+          id: 1,
+          points: [
+            [0, 0, 0],
+            [0, 2, 0],
+          ],
+          density: 1,
+        }),
+        plane,
+      ).strandCount,
+    ).toBe(512);
   });
 
   it('keeps every strand point within r of its control point, whatever the frizz and twist', () => {
     fc.assert(
-      fc.property(risingCurve, fc.double({ min: 0, max: 1, noNaN: true }), fc.double({ min: 0.2, max: 3, noNaN: true }), fc.double({ min: -180, max: 180, noNaN: true }), fc.nat(), (points, frizz, radius, tw, seed) => {
-        const c = makeCluster({ id: 3, points, frizz, radius, seed, density: 0.3, twist: points.map(() => tw) });
-        const s = generateClusterStrands(c, plane);
-        for (let i = 0; i < s.strandCount; i++)
-          for (let k = 0; k < points.length; k++) expect(dist(point(s, i, k), points[k]!)).toBeLessThanOrEqual(radius + F32);
-      }),
+      fc.property(
+        risingCurve,
+        fc.double({ min: 0, max: 1, noNaN: true }),
+        fc.double({ min: 0.2, max: 3, noNaN: true }),
+        fc.double({ min: -180, max: 180, noNaN: true }),
+        fc.nat(),
+        (points, frizz, radius, tw, seed) => {
+          const c = makeCluster({ id: 3, points, frizz, radius, seed, density: 0.3, twist: points.map(() => tw) });
+          const s = generateClusterStrands(c, plane);
+          for (let i = 0; i < s.strandCount; i++)
+            for (let k = 0; k < points.length; k++)
+              expect(dist(point(s, i, k), points[k]!)).toBeLessThanOrEqual(radius + F32);
+        },
+      ),
       { numRuns: 60 },
     );
   });
@@ -81,7 +104,8 @@ describe('strand generation (paper, Section 3)', () => {
           expect(root[1]).toBe(0); // d_0 lies in the root normal's plane (the surface here)
           expect(Math.hypot(root[0], root[2])).toBeLessThanOrEqual(1 + F32);
           for (let k = 1; k < points.length; k++) {
-            const p = point(s, i, k), c = points[k]!;
+            const p = point(s, i, k),
+              c = points[k]!;
             for (let d = 0; d < 3; d++) expect(Math.abs(p[d]! - c[d]! - root[d]!)).toBeLessThan(F32);
           }
         }
@@ -92,25 +116,29 @@ describe('strand generation (paper, Section 3)', () => {
 
   it('twist rotates each cross-section about the curve by the sum of the twists so far', () => {
     fc.assert(
-      fc.property(fc.array(fc.double({ min: -90, max: 90, noNaN: true }), { minLength: 2, maxLength: 10 }), fc.nat(), (tw, seed) => {
-        const points: Vec3[] = tw.map((_, k) => [0, 2 * k, 0]);
-        const twist = tw.map((t, k) => (k === 0 ? 0 : t));
-        const s = generateClusterStrands(makeCluster({ id: 4, points, twist, seed, density: 0.05 }), plane);
-        for (let i = 0; i < s.strandCount; i++) {
-          const d0 = point(s, i, 0);
-          if (Math.hypot(d0[0], d0[2]) < 0.05) continue; // too near the axis to read an angle
-          let sum = 0;
-          for (let k = 1; k < points.length; k++) {
-            sum += twist[k]!;
-            const p = point(s, i, k);
-            // the axis is +Y, so the rotation is in the x-z plane, counter-clockwise seen from +Y
-            const angle = (Math.atan2(p[0], p[2]) - Math.atan2(d0[0], d0[2])) * (180 / Math.PI);
-            const diff = ((angle - sum) % 360 + 540) % 360 - 180;
-            expect(Math.abs(diff)).toBeLessThan(0.01);
-            expect(p[1]).toBeCloseTo(2 * k, 5);
+      fc.property(
+        fc.array(fc.double({ min: -90, max: 90, noNaN: true }), { minLength: 2, maxLength: 10 }),
+        fc.nat(),
+        (tw, seed) => {
+          const points: Vec3[] = tw.map((_, k) => [0, 2 * k, 0]);
+          const twist = tw.map((t, k) => (k === 0 ? 0 : t));
+          const s = generateClusterStrands(makeCluster({ id: 4, points, twist, seed, density: 0.05 }), plane);
+          for (let i = 0; i < s.strandCount; i++) {
+            const d0 = point(s, i, 0);
+            if (Math.hypot(d0[0], d0[2]) < 0.05) continue; // too near the axis to read an angle
+            let sum = 0;
+            for (let k = 1; k < points.length; k++) {
+              sum += twist[k]!;
+              const p = point(s, i, k);
+              // the axis is +Y, so the rotation is in the x-z plane, counter-clockwise seen from +Y
+              const angle = (Math.atan2(p[0], p[2]) - Math.atan2(d0[0], d0[2])) * (180 / Math.PI);
+              const diff = ((((angle - sum) % 360) + 540) % 360) - 180;
+              expect(Math.abs(diff)).toBeLessThan(0.01);
+              expect(p[1]).toBeCloseTo(2 * k, 5);
+            }
           }
-        }
-      }),
+        },
+      ),
       { numRuns: 40 },
     );
   });
@@ -120,7 +148,8 @@ describe('strand generation (paper, Section 3)', () => {
     const spread = (frizz: number): number => {
       const s = generateClusterStrands(makeCluster({ id: 5, points, frizz, density: 1 }), plane);
       let sum = 0;
-      for (let i = 0; i < s.strandCount; i++) sum += dist(point(s, i, 11), [points[11]![0] + point(s, i, 0)[0], 22, point(s, i, 0)[2]]);
+      for (let i = 0; i < s.strandCount; i++)
+        sum += dist(point(s, i, 11), [points[11]![0] + point(s, i, 0)[0], 22, point(s, i, 0)[2]]);
       return sum / s.strandCount;
     };
     expect(spread(0)).toBeLessThan(1e-5);
@@ -132,7 +161,8 @@ describe('strand generation (paper, Section 3)', () => {
     fc.assert(
       fc.property(risingCurve, fc.nat(), fc.double({ min: 0, max: 1, noNaN: true }), (points, seed, frizz) => {
         const c = makeCluster({ id: 6, points, seed, frizz, density: 0.4, twist: points.map(() => 30) });
-        const a = generateClusterStrands(c, plane).positions, b = generateClusterStrands(c, plane).positions;
+        const a = generateClusterStrands(c, plane).positions,
+          b = generateClusterStrands(c, plane).positions;
         expect(Buffer.from(a.buffer).equals(Buffer.from(b.buffer))).toBe(true);
         const other = generateClusterStrands(withChanges(c, { seed: seed + 1 }), plane).positions;
         expect(Buffer.from(a.buffer).equals(Buffer.from(other.buffer))).toBe(false);
@@ -157,8 +187,19 @@ describe('strand generation (paper, Section 3)', () => {
   it('never produces NaN from out-of-range cluster parameters (they are clamped)', () => {
     const c = makeCluster({
       id: 8,
-      points: [[0, 0, 0], [0, 2, 0], [0, 4, 0]],
-      density: Infinity, frizz: -3, radius: -1, twist: [5, NaN, 1e300], colour: [2, -1, NaN], rootNormal: [0, 0, 0], seed: NaN, pins: [0, 1, 1, 9, 1.5],
+      points: [
+        [0, 0, 0],
+        [0, 2, 0],
+        [0, 4, 0],
+      ],
+      density: Infinity,
+      frizz: -3,
+      radius: -1,
+      twist: [5, NaN, 1e300],
+      colour: [2, -1, NaN],
+      rootNormal: [0, 0, 0],
+      seed: NaN,
+      pins: [0, 1, 1, 9, 1.5],
     });
     expect(c.density).toBe(1);
     expect(c.frizz).toBe(0);
@@ -168,10 +209,29 @@ describe('strand generation (paper, Section 3)', () => {
     expect(c.rootNormal).toEqual([0, 1, 0]);
     expect(c.pins).toEqual([1]);
     expect(Number.isInteger(c.seed)).toBe(true);
-    expect(makeCluster({ id: 9, points: [[0, 0, 0], [0, 1, 0]], density: NaN, frizz: 7, radius: 99 })).toMatchObject({ density: 0.5, frizz: 1, radius: 5 });
+    expect(
+      makeCluster({
+        id: 9,
+        points: [
+          [0, 0, 0],
+          [0, 1, 0],
+        ],
+        density: NaN,
+        frizz: 7,
+        radius: 99,
+      }),
+    ).toMatchObject({ density: 0.5, frizz: 1, radius: 5 });
     expect(generateClusterStrands(c, plane).positions.every(Number.isFinite)).toBe(true);
     expect(() => makeCluster({ id: 10, points: [[0, 0, 0]] })).toThrow(/at least 2 control points/);
-    expect(() => makeCluster({ id: 11, points: [[0, 0, 0], [NaN, 1, 0]] })).toThrow(/not finite/);
+    expect(() =>
+      makeCluster({
+        id: 11,
+        points: [
+          [0, 0, 0],
+          [NaN, 1, 0],
+        ],
+      }),
+    ).toThrow(/not finite/);
   });
 });
 
@@ -182,7 +242,8 @@ describe('strands on the default head', () => {
   const exact = (p: Vec3): number => exactSignedDistance(surface, pn, p[0], p[1], p[2], null);
 
   it('puts roots on the surface within 0.5 mm and no point deeper than 0.5 mm inside', () => {
-    let worstRoot = 0, deepest = Infinity;
+    let worstRoot = 0,
+      deepest = Infinity;
     for (const c of style.clusters) {
       const s = generateClusterStrands(c, field);
       for (let i = 0; i < s.strandCount; i += 3) {
@@ -208,7 +269,8 @@ describe('strands on the default head', () => {
     }
     const flat = withChanges(root, { points: pts, frizz: 0.3 });
     const s = generateClusterStrands(flat, field);
-    let deepest = Infinity, worstRoot = 0;
+    let deepest = Infinity,
+      worstRoot = 0;
     for (let i = 0; i < s.strandCount; i++) {
       worstRoot = Math.max(worstRoot, Math.abs(exact(point(s, i, 0))));
       for (let k = 1; k < s.pointsPerStrand; k++) deepest = Math.min(deepest, exact(point(s, i, k)));
@@ -221,7 +283,8 @@ describe('strands on the default head', () => {
     for (const c of style.clusters.slice(0, 8)) {
       const s = generateClusterStrands(c, field);
       for (let i = 0; i < s.strandCount; i += 5)
-        for (let k = 1; k < s.pointsPerStrand; k++) expect(dist(point(s, i, k), c.points[k]!)).toBeLessThanOrEqual(c.radius + 0.05);
+        for (let k = 1; k < s.pointsPerStrand; k++)
+          expect(dist(point(s, i, k), c.points[k]!)).toBeLessThanOrEqual(c.radius + 0.05);
     }
   });
 });
@@ -260,10 +323,12 @@ describe('tessellation', () => {
         expect(positions.length).toBe(s.strandCount * per * 3);
         for (let i = 0; i < s.strandCount; i++)
           for (let k = 0; k < points.length; k++) {
-            const o = (i * per + k * n) * 3, p = point(s, i, k);
+            const o = (i * per + k * n) * 3,
+              p = point(s, i, k);
             expect([positions[o], positions[o + 1], positions[o + 2]]).toEqual(p);
           }
-        for (let q = 0; q < tangents.length; q += 3) expect(Math.hypot(tangents[q]!, tangents[q + 1]!, tangents[q + 2]!)).toBeCloseTo(1, 5);
+        for (let q = 0; q < tangents.length; q += 3)
+          expect(Math.hypot(tangents[q]!, tangents[q + 1]!, tangents[q + 2]!)).toBeCloseTo(1, 5);
         expect(tessellateStrands(s, n)).toEqual(positions);
       }),
       { numRuns: 30 },
@@ -274,7 +339,8 @@ describe('tessellation', () => {
     const points: Vec3[] = Array.from({ length: 13 }, (_, k) => [10 * Math.cos(k / 6), 10 * Math.sin(k / 6), 0]);
     const flat = Float32Array.from(points.flat());
     const out = tessellateStrands({ strandCount: 1, pointsPerStrand: 13, positions: flat }, 8);
-    for (let q = 8 * 3; q < out.length - 8 * 3; q += 3) expect(Math.abs(Math.hypot(out[q]!, out[q + 1]!) - 10)).toBeLessThan(0.01);
+    for (let q = 8 * 3; q < out.length - 8 * 3; q += 3)
+      expect(Math.abs(Math.hypot(out[q]!, out[q + 1]!) - 10)).toBeLessThan(0.01);
   });
 });
 
@@ -282,7 +348,10 @@ describe('parallel generation', () => {
   const { surface, field } = defaultSurface();
   const pool = createNodeStrandPool(field.grid, 2);
   const shared = createNodeStrandPool(field.grid, 1, field); // one worker plus this thread
-  afterAll(() => { pool.close(); shared.close(); });
+  afterAll(() => {
+    pool.close();
+    shared.close();
+  });
 
   it('gives the same bytes as generating one cluster at a time', async () => {
     const style = sampleHairstyle(surface, field, 12, { frizz: 0.4, twist: 10 });

@@ -4,8 +4,19 @@ import type { Sample, Stroke } from '../src/core/sketch/sample.ts';
 import type { P2 } from '../src/core/sketch/gestures/geometry.ts';
 import { createRandom } from '../src/core/math/random.ts';
 import {
-  DOUBLE_TAP_MS, DOUBLE_TAP_PX, TAP_MAX_MS, TAP_RADIUS_PX,
-  circles, isDoubleTap, isTap, scribble, scribbleAmplitude, selfIntersections, straightness, turning, winding,
+  DOUBLE_TAP_MS,
+  DOUBLE_TAP_PX,
+  TAP_MAX_MS,
+  TAP_RADIUS_PX,
+  circles,
+  isDoubleTap,
+  isTap,
+  scribble,
+  scribbleAmplitude,
+  selfIntersections,
+  straightness,
+  turning,
+  winding,
 } from '../src/core/sketch/gestures/analysis.ts';
 
 const TAU = 2 * Math.PI;
@@ -24,7 +35,7 @@ function twirlPts(loops: number, r: number, advance: number, dir: 1 | -1): P2[] 
   const n = loops * 90;
   return Array.from({ length: n + 1 }, (_, k) => {
     const a = (TAU * k) / 90;
-    return [(advance * k) / 90 + r * Math.cos(dir * a - Math.PI / 2) , r * Math.sin(dir * a - Math.PI / 2)] as P2;
+    return [(advance * k) / 90 + r * Math.cos(dir * a - Math.PI / 2), r * Math.sin(dir * a - Math.PI / 2)] as P2;
   });
 }
 
@@ -47,14 +58,25 @@ describe('selfIntersections', () => {
       return [100 + 80 * Math.cos(a), 100 + 80 * Math.sin(a)] as P2;
     });
     const hits = selfIntersections(star);
-    expect(hits.map((h) => [h.i, h.j])).toEqual([[0, 2], [0, 3], [1, 3], [1, 4], [2, 4]]);
+    expect(hits.map((h) => [h.i, h.j])).toEqual([
+      [0, 2],
+      [0, 3],
+      [1, 3],
+      [1, 4],
+      [2, 4],
+    ]);
     // Each crossing lies on the inner pentagon, at radius 80 * cos(72°) / cos(36°) from the centre.
     const inner = (80 * Math.cos((2 * Math.PI) / 5)) / Math.cos(Math.PI / 5);
     for (const h of hits) expect(Math.hypot(h.point[0] - 100, h.point[1] - 100)).toBeCloseTo(inner, 0);
   });
 
   it('finds the crossing of a bow tie at its centre', () => {
-    const hits = selfIntersections([[0, 0], [40, 40], [40, 0], [0, 40]]);
+    const hits = selfIntersections([
+      [0, 0],
+      [40, 40],
+      [40, 0],
+      [0, 40],
+    ]);
     expect(hits.length).toBe(1);
     expect(hits[0].i).toBe(0);
     expect(hits[0].j).toBe(2);
@@ -63,9 +85,20 @@ describe('selfIntersections', () => {
   });
 
   it('finds none on a line, an arc, or fewer than four points', () => {
-    expect(selfIntersections([[0, 0], [100, 0]])).toEqual([]);
+    expect(
+      selfIntersections([
+        [0, 0],
+        [100, 0],
+      ]),
+    ).toEqual([]);
     expect(selfIntersections(circlePts(0, 0, 50, 0.9, 1))).toEqual([]);
-    expect(selfIntersections([[0, 0], [10, 10], [10, 0]])).toEqual([]);
+    expect(
+      selfIntersections([
+        [0, 0],
+        [10, 10],
+        [10, 0],
+      ]),
+    ).toEqual([]);
   });
 
   it('counts one overlap per loop of a clean twirl, and the same with jitter', () => {
@@ -85,10 +118,22 @@ describe('selfIntersections', () => {
   });
 
   it('a pass that wiggles across an earlier one counts once', () => {
-    const first: P2[] = [[0, 0], [100, 0]];
-    const back: P2[] = [[100, 50], [50, 50]];
+    const first: P2[] = [
+      [0, 0],
+      [100, 0],
+    ];
+    const back: P2[] = [
+      [100, 50],
+      [50, 50],
+    ];
     // Cross y = 0 at x = 50 going down, with a wiggle: three crossings within 2 px.
-    const wiggle: P2[] = [[50, 10], [50, -0.6], [50.5, 0.6], [51, -0.6], [51, -40]];
+    const wiggle: P2[] = [
+      [50, 10],
+      [50, -0.6],
+      [50.5, 0.6],
+      [51, -0.6],
+      [51, -40],
+    ];
     const hits = selfIntersections([...first, ...back, ...wiggle]);
     expect(hits.length).toBe(1);
   });
@@ -96,9 +141,36 @@ describe('selfIntersections', () => {
 
 describe('turning and winding', () => {
   it('a square traced clockwise on screen turns +3/4 of a turn', () => {
-    expect(turning([[0, 0], [10, 0], [10, 10], [0, 10], [0, 0]])).toBeCloseTo((3 * Math.PI) / 2);
-    expect(turning([[0, 0], [0, 10], [10, 10], [10, 0], [0, 0]])).toBeCloseTo((-3 * Math.PI) / 2);
-    expect(turning([[0, 0], [0, 10], [10, 10], [10, 0], [0, 0]], 0)).toBeCloseTo((-3 * Math.PI) / 2);
+    expect(
+      turning([
+        [0, 0],
+        [10, 0],
+        [10, 10],
+        [0, 10],
+        [0, 0],
+      ]),
+    ).toBeCloseTo((3 * Math.PI) / 2);
+    expect(
+      turning([
+        [0, 0],
+        [0, 10],
+        [10, 10],
+        [10, 0],
+        [0, 0],
+      ]),
+    ).toBeCloseTo((-3 * Math.PI) / 2);
+    expect(
+      turning(
+        [
+          [0, 0],
+          [0, 10],
+          [10, 10],
+          [10, 0],
+          [0, 0],
+        ],
+        0,
+      ),
+    ).toBeCloseTo((-3 * Math.PI) / 2);
   });
 
   it('two clockwise loops turn by 4π, with or without a jitter baseline', () => {
@@ -109,7 +181,15 @@ describe('turning and winding', () => {
   });
 
   it('a 2 px knot of jitter adds a whole turn to the exact sum, none with the baseline', () => {
-    const knot: P2[] = [[0, 0], [10, 0], [11, 1], [10, 2], [9, 1], [10, 0.2], [20, 0]];
+    const knot: P2[] = [
+      [0, 0],
+      [10, 0],
+      [11, 1],
+      [10, 2],
+      [9, 1],
+      [10, 0.2],
+      [20, 0],
+    ];
     expect(Math.abs(turning(knot, 0))).toBeCloseTo(TAU, 0);
     expect(Math.abs(turning(knot))).toBeLessThan(0.5);
   });
@@ -166,7 +246,12 @@ describe('circles', () => {
   it('degenerate input gives no circles', () => {
     expect(circles([]).count).toBe(0);
     expect(circles([[5, 5]]).count).toBe(0);
-    expect(circles([[0, 0], [0, 0]]).count).toBe(0);
+    expect(
+      circles([
+        [0, 0],
+        [0, 0],
+      ]).count,
+    ).toBe(0);
   });
 });
 
@@ -192,11 +277,15 @@ describe('scribble amplitude', () => {
 
   it('scales with the scribble (property)', () => {
     fc.assert(
-      fc.property(fc.double({ min: 4, max: 150, noNaN: true }), fc.double({ min: 0, max: TAU, noNaN: true }), (amp, a) => {
-        const got = scribbleAmplitude(rotate(zigzag(amp, 8, amp / 2), a));
-        expect(got).toBeGreaterThan(amp * 0.9 - 0.5);
-        expect(got).toBeLessThanOrEqual(amp * 1.001);
-      }),
+      fc.property(
+        fc.double({ min: 4, max: 150, noNaN: true }),
+        fc.double({ min: 0, max: TAU, noNaN: true }),
+        (amp, a) => {
+          const got = scribbleAmplitude(rotate(zigzag(amp, 8, amp / 2), a));
+          expect(got).toBeGreaterThan(amp * 0.9 - 0.5);
+          expect(got).toBeLessThanOrEqual(amp * 1.001);
+        },
+      ),
     );
   });
 
@@ -210,15 +299,30 @@ describe('scribble amplitude', () => {
 
 describe('straightness', () => {
   it('is 1 for a line, 2/π for a half circle, 1 for no length', () => {
-    expect(straightness([[0, 0], [50, 0], [100, 0]])).toBeCloseTo(1);
+    expect(
+      straightness([
+        [0, 0],
+        [50, 0],
+        [100, 0],
+      ]),
+    ).toBeCloseTo(1);
     expect(straightness(circlePts(0, 0, 50, 0.5, 1, 720))).toBeCloseTo(2 / Math.PI, 3);
     expect(straightness([[3, 3]])).toBe(1);
   });
 });
 
-const s = (x: number, y: number, t: number, eraser = false): Sample => ({ x, y, t, pressure: 0.3, pointerType: 'pen', eraser });
+const s = (x: number, y: number, t: number, eraser = false): Sample => ({
+  x,
+  y,
+  t,
+  pressure: 0.3,
+  pointerType: 'pen',
+  eraser,
+});
 const tap = (x: number, y: number, t: number, dur = 60, eraser = false): Stroke => ({
-  samples: [s(x, y, t, eraser), s(x + 1, y + 1, t + dur / 2, eraser), s(x + 1, y, t + dur, eraser)], eraser, level: 1,
+  samples: [s(x, y, t, eraser), s(x + 1, y + 1, t + dur / 2, eraser), s(x + 1, y, t + dur, eraser)],
+  eraser,
+  level: 1,
 });
 
 describe('taps', () => {

@@ -13,7 +13,14 @@ describe('confusion of the recognizer on realistic synthetic strokes', () => {
 
   it('under doubled noise, loops and scribbles stay above 85% and straight strokes above 70%', () => {
     const c = confusion(200, 4242, 2);
-    const floors: Record<string, number> = { tap: 0.9, straight: 0.7, smooth: 0.9, circle: 0.85, twirl: 0.85, scribble: 0.85 };
+    const floors: Record<string, number> = {
+      tap: 0.9,
+      straight: 0.7,
+      smooth: 0.9,
+      circle: 0.85,
+      twirl: 0.85,
+      scribble: 0.85,
+    };
     for (const g of GESTURES) expect(c.accuracy[g], `${g}\n${formatConfusion(c)}`).toBeGreaterThanOrEqual(floors[g]);
   });
 });

@@ -2,7 +2,13 @@ import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { createRandom } from '../src/core/math/random.ts';
 import type { Sample, Stroke } from '../src/core/sketch/sample.ts';
-import { type Gesture, classify, features, recognize, recognizeWithScores } from '../src/core/sketch/gestures/recognize.ts';
+import {
+  type Gesture,
+  classify,
+  features,
+  recognize,
+  recognizeWithScores,
+} from '../src/core/sketch/gestures/recognize.ts';
 import { synthStroke } from '../src/core/sketch/gestures/synth.ts';
 
 const KINDS: readonly Gesture[] = ['tap', 'straight', 'smooth', 'circle', 'twirl', 'scribble'];
@@ -67,10 +73,12 @@ describe('recognize on clean shapes', () => {
 function drawn(pts: readonly [number, number][], jit: number, seed: number): Stroke {
   const r = createRandom(seed);
   let t = 0;
-  return strokeOf(pts.map(([x, y], k) => {
-    t += k < 5 ? 20 : 6 + 6 * r.next();
-    return sample(x + jit * (2 * r.next() - 1), y + jit * (2 * r.next() - 1), t);
-  }));
+  return strokeOf(
+    pts.map(([x, y], k) => {
+      t += k < 5 ? 20 : 6 + 6 * r.next();
+      return sample(x + jit * (2 * r.next() - 1), y + jit * (2 * r.next() - 1), t);
+    }),
+  );
 }
 
 const range = (n: number): number[] => Array.from({ length: n }, (_, k) => k);
@@ -87,10 +95,15 @@ describe('recognize on hand-built strokes with hooks, drift and jitter', () => {
   });
 
   it('arcs, an S and a U are smooth', () => {
-    const u = range(60).map((k) => [200 + 80 * Math.cos(Math.PI * (k / 59)), 200 + 120 * Math.sin(Math.PI * (k / 59))] as [number, number]);
+    const u = range(60).map(
+      (k) => [200 + 80 * Math.cos(Math.PI * (k / 59)), 200 + 120 * Math.sin(Math.PI * (k / 59))] as [number, number],
+    );
     const sCurve = range(80).map((k) => [100 + k * 4, 200 + 40 * Math.sin((2 * Math.PI * k) / 79)] as [number, number]);
-    const arc = range(50).map((k) => [300 + 150 * Math.cos(1.4 * (k / 49)), 300 + 150 * Math.sin(1.4 * (k / 49))] as [number, number]);
-    for (const shape of [u, sCurve, arc]) for (let seed = 1; seed <= 3; seed++) expect(recognize(drawn(shape, 1, seed))).toBe('smooth');
+    const arc = range(50).map(
+      (k) => [300 + 150 * Math.cos(1.4 * (k / 49)), 300 + 150 * Math.sin(1.4 * (k / 49))] as [number, number],
+    );
+    for (const shape of [u, sCurve, arc])
+      for (let seed = 1; seed <= 3; seed++) expect(recognize(drawn(shape, 1, seed))).toBe('smooth');
   });
 
   it('two drifting loops round one centre are a circle; loops that travel are a twirl', () => {
@@ -135,7 +148,9 @@ describe('recognize on bad input', () => {
 
   it('a huge stroke of scattered off-canvas samples still gives a gesture (paths are capped in points)', () => {
     const r = createRandom(9);
-    const wild = strokeOf(Array.from({ length: 2000 }, (_, k) => sample((r.next() - 0.5) * 2e6, (r.next() - 0.5) * 2e6, k)));
+    const wild = strokeOf(
+      Array.from({ length: 2000 }, (_, k) => sample((r.next() - 0.5) * 2e6, (r.next() - 0.5) * 2e6, k)),
+    );
     expect(KINDS).toContain(recognize(wild));
   });
 
@@ -152,7 +167,8 @@ describe('recognize on bad input', () => {
         expect(KINDS).toContain(g);
         const r = recognizeWithScores(st);
         expect(r.gesture).toBe(g);
-        if (r.features) for (const [k, v] of Object.entries(r.features)) if (k !== 'retrace') expect(Number.isNaN(v), k).toBe(false);
+        if (r.features)
+          for (const [k, v] of Object.entries(r.features)) if (k !== 'retrace') expect(Number.isNaN(v), k).toBe(false);
       }),
       { numRuns: 300 },
     );

@@ -115,7 +115,8 @@ describe('fixture strokes (test/fixtures/strokes)', () => {
 
   it('are each recognized as the kind they were drawn as', () => {
     for (const kind of KINDS) {
-      load(kind).forEach((f, k) => expect(recognize(toStroke(f)), `${kind} #${k} ${JSON.stringify(f.params)}`).toBe(kind));
+      for (const [k, f] of load(kind).entries())
+        expect(recognize(toStroke(f)), `${kind} #${k} ${JSON.stringify(f.params)}`).toBe(kind);
     }
   });
 

@@ -25,7 +25,13 @@ describe('hairsketch info', () => {
     expect(r.err).toBe('');
     expect(r.code).toBe(0);
     const info = JSON.parse(r.out);
-    expect(info).toMatchObject({ clusters: 3, strands: 78, points: 78 * 6, controlPoints: 18, surface: 'default head' });
+    expect(info).toMatchObject({
+      clusters: 3,
+      strands: 78,
+      points: 78 * 6,
+      controlPoints: 18,
+      surface: 'default head',
+    });
     expect(info.surfaceTriangles).toBeGreaterThan(1000);
   });
 

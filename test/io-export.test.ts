@@ -24,7 +24,8 @@ describe('number writing', () => {
     fc.assert(
       fc.property(fc.array(fc.double({ min: -3e5, max: 3e5, noNaN: true }), { minLength: 3, maxLength: 60 }), (xs) => {
         const a = xs.slice(0, xs.length - (xs.length % 3));
-        const one = new ByteWriter(8), each = new ByteWriter(8);
+        const one = new ByteWriter(8),
+          each = new ByteWriter(8);
         one.vec3s(a, 0, a.length / 3);
         for (let i = 0; i < a.length; i += 3) {
           if (i) each.text(', ');
@@ -42,17 +43,26 @@ describe('number writing', () => {
 
 describe('OBJ export', () => {
   const p = demoProject({ clusters: 5, points: 4, density: 0.02 });
-  const mesh = { positions: new Float32Array([0, 0, 0, 10, 0, 0, 0, 10, 0, 0, 0, 10]), indices: new Uint32Array([0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3]) };
+  const mesh = {
+    positions: new Float32Array([0, 0, 0, 10, 0, 0, 0, 10, 0, 0, 0, 10]),
+    indices: new Uint32Array([0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3]),
+  };
   const strands = new Map<number, ClusterStrands>(
     p.style.clusters.map((c) => {
-      const n = strandCount(c.density), m = c.points.length;
-      const positions = new Float32Array(n * m * 3).map((_, k) => c.points[Math.floor(k / 3) % m]![k % 3] + (Math.floor(k / (3 * m)) * 0.01));
+      const n = strandCount(c.density),
+        m = c.points.length;
+      const positions = new Float32Array(n * m * 3).map(
+        (_, k) => c.points[Math.floor(k / 3) % m]![k % 3] + Math.floor(k / (3 * m)) * 0.01,
+      );
       return [c.id, { clusterId: c.id, strandCount: n, pointsPerStrand: m, positions }];
     }),
   );
 
   function parse(text: string) {
-    const v: number[][] = [], f: number[][] = [], l: number[][] = [], g: string[] = [];
+    const v: number[][] = [],
+      f: number[][] = [],
+      l: number[][] = [],
+      g: string[] = [];
     for (const line of text.split('\n')) {
       const [k, ...rest] = line.split(' ');
       if (k === 'v') v.push(rest.map(Number));
@@ -86,10 +96,13 @@ describe('OBJ export', () => {
     expect(o.l.length).toBe(5);
     const c = p.style.clusters[2]!;
     const line = o.l[2]!;
-    line.forEach((vi, j) => c.points[j]!.forEach((x, k) => expect(Math.abs(o.v[vi - 1]![k]! - x)).toBeLessThanOrEqual(0.00005)));
+    for (const [j, vi] of line.entries())
+      for (const [k, x] of c.points[j]!.entries()) expect(Math.abs(o.v[vi - 1]![k]! - x)).toBeLessThanOrEqual(0.00005);
   });
 
   it('refuses strands that were not generated', () => {
-    expect(() => exportObj({ style: p.style, mesh, mode: 'strands', strands: new Map() })).toThrow(/no strands were generated for cluster 1/);
+    expect(() => exportObj({ style: p.style, mesh, mode: 'strands', strands: new Map() })).toThrow(
+      /no strands were generated for cluster 1/,
+    );
   });
 });

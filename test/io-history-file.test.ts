@@ -46,7 +46,10 @@ describe('history for autosave', () => {
 
   it('refuses a damaged history with a message', () => {
     const text = encodeHistory({ past: [], present: steps(1)[1]!, future: [] });
-    const r = decodeHistory(text.replace('"present":{"nextId":7,"clusters":[0', '"present":{"nextId":7,"clusters":[99'), surface);
+    const r = decodeHistory(
+      text.replace('"present":{"nextId":7,"clusters":[0', '"present":{"nextId":7,"clusters":[99'),
+      surface,
+    );
     expect(r).toEqual({ ok: false, error: 'history step 0: cluster 99 is not in the table' });
     const t = decodeHistory(text.replace('"density":1', '"density":"x"'), surface);
     expect(t.ok).toBe(false);

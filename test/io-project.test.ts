@@ -37,7 +37,11 @@ const cluster = (id: number) =>
 const project = fc.integer({ min: 0, max: 6 }).chain((n) =>
   fc.tuple(...Array.from({ length: n }, (_, i) => cluster(i + 1)), unit).map((arr) => {
     const clusters = arr.slice(0, n) as ReturnType<typeof makeCluster>[];
-    return { style: { surface: { kind: 'default-head' as const }, clusters, nextId: n + 1 }, camera: defaultCamera(800, 600), activeColour: [arr[n] as number, 0.2, 0.3] } as Project;
+    return {
+      style: { surface: { kind: 'default-head' as const }, clusters, nextId: n + 1 },
+      camera: defaultCamera(800, 600),
+      activeColour: [arr[n] as number, 0.2, 0.3],
+    } as Project;
   }),
 );
 
@@ -49,8 +53,10 @@ describe('project files', () => {
         const q = mustLoad(text);
         expect(q).toEqual(p);
         for (let i = 0; i < p.style.clusters.length; i++) {
-          const a = p.style.clusters[i]!, b = q.style.clusters[i]!;
-          for (let j = 0; j < a.points.length; j++) for (let k = 0; k < 3; k++) expect(Object.is(a.points[j]![k], b.points[j]![k])).toBe(true);
+          const a = p.style.clusters[i]!,
+            b = q.style.clusters[i]!;
+          for (let j = 0; j < a.points.length; j++)
+            for (let k = 0; k < 3; k++) expect(Object.is(a.points[j]![k], b.points[j]![k])).toBe(true);
         }
         expect(saveProject(q)).toBe(text);
       }),
@@ -80,13 +86,18 @@ describe('project files', () => {
 
   it('keeps default-head parameters', () => {
     const base = demoProject({ clusters: 1, points: 3 });
-    const p: Project = { ...base, style: { ...base.style, surface: { kind: 'default-head', params: { width: 15.5, seed: 3 } } } };
+    const p: Project = {
+      ...base,
+      style: { ...base.style, surface: { kind: 'default-head', params: { width: 15.5, seed: 3 } } },
+    };
     expect(mustLoad(saveProject(p)).style.surface).toEqual(p.style.surface);
   });
 
   it('has a corpus of at least 25 broken files, each refused with its own message', () => {
     const expected = JSON.parse(readFileSync(join(BAD, 'expected.json'), 'utf8')) as Record<string, string>;
-    const files = readdirSync(BAD).filter((f) => f.endsWith('.hairsketch.json')).sort();
+    const files = readdirSync(BAD)
+      .filter((f) => f.endsWith('.hairsketch.json'))
+      .sort();
     expect(files.length).toBeGreaterThanOrEqual(25);
     expect(Object.keys(expected).sort()).toEqual(files);
     const current = demoProject({ clusters: 4, points: 6 });
@@ -107,11 +118,17 @@ describe('project files', () => {
   it('refuses 200 MB of nothing before parsing it', () => {
     const big = ' '.repeat(200 * 1024 * 1024);
     const r = loadProject(big);
-    expect(r).toEqual({ ok: false, error: `the file is 200.0 MB; the limit for a project is ${PROJECT_LIMITS.maxFileChars / 1048576} MB` });
+    expect(r).toEqual({
+      ok: false,
+      error: `the file is 200.0 MB; the limit for a project is ${PROJECT_LIMITS.maxFileChars / 1048576} MB`,
+    });
   });
 
   it('refuses a million clusters by count, not by walking them', () => {
-    const text = saveProject(demoProject({ clusters: 1, points: 3 })).replace(/"clusters":\[[\s\S]*\]\}/, `"clusters":[${'0,'.repeat(999_999)}0]}`);
+    const text = saveProject(demoProject({ clusters: 1, points: 3 })).replace(
+      /"clusters":\[[\s\S]*\]\}/,
+      `"clusters":[${'0,'.repeat(999_999)}0]}`,
+    );
     const r = loadProject(text);
     expect(r.ok).toBe(false);
     if (!r.ok) expect(r.error).toBe('clusters: 1000000 clusters; the limit is 10000');
@@ -122,6 +139,9 @@ describe('project files', () => {
     for (const c of j.clusters) c.density = 7;
     const r = loadProject(JSON.stringify(j));
     expect(r.ok).toBe(false);
-    if (!r.ok) expect(r.error).toMatch(/^clusters\[0\]\.density: .*; clusters\[1\]\.density: .*; clusters\[2\]\.density: .*; and 2 more problems$/);
+    if (!r.ok)
+      expect(r.error).toMatch(
+        /^clusters\[0\]\.density: .*; clusters\[1\]\.density: .*; clusters\[2\]\.density: .*; and 2 more problems$/,
+      );
   });
 });

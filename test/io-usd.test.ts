@@ -15,7 +15,8 @@ const PY = resolve(import.meta.dirname, '..', '.venv', 'bin', 'python');
 const CHECK = resolve(import.meta.dirname, 'usd_check.py');
 const hasUsd = existsSync(PY) && spawnSync(PY, ['-c', 'import pxr'], { stdio: 'ignore' }).status === 0;
 if (!hasUsd && process.env.CI === 'true') throw new Error(`CI needs usd-core in ${PY} (.ci/run creates it)`);
-if (!hasUsd) console.warn(`io-usd: skipped, no usd-core at ${PY} (python3 -m venv .venv && .venv/bin/pip install usd-core)`);
+if (!hasUsd)
+  console.warn(`io-usd: skipped, no usd-core at ${PY} (python3 -m venv .venv && .venv/bin/pip install usd-core)`);
 
 const mesh = {
   positions: new Float32Array([0, 0, 0, 10, 0, 0, 0, 10, 0, 0, 0, 10, 5, 5, 5]),
@@ -33,14 +34,20 @@ function check(bytes: Uint8Array, expected: object): { status: number; found: Re
 }
 
 describe.skipIf(!hasUsd)('USD export, checked by usd-core', () => {
-  const p = { style: sampleHairstyle(defaultSurface().surface, defaultSurface().field, 12, { points: 7, density: 0.1 }) };
+  const p = {
+    style: sampleHairstyle(defaultSurface().surface, defaultSurface().field, 12, { points: 7, density: 0.1 }),
+  };
   const nStrands = p.style.clusters.reduce((a, c) => a + strandCount(c.density), 0);
 
   it('every strand on the default head: validators pass, one curve per strand, one point per control point', () => {
     const head = defaultSurface().mesh;
     const strands = generateAllStrands(p.style, defaultSurface().field);
     const r = check(exportUsd({ style: p.style, mesh: head, mode: 'strands', strands }), {
-      meshPoints: head.positions.length / 3, meshFaces: head.indices.length / 3, curvesPrim: '/hairsketch/hair', curves: nStrands, curvePoints: nStrands * 7,
+      meshPoints: head.positions.length / 3,
+      meshFaces: head.indices.length / 3,
+      curvesPrim: '/hairsketch/hair',
+      curves: nStrands,
+      curvePoints: nStrands * 7,
     });
     expect(r.found.validationErrors).toEqual([]);
     expect(r.found.problems).toEqual([]);
@@ -50,7 +57,11 @@ describe.skipIf(!hasUsd)('USD export, checked by usd-core', () => {
 
   it('guides only: one curve per cluster', () => {
     const r = check(exportUsd({ style: p.style, mesh, mode: 'guides' }), {
-      meshPoints: 5, meshFaces: 6, curvesPrim: '/hairsketch/guides', curves: 12, curvePoints: 12 * 7,
+      meshPoints: 5,
+      meshFaces: 6,
+      curvesPrim: '/hairsketch/guides',
+      curves: 12,
+      curvePoints: 12 * 7,
     });
     expect(r.found.problems).toEqual([]);
     expect(r.status).toBe(0);
@@ -58,14 +69,24 @@ describe.skipIf(!hasUsd)('USD export, checked by usd-core', () => {
 
   it('a bald hairstyle is the mesh alone', () => {
     const r = check(exportUsd({ style: { ...p.style, clusters: [] }, mesh, mode: 'strands', strands: new Map() }), {
-      meshPoints: 5, meshFaces: 6, curvesPrim: null,
+      meshPoints: 5,
+      meshFaces: 6,
+      curvesPrim: null,
     });
     expect(r.found.problems).toEqual([]);
   });
 
   it('the check itself fails a stage without units and a wrong count', () => {
-    const text = new TextDecoder().decode(exportUsd({ style: p.style, mesh, mode: 'guides' })).replace('    metersPerUnit = 0.01\n', '');
-    const r = check(new TextEncoder().encode(text), { meshPoints: 5, meshFaces: 6, curvesPrim: '/hairsketch/guides', curves: 13, curvePoints: 84 });
+    const text = new TextDecoder()
+      .decode(exportUsd({ style: p.style, mesh, mode: 'guides' }))
+      .replace('    metersPerUnit = 0.01\n', '');
+    const r = check(new TextEncoder().encode(text), {
+      meshPoints: 5,
+      meshFaces: 6,
+      curvesPrim: '/hairsketch/guides',
+      curves: 13,
+      curvePoints: 84,
+    });
     expect(r.status).toBe(1);
     expect(r.found.problems).toEqual(expect.arrayContaining(['stage units or up axis', 'curve counts']));
   });
@@ -76,6 +97,7 @@ describe.skipIf(!hasUsd)('USD export, checked by usd-core', () => {
     const root = p.style.clusters[0]!.points[0]!;
     for (let k = 0; k < 3; k++) expect(Math.abs(pts[k]! - root[k])).toBeLessThanOrEqual(0.00005);
     const col = /displayColor = \[\(([^)]*)\)/.exec(text)![1]!.split(', ').map(Number);
-    p.style.clusters[0]!.colour.forEach((v, k) => expect(Math.abs(col[k]! - v)).toBeLessThanOrEqual(0.00005));
+    for (const [k, v] of p.style.clusters[0]!.colour.entries())
+      expect(Math.abs(col[k]! - v)).toBeLessThanOrEqual(0.00005);
   });
 });

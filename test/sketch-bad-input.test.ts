@@ -12,10 +12,29 @@ import { sphereScene } from './sketch-fixtures.ts';
 const scene = sphereScene();
 const newEngine = (level: 1 | 2 | 3 = 3) => new Engine({ ...scene, camera: defaultCamera(1024, 768), level });
 let clock = 0;
-const ptr = (phase: PointerInput['phase'], x: number, y: number, pressure: number | null, extra: Partial<PointerInput> = {}): PointerInput => ({
-  type: 'pointer', phase, x, y, pressure, pointerType: 'pen', eraser: false, barrel: false, buttons: phase === 'up' ? 0 : 1, t: (clock += 8), ...extra,
+const ptr = (
+  phase: PointerInput['phase'],
+  x: number,
+  y: number,
+  pressure: number | null,
+  extra: Partial<PointerInput> = {},
+): PointerInput => ({
+  type: 'pointer',
+  phase,
+  x,
+  y,
+  pressure,
+  pointerType: 'pen',
+  eraser: false,
+  barrel: false,
+  buttons: phase === 'up' ? 0 : 1,
+  t: (clock += 8),
+  ...extra,
 });
-const at = (e: Engine, p: Vec3): [number, number] => { const q = project(e.camera, p); return [q.x, q.y]; };
+const at = (e: Engine, p: Vec3): [number, number] => {
+  const q = project(e.camera, p);
+  return [q.x, q.y];
+};
 
 /** Valid: the engine's check, plus roots on the sphere and no control point inside it. */
 function expectValid(style: Hairstyle): void {
@@ -26,22 +45,33 @@ function expectValid(style: Hairstyle): void {
   }
 }
 
-function line(e: Engine, from: [number, number], to: [number, number], n: number, pressure: number | null, extra: Partial<PointerInput> = {}): void {
+function line(
+  e: Engine,
+  from: [number, number],
+  to: [number, number],
+  n: number,
+  pressure: number | null,
+  extra: Partial<PointerInput> = {},
+): void {
   e.handle(ptr('down', from[0], from[1], pressure, extra));
-  for (let k = 1; k <= n; k++) e.handle(ptr('move', from[0] + ((to[0] - from[0]) * k) / n, from[1] + ((to[1] - from[1]) * k) / n, pressure, extra));
+  for (let k = 1; k <= n; k++)
+    e.handle(
+      ptr('move', from[0] + ((to[0] - from[0]) * k) / n, from[1] + ((to[1] - from[1]) * k) / n, pressure, extra),
+    );
   e.handle(ptr('up', to[0], to[1], pressure, extra));
 }
 
 describe('bad input', () => {
   it('one-point strokes do nothing, with the tip or the eraser, at every level', () => {
-    for (const pressure of [0.1, 0.5, 0.9]) for (const eraser of [false, true]) {
-      const e = newEngine();
-      const top = at(e, [0, 13, 6]);
-      e.handle(ptr('down', top[0], top[1], pressure, { eraser }));
-      e.handle(ptr('up', top[0], top[1], pressure, { eraser }));
-      expect(e.history.canUndo).toBe(false);
-      expect(e.style.clusters).toHaveLength(0);
-    }
+    for (const pressure of [0.1, 0.5, 0.9])
+      for (const eraser of [false, true]) {
+        const e = newEngine();
+        const top = at(e, [0, 13, 6]);
+        e.handle(ptr('down', top[0], top[1], pressure, { eraser }));
+        e.handle(ptr('up', top[0], top[1], pressure, { eraser }));
+        expect(e.history.canUndo).toBe(false);
+        expect(e.style.clusters).toHaveLength(0);
+      }
   });
 
   it('a level-3 stroke that starts off the head says where to start', () => {
@@ -67,8 +97,12 @@ describe('bad input', () => {
     const e = newEngine();
     const top = at(e, [0, 13, 6]);
     const evs: SessionEvent[] = [
-      ptr('down', top[0], top[1], 0.9), ptr('move', Number.NaN, 5, 0.9), ptr('move', top[0], top[1] + 60, Number.NaN),
-      ptr('move', -5000, 9000, 0.9), ptr('move', 1e7, -1e7, 0.9), ptr('up', -5000, 9000, 0.9),
+      ptr('down', top[0], top[1], 0.9),
+      ptr('move', Number.NaN, 5, 0.9),
+      ptr('move', top[0], top[1] + 60, Number.NaN),
+      ptr('move', -5000, 9000, 0.9),
+      ptr('move', 1e7, -1e7, 0.9),
+      ptr('up', -5000, 9000, 0.9),
     ];
     for (const ev of evs) e.handle(ev);
     expectValid(e.style);
@@ -102,16 +136,27 @@ describe('bad input', () => {
     });
     const keyEv = fc.constantFrom('1', '2', '3', 'e', 'z');
     fc.assert(
-      fc.property(fc.array(fc.oneof({ weight: 9, arbitrary: event }, { weight: 1, arbitrary: keyEv }), { maxLength: 60 }), (items) => {
-        const e = newEngine();
-        for (const it of items) {
-          if (typeof it === 'string') e.handle({ type: 'key', key: it, ctrl: it === 'z', shift: false, alt: false, t: (clock += 5) });
-          else e.handle(ptr(it.phase, it.x, it.y, it.pressure, { buttons: it.buttons, pointerType: it.pointerType, eraser: (it.buttons & 32) !== 0 }));
-          expect(validStyle(e.style)).toBe(true);
-        }
-        const again = replay(parseSessionLog(stringifySessionLog(e.sessionLog())), scene);
-        expect(JSON.stringify(again.committed)).toBe(JSON.stringify(e.committed));
-      }),
+      fc.property(
+        fc.array(fc.oneof({ weight: 9, arbitrary: event }, { weight: 1, arbitrary: keyEv }), { maxLength: 60 }),
+        (items) => {
+          const e = newEngine();
+          for (const it of items) {
+            if (typeof it === 'string')
+              e.handle({ type: 'key', key: it, ctrl: it === 'z', shift: false, alt: false, t: (clock += 5) });
+            else
+              e.handle(
+                ptr(it.phase, it.x, it.y, it.pressure, {
+                  buttons: it.buttons,
+                  pointerType: it.pointerType,
+                  eraser: (it.buttons & 32) !== 0,
+                }),
+              );
+            expect(validStyle(e.style)).toBe(true);
+          }
+          const again = replay(parseSessionLog(stringifySessionLog(e.sessionLog())), scene);
+          expect(JSON.stringify(again.committed)).toBe(JSON.stringify(e.committed));
+        },
+      ),
       { numRuns: 40 },
     );
   });

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { Engine, replay } from '../src/core/engine.ts';
 import { defaultCamera, project } from '../src/core/view/camera.ts';
-import type { PointerInput, SessionEvent } from '../src/core/io/session.ts';
+import type { PointerInput } from '../src/core/io/session.ts';
 import { parseSessionLog, stringifySessionLog } from '../src/core/io/session.ts';
 import type { Vec3 } from '../src/core/math/vec3.ts';
 import { sphereScene } from './sketch-fixtures.ts';
@@ -9,22 +9,47 @@ import { sphereScene } from './sketch-fixtures.ts';
 const scene = sphereScene();
 const newEngine = () => new Engine({ ...scene, camera: defaultCamera(1024, 768), level: 1 });
 let clock = 0;
-const ptr = (phase: PointerInput['phase'], x: number, y: number, pressure: number | null, extra: Partial<PointerInput> = {}): PointerInput => ({
-  type: 'pointer', phase, x, y, pressure, pointerType: 'pen', eraser: false, barrel: false,
-  buttons: phase === 'up' ? 0 : 1, t: (clock += 8), ...extra,
+const ptr = (
+  phase: PointerInput['phase'],
+  x: number,
+  y: number,
+  pressure: number | null,
+  extra: Partial<PointerInput> = {},
+): PointerInput => ({
+  type: 'pointer',
+  phase,
+  x,
+  y,
+  pressure,
+  pointerType: 'pen',
+  eraser: false,
+  barrel: false,
+  buttons: phase === 'up' ? 0 : 1,
+  t: (clock += 8),
+  ...extra,
 });
 /** A pen stroke through the points, a sample every 3 px. */
-function penStroke(e: Engine, pts: [number, number][], pressure: number | null, extra: Partial<PointerInput> = {}): void {
+function penStroke(
+  e: Engine,
+  pts: [number, number][],
+  pressure: number | null,
+  extra: Partial<PointerInput> = {},
+): void {
   e.handle(ptr('down', pts[0]![0], pts[0]![1], pressure, extra));
   for (let i = 1; i < pts.length; i++) {
-    const [x0, y0] = pts[i - 1]!, [x1, y1] = pts[i]!;
+    const [x0, y0] = pts[i - 1]!,
+      [x1, y1] = pts[i]!;
     const n = Math.max(1, Math.ceil(Math.hypot(x1 - x0, y1 - y0) / 3));
-    for (let k = 1; k <= n; k++) e.handle(ptr('move', x0 + ((x1 - x0) * k) / n, y0 + ((y1 - y0) * k) / n, pressure, extra));
+    for (let k = 1; k <= n; k++)
+      e.handle(ptr('move', x0 + ((x1 - x0) * k) / n, y0 + ((y1 - y0) * k) / n, pressure, extra));
   }
   const [x, y] = pts[pts.length - 1]!;
   e.handle(ptr('up', x, y, pressure, extra));
 }
-const at = (e: Engine, p: Vec3): [number, number] => { const q = project(e.camera, p); return [q.x, q.y]; };
+const at = (e: Engine, p: Vec3): [number, number] => {
+  const q = project(e.camera, p);
+  return [q.x, q.y];
+};
 
 describe('engine', () => {
   it('a quick pen double tap at level-2 pressure is a level-2 tap: the zero-pressure release does not count', () => {
@@ -51,7 +76,15 @@ describe('engine', () => {
     expect(e.style.clusters).toHaveLength(1);
     const c = e.style.clusters[0]!;
     const end = at(e, c.points[c.points.length - 1]!);
-    penStroke(e, [[end[0] + 3, end[1] + 2], [end[0] + 40, end[1] + 80], [end[0] + 50, end[1] + 150]], 0.15);
+    penStroke(
+      e,
+      [
+        [end[0] + 3, end[1] + 2],
+        [end[0] + 40, end[1] + 80],
+        [end[0] + 50, end[1] + 150],
+      ],
+      0.15,
+    );
     expect(e.lastStroke?.tool).toBe('lengthen');
     expect(e.style.clusters[0]!.points.length).toBeGreaterThan(c.points.length);
     expect(e.style.clusters[0]!.id).toBe(c.id);
@@ -97,9 +130,9 @@ describe('engine', () => {
     e.handle(ptr('move', 540, 400, 0.5, { buttons: 4, pointerType: 'mouse' }));
     e.handle(ptr('up', 540, 400, 0.5, { buttons: 0, pointerType: 'mouse' }));
     expect(e.camera.target).not.toEqual(cam1.target);
-    const d0 = Math.hypot(...e.camera.eye.map((v, i) => v - e.camera.target[i]!) as [number, number, number]);
+    const d0 = Math.hypot(...(e.camera.eye.map((v, i) => v - e.camera.target[i]!) as [number, number, number]));
     e.handle({ type: 'wheel', x: 500, y: 400, deltaY: 200, t: (clock += 10) });
-    const d1 = Math.hypot(...e.camera.eye.map((v, i) => v - e.camera.target[i]!) as [number, number, number]);
+    const d1 = Math.hypot(...(e.camera.eye.map((v, i) => v - e.camera.target[i]!) as [number, number, number]));
     expect(d1).toBeGreaterThan(d0);
   });
 
@@ -147,7 +180,13 @@ describe('engine', () => {
     const side = at(a, [-5, 11, 6]);
     penStroke(a, [side, [side[0] - 10, side[1] + 120]], 0.9);
     const snap = a.history.snapshot();
-    const b = new Engine({ ...scene, camera: a.camera, style: snap.present, history: { past: snap.past, future: snap.future }, level: 1 });
+    const b = new Engine({
+      ...scene,
+      camera: a.camera,
+      style: snap.present,
+      history: { past: snap.past, future: snap.future },
+      level: 1,
+    });
     b.handle({ type: 'command', name: 'undo', t: (clock += 10) });
     b.handle({ type: 'command', name: 'undo', t: (clock += 10) });
     expect(b.committed.clusters).toHaveLength(0);

@@ -4,7 +4,11 @@ import { GRAMMAR, chooseRow, type StrokeFacts, type Under } from '../src/core/sk
 import type { Gesture } from '../src/core/sketch/gestures/recognize.ts';
 
 const facts = (f: Partial<Omit<StrokeFacts, 'under'>> & { under?: Under[] }): StrokeFacts => ({
-  gesture: 'smooth', end: 'tip', level: 1, doubleTap: false, ...f,
+  gesture: 'smooth',
+  end: 'tip',
+  level: 1,
+  doubleTap: false,
+  ...f,
   under: new Set(f.under ?? ['cluster', 'surface']),
 });
 const tool = (f: Parameters<typeof facts>[0]) => chooseRow(facts(f))?.tool ?? null;
@@ -53,8 +57,11 @@ describe('the stroke grammar', () => {
     const unders: Under[] = ['cluster-end', 'cluster', 'surface', 'nothing'];
     fc.assert(
       fc.property(
-        fc.constantFrom(...gestures), fc.constantFrom('tip' as const, 'eraser' as const), fc.constantFrom(1 as const, 2 as const, 3 as const),
-        fc.subarray(unders), fc.boolean(),
+        fc.constantFrom(...gestures),
+        fc.constantFrom('tip' as const, 'eraser' as const),
+        fc.constantFrom(1 as const, 2 as const, 3 as const),
+        fc.subarray(unders),
+        fc.boolean(),
         (gesture, end, level, under, doubleTap) => {
           const row = chooseRow(facts({ gesture, end, level, under, doubleTap }));
           if (under.includes('nothing')) expect(row?.tool).toBe('colour');

@@ -62,14 +62,27 @@ describe('picking', () => {
 
   it('the ray enters a cylinder at its radius (property)', () => {
     fc.assert(
-      fc.property(fc.double({ min: -0.95, max: 0.95, noNaN: true }), fc.double({ min: 0, max: 8, noNaN: true }), (off, y) => {
-        // a straight cluster along +x at the origin; a ray down -z offset by `off` in y
-        const c = makeCluster({ id: 1, points: [[-4, 0, 0], [-2, 0, 0], [0, 0, 0], [2, 0, 0], [4, 0, 0]] });
-        const h = rayClusterHit(c, [y - 4, off, 30], [0, 0, -1]);
-        expect(h).not.toBeNull();
-        expect(h!.t).toBeCloseTo(30 - Math.sqrt(1 - off * off), 6);
-        expect(rayClusterHit(c, [y - 4, 1.05, 30], [0, 0, -1])).toBeNull();
-      }),
+      fc.property(
+        fc.double({ min: -0.95, max: 0.95, noNaN: true }),
+        fc.double({ min: 0, max: 8, noNaN: true }),
+        (off, y) => {
+          // a straight cluster along +x at the origin; a ray down -z offset by `off` in y
+          const c = makeCluster({
+            id: 1,
+            points: [
+              [-4, 0, 0],
+              [-2, 0, 0],
+              [0, 0, 0],
+              [2, 0, 0],
+              [4, 0, 0],
+            ],
+          });
+          const h = rayClusterHit(c, [y - 4, off, 30], [0, 0, -1]);
+          expect(h).not.toBeNull();
+          expect(h!.t).toBeCloseTo(30 - Math.sqrt(1 - off * off), 6);
+          expect(rayClusterHit(c, [y - 4, 1.05, 30], [0, 0, -1])).toBeNull();
+        },
+      ),
     );
   });
 

@@ -3,7 +3,14 @@ import fc from 'fast-check';
 import { levelIsFixed, levelOf, levelOfPressure, startRunLength } from '../src/core/sketch/pressure.ts';
 import type { Sample } from '../src/core/sketch/sample.ts';
 
-const pen = (x: number, y: number, pressure: number, t = 0): Sample => ({ x, y, pressure, pointerType: 'pen', eraser: false, t });
+const pen = (x: number, y: number, pressure: number, t = 0): Sample => ({
+  x,
+  y,
+  pressure,
+  pointerType: 'pen',
+  eraser: false,
+  t,
+});
 
 describe('pressure levels', () => {
   it('splits [0, 1] into three equal levels', () => {
@@ -50,7 +57,12 @@ describe('pressure levels', () => {
 
   it('a quick tap at level-2 pressure stays level 2: its zero-pressure release does not count', () => {
     // a pen tap as the browser delivers it: down, two moves within 1 px, then pointerup at pressure 0
-    const tap = [pen(200, 150, 0.5, 0), pen(200.4, 150.2, 0.52, 16), pen(200.5, 150.3, 0.5, 33), pen(200.5, 150.3, 0, 50)];
+    const tap = [
+      pen(200, 150, 0.5, 0),
+      pen(200.4, 150.2, 0.52, 16),
+      pen(200.5, 150.3, 0.5, 33),
+      pen(200.5, 150.3, 0, 50),
+    ];
     expect(levelOf(tap)).toBe(2);
     // the shortest tap: one down sample and the release
     expect(levelOf([pen(10, 10, 0.55, 0), pen(10, 10, 0, 40)])).toBe(2);

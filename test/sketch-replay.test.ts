@@ -14,7 +14,16 @@ afterAll(() => rmSync(dir, { recursive: true, force: true }));
 
 let t = 0;
 const ptr = (phase: PointerInput['phase'], x: number, y: number, pressure: number): PointerInput => ({
-  type: 'pointer', phase, x, y, pressure, pointerType: 'pen', eraser: false, barrel: false, buttons: phase === 'up' ? 0 : 1, t: (t += 7),
+  type: 'pointer',
+  phase,
+  x,
+  y,
+  pressure,
+  pointerType: 'pen',
+  eraser: false,
+  barrel: false,
+  buttons: phase === 'up' ? 0 : 1,
+  t: (t += 7),
 });
 
 /** A scalp point of the default head seen from the camera: straight down onto the crown, a bit forward. */
@@ -28,7 +37,11 @@ describe('hairsketch replay', () => {
   it('writes the same hairstyle the engine built', async () => {
     const scene = defaultSurface();
     const e = new Engine({ ...scene, camera: defaultCamera(960, 720) });
-    for (const [fw, sd] of [[6, 0], [5, -4], [5, 4]] as const) {
+    for (const [fw, sd] of [
+      [6, 0],
+      [5, -4],
+      [5, 4],
+    ] as const) {
       const [x, y] = scalpPixel(e, fw, sd);
       e.handle(ptr('down', x, y, 0.9));
       for (let k = 1; k <= 40; k++) e.handle(ptr('move', x + sd * k * 0.6, y + k * 4, 0.9));
@@ -48,9 +61,14 @@ describe('hairsketch replay', () => {
       ['[]', /must be a JSON object|not a session log/],
       ['{"format":"something-else"}', /not a session log/],
       ['{"format":"hairsketch-session","version":99}', /newer/],
-      [JSON.stringify({ format: 'hairsketch-session', version: 1, viewport: { width: 10, height: 10 } }), /malformed: camera/],
+      [
+        JSON.stringify({ format: 'hairsketch-session', version: 1, viewport: { width: 10, height: 10 } }),
+        /malformed: camera/,
+      ],
     ];
-    const good = JSON.parse(stringifySessionLog(new Engine({ ...defaultSurface(), camera: defaultCamera() }).sessionLog()));
+    const good = JSON.parse(
+      stringifySessionLog(new Engine({ ...defaultSurface(), camera: defaultCamera() }).sessionLog()),
+    );
     cases.push([JSON.stringify({ ...good, events: [{ type: 'pointer', phase: 'down', x: 'left' }] }), /events\.0/]);
     cases.push([JSON.stringify({ ...good, events: [{ type: 'teleport', t: 0 }] }), /events\.0/]);
     for (const [text, msg] of cases) {
@@ -60,7 +78,10 @@ describe('hairsketch replay', () => {
       writeFileSync(file, text);
       const errs: string[] = [];
       const orig = process.stderr.write.bind(process.stderr);
-      process.stderr.write = ((s: string) => { errs.push(String(s)); return true; }) as typeof process.stderr.write;
+      process.stderr.write = ((s: string) => {
+        errs.push(String(s));
+        return true;
+      }) as typeof process.stderr.write;
       try {
         expect(await main(['replay', file, '-o', join(dir, 'never.json')])).toBe(1);
       } finally {

@@ -1,5 +1,12 @@
 import { describe, expect, it } from 'vitest';
-import { colourAt, hsvToRgb, hiddenWheel, nextWheel, WHEEL_HOLE_PX, WHEEL_RADIUS_PX } from '../src/core/sketch/colour-wheel.ts';
+import {
+  colourAt,
+  hsvToRgb,
+  hiddenWheel,
+  nextWheel,
+  WHEEL_HOLE_PX,
+  WHEEL_RADIUS_PX,
+} from '../src/core/sketch/colour-wheel.ts';
 import { colourTool, pickColour } from '../src/core/tools/colour.ts';
 import { context, line, stroke, styleOf, hanging } from './tools-fixtures.ts';
 
@@ -17,10 +24,14 @@ describe('colour wheel (paper 4.7)', () => {
     expect(up[1]).toBeGreaterThan(up[2]);
     const inner = colourAt(WHEEL_HOLE_PX + 1, 0)!;
     expect(Math.max(...inner) - Math.min(...inner)).toBeLessThan(0.05); // nearly grey
-    for (let a = 0; a < 2 * Math.PI; a += 0.1) for (let r = WHEEL_HOLE_PX + 0.5; r <= WHEEL_RADIUS_PX; r += 5) {
-      const c = colourAt(r * Math.cos(a), r * Math.sin(a))!;
-      for (const v of c) { expect(v).toBeGreaterThanOrEqual(0); expect(v).toBeLessThanOrEqual(1); }
-    }
+    for (let a = 0; a < 2 * Math.PI; a += 0.1)
+      for (let r = WHEEL_HOLE_PX + 0.5; r <= WHEEL_RADIUS_PX; r += 5) {
+        const c = colourAt(r * Math.cos(a), r * Math.sin(a))!;
+        for (const v of c) {
+          expect(v).toBeGreaterThanOrEqual(0);
+          expect(v).toBeLessThanOrEqual(1);
+        }
+      }
     expect(hsvToRgb(120, 1, 1)).toEqual([0, 1, 0]);
     expect(hsvToRgb(240, 1, 0.5)).toEqual([0, 0, 0.5]);
   });

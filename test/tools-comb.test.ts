@@ -28,7 +28,8 @@ describe('comb and curl (paper 4.5)', () => {
     for (const l of lengths(c)) expect(l).toBeCloseTo(2, 6);
     // The free end went to the right on screen, where the comb went.
     expect(px(ctx, c.points[8]!).x).toBeGreaterThan(px(ctx, a.points[8]!).x + 60);
-    for (const q of c.points.slice(1)) expect(distance(q, CENTRE)).toBeGreaterThanOrEqual(RADIUS + COMB_MARGIN_CM - 1e-9);
+    for (const q of c.points.slice(1))
+      expect(distance(q, CENTRE)).toBeGreaterThanOrEqual(RADIUS + COMB_MARGIN_CM - 1e-9);
     expect(allFinite(out)).toBe(true);
   });
 
@@ -58,7 +59,11 @@ describe('comb and curl (paper 4.5)', () => {
 
   it('a cut cluster keeps its short tip when combed', () => {
     const c0 = hanging(1, [0, 0.5, 0.866], 8);
-    const cut = { ...c0, points: [...c0.points.slice(0, 8), [c0.points[7]![0], c0.points[7]![1] - 0.7, c0.points[7]![2]] as const], twist: c0.twist.slice(0, 9) };
+    const cut = {
+      ...c0,
+      points: [...c0.points.slice(0, 8), [c0.points[7]![0], c0.points[7]![1] - 0.7, c0.points[7]![2]] as const],
+      twist: c0.twist.slice(0, 9),
+    };
     const p = px(ctx, cut.points[5]!);
     const c = byId(combTool.apply(styleOf([cut]), stroke(line([p.x, p.y], [p.x + 150, p.y], 30), 1), ctx), 1);
     const l = lengths(c);
@@ -91,7 +96,19 @@ describe('comb and curl (paper 4.5)', () => {
     expect(combTool.apply(style, stroke(line([20, 20], [200, 40]), 1), ctx)).toBe(style);
     const p = px(ctx, a.points[4]!);
     expect(combTool.apply(style, stroke([[p.x, p.y]], 1), ctx)).toBe(style);
-    expect(combTool.apply(style, stroke([[p.x, p.y], [NaN, 4]], 2), ctx)).toBe(style);
+    expect(
+      combTool.apply(
+        style,
+        stroke(
+          [
+            [p.x, p.y],
+            [NaN, 4],
+          ],
+          2,
+        ),
+        ctx,
+      ),
+    ).toBe(style);
   });
 
   it('a ponytail: comb clusters together, pin them, comb the rest; the pinned part holds', () => {

@@ -10,10 +10,14 @@ const ctx = context();
 function distToCurve(c: Cluster, p: readonly number[]): number {
   let best = Infinity;
   for (let i = 0; i + 1 < c.points.length; i++) {
-    const a = c.points[i]!, b = c.points[i + 1]!;
+    const a = c.points[i]!,
+      b = c.points[i + 1]!;
     const ab = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
     const l2 = ab[0]! ** 2 + ab[1]! ** 2 + ab[2]! ** 2;
-    const t = Math.max(0, Math.min(1, ((p[0]! - a[0]) * ab[0]! + (p[1]! - a[1]) * ab[1]! + (p[2]! - a[2]) * ab[2]!) / l2));
+    const t = Math.max(
+      0,
+      Math.min(1, ((p[0]! - a[0]) * ab[0]! + (p[1]! - a[1]) * ab[1]! + (p[2]! - a[2]) * ab[2]!) / l2),
+    );
     best = Math.min(best, Math.hypot(a[0] + ab[0]! * t - p[0]!, a[1] + ab[1]! * t - p[1]!, a[2] + ab[2]! * t - p[2]!));
   }
   return best;
@@ -72,13 +76,19 @@ describe('cut (paper 4.3)', () => {
     // Wholly inside the silhouette.
     expect(cutTool.apply(style, stroke(line([mid.x, mid.y - 6], [mid.x, mid.y + 6]), 2, true), ctx)).toBe(style);
     // Along the cluster without crossing it.
-    expect(cutTool.apply(style, stroke(line([mid.x - 80, mid.y - 40], [mid.x + 80, mid.y - 40]), 1, true), ctx)).toBe(style);
+    expect(cutTool.apply(style, stroke(line([mid.x - 80, mid.y - 40], [mid.x + 80, mid.y - 40]), 1, true), ctx)).toBe(
+      style,
+    );
   });
 
   it('a cut at the root keeps a short stub and never loses the cluster', () => {
     const facing = straight(1, [0.6, 0, 0.8], [1, 0, 0], 8);
     const r = px(ctx, facing.points[0]!);
-    const out = cutTool.apply(styleOf([facing]), stroke(line([r.x + 0.5, r.y - 60], [r.x + 0.5, r.y + 60]), 1, true), ctx);
+    const out = cutTool.apply(
+      styleOf([facing]),
+      stroke(line([r.x + 0.5, r.y - 60], [r.x + 0.5, r.y + 60]), 1, true),
+      ctx,
+    );
     const c = out.clusters[0]!;
     expect(c.points.length).toBe(2);
     expect(c.points[0]).toEqual(facing.points[0]);
@@ -109,7 +119,20 @@ describe('cut (paper 4.3)', () => {
     const style = styleOf([side]);
     const mid = px(ctx, side.points[4]!);
     expect(cutTool.apply(style, stroke([[mid.x, mid.y]], 1, true), ctx)).toBe(style);
-    expect(cutTool.apply(style, stroke([[NaN, NaN], [Infinity, 3]], 2, true), ctx)).toBe(style);
+    expect(
+      cutTool.apply(
+        style,
+        stroke(
+          [
+            [NaN, NaN],
+            [Infinity, 3],
+          ],
+          2,
+          true,
+        ),
+        ctx,
+      ),
+    ).toBe(style);
     expect(cutTool.apply(style, stroke([], 3, true), ctx)).toBe(style);
     expect(cutTool.apply(styleOf([]), stroke(line([0, 0], [500, 500]), 1, true), ctx).clusters).toEqual([]);
   });

@@ -58,7 +58,12 @@ const LEVEL_PRESSURE = { 1: 0.2, 2: 0.5, 3: 0.85 } as const;
 
 export function stroke(pts: readonly (readonly [number, number])[], level: 1 | 2 | 3 = 1, eraser = false): Stroke {
   const samples: Sample[] = pts.map(([x, y], i) => ({
-    x, y, pressure: LEVEL_PRESSURE[level], pointerType: 'pen', eraser, t: i * 8,
+    x,
+    y,
+    pressure: LEVEL_PRESSURE[level],
+    pointerType: 'pen',
+    eraser,
+    t: i * 8,
   }));
   return { samples, eraser, level };
 }
@@ -74,7 +79,14 @@ export function line(a: readonly [number, number], b: readonly [number, number],
 }
 
 /** Circles of radius r about (cx, cy): `turns` full turns, clockwise on screen when dir = 1. */
-export function circle(cx: number, cy: number, r: number, turns: number, dir: 1 | -1 = 1, perTurn = 48): [number, number][] {
+export function circle(
+  cx: number,
+  cy: number,
+  r: number,
+  turns: number,
+  dir: 1 | -1 = 1,
+  perTurn = 48,
+): [number, number][] {
   const out: [number, number][] = [];
   const n = Math.round(turns * perTurn);
   for (let i = 0; i <= n; i++) {
@@ -86,9 +98,12 @@ export function circle(cx: number, cy: number, r: number, turns: number, dir: 1 
 }
 
 export function allFinite(style: Hairstyle): boolean {
-  return style.clusters.every((c) =>
-    c.points.every((p) => p.every(Number.isFinite)) && c.twist.every(Number.isFinite) &&
-    [c.density, c.frizz, c.radius, ...c.colour].every(Number.isFinite));
+  return style.clusters.every(
+    (c) =>
+      c.points.every((p) => p.every(Number.isFinite)) &&
+      c.twist.every(Number.isFinite) &&
+      [c.density, c.frizz, c.radius, ...c.colour].every(Number.isFinite),
+  );
 }
 
 /** A twirl: loops of radius r drifting down by `drift` px a loop, clockwise when dir = 1. */
@@ -107,9 +122,9 @@ export function zigzag(cx: number, cy: number, a: number, legs = 8, step = 6): [
   const out: [number, number][] = [[cx, cy]];
   for (let i = 1; i <= legs; i++) {
     const [x0, y0] = out[out.length - 1]!;
-    const x1 = cx + (i % 2 ? a : -a), y1 = cy + i * step;
+    const x1 = cx + (i % 2 ? a : -a),
+      y1 = cy + i * step;
     for (let k = 1; k <= 8; k++) out.push([x0 + ((x1 - x0) * k) / 8, y0 + ((y1 - y0) * k) / 8]);
   }
   return out;
 }
-

@@ -9,4 +9,3 @@ export function tipSpread(style: Hairstyle): number {
   for (const a of tips) for (const b of tips) d = Math.max(d, distance(a, b));
   return d;
 }
-

@@ -16,8 +16,12 @@ describe('ponytail session log', () => {
   it('replays to a ponytail whose pins held while the tails were combed', () => {
     const scene = defaultSurface();
     const e = new Engine({
-      ...scene, camera: withViewport(log.camera, log.viewport.width, log.viewport.height),
-      style: log.style, level: log.settings.level, eraser: log.settings.eraser, activeColour: log.settings.activeColour,
+      ...scene,
+      camera: withViewport(log.camera, log.viewport.width, log.viewport.height),
+      style: log.style,
+      level: log.settings.level,
+      eraser: log.settings.eraser,
+      activeColour: log.settings.activeColour,
     });
     let implanted: Hairstyle | null = null;
     let pinned: Hairstyle | null = null;
@@ -44,7 +48,9 @@ describe('ponytail session log', () => {
       expect(c.points.slice(0, c.pins[0]! + 1)).toEqual(p.points.slice(0, c.pins[0]! + 1));
     }
     // the tails were combed after pinning, and the tips are gathered
-    expect(done.clusters.some((c, i) => JSON.stringify(c.points) !== JSON.stringify(pinned!.clusters[i]!.points))).toBe(true);
+    expect(done.clusters.some((c, i) => JSON.stringify(c.points) !== JSON.stringify(pinned!.clusters[i]!.points))).toBe(
+      true,
+    );
     expect(tipSpread(done)).toBeLessThan(0.5 * tipSpread(implanted!));
     // undoing every step gives the bald head back
     while (e.history.canUndo) e.handle({ type: 'command', name: 'undo', t: 1e9 });

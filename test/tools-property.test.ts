@@ -18,11 +18,12 @@ import { MAX_CONTROL_POINTS, MAX_STRANDS, SEGMENT_CM } from '../src/core/hair/co
 import { distance } from '../src/core/math/vec3.ts';
 
 const { surface, field, mesh } = defaultSurface();
-const W = 800, H = 600;
+const W = 800,
+  H = 600;
 
 /** Tolerances of the checks (cm): the distance field is trilinear on a grid, relaxation is iterative. */
-export const INSIDE_TOL_CM = 0.05;
-export const SEGMENT_TOL_CM = 0.1;
+const INSIDE_TOL_CM = 0.05;
+const SEGMENT_TOL_CM = 0.1;
 const ROOT_TOL_CM = 1e-3;
 
 /** The largest difference from 2 cm of any inner segment seen (printed at the end). */
@@ -38,13 +39,21 @@ function problems(style: Hairstyle): string[] {
     ids.add(c.id);
     const n = c.points.length;
     if (n < 2 || n > MAX_CONTROL_POINTS) out.push(`${tag}: ${n} control points`);
-    if (!c.points.every((p) => p.every(Number.isFinite))) { out.push(`${tag}: non-finite point`); continue; }
+    if (!c.points.every((p) => p.every(Number.isFinite))) {
+      out.push(`${tag}: non-finite point`);
+      continue;
+    }
     if (c.twist.length !== n || !c.twist.every(Number.isFinite) || c.twist[0] !== 0) out.push(`${tag}: bad twist`);
-    for (const [k, v] of [['density', c.density], ['frizz', c.frizz], ...c.colour.map((x, i) => [`colour${i}`, x] as const)] as const) {
+    for (const [k, v] of [
+      ['density', c.density],
+      ['frizz', c.frizz],
+      ...c.colour.map((x, i) => [`colour${i}`, x] as const),
+    ] as const) {
       if (!(v >= 0 && v <= 1)) out.push(`${tag}: ${k} ${v}`);
     }
     if (!(c.radius > 0 && Number.isFinite(c.radius))) out.push(`${tag}: radius ${c.radius}`);
-    if (!c.pins.every((p, i) => Number.isInteger(p) && p > 0 && p < n && (i === 0 || p > c.pins[i - 1]!))) out.push(`${tag}: pins ${c.pins}`);
+    if (!c.pins.every((p, i) => Number.isInteger(p) && p > 0 && p < n && (i === 0 || p > c.pins[i - 1]!)))
+      out.push(`${tag}: pins ${c.pins}`);
     if (strandCount(c.density) > MAX_STRANDS) out.push(`${tag}: too many strands`);
     const root = surface.closestPoint(c.points[0]!);
     if (root.distance > ROOT_TOL_CM) out.push(`${tag}: root ${root.distance} cm off the surface`);
@@ -71,18 +80,35 @@ function feed(e: Engine, s: Stroke): void {
   s.samples.forEach((p, i) => {
     const phase: PointerInput['phase'] = i === 0 ? 'down' : i === s.samples.length - 1 ? 'up' : 'move';
     e.handle({
-      type: 'pointer', phase, x: p.x, y: p.y, pressure: p.pressure, pointerType: 'pen', eraser: s.eraser,
-      barrel: false, buttons: phase === 'up' ? 0 : s.eraser ? 32 : 1, t: p.t + dt,
+      type: 'pointer',
+      phase,
+      x: p.x,
+      y: p.y,
+      pressure: p.pressure,
+      pointerType: 'pen',
+      eraser: s.eraser,
+      barrel: false,
+      buttons: phase === 'up' ? 0 : s.eraser ? 32 : 1,
+      t: p.t + dt,
     });
   });
   clock = (s.samples[s.samples.length - 1]?.t ?? 0) + dt;
 }
 
 function dragCamera(e: Engine, dx: number, dy: number): void {
-  const x = W / 2, y = H / 2;
+  const x = W / 2,
+    y = H / 2;
   const ev = (phase: PointerInput['phase'], px: number, py: number): PointerInput => ({
-    type: 'pointer', phase, x: px, y: py, pressure: 0, pointerType: 'pen', eraser: false, barrel: true,
-    buttons: phase === 'up' ? 0 : 2, t: (clock += 16),
+    type: 'pointer',
+    phase,
+    x: px,
+    y: py,
+    pressure: 0,
+    pointerType: 'pen',
+    eraser: false,
+    barrel: true,
+    buttons: phase === 'up' ? 0 : 2,
+    t: (clock += 16),
   });
   e.handle(ev('down', x, y));
   for (let k = 1; k <= 4; k++) e.handle(ev('move', x + (dx * k) / 4, y + (dy * k) / 4));
@@ -90,10 +116,17 @@ function dragCamera(e: Engine, dx: number, dy: number): void {
 }
 
 /** A stroke of `kind` moved so that its first sample (or its middle, for a cut) lands on (x, y). */
-function placed(kind: Gesture, r: Random, x: number, y: number, opts: { level: 1 | 2 | 3; eraser: boolean; size: number }): Stroke {
+function placed(
+  kind: Gesture,
+  r: Random,
+  x: number,
+  y: number,
+  opts: { level: 1 | 2 | 3; eraser: boolean; size: number },
+): Stroke {
   const s = synthStroke(kind, r, { ...opts, origin: [0, 0] });
   const anchor = kind === 'straight' || kind === 'circle' ? s.samples[s.samples.length >> 1]! : s.samples[0]!;
-  const dx = x - anchor.x, dy = y - anchor.y;
+  const dx = x - anchor.x,
+    dy = y - anchor.y;
   return { ...s, samples: s.samples.map((p) => ({ ...p, x: p.x + dx, y: p.y + dy })) };
 }
 
@@ -104,7 +137,11 @@ for (let i = 0; i < mesh.positions.length / 3; i++) if ((mesh.scalp?.[i] ?? 1) >
 function scalpPixel(cam: Camera, r: Random): [number, number] | null {
   for (let k = 0; k < 20; k++) {
     const v = scalpVertices[Math.floor(r.next() * scalpVertices.length)]!;
-    const p: [number, number, number] = [mesh.positions[v * 3]!, mesh.positions[v * 3 + 1]!, mesh.positions[v * 3 + 2]!];
+    const p: [number, number, number] = [
+      mesh.positions[v * 3]!,
+      mesh.positions[v * 3 + 1]!,
+      mesh.positions[v * 3 + 2]!,
+    ];
     const q = project(cam, p);
     if (q.depth <= cam.near || q.x < 0 || q.y < 0 || q.x > W || q.y > H) continue;
     const hit = surface.raycast(cam.eye, [p[0] - cam.eye[0], p[1] - cam.eye[1], p[2] - cam.eye[2]]);
@@ -123,8 +160,33 @@ function hairPixel(e: Engine, r: Random): [number, number] | null {
   return q.depth > e.camera.near ? [q.x + (r.next() - 0.5) * 10, q.y + (r.next() - 0.5) * 10] : null;
 }
 
-type Step = 'cut' | 'density' | 'twist' | 'frizz' | 'comb' | 'implant' | 'lengthen' | 'pin' | 'colour' | 'view' | 'undo' | 'redo';
-const STEPS: readonly Step[] = ['cut', 'density', 'twist', 'frizz', 'comb', 'implant', 'lengthen', 'pin', 'colour', 'view', 'undo', 'redo'];
+type Step =
+  | 'cut'
+  | 'density'
+  | 'twist'
+  | 'frizz'
+  | 'comb'
+  | 'implant'
+  | 'lengthen'
+  | 'pin'
+  | 'colour'
+  | 'view'
+  | 'undo'
+  | 'redo';
+const STEPS: readonly Step[] = [
+  'cut',
+  'density',
+  'twist',
+  'frizz',
+  'comb',
+  'implant',
+  'lengthen',
+  'pin',
+  'colour',
+  'view',
+  'undo',
+  'redo',
+];
 
 /** One step of a session; returns how many strokes it drew. */
 function step(e: Engine, kind: Step, level: 1 | 2 | 3, r: Random): number {
@@ -134,7 +196,8 @@ function step(e: Engine, kind: Step, level: 1 | 2 | 3, r: Random): number {
       if (r.next() < 0.7) dragCamera(e, size(-150, 150), size(-100, 100));
       else e.handle({ type: 'wheel', x: W / 2, y: H / 2, deltaY: size(-150, 150), t: (clock += 16) });
       return 0;
-    case 'undo': case 'redo':
+    case 'undo':
+    case 'redo':
       e.handle({ type: 'command', name: kind, t: (clock += 16) });
       return 0;
     case 'colour':
@@ -165,7 +228,9 @@ function step(e: Engine, kind: Step, level: 1 | 2 | 3, r: Random): number {
     default: {
       const at = hairPixel(e, r);
       if (!at) return 0;
-      const shape: Gesture = { cut: 'straight', density: 'circle', twist: 'twirl', frizz: 'scribble', comb: 'smooth' }[kind] as Gesture;
+      const shape: Gesture = { cut: 'straight', density: 'circle', twist: 'twirl', frizz: 'scribble', comb: 'smooth' }[
+        kind
+      ] as Gesture;
       const eraser = kind === 'cut' || kind === 'density';
       const sz = { cut: [60, 220], density: [30, 90], twist: [15, 40], frizz: [15, 80], comb: [60, 300] }[kind]!;
       feed(e, placed(shape, r, at[0], at[1], { level, eraser, size: size(sz[0]!, sz[1]!) }));
@@ -192,7 +257,10 @@ describe('styling tools: long random sessions through the engine', () => {
     fc.assert(
       fc.property(
         fc.integer({ min: 1, max: 2 ** 31 - 1 }),
-        fc.array(fc.record({ kind: fc.constantFrom(...STEPS), level: fc.constantFrom(1, 2, 3) as fc.Arbitrary<1 | 2 | 3> }), { minLength: 180, maxLength: 260 }),
+        fc.array(
+          fc.record({ kind: fc.constantFrom(...STEPS), level: fc.constantFrom(1, 2, 3) as fc.Arbitrary<1 | 2 | 3> }),
+          { minLength: 180, maxLength: 260 },
+        ),
         (seed, plan) => {
           const start = startingStyle(seed);
           expect(problems(start)).toEqual([]);
@@ -200,7 +268,9 @@ describe('styling tools: long random sessions through the engine', () => {
           const r = createRandom(seed ^ 0x5bd1e995);
           let lastSeen = e.lastStroke;
           for (const s of plan) {
-            const before = e.committed, nEvents = e.events.length, cam = e.camera;
+            const before = e.committed,
+              nEvents = e.events.length,
+              cam = e.camera;
             strokes += step(e, s.kind, s.level, r);
             const last = e.lastStroke;
             if (last && last !== lastSeen) {
@@ -209,8 +279,15 @@ describe('styling tools: long random sessions through the engine', () => {
               lastSeen = last;
             }
             const bad = problems(e.committed);
-            if (bad.length && process.env.TOOLS_DUMP) writeFileSync(process.env.TOOLS_DUMP, JSON.stringify({ before, after: e.committed, cam, events: e.events.slice(nEvents) }));
-            if (bad.length) throw new Error(`after ${s.kind} at level ${s.level} (${JSON.stringify(last)}): ${bad.slice(0, 4).join("; ")}`);
+            if (bad.length && process.env.TOOLS_DUMP)
+              writeFileSync(
+                process.env.TOOLS_DUMP,
+                JSON.stringify({ before, after: e.committed, cam, events: e.events.slice(nEvents) }),
+              );
+            if (bad.length)
+              throw new Error(
+                `after ${s.kind} at level ${s.level} (${JSON.stringify(last)}): ${bad.slice(0, 4).join('; ')}`,
+              );
           }
           while (e.history.canUndo) e.handle({ type: 'command', name: 'undo', t: (clock += 16) });
           expect(e.committed).toBe(start);
@@ -219,7 +296,9 @@ describe('styling tools: long random sessions through the engine', () => {
       ),
       { numRuns: 12, seed: 20261214, endOnFailure: true },
     );
-    console.log(`strokes: ${strokes}; outcomes: ${JSON.stringify(Object.fromEntries([...stats].sort()))}; worst inner segment off 2 cm by ${worstSegment.toFixed(4)} cm`);
+    console.log(
+      `strokes: ${strokes}; outcomes: ${JSON.stringify(Object.fromEntries([...stats].sort()))}; worst inner segment off 2 cm by ${worstSegment.toFixed(4)} cm`,
+    );
     expect(strokes).toBeGreaterThan(2000);
   });
 });

@@ -8,7 +8,7 @@ import { selfIntersections, scribbleAmplitude } from '../src/core/sketch/gesture
 import { pointsOf } from '../src/core/sketch/gestures/geometry.ts';
 import { viewOf, projectPoints, closestControlPoint } from '../src/core/tools/screen.ts';
 import type { Cluster } from '../src/core/hair/cluster.ts';
-import { allFinite, circle, context, hanging, line, onSphere, px, stroke, styleOf, twirl, zigzag } from './tools-fixtures.ts';
+import { allFinite, circle, context, hanging, onSphere, px, stroke, styleOf, twirl, zigzag } from './tools-fixtures.ts';
 
 const ctx = context();
 const byId = (s: { clusters: readonly Cluster[] }, id: number) => s.clusters.find((c) => c.id === id)!;
@@ -140,7 +140,8 @@ describe('density (paper 4.4)', () => {
     const style = styleOf([front]);
     const pts = circle(p.x, p.y, 25, 3, 1);
     const seen = new Set<number>();
-    for (let n = 2; n <= pts.length; n++) seen.add(byId(densityTool.apply(style, stroke(pts.slice(0, n), 1, true), ctx), 2).density);
+    for (let n = 2; n <= pts.length; n++)
+      seen.add(byId(densityTool.apply(style, stroke(pts.slice(0, n), 1, true), ctx), 2).density);
     expect([...seen].sort()).toEqual([0.5, 0.55, 0.6, 0.65]);
     expect(densityTool.live).toBe(true);
   });

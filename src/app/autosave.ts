@@ -52,7 +52,11 @@ export async function readAutosave(): Promise<Restored | null | { error: string 
   let rec: AutosaveRecord | undefined;
   try {
     const db = await openDb();
-    rec = await request<AutosaveRecord | undefined>(db, 'readonly', (s) => s.get(KEY) as IDBRequest<AutosaveRecord | undefined>);
+    rec = await request<AutosaveRecord | undefined>(
+      db,
+      'readonly',
+      (s) => s.get(KEY) as IDBRequest<AutosaveRecord | undefined>,
+    );
     db.close();
   } catch (e) {
     return { error: `autosave could not be read: ${(e as Error).message}` };
@@ -61,7 +65,8 @@ export async function readAutosave(): Promise<Restored | null | { error: string 
   const r = loadProject(rec.project);
   if (!r.ok) return { error: `the autosaved work is damaged: ${r.error}` };
   const h = decodeHistory(rec.history, r.project.style.surface);
-  if (!h.ok) return { project: r.project, history: null, savedAt: rec.savedAt, note: `undo history not restored (${h.error})` };
+  if (!h.ok)
+    return { project: r.project, history: null, savedAt: rec.savedAt, note: `undo history not restored (${h.error})` };
   // The history's present must be the saved hairstyle; otherwise trust the project alone.
   const same = sameStyle(h.history.present, r.project.style);
   return {
@@ -73,13 +78,18 @@ export async function readAutosave(): Promise<Restored | null | { error: string 
 }
 
 const sameStyle = (a: Hairstyle, b: Hairstyle): boolean =>
-  a.nextId === b.nextId && a.clusters.length === b.clusters.length && a.clusters.every((c, i) => clusterJson(c) === clusterJson(b.clusters[i]!));
+  a.nextId === b.nextId &&
+  a.clusters.length === b.clusters.length &&
+  a.clusters.every((c, i) => clusterJson(c) === clusterJson(b.clusters[i]!));
 
 /**
  * The page's starting point from the autosave: scene, engine with its undo history, and the
  * embedded mesh; null when nothing was saved. `note` says what could not be brought back.
  */
-export async function resumeFromAutosave(width: number, height: number): Promise<
+export async function resumeFromAutosave(
+  width: number,
+  height: number,
+): Promise<
   { scene: Scene; engine: Engine; embedded: EmbeddedMesh | undefined; note: string | null } | { error: string } | null
 > {
   const r = await readAutosave();
@@ -143,7 +153,11 @@ export function startAutosave(host: AutosaveHost): Autosave {
     const p: Project = embedded
       ? { style: state.style, camera: state.camera, activeColour: state.colour, mesh: embedded }
       : { style: state.style, camera: state.camera, activeColour: state.colour };
-    const rec: AutosaveRecord = { savedAt: Date.now(), project: saveProject(p), history: encodeHistory(e.history.snapshot()) };
+    const rec: AutosaveRecord = {
+      savedAt: Date.now(),
+      project: saveProject(p),
+      history: encodeHistory(e.history.snapshot()),
+    };
     dbp ??= openDb();
     const db = await dbp;
     await request(db, 'readwrite', (s) => s.put(rec, KEY));

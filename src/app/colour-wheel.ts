@@ -1,7 +1,13 @@
 // The colour wheel as a DOM overlay (paper, 4.7, Figure 17): a canvas drawn from the same
 // colourAt() the colour tool picks with, so the colour under the pen is the one chosen.
 // The page feeds it pointer events through `update` (state from core/sketch/colour-wheel.ts).
-import { colourAt, nextWheel, WHEEL_GHOST_OPACITY, WHEEL_RADIUS_PX, type WheelState } from '../core/sketch/colour-wheel.ts';
+import {
+  colourAt,
+  nextWheel,
+  WHEEL_GHOST_OPACITY,
+  WHEEL_RADIUS_PX,
+  type WheelState,
+} from '../core/sketch/colour-wheel.ts';
 import type { Colour } from '../core/hair/cluster.ts';
 
 export interface ColourWheelOverlay {
@@ -14,7 +20,7 @@ export interface ColourWheelOverlay {
 }
 
 // sRGB encoding for display of the linear colour values hair uses.
-const toSrgb8 = (v: number): number => Math.round(255 * (v <= 0.0031308 ? 12.92 * v : 1.055 * Math.pow(v, 1 / 2.4) - 0.055));
+const toSrgb8 = (v: number): number => Math.round(255 * (v <= 0.0031308 ? 12.92 * v : 1.055 * v ** (1 / 2.4) - 0.055));
 
 function paint(canvas: HTMLCanvasElement, active: Colour | null): void {
   const size = canvas.width;
@@ -57,8 +63,14 @@ export function mountColourWheel(parent: HTMLElement): ColourWheelOverlay {
   canvas.className = 'colour-wheel';
   canvas.dataset.testid = 'colour-wheel';
   Object.assign(canvas.style, {
-    position: 'absolute', left: '0px', top: '0px', width: `${size}px`, height: `${size}px`,
-    pointerEvents: 'none', display: 'none', zIndex: '5',
+    position: 'absolute',
+    left: '0px',
+    top: '0px',
+    width: `${size}px`,
+    height: `${size}px`,
+    pointerEvents: 'none',
+    display: 'none',
+    zIndex: '5',
   });
   parent.appendChild(canvas);
   let active: Colour | null = null;
@@ -106,10 +118,14 @@ export function attachColourWheel(parent: HTMLElement, canvas: HTMLElement, src:
   let state: WheelState = { visible: false, x: 0, y: 0, fixed: false };
   const onEvent = (e: PointerEvent): void => {
     const r = canvas.getBoundingClientRect();
-    const x = e.clientX - r.left, y = e.clientY - r.top;
+    const x = e.clientX - r.left,
+      y = e.clientY - r.top;
     if (e.type === 'pointerup' || e.type === 'pointercancel') {
       wheel.setActive(src.activeColour());
-      state = nextWheel({ visible: false, x: 0, y: 0, fixed: false }, { x, y, level: null, nearGeometry: !src.colourHere() });
+      state = nextWheel(
+        { visible: false, x: 0, y: 0, fixed: false },
+        { x, y, level: null, nearGeometry: !src.colourHere() },
+      );
     } else if (e.type === 'pointerleave') {
       state = { visible: false, x: 0, y: 0, fixed: false };
     } else {

@@ -30,11 +30,16 @@ const CURSOR_NAMES: [CursorKind, string][] = [
 
 const esc = (s: string): string => s.replace(/[&<>]/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;' })[c]!);
 
-export function createHelp(parent: HTMLElement): { toggle(show?: boolean): void; readonly shown: boolean; readonly el: HTMLElement } {
+export function createHelp(parent: HTMLElement): {
+  toggle(show?: boolean): void;
+  readonly shown: boolean;
+  readonly el: HTMLElement;
+} {
   const el = document.createElement('div');
   el.id = 'help';
   el.hidden = true;
-  const rows = (list: [string, string][]) => list.map(([k, v]) => `<tr><td>${esc(k)}</td><td>${esc(v)}</td></tr>`).join('');
+  const rows = (list: [string, string][]) =>
+    list.map(([k, v]) => `<tr><td>${esc(k)}</td><td>${esc(v)}</td></tr>`).join('');
   el.innerHTML = `<div class="card">
     <h2>hairsketch: controls</h2>
     <table>${rows(CONTROLS)}</table>
@@ -50,8 +55,12 @@ export function createHelp(parent: HTMLElement): { toggle(show?: boolean): void;
   parent.appendChild(el);
   const api = {
     el,
-    get shown() { return !el.hidden; },
-    toggle(show?: boolean) { el.hidden = !(show ?? el.hidden); },
+    get shown() {
+      return !el.hidden;
+    },
+    toggle(show?: boolean) {
+      el.hidden = !(show ?? el.hidden);
+    },
   };
   return api;
 }

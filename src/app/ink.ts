@@ -1,7 +1,10 @@
 // The 2D overlay: the ink of the stroke being drawn.
 import type { Feedback } from '../core/engine.ts';
 
-export function createInk(canvas: HTMLCanvasElement): { draw(fb: Feedback): void; resize(w: number, h: number, ratio: number): void } {
+export function createInk(canvas: HTMLCanvasElement): {
+  draw(fb: Feedback): void;
+  resize(w: number, h: number, ratio: number): void;
+} {
   const g = canvas.getContext('2d')!;
   let ratio = 1;
   let drawn = 0;
@@ -26,7 +29,11 @@ export function createInk(canvas: HTMLCanvasElement): { draw(fb: Feedback): void
       let started = false;
       for (const p of fb.ink) {
         if (!Number.isFinite(p.x) || !Number.isFinite(p.y)) continue;
-        if (started) g.lineTo(p.x, p.y); else { g.moveTo(p.x, p.y); started = true; }
+        if (started) g.lineTo(p.x, p.y);
+        else {
+          g.moveTo(p.x, p.y);
+          started = true;
+        }
       }
       g.stroke();
     },

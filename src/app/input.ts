@@ -41,7 +41,11 @@ export function attachInput(opts: InputOptions): () => void {
   const down = (e: PointerEvent): void => {
     e.preventDefault();
     canvas.focus({ preventScroll: true });
-    try { canvas.setPointerCapture(e.pointerId); } catch { /* synthetic events may have no active pointer */ }
+    try {
+      canvas.setPointerCapture(e.pointerId);
+    } catch {
+      /* synthetic events may have no active pointer */
+    }
     send(toEvent(e, 'down'));
   };
   const move = (e: PointerEvent): void => {
@@ -52,7 +56,11 @@ export function attachInput(opts: InputOptions): () => void {
   };
   const up = (e: PointerEvent): void => {
     send(toEvent(e, 'up'));
-    try { canvas.releasePointerCapture(e.pointerId); } catch { /* not captured */ }
+    try {
+      canvas.releasePointerCapture(e.pointerId);
+    } catch {
+      /* not captured */
+    }
   };
   const cancel = (e: PointerEvent): void => send(toEvent(e, 'cancel'));
   // leaving the view while hovering: no more cursor feedback (a captured drag never leaves)

@@ -41,7 +41,10 @@ const ink = createInk(inkCanvas);
 const setCursor = cursorUpdater(canvas);
 const help = createHelp(app);
 
-let engine = resumed && 'engine' in resumed ? resumed.engine : new Engine({ ...scene, camera: defaultCamera(Math.max(1, innerWidth), Math.max(1, innerHeight)) });
+let engine =
+  resumed && 'engine' in resumed
+    ? resumed.engine
+    : new Engine({ ...scene, camera: defaultCamera(Math.max(1, innerWidth), Math.max(1, innerHeight)) });
 let unsubscribe = engine.subscribe(schedule);
 let shownStyle: Hairstyle | null = null;
 let shownStrands: ReadonlyMap<number, ClusterStrands> = new Map();
@@ -66,10 +69,12 @@ function useEngine(next: Engine): void {
 
 function fit(): void {
   redraw = true;
-  const w = Math.max(1, innerWidth), h = Math.max(1, innerHeight);
+  const w = Math.max(1, innerWidth),
+    h = Math.max(1, innerHeight);
   view.resize(w, h, devicePixelRatio);
   ink.resize(w, h, devicePixelRatio);
-  if (engine.camera.width !== w || engine.camera.height !== h) send({ type: 'resize', width: w, height: h, t: stamp() });
+  if (engine.camera.width !== w || engine.camera.height !== h)
+    send({ type: 'resize', width: w, height: h, t: stamp() });
   schedule();
 }
 
@@ -171,8 +176,14 @@ attachInput({
   canvas,
   send,
   onPageKey: (e) => {
-    if (e.key === '?') { help.toggle(); return true; }
-    if (e.key === 'Escape' && help.shown) { help.toggle(false); return true; }
+    if (e.key === '?') {
+      help.toggle();
+      return true;
+    }
+    if (e.key === 'Escape' && help.shown) {
+      help.toggle(false);
+      return true;
+    }
     return false;
   },
 });
@@ -186,12 +197,15 @@ addEventListener('resize', fit);
 fit();
 loading.remove();
 if (resumed && 'error' in resumed) files.notify(`Autosaved work could not be restored: ${resumed.error}`, true);
-else if (resumed) files.notify(resumed.note ? `Restored your work; ${resumed.note}.` : 'Restored your work from the autosave.');
+else if (resumed)
+  files.notify(resumed.note ? `Restored your work; ${resumed.note}.` : 'Restored your work from the autosave.');
 draw();
 
 // for tests and for people poking at a sketch from the console
 (window as unknown as { hairsketch: unknown }).hairsketch = {
-  get engine() { return engine; },
+  get engine() {
+    return engine;
+  },
   view,
   state: () => ({
     style: engine.committed,
@@ -204,7 +218,10 @@ draw();
   strands: () => ({ clusters: shownStrands.size, strands: strandTotal(), byCluster: shownStrands }),
   frames: () => frames,
   /** Where a world point shows on screen (CSS px). */
-  pixelOf: (p: Vec3) => { const q = project(engine.camera, p); return [q.x, q.y]; },
+  pixelOf: (p: Vec3) => {
+    const q = project(engine.camera, p);
+    return [q.x, q.y];
+  },
   /** First hit of a ray with the head, or null. */
   surfaceHit: (origin: Vec3, dir: Vec3) => scene.surface.raycast(origin, dir)?.point ?? null,
   sessionLog: (): SessionLog => engine.sessionLog(),
@@ -215,6 +232,6 @@ draw();
   },
   files,
   autosave,
-  resumed: resumed ? ('error' in resumed ? resumed.error : resumed.note ?? 'resumed') : null,
+  resumed: resumed ? ('error' in resumed ? resumed.error : (resumed.note ?? 'resumed')) : null,
   ready: true,
 };

@@ -6,9 +6,22 @@ import { Engine } from '../core/engine.ts';
 import type { Hairstyle } from '../core/hair/hairstyle.ts';
 import { emptyHairstyle } from '../core/hair/hairstyle.ts';
 import { meshHash } from '../core/io/mesh-hash.ts';
-import { describeLoadedMesh, MESH_EXTENSIONS, MESH_LIMITS, readMesh, type ReadOptions } from '../core/io/mesh-readers.ts';
+import {
+  describeLoadedMesh,
+  MESH_EXTENSIONS,
+  MESH_LIMITS,
+  readMesh,
+  type ReadOptions,
+} from '../core/io/mesh-readers.ts';
 import { exportObj } from '../core/io/obj.ts';
-import { loadProject, PROJECT_EXTENSION, PROJECT_LIMITS, saveProject, type EmbeddedMesh, type Project } from '../core/io/project.ts';
+import {
+  loadProject,
+  PROJECT_EXTENSION,
+  PROJECT_LIMITS,
+  saveProject,
+  type EmbeddedMesh,
+  type Project,
+} from '../core/io/project.ts';
 import { framingCamera, meshScene, projectScene, type Scene } from '../core/io/project-surface.ts';
 import { UNITS, UP_AXES, type Units, type UpAxis } from '../core/io/units.ts';
 import { exportUsd } from '../core/io/usd.ts';
@@ -76,7 +89,11 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
   style.textContent = CSS;
   document.head.appendChild(style);
   const box = Object.assign(document.createElement('div'), { id: 'io-message', hidden: true });
-  const drop = Object.assign(document.createElement('div'), { id: 'io-drop', hidden: true, textContent: 'Drop a project (.hairsketch.json) or a mesh (OBJ, glTF, GLB, PLY, STL)' });
+  const drop = Object.assign(document.createElement('div'), {
+    id: 'io-drop',
+    hidden: true,
+    textContent: 'Drop a project (.hairsketch.json) or a mesh (OBJ, glTF, GLB, PLY, STL)',
+  });
   app.append(box, drop);
 
   let name = 'hairstyle';
@@ -87,7 +104,11 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
     last = { text, error };
     box.replaceChildren(document.createTextNode(text));
     if (extra) box.append(extra);
-    const close = Object.assign(document.createElement('span'), { className: 'close', textContent: '✕', title: 'Dismiss' });
+    const close = Object.assign(document.createElement('span'), {
+      className: 'close',
+      textContent: '✕',
+      title: 'Dismiss',
+    });
     close.addEventListener('click', () => (box.hidden = true));
     box.append(close);
     box.classList.toggle('error', error);
@@ -102,11 +123,17 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
     const sel = (label: string, values: readonly string[], current: string, onPick: (v: string) => void): void => {
       const s = document.createElement('select');
       s.title = label;
-      for (const v of values) s.append(new Option(v === 'auto' ? `${label}: guess` : `${label}: ${v}`, v, false, v === current));
+      for (const v of values)
+        s.append(new Option(v === 'auto' ? `${label}: guess` : `${label}: ${v}`, v, false, v === current));
       s.addEventListener('change', () => onPick(s.value));
       span.append(s);
     };
-    sel('units', ['auto', ...UNITS], guessed ? 'auto' : units, (v) => void open(file, { units: v as Units | 'auto', upAxis: up }, false));
+    sel(
+      'units',
+      ['auto', ...UNITS],
+      guessed ? 'auto' : units,
+      (v) => void open(file, { units: v as Units | 'auto', upAxis: up }, false),
+    );
     sel('up', UP_AXES, up, (v) => void open(file, { units: guessed ? 'auto' : units, upAxis: v as UpAxis }, false));
     span.id = 'io-mesh-choices';
     return span;
@@ -115,18 +142,30 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
   function openProject(p: Project, fileName: string): void {
     const scene = projectScene(p);
     const cur = host.engine().camera;
-    const engine = new Engine({ ...scene, camera: withViewport(p.camera, cur.width, cur.height), style: p.style, activeColour: p.activeColour });
+    const engine = new Engine({
+      ...scene,
+      camera: withViewport(p.camera, cur.width, cur.height),
+      style: p.style,
+      activeColour: p.activeColour,
+    });
     host.show(scene, engine, p.mesh);
     name = baseName(fileName);
-    say(`Opened ${fileName}: ${p.style.clusters.length} clusters on ${p.mesh ? `"${p.mesh.name}"` : 'the default head'}.`);
+    say(
+      `Opened ${fileName}: ${p.style.clusters.length} clusters on ${p.mesh ? `"${p.mesh.name}"` : 'the default head'}.`,
+    );
   }
 
   async function openMesh(file: File, opts: ReadOptions, ask: boolean): Promise<boolean> {
     const bytes = new Uint8Array(await file.arrayBuffer());
     const m = await readMesh(bytes, file.name, opts);
     const current = host.engine().committed;
-    if (ask && current.clusters.length > 0 &&
-      !confirm(`Start a new hairstyle on ${file.name}? The current ${current.clusters.length} clusters will be replaced (save first to keep them).`))
+    if (
+      ask &&
+      current.clusters.length > 0 &&
+      !confirm(
+        `Start a new hairstyle on ${file.name}? The current ${current.clusters.length} clusters will be replaced (save first to keep them).`,
+      )
+    )
       return false;
     const scene = meshScene(m.mesh);
     const ref = { kind: 'mesh' as const, name: file.name, hash: meshHash(m.mesh) };
@@ -147,11 +186,16 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
     try {
       if (isMeshName(file.name)) {
         if (file.size > MESH_LIMITS.maxFileBytes)
-          throw new MeshError(`${file.name} is ${(file.size / 1048576).toFixed(0)} MB; the limit for a mesh is ${MESH_LIMITS.maxFileBytes / 1048576} MB`);
+          throw new MeshError(
+            `${file.name} is ${(file.size / 1048576).toFixed(0)} MB; the limit for a mesh is ${MESH_LIMITS.maxFileBytes / 1048576} MB`,
+          );
         return await openMesh(file, opts, ask);
       }
       if (file.size > PROJECT_LIMITS.maxFileChars) {
-        say(`Could not open ${file.name}: it is ${(file.size / 1048576).toFixed(1)} MB; the limit for a project is ${PROJECT_LIMITS.maxFileChars / 1048576} MB.${unchanged}`, true);
+        say(
+          `Could not open ${file.name}: it is ${(file.size / 1048576).toFixed(1)} MB; the limit for a project is ${PROJECT_LIMITS.maxFileChars / 1048576} MB.${unchanged}`,
+          true,
+        );
         return false;
       }
       const text = await file.text();
@@ -166,8 +210,11 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
         say(`Could not open ${file.name}: ${r.error}.${unchanged}`, true);
         return false;
       }
-      if (ask && host.engine().committed.clusters.length > 0 &&
-        !confirm(`Open ${file.name}? The current hairstyle will be replaced (save first to keep it).`))
+      if (
+        ask &&
+        host.engine().committed.clusters.length > 0 &&
+        !confirm(`Open ${file.name}? The current hairstyle will be replaced (save first to keep it).`)
+      )
         return false;
       openProject(r.project, file.name);
       return true;
@@ -207,10 +254,18 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
       }
       const styleNow = host.engine().committed;
       const mode = kind === 'usd-guides' ? 'guides' : 'strands';
-      const input = { style: styleNow, mesh: host.scene().mesh, mode, strands: mode === 'strands' ? host.strands(styleNow) : undefined } as const;
+      const input = {
+        style: styleNow,
+        mesh: host.scene().mesh,
+        mode,
+        strands: mode === 'strands' ? host.strands(styleNow) : undefined,
+      } as const;
       const bytes = kind === 'obj' ? exportObj(input) : exportUsd(input);
       const file = kind === 'obj' ? `${name}.obj` : `${name}${kind === 'usd-guides' ? '-guides' : ''}.usda`;
-      download(file, new Blob([bytes as Uint8Array<ArrayBuffer>], { type: kind === 'obj' ? 'model/obj' : 'model/vnd.usda' }));
+      download(
+        file,
+        new Blob([bytes as Uint8Array<ArrayBuffer>], { type: kind === 'obj' ? 'model/obj' : 'model/vnd.usda' }),
+      );
       say(`Exported ${file} (${(bytes.length / 1048576).toFixed(1)} MB).`);
     } catch (e) {
       say(`Export failed: ${(e as Error).message}`, true);
@@ -223,7 +278,7 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
   group.id = 'io-export';
   const exports: [string, string, Parameters<typeof exportAs>[0]][] = [
     ['USD', 'Export every strand as USD (.usda): Blender, Houdini, Maya, Omniverse', 'usd-strands'],
-    ['USD guides', 'Export only each cluster\'s control curve as USD', 'usd-guides'],
+    ['USD guides', "Export only each cluster's control curve as USD", 'usd-guides'],
     ['OBJ', 'Export the head and every strand as OBJ polylines', 'obj'],
     ['PNG', 'Save a picture of the current view', 'png'],
   ];

@@ -24,7 +24,11 @@ export function createToolbar(hud: HTMLElement, app: HTMLElement, act: ToolbarAc
     b.textContent = label;
     b.title = title;
     if (id) b.id = id;
-    b.addEventListener('click', (e) => { e.preventDefault(); fn(); (b as HTMLElement).blur(); });
+    b.addEventListener('click', (e) => {
+      e.preventDefault();
+      fn();
+      (b as HTMLElement).blur();
+    });
     return b;
   };
   const group = (...items: HTMLElement[]): HTMLElement => {
@@ -37,16 +41,30 @@ export function createToolbar(hud: HTMLElement, app: HTMLElement, act: ToolbarAc
 
   const undo = button('Undo', 'Undo (Ctrl+Z)', act.undo, 'btn-undo');
   const redo = button('Redo', 'Redo (Ctrl+Shift+Z or Ctrl+Y)', act.redo, 'btn-redo');
-  const levels = ([1, 2, 3] as Level[]).map((l) => button(String(l), `Level ${l} for mouse and touch (key ${l})`, () => act.level(l), `btn-level-${l}`));
+  const levels = ([1, 2, 3] as Level[]).map((l) =>
+    button(String(l), `Level ${l} for mouse and touch (key ${l})`, () => act.level(l), `btn-level-${l}`),
+  );
   const eraser = button('Eraser', 'Eraser end for mouse and touch (E, or hold Alt)', act.eraser, 'btn-eraser');
   hud.append(
-    group(button('Load', 'Open a project, a mesh (OBJ, glTF, GLB, PLY, STL) or a session log; or drop one on the page', act.load, 'btn-load'), button('Save', 'Save the project (.hairsketch.json)', act.save, 'btn-save'), button('New', 'Start a new hairstyle', act.newStyle, 'btn-new')),
+    group(
+      button(
+        'Load',
+        'Open a project, a mesh (OBJ, glTF, GLB, PLY, STL) or a session log; or drop one on the page',
+        act.load,
+        'btn-load',
+      ),
+      button('Save', 'Save the project (.hairsketch.json)', act.save, 'btn-save'),
+      button('New', 'Start a new hairstyle', act.newStyle, 'btn-new'),
+    ),
     sep(),
     group(undo, redo),
     sep(),
     group(...levels, eraser),
     sep(),
-    group(button('Log', 'Download the session log', act.downloadLog, 'btn-log'), button('?', 'Help (?)', act.help, 'btn-help')),
+    group(
+      button('Log', 'Download the session log', act.downloadLog, 'btn-log'),
+      button('?', 'Help (?)', act.help, 'btn-help'),
+    ),
   );
   const status = document.createElement('div');
   status.id = 'status';
@@ -58,7 +76,9 @@ export function createToolbar(hud: HTMLElement, app: HTMLElement, act: ToolbarAc
     update(fb, info) {
       undo.disabled = !fb.canUndo;
       redo.disabled = !fb.canRedo;
-      levels.forEach((b, i) => b.classList.toggle('on', fb.level === i + 1));
+      levels.forEach((b, i) => {
+        b.classList.toggle('on', fb.level === i + 1);
+      });
       eraser.classList.toggle('on', fb.eraser);
       status.innerHTML = `Level <b>${fb.level}</b> · <b>${fb.eraser ? 'eraser' : 'tip'}</b> · ${info.clusters} clusters, ${info.strands} strands`;
       status.dataset.level = String(fb.level);

@@ -6,7 +6,8 @@ import { generateAllStrands } from '../core/io/strands-of.ts';
 import { exportUsd } from '../core/io/usd.ts';
 import { CliError, readProjectFile } from './info.ts';
 
-const USAGE = 'usage: hairsketch export project.hairsketch.json --format usd|obj [--strands|--guides] -o FILE (- for stdout)';
+const USAGE =
+  'usage: hairsketch export project.hairsketch.json --format usd|obj [--strands|--guides] -o FILE (- for stdout)';
 
 interface ExportArgs {
   readonly project: string;
@@ -16,7 +17,10 @@ interface ExportArgs {
 }
 
 export function parseExportArgs(args: readonly string[]): ExportArgs {
-  let project: string | undefined, format: string | undefined, out: string | undefined, mode: 'strands' | 'guides' | undefined;
+  let project: string | undefined,
+    format: string | undefined,
+    out: string | undefined,
+    mode: 'strands' | 'guides' | undefined;
   for (let i = 0; i < args.length; i++) {
     const a = args[i]!;
     const value = (): string => {
@@ -43,7 +47,8 @@ export function parseExportArgs(args: readonly string[]): ExportArgs {
     else throw new CliError(`say --format usd or --format obj (cannot tell from "${out}")`, 2);
   }
   if (format !== 'usd' && format !== 'obj') throw new CliError(`unknown format "${format}"; expected usd or obj`, 2);
-  if (format === 'usd' && /\.(usdc|usdz)$/i.test(out)) throw new CliError('hairsketch writes USD as text: name the file .usda', 2);
+  if (format === 'usd' && /\.(usdc|usdz)$/i.test(out))
+    throw new CliError('hairsketch writes USD as text: name the file .usda', 2);
   return { project, format, mode: mode ?? 'strands', out };
 }
 
@@ -64,7 +69,10 @@ export async function exportCommand(args: string[]): Promise<number> {
       } catch (e) {
         throw new CliError(`cannot write ${a.out} (${(e as NodeJS.ErrnoException).code ?? (e as Error).message})`);
       }
-      const what = a.mode === 'guides' ? `${p.style.clusters.length} guide curves` : `${[...strands!.values()].reduce((n, s) => n + s.strandCount, 0)} strands`;
+      const what =
+        a.mode === 'guides'
+          ? `${p.style.clusters.length} guide curves`
+          : `${[...strands!.values()].reduce((n, s) => n + s.strandCount, 0)} strands`;
       process.stderr.write(`wrote ${a.out}: ${what}, ${(bytes.length / 1048576).toFixed(1)} MB\n`);
     }
     return 0;

@@ -4,7 +4,10 @@ import { loadProject, PROJECT_LIMITS, type Project } from '../core/io/project.ts
 import { describeSurface, hairCounts, surfaceMesh } from '../core/io/project-surface.ts';
 
 export class CliError extends Error {
-  constructor(message: string, readonly code = 1) {
+  constructor(
+    message: string,
+    readonly code = 1,
+  ) {
     super(message);
   }
 }
@@ -21,7 +24,9 @@ export function readProjectFile(path: string): Project {
     throw new CliError(`${path}: cannot read it (${(e as NodeJS.ErrnoException).code ?? (e as Error).message})`);
   }
   if (size > PROJECT_LIMITS.maxFileChars)
-    throw new CliError(`${path}: the file is ${(size / 1048576).toFixed(1)} MB; the limit for a project is ${PROJECT_LIMITS.maxFileChars / 1048576} MB`);
+    throw new CliError(
+      `${path}: the file is ${(size / 1048576).toFixed(1)} MB; the limit for a project is ${PROJECT_LIMITS.maxFileChars / 1048576} MB`,
+    );
   const r = loadProject(readFileSync(path, 'utf8'));
   if (!r.ok) throw new CliError(`${path}: ${r.error}`);
   return r.project;
@@ -32,7 +37,9 @@ export async function infoCommand(args: string[]): Promise<number> {
   const files = args.filter((a) => a !== '--json');
   const bad = files.find((a) => a.startsWith('-'));
   if (bad || files.length !== 1) {
-    process.stderr.write(bad ? `hairsketch info: unknown option ${bad}\n` : 'usage: hairsketch info project.hairsketch.json [--json]\n');
+    process.stderr.write(
+      bad ? `hairsketch info: unknown option ${bad}\n` : 'usage: hairsketch info project.hairsketch.json [--json]\n',
+    );
     return 2;
   }
   try {

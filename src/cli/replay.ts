@@ -22,12 +22,22 @@ export async function replayCommand(args: string[]): Promise<number> {
   for (let i = 0; i < args.length; i++) {
     const a = args[i]!;
     if (a === '-o' || a === '--output') output = args[++i];
-    else if (a === '-h' || a === '--help') { process.stdout.write(USAGE); return 0; }
-    else if (a.startsWith('-')) { process.stderr.write(`hairsketch replay: unknown option '${a}'\n${USAGE}`); return 2; }
-    else if (!input) input = a;
-    else { process.stderr.write(`hairsketch replay: unexpected argument '${a}'\n${USAGE}`); return 2; }
+    else if (a === '-h' || a === '--help') {
+      process.stdout.write(USAGE);
+      return 0;
+    } else if (a.startsWith('-')) {
+      process.stderr.write(`hairsketch replay: unknown option '${a}'\n${USAGE}`);
+      return 2;
+    } else if (!input) input = a;
+    else {
+      process.stderr.write(`hairsketch replay: unexpected argument '${a}'\n${USAGE}`);
+      return 2;
+    }
   }
-  if (!input || !output) { process.stderr.write(USAGE); return 2; }
+  if (!input || !output) {
+    process.stderr.write(USAGE);
+    return 2;
+  }
   let text: string;
   try {
     text = readFileSync(input, 'utf8');
@@ -38,12 +48,16 @@ export async function replayCommand(args: string[]): Promise<number> {
   try {
     const log = parseSessionLog(text);
     if (log.style && log.style.surface.kind !== 'default-head') {
-      process.stderr.write(`hairsketch replay: ${input} was recorded on a loaded mesh; replay supports the default head only\n`);
+      process.stderr.write(
+        `hairsketch replay: ${input} was recorded on a loaded mesh; replay supports the default head only\n`,
+      );
       return 1;
     }
     const engine = replay(log, defaultSurface());
     writeFileSync(output, hairstyleJson(engine.committed));
-    process.stdout.write(`${input}: ${log.events.length} events -> ${engine.committed.clusters.length} clusters, written to ${output}\n`);
+    process.stdout.write(
+      `${input}: ${log.events.length} events -> ${engine.committed.clusters.length} clusters, written to ${output}\n`,
+    );
     return 0;
   } catch (e) {
     const msg = e instanceof SessionLogError ? e.message : `replay failed: ${(e as Error).message}`;

@@ -30,7 +30,8 @@ import { SESSION_FORMAT, SESSION_VERSION } from './io/session.ts';
 export interface ColourChooser {
   chooseColour(stroke: Stroke, ctx: ToolContext): Colour | null;
 }
-const choosesColour = (t: Tool): t is Tool & ColourChooser => typeof (t as Partial<ColourChooser>).chooseColour === 'function';
+const choosesColour = (t: Tool): t is Tool & ColourChooser =>
+  typeof (t as Partial<ColourChooser>).chooseColour === 'function';
 
 /** Strokes longer than this keep their first MAX_STROKE_SAMPLES samples (and say so). */
 export const MAX_STROKE_SAMPLES = 20_000;
@@ -147,12 +148,21 @@ export class Engine {
     this.stickyLevel = opts.level ?? 3;
     this.eraserMode = opts.eraser ?? false;
     this.colour = opts.activeColour ?? DEFAULT_COLOUR;
-    this.startSettings = { level: this.stickyLevel, eraser: this.eraserMode, activeColour: [...this.colour] as [number, number, number] };
+    this.startSettings = {
+      level: this.stickyLevel,
+      eraser: this.eraserMode,
+      activeColour: [...this.colour] as [number, number, number],
+    };
     this.startStyle = opts.style;
     this.history = new History(opts.style ?? emptyHairstyle());
     this.startHistory = opts.history;
-    if (opts.history) this.history.restore({ past: opts.history.past, present: this.history.present, future: opts.history.future });
-    this.liveNames = new Set(Object.values(this.tools).filter((t) => t?.live).map((t) => t!.name));
+    if (opts.history)
+      this.history.restore({ past: opts.history.past, present: this.history.present, future: opts.history.future });
+    this.liveNames = new Set(
+      Object.values(this.tools)
+        .filter((t) => t?.live)
+        .map((t) => t!.name),
+    );
     this.fb = this.computeFeedback();
   }
 
@@ -210,15 +220,22 @@ export class Engine {
     this.recorded.push(ev);
     const before = { style: this.style, cam: this.cam, fb: this.fb };
     switch (ev.type) {
-      case 'pointer': this.onPointer(ev); break;
-      case 'key': this.onKey(ev); break;
+      case 'pointer':
+        this.onPointer(ev);
+        break;
+      case 'key':
+        this.onKey(ev);
+        break;
       case 'wheel':
-        if (finite(ev.deltaY)) this.cam = zoom(this.cam, Math.exp(Math.max(-500, Math.min(500, ev.deltaY)) * WHEEL_ZOOM));
+        if (finite(ev.deltaY))
+          this.cam = zoom(this.cam, Math.exp(Math.max(-500, Math.min(500, ev.deltaY)) * WHEEL_ZOOM));
         break;
       case 'resize':
         this.cam = withViewport(this.cam, Math.round(ev.width), Math.round(ev.height));
         break;
-      case 'command': this.onCommand(ev); break;
+      case 'command':
+        this.onCommand(ev);
+        break;
     }
     this.fb = this.computeFeedback();
     if (before.style !== this.style || before.cam !== this.cam || !sameFeedback(before.fb, this.fb)) {
@@ -229,19 +246,39 @@ export class Engine {
 
   private onCommand(ev: CommandInput): void {
     switch (ev.name) {
-      case 'undo': this.undo(); break;
-      case 'redo': this.redo(); break;
-      case 'new': this.cancelDrag(); this.commit(emptyHairstyle(this.committed.surface)); break;
-      case 'level': if (ev.level) this.stickyLevel = ev.level; break;
-      case 'eraser': this.eraserMode = ev.on ?? !this.eraserMode; break;
-      case 'colour': if (ev.colour) this.colour = ev.colour; break;
+      case 'undo':
+        this.undo();
+        break;
+      case 'redo':
+        this.redo();
+        break;
+      case 'new':
+        this.cancelDrag();
+        this.commit(emptyHairstyle(this.committed.surface));
+        break;
+      case 'level':
+        if (ev.level) this.stickyLevel = ev.level;
+        break;
+      case 'eraser':
+        this.eraserMode = ev.on ?? !this.eraserMode;
+        break;
+      case 'colour':
+        if (ev.colour) this.colour = ev.colour;
+        break;
     }
   }
 
   private onKey(ev: KeyInput): void {
     const k = ev.key.length === 1 ? ev.key.toLowerCase() : ev.key;
-    if (ev.ctrl && k === 'z') return ev.shift ? this.redo() : this.undo();
-    if (ev.ctrl && k === 'y') return this.redo();
+    if (ev.ctrl && k === 'z') {
+      if (ev.shift) this.redo();
+      else this.undo();
+      return;
+    }
+    if (ev.ctrl && k === 'y') {
+      this.redo();
+      return;
+    }
     if (ev.ctrl || ev.alt) return;
     if (k === '1' || k === '2' || k === '3') this.stickyLevel = Number(k) as Level;
     else if (k === 'e') this.eraserMode = !this.eraserMode;
@@ -267,7 +304,8 @@ export class Engine {
   private sampleOf(ev: PointerInput, eraser: boolean): Sample {
     // with pointer capture a stroke may run off the canvas; far-off positions (a broken device,
     // a bad log) are held a viewport's size beyond its edges so no stroke gets absurdly long
-    const w = this.cam.width, h = this.cam.height;
+    const w = this.cam.width,
+      h = this.cam.height;
     return {
       x: Math.min(2 * w, Math.max(-w, ev.x)),
       y: Math.min(2 * h, Math.max(-h, ev.y)),
@@ -280,18 +318,24 @@ export class Engine {
 
   private onPointer(ev: PointerInput): void {
     const pos = finite(ev.x) && finite(ev.y);
-    if (ev.phase !== 'up' && ev.phase !== 'cancel') this.hover = pos ? { x: ev.x, y: ev.y, pointerType: ev.pointerType } : null;
-    if (ev.phase === 'down') return this.onDown(ev);
+    if (ev.phase !== 'up' && ev.phase !== 'cancel')
+      this.hover = pos ? { x: ev.x, y: ev.y, pointerType: ev.pointerType } : null;
+    if (ev.phase === 'down') {
+      this.onDown(ev);
+      return;
+    }
     const d = this.drag;
     if (ev.phase === 'cancel') {
       // a cancelled pointer (or one that left the view) neither draws nor hovers any more
       this.hover = null;
-      return this.cancelDrag();
+      this.cancelDrag();
+      return;
     }
     if (!d) return;
     if (d.kind !== 'stroke') {
       if (pos) {
-        this.cam = d.kind === 'rotate' ? trackball(this.cam, d.x, d.y, ev.x, ev.y) : pan(this.cam, ev.x - d.x, ev.y - d.y);
+        this.cam =
+          d.kind === 'rotate' ? trackball(this.cam, d.x, d.y, ev.x, ev.y) : pan(this.cam, ev.x - d.x, ev.y - d.y);
         d.x = ev.x;
         d.y = ev.y;
       }
@@ -380,9 +424,20 @@ export class Engine {
     const n = d.samples.length;
     if (n > LIVE_EVERY_SAMPLE && n % LIVE_STRIDE !== 0) return;
     const end: PenEnd = d.eraser ? 'eraser' : 'tip';
-    const rows = GRAMMAR.filter((r) => this.liveNames.has(r.tool) && r.gestures !== 'any' && (r.end === 'any' || r.end === end) && r.levels.includes(d.level) && (r.under === undefined || d.under.has(r.under)));
+    const rows = GRAMMAR.filter(
+      (r) =>
+        this.liveNames.has(r.tool) &&
+        r.gestures !== 'any' &&
+        (r.end === 'any' || r.end === end) &&
+        r.levels.includes(d.level) &&
+        (r.under === undefined || d.under.has(r.under)),
+    );
     // the colour row takes every stroke starting in empty space: then nothing is live
-    if (rows.length !== 1 || chooseRow({ gesture: rows[0]!.gestures[0] as Gesture, end, level: d.level, under: d.under, doubleTap: false }) !== rows[0]) {
+    if (
+      rows.length !== 1 ||
+      chooseRow({ gesture: rows[0]!.gestures[0] as Gesture, end, level: d.level, under: d.under, doubleTap: false }) !==
+        rows[0]
+    ) {
       this.preview = null;
       return;
     }
@@ -394,7 +449,8 @@ export class Engine {
   private runTool(tool: Tool, style: Hairstyle, stroke: Stroke): { style: Hairstyle; message: string | null } {
     try {
       const out = tool.apply(style, stroke, this.ctx());
-      if (out !== style && !validStyle(out)) return { style, message: `${tool.name}: produced an invalid hairstyle; nothing changed` };
+      if (out !== style && !validStyle(out))
+        return { style, message: `${tool.name}: produced an invalid hairstyle; nothing changed` };
       return { style: out, message: null };
     } catch (e) {
       if (e instanceof ToolMessage) return { style, message: e.message };
@@ -409,14 +465,16 @@ export class Engine {
     const end: PenEnd = d.eraser ? 'eraser' : 'tip';
     const gesture = this.recognize(stroke);
     const last = d.samples[d.samples.length - 1]!;
-    const doubleTap = gesture === 'tap' && this.prevTap !== null && isDoubleTap(this.prevTap.stroke, this.prevTap.end, stroke);
+    const doubleTap =
+      gesture === 'tap' && this.prevTap !== null && isDoubleTap(this.prevTap.stroke, this.prevTap.end, stroke);
     this.prevTap = gesture === 'tap' && !doubleTap ? { stroke, end: last.t } : null;
     const row = chooseRow({ gesture, end, level: d.level, under: d.under, doubleTap });
     let message: string | null = null;
     let changed = false;
     const name = row?.tool ?? null;
     if (!row) {
-      if (gesture !== 'tap') message = `a ${d.eraser ? 'eraser' : 'tip'} ${gesture} stroke at level ${d.level} does nothing here`;
+      if (gesture !== 'tap')
+        message = `a ${d.eraser ? 'eraser' : 'tip'} ${gesture} stroke at level ${d.level} does nothing here`;
     } else {
       const tool = this.tools[row.tool];
       if (!tool) message = `${row.tool}: this tool is not available yet`;
@@ -434,7 +492,8 @@ export class Engine {
         changed = this.commit(out.style);
       }
     }
-    if (d.truncated) message = `the stroke was longer than ${MAX_STROKE_SAMPLES} samples; the rest was ignored${message ? `; ${message}` : ''}`;
+    if (d.truncated)
+      message = `the stroke was longer than ${MAX_STROKE_SAMPLES} samples; the rest was ignored${message ? `; ${message}` : ''}`;
     this.lastMessage = message;
     this.lastStroke = { gesture, level: d.level, tool: name, changed, message };
   }
@@ -455,7 +514,9 @@ export class Engine {
     let footprint: Feedback['footprint'] = null;
     let highlightIds: number[] = [];
     // pen hover has no pressure yet: only a chosen level (mouse, or a pen without pressure) shows level 3 early
-    const level3 = stroke ? level === 3 && !stroke.eraser : this.stickyLevel === 3 && !this.eraserMode && h?.pointerType !== 'pen';
+    const level3 = stroke
+      ? level === 3 && !stroke.eraser
+      : this.stickyLevel === 3 && !this.eraserMode && h?.pointerType !== 'pen';
     if (d && d.kind !== 'stroke') cursor = 'default';
     else if (h || stroke) {
       const x = stroke ? stroke.samples[0]!.x : h!.x;
@@ -493,10 +554,19 @@ export class Engine {
 
 function sameFeedback(a: Feedback, b: Feedback): boolean {
   return (
-    a.cursor === b.cursor && a.level === b.level && a.eraser === b.eraser && a.hairOpacity === b.hairOpacity &&
-    a.highlightIds.join() === b.highlightIds.join() && a.footprint?.centre.join() === b.footprint?.centre.join() &&
-    a.pointer?.x === b.pointer?.x && a.pointer?.y === b.pointer?.y && a.ink.length === b.ink.length &&
-    a.dragging === b.dragging && a.message === b.message && a.canUndo === b.canUndo && a.canRedo === b.canRedo
+    a.cursor === b.cursor &&
+    a.level === b.level &&
+    a.eraser === b.eraser &&
+    a.hairOpacity === b.hairOpacity &&
+    a.highlightIds.join() === b.highlightIds.join() &&
+    a.footprint?.centre.join() === b.footprint?.centre.join() &&
+    a.pointer?.x === b.pointer?.x &&
+    a.pointer?.y === b.pointer?.y &&
+    a.ink.length === b.ink.length &&
+    a.dragging === b.dragging &&
+    a.message === b.message &&
+    a.canUndo === b.canUndo &&
+    a.canRedo === b.canRedo
   );
 }
 
@@ -513,7 +583,11 @@ export function validStyle(s: Hairstyle): boolean {
 }
 
 /** Replays a session log through a fresh engine. */
-export function replay(log: SessionLog, scene: { surface: Surface; field: DistanceField }, tools?: ToolRegistry): Engine {
+export function replay(
+  log: SessionLog,
+  scene: { surface: Surface; field: DistanceField },
+  tools?: ToolRegistry,
+): Engine {
   const engine = new Engine({
     surface: scene.surface,
     field: scene.field,

@@ -7,7 +7,10 @@ export class History<T> {
   private future: T[] = [];
   private current: T;
 
-  constructor(initial: T, private readonly limit = HISTORY_LIMIT) {
+  constructor(
+    initial: T,
+    private readonly limit = HISTORY_LIMIT,
+  ) {
     this.current = initial;
   }
 

@@ -64,12 +64,27 @@ async function bench(n: number, frames: number, shadowFrames: number, w: number,
   };
   frame(); // compile and upload outside the timing
   const still: number[] = [];
-  for (let i = 0; i < frames; i++) { await yieldToPage(); still.push(frame()); }
+  for (let i = 0; i < frames; i++) {
+    await yieldToPage();
+    still.push(frame());
+  }
   const shadowed: number[] = [];
-  for (let i = 0; i < shadowFrames; i++) { await yieldToPage(); view.invalidateShadows(); shadowed.push(frame()); }
+  for (let i = 0; i < shadowFrames; i++) {
+    await yieldToPage();
+    view.invalidateShadows();
+    shadowed.push(frame());
+  }
   const st = view.stats();
   view.dispose();
-  return { strands: n, frames, frameMs: median(still), shadowedFrameMs: shadowed.length ? median(shadowed) : NaN, drawCalls: st.drawCalls, width: st.width, height: st.height };
+  return {
+    strands: n,
+    frames,
+    frameMs: median(still),
+    shadowedFrameMs: shadowed.length ? median(shadowed) : NaN,
+    drawCalls: st.drawCalls,
+    width: st.width,
+    height: st.height,
+  };
 }
 
 window.hairRender = { createHairView, ellipsoidHead, syntheticStrands, emptyHairstyle, defaultCamera, THREE };
@@ -79,9 +94,16 @@ if (q.has('strands')) {
   const n = Math.max(0, Math.min(1_000_000, Number(q.get('strands')) || 0));
   const frames = Math.max(1, Math.min(500, Number(q.get('frames')) || 20));
   const shadowFrames = Math.max(0, Math.min(500, Number(q.get('shadowFrames') ?? frames) || 0));
-  const w = Math.max(1, Number(q.get('w')) || 800), h = Math.max(1, Number(q.get('h')) || 600);
+  const w = Math.max(1, Number(q.get('w')) || 800),
+    h = Math.max(1, Number(q.get('h')) || 600);
   bench(n, frames, shadowFrames, w, h).then(
-    (r) => { window.benchResult = r; out.textContent = JSON.stringify(r); },
-    (e: unknown) => { window.benchError = String(e); out.textContent = `error: ${String(e)}`; },
+    (r) => {
+      window.benchResult = r;
+      out.textContent = JSON.stringify(r);
+    },
+    (e: unknown) => {
+      window.benchError = String(e);
+      out.textContent = `error: ${String(e)}`;
+    },
   );
 } else out.textContent = 'ready';

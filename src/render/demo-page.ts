@@ -15,7 +15,11 @@ const angles: Record<string, number> = { front: 0, side: 90, back: 180, three: 3
 const a = ((angles[q.get('view') ?? 'three'] ?? 35) * Math.PI) / 180;
 let cam: Camera = { ...defaultCamera(innerWidth, innerHeight), eye: [62 * Math.sin(a), 12, 62 * Math.cos(a)] };
 
-const colours: Record<string, Colour> = { dark: [0.012, 0.008, 0.006], blond: [0.62, 0.45, 0.24], brown: [0.16, 0.1, 0.06] };
+const colours: Record<string, Colour> = {
+  dark: [0.012, 0.008, 0.006],
+  blond: [0.62, 0.45, 0.24],
+  brown: [0.16, 0.1, 0.06],
+};
 const colour = colours[q.get('hair') ?? 'brown'] ?? colours.brown!;
 const { surface, field, mesh } = defaultSurface();
 const count = Math.max(0, Math.min(400, Number(q.get('clusters') ?? 60)));
@@ -30,10 +34,18 @@ function fit(): void {
   view.resize(innerWidth, innerHeight, devicePixelRatio);
   view.setCamera(cam);
 }
-addEventListener('resize', () => { fit(); view.render(); });
+addEventListener('resize', () => {
+  fit();
+  view.render();
+});
 let last: [number, number] | null = null;
-canvas.addEventListener('pointerdown', (e) => { last = [e.clientX, e.clientY]; canvas.setPointerCapture(e.pointerId); });
-canvas.addEventListener('pointerup', () => { last = null; });
+canvas.addEventListener('pointerdown', (e) => {
+  last = [e.clientX, e.clientY];
+  canvas.setPointerCapture(e.pointerId);
+});
+canvas.addEventListener('pointerup', () => {
+  last = null;
+});
 canvas.addEventListener('pointermove', (e) => {
   if (!last) return;
   cam = trackball(cam, last[0], last[1], e.clientX, e.clientY);

@@ -16,7 +16,12 @@ export function clampDrawingBuffer(
   let maxSide = 4096;
   if (gl) {
     const vp = gl.getParameter(gl.MAX_VIEWPORT_DIMS) as Int32Array;
-    maxSide = Math.min(vp[0]!, vp[1]!, gl.getParameter(gl.MAX_RENDERBUFFER_SIZE) as number, gl.getParameter(gl.MAX_TEXTURE_SIZE) as number);
+    maxSide = Math.min(
+      vp[0]!,
+      vp[1]!,
+      gl.getParameter(gl.MAX_RENDERBUFFER_SIZE) as number,
+      gl.getParameter(gl.MAX_TEXTURE_SIZE) as number,
+    );
   }
   const s = Math.min(1, maxSide / w, maxSide / h, Math.sqrt(MAX_PIXELS / (w * h)));
   if (s < 1) {

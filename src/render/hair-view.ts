@@ -89,7 +89,12 @@ function ribbonGeometry(P: number): THREE.InstancedBufferGeometry {
 }
 
 export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
-  const renderer = new THREE.WebGLRenderer({ canvas, antialias: true, alpha: false, powerPreference: 'high-performance' });
+  const renderer = new THREE.WebGLRenderer({
+    canvas,
+    antialias: true,
+    alpha: false,
+    powerPreference: 'high-performance',
+  });
   renderer.autoClear = false;
   renderer.info.autoReset = false;
   renderer.setPixelRatio(1);
@@ -98,7 +103,8 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
   const counter: UploadCounter = countUploads(gl);
   const samples = gl.getParameter(gl.SAMPLES) as number;
   const maxTexture = gl.getParameter(gl.MAX_TEXTURE_SIZE) as number;
-  const floatBlend = renderer.extensions.has('EXT_color_buffer_float') || renderer.extensions.has('EXT_color_buffer_half_float');
+  const floatBlend =
+    renderer.extensions.has('EXT_color_buffer_float') || renderer.extensions.has('EXT_color_buffer_half_float');
   const shadows = new DeepOpacityMaps(undefined, floatBlend);
 
   const scene = new THREE.Scene();
@@ -148,15 +154,29 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
     depthTest: false,
     depthWrite: false,
   } as const;
-  const hairDepthMaterial = (own: Record<string, THREE.IUniform>): THREE.RawShaderMaterial => new THREE.RawShaderMaterial({
-    glslVersion: THREE.GLSL3, vertexShader: HAIR_VERT, fragmentShader: DEPTH_FRAG, side: THREE.DoubleSide,
-    uniforms: { ...lightHairUniforms, ...own },
-  });
-  const hairOpacityUniforms = { ...lightHairUniforms, ...opacityCommon, uAlpha: { value: 0.5 }, uDepthOffset: { value: 0 } };
-  const hairOpacityMaterial = (own: Record<string, THREE.IUniform>): THREE.RawShaderMaterial => new THREE.RawShaderMaterial({
-    glslVersion: THREE.GLSL3, vertexShader: HAIR_VERT, fragmentShader: OPACITY_FRAG, side: THREE.DoubleSide, ...additive,
-    uniforms: { ...hairOpacityUniforms, ...own },
-  });
+  const hairDepthMaterial = (own: Record<string, THREE.IUniform>): THREE.RawShaderMaterial =>
+    new THREE.RawShaderMaterial({
+      glslVersion: THREE.GLSL3,
+      vertexShader: HAIR_VERT,
+      fragmentShader: DEPTH_FRAG,
+      side: THREE.DoubleSide,
+      uniforms: { ...lightHairUniforms, ...own },
+    });
+  const hairOpacityUniforms = {
+    ...lightHairUniforms,
+    ...opacityCommon,
+    uAlpha: { value: 0.5 },
+    uDepthOffset: { value: 0 },
+  };
+  const hairOpacityMaterial = (own: Record<string, THREE.IUniform>): THREE.RawShaderMaterial =>
+    new THREE.RawShaderMaterial({
+      glslVersion: THREE.GLSL3,
+      vertexShader: HAIR_VERT,
+      fragmentShader: OPACITY_FRAG,
+      side: THREE.DoubleSide,
+      ...additive,
+      uniforms: { ...hairOpacityUniforms, ...own },
+    });
 
   // Head
   const headUniforms = {
@@ -169,15 +189,27 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
     uFootRadius: { value: 0 },
   };
   const headMaterial = new THREE.RawShaderMaterial({
-    glslVersion: THREE.GLSL3, vertexShader: HEAD_VERT, fragmentShader: HEAD_FRAG, uniforms: headUniforms, side: THREE.DoubleSide,
+    glslVersion: THREE.GLSL3,
+    vertexShader: HEAD_VERT,
+    fragmentShader: HEAD_FRAG,
+    uniforms: headUniforms,
+    side: THREE.DoubleSide,
   });
   const headDepthMaterial = new THREE.RawShaderMaterial({
-    glslVersion: THREE.GLSL3, vertexShader: HEAD_VERT, fragmentShader: DEPTH_FRAG, uniforms: {}, side: THREE.DoubleSide,
+    glslVersion: THREE.GLSL3,
+    vertexShader: HEAD_VERT,
+    fragmentShader: DEPTH_FRAG,
+    uniforms: {},
+    side: THREE.DoubleSide,
   });
   // The head blocks the light entirely, counted half a cm under its surface so that hair lying on
   // it is not darkened by it.
   const headOpacityMaterial = new THREE.RawShaderMaterial({
-    glslVersion: THREE.GLSL3, vertexShader: HEAD_VERT, fragmentShader: OPACITY_FRAG, side: THREE.DoubleSide, ...additive,
+    glslVersion: THREE.GLSL3,
+    vertexShader: HEAD_VERT,
+    fragmentShader: OPACITY_FRAG,
+    side: THREE.DoubleSide,
+    ...additive,
     uniforms: { ...opacityCommon, uAlpha: { value: 6 }, uDepthOffset: { value: 0.5 } },
   });
   let head: { geometry: THREE.BufferGeometry; meshes: THREE.Mesh[]; bounds: Bounds } | null = null;
@@ -199,7 +231,10 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
   function setHairBlend(opacity: number): void {
     const blended = opacity < 0.999;
     hairShared.uOpacity.value = blended ? Math.max(0, opacity) : 1;
-    if (blended === (hairOpacity < 0.999)) { hairOpacity = opacity; return; }
+    if (blended === hairOpacity < 0.999) {
+      hairOpacity = opacity;
+      return;
+    }
     hairOpacity = opacity;
     for (const c of clusters.values()) {
       applyBlend(c.colourMaterial);
@@ -219,9 +254,13 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
     const pointsPerStrand = { value: 2 };
     const own = { uPoints: points, uPointsPerStrand: pointsPerStrand };
     const colourMaterial = new THREE.RawShaderMaterial({
-      glslVersion: THREE.GLSL3, vertexShader: HAIR_VERT, fragmentShader: HAIR_FRAG, side: THREE.DoubleSide,
+      glslVersion: THREE.GLSL3,
+      vertexShader: HAIR_VERT,
+      fragmentShader: HAIR_FRAG,
+      side: THREE.DoubleSide,
       uniforms: {
-        ...hairShared, ...own,
+        ...hairShared,
+        ...own,
         uColour: { value: new THREE.Vector3(...DEFAULT_COLOUR) },
         uSeed: { value: (cs.clusterId * 40503) % 65536 },
         uHighlight: { value: 0 },
@@ -231,8 +270,12 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
     const depthMaterial = hairDepthMaterial(own);
     const opacityMaterial = hairOpacityMaterial(own);
     const prepassMaterial = new THREE.RawShaderMaterial({
-      glslVersion: THREE.GLSL3, vertexShader: HAIR_VERT, fragmentShader: DEPTH_FRAG, side: THREE.DoubleSide,
-      uniforms: { ...hairShared, ...own }, colorWrite: false,
+      glslVersion: THREE.GLSL3,
+      vertexShader: HAIR_VERT,
+      fragmentShader: DEPTH_FRAG,
+      side: THREE.DoubleSide,
+      uniforms: { ...hairShared, ...own },
+      colorWrite: false,
     });
     const geometry = ribbonGeometry(2);
     const mk = (m: THREE.Material, sc: THREE.Scene): THREE.Mesh => {
@@ -243,10 +286,19 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
       return mesh;
     };
     const c: ClusterGpu = {
-      strands: cs, P: 2, rows: 0, texture: null, geometry,
-      colourMesh: mk(colourMaterial, scene), prepassMesh: mk(prepassMaterial, scene),
-      depthMesh: mk(depthMaterial, depthScene), opacityMesh: mk(opacityMaterial, opacityScene),
-      materials: [colourMaterial, prepassMaterial, depthMaterial, opacityMaterial], colourMaterial, points, pointsPerStrand,
+      strands: cs,
+      P: 2,
+      rows: 0,
+      texture: null,
+      geometry,
+      colourMesh: mk(colourMaterial, scene),
+      prepassMesh: mk(prepassMaterial, scene),
+      depthMesh: mk(depthMaterial, depthScene),
+      opacityMesh: mk(opacityMaterial, opacityScene),
+      materials: [colourMaterial, prepassMaterial, depthMaterial, opacityMaterial],
+      colourMaterial,
+      points,
+      pointsPerStrand,
       bounds: emptyBounds(),
     };
     updateCluster(c, cs);
@@ -276,7 +328,10 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
     const visible = rows > 0;
     c.colourMesh.visible = c.depthMesh.visible = c.opacityMesh.visible = visible;
     c.prepassMesh.visible = visible && hairOpacity < 0.999;
-    if (!visible) { c.bounds = emptyBounds(); return; }
+    if (!visible) {
+      c.bounds = emptyBounds();
+      return;
+    }
     let tex = c.texture;
     if (!tex || tex.image.width !== P || tex.image.height !== rows) {
       tex?.dispose();
@@ -294,13 +349,17 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
   }
 
   function recomputeBounds(): void {
-    const mn = bounds.min, mx = bounds.max;
+    const mn = bounds.min,
+      mx = bounds.max;
     mn[0] = mn[1] = mn[2] = Infinity;
     mx[0] = mx[1] = mx[2] = -Infinity;
     bounds.valid = false;
     const merge = (b: Bounds): void => {
       if (!b.valid) return;
-      for (let i = 0; i < 3; i++) { mn[i] = Math.min(mn[i]!, b.min[i]!); mx[i] = Math.max(mx[i]!, b.max[i]!); }
+      for (let i = 0; i < 3; i++) {
+        mn[i] = Math.min(mn[i]!, b.min[i]!);
+        mx[i] = Math.max(mx[i]!, b.max[i]!);
+      }
       bounds.valid = true;
     };
     if (head) merge(head.bounds);
@@ -311,8 +370,18 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
     // Key light above, left and in front of the viewer: it turns with the camera so the side
     // being edited is always lit.
     const m = camera.matrixWorld.elements;
-    const rx = m[0]!, ry = m[1]!, rz = m[2]!, ux = m[4]!, uy = m[5]!, uz = m[6]!, bx = m[8]!, by = m[9]!, bz = m[10]!;
-    lightDir.set(-0.45 * rx + 0.75 * ux + 0.55 * bx, -0.45 * ry + 0.75 * uy + 0.55 * by, -0.45 * rz + 0.75 * uz + 0.55 * bz).normalize();
+    const rx = m[0]!,
+      ry = m[1]!,
+      rz = m[2]!,
+      ux = m[4]!,
+      uy = m[5]!,
+      uz = m[6]!,
+      bx = m[8]!,
+      by = m[9]!,
+      bz = m[10]!;
+    lightDir
+      .set(-0.45 * rx + 0.75 * ux + 0.55 * bx, -0.45 * ry + 0.75 * uy + 0.55 * by, -0.45 * rz + 0.75 * uz + 0.55 * bz)
+      .normalize();
   }
 
   const view: HairViewDebug = {
@@ -323,7 +392,11 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
         head.geometry.dispose();
         head = null;
       }
-      if (mesh.positions.length < 9 || mesh.indices.length < 3) { shadowDirty = true; recomputeBounds(); return; }
+      if (mesh.positions.length < 9 || mesh.indices.length < 3) {
+        shadowDirty = true;
+        recomputeBounds();
+        return;
+      }
       const geometry = new THREE.BufferGeometry();
       geometry.setAttribute('position', new THREE.BufferAttribute(mesh.positions, 3));
       geometry.setIndex(new THREE.BufferAttribute(mesh.indices, 1));
@@ -334,13 +407,24 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
       const hb = emptyBounds();
       const p = mesh.positions;
       for (let i = 0; i < p.length; i += 3) {
-        const x = p[i]!, y = p[i + 1]!, z = p[i + 2]!;
+        const x = p[i]!,
+          y = p[i + 1]!,
+          z = p[i + 2]!;
         if (!Number.isFinite(x) || !Number.isFinite(y) || !Number.isFinite(z)) continue;
         hb.valid = true;
-        hb.min[0] = Math.min(hb.min[0], x); hb.min[1] = Math.min(hb.min[1], y); hb.min[2] = Math.min(hb.min[2], z);
-        hb.max[0] = Math.max(hb.max[0], x); hb.max[1] = Math.max(hb.max[1], y); hb.max[2] = Math.max(hb.max[2], z);
+        hb.min[0] = Math.min(hb.min[0], x);
+        hb.min[1] = Math.min(hb.min[1], y);
+        hb.min[2] = Math.min(hb.min[2], z);
+        hb.max[0] = Math.max(hb.max[0], x);
+        hb.max[1] = Math.max(hb.max[1], y);
+        hb.max[2] = Math.max(hb.max[2], z);
       }
-      if (hb.valid) headCentre.set((hb.min[0] + hb.max[0]) / 2, (hb.min[1] + hb.max[1]) / 2 + 0.1 * (hb.max[1] - hb.min[1]), (hb.min[2] + hb.max[2]) / 2);
+      if (hb.valid)
+        headCentre.set(
+          (hb.min[0] + hb.max[0]) / 2,
+          (hb.min[1] + hb.max[1]) / 2 + 0.1 * (hb.max[1] - hb.min[1]),
+          (hb.min[2] + hb.max[2]) / 2,
+        );
       const mk = (m: THREE.Material, s: THREE.Scene, order: number): THREE.Mesh => {
         const mesh = new THREE.Mesh(geometry, m);
         mesh.frustumCulled = false;
@@ -351,7 +435,11 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
       head = {
         geometry,
         bounds: hb,
-        meshes: [mk(headMaterial, scene, -1), mk(headDepthMaterial, depthScene, -1), mk(headOpacityMaterial, opacityScene, -1)],
+        meshes: [
+          mk(headMaterial, scene, -1),
+          mk(headDepthMaterial, depthScene, -1),
+          mk(headOpacityMaterial, opacityScene, -1),
+        ],
       };
       recomputeBounds();
       shadowDirty = true;
@@ -368,7 +456,9 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
       camera.updateProjectionMatrix();
       camera.updateMatrixWorld(true);
       eye.copy(camera.position);
-      const lx = lightDir.x, ly = lightDir.y, lz = lightDir.z;
+      const lx = lightDir.x,
+        ly = lightDir.y,
+        lz = lightDir.z;
       updateLight();
       // The shadow maps depend on the light only, which turns with the camera: a camera that was
       // set again unchanged (or only moved, zoomed or resized) keeps them.
@@ -378,7 +468,11 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
     setHair(style: Hairstyle, strands: ReadonlyMap<number, ClusterStrands>): void {
       let changed = false;
       for (const [id, c] of clusters) {
-        if (!strands.has(id)) { dropCluster(c); clusters.delete(id); changed = true; }
+        if (!strands.has(id)) {
+          dropCluster(c);
+          clusters.delete(id);
+          changed = true;
+        }
       }
       for (const [id, cs] of strands) {
         const c = clusters.get(id);
@@ -408,8 +502,12 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
     },
 
     setOverlay(o: Partial<Overlay>): void {
-      if (o.hairOpacity !== undefined && Number.isFinite(o.hairOpacity)) setHairBlend(Math.min(1, Math.max(0, o.hairOpacity)));
-      if (o.highlightIds !== undefined) { highlight = new Set(o.highlightIds); applyHighlight(); }
+      if (o.hairOpacity !== undefined && Number.isFinite(o.hairOpacity))
+        setHairBlend(Math.min(1, Math.max(0, o.hairOpacity)));
+      if (o.highlightIds !== undefined) {
+        highlight = new Set(o.highlightIds);
+        applyHighlight();
+      }
       if (o.pins !== undefined) pins.set(o.pins);
       if (o.showScalp !== undefined) headUniforms.uShowScalp.value = o.showScalp ? 1 : 0;
       if (o.footprint !== undefined) {
@@ -456,7 +554,9 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
       const img = ctx.createImageData(width, height);
       img.data.set(data);
       ctx.putImageData(img, 0, 0);
-      return await new Promise<Blob>((resolve, reject) => c2.toBlob((b) => (b ? resolve(b) : reject(new Error('PNG encoding failed'))), 'image/png'));
+      return await new Promise<Blob>((resolve, reject) =>
+        c2.toBlob((b) => (b ? resolve(b) : reject(new Error('PNG encoding failed'))), 'image/png'),
+      );
     },
 
     readPixels() {
@@ -473,9 +573,16 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
 
     stats(): RenderStats {
       return {
-        uploads: counter.calls, uploadBytes: counter.bytes, drawCalls,
-        clusters: clusters.size, strands: strandTotal, shadowUpdates, frames,
-        width: size.width, height: size.height, samples,
+        uploads: counter.calls,
+        uploadBytes: counter.bytes,
+        drawCalls,
+        clusters: clusters.size,
+        strands: strandTotal,
+        shadowUpdates,
+        frames,
+        width: size.width,
+        height: size.height,
+        samples,
       };
     },
     setShadows(on: boolean): void {
@@ -483,7 +590,9 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
       shadows.uniforms.uShadowOn.value = on ? 1 : 0;
       shadowDirty = true;
     },
-    invalidateShadows(): void { shadowDirty = true; },
+    invalidateShadows(): void {
+      shadowDirty = true;
+    },
     setStrandWidth(cm: number, minPx?: number): void {
       if (Number.isFinite(cm) && cm > 0) hairShared.uWidth.value = cm;
       if (minPx !== undefined && Number.isFinite(minPx) && minPx > 0) hairShared.uMinPx.value = minPx;
@@ -506,7 +615,9 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
   function chooseDetail(): void {
     let dist = 60;
     if (bounds.valid) {
-      const cx = (bounds.min[0] + bounds.max[0]) / 2, cy = (bounds.min[1] + bounds.max[1]) / 2, cz = (bounds.min[2] + bounds.max[2]) / 2;
+      const cx = (bounds.min[0] + bounds.max[0]) / 2,
+        cy = (bounds.min[1] + bounds.max[1]) / 2,
+        cz = (bounds.min[2] + bounds.max[2]) / 2;
       dist = Math.max(1, Math.hypot(cx - eye.x, cy - eye.y, cz - eye.z));
     }
     const focal = size.height / 2 / Math.tan((camera.fov * Math.PI) / 360);
@@ -519,7 +630,6 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
   function applyHighlight(): void {
     for (const [id, c] of clusters) c.colourMaterial.uniforms.uHighlight!.value = highlight.has(id) ? 1 : 0;
   }
-
 
   view.resize(canvas.clientWidth || canvas.width || 300, canvas.clientHeight || canvas.height || 150);
   return view;

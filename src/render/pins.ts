@@ -5,7 +5,12 @@ import type { Vec3 } from '../core/math/vec3.ts';
 export class PinMarkers {
   readonly mesh: THREE.InstancedMesh;
   private readonly geometry = new THREE.SphereGeometry(0.35, 16, 12);
-  private readonly material = new THREE.MeshBasicMaterial({ color: 0x33ee55, depthTest: false, transparent: true, opacity: 0.9 });
+  private readonly material = new THREE.MeshBasicMaterial({
+    color: 0x33ee55,
+    depthTest: false,
+    transparent: true,
+    opacity: 0.9,
+  });
   private readonly m = new THREE.Matrix4();
 
   constructor(private capacity = 64) {

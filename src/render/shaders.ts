@@ -12,7 +12,8 @@
 const DISC_TAPS = 16;
 const DISC_GLSL = `const int DISC_TAPS = ${DISC_TAPS};
 const vec2 DISC[${DISC_TAPS}] = vec2[${DISC_TAPS}](${Array.from({ length: DISC_TAPS }, (_, i) => {
-  const r = Math.sqrt((i + 0.5) / DISC_TAPS), a = i * 2.399963;
+  const r = Math.sqrt((i + 0.5) / DISC_TAPS),
+    a = i * 2.399963;
   return `vec2(${(r * Math.cos(a)).toFixed(4)}, ${(r * Math.sin(a)).toFixed(4)})`;
 }).join(', ')});`;
 

@@ -37,7 +37,11 @@ export class DeepOpacityMaps {
     const depthTexture = new THREE.DepthTexture(size, size, THREE.UnsignedIntType);
     depthTexture.minFilter = THREE.NearestFilter;
     depthTexture.magFilter = THREE.NearestFilter;
-    this.depthTarget = new THREE.WebGLRenderTarget(size, size, { depthBuffer: true, depthTexture, type: THREE.UnsignedByteType });
+    this.depthTarget = new THREE.WebGLRenderTarget(size, size, {
+      depthBuffer: true,
+      depthTexture,
+      type: THREE.UnsignedByteType,
+    });
     this.opacityTarget = new THREE.WebGLRenderTarget(size, size, {
       depthBuffer: false,
       type: floatBlend ? THREE.HalfFloatType : THREE.UnsignedByteType,
@@ -54,8 +58,12 @@ export class DeepOpacityMaps {
    * are as small as the scene allows.
    */
   fit(b: Bounds, lightDir: THREE.Vector3): void {
-    const lo = new THREE.Vector3(-10, -10, -10), hi = new THREE.Vector3(10, 10, 10);
-    if (b.valid) { lo.set(b.min[0], b.min[1], b.min[2]); hi.set(b.max[0], b.max[1], b.max[2]); }
+    const lo = new THREE.Vector3(-10, -10, -10),
+      hi = new THREE.Vector3(10, 10, 10);
+    if (b.valid) {
+      lo.set(b.min[0], b.min[1], b.min[2]);
+      hi.set(b.max[0], b.max[1], b.max[2]);
+    }
     this.centre.addVectors(lo, hi).multiplyScalar(0.5);
     const r = Math.max(1, 0.5 * lo.distanceTo(hi));
     const cam = this.camera;
@@ -75,8 +83,12 @@ export class DeepOpacityMaps {
     }
     // A margin for the soft filter's reach and for ribbons wider than a texel at the edge.
     half = Math.max(1, half + 1);
-    cam.left = -half; cam.right = half; cam.top = half; cam.bottom = -half;
-    cam.near = r * 0.9; cam.far = r * 3.1;
+    cam.left = -half;
+    cam.right = half;
+    cam.top = half;
+    cam.bottom = -half;
+    cam.near = r * 0.9;
+    cam.far = r * 3.1;
     cam.updateProjectionMatrix();
     this.uniforms.uLightViewProj.value.multiplyMatrices(cam.projectionMatrix, cam.matrixWorldInverse);
     this.uniforms.uDepthRange.value = cam.far - cam.near;

@@ -9,7 +9,11 @@ export interface Bounds {
   valid: boolean;
 }
 
-export const emptyBounds = (): Bounds => ({ min: [Infinity, Infinity, Infinity], max: [-Infinity, -Infinity, -Infinity], valid: false });
+export const emptyBounds = (): Bounds => ({
+  min: [Infinity, Infinity, Infinity],
+  max: [-Infinity, -Infinity, -Infinity],
+  valid: false,
+});
 
 /** Strands actually present (the array may be shorter than its header says), at most maxRows. */
 export function usableStrands(cs: ClusterStrands, maxRows = 1 << 14): number {
@@ -24,15 +28,24 @@ export function packStrands(cs: ClusterStrands, strands: number, out: Float32Arr
   const bounds = emptyBounds();
   const n = strands * Math.floor(cs.pointsPerStrand);
   const src = cs.positions;
-  const mn = bounds.min, mx = bounds.max;
+  const mn = bounds.min,
+    mx = bounds.max;
   for (let i = 0; i < n; i++) {
-    const x = src[i * 3]!, y = src[i * 3 + 1]!, z = src[i * 3 + 2]!;
+    const x = src[i * 3]!,
+      y = src[i * 3 + 1]!,
+      z = src[i * 3 + 2]!;
     const o = i * 4;
-    out[o] = x; out[o + 1] = y; out[o + 2] = z; out[o + 3] = 1;
+    out[o] = x;
+    out[o + 1] = y;
+    out[o + 2] = z;
+    out[o + 3] = 1;
     if (Number.isFinite(x) && Number.isFinite(y) && Number.isFinite(z)) {
-      if (x < mn[0]) mn[0] = x; if (x > mx[0]) mx[0] = x;
-      if (y < mn[1]) mn[1] = y; if (y > mx[1]) mx[1] = y;
-      if (z < mn[2]) mn[2] = z; if (z > mx[2]) mx[2] = z;
+      if (x < mn[0]) mn[0] = x;
+      if (x > mx[0]) mx[0] = x;
+      if (y < mn[1]) mn[1] = y;
+      if (y > mx[1]) mx[1] = y;
+      if (z < mn[2]) mn[2] = z;
+      if (z > mx[2]) mx[2] = z;
       bounds.valid = true;
     }
   }

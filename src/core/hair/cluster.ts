@@ -64,25 +64,29 @@ export function makeCluster(input: ClusterInput): Cluster {
   }
   const n = pts.length;
   const twist: number[] = new Array(n).fill(0);
-  if (input.twist) for (let i = 1; i < n && i < input.twist.length; i++) {
-    const t = input.twist[i]!;
-    twist[i] = Number.isFinite(t) ? clamp(t, -MAX_TWIST_DEG, MAX_TWIST_DEG) : 0;
-  }
-  const pins = [...new Set(input.pins ?? [])].filter((i) => Number.isInteger(i) && i > 0 && i < n).sort((a, b) => a - b);
+  if (input.twist)
+    for (let i = 1; i < n && i < input.twist.length; i++) {
+      const t = input.twist[i]!;
+      twist[i] = Number.isFinite(t) ? clamp(t, -MAX_TWIST_DEG, MAX_TWIST_DEG) : 0;
+    }
+  const pins = [...new Set(input.pins ?? [])]
+    .filter((i) => Number.isInteger(i) && i > 0 && i < n)
+    .sort((a, b) => a - b);
   const colour = [0, 1, 2].map((i) => clamp((input.colour ?? DEFAULT_COLOUR)[i] ?? 0, 0, 1)) as unknown as Colour;
   return {
     id: input.id,
     points: pts.map((p) => [p[0], p[1], p[2]] as Vec3),
     twist,
-    radius: input.radius !== undefined && Number.isFinite(input.radius) && input.radius > 0
-      ? clamp(input.radius, MIN_RADIUS_CM, MAX_RADIUS_CM)
-      : CLUSTER_RADIUS_CM,
+    radius:
+      input.radius !== undefined && Number.isFinite(input.radius) && input.radius > 0
+        ? clamp(input.radius, MIN_RADIUS_CM, MAX_RADIUS_CM)
+        : CLUSTER_RADIUS_CM,
     density: input.density === undefined || Number.isNaN(input.density) ? DEFAULT_DENSITY : clamp(input.density, 0, 1),
     frizz: input.frizz === undefined || Number.isNaN(input.frizz) ? 0 : clamp(input.frizz, 0, 1),
     colour,
     pins,
     rootNormal: unitOr(input.rootNormal, [0, 1, 0]),
-    seed: Number.isFinite(input.seed) ? input.seed! >>> 0 : (Math.imul(input.id, 2654435761) >>> 0),
+    seed: Number.isFinite(input.seed) ? input.seed! >>> 0 : Math.imul(input.id, 2654435761) >>> 0,
   };
 }
 

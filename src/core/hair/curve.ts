@@ -28,17 +28,28 @@ export function resample(points: readonly Vec3[], segment: number = SEGMENT_CM):
   if (pts.length === 0) return [];
   const seg = Number.isFinite(segment) && segment > 0 ? segment : SEGMENT_CM;
   const out: Vec3[] = [[pts[0]![0], pts[0]![1], pts[0]![2]]];
-  let cx = pts[0]![0], cy = pts[0]![1], cz = pts[0]![2];
+  let cx = pts[0]![0],
+    cy = pts[0]![1],
+    cz = pts[0]![2];
   let s = 0; // current input segment index
   let t = 0; // parameter on it where the search resumes
   const r2 = seg * seg;
   while (s < pts.length - 1) {
-    const a = pts[s]!, b = pts[s + 1]!;
-    const ex = b[0] - a[0], ey = b[1] - a[1], ez = b[2] - a[2];
-    const fx = a[0] - cx, fy = a[1] - cy, fz = a[2] - cz;
+    const a = pts[s]!,
+      b = pts[s + 1]!;
+    const ex = b[0] - a[0],
+      ey = b[1] - a[1],
+      ez = b[2] - a[2];
+    const fx = a[0] - cx,
+      fy = a[1] - cy,
+      fz = a[2] - cz;
     // |a + u e - c|^2 = seg^2, the exit root u >= t
     const A = ex * ex + ey * ey + ez * ez;
-    if (A < 1e-24) { s++; t = 0; continue; }
+    if (A < 1e-24) {
+      s++;
+      t = 0;
+      continue;
+    }
     const B = 2 * (ex * fx + ey * fy + ez * fz);
     const C = fx * fx + fy * fy + fz * fz - r2;
     const disc = B * B - 4 * A * C;
@@ -47,7 +58,9 @@ export function resample(points: readonly Vec3[], segment: number = SEGMENT_CM):
       // a little slack at the ends, or rounding can skip a point at an input vertex
       if (u >= t - 1e-9 && u <= 1 + 1e-9) {
         u = Math.min(1, Math.max(t, u));
-        cx = a[0] + ex * u; cy = a[1] + ey * u; cz = a[2] + ez * u;
+        cx = a[0] + ex * u;
+        cy = a[1] + ey * u;
+        cz = a[2] + ez * u;
         out.push([cx, cy, cz]);
         t = u;
         continue;
@@ -58,7 +71,9 @@ export function resample(points: readonly Vec3[], segment: number = SEGMENT_CM):
   }
   // the leftover piece
   const end = pts[pts.length - 1]!;
-  const lx = end[0] - cx, ly = end[1] - cy, lz = end[2] - cz;
+  const lx = end[0] - cx,
+    ly = end[1] - cy,
+    lz = end[2] - cz;
   const left = Math.sqrt(lx * lx + ly * ly + lz * lz);
   if (left >= seg / 2) out.push([cx + (lx / left) * seg, cy + (ly / left) * seg, cz + (lz / left) * seg]);
   return out;
@@ -112,15 +127,25 @@ export function relax(
   fixed[0] = 1;
   for (const i of held) if (Number.isInteger(i) && i >= 0 && i < n) fixed[i] = 1;
   const p = new Float64Array(n * 3);
-  for (let i = 0; i < n; i++) { p[i * 3] = points[i]![0]; p[i * 3 + 1] = points[i]![1]; p[i * 3 + 2] = points[i]![2]; }
+  for (let i = 0; i < n; i++) {
+    p[i * 3] = points[i]![0];
+    p[i * 3 + 1] = points[i]![1];
+    p[i * 3 + 2] = points[i]![2];
+  }
   const restore = (): void => {
-    for (let i = 0; i < n; i++) if (fixed[i]) { p[i * 3] = points[i]![0]; p[i * 3 + 1] = points[i]![1]; p[i * 3 + 2] = points[i]![2]; }
+    for (let i = 0; i < n; i++)
+      if (fixed[i]) {
+        p[i * 3] = points[i]![0];
+        p[i * 3 + 1] = points[i]![1];
+        p[i * 3 + 2] = points[i]![2];
+      }
   };
   for (let it = 0; it < iters; it++) {
     // Laplacian smoothing of free interior points takes out sharp angles
     for (let i = 1; i < n - 1; i++) {
       if (fixed[i]) continue;
-      for (let d = 0; d < 3; d++) p[i * 3 + d] = 0.5 * p[i * 3 + d]! + 0.25 * (p[(i - 1) * 3 + d]! + p[(i + 1) * 3 + d]!);
+      for (let d = 0; d < 3; d++)
+        p[i * 3 + d] = 0.5 * p[i * 3 + d]! + 0.25 * (p[(i - 1) * 3 + d]! + p[(i + 1) * 3 + d]!);
     }
     lengthsFromRoot(p, n, fixed, seg);
     if (field) pushOut(p, n, fixed, field, margin);
@@ -136,15 +161,33 @@ export function relax(
 
 /** Follow-the-leader: each free point is put `seg` from its predecessor, along its current direction. */
 function lengthsFromRoot(p: Float64Array, n: number, fixed: Uint8Array, seg: number): void {
-  let px = 0, py = -1, pz = 0; // direction of the previous segment (hair hangs down by default)
+  let px = 0,
+    py = -1,
+    pz = 0; // direction of the previous segment (hair hangs down by default)
   for (let i = 1; i < n; i++) {
-    const o = i * 3, q = o - 3;
-    let dx = p[o]! - p[q]!, dy = p[o + 1]! - p[q + 1]!, dz = p[o + 2]! - p[q + 2]!;
+    const o = i * 3,
+      q = o - 3;
+    let dx = p[o]! - p[q]!,
+      dy = p[o + 1]! - p[q + 1]!,
+      dz = p[o + 2]! - p[q + 2]!;
     let l = Math.sqrt(dx * dx + dy * dy + dz * dz);
-    if (l < 1e-9) { dx = px; dy = py; dz = pz; l = 1; }
-    dx /= l; dy /= l; dz /= l;
-    if (!fixed[i]) { p[o] = p[q]! + dx * seg; p[o + 1] = p[q + 1]! + dy * seg; p[o + 2] = p[q + 2]! + dz * seg; }
-    px = dx; py = dy; pz = dz;
+    if (l < 1e-9) {
+      dx = px;
+      dy = py;
+      dz = pz;
+      l = 1;
+    }
+    dx /= l;
+    dy /= l;
+    dz /= l;
+    if (!fixed[i]) {
+      p[o] = p[q]! + dx * seg;
+      p[o + 1] = p[q + 1]! + dy * seg;
+      p[o + 2] = p[q + 2]! + dz * seg;
+    }
+    px = dx;
+    py = dy;
+    pz = dz;
   }
 }
 
@@ -157,27 +200,54 @@ function limitAngles(p: Float64Array, n: number, fixed: Uint8Array, seg: number,
   const cosMax = Math.cos(maxAngle);
   for (let i = 1; i < n - 1; i++) {
     if (fixed[i + 1]) continue;
-    const a = (i - 1) * 3, b = i * 3, c = (i + 1) * 3;
-    let ux = p[b]! - p[a]!, uy = p[b + 1]! - p[a + 1]!, uz = p[b + 2]! - p[a + 2]!;
-    let vx = p[c]! - p[b]!, vy = p[c + 1]! - p[b + 1]!, vz = p[c + 2]! - p[b + 2]!;
-    const lu = Math.sqrt(ux * ux + uy * uy + uz * uz), lv = Math.sqrt(vx * vx + vy * vy + vz * vz);
+    const a = (i - 1) * 3,
+      b = i * 3,
+      c = (i + 1) * 3;
+    let ux = p[b]! - p[a]!,
+      uy = p[b + 1]! - p[a + 1]!,
+      uz = p[b + 2]! - p[a + 2]!;
+    let vx = p[c]! - p[b]!,
+      vy = p[c + 1]! - p[b + 1]!,
+      vz = p[c + 2]! - p[b + 2]!;
+    const lu = Math.sqrt(ux * ux + uy * uy + uz * uz),
+      lv = Math.sqrt(vx * vx + vy * vy + vz * vz);
     if (lu < 1e-12 || lv < 1e-12) continue;
-    ux /= lu; uy /= lu; uz /= lu; vx /= lv; vy /= lv; vz /= lv;
+    ux /= lu;
+    uy /= lu;
+    uz /= lu;
+    vx /= lv;
+    vy /= lv;
+    vz /= lv;
     const cos = ux * vx + uy * vy + uz * vz;
     if (cos >= cosMax) continue;
     // w: unit vector perpendicular to u in the plane of u and v (towards v)
-    let wx = vx - cos * ux, wy = vy - cos * uy, wz = vz - cos * uz;
+    let wx = vx - cos * ux,
+      wy = vy - cos * uy,
+      wz = vz - cos * uz;
     let lw = Math.sqrt(wx * wx + wy * wy + wz * wz);
     if (lw < 1e-9) {
       // a full reversal: bend in any plane
-      wx = Math.abs(ux) < 0.9 ? 0 : -uy; wy = Math.abs(ux) < 0.9 ? -uz : ux; wz = Math.abs(ux) < 0.9 ? uy : 0;
+      wx = Math.abs(ux) < 0.9 ? 0 : -uy;
+      wy = Math.abs(ux) < 0.9 ? -uz : ux;
+      wz = Math.abs(ux) < 0.9 ? uy : 0;
       lw = Math.sqrt(wx * wx + wy * wy + wz * wz);
     }
-    wx /= lw; wy /= lw; wz /= lw;
-    const cm = cosMax, sm = Math.sin(maxAngle);
-    const nx = p[b]! + (ux * cm + wx * sm) * lv, ny = p[b + 1]! + (uy * cm + wy * sm) * lv, nz = p[b + 2]! + (uz * cm + wz * sm) * lv;
-    const tx = nx - p[c]!, ty = ny - p[c + 1]!, tz = nz - p[c + 2]!;
-    for (let j = i + 1; j < n && !fixed[j]; j++) { p[j * 3] += tx; p[j * 3 + 1] += ty; p[j * 3 + 2] += tz; }
+    wx /= lw;
+    wy /= lw;
+    wz /= lw;
+    const cm = cosMax,
+      sm = Math.sin(maxAngle);
+    const nx = p[b]! + (ux * cm + wx * sm) * lv,
+      ny = p[b + 1]! + (uy * cm + wy * sm) * lv,
+      nz = p[b + 2]! + (uz * cm + wz * sm) * lv;
+    const tx = nx - p[c]!,
+      ty = ny - p[c + 1]!,
+      tz = nz - p[c + 2]!;
+    for (let j = i + 1; j < n && !fixed[j]; j++) {
+      p[j * 3] += tx;
+      p[j * 3 + 1] += ty;
+      p[j * 3 + 2] += tz;
+    }
   }
 }
 
@@ -189,7 +259,9 @@ function pushOut(p: Float64Array, n: number, fixed: Uint8Array, field: DistanceF
       const d = field.gradient(p[i * 3]!, p[i * 3 + 1]!, p[i * 3 + 2]!, g);
       if (!(d < margin)) break;
       const s = margin - d + 1e-4;
-      p[i * 3] += g[0]! * s; p[i * 3 + 1] += g[1]! * s; p[i * 3 + 2] += g[2]! * s;
+      p[i * 3] += g[0]! * s;
+      p[i * 3 + 1] += g[1]! * s;
+      p[i * 3 + 2] += g[2]! * s;
     }
   }
 }
@@ -203,7 +275,11 @@ export function keepOutside(points: readonly Vec3[], field: DistanceField, margi
   const n = points.length;
   let moved = false;
   const p = new Float64Array(n * 3);
-  for (let i = 0; i < n; i++) { p[i * 3] = points[i]![0]; p[i * 3 + 1] = points[i]![1]; p[i * 3 + 2] = points[i]![2]; }
+  for (let i = 0; i < n; i++) {
+    p[i * 3] = points[i]![0];
+    p[i * 3 + 1] = points[i]![1];
+    p[i * 3 + 2] = points[i]![2];
+  }
   for (let i = 1; i < n; i++) {
     if (!isFiniteVec(points[i]!)) continue;
     if (field.distance(p[i * 3]!, p[i * 3 + 1]!, p[i * 3 + 2]!) < margin) moved = true;
@@ -226,34 +302,62 @@ export function keepOutside(points: readonly Vec3[], field: DistanceField, margi
  * segment aimed straight into the head), it points straight away from the surface. The shape
  * follows the input; points after a turned one are carried with it.
  */
-export function chainOutside(points: readonly Vec3[], field: DistanceField, segment: number = SEGMENT_CM, margin = 0.05): Vec3[] {
+export function chainOutside(
+  points: readonly Vec3[],
+  field: DistanceField,
+  segment: number = SEGMENT_CM,
+  margin = 0.05,
+): Vec3[] {
   const pts = points.filter(isFiniteVec);
   if (pts.length === 0) return [];
   const seg = Number.isFinite(segment) && segment > 0 ? segment : SEGMENT_CM;
   const out: Vec3[] = [[pts[0]![0], pts[0]![1], pts[0]![2]]];
   const g = new Float64Array(3);
-  let ux = 0, uy = -1, uz = 0; // direction of the previous segment (hair hangs down by default)
+  let ux = 0,
+    uy = -1,
+    uz = 0; // direction of the previous segment (hair hangs down by default)
   for (let i = 1; i < pts.length; i++) {
-    const a = out[i - 1]!, p = pts[i]!;
-    let dx = p[0] - a[0], dy = p[1] - a[1], dz = p[2] - a[2];
+    const a = out[i - 1]!,
+      p = pts[i]!;
+    let dx = p[0] - a[0],
+      dy = p[1] - a[1],
+      dz = p[2] - a[2];
     let l = Math.sqrt(dx * dx + dy * dy + dz * dz);
-    if (l < 1e-9) { dx = ux; dy = uy; dz = uz; l = 1; }
-    ux = dx / l; uy = dy / l; uz = dz / l;
+    if (l < 1e-9) {
+      dx = ux;
+      dy = uy;
+      dz = uz;
+      l = 1;
+    }
+    ux = dx / l;
+    uy = dy / l;
+    uz = dz / l;
     let inside = true;
     for (let it = 0; it < 24; it++) {
       const d = field.gradient(a[0] + ux * seg, a[1] + uy * seg, a[2] + uz * seg, g);
-      if (!(d < margin)) { inside = false; break; }
+      if (!(d < margin)) {
+        inside = false;
+        break;
+      }
       // move the end out along the gradient by the shortfall, then back onto the sphere
       const s = margin - d + 1e-3;
-      dx = ux * seg + g[0]! * s; dy = uy * seg + g[1]! * s; dz = uz * seg + g[2]! * s;
+      dx = ux * seg + g[0]! * s;
+      dy = uy * seg + g[1]! * s;
+      dz = uz * seg + g[2]! * s;
       l = Math.sqrt(dx * dx + dy * dy + dz * dz);
       if (l < 1e-9) break;
-      ux = dx / l; uy = dy / l; uz = dz / l;
+      ux = dx / l;
+      uy = dy / l;
+      uz = dz / l;
     }
     if (inside) {
       field.gradient(a[0], a[1], a[2], g);
       const gl = Math.hypot(g[0]!, g[1]!, g[2]!);
-      if (gl > 1e-9) { ux = g[0]! / gl; uy = g[1]! / gl; uz = g[2]! / gl; }
+      if (gl > 1e-9) {
+        ux = g[0]! / gl;
+        uy = g[1]! / gl;
+        uz = g[2]! / gl;
+      }
     }
     out.push([a[0] + ux * seg, a[1] + uy * seg, a[2] + uz * seg]);
   }
@@ -261,6 +365,8 @@ export function chainOutside(points: readonly Vec3[], field: DistanceField, segm
 }
 
 function dist(a: Vec3, b: Vec3): number {
-  const dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
+  const dx = a[0] - b[0],
+    dy = a[1] - b[1],
+    dz = a[2] - b[2];
   return Math.sqrt(dx * dx + dy * dy + dz * dz);
 }

@@ -25,14 +25,18 @@ export function scalpRoots(surface: Surface, count: number, centre: Vec3 = [0, 7
     const roots: ScalpRoot[] = [];
     for (let i = 0; i < m; i++) {
       const y = 1 - (2 * (i + 0.5)) / m;
-      const rr = Math.sqrt(1 - y * y), a = golden * i;
+      const rr = Math.sqrt(1 - y * y),
+        a = golden * i;
       const dir: Vec3 = [rr * Math.sin(a), y, rr * Math.cos(a)];
       const far: Vec3 = [centre[0] + dir[0] * 60, centre[1] + dir[1] * 60, centre[2] + dir[2] * 60];
       // from outside in, so the first hit is the outer surface
       const hit = surface.raycast(far, [-dir[0], -dir[1], -dir[2]]);
       if (!hit || scalpWeightOnFace(surface.mesh, hit.faceIndex) < 0.5) continue;
       const n = hit.normal;
-      roots.push({ point: hit.point, normal: n[0] * dir[0] + n[1] * dir[1] + n[2] * dir[2] < 0 ? [-n[0], -n[1], -n[2]] : n });
+      roots.push({
+        point: hit.point,
+        normal: n[0] * dir[0] + n[1] * dir[1] + n[2] * dir[2] < 0 ? [-n[0], -n[1], -n[2]] : n,
+      });
     }
     if (roots.length >= want) {
       // drop evenly down to the wanted count
@@ -86,7 +90,12 @@ export function fallingCurve(root: ScalpRoot, field: DistanceField, points = 15,
 }
 
 /** A full-density hairstyle of `count` clusters over the scalp (196 clusters is 100,352 strands). */
-export function sampleHairstyle(surface: Surface, field: DistanceField, count = 196, opts: { points?: number; density?: number; frizz?: number; twist?: number } = {}): Hairstyle {
+export function sampleHairstyle(
+  surface: Surface,
+  field: DistanceField,
+  count = 196,
+  opts: { points?: number; density?: number; frizz?: number; twist?: number } = {},
+): Hairstyle {
   const roots = scalpRoots(surface, count);
   const clusters: Cluster[] = roots.map((root, i) => {
     const points = fallingCurve(root, field, opts.points ?? 15);
@@ -103,7 +112,11 @@ export function sampleHairstyle(surface: Surface, field: DistanceField, count = 
   return { ...emptyHairstyle(), clusters, nextId: clusters.length + 1 };
 }
 
-const lerp3 = (a: Vec3, b: Vec3, t: number): Vec3 => [a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t, a[2] + (b[2] - a[2]) * t];
+const lerp3 = (a: Vec3, b: Vec3, t: number): Vec3 => [
+  a[0] + (b[0] - a[0]) * t,
+  a[1] + (b[1] - a[1]) * t,
+  a[2] + (b[2] - a[2]) * t,
+];
 
 function normalize3(v: Vec3): Vec3 {
   const l = Math.hypot(v[0], v[1], v[2]);

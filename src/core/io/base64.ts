@@ -24,7 +24,8 @@ function leBytes(a: Float32Array | Uint32Array): Uint8Array {
 export function encodeBase64(bytes: Uint8Array): string {
   const n = bytes.length;
   const out = new Uint8Array(Math.ceil(n / 3) * 4);
-  let o = 0, i = 0;
+  let o = 0,
+    i = 0;
   for (; i + 2 < n; i += 3) {
     const v = (bytes[i]! << 16) | (bytes[i + 1]! << 8) | bytes[i + 2]!;
     out[o++] = ENC[v >> 18]!;
@@ -53,10 +54,18 @@ export function decodeBase64(text: string): Uint8Array | null {
   let o = 0;
   const end = text.length - (pad ? 4 : 0);
   for (let i = 0; i < end; i += 4) {
-    const a = DEC[text.charCodeAt(i) & 255]!, b = DEC[text.charCodeAt(i + 1) & 255]!;
-    const c = DEC[text.charCodeAt(i + 2) & 255]!, d = DEC[text.charCodeAt(i + 3) & 255]!;
-    if ((a | b | c | d) < 0 || text.charCodeAt(i) > 127 || text.charCodeAt(i + 1) > 127 ||
-      text.charCodeAt(i + 2) > 127 || text.charCodeAt(i + 3) > 127) return null;
+    const a = DEC[text.charCodeAt(i) & 255]!,
+      b = DEC[text.charCodeAt(i + 1) & 255]!;
+    const c = DEC[text.charCodeAt(i + 2) & 255]!,
+      d = DEC[text.charCodeAt(i + 3) & 255]!;
+    if (
+      (a | b | c | d) < 0 ||
+      text.charCodeAt(i) > 127 ||
+      text.charCodeAt(i + 1) > 127 ||
+      text.charCodeAt(i + 2) > 127 ||
+      text.charCodeAt(i + 3) > 127
+    )
+      return null;
     const v = (a << 18) | (b << 12) | (c << 6) | d;
     out[o++] = v >> 16;
     out[o++] = (v >> 8) & 255;
@@ -64,7 +73,8 @@ export function decodeBase64(text: string): Uint8Array | null {
   }
   if (pad) {
     const i = end;
-    const a = DEC[text.charCodeAt(i) & 255]!, b = DEC[text.charCodeAt(i + 1) & 255]!;
+    const a = DEC[text.charCodeAt(i) & 255]!,
+      b = DEC[text.charCodeAt(i + 1) & 255]!;
     const c = pad === 1 ? DEC[text.charCodeAt(i + 2) & 255]! : 0;
     if ((a | b | c) < 0) return null;
     const v = (a << 18) | (b << 12) | (c << 6);
@@ -77,7 +87,11 @@ export function decodeBase64(text: string): Uint8Array | null {
 export const encodeFloat32 = (a: Float32Array): string => encodeBase64(leBytes(a));
 export const encodeUint32 = (a: Uint32Array): string => encodeBase64(leBytes(a));
 
-function fromLe<T extends Float32Array | Uint32Array>(bytes: Uint8Array, make: (b: ArrayBuffer) => T, float: boolean): T {
+function fromLe<T extends Float32Array | Uint32Array>(
+  bytes: Uint8Array,
+  make: (b: ArrayBuffer) => T,
+  float: boolean,
+): T {
   const copy = bytes.slice(); // own, aligned buffer
   if (LITTLE) return make(copy.buffer);
   const dv = new DataView(copy.buffer);

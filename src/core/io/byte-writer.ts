@@ -27,7 +27,8 @@ function fastNum(b: Uint8Array, n: number, x: number): number {
   const frac = r - ip * 10000;
   const o = ip << 2;
   if (ip >= 10000) {
-    const hi = (ip / 10000) | 0, lo = (ip - hi * 10000) << 2;
+    const hi = (ip / 10000) | 0,
+      lo = (ip - hi * 10000) << 2;
     if (hi >= 10) b[n++] = DIGITS[(hi << 2) + 2]!;
     b[n++] = DIGITS[(hi << 2) + 3]!;
     b[n++] = DIGITS[lo]!;
@@ -42,7 +43,8 @@ function fastNum(b: Uint8Array, n: number, x: number): number {
   }
   if (frac !== 0) {
     b[n++] = 46;
-    const len = FRAC_LEN[frac]!, f = frac << 2;
+    const len = FRAC_LEN[frac]!,
+      f = frac << 2;
     b[n++] = DIGITS[f]!;
     if (len > 1) b[n++] = DIGITS[f + 1]!;
     if (len > 2) b[n++] = DIGITS[f + 2]!;

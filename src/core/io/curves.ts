@@ -21,13 +21,19 @@ export const STRAND_ROOT_WIDTH_CM = 0.008;
 export const STRAND_TIP_WIDTH_CM = 0.003;
 export const GUIDE_WIDTH_CM = 0.05;
 
-export function collectCurves(style: Hairstyle, mode: CurveMode, strands?: ReadonlyMap<number, ClusterStrands>): CurveSet {
+export function collectCurves(
+  style: Hairstyle,
+  mode: CurveMode,
+  strands?: ReadonlyMap<number, ClusterStrands>,
+): CurveSet {
   const cl = style.clusters;
   const colours = cl.map((c) => c.colour);
   if (mode === 'guides') {
     let np = 0;
     for (const c of cl) np += c.points.length;
-    const counts = new Int32Array(cl.length), clusterIndex = new Int32Array(cl.length), points = new Float64Array(np * 3);
+    const counts = new Int32Array(cl.length),
+      clusterIndex = new Int32Array(cl.length),
+      points = new Float64Array(np * 3);
     let o = 0;
     cl.forEach((c, i) => {
       counts[i] = c.points.length;
@@ -41,7 +47,8 @@ export function collectCurves(style: Hairstyle, mode: CurveMode, strands?: Reado
     return { counts, points, clusterIndex, colours };
   }
   if (!strands) throw new Error('exporting strands needs the generated strands');
-  let nc = 0, nf = 0;
+  let nc = 0,
+    nf = 0;
   const list: ClusterStrands[] = [];
   for (const c of cl) {
     const s = strands.get(c.id);
@@ -50,8 +57,11 @@ export function collectCurves(style: Hairstyle, mode: CurveMode, strands?: Reado
     nc += s.strandCount;
     nf += s.strandCount * s.pointsPerStrand * 3;
   }
-  const counts = new Int32Array(nc), clusterIndex = new Int32Array(nc), points = new Float32Array(nf);
-  let k = 0, o = 0;
+  const counts = new Int32Array(nc),
+    clusterIndex = new Int32Array(nc),
+    points = new Float32Array(nf);
+  let k = 0,
+    o = 0;
   list.forEach((s, i) => {
     counts.fill(s.pointsPerStrand, k, k + s.strandCount);
     clusterIndex.fill(i, k, k + s.strandCount);

@@ -25,15 +25,18 @@ export function encodeHistory(h: HistorySnapshot, steps: number = HISTORY_FILE_L
   const table = new Map<Cluster, number>();
   const lines: string[] = [];
   const ref = (s: Hairstyle): string =>
-    JSON.stringify({ nextId: s.nextId, clusters: s.clusters.map((c) => {
-      let i = table.get(c);
-      if (i === undefined) {
-        i = table.size;
-        table.set(c, i);
-        lines.push(clusterJson(c));
-      }
-      return i;
-    }) });
+    JSON.stringify({
+      nextId: s.nextId,
+      clusters: s.clusters.map((c) => {
+        let i = table.get(c);
+        if (i === undefined) {
+          i = table.size;
+          table.set(c, i);
+          lines.push(clusterJson(c));
+        }
+        return i;
+      }),
+    });
   const present = ref(h.present);
   const encode = (list: readonly Hairstyle[]): string[] => {
     const out: string[] = [];
@@ -49,7 +52,12 @@ export function encodeHistory(h: HistorySnapshot, steps: number = HISTORY_FILE_L
   return `{"format":"${HISTORY_FORMAT}","version":1,\n"clusters":[\n${lines.join(',\n')}\n],\n"past":[${pastRefs.join(',')}],\n"present":${present},\n"future":[${futureRefs.join(',')}]}\n`;
 }
 
-const stepSchema = z.object({ nextId: z.number().int().min(1), clusters: z.array(z.number().int().min(0)).max(PROJECT_LIMITS.maxClusters) }).strict();
+const stepSchema = z
+  .object({
+    nextId: z.number().int().min(1),
+    clusters: z.array(z.number().int().min(0)).max(PROJECT_LIMITS.maxClusters),
+  })
+  .strict();
 const historySchema = z
   .object({
     format: z.literal(HISTORY_FORMAT),
@@ -61,7 +69,10 @@ const historySchema = z
   })
   .strict();
 
-export function decodeHistory(text: string, surface: SurfaceRef): { ok: true; history: HistorySnapshot } | { ok: false; error: string } {
+export function decodeHistory(
+  text: string,
+  surface: SurfaceRef,
+): { ok: true; history: HistorySnapshot } | { ok: false; error: string } {
   let raw: unknown;
   try {
     raw = JSON.parse(text);
@@ -69,7 +80,14 @@ export function decodeHistory(text: string, surface: SurfaceRef): { ok: true; hi
     return { ok: false, error: `history: not valid JSON (${(e as Error).message})` };
   }
   const r = historySchema.safeParse(raw);
-  if (!r.success) return { ok: false, error: `history: ${r.error.issues.slice(0, 3).map((i) => issueText(raw, i)).join('; ')}` };
+  if (!r.success)
+    return {
+      ok: false,
+      error: `history: ${r.error.issues
+        .slice(0, 3)
+        .map((i) => issueText(raw, i))
+        .join('; ')}`,
+    };
   const clusters = r.data.clusters.map(clusterFromJson);
   const build = (s: z.infer<typeof stepSchema>, where: string): Hairstyle | string => {
     const out: Cluster[] = [];

@@ -6,7 +6,8 @@ import type { TriMesh } from '../surface/mesh.ts';
  * that was changed by hand.
  */
 export function meshHash(mesh: TriMesh): string {
-  let h1 = 0x811c9dc5, h2 = 0x01000193 ^ 0x5bd1e995;
+  let h1 = 0x811c9dc5,
+    h2 = 0x01000193 ^ 0x5bd1e995;
   const mixWords = (w: Uint32Array): void => {
     for (let i = 0; i < w.length; i++) {
       const x = w[i]!;

@@ -2,7 +2,7 @@
 // from text or an ArrayBuffer, so this runs in Node as well as the page). Everything becomes
 // one welded TriMesh in centimetres with +Y up, so the paper's 2 cm segments and 1 cm cluster
 // radius keep their real size on the model.
-import { BufferGeometry, Matrix4, Mesh, Object3D, Vector3, type InstancedMesh } from 'three';
+import { type BufferGeometry, Matrix4, Mesh, type Object3D, Vector3, type InstancedMesh } from 'three';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import { OBJLoader } from 'three/examples/jsm/loaders/OBJLoader.js';
 import { PLYLoader } from 'three/examples/jsm/loaders/PLYLoader.js';
@@ -47,25 +47,38 @@ export function formatOf(name: string, bytes: Uint8Array): MeshFormat | null {
   const head = new TextDecoder().decode(bytes.subarray(0, 5));
   if (head.startsWith('glTF')) return 'glb';
   if (head.startsWith('ply')) return 'ply';
-  if (head.startsWith('solid') || (bytes.length >= 84 && 84 + 50 * new DataView(bytes.buffer, bytes.byteOffset).getUint32(80, true) === bytes.length)) return 'stl';
+  if (
+    head.startsWith('solid') ||
+    (bytes.length >= 84 && 84 + 50 * new DataView(bytes.buffer, bytes.byteOffset).getUint32(80, true) === bytes.length)
+  )
+    return 'stl';
   if (/^\s*[#vfogs]/.test(head)) return 'obj';
   return null;
 }
 
 const own = (bytes: Uint8Array): ArrayBuffer =>
-  (bytes.byteOffset === 0 && bytes.byteLength === bytes.buffer.byteLength ? bytes.buffer : bytes.slice().buffer) as ArrayBuffer;
+  (bytes.byteOffset === 0 && bytes.byteLength === bytes.buffer.byteLength
+    ? bytes.buffer
+    : bytes.slice().buffer) as ArrayBuffer;
 
 function parseGltf(data: ArrayBuffer | string): Promise<Object3D> {
   return new Promise((resolve, reject) => {
     const loader = new GLTFLoader();
     // A parse that never calls back (a resource it cannot reach) must not hang the page.
     const timer = setTimeout(() => reject(new Error('it did not finish reading within 30 s')), 30_000);
-    const done = <T,>(f: (v: T) => void) => (v: T) => {
-      clearTimeout(timer);
-      f(v);
-    };
+    const done =
+      <T>(f: (v: T) => void) =>
+      (v: T) => {
+        clearTimeout(timer);
+        f(v);
+      };
     try {
-      loader.parse(data, '', done((gltf: { scene: Object3D }) => resolve(gltf.scene)), done((e: unknown) => reject(e instanceof Error ? e : new Error(String(e)))));
+      loader.parse(
+        data,
+        '',
+        done((gltf: { scene: Object3D }) => resolve(gltf.scene)),
+        done((e: unknown) => reject(e instanceof Error ? e : new Error(String(e)))),
+      );
     } catch (e) {
       done(reject)(e);
     }
@@ -77,7 +90,10 @@ function parseGltf(data: ArrayBuffer | string): Promise<Object3D> {
  * needs browser-only classes to fetch data URIs, and this path is the same everywhere.
  */
 function embeddedGltfAsGlb(text: string): ArrayBuffer {
-  const json = JSON.parse(text) as { buffers?: { uri?: string; byteLength: number }[]; bufferViews?: { buffer: number; byteOffset?: number }[] };
+  const json = JSON.parse(text) as {
+    buffers?: { uri?: string; byteLength: number }[];
+    bufferViews?: { buffer: number; byteOffset?: number }[];
+  };
   const chunks: Uint8Array[] = [];
   const offsets: number[] = [];
   let total = 0;
@@ -96,7 +112,9 @@ function embeddedGltfAsGlb(text: string): ArrayBuffer {
   }
   json.buffers = total ? [{ byteLength: total }] : [];
   const jsonText = JSON.stringify(json);
-  const jsonBytes = new TextEncoder().encode(jsonText + ' '.repeat((4 - (new TextEncoder().encode(jsonText).length % 4)) % 4));
+  const jsonBytes = new TextEncoder().encode(
+    jsonText + ' '.repeat((4 - (new TextEncoder().encode(jsonText).length % 4)) % 4),
+  );
   const size = 12 + 8 + jsonBytes.length + (total ? 8 + total : 0);
   const out = new Uint8Array(size);
   const dv = new DataView(out.buffer);
@@ -110,7 +128,9 @@ function embeddedGltfAsGlb(text: string): ArrayBuffer {
     const b = 20 + jsonBytes.length;
     dv.setUint32(b, total, true);
     dv.setUint32(b + 4, 0x004e4942, true); // 'BIN'
-    chunks.forEach((c, i) => out.set(c, b + 8 + offsets[i]!));
+    chunks.forEach((c, i) => {
+      out.set(c, b + 8 + offsets[i]!);
+    });
   }
   return out.buffer;
 }
@@ -128,7 +148,10 @@ async function parseToObject(format: MeshFormat, bytes: Uint8Array): Promise<Obj
     case 'gltf': {
       const text = new TextDecoder().decode(bytes);
       const external = /"uri"\s*:\s*"(?!data:)([^"]+)"/.exec(text);
-      if (external) throw new MeshError(`this glTF refers to a separate file "${external[1]}"; load a .glb, or a .gltf with embedded buffers`);
+      if (external)
+        throw new MeshError(
+          `this glTF refers to a separate file "${external[1]}"; load a .glb, or a .gltf with embedded buffers`,
+        );
       return parseGltf(embeddedGltfAsGlb(text));
     }
   }
@@ -154,7 +177,10 @@ function triangleSoup(root: Object3D, maxTriangles: number): Float64Array {
     } else matrices.push(o.matrixWorld.clone());
     const tris = (g.index ? g.index.count : g.getAttribute('position').count) / 3;
     total += Math.floor(tris) * matrices.length;
-    if (total > maxTriangles) throw new MeshError(`the mesh has more than ${maxTriangles.toLocaleString('en')} triangles (the limit); decimate it first`);
+    if (total > maxTriangles)
+      throw new MeshError(
+        `the mesh has more than ${maxTriangles.toLocaleString('en')} triangles (the limit); decimate it first`,
+      );
     parts.push({ g, m: matrices });
   });
   const out = new Float64Array(total * 9);
@@ -194,8 +220,12 @@ export function weld(soup: Float64Array, tol: number): { positions: Float32Array
   const indices = new Uint32Array(n);
   let count = 0;
   for (let i = 0; i < n; i++) {
-    const x = soup[i * 3]!, y = soup[i * 3 + 1]!, z = soup[i * 3 + 2]!;
-    const qx = Math.round(x * inv), qy = Math.round(y * inv), qz = Math.round(z * inv);
+    const x = soup[i * 3]!,
+      y = soup[i * 3 + 1]!,
+      z = soup[i * 3 + 2]!;
+    const qx = Math.round(x * inv),
+      qy = Math.round(y * inv),
+      qz = Math.round(z * inv);
     let h = (Math.imul(qx | 0, 73856093) ^ Math.imul(qy | 0, 19349663) ^ Math.imul(qz | 0, 83492791)) & (cap - 1);
     let id = -1;
     for (;;) {
@@ -225,8 +255,14 @@ export function weld(soup: Float64Array, tol: number): { positions: Float32Array
 /** Units that make a model of this height (in file units) about a head's 25 cm tall. */
 export function guessUnits(height: number): Units {
   // Nearest of mm/cm/dm/m to 25 cm on a log scale: boundaries at 25 cm * sqrt(10) and / sqrt(10).
-  const cm = [['m', 100], ['dm', 10], ['cm', 1], ['mm', 0.1]] as const;
-  let best: Units = 'cm', bestErr = Infinity;
+  const cm = [
+    ['m', 100],
+    ['dm', 10],
+    ['cm', 1],
+    ['mm', 0.1],
+  ] as const;
+  let best: Units = 'cm',
+    bestErr = Infinity;
   for (const [u, s] of cm) {
     const err = Math.abs(Math.log10((height * s) / 25));
     if (err < bestErr) {
@@ -238,11 +274,17 @@ export function guessUnits(height: number): Units {
 }
 
 /** Reads a mesh file into a TriMesh; throws MeshError with a message for the person on any problem. */
-export async function readMesh(data: ArrayBuffer | Uint8Array, name: string, opts: ReadOptions = {}): Promise<LoadedMesh> {
+export async function readMesh(
+  data: ArrayBuffer | Uint8Array,
+  name: string,
+  opts: ReadOptions = {},
+): Promise<LoadedMesh> {
   const bytes = data instanceof Uint8Array ? data : new Uint8Array(data);
   if (bytes.length === 0) throw new MeshError(`${name} is empty`);
   if (bytes.length > MESH_LIMITS.maxFileBytes)
-    throw new MeshError(`${name} is ${(bytes.length / 1048576).toFixed(0)} MB; the limit for a mesh is ${MESH_LIMITS.maxFileBytes / 1048576} MB`);
+    throw new MeshError(
+      `${name} is ${(bytes.length / 1048576).toFixed(0)} MB; the limit for a mesh is ${MESH_LIMITS.maxFileBytes / 1048576} MB`,
+    );
   const format = formatOf(name, bytes);
   if (!format) throw new MeshError(`${name}: not a mesh format hairsketch reads (OBJ, glTF, GLB, PLY, STL)`);
 
@@ -258,7 +300,8 @@ export async function readMesh(data: ArrayBuffer | Uint8Array, name: string, opt
   if (soup.length === 0) throw new MeshError(`${name} has no triangles (points and lines cannot carry hair)`);
 
   // Drop triangles with a non-finite corner.
-  let kept = 0, dropped = 0;
+  let kept = 0,
+    dropped = 0;
   for (let t = 0; t < soup.length; t += 9) {
     let ok = true;
     for (let k = 0; k < 9; k++) if (!Number.isFinite(soup[t + k]!)) ok = false;
@@ -282,7 +325,9 @@ export async function readMesh(data: ArrayBuffer | Uint8Array, name: string, opt
       tris[i + 2] = -y;
     }
   }
-  let y0 = Infinity, y1 = -Infinity, big = 0;
+  let y0 = Infinity,
+    y1 = -Infinity,
+    big = 0;
   for (let i = 0; i < tris.length; i += 3) {
     y0 = Math.min(y0, tris[i + 1]!);
     y1 = Math.max(y1, tris[i + 1]!);
@@ -295,11 +340,13 @@ export async function readMesh(data: ArrayBuffer | Uint8Array, name: string, opt
   const s = CM_PER_UNIT[units];
   if (s !== 1) for (let i = 0; i < tris.length; i++) tris[i] = tris[i]! * s;
   const heightCm = height * s;
-  if (heightCm > 2000 || big * s > 1e5) throw new MeshError(`${name} is ${heightCm.toFixed(0)} cm tall in ${units}; choose smaller units`);
+  if (heightCm > 2000 || big * s > 1e5)
+    throw new MeshError(`${name} is ${heightCm.toFixed(0)} cm tall in ${units}; choose smaller units`);
 
   const welded = weld(tris, Math.max(1e-6, heightCm * 1e-6));
   const before = tris.length / 3;
-  if (welded.positions.length / 3 < before) notes.push(`welded ${before} corners into ${welded.positions.length / 3} vertices`);
+  if (welded.positions.length / 3 < before)
+    notes.push(`welded ${before} corners into ${welded.positions.length / 3} vertices`);
   let mesh: TriMesh;
   try {
     mesh = validateMesh(welded, MESH_LIMITS.maxTriangles);
@@ -315,6 +362,8 @@ export async function readMesh(data: ArrayBuffer | Uint8Array, name: string, opt
 export function describeLoadedMesh(m: LoadedMesh): string {
   const tri = (m.mesh.indices.length / 3).toLocaleString('en');
   const unitText = m.unitsGuessed ? `units guessed as ${m.units} from its height` : `units ${m.units}`;
-  return `${m.name}: ${tri} triangles, ${m.heightCm.toFixed(1)} cm tall (${unitText}, ${m.upAxis} up)` +
-    (m.notes.length ? `; ${m.notes.join('; ')}` : '');
+  return (
+    `${m.name}: ${tri} triangles, ${m.heightCm.toFixed(1)} cm tall (${unitText}, ${m.upAxis} up)` +
+    (m.notes.length ? `; ${m.notes.join('; ')}` : '')
+  );
 }

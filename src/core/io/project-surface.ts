@@ -22,14 +22,22 @@ export function surfaceMesh(p: Project): TriMesh {
 
 export function describeSurface(p: Project): string {
   const s = p.style.surface;
-  if (s.kind === 'mesh') return `mesh "${s.name}" (read as ${p.mesh?.sourceUnits ?? '?'}, ${p.mesh?.sourceUpAxis ?? '?'} up)`;
+  if (s.kind === 'mesh')
+    return `mesh "${s.name}" (read as ${p.mesh?.sourceUnits ?? '?'}, ${p.mesh?.sourceUpAxis ?? '?'} up)`;
   const params = s.params && Object.keys(s.params).length ? ` ${JSON.stringify(s.params)}` : '';
   return `default head${params}`;
 }
 
 /** Strands and points a hairstyle has (one point per control point per strand). */
-export function hairCounts(style: Hairstyle): { clusters: number; strands: number; points: number; controlPoints: number } {
-  let strands = 0, points = 0, controlPoints = 0;
+export function hairCounts(style: Hairstyle): {
+  clusters: number;
+  strands: number;
+  points: number;
+  controlPoints: number;
+} {
+  let strands = 0,
+    points = 0,
+    controlPoints = 0;
   for (const c of style.clusters) {
     const n = strandCount(c.density);
     strands += n;
@@ -60,7 +68,8 @@ export function meshScene(mesh: TriMesh): Scene {
 /** A camera looking at the whole mesh from its front (+Z), keeping the viewport and field of view. */
 export function framingCamera(mesh: TriMesh, cam: Camera): Camera {
   const P = mesh.positions;
-  const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
+  const lo = [Infinity, Infinity, Infinity],
+    hi = [-Infinity, -Infinity, -Infinity];
   for (let i = 0; i < P.length; i += 3)
     for (let k = 0; k < 3; k++) {
       lo[k] = Math.min(lo[k]!, P[i + k]!);
@@ -69,5 +78,12 @@ export function framingCamera(mesh: TriMesh, cam: Camera): Camera {
   const c: Vec3 = [(lo[0]! + hi[0]!) / 2, (lo[1]! + hi[1]!) / 2, (lo[2]! + hi[2]!) / 2];
   const size = Math.max(hi[0]! - lo[0]!, hi[1]! - lo[1]!, hi[2]! - lo[2]!, 1e-3);
   const dist = (size * 0.75) / Math.tan((cam.fovY * Math.PI) / 360) + size / 2;
-  return { ...cam, eye: [c[0], c[1] + size * 0.08, c[2] + dist], target: c, up: [0, 1, 0], near: Math.max(0.01, dist / 100), far: dist * 20 };
+  return {
+    ...cam,
+    eye: [c[0], c[1] + size * 0.08, c[2] + dist],
+    target: c,
+    up: [0, 1, 0],
+    near: Math.max(0.01, dist / 100),
+    far: dist * 20,
+  };
 }

@@ -48,7 +48,9 @@ export interface Project {
   readonly mesh?: EmbeddedMesh;
 }
 
-export type LoadResult = { readonly ok: true; readonly project: Project } | { readonly ok: false; readonly error: string };
+export type LoadResult =
+  | { readonly ok: true; readonly project: Project }
+  | { readonly ok: false; readonly error: string };
 
 // ---- schema -------------------------------------------------------------------------------
 
@@ -60,7 +62,11 @@ const rgb = z.tuple([unit, unit, unit]);
 
 export const clusterSchema = z
   .object({
-    id: z.number().int().min(1).max(2 ** 31),
+    id: z
+      .number()
+      .int()
+      .min(1)
+      .max(2 ** 31),
     points: z.array(vec3).min(2).max(L.maxControlPoints),
     twist: z.array(z.number().min(-MAX_TWIST_DEG).max(MAX_TWIST_DEG)).max(L.maxControlPoints),
     radius: z.number().min(MIN_RADIUS_CM).max(MAX_RADIUS_CM),
@@ -75,14 +81,28 @@ export const clusterSchema = z
   .superRefine((c, ctx) => {
     const n = c.points.length;
     if (c.twist.length !== n)
-      ctx.addIssue({ code: 'custom', path: ['twist'], message: `expected ${n} values (one per control point), got ${c.twist.length}` });
-    else if (c.twist[0] !== 0) ctx.addIssue({ code: 'custom', path: ['twist', 0], message: 'the root twist must be 0' });
+      ctx.addIssue({
+        code: 'custom',
+        path: ['twist'],
+        message: `expected ${n} values (one per control point), got ${c.twist.length}`,
+      });
+    else if (c.twist[0] !== 0)
+      ctx.addIssue({ code: 'custom', path: ['twist', 0], message: 'the root twist must be 0' });
     const [nx, ny, nz] = c.rootNormal;
     if (!(Math.abs(Math.hypot(nx, ny, nz) - 1) < 1e-9))
-      ctx.addIssue({ code: 'custom', path: ['rootNormal'], message: `expected a unit vector, got length ${Math.hypot(nx, ny, nz)}` });
+      ctx.addIssue({
+        code: 'custom',
+        path: ['rootNormal'],
+        message: `expected a unit vector, got length ${Math.hypot(nx, ny, nz)}`,
+      });
     for (let i = 0; i < c.pins.length; i++) {
       const p = c.pins[i]!;
-      if (p >= n) ctx.addIssue({ code: 'custom', path: ['pins', i], message: `pin ${p} is not a control point (the cluster has ${n})` });
+      if (p >= n)
+        ctx.addIssue({
+          code: 'custom',
+          path: ['pins', i],
+          message: `pin ${p} is not a control point (the cluster has ${n})`,
+        });
       else if (i > 0 && p <= c.pins[i - 1]!)
         ctx.addIssue({ code: 'custom', path: ['pins', i], message: 'pins must be sorted and unique' });
     }
@@ -94,7 +114,10 @@ const defaultHeadSchema = z
     params: z.record(z.string().max(64), z.number()).optional(),
   })
   .strict()
-  .refine((s) => !s.params || Object.keys(s.params).length <= 64, { message: 'too many head parameters (limit 64)', path: ['params'] });
+  .refine((s) => !s.params || Object.keys(s.params).length <= 64, {
+    message: 'too many head parameters (limit 64)',
+    path: ['params'],
+  });
 
 const meshSurfaceSchema = z
   .object({
@@ -125,7 +148,10 @@ const cameraSchema = z
   })
   .strict()
   .refine((c) => c.far > c.near, { message: 'far must be greater than near', path: ['far'] })
-  .refine((c) => c.eye.some((v, i) => v !== c.target[i]), { message: 'eye and target are the same point', path: ['target'] });
+  .refine((c) => c.eye.some((v, i) => v !== c.target[i]), {
+    message: 'eye and target are the same point',
+    path: ['target'],
+  });
 
 const projectSchema = z
   .object({
@@ -134,7 +160,11 @@ const projectSchema = z
     surface: z.discriminatedUnion('kind', [defaultHeadSchema, meshSurfaceSchema]),
     camera: cameraSchema,
     activeColour: rgb,
-    nextId: z.number().int().min(1).max(2 ** 31 + 1),
+    nextId: z
+      .number()
+      .int()
+      .min(1)
+      .max(2 ** 31 + 1),
     clusters: z.array(clusterSchema).max(L.maxClusters),
   })
   .strict();
@@ -167,7 +197,11 @@ export function clusterFromJson(c: z.infer<typeof clusterSchema>): Cluster {
 const NEG0 = '\u0000-0';
 const NEG0_TEXT = JSON.stringify(NEG0);
 let sawNeg0 = false;
-const markNeg0 = (_k: string, v: unknown): unknown => (v === 0 && Object.is(v, -0) ? ((sawNeg0 = true), NEG0) : v);
+const markNeg0 = (_k: string, v: unknown): unknown => {
+  if (v !== 0 || !Object.is(v, -0)) return v;
+  sawNeg0 = true;
+  return NEG0;
+};
 /** JSON text with every double exact, -0 included. */
 export function exactJson(v: unknown): string {
   sawNeg0 = false;
@@ -215,7 +249,16 @@ function surfaceJson(p: Project): Record<string, unknown> {
 /** The project as JSON text: deterministic (same project, same bytes), one cluster per line. */
 export function saveProject(p: Project): string {
   const c = p.camera;
-  const camera = { eye: c.eye, target: c.target, up: c.up, fovY: c.fovY, near: c.near, far: c.far, width: c.width, height: c.height };
+  const camera = {
+    eye: c.eye,
+    target: c.target,
+    up: c.up,
+    fovY: c.fovY,
+    near: c.near,
+    far: c.far,
+    width: c.width,
+    height: c.height,
+  };
   const head =
     `{"format":${JSON.stringify(PROJECT_FORMAT)},"version":${PROJECT_VERSION},\n` +
     `"surface":${exactJson(surfaceJson(p))},\n` +
@@ -248,27 +291,46 @@ function valueAt(root: unknown, path: readonly PropertyKey[]): unknown {
 }
 
 const describe = (v: unknown): string =>
-  v === undefined ? 'nothing' : v === null ? 'null' : Array.isArray(v) ? `an array of ${v.length}` : typeof v === 'string' ? `a string` : typeof v === 'object' ? 'an object' : `${typeof v} ${String(v)}`;
+  v === undefined
+    ? 'nothing'
+    : v === null
+      ? 'null'
+      : Array.isArray(v)
+        ? `an array of ${v.length}`
+        : typeof v === 'string'
+          ? `a string`
+          : typeof v === 'object'
+            ? 'an object'
+            : `${typeof v} ${String(v)}`;
 
 export function issueText(raw: unknown, issue: z.core.$ZodIssue): string {
   const where = formatPath(issue.path);
   const value = valueAt(raw, issue.path);
-  if (issue.code === 'invalid_type' && typeof value === 'number' && !Number.isFinite(value)) return `${where}: expected a finite number, got ${value}`;
+  if (issue.code === 'invalid_type' && typeof value === 'number' && !Number.isFinite(value))
+    return `${where}: expected a finite number, got ${value}`;
   if (issue.code === 'invalid_union' && issue.discriminator === 'kind')
     return `${where}: expected "default-head" or "mesh", got ${JSON.stringify(value) ?? 'nothing'}`;
-  if (issue.code === 'invalid_type') return `${where}: expected ${issue.expected === 'int' ? 'an integer' : issue.expected}, got ${describe(valueAt(raw, issue.path))}`;
-  if (issue.code === 'unrecognized_keys') return `${where}: unknown field${issue.keys.length > 1 ? 's' : ''} ${issue.keys.map((k) => `"${k}"`).join(', ')}`;
-  if (issue.code === 'invalid_value') return `${where}: expected ${issue.values.map((v) => JSON.stringify(v)).join(' or ')}, got ${JSON.stringify(valueAt(raw, issue.path)) ?? 'nothing'}`;
+  if (issue.code === 'invalid_type')
+    return `${where}: expected ${issue.expected === 'int' ? 'an integer' : issue.expected}, got ${describe(valueAt(raw, issue.path))}`;
+  if (issue.code === 'unrecognized_keys')
+    return `${where}: unknown field${issue.keys.length > 1 ? 's' : ''} ${issue.keys.map((k) => `"${k}"`).join(', ')}`;
+  if (issue.code === 'invalid_value')
+    return `${where}: expected ${issue.values.map((v) => JSON.stringify(v)).join(' or ')}, got ${JSON.stringify(valueAt(raw, issue.path)) ?? 'nothing'}`;
   return `${where}: ${issue.message.replace(/^Invalid input: /, '')}`;
 }
 
 function checkHeader(raw: unknown): string | null {
-  if (raw === null || typeof raw !== 'object' || Array.isArray(raw)) return `expected a JSON object at the top level, got ${describe(raw)}`;
+  if (raw === null || typeof raw !== 'object' || Array.isArray(raw))
+    return `expected a JSON object at the top level, got ${describe(raw)}`;
   const o = raw as Record<string, unknown>;
-  if (o.format !== PROJECT_FORMAT) return `not a hairsketch project: "format" is ${JSON.stringify(o.format) ?? 'missing'}, expected "${PROJECT_FORMAT}"`;
-  if (typeof o.version !== 'number') return `"version" is ${JSON.stringify(o.version) ?? 'missing'}, expected ${PROJECT_VERSION}`;
-  if (o.version > PROJECT_VERSION) return `the file is version ${o.version}, made by a newer hairsketch; this one reads version ${PROJECT_VERSION}`;
-  if (o.version !== PROJECT_VERSION) return `unknown version ${o.version}; this hairsketch reads version ${PROJECT_VERSION}`;
+  if (o.format !== PROJECT_FORMAT)
+    return `not a hairsketch project: "format" is ${JSON.stringify(o.format) ?? 'missing'}, expected "${PROJECT_FORMAT}"`;
+  if (typeof o.version !== 'number')
+    return `"version" is ${JSON.stringify(o.version) ?? 'missing'}, expected ${PROJECT_VERSION}`;
+  if (o.version > PROJECT_VERSION)
+    return `the file is version ${o.version}, made by a newer hairsketch; this one reads version ${PROJECT_VERSION}`;
+  if (o.version !== PROJECT_VERSION)
+    return `unknown version ${o.version}; this hairsketch reads version ${PROJECT_VERSION}`;
   // Refuse huge arrays before the schema walks them.
   if (Array.isArray(o.clusters) && o.clusters.length > L.maxClusters)
     return `clusters: ${o.clusters.length} clusters; the limit is ${L.maxClusters}`;
@@ -297,13 +359,16 @@ function readMesh(s: Extract<ProjectJson['surface'], { kind: 'mesh' }>): Embedde
   if (s.scalp !== undefined) {
     const w = decodeFloat32(s.scalp);
     if (!w) return 'surface.scalp: expected base64 of little-endian float32 values';
-    if (w.length !== s.vertexCount) return `surface.scalp: holds ${w.length} weights, but the mesh has ${s.vertexCount} vertices`;
-    for (let i = 0; i < w.length; i++) if (!(w[i]! >= 0 && w[i]! <= 1)) return `surface.scalp: weight ${i} is ${w[i]}; expected 0 to 1`;
+    if (w.length !== s.vertexCount)
+      return `surface.scalp: holds ${w.length} weights, but the mesh has ${s.vertexCount} vertices`;
+    for (let i = 0; i < w.length; i++)
+      if (!(w[i]! >= 0 && w[i]! <= 1)) return `surface.scalp: weight ${i} is ${w[i]}; expected 0 to 1`;
     scalp = w;
   }
   const mesh: TriMesh = scalp ? { positions, indices, scalp } : { positions, indices };
   const hash = meshHash(mesh);
-  if (hash !== s.hash) return `surface.hash: the mesh data hashes to ${hash}, not ${s.hash} (the file was changed or damaged)`;
+  if (hash !== s.hash)
+    return `surface.hash: the mesh data hashes to ${hash}, not ${s.hash} (the file was changed or damaged)`;
   return { mesh, name: s.name, sourceUnits: s.source.units, sourceUpAxis: s.source.upAxis };
 }
 
@@ -315,7 +380,9 @@ export function loadProject(text: string): LoadResult {
   if (typeof text !== 'string') return fail('expected the text of a project file');
   if (text.length === 0) return fail('the file is empty');
   if (text.length > L.maxFileChars)
-    return fail(`the file is ${(text.length / 1048576).toFixed(1)} MB; the limit for a project is ${L.maxFileChars / 1048576} MB`);
+    return fail(
+      `the file is ${(text.length / 1048576).toFixed(1)} MB; the limit for a project is ${L.maxFileChars / 1048576} MB`,
+    );
   let raw: unknown;
   try {
     raw = JSON.parse(text);
@@ -323,7 +390,11 @@ export function loadProject(text: string): LoadResult {
     const msg = (e as Error).message;
     const at = /position (\d+)/.exec(msg);
     const atEnd = /end of JSON|Unterminated/i.test(msg) || (at !== null && Number(at[1]) >= text.trimEnd().length);
-    const hint = /\b(NaN|-?Infinity)\b/.test(text) ? ' (NaN and Infinity are not numbers in JSON)' : atEnd ? ' (the file looks truncated)' : '';
+    const hint = /\b(NaN|-?Infinity)\b/.test(text)
+      ? ' (NaN and Infinity are not numbers in JSON)'
+      : atEnd
+        ? ' (the file looks truncated)'
+        : '';
     return fail(`not valid JSON: ${msg}${hint}`);
   }
   const header = checkHeader(raw);

@@ -151,7 +151,9 @@ export function parseSessionLog(input: unknown): SessionLog {
   const v = value as Record<string, unknown>;
   if (v.format !== SESSION_FORMAT) throw new SessionLogError(`not a session log: "format" must be "${SESSION_FORMAT}"`);
   if (typeof v.version === 'number' && v.version > SESSION_VERSION)
-    throw new SessionLogError(`session log version ${v.version} is newer than this hairsketch understands (${SESSION_VERSION})`);
+    throw new SessionLogError(
+      `session log version ${v.version} is newer than this hairsketch understands (${SESSION_VERSION})`,
+    );
   const r = SessionLogSchema.safeParse(value);
   if (!r.success) {
     const first = r.error.issues.slice(0, 3).map((i) => `${i.path.join('.') || '(top)'}: ${i.message}`);
@@ -168,7 +170,8 @@ export function parseSessionLog(input: unknown): SessionLog {
     }
     const ids = new Set<number>();
     for (const c of st.clusters) {
-      if (ids.has(c.id) || c.id >= st.nextId) throw new SessionLogError(`session log's ${what} reuses cluster id ${c.id}`);
+      if (ids.has(c.id) || c.id >= st.nextId)
+        throw new SessionLogError(`session log's ${what} reuses cluster id ${c.id}`);
       ids.add(c.id);
     }
     return st;

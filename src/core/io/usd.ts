@@ -41,9 +41,16 @@ function writeInts(w: ByteWriter, a: ArrayLike<number>): void {
 }
 
 function extent(a: ArrayLike<number>, pad: number): [number, number, number, number, number, number] {
-  let x0 = Infinity, y0 = Infinity, z0 = Infinity, x1 = -Infinity, y1 = -Infinity, z1 = -Infinity;
+  let x0 = Infinity,
+    y0 = Infinity,
+    z0 = Infinity,
+    x1 = -Infinity,
+    y1 = -Infinity,
+    z1 = -Infinity;
   for (let i = 0; i < a.length; i += 3) {
-    const x = a[i]!, y = a[i + 1]!, z = a[i + 2]!;
+    const x = a[i]!,
+      y = a[i + 1]!,
+      z = a[i + 2]!;
     if (x < x0) x0 = x;
     if (x > x1) x1 = x;
     if (y < y0) y0 = y;
@@ -52,7 +59,8 @@ function extent(a: ArrayLike<number>, pad: number): [number, number, number, num
     if (z > z1) z1 = z;
   }
   // Rounded outwards so the written extent still contains every written point.
-  const lo = (v: number) => Math.floor((v - pad) * 1e4) / 1e4, hi = (v: number) => Math.ceil((v + pad) * 1e4) / 1e4;
+  const lo = (v: number) => Math.floor((v - pad) * 1e4) / 1e4,
+    hi = (v: number) => Math.ceil((v + pad) * 1e4) / 1e4;
   return [lo(x0), lo(y0), lo(z0), hi(x1), hi(y1), hi(z1)];
 }
 
@@ -69,7 +77,9 @@ export function exportUsd(input: ExportInput): Uint8Array {
   const nPoints = curves.points.length / 3;
   const w = new ByteWriter(64 * 1024 + mesh.positions.length * 12 + mesh.indices.length * 8 + nPoints * 40);
   w.text('#usda 1.0\n(\n');
-  w.text(`    doc = "hairsketch: ${curves.counts.length} ${mode === 'guides' ? 'guide curves' : 'strands'} of ${style.clusters.length} clusters"\n`);
+  w.text(
+    `    doc = "hairsketch: ${curves.counts.length} ${mode === 'guides' ? 'guide curves' : 'strands'} of ${style.clusters.length} clusters"\n`,
+  );
   w.text('    defaultPrim = "hairsketch"\n    metersPerUnit = 0.01\n    upAxis = "Y"\n)\n\n');
   w.text('def Xform "hairsketch"\n{\n');
 
@@ -87,7 +97,9 @@ export function exportUsd(input: ExportInput): Uint8Array {
   if (curves.counts.length > 0) {
     const guides = mode === 'guides';
     w.text(`\n    def BasisCurves "${guides ? 'guides' : 'hair'}"\n    {\n`);
-    w.text('        uniform token type = "cubic"\n        uniform token basis = "catmullRom"\n        uniform token wrap = "pinned"\n');
+    w.text(
+      '        uniform token type = "cubic"\n        uniform token basis = "catmullRom"\n        uniform token wrap = "pinned"\n',
+    );
     writeExtent(w, curves.points, guides ? GUIDE_WIDTH_CM / 2 : STRAND_ROOT_WIDTH_CM / 2, '        ');
     w.text('        int[] curveVertexCounts = ');
     writeInts(w, curves.counts);
@@ -103,7 +115,11 @@ export function exportUsd(input: ExportInput): Uint8Array {
         const r = new ByteWriter(n * 8);
         for (let j = 0; j < n; j++) {
           if (j) r.byte(44).byte(32);
-          r.num(guides ? GUIDE_WIDTH_CM : STRAND_ROOT_WIDTH_CM + ((STRAND_TIP_WIDTH_CM - STRAND_ROOT_WIDTH_CM) * j) / (n - 1));
+          r.num(
+            guides
+              ? GUIDE_WIDTH_CM
+              : STRAND_ROOT_WIDTH_CM + ((STRAND_TIP_WIDTH_CM - STRAND_ROOT_WIDTH_CM) * j) / (n - 1),
+          );
         }
         row = r.bytes().slice();
         rows.set(n, row);

@@ -25,9 +25,15 @@ export function createRandom(seed: number): Random {
   // State in a typed array: closure variables holding uint32 values above 2^31 would be boxed
   // on every write, which made each draw ten times slower.
   const st = new Int32Array(4);
-  st[0] = init(); st[1] = init(); st[2] = init(); st[3] = init();
+  st[0] = init();
+  st[1] = init();
+  st[2] = init();
+  st[3] = init();
   const nextUint32 = (): number => {
-    const a = st[0]!, b = st[1]!, c = st[2]!, d = st[3]!;
+    const a = st[0]!,
+      b = st[1]!,
+      c = st[2]!,
+      d = st[3]!;
     const t = (a + b + d) | 0;
     st[3] = (d + 1) | 0;
     st[0] = b ^ (b >>> 9);
@@ -38,7 +44,10 @@ export function createRandom(seed: number): Random {
   };
   for (let i = 0; i < 12; i++) nextUint32();
   const fill = (out: Float64Array): void => {
-    let a = st[0]!, b = st[1]!, c = st[2]!, d = st[3]!;
+    let a = st[0]!,
+      b = st[1]!,
+      c = st[2]!,
+      d = st[3]!;
     for (let i = 0; i < out.length; i++) {
       const t = (a + b + d) | 0;
       d = (d + 1) | 0;
@@ -47,7 +56,10 @@ export function createRandom(seed: number): Random {
       c = (((c << 21) | (c >>> 11)) + t) | 0;
       out[i] = (t >>> 0) / 4294967296;
     }
-    st[0] = a; st[1] = b; st[2] = c; st[3] = d;
+    st[0] = a;
+    st[1] = b;
+    st[2] = c;
+    st[3] = d;
   };
   return { nextUint32, next: () => nextUint32() / 4294967296, fill };
 }

@@ -31,7 +31,9 @@ export const perpendicular = (n: Vec3): Vec3 =>
   normalize(Math.abs(n[0]) < 0.9 ? cross(n, [1, 0, 0]) : cross(n, [0, 1, 0]));
 /** Rodrigues rotation of v about the unit axis k by angle (radians). */
 export const rotateAbout = (v: Vec3, k: Vec3, angle: number): Vec3 => {
-  const c = Math.cos(angle), s = Math.sin(angle);
-  const kv = cross(k, v), kd = dot(k, v) * (1 - c);
+  const c = Math.cos(angle),
+    s = Math.sin(angle);
+  const kv = cross(k, v),
+    kd = dot(k, v) * (1 - c);
   return [v[0] * c + kv[0] * s + k[0] * kd, v[1] * c + kv[1] * s + k[1] * kd, v[2] * c + kv[2] * s + k[2] * kd];
 };

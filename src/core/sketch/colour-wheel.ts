@@ -20,8 +20,11 @@ export const WHEEL_GHOST_OPACITY = 0.5;
 /** HSV (h in degrees, s and v in 0..1) to linear-free RGB in 0..1. */
 export function hsvToRgb(h: number, s: number, v: number): Colour {
   const hh = (((h % 360) + 360) % 360) / 60;
-  const c = v * s, x = c * (1 - Math.abs((hh % 2) - 1)), m = v - c;
-  const [r, g, b] = hh < 1 ? [c, x, 0] : hh < 2 ? [x, c, 0] : hh < 3 ? [0, c, x] : hh < 4 ? [0, x, c] : hh < 5 ? [x, 0, c] : [c, 0, x];
+  const c = v * s,
+    x = c * (1 - Math.abs((hh % 2) - 1)),
+    m = v - c;
+  const [r, g, b] =
+    hh < 1 ? [c, x, 0] : hh < 2 ? [x, c, 0] : hh < 3 ? [0, c, x] : hh < 4 ? [0, x, c] : hh < 5 ? [x, 0, c] : [c, 0, x];
   return [r + m, g + m, b + m];
 }
 
@@ -65,7 +68,8 @@ export interface WheelInput {
 export function nextWheel(prev: WheelState, input: WheelInput): WheelState {
   if (!Number.isFinite(input.x) || !Number.isFinite(input.y)) return prev;
   // Pressed hard on a wheel that is showing: it detaches from the cursor and stays put.
-  if (input.level !== null && input.level >= 2 && prev.visible) return { visible: true, x: prev.x, y: prev.y, fixed: true };
+  if (input.level !== null && input.level >= 2 && prev.visible)
+    return { visible: true, x: prev.x, y: prev.y, fixed: true };
   if (prev.fixed && input.level !== null) return prev;
   if (input.nearGeometry) return hiddenWheel;
   return { visible: true, x: input.x, y: input.y, fixed: false };

@@ -48,7 +48,8 @@ export function equalSegments2D(path: readonly Pt2[], step: number, maxSegments 
   const out: Pt2[] = [path[0]!];
   let carried = 0; // arc length walked since the last emitted point
   for (let i = 1; i < path.length && out.length - 1 < maxSegments; i++) {
-    const a = path[i - 1]!, b = path[i]!;
+    const a = path[i - 1]!,
+      b = path[i]!;
     const len = Math.hypot(b.x - a.x, b.y - a.y);
     if (!(len > 0)) continue;
     let used = 0;
@@ -72,10 +73,14 @@ interface ProjectedCluster {
 
 function projectCluster(cam: Camera, c: Cluster, b = basis(cam)): ProjectedCluster {
   const n = c.points.length;
-  const depth = new Float64Array(n), sx = new Float64Array(n), sy = new Float64Array(n);
+  const depth = new Float64Array(n),
+    sx = new Float64Array(n),
+    sy = new Float64Array(n);
   for (let i = 0; i < n; i++) {
     const p = project(cam, c.points[i]!, b);
-    depth[i] = p.depth; sx[i] = p.x; sy[i] = p.y;
+    depth[i] = p.depth;
+    sx[i] = p.x;
+    sy[i] = p.y;
   }
   return { points: c.points, depth, sx, sy };
 }
@@ -84,22 +89,36 @@ function projectCluster(cam: Camera, c: Cluster, b = basis(cam)): ProjectedClust
  * The paper's b_i: the weighted mean depth slope of nearby clusters flowing like the stroke
  * segment (dx, dy) near `prev`, or null when no neighbour qualifies.
  */
-function depthSlope(prev: Vec3, dx: number, dy: number, neighbours: readonly ProjectedCluster[], tau: number, form: DepthSlopeForm): number | null {
+function depthSlope(
+  prev: Vec3,
+  dx: number,
+  dy: number,
+  neighbours: readonly ProjectedCluster[],
+  tau: number,
+  form: DepthSlopeForm,
+): number | null {
   const pl = Math.hypot(dx, dy);
   if (!(pl > 0)) return null;
-  const px = dx / pl, py = dy / pl;
+  const px = dx / pl,
+    py = dy / pl;
   const cosMax = Math.cos((DEPTH_MAX_ANGLE_DEG * Math.PI) / 180);
-  let num = 0, den = 0;
+  let num = 0,
+    den = 0;
   for (const nb of neighbours) {
     // the closest control point of this cluster to prev, if within tau
-    let a = -1, best = tau;
+    let a = -1,
+      best = tau;
     for (let k = 0; k < nb.points.length; k++) {
       const d = distance(prev, nb.points[k]!);
-      if (d < best) { best = d; a = k; }
+      if (d < best) {
+        best = d;
+        a = k;
+      }
     }
     if (a < 0) continue;
     if (a === 0) a = 1; // the root has no segment before it: use the first segment
-    const qx = nb.sx[a]! - nb.sx[a - 1]!, qy = nb.sy[a]! - nb.sy[a - 1]!;
+    const qx = nb.sx[a]! - nb.sx[a - 1]!,
+      qy = nb.sy[a]! - nb.sy[a - 1]!;
     const ql = Math.hypot(qx, qy);
     if (!(ql > 1e-9)) continue;
     const cos = (px * qx + py * qy) / ql;
@@ -137,8 +156,10 @@ export function liftPolyline(
   const out: Vec3[] = [start];
   let z = project(cam, start, b).depth;
   for (let i = 1; i < poly.length; i++) {
-    const p0 = poly[i - 1]!, p1 = poly[i]!;
-    const dx = p1.x - p0.x, dy = p1.y - p0.y;
+    const p0 = poly[i - 1]!,
+      p1 = poly[i]!;
+    const dx = p1.x - p0.x,
+      dy = p1.y - p0.y;
     const slope = depthSlope(out[i - 1]!, dx, dy, near, tau, form) ?? 0;
     const lenCm = (Math.hypot(dx, dy) * z) / b.focal;
     z = Math.max(cam.near * 1.01, z + slope * lenCm);
@@ -157,8 +178,14 @@ export function smoothPolyline(points: readonly Vec3[], fixed = 1, passes = 2): 
   for (let k = 0; k < passes; k++) {
     const next = cur.slice();
     for (let i = Math.max(1, fixed); i + 1 < cur.length; i++) {
-      const a = cur[i - 1]!, p = cur[i]!, c = cur[i + 1]!;
-      next[i] = [0.5 * p[0] + 0.25 * (a[0] + c[0]), 0.5 * p[1] + 0.25 * (a[1] + c[1]), 0.5 * p[2] + 0.25 * (a[2] + c[2])];
+      const a = cur[i - 1]!,
+        p = cur[i]!,
+        c = cur[i + 1]!;
+      next[i] = [
+        0.5 * p[0] + 0.25 * (a[0] + c[0]),
+        0.5 * p[1] + 0.25 * (a[1] + c[1]),
+        0.5 * p[2] + 0.25 * (a[2] + c[2]),
+      ];
     }
     cur = next;
   }

@@ -37,7 +37,9 @@ function raySegment(o: Vec3, u: Vec3, a: Vec3, b: Vec3): { t: number; s: number;
   const v = sub(b, a);
   const vv = dot(v, v);
   const w = sub(o, a);
-  const uv = dot(u, v), uw = dot(u, w), vw = dot(v, w);
+  const uv = dot(u, v),
+    uw = dot(u, w),
+    vw = dot(v, w);
   const den = vv - uv * uv;
   let s = den > 1e-12 ? (vv > 0 ? (vw - uv * uw) / den : 0) : 0;
   s = Math.min(1, Math.max(0, s));
@@ -48,7 +50,8 @@ function raySegment(o: Vec3, u: Vec3, a: Vec3, b: Vec3): { t: number; s: number;
     s = vv > 0 ? Math.min(1, Math.max(0, dot(sub(addScaled(o, u, t), a), v) / vv)) : 0;
   }
   t = Math.max(0, dot(sub(addScaled(a, v, s), o), u));
-  const p = addScaled(o, u, t), q = addScaled(a, v, s);
+  const p = addScaled(o, u, t),
+    q = addScaled(a, v, s);
   return { t, s, dist: Math.hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]) };
 }
 
@@ -66,7 +69,13 @@ export function rayClusterHit(c: Cluster, origin: Vec3, dir: Vec3): { t: number;
 }
 
 /** The ray's hit with the model, its normal turned towards the viewer. */
-export function pickSurface(cam: Camera, surface: Surface, x: number, y: number, b: Basis = basis(cam)): SurfaceHit | null {
+export function pickSurface(
+  cam: Camera,
+  surface: Surface,
+  x: number,
+  y: number,
+  b: Basis = basis(cam),
+): SurfaceHit | null {
   if (!Number.isFinite(x) || !Number.isFinite(y)) return null;
   const ray = pixelRay(cam, x, y, b);
   const hit = surface.raycast(ray.origin, ray.dir, cam.near, cam.far);
@@ -76,13 +85,20 @@ export function pickSurface(cam: Camera, surface: Surface, x: number, y: number,
 }
 
 /** Pixel distance from (x, y) to the cluster's projected control polyline, with the depth there. */
-export function screenDistance(c: Cluster, cam: Camera, x: number, y: number, b: Basis = basis(cam)): { px: number; segment: number; depth: number } {
+export function screenDistance(
+  c: Cluster,
+  cam: Camera,
+  x: number,
+  y: number,
+  b: Basis = basis(cam),
+): { px: number; segment: number; depth: number } {
   let best = { px: Infinity, segment: -1, depth: Infinity };
   let prev = project(cam, c.points[0]!, b);
   for (let i = 1; i < c.points.length; i++) {
     const cur = project(cam, c.points[i]!, b);
     if (prev.depth > cam.near && cur.depth > cam.near) {
-      const ex = cur.x - prev.x, ey = cur.y - prev.y;
+      const ex = cur.x - prev.x,
+        ey = cur.y - prev.y;
       const ll = ex * ex + ey * ey;
       const s = ll > 0 ? Math.min(1, Math.max(0, ((x - prev.x) * ex + (y - prev.y) * ey) / ll)) : 0;
       const px = Math.hypot(prev.x + ex * s - x, prev.y + ey * s - y);
@@ -94,7 +110,14 @@ export function screenDistance(c: Cluster, cam: Camera, x: number, y: number, b:
 }
 
 /** Every cluster the ray through (x, y) crosses before `maxT`, front to back. */
-export function clustersOnRay(style: Hairstyle, cam: Camera, x: number, y: number, maxT = Infinity, b: Basis = basis(cam)): ClusterHit[] {
+export function clustersOnRay(
+  style: Hairstyle,
+  cam: Camera,
+  x: number,
+  y: number,
+  maxT = Infinity,
+  b: Basis = basis(cam),
+): ClusterHit[] {
   if (!Number.isFinite(x) || !Number.isFinite(y)) return [];
   const ray = pixelRay(cam, x, y, b);
   const hits: ClusterHit[] = [];
@@ -106,7 +129,14 @@ export function clustersOnRay(style: Hairstyle, cam: Camera, x: number, y: numbe
 }
 
 /** Level 1: the closest cluster along the ray, else the nearest within PICK_SCREEN_PX on screen. */
-export function pickCluster(style: Hairstyle, cam: Camera, x: number, y: number, surface: Surface | null, b: Basis = basis(cam)): ClusterHit | null {
+export function pickCluster(
+  style: Hairstyle,
+  cam: Camera,
+  x: number,
+  y: number,
+  surface: Surface | null,
+  b: Basis = basis(cam),
+): ClusterHit | null {
   if (!Number.isFinite(x) || !Number.isFinite(y)) return null;
   const hitS = surface ? pickSurface(cam, surface, x, y, b) : null;
   const maxT = hitS ? hitS.distance : Infinity;
@@ -121,7 +151,8 @@ export function pickCluster(style: Hairstyle, cam: Camera, x: number, y: number,
     if (!(d.px <= PICK_SCREEN_PX)) continue;
     const t = d.depth / Math.max(1e-6, cosA);
     if (t > maxT + c.radius) continue;
-    if (!best || d.px < best.px || (d.px === best.px && t < best.hit.t)) best = { hit: { clusterId: c.id, t, segment: d.segment }, px: d.px };
+    if (!best || d.px < best.px || (d.px === best.px && t < best.hit.t))
+      best = { hit: { clusterId: c.id, t, segment: d.segment }, px: d.px };
   }
   return best?.hit ?? null;
 }
@@ -131,13 +162,20 @@ export function pick(style: Hairstyle, cam: Camera, surface: Surface | null, x: 
   const b = basis(cam);
   const hitS = surface ? pickSurface(cam, surface, x, y, b) : null;
   if (level === 3) return { level, clusters: [], surface: hitS };
-  if (level === 2) return { level, clusters: clustersOnRay(style, cam, x, y, hitS ? hitS.distance : Infinity, b), surface: hitS };
+  if (level === 2)
+    return { level, clusters: clustersOnRay(style, cam, x, y, hitS ? hitS.distance : Infinity, b), surface: hitS };
   const one = pickCluster(style, cam, x, y, surface, b);
   return { level, clusters: one ? [one] : [], surface: hitS };
 }
 
 /** The cluster whose projected end (last control point) is nearest (x, y), within radiusPx. */
-export function nearestClusterEnd(style: Hairstyle, cam: Camera, x: number, y: number, radiusPx: number): { clusterId: number; px: number } | null {
+export function nearestClusterEnd(
+  style: Hairstyle,
+  cam: Camera,
+  x: number,
+  y: number,
+  radiusPx: number,
+): { clusterId: number; px: number } | null {
   if (!Number.isFinite(x) || !Number.isFinite(y)) return null;
   const b = basis(cam);
   let best: { clusterId: number; px: number; depth: number } | null = null;
@@ -146,7 +184,8 @@ export function nearestClusterEnd(style: Hairstyle, cam: Camera, x: number, y: n
     if (p.depth <= cam.near) continue;
     const px = Math.hypot(p.x - x, p.y - y);
     if (px > radiusPx) continue;
-    if (!best || px < best.px || (px === best.px && p.depth < best.depth)) best = { clusterId: c.id, px, depth: p.depth };
+    if (!best || px < best.px || (px === best.px && p.depth < best.depth))
+      best = { clusterId: c.id, px, depth: p.depth };
   }
   return best ? { clusterId: best.clusterId, px: best.px } : null;
 }
@@ -156,8 +195,13 @@ function boundsOf(surface: Surface): { centre: Vec3; radius: number } {
   let bs = surfaceBounds.get(surface);
   if (!bs) {
     const P = surface.mesh.positions;
-    let lo: [number, number, number] = [Infinity, Infinity, Infinity], hi: [number, number, number] = [-Infinity, -Infinity, -Infinity];
-    for (let i = 0; i < P.length; i += 3) for (let k = 0; k < 3; k++) { lo[k] = Math.min(lo[k]!, P[i + k]!); hi[k] = Math.max(hi[k]!, P[i + k]!); }
+    const lo: [number, number, number] = [Infinity, Infinity, Infinity],
+      hi: [number, number, number] = [-Infinity, -Infinity, -Infinity];
+    for (let i = 0; i < P.length; i += 3)
+      for (let k = 0; k < 3; k++) {
+        lo[k] = Math.min(lo[k]!, P[i + k]!);
+        hi[k] = Math.max(hi[k]!, P[i + k]!);
+      }
     const centre: Vec3 = [(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2];
     bs = { centre, radius: Math.hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]) / 2 };
     surfaceBounds.set(surface, bs);
@@ -169,7 +213,14 @@ function boundsOf(surface: Surface): { centre: Vec3; radius: number } {
  * Whether any geometry (hair or model) lies within radiusPx of (x, y) on screen: the paper's
  * test for the colour wheel (4.7). The model is probed by rays on rings around the cursor.
  */
-export function geometryNear(style: Hairstyle, cam: Camera, surface: Surface | null, x: number, y: number, radiusPx: number): boolean {
+export function geometryNear(
+  style: Hairstyle,
+  cam: Camera,
+  surface: Surface | null,
+  x: number,
+  y: number,
+  radiusPx: number,
+): boolean {
   if (!Number.isFinite(x) || !Number.isFinite(y)) return false;
   const b = basis(cam);
   for (const c of style.clusters) if (screenDistance(c, cam, x, y, b).px <= radiusPx) return true;

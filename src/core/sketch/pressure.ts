@@ -21,7 +21,8 @@ export function levelOfPressure(p: number): Level | null {
  */
 export function startRunLength(samples: readonly Sample[], radius = LEVEL_START_RADIUS_PX): number {
   if (samples.length === 0) return 0;
-  const x0 = samples[0]!.x, y0 = samples[0]!.y;
+  const x0 = samples[0]!.x,
+    y0 = samples[0]!.y;
   let n = 1;
   while (n < samples.length) {
     const s = samples[n]!;
@@ -47,13 +48,18 @@ export const levelIsFixed = (samples: readonly Sample[]): boolean => startRunLen
 export function levelOf(samples: readonly Sample[], fallback: Level = 1): Level {
   if (samples.length === 0 || samples[0]!.pointerType !== 'pen') return fallback;
   const n = startRunLength(samples);
-  let sum = 0, count = 0, zeros = 0;
+  let sum = 0,
+    count = 0,
+    zeros = 0;
   for (let i = 0; i < n; i++) {
     const p = samples[i]!.pressure;
     if (typeof p === 'number' && Number.isFinite(p)) {
       const q = Math.min(1, Math.max(0, p));
       if (q === 0) zeros++;
-      else { sum += q; count++; }
+      else {
+        sum += q;
+        count++;
+      }
     }
   }
   if (count === 0) return zeros > 0 ? 1 : fallback;

@@ -22,7 +22,10 @@ export const STRAND_MARGIN_CM = 0.02;
 export const CONTROL_MARGIN_CM = 0.05;
 
 /** The cluster data generation reads: a Cluster, or the same fields sent to a worker. */
-export type ClusterLike = Pick<Cluster, 'id' | 'points' | 'twist' | 'radius' | 'density' | 'frizz' | 'rootNormal' | 'seed'>;
+export type ClusterLike = Pick<
+  Cluster,
+  'id' | 'points' | 'twist' | 'radius' | 'density' | 'frizz' | 'rootNormal' | 'seed'
+>;
 
 let scratch = new Float64Array(0);
 // uniforms drawn in bulk and consumed in order: the same stream as one next() at a time
@@ -45,7 +48,14 @@ function scratchFor(n: number): Float64Array {
 const inBox = (field: DistanceField, x: number, y: number, z: number, inset: number): boolean => {
   const b = field.bounds;
   if (!b) return true;
-  return x >= b.min[0] + inset && y >= b.min[1] + inset && z >= b.min[2] + inset && x <= b.max[0] - inset && y <= b.max[1] - inset && z <= b.max[2] - inset;
+  return (
+    x >= b.min[0] + inset &&
+    y >= b.min[1] + inset &&
+    z >= b.min[2] + inset &&
+    x <= b.max[0] - inset &&
+    y <= b.max[1] - inset &&
+    z <= b.max[2] - inset
+  );
 };
 
 /** Generates one cluster's strands into a new Float32Array. */
@@ -70,21 +80,29 @@ export function generateInto(cluster: ClusterLike, field: DistanceField, out: Fl
   const step = sigma * r;
   const S = scratchFor(n);
   // layout: C (3n) control points, R (9n) cumulative twist rotations, near (n)
-  const C = 0, R = 3 * n, NEAR = 12 * n;
+  const C = 0,
+    R = 3 * n,
+    NEAR = 12 * n;
 
   // control points, kept out of the surface (the root stays where it is)
   for (let k = 0; k < n; k++) {
     const p = cluster.points[k]!;
-    let x = p[0], y = p[1], z = p[2];
+    let x = p[0],
+      y = p[1],
+      z = p[2];
     if (k > 0 && inBox(field, x, y, z, 0)) {
       for (let it = 0; it < 4; it++) {
         const d = field.gradient(x, y, z, g);
         if (!(d < CONTROL_MARGIN_CM)) break;
         const s = CONTROL_MARGIN_CM - d;
-        x += g[0]! * s; y += g[1]! * s; z += g[2]! * s;
+        x += g[0]! * s;
+        y += g[1]! * s;
+        z += g[2]! * s;
       }
     }
-    S[C + 3 * k] = x; S[C + 3 * k + 1] = y; S[C + 3 * k + 2] = z;
+    S[C + 3 * k] = x;
+    S[C + 3 * k + 1] = y;
+    S[C + 3 * k + 2] = z;
   }
 
   // per control point: rotation by the cumulative twist about c_{k-1} -> c_k, and whether any
@@ -93,43 +111,93 @@ export function generateInto(cluster: ClusterLike, field: DistanceField, out: Fl
   for (let k = 0; k < n; k++) {
     const o = R + 9 * k;
     if (k > 0) theta += ((cluster.twist[k] ?? 0) * Math.PI) / 180;
-    let ax = 0, ay = 0, az = 0;
+    let ax = 0,
+      ay = 0,
+      az = 0;
     if (k > 0) {
-      ax = S[C + 3 * k]! - S[C + 3 * k - 3]!; ay = S[C + 3 * k + 1]! - S[C + 3 * k - 2]!; az = S[C + 3 * k + 2]! - S[C + 3 * k - 1]!;
+      ax = S[C + 3 * k]! - S[C + 3 * k - 3]!;
+      ay = S[C + 3 * k + 1]! - S[C + 3 * k - 2]!;
+      az = S[C + 3 * k + 2]! - S[C + 3 * k - 1]!;
       const l = Math.sqrt(ax * ax + ay * ay + az * az);
-      if (l > 1e-12) { ax /= l; ay /= l; az /= l; } else ax = ay = az = 0;
+      if (l > 1e-12) {
+        ax /= l;
+        ay /= l;
+        az /= l;
+      } else ax = ay = az = 0;
     }
     if (theta === 0 || (ax === 0 && ay === 0 && az === 0)) {
-      S[o] = 1; S[o + 1] = 0; S[o + 2] = 0; S[o + 3] = 0; S[o + 4] = 1; S[o + 5] = 0; S[o + 6] = 0; S[o + 7] = 0; S[o + 8] = 1;
+      S[o] = 1;
+      S[o + 1] = 0;
+      S[o + 2] = 0;
+      S[o + 3] = 0;
+      S[o + 4] = 1;
+      S[o + 5] = 0;
+      S[o + 6] = 0;
+      S[o + 7] = 0;
+      S[o + 8] = 1;
     } else {
       sincos(theta, sc);
-      const s = sc[0]!, c = sc[1]!, t = 1 - c;
+      const s = sc[0]!,
+        c = sc[1]!,
+        t = 1 - c;
       // Rodrigues: R = c I + s [a]x + t a a^T, row-major
-      S[o] = c + t * ax * ax; S[o + 1] = t * ax * ay - s * az; S[o + 2] = t * ax * az + s * ay;
-      S[o + 3] = t * ay * ax + s * az; S[o + 4] = c + t * ay * ay; S[o + 5] = t * ay * az - s * ax;
-      S[o + 6] = t * az * ax - s * ay; S[o + 7] = t * az * ay + s * ax; S[o + 8] = c + t * az * az;
+      S[o] = c + t * ax * ax;
+      S[o + 1] = t * ax * ay - s * az;
+      S[o + 2] = t * ax * az + s * ay;
+      S[o + 3] = t * ay * ax + s * az;
+      S[o + 4] = c + t * ay * ay;
+      S[o + 5] = t * ay * az - s * ax;
+      S[o + 6] = t * az * ax - s * ay;
+      S[o + 7] = t * az * ay + s * ax;
+      S[o + 8] = c + t * az * az;
     }
-    const x = S[C + 3 * k]!, y = S[C + 3 * k + 1]!, z = S[C + 3 * k + 2]!;
+    const x = S[C + 3 * k]!,
+      y = S[C + 3 * k + 1]!,
+      z = S[C + 3 * k + 2]!;
     S[NEAR + k] = inBox(field, x, y, z, 2 * r) && field.distance(x, y, z) < r + STRAND_MARGIN_CM + 0.05 ? 1 : 0;
   }
 
   // the root plane
-  let nx = cluster.rootNormal[0], ny = cluster.rootNormal[1], nz = cluster.rootNormal[2];
+  let nx = cluster.rootNormal[0],
+    ny = cluster.rootNormal[1],
+    nz = cluster.rootNormal[2];
   let nl = Math.sqrt(nx * nx + ny * ny + nz * nz);
-  if (!(nl > 1e-12)) { nx = 0; ny = 1; nz = 0; nl = 1; }
-  nx /= nl; ny /= nl; nz /= nl;
+  if (!(nl > 1e-12)) {
+    nx = 0;
+    ny = 1;
+    nz = 0;
+    nl = 1;
+  }
+  nx /= nl;
+  ny /= nl;
+  nz /= nl;
   // u: any unit vector perpendicular to n; v = n x u
   let ux: number, uy: number, uz: number;
-  if (Math.abs(nx) < 0.9) { ux = 0; uy = nz; uz = -ny; } else { ux = -nz; uy = 0; uz = nx; }
+  if (Math.abs(nx) < 0.9) {
+    ux = 0;
+    uy = nz;
+    uz = -ny;
+  } else {
+    ux = -nz;
+    uy = 0;
+    uz = nx;
+  }
   const ul = Math.sqrt(ux * ux + uy * uy + uz * uz);
-  ux /= ul; uy /= ul; uz /= ul;
-  const vx = ny * uz - nz * uy, vy = nz * ux - nx * uz, vz = nx * uy - ny * ux;
+  ux /= ul;
+  uy /= ul;
+  uz /= ul;
+  const vx = ny * uz - nz * uy,
+    vy = nz * ux - nx * uz,
+    vz = nx * uy - ny * ux;
 
   // two streams: roots do not move when frizz changes, and the first strands stay when density changes
   const rootRng = createRandom(cluster.seed >>> 0);
   const noiseRng = createRandom(mixSeed(cluster.seed >>> 0, 0x5eed));
-  let ri = BULK, ni = BULK;
-  const c0x = S[C]!, c0y = S[C + 1]!, c0z = S[C + 2]!;
+  let ri = BULK,
+    ni = BULK;
+  const c0x = S[C]!,
+    c0y = S[C + 1]!,
+    c0z = S[C + 2]!;
   const rootInBox = inBox(field, c0x, c0y, c0z, 2 * r);
   const r2 = r * r;
   const inner2 = (r - step) * (r - step);
@@ -139,28 +207,47 @@ export function generateInto(cluster: ClusterLike, field: DistanceField, out: Fl
     // d_0: uniform in the disc (rejection keeps it uniform and free of trigonometry)
     let a: number, b: number;
     do {
-      if (ri === BULK) { rootRng.fill(rootU); ri = 0; }
+      if (ri === BULK) {
+        rootRng.fill(rootU);
+        ri = 0;
+      }
       a = 2 * rootU[ri++]! - 1;
-      if (ri === BULK) { rootRng.fill(rootU); ri = 0; }
+      if (ri === BULK) {
+        rootRng.fill(rootU);
+        ri = 0;
+      }
       b = 2 * rootU[ri++]! - 1;
     } while (a * a + b * b > 1);
-    let dx = r * (a * ux + b * vx), dy = r * (a * uy + b * vy), dz = r * (a * uz + b * vz);
+    let dx = r * (a * ux + b * vx),
+      dy = r * (a * uy + b * vy),
+      dz = r * (a * uz + b * vz);
     // the root, moved onto the surface: p_new = p_0 - d * gradient. One step is as close as the
     // field itself can tell (about 0.02 mm on the default head): more steps do not improve it.
-    let px = c0x + dx, py = c0y + dy, pz = c0z + dz;
+    let px = c0x + dx,
+      py = c0y + dy,
+      pz = c0z + dz;
     if (rootInBox) {
       const d = field.gradient(px, py, pz, g);
-      px -= d * g[0]!; py -= d * g[1]!; pz -= d * g[2]!;
+      px -= d * g[0]!;
+      py -= d * g[1]!;
+      pz -= d * g[2]!;
     }
-    out[w++] = px; out[w++] = py; out[w++] = pz;
+    out[w++] = px;
+    out[w++] = py;
+    out[w++] = pz;
     for (let k = 1; k < n; k++) {
       if (step > 0) {
         // x: a random unit vector, from the direction table by the high 16 bits of one draw;
         // the low 16 bits choose y within its range
-        if (ni === BULK) { noiseRng.fill(noiseU); ni = 0; }
+        if (ni === BULK) {
+          noiseRng.fill(noiseU);
+          ni = 0;
+        }
         const bits = noiseU[ni++]! * 4294967296; // the uint32 behind the uniform, exactly
         const di = (bits >>> 16) * 3;
-        const ex = DIRS[di]!, ey = DIRS[di + 1]!, ez = DIRS[di + 2]!;
+        const ex = DIRS[di]!,
+          ey = DIRS[di + 1]!,
+          ez = DIRS[di + 2]!;
         const frac = (bits & 0xffff) / 65536 + 1 / 131072; // centre of its 16-bit bin
         // (L is at least r - |d|, so while |d| <= r - sigma r the range is just sigma r)
         const d2 = dx * dx + dy * dy + dz * dz;
@@ -171,24 +258,37 @@ export function generateInto(cluster: ClusterLike, field: DistanceField, out: Fl
           if (L < step) span = L;
         }
         const y = frac * span;
-        dx += y * ex; dy += y * ey; dz += y * ez;
+        dx += y * ex;
+        dy += y * ey;
+        dz += y * ez;
         const dd = dx * dx + dy * dy + dz * dz;
-        if (dd > r2) { const f = r / Math.sqrt(dd); dx *= f; dy *= f; dz *= f; } // rounding only
+        if (dd > r2) {
+          const f = r / Math.sqrt(dd);
+          dx *= f;
+          dy *= f;
+          dz *= f;
+        } // rounding only
       }
       const o = R + 9 * k;
       const qx = S[o]! * dx + S[o + 1]! * dy + S[o + 2]! * dz;
       const qy = S[o + 3]! * dx + S[o + 4]! * dy + S[o + 5]! * dz;
       const qz = S[o + 6]! * dx + S[o + 7]! * dy + S[o + 8]! * dz;
-      px = S[C + 3 * k]! + qx; py = S[C + 3 * k + 1]! + qy; pz = S[C + 3 * k + 2]! + qz;
+      px = S[C + 3 * k]! + qx;
+      py = S[C + 3 * k + 1]! + qy;
+      pz = S[C + 3 * k + 2]! + qz;
       if (S[NEAR + k]) {
         for (let it = 0; it < 3; it++) {
           const d = field.gradient(px, py, pz, g);
           if (!(d < STRAND_MARGIN_CM)) break;
           const m = STRAND_MARGIN_CM - d;
-          px += g[0]! * m; py += g[1]! * m; pz += g[2]! * m;
+          px += g[0]! * m;
+          py += g[1]! * m;
+          pz += g[2]! * m;
         }
       }
-      out[w++] = px; out[w++] = py; out[w++] = pz;
+      out[w++] = px;
+      out[w++] = py;
+      out[w++] = pz;
     }
   }
   return w - offset;

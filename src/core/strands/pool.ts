@@ -4,7 +4,14 @@ import type { Cluster } from '../hair/cluster.ts';
 import type { DistanceField, FieldGrid } from '../surface/distance-field.ts';
 import type { ClusterLike } from './generate.ts';
 import type { ClusterStrands } from './types.ts';
-import { generateBatch, strandFloats, type InitMessage, type JobMessage, type ResultMessage, type ErrorMessage } from './worker-core.ts';
+import {
+  generateBatch,
+  strandFloats,
+  type InitMessage,
+  type JobMessage,
+  type ResultMessage,
+  type ErrorMessage,
+} from './worker-core.ts';
 
 /** The little a pool needs from a worker. */
 export interface WorkerLike {
@@ -28,7 +35,14 @@ export function webWorkerLike(w: {
 
 /** Plain data of a cluster for a worker (drops colour and pins, which generation does not read). */
 const plain = (c: ClusterLike): ClusterLike => ({
-  id: c.id, points: c.points, twist: c.twist, radius: c.radius, density: c.density, frizz: c.frizz, rootNormal: c.rootNormal, seed: c.seed,
+  id: c.id,
+  points: c.points,
+  twist: c.twist,
+  radius: c.radius,
+  density: c.density,
+  frizz: c.frizz,
+  rootNormal: c.rootNormal,
+  seed: c.seed,
 });
 
 export class StrandPool {
@@ -54,7 +68,9 @@ export class StrandPool {
         else p.reject(new Error(m.message));
       });
       const values = grid.values.slice(); // each worker gets its own copy, moved rather than cloned
-      w.post({ type: 'init', grid: { origin: grid.origin, cell: grid.cell, dims: grid.dims, values } }, [values.buffer]);
+      w.post({ type: 'init', grid: { origin: grid.origin, cell: grid.cell, dims: grid.dims, values } }, [
+        values.buffer,
+      ]);
       return w;
     });
   }
@@ -95,8 +111,15 @@ export class StrandPool {
     replies.forEach((r, i) => {
       if (!r) return;
       parts[i]!.forEach((c, j) => {
-        const off = r.layout[j * 3]!, count = r.layout[j * 3 + 1]!, per = r.layout[j * 3 + 2]!;
-        out.push({ clusterId: c.id, strandCount: count, pointsPerStrand: per, positions: r.positions.subarray(off, off + count * per * 3) });
+        const off = r.layout[j * 3]!,
+          count = r.layout[j * 3 + 1]!,
+          per = r.layout[j * 3 + 2]!;
+        out.push({
+          clusterId: c.id,
+          strandCount: count,
+          pointsPerStrand: per,
+          positions: r.positions.subarray(off, off + count * per * 3),
+        });
       });
     });
     return out;

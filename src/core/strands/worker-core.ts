@@ -36,10 +36,14 @@ export interface ErrorMessage {
 export type WorkerReply = { readonly message: ResultMessage | ErrorMessage; readonly transfer: ArrayBuffer[] };
 
 /** Float count of a cluster's strands. */
-export const strandFloats = (c: Pick<ClusterLike, 'density' | 'points'>): number => strandCount(c.density) * c.points.length * 3;
+export const strandFloats = (c: Pick<ClusterLike, 'density' | 'points'>): number =>
+  strandCount(c.density) * c.points.length * 3;
 
 /** Generates a list of clusters into one buffer (what a worker does for a job). */
-export function generateBatch(clusters: readonly ClusterLike[], field: DistanceField): { positions: Float32Array; layout: Int32Array } {
+export function generateBatch(
+  clusters: readonly ClusterLike[],
+  field: DistanceField,
+): { positions: Float32Array; layout: Int32Array } {
   let total = 0;
   for (const c of clusters) total += strandFloats(c);
   const positions = new Float32Array(total);
@@ -63,10 +67,17 @@ export function createWorkerHandler(): (msg: InitMessage | JobMessage) => Worker
       field = new GridDistanceField({ origin: g.origin as Vec3, cell: g.cell, dims: g.dims, values: g.values });
       return null;
     }
-    if (!field) return { message: { type: 'error', job: msg.job, message: 'strand worker got a job before its field' }, transfer: [] };
+    if (!field)
+      return {
+        message: { type: 'error', job: msg.job, message: 'strand worker got a job before its field' },
+        transfer: [],
+      };
     try {
       const { positions, layout } = generateBatch(msg.clusters, field);
-      return { message: { type: 'result', job: msg.job, positions, layout }, transfer: [positions.buffer as ArrayBuffer, layout.buffer as ArrayBuffer] };
+      return {
+        message: { type: 'result', job: msg.job, positions, layout },
+        transfer: [positions.buffer as ArrayBuffer, layout.buffer as ArrayBuffer],
+      };
     } catch (e) {
       return { message: { type: 'error', job: msg.job, message: String(e) }, transfer: [] };
     }

@@ -46,12 +46,21 @@ export class GridDistanceField implements DistanceField {
   readonly grid: FieldGrid;
   readonly bounds: { readonly min: Vec3; readonly max: Vec3 };
   private readonly v: Float32Array;
-  private readonly ox: number; private readonly oy: number; private readonly oz: number;
+  private readonly ox: number;
+  private readonly oy: number;
+  private readonly oz: number;
   private readonly inv: number;
-  private readonly nx: number; private readonly ny: number; private readonly nz: number;
-  private readonly outside: ((x: number, y: number, z: number, grad: Float64Array | number[] | null) => number) | undefined;
+  private readonly nx: number;
+  private readonly ny: number;
+  private readonly nz: number;
+  private readonly outside:
+    | ((x: number, y: number, z: number, grad: Float64Array | number[] | null) => number)
+    | undefined;
 
-  constructor(grid: FieldGrid, outside?: (x: number, y: number, z: number, grad: Float64Array | number[] | null) => number) {
+  constructor(
+    grid: FieldGrid,
+    outside?: (x: number, y: number, z: number, grad: Float64Array | number[] | null) => number,
+  ) {
     this.grid = grid;
     this.v = grid.values;
     [this.ox, this.oy, this.oz] = grid.origin;
@@ -66,50 +75,94 @@ export class GridDistanceField implements DistanceField {
   }
 
   distance(x: number, y: number, z: number): number {
-    const fx = (x - this.ox) * this.inv, fy = (y - this.oy) * this.inv, fz = (z - this.oz) * this.inv;
-    const nx = this.nx, ny = this.ny;
+    const fx = (x - this.ox) * this.inv,
+      fy = (y - this.oy) * this.inv,
+      fz = (z - this.oz) * this.inv;
+    const nx = this.nx,
+      ny = this.ny;
     if (!(fx >= 0 && fy >= 0 && fz >= 0 && fx <= nx - 1 && fy <= ny - 1 && fz <= this.nz - 1))
       return this.far(x, y, z, null);
-    const i = Math.min(Math.floor(fx), nx - 2), j = Math.min(Math.floor(fy), ny - 2), k = Math.min(Math.floor(fz), this.nz - 2);
-    const tx = fx - i, ty = fy - j, tz = fz - k;
-    const v = this.v, sy = nx, sz = nx * ny;
+    const i = Math.min(Math.floor(fx), nx - 2),
+      j = Math.min(Math.floor(fy), ny - 2),
+      k = Math.min(Math.floor(fz), this.nz - 2);
+    const tx = fx - i,
+      ty = fy - j,
+      tz = fz - k;
+    const v = this.v,
+      sy = nx,
+      sz = nx * ny;
     const o = i + sy * j + sz * k;
     const c00 = v[o]! + (v[o + 1]! - v[o]!) * tx;
     const c10 = v[o + sy]! + (v[o + sy + 1]! - v[o + sy]!) * tx;
     const c01 = v[o + sz]! + (v[o + sz + 1]! - v[o + sz]!) * tx;
     const c11 = v[o + sz + sy]! + (v[o + sz + sy + 1]! - v[o + sz + sy]!) * tx;
-    const c0 = c00 + (c10 - c00) * ty, c1 = c01 + (c11 - c01) * ty;
+    const c0 = c00 + (c10 - c00) * ty,
+      c1 = c01 + (c11 - c01) * ty;
     return c0 + (c1 - c0) * tz;
   }
 
   gradient(x: number, y: number, z: number, out: Float64Array | number[]): number {
-    const fx = (x - this.ox) * this.inv, fy = (y - this.oy) * this.inv, fz = (z - this.oz) * this.inv;
-    const nx = this.nx, ny = this.ny;
+    const fx = (x - this.ox) * this.inv,
+      fy = (y - this.oy) * this.inv,
+      fz = (z - this.oz) * this.inv;
+    const nx = this.nx,
+      ny = this.ny;
     if (!(fx >= 0 && fy >= 0 && fz >= 0 && fx <= nx - 1 && fy <= ny - 1 && fz <= this.nz - 1))
       return this.far(x, y, z, out);
-    const i = Math.min(Math.floor(fx), nx - 2), j = Math.min(Math.floor(fy), ny - 2), k = Math.min(Math.floor(fz), this.nz - 2);
-    const tx = fx - i, ty = fy - j, tz = fz - k;
-    const v = this.v, sy = nx, sz = nx * ny;
+    const i = Math.min(Math.floor(fx), nx - 2),
+      j = Math.min(Math.floor(fy), ny - 2),
+      k = Math.min(Math.floor(fz), this.nz - 2);
+    const tx = fx - i,
+      ty = fy - j,
+      tz = fz - k;
+    const v = this.v,
+      sy = nx,
+      sz = nx * ny;
     const o = i + sy * j + sz * k;
-    const v000 = v[o]!, v100 = v[o + 1]!, v010 = v[o + sy]!, v110 = v[o + sy + 1]!;
-    const v001 = v[o + sz]!, v101 = v[o + sz + 1]!, v011 = v[o + sz + sy]!, v111 = v[o + sz + sy + 1]!;
+    const v000 = v[o]!,
+      v100 = v[o + 1]!,
+      v010 = v[o + sy]!,
+      v110 = v[o + sy + 1]!;
+    const v001 = v[o + sz]!,
+      v101 = v[o + sz + 1]!,
+      v011 = v[o + sz + sy]!,
+      v111 = v[o + sz + sy + 1]!;
     // derivative of the trilinear interpolant
-    const ux = 1 - tx, uy = 1 - ty, uz = 1 - tz;
+    const ux = 1 - tx,
+      uy = 1 - ty,
+      uz = 1 - tz;
     let gx = (v100 - v000) * uy * uz + (v110 - v010) * ty * uz + (v101 - v001) * uy * tz + (v111 - v011) * ty * tz;
     let gy = (v010 - v000) * ux * uz + (v110 - v100) * tx * uz + (v011 - v001) * ux * tz + (v111 - v101) * tx * tz;
     let gz = (v001 - v000) * ux * uy + (v101 - v100) * tx * uy + (v011 - v010) * ux * ty + (v111 - v110) * tx * ty;
     const l = Math.sqrt(gx * gx + gy * gy + gz * gz);
-    if (l > 1e-12) { gx /= l; gy /= l; gz /= l; } else { gx = 0; gy = 1; gz = 0; }
-    out[0] = gx; out[1] = gy; out[2] = gz;
-    const c00 = v000 + (v100 - v000) * tx, c10 = v010 + (v110 - v010) * tx;
-    const c01 = v001 + (v101 - v001) * tx, c11 = v011 + (v111 - v011) * tx;
-    const c0 = c00 + (c10 - c00) * ty, c1 = c01 + (c11 - c01) * ty;
+    if (l > 1e-12) {
+      gx /= l;
+      gy /= l;
+      gz /= l;
+    } else {
+      gx = 0;
+      gy = 1;
+      gz = 0;
+    }
+    out[0] = gx;
+    out[1] = gy;
+    out[2] = gz;
+    const c00 = v000 + (v100 - v000) * tx,
+      c10 = v010 + (v110 - v010) * tx;
+    const c01 = v001 + (v101 - v001) * tx,
+      c11 = v011 + (v111 - v011) * tx;
+    const c0 = c00 + (c10 - c00) * ty,
+      c1 = c01 + (c11 - c01) * ty;
     return c0 + (c1 - c0) * tz;
   }
 
   private far(x: number, y: number, z: number, grad: Float64Array | number[] | null): number {
     if (!Number.isFinite(x) || !Number.isFinite(y) || !Number.isFinite(z)) {
-      if (grad) { grad[0] = 0; grad[1] = 1; grad[2] = 0; }
+      if (grad) {
+        grad[0] = 0;
+        grad[1] = 1;
+        grad[2] = 0;
+      }
       return Infinity;
     }
     if (this.outside) return this.outside(x, y, z, grad);
@@ -120,7 +173,15 @@ export class GridDistanceField implements DistanceField {
     const dz = z < min[2] ? z - min[2] : z > max[2] ? z - max[2] : 0;
     const d = Math.sqrt(dx * dx + dy * dy + dz * dz);
     if (grad) {
-      if (d > 0) { grad[0] = dx / d; grad[1] = dy / d; grad[2] = dz / d; } else { grad[0] = 0; grad[1] = 1; grad[2] = 0; }
+      if (d > 0) {
+        grad[0] = dx / d;
+        grad[1] = dy / d;
+        grad[2] = dz / d;
+      } else {
+        grad[0] = 0;
+        grad[1] = 1;
+        grad[2] = 0;
+      }
     }
     return d;
   }
@@ -128,22 +189,49 @@ export class GridDistanceField implements DistanceField {
 
 /** Exact signed distance by closest-point query (BVH) and the pseudo-normal of the closest feature. */
 export function exactSignedDistance(
-  surface: Surface, pn: PseudoNormals, x: number, y: number, z: number, grad: Float64Array | number[] | null,
+  surface: Surface,
+  pn: PseudoNormals,
+  x: number,
+  y: number,
+  z: number,
+  grad: Float64Array | number[] | null,
 ): number {
   const hit = surface.closestPoint([x, y, z]);
-  const P = surface.mesh.positions, I = surface.mesh.indices;
-  const t = hit.faceIndex, a = I[t * 3]! * 3, b = I[t * 3 + 1]! * 3, c = I[t * 3 + 2]! * 3;
+  const P = surface.mesh.positions,
+    I = surface.mesh.indices;
+  const t = hit.faceIndex,
+    a = I[t * 3]! * 3,
+    b = I[t * 3 + 1]! * 3,
+    c = I[t * 3 + 2]! * 3;
   const out = new Float64Array(5);
-  closestOnTriangle(x, y, z, P[a]!, P[a + 1]!, P[a + 2]!, P[b]!, P[b + 1]!, P[b + 2]!, P[c]!, P[c + 1]!, P[c + 2]!, out);
+  closestOnTriangle(
+    x,
+    y,
+    z,
+    P[a]!,
+    P[a + 1]!,
+    P[a + 2]!,
+    P[b]!,
+    P[b + 1]!,
+    P[b + 2]!,
+    P[c]!,
+    P[c + 1]!,
+    P[c + 2]!,
+    out,
+  );
   const d2 = out[4]!;
   const s = sideOf(pn, featureId(pn, t, out[3]!), x, y, z, out[0]!, out[1]!, out[2]!);
   const d = Math.sqrt(d2);
   if (grad) {
     if (d > 1e-12) {
-      grad[0] = ((x - out[0]!) / d) * s; grad[1] = ((y - out[1]!) / d) * s; grad[2] = ((z - out[2]!) / d) * s;
+      grad[0] = ((x - out[0]!) / d) * s;
+      grad[1] = ((y - out[1]!) / d) * s;
+      grad[2] = ((z - out[2]!) / d) * s;
     } else {
       const n = surface.faceNormal(t);
-      grad[0] = n[0]; grad[1] = n[1]; grad[2] = n[2];
+      grad[0] = n[0];
+      grad[1] = n[1];
+      grad[2] = n[2];
     }
   }
   return d * s;
@@ -158,25 +246,44 @@ export function exactSignedDistance(
  */
 export function buildDistanceField(surface: Surface, opts: DistanceFieldOptions = {}): GridDistanceField {
   const mesh = surface.mesh;
-  const P = mesh.positions, I = mesh.indices;
+  const P = mesh.positions,
+    I = mesh.indices;
   const pn = buildPseudoNormals(mesh);
-  let mnx = Infinity, mny = Infinity, mnz = Infinity, mxx = -Infinity, mxy = -Infinity, mxz = -Infinity;
+  let mnx = Infinity,
+    mny = Infinity,
+    mnz = Infinity,
+    mxx = -Infinity,
+    mxy = -Infinity,
+    mxz = -Infinity;
   for (let i = 0; i < P.length; i += 3) {
-    const x = P[i]!, y = P[i + 1]!, z = P[i + 2]!;
-    if (x < mnx) mnx = x; if (x > mxx) mxx = x;
-    if (y < mny) mny = y; if (y > mxy) mxy = y;
-    if (z < mnz) mnz = z; if (z > mxz) mxz = z;
+    const x = P[i]!,
+      y = P[i + 1]!,
+      z = P[i + 2]!;
+    if (x < mnx) mnx = x;
+    if (x > mxx) mxx = x;
+    if (y < mny) mny = y;
+    if (y > mxy) mxy = y;
+    if (z < mnz) mnz = z;
+    if (z > mxz) mxz = z;
   }
   const diag = Math.max(Math.sqrt((mxx - mnx) ** 2 + (mxy - mny) ** 2 + (mxz - mnz) ** 2), 1e-6);
   const pad = diag * (opts.pad ?? 0.15);
   const maxNodes = Math.max(1000, opts.maxNodes ?? 1_500_000);
-  const sx = mxx - mnx + 2 * pad, sy = mxy - mny + 2 * pad, sz = mxz - mnz + 2 * pad;
-  let h = opts.cell !== undefined && opts.cell > 0 ? opts.cell : Math.max(diag / 200, Math.cbrt((sx * sy * sz) / maxNodes));
+  const sx = mxx - mnx + 2 * pad,
+    sy = mxy - mny + 2 * pad,
+    sz = mxz - mnz + 2 * pad;
+  let h =
+    opts.cell !== undefined && opts.cell > 0 ? opts.cell : Math.max(diag / 200, Math.cbrt((sx * sy * sz) / maxNodes));
   // honour the cap also for a requested cell size
   while ((Math.ceil(sx / h) + 1) * (Math.ceil(sy / h) + 1) * (Math.ceil(sz / h) + 1) > maxNodes) h *= 1.05;
-  const nx = Math.ceil(sx / h) + 1, ny = Math.ceil(sy / h) + 1, nz = Math.ceil(sz / h) + 1;
-  const x0 = mnx - pad, y0 = mny - pad, z0 = mnz - pad;
-  const N = nx * ny * nz, sxy = nx * ny;
+  const nx = Math.ceil(sx / h) + 1,
+    ny = Math.ceil(sy / h) + 1,
+    nz = Math.ceil(sz / h) + 1;
+  const x0 = mnx - pad,
+    y0 = mny - pad,
+    z0 = mnz - pad;
+  const N = nx * ny * nz,
+    sxy = nx * ny;
 
   const best = new Float64Array(N).fill(1e30); // squared distance (below the unknown points' 1e36)
   // closest point; far away until known, so unknown neighbours never win a comparison
@@ -188,10 +295,18 @@ export function buildDistanceField(surface: Surface, opts: DistanceFieldOptions 
   const band = 1.5 * h;
   const F = I.length / 3;
   for (let t = 0; t < F; t++) {
-    const a = I[t * 3]! * 3, b = I[t * 3 + 1]! * 3, c = I[t * 3 + 2]! * 3;
-    const ax = P[a]!, ay = P[a + 1]!, az = P[a + 2]!;
-    const bx = P[b]!, by = P[b + 1]!, bz = P[b + 2]!;
-    const cx = P[c]!, cy = P[c + 1]!, cz = P[c + 2]!;
+    const a = I[t * 3]! * 3,
+      b = I[t * 3 + 1]! * 3,
+      c = I[t * 3 + 2]! * 3;
+    const ax = P[a]!,
+      ay = P[a + 1]!,
+      az = P[a + 2]!;
+    const bx = P[b]!,
+      by = P[b + 1]!,
+      bz = P[b + 2]!;
+    const cx = P[c]!,
+      cy = P[c + 1]!,
+      cz = P[c + 2]!;
     const i0 = Math.max(0, Math.ceil((Math.min(ax, bx, cx) - band - x0) / h));
     const i1 = Math.min(nx - 1, Math.floor((Math.max(ax, bx, cx) + band - x0) / h));
     const j0 = Math.max(0, Math.ceil((Math.min(ay, by, cy) - band - y0) / h));
@@ -203,7 +318,9 @@ export function buildDistanceField(surface: Surface, opts: DistanceFieldOptions 
     let tny = (bz - az) * (cx - ax) - (bx - ax) * (cz - az);
     let tnz = (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
     const tl = Math.sqrt(tnx * tnx + tny * tny + tnz * tnz);
-    tnx /= tl; tny /= tl; tnz /= tl;
+    tnx /= tl;
+    tny /= tl;
+    tnz /= tl;
     const toff = tnx * ax + tny * ay + tnz * az;
     for (let k = k0; k <= k1; k++) {
       const pz = z0 + k * h;
@@ -219,7 +336,9 @@ export function buildDistanceField(surface: Surface, opts: DistanceFieldOptions 
           const d2 = tmp[4]!;
           if (d2 < best[n]!) {
             best[n] = d2;
-            cq[n * 3] = tmp[0]!; cq[n * 3 + 1] = tmp[1]!; cq[n * 3 + 2] = tmp[2]!;
+            cq[n * 3] = tmp[0]!;
+            cq[n * 3 + 1] = tmp[1]!;
+            cq[n * 3 + 2] = tmp[2]!;
             feat[n] = featureId(pn, t, tmp[3]!);
           }
         }
@@ -238,8 +357,12 @@ export function buildDistanceField(surface: Surface, opts: DistanceFieldOptions 
   const sweep = (dir: 1 | -1): void => {
     const list = offs.map(([di, dj, dk]) => [di! * dir, dj! * dir, dk! * dir] as const);
     const lin = Int32Array.from(list.map(([di, dj, dk]) => di + nx * dj + sxy * dk));
-    const ldi = Int8Array.from(list.map((o) => o[0])), ldj = Int8Array.from(list.map((o) => o[1])), ldk = Int8Array.from(list.map((o) => o[2]));
-    const kStart = dir > 0 ? 0 : nz - 1, jStart = dir > 0 ? 0 : ny - 1, iStart = dir > 0 ? 0 : nx - 1;
+    const ldi = Int8Array.from(list.map((o) => o[0])),
+      ldj = Int8Array.from(list.map((o) => o[1])),
+      ldk = Int8Array.from(list.map((o) => o[2]));
+    const kStart = dir > 0 ? 0 : nz - 1,
+      jStart = dir > 0 ? 0 : ny - 1,
+      iStart = dir > 0 ? 0 : nx - 1;
     for (let k = kStart; k >= 0 && k < nz; k += dir) {
       const pz = z0 + k * h;
       const kIn = k > 0 && k < nz - 1;
@@ -251,20 +374,30 @@ export function buildDistanceField(surface: Surface, opts: DistanceFieldOptions 
           if (best[n]! <= exact2) continue; // in the band: already exact
           const px = x0 + i * h;
           const inner = kIn && jIn && i > 0 && i < nx - 1;
-          let bd = best[n]!, bn = -1;
+          let bd = best[n]!,
+            bn = -1;
           for (let m = 0; m < 13; m++) {
             if (!inner) {
-              const ii = i + ldi[m]!, jj = j + ldj[m]!, kk = k + ldk[m]!;
+              const ii = i + ldi[m]!,
+                jj = j + ldj[m]!,
+                kk = k + ldk[m]!;
               if (ii < 0 || jj < 0 || kk < 0 || ii >= nx || jj >= ny || kk >= nz) continue;
             }
             const o = n + lin[m]!;
-            const dx = px - cq[o * 3]!, dy = py - cq[o * 3 + 1]!, dz = pz - cq[o * 3 + 2]!;
+            const dx = px - cq[o * 3]!,
+              dy = py - cq[o * 3 + 1]!,
+              dz = pz - cq[o * 3 + 2]!;
             const d2 = dx * dx + dy * dy + dz * dz;
-            if (d2 < bd) { bd = d2; bn = o; }
+            if (d2 < bd) {
+              bd = d2;
+              bn = o;
+            }
           }
           if (bn >= 0) {
             best[n] = bd;
-            cq[n * 3] = cq[bn * 3]!; cq[n * 3 + 1] = cq[bn * 3 + 1]!; cq[n * 3 + 2] = cq[bn * 3 + 2]!;
+            cq[n * 3] = cq[bn * 3]!;
+            cq[n * 3 + 1] = cq[bn * 3 + 1]!;
+            cq[n * 3 + 2] = cq[bn * 3 + 2]!;
             feat[n] = feat[bn]!;
           }
         }

@@ -27,13 +27,23 @@ export function validateMesh(mesh: TriMesh, maxTriangles = 2_000_000): TriMesh {
   }
   const kept: number[] = [];
   for (let t = 0; t < indices.length; t += 3) {
-    const a = indices[t]!, b = indices[t + 1]!, c = indices[t + 2]!;
+    const a = indices[t]!,
+      b = indices[t + 1]!,
+      c = indices[t + 2]!;
     if (a >= nv || b >= nv || c >= nv)
       throw new MeshError(`triangle ${t / 3} uses vertex ${Math.max(a, b, c)}, but the mesh has ${nv} vertices`);
-    const ax = positions[a * 3]!, ay = positions[a * 3 + 1]!, az = positions[a * 3 + 2]!;
-    const ux = positions[b * 3]! - ax, uy = positions[b * 3 + 1]! - ay, uz = positions[b * 3 + 2]! - az;
-    const vx = positions[c * 3]! - ax, vy = positions[c * 3 + 1]! - ay, vz = positions[c * 3 + 2]! - az;
-    const cx = uy * vz - uz * vy, cy = uz * vx - ux * vz, cz = ux * vy - uy * vx;
+    const ax = positions[a * 3]!,
+      ay = positions[a * 3 + 1]!,
+      az = positions[a * 3 + 2]!;
+    const ux = positions[b * 3]! - ax,
+      uy = positions[b * 3 + 1]! - ay,
+      uz = positions[b * 3 + 2]! - az;
+    const vx = positions[c * 3]! - ax,
+      vy = positions[c * 3 + 1]! - ay,
+      vz = positions[c * 3 + 2]! - az;
+    const cx = uy * vz - uz * vy,
+      cy = uz * vx - ux * vz,
+      cz = ux * vy - uy * vx;
     if (cx * cx + cy * cy + cz * cz > 1e-20) kept.push(a, b, c);
   }
   if (kept.length === 0) throw new MeshError('every triangle of the mesh is degenerate (zero area)');

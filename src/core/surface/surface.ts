@@ -69,9 +69,15 @@ export class Surface {
 
   faceNormal(face: number): Vec3 {
     const { positions: P, indices: I } = this.mesh;
-    const a = I[face * 3]! * 3, b = I[face * 3 + 1]! * 3, c = I[face * 3 + 2]! * 3;
-    const ux = P[b]! - P[a]!, uy = P[b + 1]! - P[a + 1]!, uz = P[b + 2]! - P[a + 2]!;
-    const vx = P[c]! - P[a]!, vy = P[c + 1]! - P[a + 1]!, vz = P[c + 2]! - P[a + 2]!;
+    const a = I[face * 3]! * 3,
+      b = I[face * 3 + 1]! * 3,
+      c = I[face * 3 + 2]! * 3;
+    const ux = P[b]! - P[a]!,
+      uy = P[b + 1]! - P[a + 1]!,
+      uz = P[b + 2]! - P[a + 2]!;
+    const vx = P[c]! - P[a]!,
+      vy = P[c + 1]! - P[a + 1]!,
+      vz = P[c + 2]! - P[a + 2]!;
     return normalize([uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx]);
   }
 }

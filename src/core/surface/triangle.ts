@@ -17,51 +17,90 @@ export const FEATURE_CA = 6;
  * double would be boxed on every call that the compiler does not inline.
  */
 export function closestOnTriangle(
-  px: number, py: number, pz: number,
-  ax: number, ay: number, az: number,
-  bx: number, by: number, bz: number,
-  cx: number, cy: number, cz: number,
+  px: number,
+  py: number,
+  pz: number,
+  ax: number,
+  ay: number,
+  az: number,
+  bx: number,
+  by: number,
+  bz: number,
+  cx: number,
+  cy: number,
+  cz: number,
   out: Float64Array,
 ): void {
-  const abx = bx - ax, aby = by - ay, abz = bz - az;
-  const acx = cx - ax, acy = cy - ay, acz = cz - az;
-  const apx = px - ax, apy = py - ay, apz = pz - az;
+  const abx = bx - ax,
+    aby = by - ay,
+    abz = bz - az;
+  const acx = cx - ax,
+    acy = cy - ay,
+    acz = cz - az;
+  const apx = px - ax,
+    apy = py - ay,
+    apz = pz - az;
   const d1 = abx * apx + aby * apy + abz * apz;
   const d2 = acx * apx + acy * apy + acz * apz;
   let qx: number, qy: number, qz: number, f: number;
   if (d1 <= 0 && d2 <= 0) {
-    qx = ax; qy = ay; qz = az; f = FEATURE_A;
+    qx = ax;
+    qy = ay;
+    qz = az;
+    f = FEATURE_A;
   } else {
-    const bpx = px - bx, bpy = py - by, bpz = pz - bz;
+    const bpx = px - bx,
+      bpy = py - by,
+      bpz = pz - bz;
     const d3 = abx * bpx + aby * bpy + abz * bpz;
     const d4 = acx * bpx + acy * bpy + acz * bpz;
     if (d3 >= 0 && d4 <= d3) {
-      qx = bx; qy = by; qz = bz; f = FEATURE_B;
+      qx = bx;
+      qy = by;
+      qz = bz;
+      f = FEATURE_B;
     } else {
       const vc = d1 * d4 - d3 * d2;
       if (vc <= 0 && d1 >= 0 && d3 <= 0) {
         const v = d1 / (d1 - d3);
-        qx = ax + abx * v; qy = ay + aby * v; qz = az + abz * v; f = FEATURE_AB;
+        qx = ax + abx * v;
+        qy = ay + aby * v;
+        qz = az + abz * v;
+        f = FEATURE_AB;
       } else {
-        const cpx = px - cx, cpy = py - cy, cpz = pz - cz;
+        const cpx = px - cx,
+          cpy = py - cy,
+          cpz = pz - cz;
         const d5 = abx * cpx + aby * cpy + abz * cpz;
         const d6 = acx * cpx + acy * cpy + acz * cpz;
         if (d6 >= 0 && d5 <= d6) {
-          qx = cx; qy = cy; qz = cz; f = FEATURE_C;
+          qx = cx;
+          qy = cy;
+          qz = cz;
+          f = FEATURE_C;
         } else {
           const vb = d5 * d2 - d1 * d6;
           if (vb <= 0 && d2 >= 0 && d6 <= 0) {
             const w = d2 / (d2 - d6);
-            qx = ax + acx * w; qy = ay + acy * w; qz = az + acz * w; f = FEATURE_CA;
+            qx = ax + acx * w;
+            qy = ay + acy * w;
+            qz = az + acz * w;
+            f = FEATURE_CA;
           } else {
             const va = d3 * d6 - d5 * d4;
             if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0) {
               const w = (d4 - d3) / (d4 - d3 + (d5 - d6));
-              qx = bx + (cx - bx) * w; qy = by + (cy - by) * w; qz = bz + (cz - bz) * w; f = FEATURE_BC;
+              qx = bx + (cx - bx) * w;
+              qy = by + (cy - by) * w;
+              qz = bz + (cz - bz) * w;
+              f = FEATURE_BC;
             } else {
               const den = 1 / (va + vb + vc);
-              const v = vb * den, w = vc * den;
-              qx = ax + abx * v + acx * w; qy = ay + aby * v + acy * w; qz = az + abz * v + acz * w;
+              const v = vb * den,
+                w = vc * den;
+              qx = ax + abx * v + acx * w;
+              qy = ay + aby * v + acy * w;
+              qz = az + abz * v + acz * w;
               f = FEATURE_FACE;
             }
           }
@@ -69,6 +108,12 @@ export function closestOnTriangle(
       }
     }
   }
-  const dx = px - qx, dy = py - qy, dz = pz - qz;
-  out[0] = qx; out[1] = qy; out[2] = qz; out[3] = f; out[4] = dx * dx + dy * dy + dz * dz;
+  const dx = px - qx,
+    dy = py - qy,
+    dz = pz - qz;
+  out[0] = qx;
+  out[1] = qy;
+  out[2] = qz;
+  out[3] = f;
+  out[4] = dx * dx + dy * dy + dz * dz;
 }

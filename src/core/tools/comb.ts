@@ -36,7 +36,8 @@ export function combSegments(pts: readonly P2[], rho = COMB_SEGMENT_PX): CombSeg
   const q = resample2d(pts, rho, true);
   const out: CombSegment[] = [];
   for (let i = 0; i + 1 < q.length; i++) {
-    const a = q[i]!, b = q[i + 1]!;
+    const a = q[i]!,
+      b = q[i + 1]!;
     const length = Math.hypot(b[0] - a[0], b[1] - a[1]);
     if (!(length > 1e-9)) continue;
     out.push({ x: a[0], y: a[1], dx: (b[0] - a[0]) / length, dy: (b[1] - a[1]) / length, length });
@@ -61,7 +62,8 @@ function settle(points: readonly Vec3[], hold: number, lengthOf: (j: number) => 
   const p = points.slice();
   const g = [0, 0, 0];
   for (let j = hold + 1; j < p.length; j++) {
-    const a = p[j - 1]!, len = lengthOf(j);
+    const a = p[j - 1]!,
+      len = lengthOf(j);
     let dir = normalize(sub(p[j]!, a));
     if (dir[0] === 0 && dir[1] === 0 && dir[2] === 0) dir = normalize(sub(a, p[j - 2] ?? addScaled(a, [0, 1, 0], 1)));
     let q = addScaled(a, dir, len);
@@ -103,12 +105,22 @@ function boundedField(field: DistanceField): DistanceField {
     const dy = y < b.min[1] ? y - b.min[1] : y > b.max[1] ? y - b.max[1] : 0;
     const dz = z < b.min[2] ? z - b.min[2] : z > b.max[2] ? z - b.max[2] : 0;
     const d = Math.sqrt(dx * dx + dy * dy + dz * dz);
-    if (out && d > 0) { out[0] = dx / d; out[1] = dy / d; out[2] = dz / d; }
+    if (out && d > 0) {
+      out[0] = dx / d;
+      out[1] = dy / d;
+      out[2] = dz / d;
+    }
     return d;
   };
   return {
-    distance: (x, y, z) => { const d = box(x, y, z, null); return d >= COMB_MARGIN_CM ? d : field.distance(x, y, z); },
-    gradient: (x, y, z, out) => { const d = box(x, y, z, out); return d >= COMB_MARGIN_CM ? d : field.gradient(x, y, z, out); },
+    distance: (x, y, z) => {
+      const d = box(x, y, z, null);
+      return d >= COMB_MARGIN_CM ? d : field.distance(x, y, z);
+    },
+    gradient: (x, y, z, out) => {
+      const d = box(x, y, z, out);
+      return d >= COMB_MARGIN_CM ? d : field.gradient(x, y, z, out);
+    },
   };
 }
 
@@ -116,20 +128,31 @@ function boundedField(field: DistanceField): DistanceField {
 export const lastFixed = (c: Cluster): number => (c.pins.length ? c.pins[c.pins.length - 1]! : 0);
 
 /** c combed by the segments under view v; the same object when nothing moved. */
-export function combCluster(c: Cluster, segs: readonly CombSegment[], v: View, exact: DistanceField, rho = COMB_SEGMENT_PX): Cluster {
+export function combCluster(
+  c: Cluster,
+  segs: readonly CombSegment[],
+  v: View,
+  exact: DistanceField,
+  rho = COMB_SEGMENT_PX,
+): Cluster {
   const field = boundedField(exact);
   const fixed = lastFixed(c);
   const n = c.points.length;
   if (fixed >= n - 1) return c;
   const P = projectPoints(v, c.points);
-  const xs = P.map((p) => p.x), ys = P.map((p) => p.y);
+  const xs = P.map((p) => p.x),
+    ys = P.map((p) => p.y);
   let moved = false;
   for (const s of segs) {
     // The hair past a pushed point is dragged along with it: a point the segment does not reach
     // itself takes the push of the point before it (relaxation then restores the lengths).
-    let carryX = 0, carryY = 0;
+    let carryX = 0,
+      carryY = 0;
     for (let j = fixed + 1; j < n; j++) {
-      if (P[j]!.depth <= v.cam.near) { carryX = carryY = 0; continue; }
+      if (P[j]!.depth <= v.cam.near) {
+        carryX = carryY = 0;
+        continue;
+      }
       const d = Math.hypot(xs[j]! - s.x, ys[j]! - s.y);
       if (d < rho) {
         const w = 1 - d / rho;
@@ -147,9 +170,16 @@ export function combCluster(c: Cluster, segs: readonly CombSegment[], v: View, e
   let first = fixed + 1;
   while (first < n && xs[first] === P[first]!.x && ys[first] === P[first]!.y) first++;
   const hold = Math.max(fixed, first - 1);
-  const pushed: Vec3[] = c.points.map((p, j) => (j < first || P[j]!.depth <= v.cam.near ? p : unproject(v.cam, xs[j]!, ys[j]!, P[j]!.depth, v.b)));
+  const pushed: Vec3[] = c.points.map((p, j) =>
+    j < first || P[j]!.depth <= v.cam.near ? p : unproject(v.cam, xs[j]!, ys[j]!, P[j]!.depth, v.b),
+  );
   const held = Array.from({ length: hold + 1 }, (_, i) => i);
-  const relaxed = relax(pushed, held, field, { segment: SEGMENT_CM, maxAngleDeg: MAX_BEND_DEG, iterations: COMB_RELAX_ITERATIONS, margin: COMB_MARGIN_CM });
+  const relaxed = relax(pushed, held, field, {
+    segment: SEGMENT_CM,
+    maxAngleDeg: MAX_BEND_DEG,
+    iterations: COMB_RELAX_ITERATIONS,
+    margin: COMB_MARGIN_CM,
+  });
   // A cut tip is shorter than 2 cm and keeps its length; every other free segment is 2 cm.
   const tipLen = Math.min(SEGMENT_CM, distance(c.points[n - 1]!, c.points[n - 2]!));
   const points = settle(relaxed, hold, (j) => (j === n - 1 ? tipLen : SEGMENT_CM), field);
@@ -157,20 +187,32 @@ export function combCluster(c: Cluster, segs: readonly CombSegment[], v: View, e
 }
 
 /** The clusters a comb stroke starting at (x, y) moves (level 1: closest; level 2: all on the ray). */
-export function combTargets(style: Hairstyle, v: View, ctx: ToolContext, x: number, y: number, level: 1 | 2 | 3, rho = COMB_SEGMENT_PX): Cluster[] {
+export function combTargets(
+  style: Hairstyle,
+  v: View,
+  ctx: ToolContext,
+  x: number,
+  y: number,
+  level: 1 | 2 | 3,
+  rho = COMB_SEGMENT_PX,
+): Cluster[] {
   if (level === 3) return [];
   const picked = clustersAt(style, v, ctx.surface, x, y, level).map((p) => p.cluster);
   if (picked.length > 0 || level === 2) return picked;
   // Level 1 off every silhouette: the cluster whose projected control points come closest
   // to the start, within rho (the comb's reach), in front of the head.
   const head = headDepth(v, ctx.surface, x, y);
-  let best: Cluster | null = null, bestD = rho;
+  let best: Cluster | null = null,
+    bestD = rho;
   for (const c of style.clusters) {
     const P = projectPoints(v, c.points);
     for (const p of P) {
       if (p.depth <= v.cam.near || !inFront(p.depth, head, c.radius)) continue;
       const d = Math.hypot(p.x - x, p.y - y);
-      if (d < bestD) { bestD = d; best = c; }
+      if (d < bestD) {
+        bestD = d;
+        best = c;
+      }
     }
   }
   return best ? [best] : [];

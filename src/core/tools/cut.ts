@@ -31,10 +31,14 @@ export interface Crossing {
 
 /** Parameters (a along p0-p1, b along q0-q1) where two 2D segments cross, or null. */
 function segmentCross(p0: P2, p1: P2, q0: ScreenPoint, q1: ScreenPoint): { a: number; b: number } | null {
-  const rx = p1[0] - p0[0], ry = p1[1] - p0[1], sx = q1.x - q0.x, sy = q1.y - q0.y;
+  const rx = p1[0] - p0[0],
+    ry = p1[1] - p0[1],
+    sx = q1.x - q0.x,
+    sy = q1.y - q0.y;
   const den = rx * sy - ry * sx;
   if (Math.abs(den) < 1e-12) return null;
-  const qpx = q0.x - p0[0], qpy = q0.y - p0[1];
+  const qpx = q0.x - p0[0],
+    qpy = q0.y - p0[1];
   const a = (qpx * sy - qpy * sx) / den;
   const b = (qpx * ry - qpy * rx) / den;
   return a >= 0 && a <= 1 && b >= 0 && b <= 1 ? { a, b } : null;
@@ -51,7 +55,8 @@ export function cutCrossing(v: View, c: Cluster, pts: readonly P2[], ctx?: ToolC
   let best: Crossing | null = null;
   for (let s = 0; s + 1 < pts.length; s++) {
     for (let k = 0; k + 1 < P.length; k++) {
-      const a = P[k]!, b = P[k + 1]!;
+      const a = P[k]!,
+        b = P[k + 1]!;
       if (a.depth <= v.cam.near || b.depth <= v.cam.near) continue;
       if (best && k > best.k) break;
       const hit = segmentCross(pts[s]!, pts[s + 1]!, a, b);
@@ -77,7 +82,8 @@ export function cutCrossing(v: View, c: Cluster, pts: readonly P2[], ctx?: ToolC
  */
 export function cutAt(c: Cluster, at: Crossing, field?: DistanceField): Cluster {
   const { k } = at;
-  const a = c.points[k]!, b = c.points[k + 1]!;
+  const a = c.points[k]!,
+    b = c.points[k + 1]!;
   if (k === c.points.length - 2 && at.t >= 1 - 1e-9) return c;
   let tip: Vec3 = lerp(a, b, at.t);
   if (k === 0 && distance(tip, a) < MIN_CUT_LENGTH_CM) tip = addScaled(a, normalize(sub(b, a)), MIN_CUT_LENGTH_CM);
@@ -134,8 +140,13 @@ export const cutTool: Tool = {
     if (cuts.size === 0) return style;
     if (stroke.level === 1) {
       // Only the cluster crossed closest to the viewer.
-      let front: number | null = null, depth = Infinity;
-      for (const [id, at] of cuts) if (at.depth < depth) { depth = at.depth; front = id; }
+      let front: number | null = null,
+        depth = Infinity;
+      for (const [id, at] of cuts)
+        if (at.depth < depth) {
+          depth = at.depth;
+          front = id;
+        }
       for (const id of [...cuts.keys()]) if (id !== front) cuts.delete(id);
     }
     return mapClusters(style, (c) => {

@@ -12,24 +12,43 @@ import type { Stroke } from '../sketch/sample.ts';
 import { pointsOf } from '../sketch/gestures/geometry.ts';
 import { circles } from '../sketch/gestures/analysis.ts';
 import type { Tool, ToolContext } from './tool.ts';
-import { closestOnSegment, clustersAt, headDepth, inFront, projectPoints, rootVisible, viewOf, type View } from './screen.ts';
+import {
+  closestOnSegment,
+  clustersAt,
+  headDepth,
+  inFront,
+  projectPoints,
+  rootVisible,
+  viewOf,
+  type View,
+} from './screen.ts';
 
 /** Circles smaller than this (radius, px) are jitter, not a density gesture. */
 export const MIN_CIRCLE_PX = 3;
 
-function closestToCentre(style: Hairstyle, v: View, ctx: ToolContext, cx: number, cy: number, radius: number): Cluster[] {
+function closestToCentre(
+  style: Hairstyle,
+  v: View,
+  ctx: ToolContext,
+  cx: number,
+  cy: number,
+  radius: number,
+): Cluster[] {
   const picked = clustersAt(style, v, ctx.surface, cx, cy, 1);
   if (picked.length) return [picked[0]!.cluster];
   // Nothing under the centre: the cluster whose projected curve comes closest, inside the circle.
-  let best: Cluster | null = null, bestD = radius;
+  let best: Cluster | null = null,
+    bestD = radius;
   for (const c of style.clusters) {
     const P = projectPoints(v, c.points);
     for (let i = 0; i + 1 < P.length; i++) {
-      const a = P[i]!, b = P[i + 1]!;
+      const a = P[i]!,
+        b = P[i + 1]!;
       if (a.depth <= v.cam.near || b.depth <= v.cam.near) continue;
       const { dist, t } = closestOnSegment(cx, cy, a, b);
       if (dist >= bestD) continue;
-      const x = a.x + (b.x - a.x) * t, y = a.y + (b.y - a.y) * t;
+      const x = a.x + (b.x - a.x) * t,
+        y = a.y + (b.y - a.y) * t;
       if (!inFront(a.depth + (b.depth - a.depth) * t, headDepth(v, ctx.surface, x, y), c.radius)) continue;
       bestD = dist;
       best = c;
@@ -38,7 +57,15 @@ function closestToCentre(style: Hairstyle, v: View, ctx: ToolContext, cx: number
   return best ? [best] : [];
 }
 
-function insideCircle(style: Hairstyle, v: View, ctx: ToolContext, cx: number, cy: number, radius: number, level: 2 | 3): Cluster[] {
+function insideCircle(
+  style: Hairstyle,
+  v: View,
+  ctx: ToolContext,
+  cx: number,
+  cy: number,
+  radius: number,
+  level: 2 | 3,
+): Cluster[] {
   const out: Cluster[] = [];
   for (const c of style.clusters) {
     const P = projectPoints(v, c.points);
@@ -47,8 +74,12 @@ function insideCircle(style: Hairstyle, v: View, ctx: ToolContext, cx: number, c
       if (Math.hypot(r.x - cx, r.y - cy) <= radius && rootVisible(v, ctx.surface, c, r)) out.push(c);
       continue;
     }
-    const inside = P.some((p) => p.depth > v.cam.near && Math.hypot(p.x - cx, p.y - cy) <= radius &&
-      inFront(p.depth, headDepth(v, ctx.surface, p.x, p.y), c.radius));
+    const inside = P.some(
+      (p) =>
+        p.depth > v.cam.near &&
+        Math.hypot(p.x - cx, p.y - cy) <= radius &&
+        inFront(p.depth, headDepth(v, ctx.surface, p.x, p.y), c.radius),
+    );
     if (inside) out.push(c);
   }
   return out;
@@ -61,11 +92,15 @@ export const densityTool: Tool = {
     const pts = pointsOf(stroke);
     if (pts.length < 3 || style.clusters.length === 0) return style;
     const { count, direction, centre, radius } = circles(pts);
-    if (count < 1 || !(radius >= MIN_CIRCLE_PX) || !Number.isFinite(centre[0]) || !Number.isFinite(centre[1])) return style;
+    if (count < 1 || !(radius >= MIN_CIRCLE_PX) || !Number.isFinite(centre[0]) || !Number.isFinite(centre[1]))
+      return style;
     const delta = count * direction * DENSITY_STEP;
     const v = viewOf(ctx.camera);
     const [cx, cy] = centre;
-    const targets = stroke.level === 1 ? closestToCentre(style, v, ctx, cx, cy, radius) : insideCircle(style, v, ctx, cx, cy, radius, stroke.level);
+    const targets =
+      stroke.level === 1
+        ? closestToCentre(style, v, ctx, cx, cy, radius)
+        : insideCircle(style, v, ctx, cx, cy, radius, stroke.level);
     if (targets.length === 0) return style;
     const ids = new Set(targets.map((c) => c.id));
     return mapClusters(style, (c) => {

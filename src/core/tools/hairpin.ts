@@ -8,7 +8,16 @@ import { withChanges } from '../hair/cluster.ts';
 import type { Stroke } from '../sketch/sample.ts';
 import { pointsOf } from '../sketch/gestures/geometry.ts';
 import type { Tool, ToolContext } from './tool.ts';
-import { closestControlPoint, clustersAt, headDepth, inFront, pixelRadius, projectPoints, viewOf, type View } from './screen.ts';
+import {
+  closestControlPoint,
+  clustersAt,
+  headDepth,
+  inFront,
+  pixelRadius,
+  projectPoints,
+  viewOf,
+  type View,
+} from './screen.ts';
 
 /** A tap this close to a pin (or within the cluster's projected radius, if larger) hits the pin. */
 export const PIN_HIT_PX = 8;

@@ -21,7 +21,8 @@ export const finiteSamples = (samples: readonly Sample[]): Sample[] =>
 
 /** Distance-weighted mean density of the clusters rooted within DENSITY_NEIGHBOUR_CM of root. */
 export function neighbourDensity(clusters: readonly Cluster[], root: Vec3): number {
-  let num = 0, den = 0;
+  let num = 0,
+    den = 0;
   for (const c of clusters) {
     const d = distance(c.points[0]!, root);
     if (d >= DENSITY_NEIGHBOUR_CM) continue;
@@ -37,7 +38,8 @@ export const implant: Tool = {
   apply(style, stroke, ctx): Hairstyle {
     const samples = finiteSamples(stroke.samples);
     if (samples.length < 2) throw new ToolMessage('implant: draw a stroke, not a single point');
-    const cam = ctx.camera, b = basis(cam);
+    const cam = ctx.camera,
+      b = basis(cam);
     const start = samples[0]!;
     const hit = pickSurface(cam, ctx.surface, start.x, start.y, b);
     if (!hit) throw new ToolMessage('implant: start the stroke on the head');
@@ -46,13 +48,18 @@ export const implant: Tool = {
     const stepPx = (SEGMENT_CM * b.focal) / rootDepth;
     const path: Pt2[] = samples.map((s) => ({ x: s.x, y: s.y }));
     const poly = equalSegments2D(path, stepPx, MAX_CONTROL_POINTS - 1);
-    if (poly.length < 2) throw new ToolMessage(`implant: the stroke is shorter than one 2 cm segment (${stepPx.toFixed(0)} px here)`);
+    if (poly.length < 2)
+      throw new ToolMessage(`implant: the stroke is shorter than one 2 cm segment (${stepPx.toFixed(0)} px here)`);
 
     // a root inside an existing cluster's footprint replaces that cluster (the nearest one)
-    let replaced = -1, nearest = Infinity;
+    let replaced = -1,
+      nearest = Infinity;
     style.clusters.forEach((c, i) => {
       const d = distance(c.points[0]!, root);
-      if (d < c.radius && d < nearest) { nearest = d; replaced = i; }
+      if (d < c.radius && d < nearest) {
+        nearest = d;
+        replaced = i;
+      }
     });
     const others = style.clusters.filter((_, i) => i !== replaced);
 

@@ -22,7 +22,8 @@ export const lengthen: Tool = {
   apply(style, stroke, ctx): Hairstyle {
     const samples = finiteSamples(stroke.samples);
     if (samples.length < 2) throw new ToolMessage('lengthen: draw a stroke, not a single point');
-    const cam = ctx.camera, b = basis(cam);
+    const cam = ctx.camera,
+      b = basis(cam);
     const start = samples[0]!;
     const end = nearestClusterEnd(style, cam, start.x, start.y, LENGTHEN_RADIUS_PX);
     if (!end) throw new ToolMessage(`lengthen: start within ${LENGTHEN_RADIUS_PX} px of a cluster's end`);
@@ -43,7 +44,8 @@ export const lengthen: Tool = {
     const via: Pt2[] = short ? [project(cam, c.points[n0 - 1]!, b)].map((q) => ({ x: q.x, y: q.y })) : [];
     const path: Pt2[] = [{ x: tp.x, y: tp.y }, ...via, ...samples.map((s) => ({ x: s.x, y: s.y }))];
     const poly = equalSegments2D(path, stepPx, room);
-    if (poly.length < 2) throw new ToolMessage(`lengthen: the stroke is shorter than one 2 cm segment (${stepPx.toFixed(0)} px here)`);
+    if (poly.length < 2)
+      throw new ToolMessage(`lengthen: the stroke is shorter than one 2 cm segment (${stepPx.toFixed(0)} px here)`);
     const others = style.clusters.filter((k) => k.id !== c.id);
     const lifted = liftPolyline(poly, tip, cam, others);
     // smooth across the joint (the old curve's last segment steers it) but move no old point

@@ -30,7 +30,8 @@ export const pixelRadius = (v: View, cm: number, depth: number): number => (cm *
 
 /** Closest point of the 2D segment a-b to (x, y): distance and parameter t in [0, 1]. */
 export function closestOnSegment(x: number, y: number, a: ScreenPoint, b: ScreenPoint): { dist: number; t: number } {
-  const dx = b.x - a.x, dy = b.y - a.y;
+  const dx = b.x - a.x,
+    dy = b.y - a.y;
   const l2 = dx * dx + dy * dy;
   const t = l2 > 1e-12 ? Math.min(1, Math.max(0, ((x - a.x) * dx + (y - a.y) * dy) / l2)) : 0;
   return { dist: Math.hypot(a.x + dx * t - x, a.y + dy * t - y), t };
@@ -52,7 +53,8 @@ export interface CurveHit {
 export function hitCurve(v: View, c: Cluster, pts: readonly ScreenPoint[], x: number, y: number): CurveHit | null {
   let best: CurveHit | null = null;
   for (let i = 0; i + 1 < pts.length; i++) {
-    const a = pts[i]!, b = pts[i + 1]!;
+    const a = pts[i]!,
+      b = pts[i + 1]!;
     if (a.depth <= v.cam.near || b.depth <= v.cam.near) continue;
     const { dist, t } = closestOnSegment(x, y, a, b);
     const depth = a.depth + (b.depth - a.depth) * t;
@@ -97,12 +99,21 @@ export interface Picked {
  * meets between the viewer and the head (front to back), level 3 the clusters whose footprint
  * (root disc) holds the surface point under the pixel.
  */
-export function clustersAt(style: Hairstyle, v: View, surface: Surface, x: number, y: number, level: 1 | 2 | 3): Picked[] {
+export function clustersAt(
+  style: Hairstyle,
+  v: View,
+  surface: Surface,
+  x: number,
+  y: number,
+  level: 1 | 2 | 3,
+): Picked[] {
   const p = pick(style, v.cam, surface, x, y, level);
   if (level === 3) {
     const s = p.surface;
     if (!s) return [];
-    return style.clusters.filter((c) => distance(c.points[0]!, s.point) <= c.radius).map((c) => ({ cluster: c, t: s.distance }));
+    return style.clusters
+      .filter((c) => distance(c.points[0]!, s.point) <= c.radius)
+      .map((c) => ({ cluster: c, t: s.distance }));
   }
   const out: Picked[] = [];
   for (const h of p.clusters) {
@@ -113,12 +124,19 @@ export function clustersAt(style: Hairstyle, v: View, surface: Surface, x: numbe
 }
 
 /** Index of the control point (never the root) whose projection is closest to (x, y). */
-export function closestControlPoint(pts: readonly ScreenPoint[], x: number, y: number): { index: number; dist: number } {
-  let index = 1, dist = Infinity;
+export function closestControlPoint(
+  pts: readonly ScreenPoint[],
+  x: number,
+  y: number,
+): { index: number; dist: number } {
+  let index = 1,
+    dist = Infinity;
   for (let j = 1; j < pts.length; j++) {
     const d = Math.hypot(pts[j]!.x - x, pts[j]!.y - y);
-    if (d < dist) { dist = d; index = j; }
+    if (d < dist) {
+      dist = d;
+      index = j;
+    }
   }
   return { index, dist };
 }
-

@@ -13,16 +13,7 @@ export interface ToolContext {
   readonly activeColour: Colour;
 }
 
-export type ToolName =
-  | 'implant'
-  | 'lengthen'
-  | 'cut'
-  | 'density'
-  | 'twist'
-  | 'frizz'
-  | 'comb'
-  | 'hairpin'
-  | 'colour';
+export type ToolName = 'implant' | 'lengthen' | 'cut' | 'density' | 'twist' | 'frizz' | 'comb' | 'hairpin' | 'colour';
 
 /**
  * One operation of the paper, as a pure step: (style, stroke, ctx) -> style. Returning the

@@ -1,7 +1,19 @@
 // Measurements of a drawn 2D stroke that the recognizer and the tools share.
 // Points are screen pixels with y down, so a positive cross product turns clockwise as seen.
 import type { Stroke } from '../sample.ts';
-import { type P2, boundedSpacing, cleanPath, cumulativeLengths, centroid, decimate, dist, extent, pathLength, pointsOf, resample2d, smooth2d } from './geometry.ts';
+import {
+  type P2,
+  boundedSpacing,
+  cumulativeLengths,
+  centroid,
+  decimate,
+  dist,
+  extent,
+  pathLength,
+  pointsOf,
+  resample2d,
+  smooth2d,
+} from './geometry.ts';
 
 /** A tap stays within this many px of where it started ... */
 export const TAP_RADIUS_PX = 10;
@@ -84,12 +96,15 @@ export function selfIntersections(pts: readonly P2[], opts: CrossingOptions = {}
   const cellsOf = (k: number, visit: (list: number[] | undefined, key: number) => void): void => {
     const a = q[k];
     const b = q[k + 1];
-    const x0 = Math.floor(Math.min(a[0], b[0]) / cell), x1 = Math.floor(Math.max(a[0], b[0]) / cell);
-    const y0 = Math.floor(Math.min(a[1], b[1]) / cell), y1 = Math.floor(Math.max(a[1], b[1]) / cell);
-    for (let cx = x0; cx <= x1; cx++) for (let cy = y0; cy <= y1; cy++) {
-      const key = cx * 4194304 + cy;
-      visit(grid.get(key), key);
-    }
+    const x0 = Math.floor(Math.min(a[0], b[0]) / cell),
+      x1 = Math.floor(Math.max(a[0], b[0]) / cell);
+    const y0 = Math.floor(Math.min(a[1], b[1]) / cell),
+      y1 = Math.floor(Math.max(a[1], b[1]) / cell);
+    for (let cx = x0; cx <= x1; cx++)
+      for (let cy = y0; cy <= y1; cy++) {
+        const key = cx * 4194304 + cy;
+        visit(grid.get(key), key);
+      }
   };
   for (let j = 0; j < n - 1; j++) {
     const c = q[j];
@@ -279,7 +294,11 @@ export function circles(pts: readonly P2[]): Circles {
   const full = 2 * Math.PI - CIRCLE_SLACK;
   const w0 = partialWinding(q, all);
   let end = -1;
-  for (let k = 0; k < q.length; k++) if (Math.abs(w0[k]) >= full) { end = k; break; }
+  for (let k = 0; k < q.length; k++)
+    if (Math.abs(w0[k]) >= full) {
+      end = k;
+      break;
+    }
   const centre0 = end < 0 ? all : centroid(q.slice(0, end + 1));
   const w = end < 0 ? w0 : partialWinding(q, centre0);
   const sign = w[w.length - 1] < 0 ? -1 : 1;
@@ -324,7 +343,14 @@ export function scribble(pts: readonly P2[]): Scribble {
   const raw = resample2d(kept, boundedSpacing(kept, spacing), true);
   const k = Math.max(1, Math.round(1.5 / spacing));
   const q = smooth2d(raw, k);
-  const none: Scribble = { amplitude: 0, reversals: 0, axis: [1, 0], legStraightness: 1, hysteresis: 0, backAndForth: 0 };
+  const none: Scribble = {
+    amplitude: 0,
+    reversals: 0,
+    axis: [1, 0],
+    legStraightness: 1,
+    hysteresis: 0,
+    backAndForth: 0,
+  };
   if (q.length < 3) return none;
   let best = -1;
   let axis: P2 = [1, 0];
@@ -381,7 +407,8 @@ export function scribble(pts: readonly P2[]): Scribble {
       }
     }
   }
-  if (ext.length < 2) return { ...none, amplitude: (hi - lo) / 2, reversals: ext.length, axis, hysteresis: h, backAndForth };
+  if (ext.length < 2)
+    return { ...none, amplitude: (hi - lo) / 2, reversals: ext.length, axis, hysteresis: h, backAndForth };
   // The extreme of the unaveraged path within the averaging window of each reversal.
   const peak = ext.map((e, m) => {
     const up = m + 1 < ext.length ? proj[e] > proj[ext[m + 1]] : proj[e] > proj[ext[m - 1]];
@@ -401,7 +428,14 @@ export function scribble(pts: readonly P2[]): Scribble {
     straight += len > 0 ? dist(leg[0], leg[leg.length - 1]) / len : 1;
   }
   const legs = ext.length - 1;
-  return { amplitude: amp / legs, reversals: ext.length, axis, legStraightness: straight / legs, hysteresis: h, backAndForth };
+  return {
+    amplitude: amp / legs,
+    reversals: ext.length,
+    axis,
+    legStraightness: straight / legs,
+    hysteresis: h,
+    backAndForth,
+  };
 }
 
 /** Mean scribble amplitude in px (see `scribble` for how it is measured). */
@@ -422,7 +456,8 @@ function firstFiniteTime(stroke: Stroke): number {
 }
 
 function lastFiniteTime(stroke: Stroke): number {
-  for (let k = stroke.samples.length - 1; k >= 0; k--) if (Number.isFinite(stroke.samples[k]?.t)) return stroke.samples[k].t;
+  for (let k = stroke.samples.length - 1; k >= 0; k--)
+    if (Number.isFinite(stroke.samples[k]?.t)) return stroke.samples[k].t;
   return NaN;
 }
 

@@ -1,7 +1,20 @@
 // Which kind of stroke was drawn. Pure 2D: the grammar (grammar.ts) adds pen end, level and
 // what lies under the start to choose a tool.
 import type { Stroke } from '../sample.ts';
-import { type P2, boundedSpacing, centroid, cleanPath, cumulativeLengths, decimate, dist, extent, pathLength, pointsOf, resample2d, smooth2d } from './geometry.ts';
+import {
+  type P2,
+  boundedSpacing,
+  centroid,
+  cleanPath,
+  cumulativeLengths,
+  decimate,
+  dist,
+  extent,
+  pathLength,
+  pointsOf,
+  resample2d,
+  smooth2d,
+} from './geometry.ts';
 import { TAP_RADIUS_PX, absTurning, scribble, selfIntersections, straightness, turning, winding } from './analysis.ts';
 
 export type Gesture = 'tap' | 'straight' | 'circle' | 'twirl' | 'scribble' | 'smooth';
@@ -54,8 +67,24 @@ export interface Recognition {
 
 function zeroFeatures(points: number, ext: number): Features {
   return {
-    points, extent: ext, length: 0, straightness: 1, deviation: 0, chord: 0, jitter: 0, turns: 0, bend: 0,
-    wound: 0, centred: 0, travel: 0, retrace: NaN, cornerShare: 0, crossings: 0, reversals: 0, legStraightness: 1, backAndForth: 0,
+    points,
+    extent: ext,
+    length: 0,
+    straightness: 1,
+    deviation: 0,
+    chord: 0,
+    jitter: 0,
+    turns: 0,
+    bend: 0,
+    wound: 0,
+    centred: 0,
+    travel: 0,
+    retrace: NaN,
+    cornerShare: 0,
+    crossings: 0,
+    reversals: 0,
+    legStraightness: 1,
+    backAndForth: 0,
   };
 }
 
@@ -255,7 +284,11 @@ export function classify(f: Features | null): Gesture {
   }
   // Going back and forth many times without looping: a scribble, however wobbly its legs.
   if (backAndForth && f.reversals >= T.scribbleReversals + 1) return 'scribble';
-  if (f.deviation <= T.straightDeviation + (T.straightNoise * f.jitter) / Math.max(f.chord, 1) && f.bend <= T.straightBend) return 'straight';
+  if (
+    f.deviation <= T.straightDeviation + (T.straightNoise * f.jitter) / Math.max(f.chord, 1) &&
+    f.bend <= T.straightBend
+  )
+    return 'straight';
   return 'smooth';
 }
 

@@ -80,13 +80,18 @@ function curvedEnough(pts: readonly P2[]): boolean {
   const chord = Math.hypot(b[0] - a[0], b[1] - a[1]);
   let dev = 0;
   for (const p of pts) {
-    const d = chord > 0 ? Math.abs((p[0] - a[0]) * (b[1] - a[1]) - (p[1] - a[1]) * (b[0] - a[0])) / chord : Math.hypot(p[0] - a[0], p[1] - a[1]);
+    const d =
+      chord > 0
+        ? Math.abs((p[0] - a[0]) * (b[1] - a[1]) - (p[1] - a[1]) * (b[0] - a[0])) / chord
+        : Math.hypot(p[0] - a[0], p[1] - a[1]);
     dev = Math.max(dev, d);
   }
   let turn = 0;
   for (let k = 2; k < pts.length; k++) {
-    const ux = pts[k - 1][0] - pts[k - 2][0], uy = pts[k - 1][1] - pts[k - 2][1];
-    const vx = pts[k][0] - pts[k - 1][0], vy = pts[k][1] - pts[k - 1][1];
+    const ux = pts[k - 1][0] - pts[k - 2][0],
+      uy = pts[k - 1][1] - pts[k - 2][1];
+    const vx = pts[k][0] - pts[k - 1][0],
+      vy = pts[k][1] - pts[k - 1][1];
     turn += Math.abs(Math.atan2(ux * vy - uy * vx, ux * vx + uy * vy));
   }
   return dev >= 0.1 * len || turn >= (100 * Math.PI) / 180;
@@ -121,9 +126,14 @@ function smoothCandidate(r: Random, size: number): P2[] {
       ctrl.push([last[0] + Math.cos(h), last[1] + Math.sin(h)]);
     }
     for (let k = 0; k + 1 < ctrl.length; k++) {
-      const p0 = ctrl[Math.max(0, k - 1)], p1 = ctrl[k], p2 = ctrl[k + 1], p3 = ctrl[Math.min(ctrl.length - 1, k + 2)];
+      const p0 = ctrl[Math.max(0, k - 1)],
+        p1 = ctrl[k],
+        p2 = ctrl[k + 1],
+        p3 = ctrl[Math.min(ctrl.length - 1, k + 2)];
       for (let m = 1; m <= 40; m++) {
-        const t = m / 40, t2 = t * t, t3 = t2 * t;
+        const t = m / 40,
+          t2 = t * t,
+          t3 = t2 * t;
         const f = (a: number, b: number, c: number, d: number): number =>
           0.5 * (2 * b + (-a + c) * t + (2 * a - 5 * b + 4 * c - d) * t2 + (-a + 3 * b - 3 * c + d) * t3);
         pts.push([f(p0[0], p1[0], p2[0], p3[0]), f(p0[1], p1[1], p2[1], p3[1])]);
@@ -135,13 +145,19 @@ function smoothCandidate(r: Random, size: number): P2[] {
 
 /** Scale so the bounding-box diagonal is `size`, centred on the origin. */
 function fitSize(pts: readonly P2[], size: number): P2[] {
-  let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity;
+  let minX = Infinity,
+    minY = Infinity,
+    maxX = -Infinity,
+    maxY = -Infinity;
   for (const p of pts) {
-    minX = Math.min(minX, p[0]); maxX = Math.max(maxX, p[0]);
-    minY = Math.min(minY, p[1]); maxY = Math.max(maxY, p[1]);
+    minX = Math.min(minX, p[0]);
+    maxX = Math.max(maxX, p[0]);
+    minY = Math.min(minY, p[1]);
+    maxY = Math.max(maxY, p[1]);
   }
   const s = size / Math.max(Math.hypot(maxX - minX, maxY - minY), 1e-9);
-  const cx = (minX + maxX) / 2, cy = (minY + maxY) / 2;
+  const cx = (minX + maxX) / 2,
+    cy = (minY + maxY) / 2;
   return pts.map((p) => [(p[0] - cx) * s, (p[1] - cy) * s]);
 }
 
@@ -164,7 +180,7 @@ function circleShape(r: Random, diameter: number, noise: number, dir: 1 | -1, lo
     const rad = R * (1 + grow * turnsSoFar);
     const a = start + dir * th;
     const ex = Math.cos(a) * rad * aspect;
-    const ey = Math.sin(a) * rad / aspect;
+    const ey = (Math.sin(a) * rad) / aspect;
     out.push([
       ex * Math.cos(tilt) - ey * Math.sin(tilt) + Math.cos(driftA) * drift * turnsSoFar,
       ex * Math.sin(tilt) + ey * Math.cos(tilt) + Math.sin(driftA) * drift * turnsSoFar,
@@ -177,7 +193,8 @@ function circleShape(r: Random, diameter: number, noise: number, dir: 1 | -1, lo
     const back = uniform(r, 0.3, 0.8) * R;
     const heading = Math.atan2(b[1] - a[1], b[0] - a[0]) + uniform(r, -0.5, 0.5);
     const lead: P2[] = [];
-    for (let k = 12; k >= 1; k--) lead.push([a[0] - (Math.cos(heading) * back * k) / 12, a[1] - (Math.sin(heading) * back * k) / 12]);
+    for (let k = 12; k >= 1; k--)
+      lead.push([a[0] - (Math.cos(heading) * back * k) / 12, a[1] - (Math.sin(heading) * back * k) / 12]);
     return lead.concat(out);
   }
   return out;
@@ -192,8 +209,10 @@ function twirlShape(r: Random, diameter: number, noise: number, dir: 1 | -1, loo
   const n = Math.ceil(120 * loops);
   const total = 2 * Math.PI * loops;
   const out: P2[] = [];
-  let cx = 0, cy = 0, heading = 0;
-  const step = advance * loops / n;
+  let cx = 0,
+    cy = 0,
+    heading = 0;
+  const step = (advance * loops) / n;
   const sizeJitter = Array.from({ length: loops + 2 }, () => 1 + noise * uniform(r, -0.15, 0.15));
   for (let k = 0; k <= n; k++) {
     const th = (total * k) / n;
@@ -203,8 +222,11 @@ function twirlShape(r: Random, diameter: number, noise: number, dir: 1 | -1, loo
     const a = start + dir * th;
     // Loop in the frame of the travel direction.
     const lx = Math.cos(a) * rad * aspect;
-    const ly = Math.sin(a) * rad / aspect;
-    out.push([cx + lx * Math.cos(heading) - ly * Math.sin(heading), cy + lx * Math.sin(heading) + ly * Math.cos(heading)]);
+    const ly = (Math.sin(a) * rad) / aspect;
+    out.push([
+      cx + lx * Math.cos(heading) - ly * Math.sin(heading),
+      cy + lx * Math.sin(heading) + ly * Math.cos(heading),
+    ]);
     cx += Math.cos(heading) * step;
     cy += Math.sin(heading) * step;
     heading += bendTotal / n;
@@ -242,12 +264,16 @@ function wobble(r: Random, path: readonly P2[], amp: number): P2[] {
   const cum = cumulativeLengths(path);
   const len = cum[cum.length - 1] || 1;
   const terms = Array.from({ length: 3 }, () => ({
-    f: uniform(r, 0.4, 2.5), px: uniform(r, 0, 2 * Math.PI), py: uniform(r, 0, 2 * Math.PI), w: uniform(r, 0.3, 1),
+    f: uniform(r, 0.4, 2.5),
+    px: uniform(r, 0, 2 * Math.PI),
+    py: uniform(r, 0, 2 * Math.PI),
+    w: uniform(r, 0.3, 1),
   }));
   const norm = terms.reduce((s, t) => s + t.w, 0);
   return path.map((p, k) => {
     const u = cum[k] / len;
-    let dx = 0, dy = 0;
+    let dx = 0,
+      dy = 0;
     for (const t of terms) {
       dx += t.w * Math.sin(2 * Math.PI * t.f * u + t.px);
       dy += t.w * Math.sin(2 * Math.PI * t.f * u + t.py);
@@ -270,7 +296,13 @@ function tremor(r: Random, path: readonly P2[], amp: number, freq: number): P2[]
 }
 
 /** Sample the path in time: slow start, slower where it turns tightly, uneven, at a device rate. */
-function sampleInTime(r: Random, path: readonly P2[], noise: number, speed: number, t0: number): { pts: P2[]; ts: number[] } {
+function sampleInTime(
+  r: Random,
+  path: readonly P2[],
+  noise: number,
+  speed: number,
+  t0: number,
+): { pts: P2[]; ts: number[] } {
   const fine = resample2d(path, Math.max(0.25, pathLength(path) / 2000), true);
   const n = fine.length;
   const cum = cumulativeLengths(fine);
@@ -282,15 +314,21 @@ function sampleInTime(r: Random, path: readonly P2[], noise: number, speed: numb
   const mod = { f: uniform(r, 0.5, 3), p: uniform(r, 0, 2 * Math.PI), m: noise * uniform(r, 0, 0.4) };
   const ramp = noise * uniform(r, 0.05, 0.25);
   for (let k = 0; k < n; k++) {
-    const a = fine[Math.max(0, k - w)], b = fine[k], c = fine[Math.min(n - 1, k + w)];
-    const h1 = Math.atan2(b[1] - a[1], b[0] - a[0]), h2 = Math.atan2(c[1] - b[1], c[0] - b[0]);
+    const a = fine[Math.max(0, k - w)],
+      b = fine[k],
+      c = fine[Math.min(n - 1, k + w)];
+    const h1 = Math.atan2(b[1] - a[1], b[0] - a[0]),
+      h2 = Math.atan2(c[1] - b[1], c[0] - b[0]);
     let turn = Math.abs(h2 - h1);
     if (turn > Math.PI) turn = 2 * Math.PI - turn;
     const span = Math.max(cum[Math.min(n - 1, k + w)] - cum[Math.max(0, k - w)], 1e-6);
     const curvature = turn / span;
     const u = cum[k] / len;
     const slowStart = ramp > 0 ? 0.25 + 0.75 * Math.min(1, u / ramp) : 1;
-    v[k] = (noise > 0 ? Math.pow(1 / (curvature + 0.01), 1 / 3) : 1) * slowStart * (1 + mod.m * Math.sin(2 * Math.PI * mod.f * u + mod.p));
+    v[k] =
+      (noise > 0 ? (1 / (curvature + 0.01)) ** (1 / 3) : 1) *
+      slowStart *
+      (1 + mod.m * Math.sin(2 * Math.PI * mod.f * u + mod.p));
   }
   // Time to reach each fine point, scaled so the mean speed is `speed` px/s.
   const time = new Float64Array(n);
@@ -349,8 +387,10 @@ function idealShape(kind: Gesture, r: Random, o: SynthOptions, noise: number): P
 function turningOf(path: readonly P2[]): number {
   let total = 0;
   for (let k = 2; k < path.length; k++) {
-    const ax = path[k - 1][0] - path[k - 2][0], ay = path[k - 1][1] - path[k - 2][1];
-    const bx = path[k][0] - path[k - 1][0], by = path[k][1] - path[k - 1][1];
+    const ax = path[k - 1][0] - path[k - 2][0],
+      ay = path[k - 1][1] - path[k - 2][1];
+    const bx = path[k][0] - path[k - 1][0],
+      by = path[k][1] - path[k - 1][1];
     total += Math.atan2(ax * by - ay * bx, ax * bx + ay * by);
   }
   return total;
@@ -360,8 +400,10 @@ function turningOf(path: readonly P2[]): number {
 function scribbleLegs(path: readonly P2[]): number {
   let abs = 0;
   for (let k = 2; k < path.length; k++) {
-    const ax = path[k - 1][0] - path[k - 2][0], ay = path[k - 1][1] - path[k - 2][1];
-    const bx = path[k][0] - path[k - 1][0], by = path[k][1] - path[k - 1][1];
+    const ax = path[k - 1][0] - path[k - 2][0],
+      ay = path[k - 1][1] - path[k - 2][1];
+    const bx = path[k][0] - path[k - 1][0],
+      by = path[k][1] - path[k - 1][1];
     abs += Math.abs(Math.atan2(ax * by - ay * bx, ax * bx + ay * by));
   }
   return Math.max(1, Math.round(abs / Math.PI) + 1);
@@ -390,7 +432,8 @@ export function synthStroke(kind: Gesture, r: Random, o: SynthOptions = {}): Str
   if (kind === 'tap') {
     const n = noise > 0 ? Math.floor(uniform(r, 1, 6)) : 2;
     const pts: P2[] = [];
-    let x = 0, y = 0;
+    let x = 0,
+      y = 0;
     for (let k = 0; k < n; k++) {
       pts.push([x, y]);
       x += noise * uniform(r, -1.2, 1.2);
@@ -399,7 +442,12 @@ export function synthStroke(kind: Gesture, r: Random, o: SynthOptions = {}): Str
     path = pts;
   } else if (noise > 0) {
     const size = Math.max(pathLength(path), 1);
-    const ext = Math.hypot(...(['x', 'y'].map((_, i) => Math.max(...path.map((p) => p[i])) - Math.min(...path.map((p) => p[i]))) as [number, number]));
+    const ext = Math.hypot(
+      ...(['x', 'y'].map((_, i) => Math.max(...path.map((p) => p[i])) - Math.min(...path.map((p) => p[i]))) as [
+        number,
+        number,
+      ]),
+    );
     path = wobble(r, path, noise * uniform(r, 0.005, kind === 'straight' ? 0.015 : 0.03) * ext);
     // A slow, careful hand trembles: up to a pixel or so, every 30-120 px of path.
     if (r.next() < 0.25) path = tremor(r, path, noise * uniform(r, 0.3, 1.2), 1 / uniform(r, 30, 120));
@@ -408,7 +456,8 @@ export function synthStroke(kind: Gesture, r: Random, o: SynthOptions = {}): Str
     if (r.next() < 0.6) path = hook(path, true, hookLen(), hookTurn());
     if (r.next() < 0.3) path = hook(path, false, hookLen(), hookTurn());
   }
-  const c = Math.cos(rot), s = Math.sin(rot);
+  const c = Math.cos(rot),
+    s = Math.sin(rot);
   const placed: P2[] = path.map((p) => [origin[0] + p[0] * c - p[1] * s, origin[1] + p[0] * s + p[1] * c]);
   let pts: P2[];
   let ts: number[];
@@ -432,7 +481,8 @@ export function synthStroke(kind: Gesture, r: Random, o: SynthOptions = {}): Str
       y = Math.round(y);
     }
     const t = ts[k];
-    const fromStart = t - t0, toEnd = tEnd - t;
+    const fromStart = t - t0,
+      toEnd = tEnd - t;
     const ramp = rampMs > 0 ? Math.min(1, (fromStart + 4) / rampMs, (toEnd + 4) / rampMs) : 1;
     const pressure = Math.min(1, Math.max(0.01, plateau * ramp + noise * 0.02 * gauss(r)));
     return { x, y, pressure, pointerType: 'pen', eraser, t };
