@@ -4,7 +4,7 @@ import { defineConfig } from 'vitest/config';
 // runs both; `npm run test:unit` the first.
 export default defineConfig({
   test: {
-    setupFiles: ['test/setup.ts'],
+    setupFiles: ['test/support/setup.ts'],
     testTimeout: 120_000,
     hookTimeout: 180_000,
     fileParallelism: true,

@@ -4,7 +4,7 @@
 // for several seconds).
 import { medianMs } from './util.ts';
 import { recognize, type Gesture } from '../src/core/sketch/gestures/recognize.ts';
-import { synthStroke, synthStrokes } from '../src/core/sketch/gestures/synth.ts';
+import { synthStroke, synthStrokes } from '../test/support/synth.ts';
 import { createRandom } from '../src/core/math/random.ts';
 import { circles, selfIntersections } from '../src/core/sketch/gestures/analysis.ts';
 import { pointsOf } from '../src/core/sketch/gestures/geometry.ts';

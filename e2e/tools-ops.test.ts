@@ -13,7 +13,7 @@ import { project } from '../src/core/view/camera.ts';
 import type { Hairstyle, Cluster } from '../src/core/hair/hairstyle.ts';
 import type { Vec3 } from '../src/core/math/vec3.ts';
 import { distance } from '../src/core/math/vec3.ts';
-import { circle, line, twirl, zigzag } from '../test/tools-fixtures.ts';
+import { circle, line, twirl, zigzag } from '../test/support/tools-fixtures.ts';
 import { colourAt } from '../src/core/sketch/colour-wheel.ts';
 import { selfIntersections, scribbleAmplitude } from '../src/core/sketch/gestures/analysis.ts';
 import { pointsOf } from '../src/core/sketch/gestures/geometry.ts';

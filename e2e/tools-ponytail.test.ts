@@ -14,7 +14,7 @@ import { project } from '../src/core/view/camera.ts';
 import { replay } from '../src/core/engine.ts';
 import { parseSessionLog, stringifySessionLog } from '../src/core/io/session.ts';
 import { defaultSurface } from '../src/core/surface/default.ts';
-import { tipSpread } from '../test/tools-ponytail-check.ts';
+import { tipSpread } from '../test/support/ponytail-check.ts';
 
 const FIXTURE = resolve(import.meta.dirname, '../test/fixtures/ponytail.session.json');
 let h: Harness;

@@ -1,0 +1,104 @@
+// The USD export, opened by Pixar's own library (usd-core in .venv): validators pass and the
+// counts are the model's. CI must have .venv (.ci/run makes it); locally the test may skip.
+import { spawnSync } from 'node:child_process';
+import { existsSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join, resolve } from 'node:path';
+import { afterAll, describe, expect, it } from 'vitest';
+import { strandCount } from '../../../src/core/hair/cluster.ts';
+import { sampleHairstyle } from '../../../src/core/hair/sample-style.ts';
+import { generateAllStrands } from '../../../src/core/io/strands-of.ts';
+import { exportUsd } from '../../../src/core/io/usd.ts';
+import { defaultSurface } from '../../../src/core/surface/default.ts';
+import { ROOT } from '../../support/paths.ts';
+
+const PY = resolve(ROOT, '.venv', 'bin', 'python');
+const CHECK = resolve(ROOT, 'test', 'support', 'usd_check.py');
+const hasUsd = existsSync(PY) && spawnSync(PY, ['-c', 'import pxr'], { stdio: 'ignore' }).status === 0;
+if (!hasUsd && process.env.CI === 'true') throw new Error(`CI needs usd-core in ${PY} (.ci/run creates it)`);
+if (!hasUsd)
+  console.warn(`io-usd: skipped, no usd-core at ${PY} (python3 -m venv .venv && .venv/bin/pip install usd-core)`);
+
+const mesh = {
+  positions: new Float32Array([0, 0, 0, 10, 0, 0, 0, 10, 0, 0, 0, 10, 5, 5, 5]),
+  indices: new Uint32Array([0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 4, 2, 3, 4, 1, 4, 3]),
+};
+const dir = mkdtempSync(join(tmpdir(), 'hairsketch-usd-'));
+afterAll(() => rmSync(dir, { recursive: true, force: true }));
+
+function check(bytes: Uint8Array, expected: object): { status: number; found: Record<string, unknown> } {
+  const file = join(dir, `t${Math.random().toString(36).slice(2)}.usda`);
+  writeFileSync(file, bytes);
+  const r = spawnSync(PY, [CHECK, file, JSON.stringify(expected)], { encoding: 'utf8' });
+  if (!r.stdout.trim()) throw new Error(`usd_check.py printed nothing: ${r.stderr}`);
+  return { status: r.status ?? -1, found: JSON.parse(r.stdout.trim().split('\n').pop()!) };
+}
+
+describe.skipIf(!hasUsd)('USD export, checked by usd-core', () => {
+  const p = {
+    style: sampleHairstyle(defaultSurface().surface, defaultSurface().field, 12, { points: 7, density: 0.1 }),
+  };
+  const nStrands = p.style.clusters.reduce((a, c) => a + strandCount(c.density), 0);
+
+  it('every strand on the default head: validators pass, one curve per strand, one point per control point', () => {
+    const head = defaultSurface().mesh;
+    const strands = generateAllStrands(p.style, defaultSurface().field);
+    const r = check(exportUsd({ style: p.style, mesh: head, mode: 'strands', strands }), {
+      meshPoints: head.positions.length / 3,
+      meshFaces: head.indices.length / 3,
+      curvesPrim: '/hairsketch/hair',
+      curves: nStrands,
+      curvePoints: nStrands * 7,
+    });
+    expect(r.found.validationErrors).toEqual([]);
+    expect(r.found.problems).toEqual([]);
+    expect(r.status).toBe(0);
+    expect(nStrands).toBe(12 * 51);
+  });
+
+  it('guides only: one curve per cluster', () => {
+    const r = check(exportUsd({ style: p.style, mesh, mode: 'guides' }), {
+      meshPoints: 5,
+      meshFaces: 6,
+      curvesPrim: '/hairsketch/guides',
+      curves: 12,
+      curvePoints: 12 * 7,
+    });
+    expect(r.found.problems).toEqual([]);
+    expect(r.status).toBe(0);
+  });
+
+  it('a bald hairstyle is the mesh alone', () => {
+    const r = check(exportUsd({ style: { ...p.style, clusters: [] }, mesh, mode: 'strands', strands: new Map() }), {
+      meshPoints: 5,
+      meshFaces: 6,
+      curvesPrim: null,
+    });
+    expect(r.found.problems).toEqual([]);
+  });
+
+  it('the check itself fails a stage without units and a wrong count', () => {
+    const text = new TextDecoder()
+      .decode(exportUsd({ style: p.style, mesh, mode: 'guides' }))
+      .replace('    metersPerUnit = 0.01\n', '');
+    const r = check(new TextEncoder().encode(text), {
+      meshPoints: 5,
+      meshFaces: 6,
+      curvesPrim: '/hairsketch/guides',
+      curves: 13,
+      curvePoints: 84,
+    });
+    expect(r.status).toBe(1);
+    expect(r.found.problems).toEqual(expect.arrayContaining(['stage units or up axis', 'curve counts']));
+  });
+
+  it('writes positions to 1 micrometre and colours per cluster', () => {
+    const text = new TextDecoder().decode(exportUsd({ style: p.style, mesh, mode: 'guides' }));
+    const pts = /guides"[\s\S]*?point3f\[\] points = \[\(([^)]*)\)/.exec(text)![1]!.split(', ').map(Number);
+    const root = p.style.clusters[0]!.points[0]!;
+    for (let k = 0; k < 3; k++) expect(Math.abs(pts[k]! - root[k])).toBeLessThanOrEqual(0.00005);
+    const col = /displayColor = \[\(([^)]*)\)/.exec(text)![1]!.split(', ').map(Number);
+    for (const [k, v] of p.style.clusters[0]!.colour.entries())
+      expect(Math.abs(col[k]! - v)).toBeLessThanOrEqual(0.00005);
+  });
+});

@@ -1,0 +1,26 @@
+import { describe, expect, it } from 'vitest';
+import { GESTURES, confusion, formatConfusion } from '../../../support/confusion.ts';
+
+// Held-out seeds: the thresholds were set while looking at seeds 2026 and 77 (see README,
+// "Stroke grammar"); these test other strokes from the same generator.
+describe('confusion of the recognizer on realistic synthetic strokes', () => {
+  it('recognizes each kind at least 95% of the time (200 per kind, realistic noise)', () => {
+    const c = confusion(200, 31337, 1);
+    for (const g of GESTURES) expect(c.accuracy[g], `${g}\n${formatConfusion(c)}`).toBeGreaterThanOrEqual(0.95);
+    // Rows add up: every stroke got exactly one gesture.
+    for (const g of GESTURES) expect(Object.values(c.counts[g]).reduce((a, b) => a + b, 0)).toBe(200);
+  });
+
+  it('under doubled noise, loops and scribbles stay above 85% and straight strokes above 70%', () => {
+    const c = confusion(200, 4242, 2);
+    const floors: Record<string, number> = {
+      tap: 0.9,
+      straight: 0.7,
+      smooth: 0.9,
+      circle: 0.85,
+      twirl: 0.85,
+      scribble: 0.85,
+    };
+    for (const g of GESTURES) expect(c.accuracy[g], `${g}\n${formatConfusion(c)}`).toBeGreaterThanOrEqual(floors[g]);
+  });
+});

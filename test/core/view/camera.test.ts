@@ -1,0 +1,38 @@
+import { describe, expect, it } from 'vitest';
+import fc from 'fast-check';
+import { defaultCamera, pixelRay, project, trackball, unproject } from '../../../src/core/view/camera.ts';
+
+describe('camera', () => {
+  it('unproject inverts project', () => {
+    const cam = defaultCamera(800, 600);
+    fc.assert(
+      fc.property(
+        fc.double({ min: -20, max: 20, noNaN: true }),
+        fc.double({ min: -20, max: 20, noNaN: true }),
+        fc.double({ min: -20, max: 20, noNaN: true }),
+        (x, y, z) => {
+          const p = project(cam, [x, y, z]);
+          const q = unproject(cam, p.x, p.y, p.depth);
+          expect(Math.hypot(q[0] - x, q[1] - y, q[2] - z)).toBeLessThan(1e-9);
+        },
+      ),
+    );
+  });
+  it('the ray through a projected point passes through it', () => {
+    const cam = defaultCamera(800, 600);
+    const p = project(cam, [3, 4, 5]);
+    const r = pixelRay(cam, p.x, p.y);
+    const t = Math.hypot(3 - r.origin[0], 4 - r.origin[1], 5 - r.origin[2]);
+    const q = [r.origin[0] + r.dir[0] * t, r.origin[1] + r.dir[1] * t, r.origin[2] + r.dir[2] * t];
+    expect(Math.hypot(q[0]! - 3, q[1]! - 4, q[2]! - 5)).toBeLessThan(1e-9);
+  });
+  it('trackball keeps the distance to the target and turns the view', () => {
+    const cam = defaultCamera(800, 600);
+    const c2 = trackball(cam, 400, 300, 500, 300);
+    const d0 = Math.hypot(...(cam.eye.map((v, i) => v - cam.target[i]!) as [number, number, number]));
+    const d1 = Math.hypot(...(c2.eye.map((v, i) => v - c2.target[i]!) as [number, number, number]));
+    expect(d1).toBeCloseTo(d0, 9);
+    // dragging right turns the head to the right: the camera moves to the head's left (-x)
+    expect(c2.eye[0]).toBeLessThan(-1);
+  });
+});
