@@ -7,7 +7,7 @@ import { emptyHairstyle } from './hair/hairstyle.ts';
 import { DEFAULT_COLOUR } from './hair/cluster.ts';
 import { CLUSTER_RADIUS_CM, COLOUR_WHEEL_RADIUS_PX } from './hair/constants.ts';
 import type { Vec3 } from './math/vec3.ts';
-import { isFiniteVec } from './math/vec3.ts';
+import { validStyle } from './hair/cluster-schema.ts';
 import type { Camera } from './view/camera.ts';
 import { pan, trackball, withViewport, zoom } from './view/camera.ts';
 import type { Surface } from './surface/surface.ts';
@@ -568,18 +568,6 @@ function sameFeedback(a: Feedback, b: Feedback): boolean {
     a.canUndo === b.canUndo &&
     a.canRedo === b.canRedo
   );
-}
-
-/** Cheap sanity check of a tool's output: finite control points, ids unique. */
-export function validStyle(s: Hairstyle): boolean {
-  const ids = new Set<number>();
-  for (const c of s.clusters) {
-    if (ids.has(c.id) || c.points.length < 2) return false;
-    ids.add(c.id);
-    for (const p of c.points) if (!isFiniteVec(p)) return false;
-    if (!(c.density >= 0 && c.density <= 1) || !(c.frizz >= 0 && c.frizz <= 1)) return false;
-  }
-  return true;
 }
 
 /** Replays a session log through a fresh engine. */

@@ -2,7 +2,8 @@
 // hairstyle stays valid.
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { Engine, replay, validStyle, MAX_STROKE_SAMPLES } from '../../src/core/engine.ts';
+import { Engine, replay, MAX_STROKE_SAMPLES } from '../../src/core/engine.ts';
+import { validStyle } from '../../src/core/hair/cluster-schema.ts';
 import { defaultCamera, project } from '../../src/core/view/camera.ts';
 import {
   parseSessionLog,

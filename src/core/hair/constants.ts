@@ -9,3 +9,5 @@ export const COMB_SEGMENT_PX = 30; // rho, comb stroke segment length
 export const COLOUR_WHEEL_RADIUS_PX = 30; // no geometry within this -> colour wheel
 export const LEVEL_START_RADIUS_PX = 2; // pressure level = mean pressure within this of the start
 export const MAX_CONTROL_POINTS = 64; // 126 cm of hair: a sane upper bound for one cluster
+export const MAX_COORDINATE_CM = 1000; // largest absolute coordinate anything may have (10 m)
+export const MAX_CLUSTERS = 10_000; // clusters in one hairstyle

@@ -5,7 +5,8 @@
 import { z } from 'zod';
 import type { Cluster } from '../hair/cluster.ts';
 import type { Hairstyle, SurfaceRef } from '../hair/hairstyle.ts';
-import { clusterFromJson, clusterJson, clusterSchema, issueText, PROJECT_LIMITS } from './project.ts';
+import { clusterFromData, clusterSchema } from '../hair/cluster-schema.ts';
+import { clusterJson, issuesText, PROJECT_LIMITS } from './project.ts';
 
 export const HISTORY_FORMAT = 'hairsketch-history';
 /** Undo and redo steps kept by autosave (each side), and distinct clusters over all of them. */
@@ -83,12 +84,9 @@ export function decodeHistory(
   if (!r.success)
     return {
       ok: false,
-      error: `history: ${r.error.issues
-        .slice(0, 3)
-        .map((i) => issueText(raw, i))
-        .join('; ')}`,
+      error: `history: ${issuesText(raw, r.error.issues)}`,
     };
-  const clusters = r.data.clusters.map(clusterFromJson);
+  const clusters = r.data.clusters.map(clusterFromData);
   const build = (s: z.infer<typeof stepSchema>, where: string): Hairstyle | string => {
     const out: Cluster[] = [];
     const seen = new Set<number>();

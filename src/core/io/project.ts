@@ -4,8 +4,8 @@
 // of little-endian Float32/Uint32 arrays: exact as well, and a third of the size of number lists.
 import { z } from 'zod';
 import type { Cluster, Colour } from '../hair/cluster.ts';
-import { MAX_RADIUS_CM, MAX_TWIST_DEG, MIN_RADIUS_CM } from '../hair/cluster.ts';
-import { MAX_CONTROL_POINTS } from '../hair/constants.ts';
+import { clusterFields, clusterFromData, clusterSchema, rgbSchema, vec3Schema } from '../hair/cluster-schema.ts';
+import { MAX_CLUSTERS, MAX_CONTROL_POINTS, MAX_COORDINATE_CM } from '../hair/constants.ts';
 import type { Hairstyle, SurfaceRef } from '../hair/hairstyle.ts';
 import type { TriMesh } from '../surface/mesh.ts';
 import type { Camera } from '../view/camera.ts';
@@ -21,12 +21,12 @@ export const PROJECT_EXTENSION = '.hairsketch.json';
 export const PROJECT_LIMITS = {
   /** Characters of JSON text (about bytes: the file is ASCII). */
   maxFileChars: 64 * 1024 * 1024,
-  maxClusters: 10_000,
+  maxClusters: MAX_CLUSTERS,
   maxControlPoints: MAX_CONTROL_POINTS,
   maxVertices: 1_000_000,
   maxTriangles: 1_000_000,
   /** Largest absolute coordinate, cm (10 m). */
-  maxCoordinate: 1000,
+  maxCoordinate: MAX_COORDINATE_CM,
 } as const;
 
 /** The mesh a hairstyle grows on when it is not the default head, as embedded in the file. */
@@ -55,58 +55,8 @@ export type LoadResult =
 // ---- schema -------------------------------------------------------------------------------
 
 const L = PROJECT_LIMITS;
-const coord = z.number().min(-L.maxCoordinate).max(L.maxCoordinate);
-const vec3 = z.tuple([coord, coord, coord]);
-const unit = z.number().min(0).max(1);
-const rgb = z.tuple([unit, unit, unit]);
-
-export const clusterSchema = z
-  .object({
-    id: z
-      .number()
-      .int()
-      .min(1)
-      .max(2 ** 31),
-    points: z.array(vec3).min(2).max(L.maxControlPoints),
-    twist: z.array(z.number().min(-MAX_TWIST_DEG).max(MAX_TWIST_DEG)).max(L.maxControlPoints),
-    radius: z.number().min(MIN_RADIUS_CM).max(MAX_RADIUS_CM),
-    density: unit,
-    frizz: unit,
-    colour: rgb,
-    pins: z.array(z.number().int().min(1)).max(L.maxControlPoints),
-    rootNormal: vec3,
-    seed: z.number().int().min(0).max(0xffffffff),
-  })
-  .strict()
-  .superRefine((c, ctx) => {
-    const n = c.points.length;
-    if (c.twist.length !== n)
-      ctx.addIssue({
-        code: 'custom',
-        path: ['twist'],
-        message: `expected ${n} values (one per control point), got ${c.twist.length}`,
-      });
-    else if (c.twist[0] !== 0)
-      ctx.addIssue({ code: 'custom', path: ['twist', 0], message: 'the root twist must be 0' });
-    const [nx, ny, nz] = c.rootNormal;
-    if (!(Math.abs(Math.hypot(nx, ny, nz) - 1) < 1e-9))
-      ctx.addIssue({
-        code: 'custom',
-        path: ['rootNormal'],
-        message: `expected a unit vector, got length ${Math.hypot(nx, ny, nz)}`,
-      });
-    for (let i = 0; i < c.pins.length; i++) {
-      const p = c.pins[i]!;
-      if (p >= n)
-        ctx.addIssue({
-          code: 'custom',
-          path: ['pins', i],
-          message: `pin ${p} is not a control point (the cluster has ${n})`,
-        });
-      else if (i > 0 && p <= c.pins[i - 1]!)
-        ctx.addIssue({ code: 'custom', path: ['pins', i], message: 'pins must be sorted and unique' });
-    }
-  });
+const vec3 = vec3Schema;
+const rgb = rgbSchema;
 
 const defaultHeadSchema = z
   .object({
@@ -171,26 +121,6 @@ const projectSchema = z
 
 type ProjectJson = z.infer<typeof projectSchema>;
 
-/**
- * A checked cluster as a Cluster, every number exactly as written. Not through makeCluster:
- * it re-normalizes the root normal, which can move its last bit; the schema has already
- * enforced every rule makeCluster would.
- */
-export function clusterFromJson(c: z.infer<typeof clusterSchema>): Cluster {
-  return {
-    id: c.id,
-    points: c.points.map((p) => [p[0], p[1], p[2]] as const),
-    twist: c.twist.slice(),
-    radius: c.radius,
-    density: c.density,
-    frizz: c.frizz,
-    colour: [c.colour[0], c.colour[1], c.colour[2]],
-    pins: c.pins.slice(),
-    rootNormal: [c.rootNormal[0], c.rootNormal[1], c.rootNormal[2]],
-    seed: c.seed,
-  };
-}
-
 // ---- save ---------------------------------------------------------------------------------
 
 // JSON.stringify writes -0 as 0; mark it and put "-0" back (JSON.parse reads that as -0).
@@ -209,19 +139,8 @@ export function exactJson(v: unknown): string {
   return sawNeg0 ? s.replaceAll(NEG0_TEXT, '-0') : s;
 }
 
-export const clusterJson = (c: Cluster): string =>
-  exactJson({
-    id: c.id,
-    points: c.points,
-    twist: c.twist,
-    radius: c.radius,
-    density: c.density,
-    frizz: c.frizz,
-    colour: c.colour,
-    pins: c.pins,
-    rootNormal: c.rootNormal,
-    seed: c.seed,
-  });
+/** One cluster as JSON text, fields in file order. */
+export const clusterJson = (c: Cluster): string => exactJson(clusterFields(c));
 
 function surfaceJson(p: Project): Record<string, unknown> {
   const s = p.style.surface;
@@ -319,6 +238,12 @@ export function issueText(raw: unknown, issue: z.core.$ZodIssue): string {
   return `${where}: ${issue.message.replace(/^Invalid input: /, '')}`;
 }
 
+/** The first three problems, and how many more there were. */
+export function issuesText(raw: unknown, issues: readonly z.core.$ZodIssue[]): string {
+  const shown = issues.slice(0, 3).map((i) => issueText(raw, i));
+  return shown.join('; ') + (issues.length > 3 ? `; and ${issues.length - 3} more problems` : '');
+}
+
 function checkHeader(raw: unknown): string | null {
   if (raw === null || typeof raw !== 'object' || Array.isArray(raw))
     return `expected a JSON object at the top level, got ${describe(raw)}`;
@@ -401,9 +326,7 @@ export function loadProject(text: string): LoadResult {
   if (header) return fail(header);
   const parsed = projectSchema.safeParse(raw);
   if (!parsed.success) {
-    const issues = parsed.error.issues;
-    const shown = issues.slice(0, 3).map((i) => issueText(raw, i));
-    return fail(shown.join('; ') + (issues.length > 3 ? `; and ${issues.length - 3} more problems` : ''));
+    return fail(issuesText(raw, parsed.error.issues));
   }
   const j = parsed.data;
 
@@ -414,7 +337,7 @@ export function loadProject(text: string): LoadResult {
     if (ids.has(c.id)) return fail(`clusters[${i}].id: id ${c.id} is used by an earlier cluster`);
     if (c.id >= j.nextId) return fail(`clusters[${i}].id: id ${c.id} is not below nextId ${j.nextId}`);
     ids.add(c.id);
-    clusters.push(clusterFromJson(c));
+    clusters.push(clusterFromData(c));
   }
 
   let surface: SurfaceRef;

@@ -3,8 +3,10 @@
 // hairstyle exactly; it is how tests and bug reports reproduce a sketch.
 import { z } from 'zod';
 import { makeCluster } from '../hair/cluster.ts';
+import { clusterSchema, MAX_CLUSTER_ID } from '../hair/cluster-schema.ts';
 import type { Hairstyle } from '../hair/hairstyle.ts';
 import type { Camera } from '../view/camera.ts';
+import { issuesText, PROJECT_LIMITS } from './project.ts';
 
 export const SESSION_FORMAT = 'hairsketch-session';
 export const SESSION_VERSION = 1;
@@ -89,23 +91,16 @@ const SurfaceRefSchema = z.union([
   z.object({ kind: z.literal('mesh'), name: z.string(), hash: z.string() }),
 ]);
 
-const ClusterSchema = z.object({
-  id: z.number().int().min(1),
-  points: z.array(vec3).min(2),
-  twist: z.array(num),
-  radius: z.number().positive(),
-  density: unit,
-  frizz: unit,
-  colour: z.tuple([unit, unit, unit]),
-  pins: z.array(z.number().int().min(1)),
-  rootNormal: vec3,
-  seed: z.number().int().min(0),
-});
-
+// The same cluster rules and limits as a project file: a log's starting hairstyle must be one
+// that autosave can store and a project can load.
 const HairstyleSchema = z.object({
   surface: SurfaceRefSchema,
-  clusters: z.array(ClusterSchema),
-  nextId: z.number().int().min(1),
+  clusters: z.array(clusterSchema).max(PROJECT_LIMITS.maxClusters),
+  nextId: z
+    .number()
+    .int()
+    .min(1)
+    .max(MAX_CLUSTER_ID + 1),
 });
 
 export const SessionLogSchema = z.object({
@@ -156,9 +151,7 @@ export function parseSessionLog(input: unknown): SessionLog {
     );
   const r = SessionLogSchema.safeParse(value);
   if (!r.success) {
-    const first = r.error.issues.slice(0, 3).map((i) => `${i.path.join('.') || '(top)'}: ${i.message}`);
-    const more = r.error.issues.length > 3 ? ` (and ${r.error.issues.length - 3} more problems)` : '';
-    throw new SessionLogError(`session log is malformed: ${first.join('; ')}${more}`);
+    throw new SessionLogError(`session log is malformed: ${issuesText(value, r.error.issues)}`);
   }
   const log = r.data;
   const rebuild = (raw: z.infer<typeof HairstyleSchema>, what: string): Hairstyle => {

@@ -22,10 +22,7 @@ export const STRAND_MARGIN_CM = 0.02;
 export const CONTROL_MARGIN_CM = 0.05;
 
 /** The cluster data generation reads: a Cluster, or the same fields sent to a worker. */
-export type ClusterLike = Pick<
-  Cluster,
-  'id' | 'points' | 'twist' | 'radius' | 'density' | 'frizz' | 'rootNormal' | 'seed'
->;
+export type ClusterLike = Omit<Cluster, 'colour' | 'pins'>;
 
 let scratch = new Float64Array(0);
 // uniforms drawn in bulk and consumed in order: the same stream as one next() at a time

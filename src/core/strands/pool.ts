@@ -1,6 +1,7 @@
 // A pool of strand workers behind a tiny interface, so Node (worker_threads) and the browser
 // (Web Workers) share the same splitting, protocol and result assembly.
 import type { Cluster } from '../hair/cluster.ts';
+import { clusterFields } from '../hair/cluster-schema.ts';
 import type { DistanceField, FieldGrid } from '../surface/distance-field.ts';
 import type { ClusterLike } from './generate.ts';
 import type { ClusterStrands } from './types.ts';
@@ -34,16 +35,7 @@ export function webWorkerLike(w: {
 }
 
 /** Plain data of a cluster for a worker (drops colour and pins, which generation does not read). */
-const plain = (c: ClusterLike): ClusterLike => ({
-  id: c.id,
-  points: c.points,
-  twist: c.twist,
-  radius: c.radius,
-  density: c.density,
-  frizz: c.frizz,
-  rootNormal: c.rootNormal,
-  seed: c.seed,
-});
+const plain = (c: ClusterLike): ClusterLike => clusterFields(c, ['colour', 'pins']);
 
 export class StrandPool {
   private readonly workers: WorkerLike[];

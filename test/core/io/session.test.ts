@@ -74,8 +74,8 @@ describe('hairsketch replay', () => {
     const good = JSON.parse(
       stringifySessionLog(new Engine({ ...defaultSurface(), camera: defaultCamera() }).sessionLog()),
     );
-    cases.push([JSON.stringify({ ...good, events: [{ type: 'pointer', phase: 'down', x: 'left' }] }), /events\.0/]);
-    cases.push([JSON.stringify({ ...good, events: [{ type: 'teleport', t: 0 }] }), /events\.0/]);
+    cases.push([JSON.stringify({ ...good, events: [{ type: 'pointer', phase: 'down', x: 'left' }] }), /events\[0\]/]);
+    cases.push([JSON.stringify({ ...good, events: [{ type: 'teleport', t: 0 }] }), /events\[0\]/]);
     for (const [text, msg] of cases) {
       expect(() => parseSessionLog(text)).toThrow(SessionLogError);
       expect(() => parseSessionLog(text)).toThrow(msg);

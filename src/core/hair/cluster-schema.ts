@@ -1,0 +1,113 @@
+// The one definition of a cluster's fields and their limits. The Cluster type is checked
+// against it (below), project files, autosave history and session logs all validate with it,
+// and the field list (`CLUSTER_FIELDS`) drives saving and the copy sent to strand workers.
+// A new per-cluster parameter goes into the Cluster type, this schema, makeCluster's default,
+// and the code that uses it.
+import { z } from 'zod';
+import { type Cluster, MAX_RADIUS_CM, MAX_TWIST_DEG, MIN_RADIUS_CM } from './cluster.ts';
+import { MAX_CONTROL_POINTS, MAX_COORDINATE_CM } from './constants.ts';
+import type { Hairstyle } from './hairstyle.ts';
+
+/** Largest cluster id (ids are positive int32 so they fit a GPU attribute and a pick buffer). */
+export const MAX_CLUSTER_ID = 2 ** 31;
+
+const coord = z.number().min(-MAX_COORDINATE_CM).max(MAX_COORDINATE_CM);
+export const vec3Schema = z.tuple([coord, coord, coord]);
+const unit = z.number().min(0).max(1);
+export const rgbSchema = z.tuple([unit, unit, unit]);
+
+const clusterShape = {
+  id: z.number().int().min(1).max(MAX_CLUSTER_ID),
+  points: z.array(vec3Schema).min(2).max(MAX_CONTROL_POINTS),
+  twist: z.array(z.number().min(-MAX_TWIST_DEG).max(MAX_TWIST_DEG)).max(MAX_CONTROL_POINTS),
+  radius: z.number().min(MIN_RADIUS_CM).max(MAX_RADIUS_CM),
+  density: unit,
+  frizz: unit,
+  colour: rgbSchema,
+  pins: z.array(z.number().int().min(1)).max(MAX_CONTROL_POINTS),
+  rootNormal: vec3Schema,
+  seed: z.number().int().min(0).max(0xffffffff),
+};
+
+/** The fields of a cluster, in the order files write them. */
+export const CLUSTER_FIELDS = Object.keys(clusterShape) as (keyof typeof clusterShape)[];
+
+/** Cross-field rules: one twist per point with the root's 0, a unit root normal, pins sorted inside the curve. */
+export const clusterSchema = z
+  .object(clusterShape)
+  .strict()
+  .superRefine((c, ctx) => {
+    const n = c.points.length;
+    if (c.twist.length !== n)
+      ctx.addIssue({
+        code: 'custom',
+        path: ['twist'],
+        message: `expected ${n} values (one per control point), got ${c.twist.length}`,
+      });
+    else if (c.twist[0] !== 0)
+      ctx.addIssue({ code: 'custom', path: ['twist', 0], message: 'the root twist must be 0' });
+    const [nx, ny, nz] = c.rootNormal;
+    if (!(Math.abs(Math.hypot(nx, ny, nz) - 1) < 1e-9))
+      ctx.addIssue({
+        code: 'custom',
+        path: ['rootNormal'],
+        message: `expected a unit vector, got length ${Math.hypot(nx, ny, nz)}`,
+      });
+    for (let i = 0; i < c.pins.length; i++) {
+      const p = c.pins[i]!;
+      if (p >= n)
+        ctx.addIssue({
+          code: 'custom',
+          path: ['pins', i],
+          message: `pin ${p} is not a control point (the cluster has ${n})`,
+        });
+      else if (i > 0 && p <= c.pins[i - 1]!)
+        ctx.addIssue({ code: 'custom', path: ['pins', i], message: 'pins must be sorted and unique' });
+    }
+  });
+
+export type ClusterData = z.infer<typeof clusterSchema>;
+
+// Compile-time check that the type and the schema list the same fields with compatible types:
+// adding a field to one and not the other fails `tsc`.
+type SameKeys<A, B> = [keyof A] extends [keyof B] ? ([keyof B] extends [keyof A] ? true : false) : false;
+const fieldsMatch: SameKeys<Cluster, ClusterData> & (ClusterData extends Cluster ? true : false) = true;
+void fieldsMatch;
+
+/** A checked cluster as a Cluster, every number exactly as written (the schema enforced every rule). */
+export function clusterFromData(c: ClusterData): Cluster {
+  const out: Record<string, unknown> = {};
+  for (const k of CLUSTER_FIELDS) out[k] = c[k];
+  return out as unknown as Cluster;
+}
+
+/** The cluster's fields, in file order, as a fresh plain object (for JSON and worker messages). */
+export function clusterFields<K extends keyof Cluster = never>(
+  c: Omit<Cluster, K>,
+  skip: readonly K[] = [],
+): Omit<Cluster, K> {
+  const out: Record<string, unknown> = {};
+  for (const k of CLUSTER_FIELDS) if (!skip.includes(k as K)) out[k] = (c as Cluster)[k];
+  return out as Omit<Cluster, K>;
+}
+
+// Clusters already checked: tools return mostly the same objects, so only changed ones are parsed.
+const checked = new WeakSet<Cluster>();
+
+/** Whether one cluster obeys every rule a project file enforces. */
+export function isValidCluster(c: Cluster): boolean {
+  if (checked.has(c)) return true;
+  if (!clusterSchema.safeParse(c).success) return false;
+  checked.add(c);
+  return true;
+}
+
+/** Whether a hairstyle could be saved and loaded again: every cluster valid, ids unique and below nextId. */
+export function validStyle(s: Hairstyle): boolean {
+  const ids = new Set<number>();
+  for (const c of s.clusters) {
+    if (ids.has(c.id) || c.id >= s.nextId || !isValidCluster(c)) return false;
+    ids.add(c.id);
+  }
+  return true;
+}
