@@ -4,8 +4,8 @@
 // A new per-cluster parameter goes into the Cluster type, this schema, makeCluster's default,
 // and the code that uses it.
 import { z } from 'zod';
-import { type Cluster, MAX_RADIUS_CM, MAX_TWIST_DEG, MIN_RADIUS_CM } from './cluster.ts';
-import { MAX_CONTROL_POINTS, MAX_COORDINATE_CM } from './constants.ts';
+import { type Cluster, MAX_RADIUS_CM, MAX_TWIST_DEG, MIN_RADIUS_CM, strandCount } from './cluster.ts';
+import { MAX_CLUSTERS, MAX_CONTROL_POINTS, MAX_COORDINATE_CM } from './constants.ts';
 import type { Hairstyle } from './hairstyle.ts';
 
 /** Largest cluster id (ids are positive int32 so they fit a GPU attribute and a pick buffer). */
@@ -102,12 +102,64 @@ export function isValidCluster(c: Cluster): boolean {
   return true;
 }
 
-/** Whether a hairstyle could be saved and loaded again: every cluster valid, ids unique and below nextId. */
+/**
+ * Strands and strand points one hairstyle may generate: what keeps export, the strand cache
+ * and the GPU buffers bounded even when every other limit is at its maximum (10,000 clusters
+ * of 64 points at density 1 would be 5.1 M strands). At the budget a USD export of every strand
+ * peaks at about 650 MB of memory (docs/notes-i12.md).
+ */
+export const HAIR_BUDGET = { maxStrands: 500_000, maxStrandPoints: 8_000_000 } as const;
+
+/** Strands and strand points a hairstyle generates (one strand point per control point). */
+export function strandTotals(clusters: readonly Pick<Cluster, 'density' | 'points'>[]): {
+  strands: number;
+  points: number;
+} {
+  let strands = 0,
+    points = 0;
+  for (const c of clusters) {
+    const n = strandCount(c.density);
+    strands += n;
+    points += n * c.points.length;
+  }
+  return { strands, points };
+}
+
+/** Why a hairstyle is over the strand budget, or null. */
+export function overBudget(clusters: readonly Pick<Cluster, 'density' | 'points'>[]): string | null {
+  const t = strandTotals(clusters);
+  if (t.strands > HAIR_BUDGET.maxStrands)
+    return `clusters: the hairstyle has ${t.strands} strands; the limit is ${HAIR_BUDGET.maxStrands} (lower some densities)`;
+  if (t.points > HAIR_BUDGET.maxStrandPoints)
+    return `clusters: the hairstyle has ${t.points} strand points; the limit is ${HAIR_BUDGET.maxStrandPoints} (lower some densities or cut some hair)`;
+  return null;
+}
+
+/**
+ * Refuses over-long arrays in raw clusters before a schema walks them: one field holding
+ * millions of bad values would otherwise give millions of issues.
+ */
+export function oversizedClusters(raw: unknown, where: string, maxClusters: number = MAX_CLUSTERS): string | null {
+  if (!Array.isArray(raw)) return null;
+  if (raw.length > maxClusters) return `${where}: ${raw.length} clusters; the limit is ${maxClusters}`;
+  for (let i = 0; i < raw.length; i++) {
+    const c = raw[i] as Record<string, unknown> | null;
+    if (c === null || typeof c !== 'object') continue;
+    for (const k of CLUSTER_FIELDS) {
+      const v = c[k];
+      if (Array.isArray(v) && v.length > MAX_CONTROL_POINTS)
+        return `${where}[${i}].${k}: Too big: expected array to have <=${MAX_CONTROL_POINTS} items, got ${v.length}`;
+    }
+  }
+  return null;
+}
+
+/** Whether a hairstyle could be saved and loaded again: every cluster valid, ids unique and below nextId, within budget. */
 export function validStyle(s: Hairstyle): boolean {
   const ids = new Set<number>();
   for (const c of s.clusters) {
     if (ids.has(c.id) || c.id >= s.nextId || !isValidCluster(c)) return false;
     ids.add(c.id);
   }
-  return true;
+  return overBudget(s.clusters) === null;
 }

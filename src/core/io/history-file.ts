@@ -5,7 +5,8 @@
 import { z } from 'zod';
 import type { Cluster } from '../hair/cluster.ts';
 import type { Hairstyle, SurfaceRef } from '../hair/hairstyle.ts';
-import { clusterFromData, clusterSchema } from '../hair/cluster-schema.ts';
+import { clusterFromData, clusterSchema, overBudget, oversizedClusters } from '../hair/cluster-schema.ts';
+import { parseJsonText } from './json-text.ts';
 import { clusterJson, issuesText, PROJECT_LIMITS } from './project.ts';
 
 export const HISTORY_FORMAT = 'hairsketch-history';
@@ -74,12 +75,15 @@ export function decodeHistory(
   text: string,
   surface: SurfaceRef,
 ): { ok: true; history: HistorySnapshot } | { ok: false; error: string } {
-  let raw: unknown;
-  try {
-    raw = JSON.parse(text);
-  } catch (e) {
-    return { ok: false, error: `history: not valid JSON (${(e as Error).message})` };
-  }
+  const json = parseJsonText(text);
+  if (!json.ok) return { ok: false, error: `history: ${json.error}` };
+  const raw = json.value;
+  const big = oversizedClusters(
+    (raw as { clusters?: unknown } | null)?.clusters,
+    'history: clusters',
+    HISTORY_FILE_LIMITS.clusters + PROJECT_LIMITS.maxClusters,
+  );
+  if (big) return { ok: false, error: big };
   const r = historySchema.safeParse(raw);
   if (!r.success)
     return {
@@ -97,7 +101,8 @@ export function decodeHistory(
       seen.add(c.id);
       out.push(c);
     }
-    return { surface, clusters: out, nextId: s.nextId };
+    const over = overBudget(out);
+    return over ? `${where}: ${over}` : { surface, clusters: out, nextId: s.nextId };
   };
   const all: Hairstyle[] = [];
   const steps = [...r.data.past, r.data.present, ...r.data.future];

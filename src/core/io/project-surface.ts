@@ -1,6 +1,6 @@
 // The mesh a loaded project's hair grows on: the default head rebuilt from its parameters,
 // or the mesh embedded in the file.
-import { strandCount } from '../hair/cluster.ts';
+import { strandTotals } from '../hair/cluster-schema.ts';
 import type { Hairstyle } from '../hair/hairstyle.ts';
 import { createDefaultHead, type HeadParams } from '../surface/default-head.ts';
 import { defaultSurface } from '../surface/default.ts';
@@ -35,16 +35,9 @@ export function hairCounts(style: Hairstyle): {
   points: number;
   controlPoints: number;
 } {
-  let strands = 0,
-    points = 0,
-    controlPoints = 0;
-  for (const c of style.clusters) {
-    const n = strandCount(c.density);
-    strands += n;
-    points += n * c.points.length;
-    controlPoints += c.points.length;
-  }
-  return { clusters: style.clusters.length, strands, points, controlPoints };
+  let controlPoints = 0;
+  for (const c of style.clusters) controlPoints += c.points.length;
+  return { clusters: style.clusters.length, ...strandTotals(style.clusters), controlPoints };
 }
 
 export interface Scene {

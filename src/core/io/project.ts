@@ -4,12 +4,22 @@
 // of little-endian Float32/Uint32 arrays: exact as well, and a third of the size of number lists.
 import { z } from 'zod';
 import type { Cluster, Colour } from '../hair/cluster.ts';
-import { clusterFields, clusterFromData, clusterSchema, rgbSchema, vec3Schema } from '../hair/cluster-schema.ts';
+import {
+  clusterFields,
+  clusterFromData,
+  clusterSchema,
+  HAIR_BUDGET,
+  overBudget,
+  oversizedClusters,
+  rgbSchema,
+  vec3Schema,
+} from '../hair/cluster-schema.ts';
 import { MAX_CLUSTERS, MAX_CONTROL_POINTS, MAX_COORDINATE_CM } from '../hair/constants.ts';
 import type { Hairstyle, SurfaceRef } from '../hair/hairstyle.ts';
 import type { TriMesh } from '../surface/mesh.ts';
 import type { Camera } from '../view/camera.ts';
 import { decodeFloat32, decodeUint32, encodeFloat32, encodeUint32 } from './base64.ts';
+import { formatPath, parseJsonText } from './json-text.ts';
 import { meshHash } from './mesh-hash.ts';
 import { UNITS, UP_AXES, type Units, type UpAxis } from './units.ts';
 
@@ -27,6 +37,8 @@ export const PROJECT_LIMITS = {
   maxTriangles: 1_000_000,
   /** Largest absolute coordinate, cm (10 m). */
   maxCoordinate: MAX_COORDINATE_CM,
+  /** Strands and strand points the hairstyle generates (what export and display must hold). */
+  ...HAIR_BUDGET,
 } as const;
 
 /** The mesh a hairstyle grows on when it is not the default head, as embedded in the file. */
@@ -193,12 +205,7 @@ export function saveProject(p: Project): string {
 
 const fail = (error: string): LoadResult => ({ ok: false, error });
 
-/** `clusters[3].points[1][0]` from a zod path. */
-export function formatPath(path: readonly PropertyKey[]): string {
-  let s = '';
-  for (const k of path) s += typeof k === 'number' ? `[${k}]` : s ? `.${String(k)}` : String(k);
-  return s || '(top level)';
-}
+export { formatPath };
 
 function valueAt(root: unknown, path: readonly PropertyKey[]): unknown {
   let v = root;
@@ -222,19 +229,28 @@ const describe = (v: unknown): string =>
             ? 'an object'
             : `${typeof v} ${String(v)}`;
 
+/** A value as JSON text for a message, cut at `max` characters (saying how long it was). */
+export function quote(v: unknown, max = 60): string {
+  const s = JSON.stringify(v) ?? 'nothing';
+  return s.length > max ? `${s.slice(0, max)}... (${s.length} characters)` : s;
+}
+
 export function issueText(raw: unknown, issue: z.core.$ZodIssue): string {
   const where = formatPath(issue.path);
   const value = valueAt(raw, issue.path);
   if (issue.code === 'invalid_type' && typeof value === 'number' && !Number.isFinite(value))
     return `${where}: expected a finite number, got ${value}`;
   if (issue.code === 'invalid_union' && issue.discriminator === 'kind')
-    return `${where}: expected "default-head" or "mesh", got ${JSON.stringify(value) ?? 'nothing'}`;
+    return `${where}: expected "default-head" or "mesh", got ${quote(value)}`;
   if (issue.code === 'invalid_type')
     return `${where}: expected ${issue.expected === 'int' ? 'an integer' : issue.expected}, got ${describe(valueAt(raw, issue.path))}`;
   if (issue.code === 'unrecognized_keys')
-    return `${where}: unknown field${issue.keys.length > 1 ? 's' : ''} ${issue.keys.map((k) => `"${k}"`).join(', ')}`;
+    return `${where}: unknown field${issue.keys.length > 1 ? 's' : ''} ${issue.keys
+      .slice(0, 3)
+      .map((k) => quote(k))
+      .join(', ')}${issue.keys.length > 3 ? ` and ${issue.keys.length - 3} more` : ''}`;
   if (issue.code === 'invalid_value')
-    return `${where}: expected ${issue.values.map((v) => JSON.stringify(v)).join(' or ')}, got ${JSON.stringify(valueAt(raw, issue.path)) ?? 'nothing'}`;
+    return `${where}: expected ${issue.values.map((v) => quote(v)).join(' or ')}, got ${quote(valueAt(raw, issue.path))}`;
   return `${where}: ${issue.message.replace(/^Invalid input: /, '')}`;
 }
 
@@ -249,17 +265,15 @@ function checkHeader(raw: unknown): string | null {
     return `expected a JSON object at the top level, got ${describe(raw)}`;
   const o = raw as Record<string, unknown>;
   if (o.format !== PROJECT_FORMAT)
-    return `not a hairsketch project: "format" is ${JSON.stringify(o.format) ?? 'missing'}, expected "${PROJECT_FORMAT}"`;
+    return `not a hairsketch project: "format" is ${o.format === undefined ? 'missing' : quote(o.format)}, expected "${PROJECT_FORMAT}"`;
   if (typeof o.version !== 'number')
-    return `"version" is ${JSON.stringify(o.version) ?? 'missing'}, expected ${PROJECT_VERSION}`;
+    return `"version" is ${o.version === undefined ? 'missing' : quote(o.version)}, expected ${PROJECT_VERSION}`;
   if (o.version > PROJECT_VERSION)
     return `the file is version ${o.version}, made by a newer hairsketch; this one reads version ${PROJECT_VERSION}`;
   if (o.version !== PROJECT_VERSION)
     return `unknown version ${o.version}; this hairsketch reads version ${PROJECT_VERSION}`;
   // Refuse huge arrays before the schema walks them.
-  if (Array.isArray(o.clusters) && o.clusters.length > L.maxClusters)
-    return `clusters: ${o.clusters.length} clusters; the limit is ${L.maxClusters}`;
-  return null;
+  return oversizedClusters(o.clusters, 'clusters');
 }
 
 function readMesh(s: Extract<ProjectJson['surface'], { kind: 'mesh' }>): EmbeddedMesh | string {
@@ -308,20 +322,9 @@ export function loadProject(text: string): LoadResult {
     return fail(
       `the file is ${(text.length / 1048576).toFixed(1)} MB; the limit for a project is ${L.maxFileChars / 1048576} MB`,
     );
-  let raw: unknown;
-  try {
-    raw = JSON.parse(text);
-  } catch (e) {
-    const msg = (e as Error).message;
-    const at = /position (\d+)/.exec(msg);
-    const atEnd = /end of JSON|Unterminated/i.test(msg) || (at !== null && Number(at[1]) >= text.trimEnd().length);
-    const hint = /\b(NaN|-?Infinity)\b/.test(text)
-      ? ' (NaN and Infinity are not numbers in JSON)'
-      : atEnd
-        ? ' (the file looks truncated)'
-        : '';
-    return fail(`not valid JSON: ${msg}${hint}`);
-  }
+  const json = parseJsonText(text);
+  if (!json.ok) return fail(json.error);
+  const raw = json.value;
   const header = checkHeader(raw);
   if (header) return fail(header);
   const parsed = projectSchema.safeParse(raw);
@@ -339,6 +342,8 @@ export function loadProject(text: string): LoadResult {
     ids.add(c.id);
     clusters.push(clusterFromData(c));
   }
+  const budget = overBudget(clusters);
+  if (budget) return fail(budget);
 
   let surface: SurfaceRef;
   let mesh: EmbeddedMesh | undefined;

@@ -3,9 +3,11 @@
 // hairstyle exactly; it is how tests and bug reports reproduce a sketch.
 import { z } from 'zod';
 import { makeCluster } from '../hair/cluster.ts';
-import { clusterSchema, MAX_CLUSTER_ID } from '../hair/cluster-schema.ts';
+import { clusterSchema, MAX_CLUSTER_ID, overBudget, oversizedClusters } from '../hair/cluster-schema.ts';
 import type { Hairstyle } from '../hair/hairstyle.ts';
 import type { Camera } from '../view/camera.ts';
+import { HISTORY_FILE_LIMITS } from './history-file.ts';
+import { parseJsonText } from './json-text.ts';
 import { issuesText, PROJECT_LIMITS } from './project.ts';
 
 export const SESSION_FORMAT = 'hairsketch-session';
@@ -122,6 +124,9 @@ export const SessionLogSchema = z.object({
   events: z.array(SessionEventSchema),
 });
 
+// The log without its events, which parseSessionLog checks one at a time.
+const LogHeadSchema = SessionLogSchema.extend({ events: z.array(z.unknown()) });
+
 export type SessionLog = Omit<z.infer<typeof SessionLogSchema>, 'camera' | 'style' | 'history'> & {
   camera: Camera;
   style?: Hairstyle;
@@ -136,11 +141,9 @@ export class SessionLogError extends Error {
 export function parseSessionLog(input: unknown): SessionLog {
   let value = input;
   if (typeof input === 'string') {
-    try {
-      value = JSON.parse(input);
-    } catch (e) {
-      throw new SessionLogError(`session log is not JSON: ${(e as Error).message}`);
-    }
+    const json = parseJsonText(input);
+    if (!json.ok) throw new SessionLogError(`session log is not JSON: ${json.error}`);
+    value = json.value;
   }
   if (typeof value !== 'object' || value === null) throw new SessionLogError('session log must be a JSON object');
   const v = value as Record<string, unknown>;
@@ -149,11 +152,42 @@ export function parseSessionLog(input: unknown): SessionLog {
     throw new SessionLogError(
       `session log version ${v.version} is newer than this hairsketch understands (${SESSION_VERSION})`,
     );
-  const r = SessionLogSchema.safeParse(value);
-  if (!r.success) {
-    throw new SessionLogError(`session log is malformed: ${issuesText(value, r.error.issues)}`);
+  const malformed = (why: string): SessionLogError => new SessionLogError(`session log is malformed: ${why}`);
+  // Huge arrays are refused before the schema walks them, and events are checked one at a
+  // time, stopping at the first bad one: a million bad values must not make a million issues.
+  const styles: [unknown, string][] = [[v.style, 'style']];
+  const h = v.history as Record<string, unknown> | undefined;
+  for (const side of ['past', 'future'] as const) {
+    const list = h && typeof h === 'object' ? h[side] : undefined;
+    if (Array.isArray(list)) {
+      if (list.length > HISTORY_FILE_LIMITS.steps)
+        throw malformed(`history.${side}: ${list.length} steps; the limit is ${HISTORY_FILE_LIMITS.steps}`);
+      for (let i = 0; i < list.length; i++) styles.push([list[i], `history.${side}[${i}]`]);
+    }
   }
-  const log = r.data;
+  for (const [st, where] of styles) {
+    const big = oversizedClusters((st as { clusters?: unknown } | null)?.clusters, `${where}.clusters`);
+    if (big) throw malformed(big);
+  }
+  const r = LogHeadSchema.safeParse(value);
+  if (!r.success) throw malformed(issuesText(value, r.error.issues));
+  const events: SessionEvent[] = [];
+  for (let i = 0; i < r.data.events.length; i++) {
+    const e = SessionEventSchema.safeParse(r.data.events[i]);
+    if (!e.success)
+      throw malformed(
+        issuesText(
+          value,
+          e.error.issues.map((is) => ({ ...is, path: ['events', i, ...is.path] })),
+        ),
+      );
+    events.push(e.data);
+  }
+  for (const [st, where] of styles) {
+    const over = st ? overBudget((st as Hairstyle).clusters) : null;
+    if (over) throw malformed(`${where}.${over}`);
+  }
+  const log = { ...r.data, events };
   const rebuild = (raw: z.infer<typeof HairstyleSchema>, what: string): Hairstyle => {
     let st: Hairstyle;
     try {
