@@ -1,10 +1,10 @@
 // hairsketch export project.json --format usd|obj --guides|--strands -o file
-import { writeFileSync } from 'node:fs';
 import { exportObj } from '../core/io/obj.ts';
 import { projectScene, surfaceMesh } from '../core/io/project-surface.ts';
 import { generateAllStrands } from '../core/io/strands-of.ts';
 import { exportUsd } from '../core/io/usd.ts';
 import { CliError, readProjectFile } from './info.ts';
+import { oneLine, sameFile, writeFileAtomic } from './output.ts';
 
 const USAGE =
   'usage: hairsketch export project.hairsketch.json --format usd|obj [--strands|--guides] -o FILE (- for stdout)';
@@ -25,7 +25,7 @@ export function parseExportArgs(args: readonly string[]): ExportArgs {
     const a = args[i]!;
     const value = (): string => {
       const v = args[++i];
-      if (v === undefined) throw new CliError(`${a} needs a value\n${USAGE}`, 2);
+      if (v === undefined) throw new CliError(`${a} needs a value`, 2);
       return v;
     };
     if (a === '--format' || a === '-f') format = value();
@@ -35,21 +35,23 @@ export function parseExportArgs(args: readonly string[]): ExportArgs {
       const m = a === '--strands' ? 'strands' : 'guides';
       if (mode && mode !== m) throw new CliError('choose one of --strands and --guides', 2);
       mode = m;
-    } else if (a.startsWith('-') && a !== '-') throw new CliError(`unknown option ${a}\n${USAGE}`, 2);
-    else if (project) throw new CliError(`one project at a time (got ${project} and ${a})\n${USAGE}`, 2);
+    } else if (a.startsWith('-') && a !== '-') throw new CliError(`unknown option ${a}`, 2);
+    else if (project) throw new CliError(`one project at a time (got ${project} and ${a})`, 2);
     else project = a;
   }
-  if (!project) throw new CliError(`no project file given\n${USAGE}`, 2);
-  if (!out) throw new CliError(`no output file given (-o FILE)\n${USAGE}`, 2);
-  if (!format) {
-    if (/\.usda?$/i.test(out)) format = 'usd';
-    else if (/\.obj$/i.test(out)) format = 'obj';
-    else throw new CliError(`say --format usd or --format obj (cannot tell from "${out}")`, 2);
-  }
-  if (format !== 'usd' && format !== 'obj') throw new CliError(`unknown format "${format}"; expected usd or obj`, 2);
-  if (format === 'usd' && /\.(usdc|usdz)$/i.test(out))
-    throw new CliError('hairsketch writes USD as text: name the file .usda', 2);
-  return { project, format, mode: mode ?? 'strands', out };
+  if (!project) throw new CliError(`no project file given`, 2);
+  if (!out) throw new CliError(`no output file given (-o FILE)`, 2);
+  if (/\.(usdc|usdz)$/i.test(out)) throw new CliError('hairsketch writes USD as text: name the file .usda', 2);
+  const implied = /\.usda?$/i.test(out) ? 'usd' : /\.obj$/i.test(out) ? 'obj' : undefined;
+  if (format !== undefined && format !== 'usd' && format !== 'obj')
+    throw new CliError(`unknown format ${JSON.stringify(format)}; expected usd or obj`, 2);
+  if (format && implied && format !== implied)
+    throw new CliError(`--format ${format} does not match the output file's extension (${implied})`, 2);
+  format ??= implied;
+  if (!format) throw new CliError(`say --format usd or --format obj (cannot tell from ${JSON.stringify(out)})`, 2);
+  if (out !== '-' && sameFile(out, project))
+    throw new CliError('the output file is the project itself: choose another name with -o', 2);
+  return { project, format: format as ExportArgs['format'], mode: mode ?? 'strands', out };
 }
 
 export async function exportCommand(args: string[]): Promise<number> {
@@ -65,7 +67,7 @@ export async function exportCommand(args: string[]): Promise<number> {
     if (a.out === '-') process.stdout.write(bytes);
     else {
       try {
-        writeFileSync(a.out, bytes);
+        writeFileAtomic(a.out, bytes);
       } catch (e) {
         throw new CliError(`cannot write ${a.out} (${(e as NodeJS.ErrnoException).code ?? (e as Error).message})`);
       }
@@ -77,7 +79,8 @@ export async function exportCommand(args: string[]): Promise<number> {
     }
     return 0;
   } catch (e) {
-    process.stderr.write(`hairsketch export: ${(e as Error).message}\n`);
-    return e instanceof CliError ? e.code : 1;
+    const code = e instanceof CliError ? e.code : 1;
+    process.stderr.write(`${oneLine(`hairsketch export: ${(e as Error).message}`)}\n${code === 2 ? `${USAGE}\n` : ''}`);
+    return code;
   }
 }

@@ -2,6 +2,7 @@
 import { readFileSync, statSync } from 'node:fs';
 import { loadProject, PROJECT_LIMITS, type Project } from '../core/io/project.ts';
 import { describeSurface, hairCounts, surfaceMesh } from '../core/io/project-surface.ts';
+import { escapeControl, oneLine } from './output.ts';
 
 export class CliError extends Error {
   constructor(
@@ -38,7 +39,9 @@ export async function infoCommand(args: string[]): Promise<number> {
   const bad = files.find((a) => a.startsWith('-'));
   if (bad || files.length !== 1) {
     process.stderr.write(
-      bad ? `hairsketch info: unknown option ${bad}\n` : 'usage: hairsketch info project.hairsketch.json [--json]\n',
+      bad
+        ? `${oneLine(`hairsketch info: unknown option ${bad}`)}\n`
+        : 'usage: hairsketch info project.hairsketch.json [--json]\n',
     );
     return 2;
   }
@@ -48,7 +51,7 @@ export async function infoCommand(args: string[]): Promise<number> {
     const counts = hairCounts(p.style);
     const info = {
       ...counts,
-      surface: describeSurface(p),
+      surface: escapeControl(describeSurface(p)),
       surfaceVertices: mesh.positions.length / 3,
       surfaceTriangles: mesh.indices.length / 3,
     };
@@ -60,7 +63,7 @@ export async function infoCommand(args: string[]): Promise<number> {
       );
     return 0;
   } catch (e) {
-    process.stderr.write(`hairsketch info: ${(e as Error).message}\n`);
+    process.stderr.write(`${oneLine(`hairsketch info: ${(e as Error).message}`)}\n`);
     return e instanceof CliError ? e.code : 1;
   }
 }

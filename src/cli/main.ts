@@ -1,6 +1,7 @@
 // hairsketch command line: replay | export | info. Each subcommand lives in its own file.
 import { exportCommand } from './export.ts';
 import { infoCommand } from './info.ts';
+import { oneLine, quietOnClosedPipe } from './output.ts';
 import { replayCommand } from './replay.ts';
 
 const COMMANDS: Record<string, (args: string[]) => Promise<number>> = {
@@ -10,6 +11,7 @@ const COMMANDS: Record<string, (args: string[]) => Promise<number>> = {
 };
 
 export async function main(argv: string[]): Promise<number> {
+  quietOnClosedPipe();
   const [cmd, ...rest] = argv;
   if (!cmd || cmd === '--help' || cmd === '-h') {
     process.stdout.write('usage: hairsketch <replay|export|info> ...\n');
@@ -17,6 +19,6 @@ export async function main(argv: string[]): Promise<number> {
   }
   const run = COMMANDS[cmd];
   if (run) return run(rest);
-  process.stderr.write(`hairsketch: unknown command '${cmd}'\n`);
+  process.stderr.write(`${oneLine(`hairsketch: unknown command '${cmd}'`)}\n`);
   return 2;
 }

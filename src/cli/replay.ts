@@ -1,10 +1,11 @@
 // hairsketch replay session.json -o out.json: runs a recorded session log through the same engine
 // as the page, in Node, and writes the resulting hairstyle.
-import { readFileSync, writeFileSync } from 'node:fs';
+import { readFileSync } from 'node:fs';
 import { replay } from '../core/engine.ts';
 import type { Hairstyle } from '../core/hair/hairstyle.ts';
 import { parseSessionLog, SessionLogError } from '../core/io/session.ts';
 import { defaultSurface } from '../core/surface/default.ts';
+import { oneLine, sameFile, writeFileAtomic } from './output.ts';
 
 const USAGE = 'usage: hairsketch replay <session.json> -o <out.json>\n';
 
@@ -38,11 +39,15 @@ export async function replayCommand(args: string[]): Promise<number> {
     process.stderr.write(USAGE);
     return 2;
   }
+  if (sameFile(output, input)) {
+    process.stderr.write('hairsketch replay: the output file is the session log itself: choose another name with -o\n');
+    return 2;
+  }
   let text: string;
   try {
     text = readFileSync(input, 'utf8');
   } catch (e) {
-    process.stderr.write(`hairsketch replay: cannot read ${input}: ${(e as Error).message}\n`);
+    process.stderr.write(`${oneLine(`hairsketch replay: cannot read ${input}: ${(e as Error).message}`)}\n`);
     return 1;
   }
   try {
@@ -54,14 +59,14 @@ export async function replayCommand(args: string[]): Promise<number> {
       return 1;
     }
     const engine = replay(log, defaultSurface());
-    writeFileSync(output, hairstyleJson(engine.committed));
+    writeFileAtomic(output, hairstyleJson(engine.committed));
     process.stdout.write(
       `${input}: ${log.events.length} events -> ${engine.committed.clusters.length} clusters, written to ${output}\n`,
     );
     return 0;
   } catch (e) {
     const msg = e instanceof SessionLogError ? e.message : `replay failed: ${(e as Error).message}`;
-    process.stderr.write(`hairsketch replay: ${input}: ${msg}\n`);
+    process.stderr.write(`${oneLine(`hairsketch replay: ${input}: ${msg}`)}\n`);
     return 1;
   }
 }

@@ -9,6 +9,8 @@ import { PLYLoader } from 'three/examples/jsm/loaders/PLYLoader.js';
 import { STLLoader } from 'three/examples/jsm/loaders/STLLoader.js';
 import { MeshError, validateMesh, type TriMesh } from '../surface/mesh.ts';
 import { decodeBase64 } from './base64.ts';
+import { parseJsonText } from './json-text.ts';
+import { quote } from './project.ts';
 import { CM_PER_UNIT, type Units, type UpAxis } from './units.ts';
 
 export const MESH_LIMITS = {
@@ -47,11 +49,7 @@ export function formatOf(name: string, bytes: Uint8Array): MeshFormat | null {
   const head = new TextDecoder().decode(bytes.subarray(0, 5));
   if (head.startsWith('glTF')) return 'glb';
   if (head.startsWith('ply')) return 'ply';
-  if (
-    head.startsWith('solid') ||
-    (bytes.length >= 84 && 84 + 50 * new DataView(bytes.buffer, bytes.byteOffset).getUint32(80, true) === bytes.length)
-  )
-    return 'stl';
+  if (head.startsWith('solid') || isBinaryStl(bytes)) return 'stl';
   if (/^\s*[#vfogs]/.test(head)) return 'obj';
   return null;
 }
@@ -64,6 +62,8 @@ const own = (bytes: Uint8Array): ArrayBuffer =>
 function parseGltf(data: ArrayBuffer | string): Promise<Object3D> {
   return new Promise((resolve, reject) => {
     const loader = new GLTFLoader();
+    // Belt and braces behind refuseExternalUris: any URL the loader still asks for resolves to nothing.
+    loader.manager.setURLModifier((url) => (url.startsWith('data:') || url.startsWith('blob:') ? url : 'data:,'));
     // A parse that never calls back (a resource it cannot reach) must not hang the page.
     const timer = setTimeout(() => reject(new Error('it did not finish reading within 30 s')), 30_000);
     const done =
@@ -145,16 +145,130 @@ async function parseToObject(format: MeshFormat, bytes: Uint8Array): Promise<Obj
       return new Mesh(new STLLoader().parse(own(bytes)));
     case 'glb':
       return parseGltf(own(bytes));
-    case 'gltf': {
-      const text = new TextDecoder().decode(bytes);
-      const external = /"uri"\s*:\s*"(?!data:)([^"]+)"/.exec(text);
-      if (external)
+    case 'gltf':
+      return parseGltf(embeddedGltfAsGlb(new TextDecoder().decode(bytes)));
+  }
+}
+
+/** The JSON of a .gltf, or of a .glb's first chunk (its header checked against the file's length). */
+function gltfJson(format: 'gltf' | 'glb', bytes: Uint8Array): Record<string, unknown> {
+  let text: string;
+  if (format === 'gltf') text = new TextDecoder().decode(bytes);
+  else {
+    const dv = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
+    if (bytes.length < 20) throw new MeshError('the GLB is shorter than its 20-byte header');
+    const total = dv.getUint32(8, true),
+      jsonLength = dv.getUint32(12, true);
+    if (total !== bytes.length)
+      throw new MeshError(`the GLB says it is ${total} bytes long, but the file has ${bytes.length} (damaged?)`);
+    if (dv.getUint32(16, true) !== 0x4e4f534a || 20 + jsonLength > bytes.length)
+      throw new MeshError('the GLB does not start with a JSON chunk that fits in the file');
+    text = new TextDecoder().decode(bytes.subarray(20, 20 + jsonLength));
+  }
+  const r = parseJsonText(text);
+  if (!r.ok) throw new MeshError(`its glTF JSON: ${r.error}`);
+  if (r.value === null || typeof r.value !== 'object' || Array.isArray(r.value))
+    throw new MeshError('its glTF JSON is not an object');
+  return r.value as Record<string, unknown>;
+}
+
+/**
+ * Refuses a glTF that refers to anything but its own bytes: a buffer or image URI that is not
+ * `data:` would make the loader fetch it (from the page's origin, or anywhere).
+ */
+function refuseExternalUris(json: Record<string, unknown>): void {
+  for (const list of ['buffers', 'images'] as const) {
+    const items = json[list];
+    if (items === undefined) continue;
+    if (!Array.isArray(items)) throw new MeshError(`its glTF "${list}" is not a list`);
+    items.forEach((item, i) => {
+      const uri = (item as { uri?: unknown } | null)?.uri;
+      if (uri !== undefined && (typeof uri !== 'string' || !uri.startsWith('data:')))
         throw new MeshError(
-          `this glTF refers to a separate file "${external[1]}"; load a .glb, or a .gltf with embedded buffers`,
+          `its glTF ${list}[${i}] refers to a separate file ${typeof uri === 'string' ? quote(uri) : '(not text)'}; load a .glb, or a .gltf with embedded data: buffers and images`,
         );
-      return parseGltf(embeddedGltfAsGlb(text));
+    });
+  }
+}
+
+/** Triangles a glTF's primitives claim (indices, or positions when unindexed), before parsing them. */
+function gltfTriangles(json: Record<string, unknown>): number {
+  const accessors = Array.isArray(json.accessors) ? (json.accessors as { count?: unknown }[]) : [];
+  const count = (i: unknown): number => {
+    const c = typeof i === 'number' ? accessors[i]?.count : undefined;
+    return typeof c === 'number' && Number.isFinite(c) ? c : 0;
+  };
+  let tris = 0;
+  for (const m of Array.isArray(json.meshes) ? json.meshes : [])
+    for (const p of Array.isArray(m?.primitives) ? m.primitives : [])
+      tris += Math.floor((p?.indices !== undefined ? count(p.indices) : count(p?.attributes?.POSITION)) / 3);
+  return tris;
+}
+
+/** Triangles a mesh file claims, counted from its header or its lines without parsing it. */
+export function claimedTriangles(format: MeshFormat, bytes: Uint8Array): number {
+  switch (format) {
+    case 'gltf':
+    case 'glb': {
+      const json = gltfJson(format, bytes);
+      refuseExternalUris(json);
+      return gltfTriangles(json);
+    }
+    case 'stl': {
+      const ascii = new TextDecoder().decode(bytes.subarray(0, 5)) === 'solid' && !isBinaryStl(bytes);
+      if (!ascii) {
+        if (bytes.length < 84) throw new MeshError('the binary STL is shorter than its 84-byte header');
+        const n = new DataView(bytes.buffer, bytes.byteOffset).getUint32(80, true);
+        if (84 + 50 * n !== bytes.length)
+          throw new MeshError(
+            `the STL says it holds ${n} triangles (${84 + 50 * n} bytes), but the file has ${bytes.length}`,
+          );
+        return n;
+      }
+      return countLinesStarting(bytes, 'facet');
+    }
+    case 'obj':
+      return countLinesStarting(bytes, 'f ');
+    case 'ply': {
+      const head = new TextDecoder().decode(bytes.subarray(0, Math.min(bytes.length, 4096)));
+      const end = head.indexOf('end_header');
+      if (end < 0) throw new MeshError('the PLY has no end_header in its first 4 KB');
+      const face = /element\s+face\s+(\d+)/.exec(head.slice(0, end));
+      const vertex = /element\s+vertex\s+(\d+)/.exec(head.slice(0, end));
+      const faces = face ? Number(face[1]) : 0;
+      const vertices = vertex ? Number(vertex[1]) : 0;
+      // every vertex is at least 3 values and every face a count and 3 indices: bytes of a binary body, characters of text
+      const least = /format\s+ascii/.test(head) ? vertices * 6 + faces * 8 : vertices * 3 + faces * 4;
+      if (least > bytes.length - end)
+        throw new MeshError(
+          `the PLY claims ${vertices} vertices and ${faces} faces, more than its ${bytes.length} bytes can hold`,
+        );
+      return faces;
     }
   }
+}
+
+const isBinaryStl = (bytes: Uint8Array): boolean =>
+  bytes.length >= 84 && 84 + 50 * new DataView(bytes.buffer, bytes.byteOffset).getUint32(80, true) === bytes.length;
+
+/** Lines that start (after spaces) with `word`, counted over the raw bytes. */
+function countLinesStarting(bytes: Uint8Array, word: string): number {
+  const w = new TextEncoder().encode(word);
+  let n = 0,
+    lineStart = true;
+  for (let i = 0; i < bytes.length; i++) {
+    const b = bytes[i]!;
+    if (b === 10) {
+      lineStart = true;
+      continue;
+    }
+    if (!lineStart || b === 32 || b === 9) continue;
+    lineStart = false;
+    let k = 0;
+    while (k < w.length && bytes[i + k] === w[k]) k++;
+    if (k === w.length) n++;
+  }
+  return n;
 }
 
 /** Every mesh triangle in world space, as a flat xyz-per-corner array (soup), NaN included. */
@@ -288,6 +402,16 @@ export async function readMesh(
   const format = formatOf(name, bytes);
   if (!format) throw new MeshError(`${name}: not a mesh format hairsketch reads (OBJ, glTF, GLB, PLY, STL)`);
 
+  let claimed: number;
+  try {
+    claimed = claimedTriangles(format, bytes);
+  } catch (e) {
+    throw new MeshError(`${name}: ${(e as Error).message}`);
+  }
+  if (claimed > MESH_LIMITS.maxTriangles)
+    throw new MeshError(
+      `${name} claims ${claimed.toLocaleString('en')} faces, more than ${MESH_LIMITS.maxTriangles.toLocaleString('en')} triangles, the limit (refused before reading it)`,
+    );
   let root: Object3D;
   try {
     root = await parseToObject(format, bytes);

@@ -99,7 +99,7 @@ describe('JSON text from outside', () => {
     const msg = error(JSON.stringify(raw));
     expect(msg.length).toBeLessThan(300);
     expect(msg).toMatch(/\.\.\. \(100014 characters\)/);
-    expect(msg).not.toMatch(/[\u0000-\u001f]/);
+    expect([...msg].every((c) => c.charCodeAt(0) >= 0x20)).toBe(true);
   });
 });
 
