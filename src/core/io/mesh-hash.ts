@@ -1,7 +1,7 @@
 import type { TriMesh } from '../surface/mesh.ts';
 
 /**
- * A content hash of a mesh's positions and indices (two 32-bit FNV-1a lanes over the raw words,
+ * A content hash of a mesh's positions, indices and scalp weights (two 32-bit FNV-1a lanes over the raw words,
  * 16 hex digits): names the surface in a SurfaceRef and lets a project file detect a mesh
  * that was changed by hand.
  */
@@ -20,5 +20,11 @@ export function meshHash(mesh: TriMesh): string {
   h1 = Math.imul(h1 ^ p.length, 0x01000193);
   mixWords(mesh.indices);
   h2 = Math.imul(h2 ^ mesh.indices.length, 0x01000193);
+  // Scalp weights are covered too; a mesh without them hashes as it always did (old files keep loading).
+  const w = mesh.scalp;
+  if (w) {
+    mixWords(new Uint32Array(w.buffer, w.byteOffset, w.length));
+    h1 = Math.imul(h1 ^ w.length ^ 0x5ca1, 0x01000193);
+  }
   return (h1 >>> 0).toString(16).padStart(8, '0') + (h2 >>> 0).toString(16).padStart(8, '0');
 }

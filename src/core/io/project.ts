@@ -16,7 +16,7 @@ import {
 } from '../hair/cluster-schema.ts';
 import { MAX_CLUSTERS, MAX_CONTROL_POINTS, MAX_COORDINATE_CM } from '../hair/constants.ts';
 import type { Hairstyle, SurfaceRef } from '../hair/hairstyle.ts';
-import type { TriMesh } from '../surface/mesh.ts';
+import { type TriMesh, validateMesh } from '../surface/mesh.ts';
 import type { Camera } from '../view/camera.ts';
 import { decodeFloat32, decodeUint32, encodeFloat32, encodeUint32 } from './base64.ts';
 import { formatPath, parseJsonText } from './json-text.ts';
@@ -276,7 +276,7 @@ function checkHeader(raw: unknown): string | null {
   return oversizedClusters(o.clusters, 'clusters');
 }
 
-function readMesh(s: Extract<ProjectJson['surface'], { kind: 'mesh' }>): EmbeddedMesh | string {
+function readMesh(s: Extract<ProjectJson['surface'], { kind: 'mesh' }>): (EmbeddedMesh & { hash: string }) | string {
   const positions = decodeFloat32(s.positions);
   if (!positions) return 'surface.positions: expected base64 of little-endian float32 values';
   if (positions.length !== s.vertexCount * 3)
@@ -305,10 +305,17 @@ function readMesh(s: Extract<ProjectJson['surface'], { kind: 'mesh' }>): Embedde
     scalp = w;
   }
   const mesh: TriMesh = scalp ? { positions, indices, scalp } : { positions, indices };
+  try {
+    validateMesh(mesh, L.maxTriangles); // what export and the page will do with it
+  } catch (e) {
+    return `surface: ${(e as Error).message}`;
+  }
   const hash = meshHash(mesh);
-  if (hash !== s.hash)
+  // Files written before the hash covered scalp weights carry the hash of positions and indices alone.
+  const legacy = scalp !== undefined && hash !== s.hash && meshHash({ positions, indices }) === s.hash;
+  if (hash !== s.hash && !legacy)
     return `surface.hash: the mesh data hashes to ${hash}, not ${s.hash} (the file was changed or damaged)`;
-  return { mesh, name: s.name, sourceUnits: s.source.units, sourceUpAxis: s.source.upAxis };
+  return { mesh, hash, name: s.name, sourceUnits: s.source.units, sourceUpAxis: s.source.upAxis };
 }
 
 /**
@@ -350,8 +357,9 @@ export function loadProject(text: string): LoadResult {
   if (j.surface.kind === 'mesh') {
     const m = readMesh(j.surface);
     if (typeof m === 'string') return fail(m);
-    mesh = m;
-    surface = { kind: 'mesh', name: j.surface.name, hash: j.surface.hash };
+    const { hash, ...embedded } = m;
+    mesh = embedded;
+    surface = { kind: 'mesh', name: j.surface.name, hash };
   } else {
     surface = j.surface.params ? { kind: 'default-head', params: j.surface.params } : { kind: 'default-head' };
   }
