@@ -1,10 +1,13 @@
 import { defineConfig } from 'vite';
 import { resolve } from 'node:path';
+import { SERVER_CSP } from './src/app/csp.ts';
+
+const headers = { 'Content-Security-Policy': SERVER_CSP, 'X-Content-Type-Options': 'nosniff' };
 
 // Pages: the app (index.html), the render benchmark (bench.html) and the render demo (demo.html).
 export default defineConfig({
-  server: { host: '127.0.0.1', port: 5173 },
-  preview: { host: '127.0.0.1', port: 4173 },
+  server: { host: '127.0.0.1', port: 5173, headers },
+  preview: { host: '127.0.0.1', port: 4173, headers },
   build: {
     target: 'es2022',
     rollupOptions: {
