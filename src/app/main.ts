@@ -142,7 +142,9 @@ function draw(): void {
 const toolbar = createToolbar(hud, app, {
   load: () => files.load(),
   save: () => files.save(),
-  newStyle: () => send({ type: 'command', name: 'new', t: stamp() }),
+  newStyle: () => {
+    if (files.mayReplace('Start a new hairstyle')) send({ type: 'command', name: 'new', t: stamp() });
+  },
   undo: () => send({ type: 'command', name: 'undo', t: stamp() }),
   redo: () => send({ type: 'command', name: 'redo', t: stamp() }),
   downloadLog: () => saveLog(`hairsketch-session-${new Date().toISOString().replace(/[:.]/g, '-')}.json`),

@@ -2,6 +2,7 @@
 // drag-and-drop open a project, a session log, or a mesh (OBJ, glTF/GLB, PLY, STL) to grow a
 // new hairstyle on; the Export buttons write USD, OBJ and PNG. A file that cannot be opened
 // is said in the page and changes nothing.
+import { parseSessionLog } from '../core/io/session.ts';
 import { Engine } from '../core/engine.ts';
 import type { Hairstyle } from '../core/hair/hairstyle.ts';
 import { emptyHairstyle } from '../core/hair/hairstyle.ts';
@@ -52,6 +53,8 @@ export interface ProjectFiles {
   load(): void;
   open(file: File, opts?: ReadOptions): Promise<boolean>;
   exportAs(kind: 'usd-strands' | 'usd-guides' | 'obj' | 'png'): Promise<void>;
+  /** Asks before the hairstyle is replaced (when it has clusters); false: keep the work. */
+  mayReplace(what: string): boolean;
   /** Shows a message in the page. */
   notify(text: string, error?: boolean): void;
   /** The last message shown (tests read it). */
@@ -155,18 +158,24 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
     );
   }
 
+  /**
+   * Every action that replaces the hairstyle (open a project, a log or a mesh, New) asks the
+   * same question first when there is work to lose; false: the person said no.
+   */
+  function mayReplace(what: string): boolean {
+    const n = host.engine().committed.clusters.length;
+    return (
+      n === 0 ||
+      confirm(
+        `${what}? The current hairstyle (${n} cluster${n > 1 ? 's' : ''}) will be replaced; save first to keep it.`,
+      )
+    );
+  }
+
   async function openMesh(file: File, opts: ReadOptions, ask: boolean): Promise<boolean> {
     const bytes = new Uint8Array(await file.arrayBuffer());
     const m = await readMesh(bytes, file.name, opts);
-    const current = host.engine().committed;
-    if (
-      ask &&
-      current.clusters.length > 0 &&
-      !confirm(
-        `Start a new hairstyle on ${file.name}? The current ${current.clusters.length} clusters will be replaced (save first to keep them).`,
-      )
-    )
-      return false;
+    if (ask && !mayReplace(`Start a new hairstyle on ${file.name}`)) return false;
     const scene = meshScene(m.mesh);
     const ref = { kind: 'mesh' as const, name: file.name, hash: meshHash(m.mesh) };
     const engine = new Engine({
@@ -200,6 +209,8 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
       }
       const text = await file.text();
       if (/"format"\s*:\s*"hairsketch-session"/.test(text.slice(0, 4096))) {
+        parseSessionLog(text); // a bad log says why before anything is asked or replaced
+        if (ask && !mayReplace(`Replay ${file.name}`)) return false;
         host.replayLog(text);
         name = baseName(file.name.replace(/\.session\.json$/i, '.json'));
         say(`Replayed the session log ${file.name}.`);
@@ -210,12 +221,7 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
         say(`Could not open ${file.name}: ${r.error}.${unchanged}`, true);
         return false;
       }
-      if (
-        ask &&
-        host.engine().committed.clusters.length > 0 &&
-        !confirm(`Open ${file.name}? The current hairstyle will be replaced (save first to keep it).`)
-      )
-        return false;
+      if (ask && !mayReplace(`Open ${file.name}`)) return false;
       openProject(r.project, file.name);
       return true;
     } catch (e) {
@@ -323,6 +329,7 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
     open,
     exportAs,
     notify: (text, error = false) => say(text, error),
+    mayReplace,
     get message() {
       return last;
     },
