@@ -1,5 +1,6 @@
 // Whatever replaces the hairstyle (open a project, a session log or a mesh, New) asks the same
 // question first when there is work, and saying no keeps the work.
+import { readFileSync } from 'node:fs';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { demoProject } from '../src/core/io/demo-project.ts';
 import { saveProject } from '../src/core/io/project.ts';
@@ -58,6 +59,48 @@ describe('replacing the work', () => {
     answer = true;
     await page.click('#btn-new');
     await expect.poll(count, { timeout: 30_000 }).toBe(0);
+    await page.close();
+  });
+
+  it('a damaged autosave is kept aside and offered as a download, not overwritten', async () => {
+    const page = await h.newPage('/', { width: 640, height: 480 });
+    await page.waitForFunction(() => (window as any).hairsketch?.autosave?.writes >= 1, null, { timeout: 120_000 });
+    const broken = '{"format":"hairsketch","version":1,"clusters":[{"id":';
+    // Damage the record in place, as a crash mid-write or a bad disk would.
+    await page.evaluate(
+      (text) =>
+        new Promise<void>((resolve, reject) => {
+          const req = indexedDB.open('hairsketch', 1);
+          req.onsuccess = () => {
+            const tx = req.result.transaction('autosave', 'readwrite');
+            tx.objectStore('autosave').put({ savedAt: 1, project: text, history: '' }, 'current');
+            tx.oncomplete = () => resolve();
+            tx.onerror = () => reject(tx.error);
+          };
+        }),
+      broken,
+    );
+    await page.reload();
+    await page.waitForFunction(() => (window as any).hairsketch?.ready === true, null, { timeout: 120_000 });
+    await page.waitForFunction(() => (window as any).hairsketch.files.message?.text.includes('could not be restored'));
+    expect(await page.evaluate(() => (window as any).hairsketch.files.message.text)).toMatch(
+      /Autosaved work could not be restored: the autosaved work is damaged: not valid JSON/,
+    );
+    const kept = await page.evaluate(
+      () =>
+        new Promise<string>((resolve) => {
+          const req = indexedDB.open('hairsketch', 1);
+          req.onsuccess = () => {
+            const get = req.result.transaction('autosave').objectStore('autosave').get('damaged');
+            get.onsuccess = () => resolve(get.result?.project);
+          };
+        }),
+    );
+    expect(kept).toBe(broken);
+    const download = page.waitForEvent('download');
+    await page.click('#btn-damaged-autosave');
+    const file = await (await download).path();
+    expect(readFileSync(file!, 'utf8')).toBe(broken);
     await page.close();
   });
 });

@@ -47,23 +47,47 @@ export interface Restored {
   readonly note: string | null;
 }
 
-/** The autosaved work, null when there is none, or an error message when it is damaged. */
-export async function readAutosave(): Promise<Restored | null | { error: string }> {
+/** Where a damaged record is kept aside, so the next autosave cannot overwrite the only copy. */
+const DAMAGED_KEY = 'damaged';
+
+/** What could not be restored: the message, and the damaged project text when there is one. */
+export interface AutosaveProblem {
+  readonly error: string;
+  readonly damaged?: string;
+}
+
+/** The autosaved work, null when there is none, or the problem when it is damaged. */
+export async function readAutosave(): Promise<Restored | null | AutosaveProblem> {
   let rec: AutosaveRecord | undefined;
+  let db: IDBDatabase;
   try {
-    const db = await openDb();
+    db = await openDb();
     rec = await request<AutosaveRecord | undefined>(
       db,
       'readonly',
       (s) => s.get(KEY) as IDBRequest<AutosaveRecord | undefined>,
     );
-    db.close();
   } catch (e) {
     return { error: `autosave could not be read: ${(e as Error).message}` };
   }
-  if (!rec) return null;
-  const r = loadProject(rec.project);
-  if (!r.ok) return { error: `the autosaved work is damaged: ${r.error}` };
+  if (!rec) {
+    db.close();
+    return null;
+  }
+  const r =
+    typeof rec.project === 'string' ? loadProject(rec.project) : ({ ok: false, error: 'no project text' } as const);
+  if (!r.ok) {
+    const damaged = typeof rec.project === 'string' ? rec.project : JSON.stringify(rec);
+    let kept = '';
+    try {
+      await request(db, 'readwrite', (s) => s.put(rec, DAMAGED_KEY));
+    } catch (e) {
+      kept = ` (and it could not be kept aside: ${(e as Error).message})`;
+    }
+    db.close();
+    return { error: `the autosaved work is damaged: ${r.error}${kept}`, damaged };
+  }
+  db.close();
   const h = decodeHistory(rec.history, r.project.style.surface);
   if (!h.ok)
     return { project: r.project, history: null, savedAt: rec.savedAt, note: `undo history not restored (${h.error})` };
@@ -90,7 +114,7 @@ export async function resumeFromAutosave(
   width: number,
   height: number,
 ): Promise<
-  { scene: Scene; engine: Engine; embedded: EmbeddedMesh | undefined; note: string | null } | { error: string } | null
+  { scene: Scene; engine: Engine; embedded: EmbeddedMesh | undefined; note: string | null } | AutosaveProblem | null
 > {
   const r = await readAutosave();
   if (!r || 'error' in r) return r;

@@ -202,8 +202,18 @@ attachColourWheel(app, canvas, {
 addEventListener('resize', fit);
 fit();
 loading.remove();
-if (resumed && 'error' in resumed) files.notify(`Autosaved work could not be restored: ${resumed.error}`, true);
-else if (resumed)
+if (resumed && 'error' in resumed) {
+  // The damaged record is kept aside in the database; this offers it as a file too.
+  const damaged = resumed.damaged;
+  const keep = damaged
+    ? Object.assign(document.createElement('button'), {
+        id: 'btn-damaged-autosave',
+        textContent: 'Download it',
+        onclick: () => downloadText('damaged-autosave.hairsketch.json', damaged),
+      })
+    : undefined;
+  files.notify(`Autosaved work could not be restored: ${resumed.error}`, true, keep);
+} else if (resumed)
   files.notify(resumed.note ? `Restored your work; ${resumed.note}.` : 'Restored your work from the autosave.');
 draw();
 

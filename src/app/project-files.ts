@@ -55,8 +55,8 @@ export interface ProjectFiles {
   exportAs(kind: 'usd-strands' | 'usd-guides' | 'obj' | 'png'): Promise<void>;
   /** Asks before the hairstyle is replaced (when it has clusters); false: keep the work. */
   mayReplace(what: string): boolean;
-  /** Shows a message in the page. */
-  notify(text: string, error?: boolean): void;
+  /** Shows a message in the page, with an optional control after it (a button). */
+  notify(text: string, error?: boolean, extra?: HTMLElement): void;
   /** The last message shown (tests read it). */
   readonly message: { text: string; error: boolean } | null;
 }
@@ -328,7 +328,7 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
     load: pick,
     open,
     exportAs,
-    notify: (text, error = false) => say(text, error),
+    notify: (text, error = false, extra) => say(text, error, extra),
     mayReplace,
     get message() {
       return last;
