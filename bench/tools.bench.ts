@@ -7,7 +7,7 @@ import { makeCluster, type Cluster } from '../src/core/hair/cluster.ts';
 import type { Hairstyle } from '../src/core/hair/hairstyle.ts';
 import type { Vec3 } from '../src/core/math/vec3.ts';
 import { combTool, combSegments } from '../src/core/tools/comb.ts';
-import { clustersAt, viewOf } from '../src/core/tools/screen.ts';
+import { Targets } from '../src/core/sketch/targets.ts';
 import { generateClusterStrands } from '../src/core/strands/generate.ts';
 import type { Stroke } from '../src/core/sketch/sample.ts';
 import { keepOutside } from '../src/core/hair/curve.ts';
@@ -43,13 +43,15 @@ export async function run(): Promise<Record<string, number>> {
     level: 2,
   };
   const segs = combSegments(path.map((p) => p as readonly [number, number]));
-  const targets = clustersAt(style, viewOf(camera), surface, path[0]![0], path[0]![1], 2);
-  if (targets.length !== 10) throw new Error(`bench: the comb should reach 10 clusters, reaches ${targets.length}`);
+  // the targets stage is part of what a stroke costs: made afresh on every run, as the engine does
+  const targetsOf = () => new Targets(style, camera, surface, path[0]![0], path[0]![1], 2);
+  const reached = targetsOf().onRay.length;
+  if (reached !== 10) throw new Error(`bench: the comb should reach 10 clusters, reaches ${reached}`);
   if (segs.length < 40) throw new Error(`bench: ${segs.length} comb segments`);
   let moved = 0;
   const comb_ms = await medianMs(
     () => {
-      const out = combTool.apply(style, stroke, ctx);
+      const out = combTool.apply(style, stroke, targetsOf(), ctx).style;
       moved = 0;
       out.clusters.forEach((c, i) => {
         if (c !== style.clusters[i]) {

@@ -18,7 +18,7 @@ import { colourAt } from '../src/core/sketch/colour-wheel.ts';
 import { selfIntersections, scribbleAmplitude } from '../src/core/sketch/gestures/analysis.ts';
 import { pointsOf } from '../src/core/sketch/gestures/geometry.ts';
 import { frizzFor, projectedDiameter } from '../src/core/tools/frizz.ts';
-import { viewOf } from '../src/core/tools/screen.ts';
+import { viewOf } from '../src/core/sketch/screen.ts';
 import type { Stroke } from '../src/core/sketch/sample.ts';
 
 let h: Harness;

@@ -156,7 +156,7 @@ export function startAutosave(host: AutosaveHost): Autosave {
     const rec: AutosaveRecord = {
       savedAt: Date.now(),
       project: saveProject(p),
-      history: encodeHistory(e.history.snapshot()),
+      history: encodeHistory(e.historySnapshot()),
     };
     dbp ??= openDb();
     const db = await dbp;

@@ -1,13 +1,7 @@
 // The colour wheel as a DOM overlay (paper, 4.7, Figure 17): a canvas drawn from the same
 // colourAt() the colour tool picks with, so the colour under the pen is the one chosen.
-// The page feeds it pointer events through `update` (state from core/sketch/colour-wheel.ts).
-import {
-  colourAt,
-  nextWheel,
-  WHEEL_GHOST_OPACITY,
-  WHEEL_RADIUS_PX,
-  type WheelState,
-} from '../core/sketch/colour-wheel.ts';
+// The engine keeps its state (its feedback's `wheel`); the page shows it with `update`.
+import { colourAt, WHEEL_GHOST_OPACITY, WHEEL_RADIUS_PX, type WheelState } from '../core/sketch/colour-wheel.ts';
 import type { Colour } from '../core/hair/cluster.ts';
 
 export interface ColourWheelOverlay {
@@ -90,53 +84,12 @@ export function mountColourWheel(parent: HTMLElement): ColourWheelOverlay {
       canvas.dataset.fixed = String(state.fixed);
     },
     setActive(colour) {
+      if (colour === active) return;
       active = colour;
       paint(canvas, active);
     },
     dispose() {
       canvas.remove();
     },
-  };
-}
-
-/** What the wheel needs from the page's engine. */
-export interface WheelSource {
-  /** The engine's cursor is 'colour': no hair or head within 30 px of the pointer (or of the stroke's start). */
-  colourHere(): boolean;
-  /** The level of the stroke being drawn, or null when none is. */
-  strokeLevel(): 1 | 2 | 3 | null;
-  activeColour(): Colour;
-}
-
-/**
- * Mounts the wheel over `canvas` and drives it from the canvas's pointer events (attach after
- * the page's own input handlers, so the engine has seen each event first). Returns a detach function.
- */
-export function attachColourWheel(parent: HTMLElement, canvas: HTMLElement, src: WheelSource): () => void {
-  const wheel = mountColourWheel(parent);
-  wheel.setActive(src.activeColour());
-  let state: WheelState = { visible: false, x: 0, y: 0, fixed: false };
-  const onEvent = (e: PointerEvent): void => {
-    const r = canvas.getBoundingClientRect();
-    const x = e.clientX - r.left,
-      y = e.clientY - r.top;
-    if (e.type === 'pointerup' || e.type === 'pointercancel') {
-      wheel.setActive(src.activeColour());
-      state = nextWheel(
-        { visible: false, x: 0, y: 0, fixed: false },
-        { x, y, level: null, nearGeometry: !src.colourHere() },
-      );
-    } else if (e.type === 'pointerleave') {
-      state = { visible: false, x: 0, y: 0, fixed: false };
-    } else {
-      state = nextWheel(state, { x, y, level: e.buttons ? src.strokeLevel() : null, nearGeometry: !src.colourHere() });
-    }
-    wheel.update(state);
-  };
-  const types = ['pointermove', 'pointerdown', 'pointerup', 'pointercancel', 'pointerleave'] as const;
-  for (const t of types) canvas.addEventListener(t, onEvent);
-  return () => {
-    for (const t of types) canvas.removeEventListener(t, onEvent);
-    wheel.dispose();
   };
 }

@@ -1,9 +1,11 @@
-// The help overlay ('?'): every control, the stroke grammar (from the one table) and the cursors.
-import { GRAMMAR } from '../core/sketch/grammar.ts';
-import { CURSOR_SVG } from './cursor.ts';
+// The help overlay ('?'): every control, the stroke grammar (from the tool list) and the cursors.
 import type { CursorKind } from '../core/engine.ts';
+import { KEY_BINDINGS } from '../core/engine/keys.ts';
+import type { GrammarRow } from '../core/sketch/grammar.ts';
+import { GRAMMAR } from '../core/tools/index.ts';
+import { CURSOR_SVG } from './cursor.ts';
 
-const CONTROLS: [string, string][] = [
+const POINTER_CONTROLS: [string, string][] = [
   ['Pen tip', 'draw; pressure picks the level at the start of the stroke (light 1, medium 2, heavy 3)'],
   ['Pen eraser end', 'eraser strokes (cut, density)'],
   ['Pen barrel button + drag', 'turn the head (virtual trackball)'],
@@ -12,13 +14,18 @@ const CONTROLS: [string, string][] = [
   ['Mouse right drag', 'turn the head'],
   ['Mouse middle drag', 'pan'],
   ['Wheel', 'zoom'],
-  ['1 / 2 / 3', 'choose the level for mouse, touch and pens without pressure (stays until changed)'],
-  ['E, or hold Alt', 'eraser on/off for mouse and touch'],
-  ['Ctrl+Z', 'undo'],
-  ['Ctrl+Shift+Z, Ctrl+Y', 'redo'],
-  ['Esc', 'drop the stroke being drawn'],
-  ['?', 'this help'],
 ];
+
+/** The engine's keys, one row per meaning ("1 / 2 / 3"), then the page's own. */
+function keyRows(): [string, string][] {
+  const rows: [string, string][] = [];
+  for (const b of KEY_BINDINGS) {
+    const same = rows.find((r) => r[1] === b.says);
+    if (same) same[0] += ` / ${b.label}`;
+    else rows.push([b.label, b.says]);
+  }
+  return [...rows, ['?', 'this help']];
+}
 
 const CURSOR_NAMES: [CursorKind, string][] = [
   ['default', 'default'],
@@ -30,7 +37,25 @@ const CURSOR_NAMES: [CursorKind, string][] = [
 
 const esc = (s: string): string => s.replace(/[&<>]/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;' })[c]!);
 
-export function createHelp(parent: HTMLElement): {
+const rows = (list: [string, string][]): string =>
+  list.map(([k, v]) => `<tr><td>${esc(k)}</td><td>${esc(v)}</td></tr>`).join('');
+
+/** The overlay's content for a stroke grammar (the page passes its engine's). */
+export function helpHtml(grammar: readonly GrammarRow[] = GRAMMAR): string {
+  return `<div class="card">
+    <h2>hairsketch: controls</h2>
+    <table>${rows([...POINTER_CONTROLS, ...keyRows()])}</table>
+    <h3>What a stroke does</h3>
+    <table>${rows(grammar.map((r) => [r.tool, r.says]))}</table>
+    <h3>Cursors</h3>
+    <div class="cursors">${CURSOR_NAMES.map(([k, n]) => `<span>${CURSOR_SVG[k].replace('<svg ', '<svg style="background:#444;border-radius:4px" ')}${esc(n)}</span>`).join('')}</div>
+    <h3>Buttons</h3>
+    <p>Load opens a project, a mesh or a session log; Save writes the project (.hairsketch.json); Log downloads
+    the session log (replay it with <code>npx hairsketch replay session.json -o out.json</code>). Press ? or click to close.</p>
+  </div>`;
+}
+
+export function createHelp(parent: HTMLElement, grammar: readonly GrammarRow[] = GRAMMAR): {
   toggle(show?: boolean): void;
   readonly shown: boolean;
   readonly el: HTMLElement;
@@ -38,19 +63,7 @@ export function createHelp(parent: HTMLElement): {
   const el = document.createElement('div');
   el.id = 'help';
   el.hidden = true;
-  const rows = (list: [string, string][]) =>
-    list.map(([k, v]) => `<tr><td>${esc(k)}</td><td>${esc(v)}</td></tr>`).join('');
-  el.innerHTML = `<div class="card">
-    <h2>hairsketch: controls</h2>
-    <table>${rows(CONTROLS)}</table>
-    <h3>What a stroke does</h3>
-    <table>${GRAMMAR.map((r) => `<tr><td>${esc(r.tool)}</td><td>${esc(r.says)}</td></tr>`).join('')}</table>
-    <h3>Cursors</h3>
-    <div class="cursors">${CURSOR_NAMES.map(([k, n]) => `<span>${CURSOR_SVG[k].replace('<svg ', '<svg style="background:#444;border-radius:4px" ')}${esc(n)}</span>`).join('')}</div>
-    <h3>Buttons</h3>
-    <p>Load and Save read and write a session log until project files arrive; Log downloads the session log
-    (replay it with <code>npx hairsketch replay session.json -o out.json</code>). Press ? or click to close.</p>
-  </div>`;
+  el.innerHTML = helpHtml(grammar);
   el.addEventListener('click', () => api.toggle(false));
   parent.appendChild(el);
   const api = {

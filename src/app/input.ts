@@ -1,6 +1,8 @@
 // Browser input -> engine events. Every event the engine sees passes through `send`, which the
 // page also records into the session log, so what is recorded is exactly what was fed.
+import { isEngineKey } from '../core/engine/keys.ts';
 import type { PointerInput, SessionEvent } from '../core/io/session.ts';
+import { sessionTime as now } from './clock.ts';
 
 export interface InputOptions {
   readonly canvas: HTMLCanvasElement;
@@ -14,8 +16,6 @@ const kindOf = (t: string): PointerInput['pointerType'] => (t === 'pen' ? 'pen' 
 /** Starts listening; returns a function that stops it. */
 export function attachInput(opts: InputOptions): () => void {
   const { canvas, send } = opts;
-  const t0 = performance.now();
-  const now = (stamp: number): number => Math.round((stamp - t0) * 1000) / 1000;
 
   const toEvent = (e: PointerEvent, phase: PointerInput['phase']): PointerInput => {
     const r = canvas.getBoundingClientRect();
@@ -77,10 +77,7 @@ export function attachInput(opts: InputOptions): () => void {
     if (e.target instanceof HTMLInputElement) return;
     if (opts.onPageKey?.(e)) return;
     const ctrl = e.ctrlKey || e.metaKey;
-    // keys the engine knows: levels, eraser, undo/redo, escape
-    const k = e.key.length === 1 ? e.key.toLowerCase() : e.key;
-    const known = ctrl ? k === 'z' || k === 'y' : ['1', '2', '3', 'e', 'Escape'].includes(k);
-    if (!known || e.repeat) return;
+    if (!isEngineKey(e.key, ctrl) || e.repeat) return;
     e.preventDefault();
     send({ type: 'key', key: e.key, ctrl, shift: e.shiftKey, alt: e.altKey, t: now(e.timeStamp) });
   };

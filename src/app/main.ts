@@ -9,7 +9,8 @@ import type { Vec3 } from '../core/math/vec3.ts';
 import type { ClusterStrands } from '../core/strands/types.ts';
 import { createHairView } from '../render/hair-view.ts';
 import { attachInput } from './input.ts';
-import { attachColourWheel } from './colour-wheel.ts';
+import { mountColourWheel } from './colour-wheel.ts';
+import { sessionTime } from './clock.ts';
 import { createToolbar } from './toolbar.ts';
 import { createHelp } from './help.ts';
 import { cursorUpdater } from './cursor.ts';
@@ -55,8 +56,7 @@ let shownOverlay = '';
 let redraw = true;
 
 const send = (ev: SessionEvent): void => engine.handle(ev);
-const t0 = performance.now();
-const stamp = (): number => Math.round((performance.now() - t0) * 1000) / 1000;
+const stamp = (): number => sessionTime();
 
 function useEngine(next: Engine): void {
   unsubscribe();
@@ -131,6 +131,8 @@ function draw(): void {
     frames++;
   }
   ink.draw(fb);
+  wheel.update(fb.wheel);
+  wheel.setActive(engine.activeColour);
   setCursor(fb.cursor);
   toolbar.update(fb, { clusters: style.clusters.length, strands: strandTotal() });
 }
@@ -187,12 +189,7 @@ attachInput({
     return false;
   },
 });
-// after the input handlers, so the engine has seen each pointer event before the wheel reads it
-attachColourWheel(app, canvas, {
-  colourHere: () => engine.feedback.cursor === 'colour',
-  strokeLevel: () => (engine.feedback.ink.length ? engine.feedback.level : null),
-  activeColour: () => engine.activeColour,
-});
+const wheel = mountColourWheel(app);
 addEventListener('resize', fit);
 fit();
 loading.remove();

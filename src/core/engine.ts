@@ -1,12 +1,10 @@
-// The engine: input events in (pointer samples, keys, wheel, resizes, page buttons), the camera
-// moved or a stroke built, its level fixed at the start, the grammar asked which tool it is,
-// the tool applied, history kept. The page and `hairsketch replay` run this same code on the same
-// events, so a recorded session log rebuilds the same hairstyle exactly. No DOM here.
+// The engine: input events in, a hairstyle out. A stroke flows one way: pointer samples -> stroke
+// (level fixed at its start) -> targets (what lies under it) -> gesture -> the grammar's tool ->
+// one pure step on the hairstyle -> history. The page and `hairsketch replay` feed the same events
+// into this same code, so a recorded session log rebuilds the same hairstyle exactly. No DOM here.
 import type { Colour, Hairstyle } from './hair/hairstyle.ts';
 import { emptyHairstyle } from './hair/hairstyle.ts';
 import { DEFAULT_COLOUR } from './hair/cluster.ts';
-import { CLUSTER_RADIUS_CM, COLOUR_WHEEL_RADIUS_PX } from './hair/constants.ts';
-import type { Vec3 } from './math/vec3.ts';
 import { isFiniteVec } from './math/vec3.ts';
 import type { Camera } from './view/camera.ts';
 import { pan, trackball, withViewport, zoom } from './view/camera.ts';
@@ -14,59 +12,27 @@ import type { Surface } from './surface/surface.ts';
 import type { DistanceField } from './surface/distance-field.ts';
 import type { Sample, Stroke } from './sketch/sample.ts';
 import { levelIsFixed, levelOf, type Level } from './sketch/pressure.ts';
-import { geometryNear, nearestClusterEnd, pickCluster, pickSurface } from './sketch/picking.ts';
-import { GRAMMAR, chooseRow, type PenEnd, type Under } from './sketch/grammar.ts';
+import { chooseRow, grammarOf, type GrammarRow, type PenEnd } from './sketch/grammar.ts';
 import { recognize as recognizeGesture, type Gesture } from './sketch/gestures/recognize.ts';
-import { isDoubleTap } from './sketch/gestures/analysis.ts';
-import { tools as defaultTools, type ToolRegistry } from './tools/index.ts';
-import { LENGTHEN_RADIUS_PX } from './tools/lengthen.ts';
-import type { Tool, ToolContext, ToolName } from './tools/tool.ts';
-import { ToolMessage } from './tools/tool.ts';
+import { TapTracker } from './sketch/double-tap.ts';
+import { Targets } from './sketch/targets.ts';
+import { hiddenWheel, type WheelState } from './sketch/colour-wheel.ts';
+import { TOOLS } from './tools/index.ts';
+import type { CursorKind, Tool, ToolContext, ToolResult } from './tools/tool.ts';
 import { History } from './history.ts';
 import type { CommandInput, KeyInput, PointerInput, SessionEvent, SessionLog } from './io/session.ts';
-import { SESSION_FORMAT, SESSION_VERSION } from './io/session.ts';
+import { computeFeedback, type Feedback, sameFeedback, wheelAfter } from './engine/feedback.ts';
+import { keyAction, type EngineAction } from './engine/keys.ts';
+import { liveRow, previewDue } from './engine/live.ts';
+import { SessionRecorder } from './engine/recorder.ts';
 
-/** A tool that also chooses the colour for new clusters (the colour wheel, paper 4.7). */
-export interface ColourChooser {
-  chooseColour(stroke: Stroke, ctx: ToolContext): Colour | null;
-}
-const choosesColour = (t: Tool): t is Tool & ColourChooser =>
-  typeof (t as Partial<ColourChooser>).chooseColour === 'function';
+export type { CursorKind, Feedback };
+export { LEVEL3_HAIR_OPACITY } from './engine/feedback.ts';
 
 /** Strokes longer than this keep their first MAX_STROKE_SAMPLES samples (and say so). */
 export const MAX_STROKE_SAMPLES = 20_000;
-/** Live tools follow every sample up to this many, then every LIVE_STRIDE-th (the result at pen up is exact). */
-const LIVE_EVERY_SAMPLE = 2_000;
-const LIVE_STRIDE = 32;
-/** Hair opacity while working on the scalp at level 3 (paper, 4.1). */
-export const LEVEL3_HAIR_OPACITY = 0.15;
 /** Wheel zoom: factor e^(deltaY * this). */
 const WHEEL_ZOOM = 0.0015;
-
-export type CursorKind = 'default' | 'implant' | 'cut' | 'style' | 'colour';
-
-/** What the page draws on top of the model: all derived from the engine's state. */
-export interface Feedback {
-  readonly cursor: CursorKind;
-  /** The level shown: the stroke's level while drawing, otherwise the chosen (sticky) level. */
-  readonly level: Level;
-  readonly eraser: boolean;
-  readonly hairOpacity: number;
-  /** The cluster that a lengthening stroke would grow (tinted green). */
-  readonly highlightIds: readonly number[];
-  /** Outline of a new cluster's footprint on the scalp (level 3). */
-  readonly footprint: { readonly centre: Vec3; readonly normal: Vec3; readonly radius: number } | null;
-  /** Where the pointer is (CSS px), or null when it is not over the view. */
-  readonly pointer: { readonly x: number; readonly y: number } | null;
-  /** The stroke being drawn, for the ink overlay. */
-  readonly ink: readonly { readonly x: number; readonly y: number }[];
-  readonly eraserInk: boolean;
-  readonly dragging: 'rotate' | 'pan' | null;
-  /** The last thing the engine wants to tell the person (a refused stroke, a missing tool). */
-  readonly message: string | null;
-  readonly canUndo: boolean;
-  readonly canRedo: boolean;
-}
 
 export interface EngineOptions {
   readonly surface: Surface;
@@ -76,7 +42,8 @@ export interface EngineOptions {
   readonly level?: Level;
   readonly eraser?: boolean;
   readonly activeColour?: Colour;
-  readonly tools?: ToolRegistry;
+  /** The tools strokes can choose (the built-in list when absent). */
+  readonly tools?: readonly Tool[];
   readonly recognize?: (stroke: Stroke) => Gesture;
   /** Undo and redo steps to start with (an autosaved session); its present is the style. */
   readonly history?: { readonly past: readonly Hairstyle[]; readonly future: readonly Hairstyle[] };
@@ -86,9 +53,8 @@ interface StrokeDrag {
   readonly kind: 'stroke';
   readonly samples: Sample[];
   readonly eraser: boolean;
-  readonly pre: Hairstyle;
-  readonly under: ReadonlySet<Under>;
-  readonly endTarget: number | null;
+  /** What the stroke acts on, fixed when it starts: the hairstyle before it, its view, its start. */
+  targets: Targets;
   level: Level;
   levelFixed: boolean;
   truncated: boolean;
@@ -102,8 +68,11 @@ interface CameraDrag {
 export interface StrokeOutcome {
   readonly gesture: Gesture;
   readonly level: Level;
-  readonly tool: ToolName | null;
+  readonly tool: string | null;
+  /** The hairstyle changed (one undo step). */
   readonly changed: boolean;
+  /** How many clusters the stroke added, changed or removed. */
+  readonly clusters: number;
   readonly message: string | null;
 }
 
@@ -112,15 +81,14 @@ const finite = (v: number): boolean => typeof v === 'number' && Number.isFinite(
 export class Engine {
   readonly surface: Surface;
   readonly field: DistanceField;
-  readonly tools: ToolRegistry;
-  readonly history: History<Hairstyle>;
+  readonly tools: readonly Tool[];
+  /** The stroke grammar of these tools. */
+  readonly grammar: readonly GrammarRow[];
+  private readonly byName: ReadonlyMap<string, Tool>;
   private readonly recognize: (stroke: Stroke) => Gesture;
-  private readonly liveNames: ReadonlySet<ToolName>;
-  private readonly startCamera: Camera;
-  private readonly startSettings: SessionLog['settings'];
-  private readonly startStyle: Hairstyle | undefined;
-  private readonly startHistory: EngineOptions['history'];
-  private readonly recorded: SessionEvent[] = [];
+  private readonly history: History<Hairstyle>;
+  private readonly recorder: SessionRecorder;
+  private readonly taps = new TapTracker();
   private readonly listeners = new Set<() => void>();
 
   private cam: Camera;
@@ -129,8 +97,8 @@ export class Engine {
   private colour: Colour;
   private drag: StrokeDrag | CameraDrag | null = null;
   private preview: Hairstyle | null = null;
-  private prevTap: { stroke: Stroke; end: number } | null = null;
   private hover: { x: number; y: number; pointerType: Sample['pointerType'] } | null = null;
+  private wheel: WheelState = hiddenWheel;
   private fb: Feedback;
   private lastMessage: string | null = null;
   /** Increments on every change the page may need to draw. */
@@ -141,29 +109,28 @@ export class Engine {
   constructor(opts: EngineOptions) {
     this.surface = opts.surface;
     this.field = opts.field;
-    this.tools = opts.tools ?? defaultTools;
+    this.tools = opts.tools ?? TOOLS;
+    this.grammar = grammarOf(this.tools);
+    this.byName = new Map(this.tools.map((t) => [t.name, t]));
     this.recognize = opts.recognize ?? recognizeGesture;
     this.cam = opts.camera;
-    this.startCamera = opts.camera;
     this.stickyLevel = opts.level ?? 3;
     this.eraserMode = opts.eraser ?? false;
     this.colour = opts.activeColour ?? DEFAULT_COLOUR;
-    this.startSettings = {
-      level: this.stickyLevel,
-      eraser: this.eraserMode,
-      activeColour: [...this.colour] as [number, number, number],
-    };
-    this.startStyle = opts.style;
     this.history = new History(opts.style ?? emptyHairstyle());
-    this.startHistory = opts.history;
     if (opts.history)
       this.history.restore({ past: opts.history.past, present: this.history.present, future: opts.history.future });
-    this.liveNames = new Set(
-      Object.values(this.tools)
-        .filter((t) => t?.live)
-        .map((t) => t!.name),
-    );
-    this.fb = this.computeFeedback();
+    this.recorder = new SessionRecorder({
+      camera: opts.camera,
+      settings: {
+        level: this.stickyLevel,
+        eraser: this.eraserMode,
+        activeColour: [...this.colour] as [number, number, number],
+      },
+      style: opts.style,
+      history: opts.history,
+    });
+    this.fb = this.feedbackNow();
   }
 
   // ---- reading -------------------------------------------------------------------------------
@@ -191,7 +158,17 @@ export class Engine {
     return this.fb;
   }
   get events(): readonly SessionEvent[] {
-    return this.recorded;
+    return this.recorder.events;
+  }
+  get canUndo(): boolean {
+    return this.history.canUndo;
+  }
+  get canRedo(): boolean {
+    return this.history.canRedo;
+  }
+  /** Every undo and redo step with the present (autosave keeps them). */
+  historySnapshot(): { past: readonly Hairstyle[]; present: Hairstyle; future: readonly Hairstyle[] } {
+    return this.history.snapshot();
   }
 
   /** Called after every event that changed something visible. Returns an unsubscribe function. */
@@ -202,22 +179,22 @@ export class Engine {
 
   /** The log of everything fed to this engine so far (replays to the same state). */
   sessionLog(): SessionLog {
-    return {
-      format: SESSION_FORMAT,
-      version: SESSION_VERSION,
-      viewport: { width: this.startCamera.width, height: this.startCamera.height },
-      camera: this.startCamera,
-      settings: this.startSettings,
-      ...(this.startStyle ? { style: this.startStyle } : {}),
-      ...(this.startHistory ? { history: { past: this.startHistory.past, future: this.startHistory.future } } : {}),
-      events: this.recorded.slice(),
-    };
+    return this.recorder.log();
   }
 
   // ---- input ---------------------------------------------------------------------------------
 
+  /** Undo one step (recorded like the page's button). */
+  undo(t: number): void {
+    this.handle({ type: 'command', name: 'undo', t });
+  }
+  /** Redo one step (recorded like the page's button). */
+  redo(t: number): void {
+    this.handle({ type: 'command', name: 'redo', t });
+  }
+
   handle(ev: SessionEvent): void {
-    this.recorded.push(ev);
+    this.recorder.record(ev);
     const before = { style: this.style, cam: this.cam, fb: this.fb };
     switch (ev.type) {
       case 'pointer':
@@ -237,24 +214,48 @@ export class Engine {
         this.onCommand(ev);
         break;
     }
-    this.fb = this.computeFeedback();
+    this.fb = this.feedbackNow();
+    if (ev.type === 'pointer' && finite(ev.x) && finite(ev.y)) {
+      this.wheel = wheelAfter(this.wheel, ev, this.fb);
+      this.fb = { ...this.fb, wheel: this.wheel };
+    }
     if (before.style !== this.style || before.cam !== this.cam || !sameFeedback(before.fb, this.fb)) {
       this.version++;
       for (const fn of this.listeners) fn();
     }
   }
 
+  private act(a: EngineAction): void {
+    switch (a.kind) {
+      case 'undo':
+        this.cancelDrag();
+        this.lastMessage = this.history.undo() ? null : 'nothing to undo';
+        break;
+      case 'redo':
+        this.cancelDrag();
+        this.lastMessage = this.history.redo() ? null : 'nothing to redo';
+        break;
+      case 'level':
+        this.stickyLevel = a.level;
+        break;
+      case 'eraser':
+        this.eraserMode = !this.eraserMode;
+        break;
+      case 'cancel':
+        this.cancelDrag();
+        break;
+    }
+  }
+
   private onCommand(ev: CommandInput): void {
     switch (ev.name) {
       case 'undo':
-        this.undo();
-        break;
       case 'redo':
-        this.redo();
+        this.act({ kind: ev.name });
         break;
       case 'new':
         this.cancelDrag();
-        this.commit(emptyHairstyle(this.committed.surface));
+        this.history.push(emptyHairstyle(this.committed.surface));
         break;
       case 'level':
         if (ev.level) this.stickyLevel = ev.level;
@@ -269,31 +270,8 @@ export class Engine {
   }
 
   private onKey(ev: KeyInput): void {
-    const k = ev.key.length === 1 ? ev.key.toLowerCase() : ev.key;
-    if (ev.ctrl && k === 'z') {
-      if (ev.shift) this.redo();
-      else this.undo();
-      return;
-    }
-    if (ev.ctrl && k === 'y') {
-      this.redo();
-      return;
-    }
-    if (ev.ctrl || ev.alt) return;
-    if (k === '1' || k === '2' || k === '3') this.stickyLevel = Number(k) as Level;
-    else if (k === 'e') this.eraserMode = !this.eraserMode;
-    else if (k === 'Escape') this.cancelDrag();
-  }
-
-  private undo(): void {
-    this.cancelDrag();
-    if (!this.history.undo()) this.lastMessage = 'nothing to undo';
-    else this.lastMessage = null;
-  }
-  private redo(): void {
-    this.cancelDrag();
-    if (!this.history.redo()) this.lastMessage = 'nothing to redo';
-    else this.lastMessage = null;
+    const a = keyAction(ev);
+    if (a) this.act(a);
   }
 
   private cancelDrag(): void {
@@ -362,17 +340,13 @@ export class Engine {
     }
     const eraser = ev.eraser || (ev.buttons & 32) !== 0 || this.eraserMode || ev.alt === true;
     const first = this.sampleOf(ev, eraser);
-    const style = this.committed;
-    const under = this.underAt(style, ev.x, ev.y);
-    const end = nearestClusterEnd(style, this.cam, ev.x, ev.y, LENGTHEN_RADIUS_PX);
+    const level = levelOf([first], this.stickyLevel);
     this.drag = {
       kind: 'stroke',
       samples: [first],
       eraser,
-      pre: style,
-      under,
-      endTarget: end ? end.clusterId : null,
-      level: levelOf([first], this.stickyLevel),
+      targets: new Targets(this.committed, this.cam, this.surface, ev.x, ev.y, level),
+      level,
       levelFixed: false,
       truncated: false,
     };
@@ -386,74 +360,44 @@ export class Engine {
     }
     d.samples.push(s);
     if (!d.levelFixed) {
-      d.level = levelOf(d.samples, this.stickyLevel);
+      const level = levelOf(d.samples, this.stickyLevel);
+      // the targets follow the level until it is fixed (the start facts do not depend on it)
+      if (level !== d.level) d.targets = retarget(d.targets, level);
+      d.level = level;
       d.levelFixed = levelIsFixed(d.samples);
     }
-  }
-
-  /** What lies under (x, y) for the grammar. */
-  private underAt(style: Hairstyle, x: number, y: number): Set<Under> {
-    const under = new Set<Under>();
-    if (!geometryNear(style, this.cam, this.surface, x, y, COLOUR_WHEEL_RADIUS_PX)) {
-      under.add('nothing');
-      return under;
-    }
-    if (nearestClusterEnd(style, this.cam, x, y, LENGTHEN_RADIUS_PX)) under.add('cluster-end');
-    if (pickCluster(style, this.cam, x, y, this.surface)) under.add('cluster');
-    if (pickSurface(this.cam, this.surface, x, y)) under.add('surface');
-    return under;
   }
 
   private strokeOf(d: StrokeDrag): Stroke {
     return { samples: d.samples, eraser: d.eraser, level: d.level };
   }
 
-  private ctx(): ToolContext {
-    return { camera: this.cam, surface: this.surface, field: this.field, activeColour: this.colour };
+  /** A tool works in the view the stroke was started in. */
+  private ctx(targets: Targets): ToolContext {
+    return { camera: targets.camera, surface: this.surface, field: this.field, activeColour: this.colour };
   }
 
-  /**
-   * Live tools (density) act while the stroke is drawn, always against the pre-stroke style. The
-   * stroke is not recognized on every sample (that would cost the recognizer's time per sample):
-   * the live tool whose grammar row allows this pen end, level and start is applied to the stroke
-   * so far, and it decides itself whether there is anything to do (density counts full circles).
-   * At pen up the finished stroke goes through the grammar like any other.
-   */
   private livePreview(d: StrokeDrag): void {
-    if (this.liveNames.size === 0) return;
-    const n = d.samples.length;
-    if (n > LIVE_EVERY_SAMPLE && n % LIVE_STRIDE !== 0) return;
+    if (!this.tools.some((t) => t.live) || !previewDue(d.samples.length)) return;
     const end: PenEnd = d.eraser ? 'eraser' : 'tip';
-    const rows = GRAMMAR.filter(
-      (r) =>
-        this.liveNames.has(r.tool) &&
-        r.gestures !== 'any' &&
-        (r.end === 'any' || r.end === end) &&
-        r.levels.includes(d.level) &&
-        (r.under === undefined || d.under.has(r.under)),
-    );
-    // the colour row takes every stroke starting in empty space: then nothing is live
-    if (
-      rows.length !== 1 ||
-      chooseRow({ gesture: rows[0]!.gestures[0] as Gesture, end, level: d.level, under: d.under, doubleTap: false }) !==
-        rows[0]
-    ) {
+    const row = liveRow(this.grammar, (n) => this.byName.get(n)?.live === true, end, d.level, d.targets.under);
+    if (!row) {
       this.preview = null;
       return;
     }
-    const tool = this.tools[rows[0]!.tool]!;
-    const out = this.runTool(tool, d.pre, this.strokeOf(d));
-    this.preview = out.style === d.pre ? null : out.style;
+    const out = this.run(this.byName.get(row.tool)!, this.strokeOf(d), d.targets);
+    this.preview = out.style === d.targets.style ? null : out.style;
   }
 
-  private runTool(tool: Tool, style: Hairstyle, stroke: Stroke): { style: Hairstyle; message: string | null } {
+  /** One tool's step, checked: a tool that fails or makes an invalid hairstyle changes nothing. */
+  private run(tool: Tool, stroke: Stroke, targets: Targets): ToolResult {
+    const style = targets.style;
     try {
-      const out = tool.apply(style, stroke, this.ctx());
-      if (out !== style && !validStyle(out))
+      const out = tool.apply(style, stroke, targets, this.ctx(targets));
+      if (out.style !== style && !validStyle(out.style))
         return { style, message: `${tool.name}: produced an invalid hairstyle; nothing changed` };
-      return { style: out, message: null };
+      return out;
     } catch (e) {
-      if (e instanceof ToolMessage) return { style, message: e.message };
       return { style, message: `${tool.name} failed: ${(e as Error).message}` };
     }
   }
@@ -464,110 +408,75 @@ export class Engine {
     const stroke = this.strokeOf(d);
     const end: PenEnd = d.eraser ? 'eraser' : 'tip';
     const gesture = this.recognize(stroke);
-    const last = d.samples[d.samples.length - 1]!;
-    const doubleTap =
-      gesture === 'tap' && this.prevTap !== null && isDoubleTap(this.prevTap.stroke, this.prevTap.end, stroke);
-    this.prevTap = gesture === 'tap' && !doubleTap ? { stroke, end: last.t } : null;
-    const row = chooseRow({ gesture, end, level: d.level, under: d.under, doubleTap });
+    const doubleTap = this.taps.next(gesture, stroke);
+    const row = chooseRow({ gesture, end, level: d.level, under: d.targets.under, doubleTap }, this.grammar);
     let message: string | null = null;
     let changed = false;
-    const name = row?.tool ?? null;
+    let clusters = 0;
     if (!row) {
-      if (gesture !== 'tap')
-        message = `a ${d.eraser ? 'eraser' : 'tip'} ${gesture} stroke at level ${d.level} does nothing here`;
+      if (gesture !== 'tap') message = `a ${end} ${gesture} stroke at level ${d.level} does nothing here`;
     } else {
-      const tool = this.tools[row.tool];
-      if (!tool) message = `${row.tool}: this tool is not available yet`;
-      else {
-        if (choosesColour(tool)) {
-          try {
-            const c = tool.chooseColour(stroke, this.ctx());
-            if (c) this.colour = c;
-          } catch (e) {
-            message = e instanceof ToolMessage ? e.message : `${tool.name} failed: ${(e as Error).message}`;
-          }
-        }
-        const out = this.runTool(tool, d.pre, stroke);
-        message = out.message ?? message;
-        changed = this.commit(out.style);
-      }
+      const out = this.run(this.byName.get(row.tool)!, stroke, d.targets);
+      if (out.colour) this.colour = out.colour;
+      message = out.message ?? null;
+      changed = this.history.push(out.style);
+      if (changed) clusters = clustersChanged(d.targets.style, out.style);
     }
     if (d.truncated)
       message = `the stroke was longer than ${MAX_STROKE_SAMPLES} samples; the rest was ignored${message ? `; ${message}` : ''}`;
     this.lastMessage = message;
-    this.lastStroke = { gesture, level: d.level, tool: name, changed, message };
-  }
-
-  private commit(style: Hairstyle): boolean {
-    return this.history.push(style);
+    this.lastStroke = { gesture, level: d.level, tool: row?.tool ?? null, changed, clusters, message };
   }
 
   // ---- feedback ------------------------------------------------------------------------------
 
-  private computeFeedback(): Feedback {
+  private feedbackNow(): Feedback {
     const d = this.drag;
-    const stroke = d && d.kind === 'stroke' ? d : null;
-    const level = stroke ? stroke.level : this.stickyLevel;
-    const eraser = stroke ? stroke.eraser : this.eraserMode;
-    const h = this.hover;
-    let cursor: CursorKind = 'default';
-    let footprint: Feedback['footprint'] = null;
-    let highlightIds: number[] = [];
-    // pen hover has no pressure yet: only a chosen level (mouse, or a pen without pressure) shows level 3 early
-    const level3 = stroke
-      ? level === 3 && !stroke.eraser
-      : this.stickyLevel === 3 && !this.eraserMode && h?.pointerType !== 'pen';
-    if (d && d.kind !== 'stroke') cursor = 'default';
-    else if (h || stroke) {
-      const x = stroke ? stroke.samples[0]!.x : h!.x;
-      const y = stroke ? stroke.samples[0]!.y : h!.y;
-      const under = stroke ? stroke.under : this.underAt(this.committed, x, y);
-      if (under.has('nothing')) cursor = 'colour';
-      else if (eraser) cursor = 'cut';
-      else if (level === 3 && under.has('surface')) cursor = 'implant';
-      else if (level !== 3 && under.has('cluster')) cursor = 'style';
-      // the new cluster's footprint: under the cursor before the stroke, at its root while drawing
-      if (level3) {
-        const hit = pickSurface(this.cam, this.surface, x, y);
-        if (hit) footprint = { centre: hit.point, normal: hit.normal, radius: CLUSTER_RADIUS_CM };
-      }
-      // the lengthening target turns green as soon as the pen presses at level 1
-      if (stroke && !eraser && level === 1 && stroke.endTarget !== null) highlightIds = [stroke.endTarget];
-    }
-    return {
-      cursor,
-      level,
-      eraser,
-      hairOpacity: level3 ? LEVEL3_HAIR_OPACITY : 1,
-      highlightIds,
-      footprint,
-      pointer: h ? { x: h.x, y: h.y } : null,
-      ink: stroke ? stroke.samples : [],
-      eraserInk: stroke?.eraser ?? false,
+    return computeFeedback({
+      stroke: d && d.kind === 'stroke' ? d : null,
       dragging: d && d.kind !== 'stroke' ? d.kind : null,
+      hover: this.hover,
+      level: this.stickyLevel,
+      eraser: this.eraserMode,
+      targetsAt: (x, y, level) => new Targets(this.committed, this.cam, this.surface, x, y, level),
+      cursorFor: (targets, eraser) => this.cursorFor(targets, eraser),
+      wheel: this.wheel,
       message: this.lastMessage,
       canUndo: this.history.canUndo,
       canRedo: this.history.canRedo,
+    });
+  }
+
+  /** The cursor of the tool a drawn (smooth) stroke starting on these targets would choose. */
+  private cursorFor(targets: Targets, eraser: boolean): CursorKind {
+    const facts = {
+      gesture: 'smooth' as const,
+      end: eraser ? ('eraser' as const) : ('tip' as const),
+      level: targets.level,
+      under: targets.under,
+      doubleTap: false,
     };
+    const row = chooseRow(facts, this.grammar);
+    const tool = row ? this.byName.get(row.tool) : undefined;
+    if (!tool) return 'default';
+    return typeof tool.cursor === 'function' ? tool.cursor(targets) : tool.cursor;
   }
 }
 
-function sameFeedback(a: Feedback, b: Feedback): boolean {
-  return (
-    a.cursor === b.cursor &&
-    a.level === b.level &&
-    a.eraser === b.eraser &&
-    a.hairOpacity === b.hairOpacity &&
-    a.highlightIds.join() === b.highlightIds.join() &&
-    a.footprint?.centre.join() === b.footprint?.centre.join() &&
-    a.pointer?.x === b.pointer?.x &&
-    a.pointer?.y === b.pointer?.y &&
-    a.ink.length === b.ink.length &&
-    a.dragging === b.dragging &&
-    a.message === b.message &&
-    a.canUndo === b.canUndo &&
-    a.canRedo === b.canRedo
-  );
+/** The same targets at another level (the start facts already found are kept). */
+function retarget(t: Targets, level: Level): Targets {
+  return new Targets(t.style, t.camera, t.model, t.x, t.y, level);
+}
+
+/** How many clusters differ between two hairstyles (added, changed or removed). */
+function clustersChanged(a: Hairstyle, b: Hairstyle): number {
+  const before = new Map(a.clusters.map((c) => [c.id, c]));
+  let n = 0;
+  for (const c of b.clusters) {
+    if (before.get(c.id) !== c) n++;
+    before.delete(c.id);
+  }
+  return n + before.size;
 }
 
 /** Cheap sanity check of a tool's output: finite control points, ids unique. */
@@ -586,7 +495,7 @@ export function validStyle(s: Hairstyle): boolean {
 export function replay(
   log: SessionLog,
   scene: { surface: Surface; field: DistanceField },
-  tools?: ToolRegistry,
+  tools?: readonly Tool[],
 ): Engine {
   const engine = new Engine({
     surface: scene.surface,

@@ -13,6 +13,7 @@ import {
 import type { Hairstyle } from '../../src/core/hair/hairstyle.ts';
 import type { Vec3 } from '../../src/core/math/vec3.ts';
 import { sphereScene } from '../support/sketch-fixtures.ts';
+import { runs } from '../support/fc-runs.ts';
 
 const scene = sphereScene();
 const newEngine = (level: 1 | 2 | 3 = 3) => new Engine({ ...scene, camera: defaultCamera(1024, 768), level });
@@ -74,7 +75,7 @@ describe('bad input', () => {
         const top = at(e, [0, 13, 6]);
         e.handle(ptr('down', top[0], top[1], pressure, { eraser }));
         e.handle(ptr('up', top[0], top[1], pressure, { eraser }));
-        expect(e.history.canUndo).toBe(false);
+        expect(e.canUndo).toBe(false);
         expect(e.style.clusters).toHaveLength(0);
       }
   });
@@ -162,7 +163,7 @@ describe('bad input', () => {
           expect(JSON.stringify(again.committed)).toBe(JSON.stringify(e.committed));
         },
       ),
-      { numRuns: 40 },
+      { numRuns: runs(40) },
     );
   });
 });

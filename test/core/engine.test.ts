@@ -124,7 +124,7 @@ describe('engine', () => {
     e.handle(ptr('up', 600, 400, 0.2, { buttons: 0, barrel: true }));
     expect(e.camera.eye[0]).toBeLessThan(cam0.eye[0] - 1);
     expect(e.style.clusters).toHaveLength(0);
-    expect(e.history.canUndo).toBe(false);
+    expect(e.canUndo).toBe(false);
     const cam1 = e.camera;
     e.handle(ptr('down', 500, 400, 0.5, { buttons: 4, pointerType: 'mouse' }));
     e.handle(ptr('move', 540, 400, 0.5, { buttons: 4, pointerType: 'mouse' }));
@@ -179,7 +179,7 @@ describe('engine', () => {
     penStroke(a, [top, [top[0] + 10, top[1] + 120]], 0.9);
     const side = at(a, [-5, 11, 6]);
     penStroke(a, [side, [side[0] - 10, side[1] + 120]], 0.9);
-    const snap = a.history.snapshot();
+    const snap = a.historySnapshot();
     const b = new Engine({
       ...scene,
       camera: a.camera,

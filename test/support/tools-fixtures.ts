@@ -10,7 +10,9 @@ import { Surface } from '../../src/core/surface/surface.ts';
 import { sphereField as sketchSphereField, sphereMesh as sketchSphereMesh } from './sketch-fixtures.ts';
 import type { DistanceField } from '../../src/core/surface/distance-field.ts';
 import type { Stroke, Sample } from '../../src/core/sketch/sample.ts';
-import type { ToolContext } from '../../src/core/tools/tool.ts';
+import type { Tool, ToolContext, ToolResult } from '../../src/core/tools/tool.ts';
+import { Targets } from '../../src/core/sketch/targets.ts';
+import { pointsOf } from '../../src/core/sketch/gestures/geometry.ts';
 import type { Camera } from '../../src/core/view/camera.ts';
 import { defaultCamera, project } from '../../src/core/view/camera.ts';
 
@@ -127,4 +129,22 @@ export function zigzag(cx: number, cy: number, a: number, legs = 8, step = 6): [
     for (let k = 1; k <= 8; k++) out.push([x0 + ((x1 - x0) * k) / 8, y0 + ((y1 - y0) * k) / 8]);
   }
   return out;
+}
+
+/** A tool applied as the engine applies it: targets from the stroke's first finite sample. */
+export function applyTool(tool: Tool, style: Hairstyle, s: Stroke, ctx: ToolContext): ToolResult {
+  const p = pointsOf(s)[0] ?? [Number.NaN, Number.NaN];
+  return tool.apply(style, s, new Targets(style, ctx.camera, ctx.surface, p[0], p[1], s.level), ctx);
+}
+
+/** The hairstyle after a tool's stroke. */
+export const run = (tool: Tool, style: Hairstyle, s: Stroke, ctx: ToolContext): Hairstyle =>
+  applyTool(tool, style, s, ctx).style;
+
+/** The message of a stroke the tool refuses; fails when the tool changed the hairstyle or said nothing. */
+export function refusal(tool: Tool, style: Hairstyle, s: Stroke, ctx: ToolContext): string {
+  const out = applyTool(tool, style, s, ctx);
+  if (out.style !== style) throw new Error(`${tool.name} changed the hairstyle instead of refusing`);
+  if (!out.message) throw new Error(`${tool.name} refused without a message`);
+  return out.message;
 }

@@ -1,20 +1,12 @@
-// THE stroke grammar: which tool a finished stroke asks for, from what the stroke is (gesture),
+// The stroke grammar: which tool a finished stroke asks for, from what the stroke is (gesture),
 // which end of the pen drew it, its pressure level, what lies under its start, and whether it
-// is the second tap of a double tap. One table, read top to bottom, first match wins; the README
-// and the help overlay list the same rows (their `says` text).
-import type { ToolName } from '../tools/tool.ts';
+// is the second tap of a double tap. Each tool states its own triggers (tools/*.ts); the table
+// is those triggers ordered by the tools' precedence, read top to bottom, first match wins.
 import type { Gesture } from './gestures/recognize.ts';
 import type { Level } from './pressure.ts';
+import type { Under } from './targets.ts';
 
 export type PenEnd = 'tip' | 'eraser';
-
-/**
- * What lies under a stroke's start (several can hold at once):
- * 'cluster-end' within LENGTHEN_RADIUS_PX of a cluster's projected end, 'cluster' on a cluster
- * (level-1 pick), 'surface' on the model, 'nothing' when no hair or model is within
- * COLOUR_WHEEL_RADIUS_PX (30 px).
- */
-export type Under = 'cluster-end' | 'cluster' | 'surface' | 'nothing';
 
 export interface StrokeFacts {
   readonly gesture: Gesture;
@@ -25,9 +17,12 @@ export interface StrokeFacts {
   readonly doubleTap: boolean;
 }
 
-export interface GrammarRow {
-  readonly tool: ToolName;
-  /** Gestures this row takes; 'any' takes every one. */
+/** Where a stroke meant for a trigger starts: on hair, on the scalp, at a cluster's end, in empty space. */
+export type StartsOn = 'hair' | 'scalp' | 'cluster-end' | 'empty';
+
+/** One way of choosing a tool. */
+export interface Trigger {
+  /** Gestures this trigger takes; 'any' takes every one. */
   readonly gestures: readonly Gesture[] | 'any';
   readonly end: PenEnd | 'any';
   readonly levels: readonly Level[];
@@ -35,89 +30,32 @@ export interface GrammarRow {
   readonly under?: Under;
   /** When set, the stroke must (true) or must not (false) be a double tap. */
   readonly doubleTap?: boolean;
-  /** The row in words, for the README and the help overlay. */
+  /** Where such a stroke is meant to start (the help text says it; tests draw strokes there). */
+  readonly startsOn: StartsOn;
+  /** The trigger in words, for the README and the help overlay. */
   readonly says: string;
 }
 
-const ALL: readonly Level[] = [1, 2, 3];
-const DRAW: readonly Gesture[] = ['smooth', 'straight'];
+export interface GrammarRow<N extends string = string> extends Trigger {
+  readonly tool: N;
+  readonly precedence: number;
+}
 
-export const GRAMMAR: readonly GrammarRow[] = [
-  {
-    tool: 'colour',
-    gestures: 'any',
-    end: 'any',
-    levels: ALL,
-    under: 'nothing',
-    says: 'any stroke with no hair or head within 30 px of its start: colour wheel (level 1 follows the cursor, 2-3 holds it still)',
-  },
-  {
-    tool: 'hairpin',
-    gestures: ['tap'],
-    end: 'tip',
-    levels: ALL,
-    doubleTap: true,
-    says: 'double tap with the tip on a cluster: pin its closest control point (on a pin: remove it)',
-  },
-  // an eraser stroke that bends a little still reads as a cut; the cut tool itself requires
-  // that it crosses a cluster
-  {
-    tool: 'cut',
-    gestures: ['straight', 'smooth'],
-    end: 'eraser',
-    levels: ALL,
-    says: 'eraser, straight or smooth stroke across a cluster: cut (1 closest, 2 all down to the scalp, 3 remove clusters rooted under it)',
-  },
-  // a drifting circle can read as a twirl: with the eraser only circles mean something
-  {
-    tool: 'density',
-    gestures: ['circle', 'twirl'],
-    end: 'eraser',
-    levels: ALL,
-    says: 'eraser, circles (or a twirl): density +-0.05 per full circle (clockwise thickens)',
-  },
-  // and with the tip only twirls: a twirl that hardly advances reads as a circle
-  // level 3 acts on the surface, as density's does: the clusters rooted under the start
-  {
-    tool: 'twist',
-    gestures: ['twirl', 'circle'],
-    end: 'tip',
-    levels: ALL,
-    says: 'tip, twirl (self-overlapping loops, or a circle): twist 15 degrees per overlap (1 closest, 2 all on the ray, 3 clusters rooted under the start)',
-  },
-  {
-    tool: 'frizz',
-    gestures: ['scribble'],
-    end: 'tip',
-    levels: ALL,
-    says: 'tip, scribble: frizz by the scribble amplitude (1 closest, 2 all on the ray, 3 clusters rooted under the start)',
-  },
-  {
-    tool: 'lengthen',
-    gestures: DRAW,
-    end: 'tip',
-    levels: [1],
-    under: 'cluster-end',
-    says: "tip, level 1, smooth stroke from near a cluster's end: lengthen it along the stroke",
-  },
-  {
-    tool: 'comb',
-    gestures: DRAW,
-    end: 'tip',
-    levels: [1, 2],
-    says: 'tip, level 1-2, smooth stroke: comb or curl (1 the closest cluster, 2 all on the ray)',
-  },
-  // not limited to strokes starting on the surface: implant itself says where to start instead
-  {
-    tool: 'implant',
-    gestures: DRAW,
-    end: 'tip',
-    levels: [3],
-    says: 'tip, level 3, smooth stroke from the head: implant a new cluster along it',
-  },
-];
+/** What the grammar needs of a tool. */
+export interface Triggered<N extends string = string> {
+  readonly name: N;
+  /** Lower goes first where triggers overlap. */
+  readonly precedence: number;
+  readonly when: readonly Trigger[];
+}
 
-export function rowMatches(row: GrammarRow, f: StrokeFacts): boolean {
+/** The table: every trigger of every tool, by precedence (ties keep the list's order). */
+export function grammarOf<N extends string>(tools: readonly Triggered<N>[]): GrammarRow<N>[] {
+  const rows = tools.flatMap((t) => t.when.map((w) => ({ ...w, tool: t.name, precedence: t.precedence })));
+  return rows.sort((a, b) => a.precedence - b.precedence);
+}
+
+export function rowMatches(row: Trigger, f: StrokeFacts): boolean {
   if (row.gestures !== 'any' && !row.gestures.includes(f.gesture)) return false;
   if (row.end !== 'any' && row.end !== f.end) return false;
   if (!row.levels.includes(f.level)) return false;
@@ -127,7 +65,7 @@ export function rowMatches(row: GrammarRow, f: StrokeFacts): boolean {
 }
 
 /** The first row that matches the stroke, or null (the stroke does nothing). */
-export function chooseRow(f: StrokeFacts, table: readonly GrammarRow[] = GRAMMAR): GrammarRow | null {
+export function chooseRow<N extends string>(f: StrokeFacts, table: readonly GrammarRow<N>[]): GrammarRow<N> | null {
   for (const row of table) if (rowMatches(row, f)) return row;
   return null;
 }

@@ -3,11 +3,11 @@
 // implanted next. The choice is a pure function of the stroke, so replaying the session log
 // gives the same colour: at level 2 or 3 the wheel stays at the stroke's first sample, and the
 // colour under its last sample is chosen; at level 1 the wheel follows the pen, so nothing is.
-import type { Colour, Hairstyle } from '../hair/hairstyle.ts';
+import type { Colour } from '../hair/hairstyle.ts';
 import type { Stroke } from '../sketch/sample.ts';
 import { pointsOf } from '../sketch/gestures/geometry.ts';
 import { colourAt } from '../sketch/colour-wheel.ts';
-import type { Tool } from './tool.ts';
+import { defineTool } from './tool.ts';
 
 /** The colour a colour stroke chooses, or null (level 1, released in the hole or off the wheel). */
 export function pickColour(stroke: Stroke): Colour | null {
@@ -19,9 +19,24 @@ export function pickColour(stroke: Stroke): Colour | null {
   return colourAt(x1 - x0, y1 - y0);
 }
 
-export const colourTool: Tool & { chooseColour(stroke: Stroke): Colour | null } = {
+export const colourTool = defineTool({
   name: 'colour',
-  // The hairstyle does not change; the engine takes chooseColour(stroke) as its active colour.
-  apply: (style: Hairstyle): Hairstyle => style,
-  chooseColour: pickColour,
-};
+  // nothing near the start: no other tool has anything to act on
+  precedence: 0,
+  when: [
+    {
+      gestures: 'any',
+      end: 'any',
+      levels: [1, 2, 3],
+      under: 'nothing',
+      startsOn: 'empty',
+      says: 'any stroke with no hair or head within 30 px of its start: colour wheel (level 1 follows the cursor, 2-3 holds it still)',
+    },
+  ],
+  cursor: 'colour',
+  // the hairstyle does not change: the chosen colour is for clusters implanted next
+  apply(style, stroke) {
+    const colour = pickColour(stroke);
+    return colour ? { style, colour } : { style };
+  },
+});

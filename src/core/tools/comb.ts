@@ -9,7 +9,7 @@
 // first one the comb reached are held) and its strands regenerate.
 // Pins (4.6): nothing between two pins moves, the root counting as one, so only points past
 // the last pin are free; relaxation never moves a pinned point.
-import type { Cluster, Hairstyle } from '../hair/hairstyle.ts';
+import type { Cluster } from '../hair/hairstyle.ts';
 import { mapClusters } from '../hair/hairstyle.ts';
 import { withChanges } from '../hair/cluster.ts';
 import { COMB_SEGMENT_PX, SEGMENT_CM } from '../hair/constants.ts';
@@ -17,11 +17,10 @@ import type { Vec3 } from '../math/vec3.ts';
 import { addScaled, distance, normalize, scale, sub } from '../math/vec3.ts';
 import { relax } from '../hair/curve.ts';
 import { unproject } from '../view/camera.ts';
-import type { Stroke } from '../sketch/sample.ts';
 import { pointsOf, resample2d, type P2 } from '../sketch/gestures/geometry.ts';
 import type { DistanceField } from '../surface/distance-field.ts';
-import type { Tool, ToolContext } from './tool.ts';
-import { clustersAt, headDepth, inFront, projectPoints, viewOf, type View } from './screen.ts';
+import { projectPoints, type View, viewOf } from '../sketch/screen.ts';
+import { defineTool, unchanged } from './tool.ts';
 
 /** The comb's segments: start, unit direction and length in pixels. */
 export interface CombSegment {
@@ -186,49 +185,29 @@ export function combCluster(
   return withChanges(c, { points });
 }
 
-/** The clusters a comb stroke starting at (x, y) moves (level 1: closest; level 2: all on the ray). */
-export function combTargets(
-  style: Hairstyle,
-  v: View,
-  ctx: ToolContext,
-  x: number,
-  y: number,
-  level: 1 | 2 | 3,
-  rho = COMB_SEGMENT_PX,
-): Cluster[] {
-  if (level === 3) return [];
-  const picked = clustersAt(style, v, ctx.surface, x, y, level).map((p) => p.cluster);
-  if (picked.length > 0 || level === 2) return picked;
-  // Level 1 off every silhouette: the cluster whose projected control points come closest
-  // to the start, within rho (the comb's reach), in front of the head.
-  const head = headDepth(v, ctx.surface, x, y);
-  let best: Cluster | null = null,
-    bestD = rho;
-  for (const c of style.clusters) {
-    const P = projectPoints(v, c.points);
-    for (const p of P) {
-      if (p.depth <= v.cam.near || !inFront(p.depth, head, c.radius)) continue;
-      const d = Math.hypot(p.x - x, p.y - y);
-      if (d < bestD) {
-        bestD = d;
-        best = c;
-      }
-    }
-  }
-  return best ? [best] : [];
-}
-
-export const combTool: Tool = {
+export const combTool = defineTool({
   name: 'comb',
-  apply(style: Hairstyle, stroke: Stroke, ctx: ToolContext): Hairstyle {
+  precedence: 70,
+  when: [
+    {
+      gestures: ['smooth', 'straight'],
+      end: 'tip',
+      levels: [1, 2],
+      startsOn: 'hair',
+      says: 'tip, level 1-2, smooth stroke: comb or curl (1 the closest cluster, 2 all on the ray)',
+    },
+  ],
+  cursor: (t) => (t.under.has('cluster') ? 'style' : 'default'),
+  apply(style, stroke, targets, ctx) {
     const pts = pointsOf(stroke);
-    if (pts.length < 2 || style.clusters.length === 0) return style;
+    if (pts.length < 2 || style.clusters.length === 0 || stroke.level === 3) return unchanged(style);
     const segs = combSegments(pts);
-    if (segs.length === 0) return style;
+    if (segs.length === 0) return unchanged(style);
+    // level 1: the closest cluster, or the nearest within the comb's reach; level 2: all on the ray
+    const picked = stroke.level === 1 ? [targets.combTarget()].filter((c) => c !== null) : targets.onRay;
+    if (picked.length === 0) return unchanged(style);
+    const ids = new Set(picked.map((c) => c.id));
     const v = viewOf(ctx.camera);
-    const targets = combTargets(style, v, ctx, pts[0]![0], pts[0]![1], stroke.level);
-    if (targets.length === 0) return style;
-    const ids = new Set(targets.map((c) => c.id));
-    return mapClusters(style, (c) => (ids.has(c.id) ? combCluster(c, segs, v, ctx.field) : undefined));
+    return { style: mapClusters(style, (c) => (ids.has(c.id) ? combCluster(c, segs, v, ctx.field) : undefined)) };
   },
-};
+});

@@ -3,14 +3,13 @@
 import type { Vec3 } from '../math/vec3.ts';
 import { distance } from '../math/vec3.ts';
 import { makeCluster } from '../hair/cluster.ts';
-import type { Cluster, Hairstyle } from '../hair/hairstyle.ts';
+import type { Cluster } from '../hair/hairstyle.ts';
 import { CLUSTER_RADIUS_CM, DEFAULT_DENSITY, MAX_CONTROL_POINTS, SEGMENT_CM } from '../hair/constants.ts';
 import { basis, project } from '../view/camera.ts';
-import { pickSurface } from '../sketch/picking.ts';
 import { DEPTH_TAU_CM, equalSegments2D, finishCurve, liftPolyline, smoothPolyline, type Pt2 } from '../sketch/depth.ts';
 import type { Sample } from '../sketch/sample.ts';
 
-import { ToolMessage, type Tool } from './tool.ts';
+import { defineTool, unchanged } from './tool.ts';
 
 /** Neighbours whose roots lie within this distance give a new cluster its density. */
 export const DENSITY_NEIGHBOUR_CM = DEPTH_TAU_CM;
@@ -33,23 +32,34 @@ export function neighbourDensity(clusters: readonly Cluster[], root: Vec3): numb
   return den > 0 ? num / den : DEFAULT_DENSITY;
 }
 
-export const implant: Tool = {
+export const implant = defineTool({
   name: 'implant',
-  apply(style, stroke, ctx): Hairstyle {
+  precedence: 80,
+  // not limited to strokes starting on the surface: the tool itself says where to start instead
+  when: [
+    {
+      gestures: ['smooth', 'straight'],
+      end: 'tip',
+      levels: [3],
+      startsOn: 'scalp',
+      says: 'tip, level 3, smooth stroke from the head: implant a new cluster along it',
+    },
+  ],
+  cursor: (t) => (t.under.has('surface') ? 'implant' : 'default'),
+  apply(style, stroke, targets, ctx) {
     const samples = finiteSamples(stroke.samples);
-    if (samples.length < 2) throw new ToolMessage('implant: draw a stroke, not a single point');
+    if (samples.length < 2) return unchanged(style, 'implant: draw a stroke, not a single point');
     const cam = ctx.camera,
       b = basis(cam);
-    const start = samples[0]!;
-    const hit = pickSurface(cam, ctx.surface, start.x, start.y, b);
-    if (!hit) throw new ToolMessage('implant: start the stroke on the head');
+    const hit = targets.surface;
+    if (!hit) return unchanged(style, 'implant: start the stroke on the head');
     const root = hit.point;
     const rootDepth = project(cam, root, b).depth;
     const stepPx = (SEGMENT_CM * b.focal) / rootDepth;
     const path: Pt2[] = samples.map((s) => ({ x: s.x, y: s.y }));
     const poly = equalSegments2D(path, stepPx, MAX_CONTROL_POINTS - 1);
     if (poly.length < 2)
-      throw new ToolMessage(`implant: the stroke is shorter than one 2 cm segment (${stepPx.toFixed(0)} px here)`);
+      return unchanged(style, `implant: the stroke is shorter than one 2 cm segment (${stepPx.toFixed(0)} px here)`);
 
     // a root inside an existing cluster's footprint replaces that cluster (the nearest one)
     let replaced = -1,
@@ -65,7 +75,7 @@ export const implant: Tool = {
 
     const lifted = liftPolyline(poly, root, cam, others);
     const points = finishCurve(smoothPolyline(lifted, 1), ctx.field, SEGMENT_CM).slice(0, MAX_CONTROL_POINTS);
-    if (points.length < 2) throw new ToolMessage('implant: the stroke is too short for a cluster');
+    if (points.length < 2) return unchanged(style, 'implant: the stroke is too short for a cluster');
     const cluster = makeCluster({
       id: style.nextId,
       points,
@@ -76,6 +86,6 @@ export const implant: Tool = {
     });
     const clusters = others.slice();
     clusters.splice(replaced >= 0 ? replaced : clusters.length, 0, cluster);
-    return { ...style, clusters, nextId: style.nextId + 1 };
+    return { style: { ...style, clusters, nextId: style.nextId + 1 } };
   },
-};
+});

@@ -1,28 +1,19 @@
-// The tool registry: tool name -> Tool. The stroke grammar (sketch/grammar.ts) decides which
-// name a stroke asks for; a name with no tool here is skipped by the engine with a message.
-import type { Tool, ToolName } from './tool.ts';
-import { implant } from './implant.ts';
-import { lengthen } from './lengthen.ts';
+// The list of tools: the only place a tool is registered. The tool-name type, the stroke grammar,
+// the help overlay and the README's grammar table are all derived from it.
+import { grammarOf } from '../sketch/grammar.ts';
+import { colourTool } from './colour.ts';
+import { combTool } from './comb.ts';
 import { cutTool } from './cut.ts';
 import { densityTool } from './density.ts';
-import { twistTool } from './twist.ts';
 import { frizzTool } from './frizz.ts';
-import { combTool } from './comb.ts';
 import { hairpinTool } from './hairpin.ts';
-import { colourTool } from './colour.ts';
+import { implant } from './implant.ts';
+import { lengthen } from './lengthen.ts';
+import { twistTool } from './twist.ts';
 
-export { ToolMessage } from './tool.ts';
+export const TOOLS = [implant, lengthen, cutTool, densityTool, twistTool, frizzTool, combTool, hairpinTool, colourTool];
 
-export type ToolRegistry = Readonly<Partial<Record<ToolName, Tool>>>;
+export type ToolName = (typeof TOOLS)[number]['name'];
 
-export const tools: ToolRegistry = {
-  implant,
-  lengthen,
-  cut: cutTool,
-  density: densityTool,
-  twist: twistTool,
-  frizz: frizzTool,
-  comb: combTool,
-  hairpin: hairpinTool,
-  colour: colourTool,
-};
+/** The stroke grammar of the built-in tools. */
+export const GRAMMAR = grammarOf(TOOLS);

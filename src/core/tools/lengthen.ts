@@ -2,32 +2,38 @@
 // that cluster along the stroke, with the same depth estimation as implanting.
 import { withChanges } from '../hair/cluster.ts';
 import { distance } from '../math/vec3.ts';
-import type { Hairstyle } from '../hair/hairstyle.ts';
 import { MAX_CONTROL_POINTS, SEGMENT_CM } from '../hair/constants.ts';
 import { basis, project } from '../view/camera.ts';
-import { nearestClusterEnd } from '../sketch/picking.ts';
+import { LENGTHEN_RADIUS_PX } from '../sketch/targets.ts';
 import { equalSegments2D, finishCurve, liftPolyline, smoothPolyline, type Pt2 } from '../sketch/depth.ts';
 
-import { ToolMessage, type Tool } from './tool.ts';
+import { defineTool, unchanged } from './tool.ts';
 import { finiteSamples } from './implant.ts';
-
-/** A lengthening stroke must start within this many pixels of a cluster's projected end. */
-export const LENGTHEN_RADIUS_PX = 16;
 
 /** A last segment shorter than 2 cm by more than this (cm) is a cut tip: lengthening regrows it. */
 export const SHORT_TIP_TOL_CM = 1e-3;
 
-export const lengthen: Tool = {
+export const lengthen = defineTool({
   name: 'lengthen',
-  apply(style, stroke, ctx): Hairstyle {
+  precedence: 60,
+  when: [
+    {
+      gestures: ['smooth', 'straight'],
+      end: 'tip',
+      levels: [1],
+      under: 'cluster-end',
+      startsOn: 'cluster-end',
+      says: "tip, level 1, smooth stroke from near a cluster's end: lengthen it along the stroke",
+    },
+  ],
+  cursor: 'style',
+  apply(style, stroke, targets, ctx) {
     const samples = finiteSamples(stroke.samples);
-    if (samples.length < 2) throw new ToolMessage('lengthen: draw a stroke, not a single point');
+    if (samples.length < 2) return unchanged(style, 'lengthen: draw a stroke, not a single point');
     const cam = ctx.camera,
       b = basis(cam);
-    const start = samples[0]!;
-    const end = nearestClusterEnd(style, cam, start.x, start.y, LENGTHEN_RADIUS_PX);
-    if (!end) throw new ToolMessage(`lengthen: start within ${LENGTHEN_RADIUS_PX} px of a cluster's end`);
-    const c = style.clusters.find((k) => k.id === end.clusterId)!;
+    const c = targets.end;
+    if (!c) return unchanged(style, `lengthen: start within ${LENGTHEN_RADIUS_PX} px of a cluster's end`);
     // A cut cluster ends in a short segment. Grown as it is, that short piece would become an
     // inner segment (every inner segment is 2 cm), so its tip is dropped and the new part grows
     // from the point before it, through where the tip was (on screen); the first new point takes
@@ -36,7 +42,7 @@ export const lengthen: Tool = {
     const short = n0 > 1 && distance(c.points[n0 - 1]!, c.points[n0 - 2]!) < SEGMENT_CM - SHORT_TIP_TOL_CM;
     const kept = short ? c.points.slice(0, -1) : c.points;
     const room = MAX_CONTROL_POINTS - kept.length;
-    if (room <= 0) throw new ToolMessage(`lengthen: the cluster already has ${MAX_CONTROL_POINTS} control points`);
+    if (room <= 0) return unchanged(style, `lengthen: the cluster already has ${MAX_CONTROL_POINTS} control points`);
     const tip = kept[kept.length - 1]!;
     const tp = project(cam, tip, b);
     const stepPx = (SEGMENT_CM * b.focal) / tp.depth;
@@ -45,15 +51,15 @@ export const lengthen: Tool = {
     const path: Pt2[] = [{ x: tp.x, y: tp.y }, ...via, ...samples.map((s) => ({ x: s.x, y: s.y }))];
     const poly = equalSegments2D(path, stepPx, room);
     if (poly.length < 2)
-      throw new ToolMessage(`lengthen: the stroke is shorter than one 2 cm segment (${stepPx.toFixed(0)} px here)`);
+      return unchanged(style, `lengthen: the stroke is shorter than one 2 cm segment (${stepPx.toFixed(0)} px here)`);
     const others = style.clusters.filter((k) => k.id !== c.id);
     const lifted = liftPolyline(poly, tip, cam, others);
     // smooth across the joint (the old curve's last segment steers it) but move no old point
     const joined = smoothPolyline([...kept, ...lifted.slice(1)], kept.length);
     const tail = finishCurve(joined.slice(kept.length - 1), ctx.field, SEGMENT_CM).slice(1, room + 1);
-    if (tail.length === 0) throw new ToolMessage('lengthen: the stroke is too short to add a segment');
+    if (tail.length === 0) return unchanged(style, 'lengthen: the stroke is too short to add a segment');
     const points = [...kept, ...tail];
     const twist = [...c.twist.slice(0, kept.length), ...tail.map(() => 0)];
-    return { ...style, clusters: style.clusters.map((k) => (k === c ? withChanges(c, { points, twist }) : k)) };
+    return { style: { ...style, clusters: style.clusters.map((k) => (k === c ? withChanges(c, { points, twist }) : k)) } };
   },
-};
+});

@@ -1,10 +1,19 @@
-import type { Hairstyle, Colour } from '../hair/hairstyle.ts';
+// A tool says everything about itself in its own file: its name, the strokes that choose it
+// (its triggers in the stroke grammar), its precedence where triggers overlap, whether it acts
+// while the stroke is drawn, its cursor, and what it does to what the targets stage found.
+// tools/index.ts lists the tools; the grammar, the help overlay and the README's table come from it.
+import type { Colour, Hairstyle } from '../hair/hairstyle.ts';
 import type { Stroke } from '../sketch/sample.ts';
+import type { Trigger, Triggered } from '../sketch/grammar.ts';
+import type { Targets } from '../sketch/targets.ts';
 import type { Camera } from '../view/camera.ts';
 import type { Surface } from '../surface/surface.ts';
 import type { DistanceField } from '../surface/distance-field.ts';
 
-/** What a tool may read besides the hairstyle and the stroke. Never mutated by a tool. */
+/** The cursor shapes of the paper's Figure 7. */
+export type CursorKind = 'default' | 'implant' | 'cut' | 'style' | 'colour';
+
+/** What a tool may read besides the hairstyle, the stroke and its targets. Never mutated by a tool. */
 export interface ToolContext {
   readonly camera: Camera;
   readonly surface: Surface;
@@ -13,24 +22,33 @@ export interface ToolContext {
   readonly activeColour: Colour;
 }
 
-export type ToolName = 'implant' | 'lengthen' | 'cut' | 'density' | 'twist' | 'frizz' | 'comb' | 'hairpin' | 'colour';
-
 /**
- * One operation of the paper, as a pure step: (style, stroke, ctx) -> style. Returning the
- * same object means "no change" (no undo step is recorded). Tools that act while the stroke
- * is still being drawn (density, paper Figure 12) set `live`: the engine then calls apply with
- * the stroke so far against the style from before the stroke, on every sample.
+ * What a tool did. `style` is the same object as the input when nothing changed (no undo step is
+ * recorded); `message` tells the person why a stroke did nothing or what to do instead; `colour`
+ * becomes the colour for new clusters.
  */
-export interface Tool {
-  readonly name: ToolName;
+export interface ToolResult {
+  readonly style: Hairstyle;
+  readonly message?: string;
+  readonly colour?: Colour;
+}
+
+export interface Tool<N extends string = string> extends Triggered<N> {
+  readonly name: N;
+  readonly when: readonly Trigger[];
+  /**
+   * A live tool (density, paper Figure 12) acts while the stroke is drawn: the engine applies it
+   * to the stroke so far against the style from before the stroke, on every sample.
+   */
   readonly live?: boolean;
-  apply(style: Hairstyle, stroke: Stroke, ctx: ToolContext): Hairstyle;
+  /** The cursor while a stroke for this tool would start here. */
+  readonly cursor: CursorKind | ((targets: Targets) => CursorKind);
+  /** One pure step: the hairstyle before the stroke -> the hairstyle after it. */
+  apply(style: Hairstyle, stroke: Stroke, targets: Targets, ctx: ToolContext): ToolResult;
 }
 
-/**
- * Thrown by a tool for a stroke it cannot use (too short, starts off the head...): the engine
- * shows the message and changes nothing.
- */
-export class ToolMessage extends Error {
-  override name = 'ToolMessage';
-}
+/** Keeps a tool's name as a literal type, so the tool-name union can be derived from the list. */
+export const defineTool = <const N extends string>(tool: Tool<N>): Tool<N> => tool;
+
+/** The result of a stroke that changes nothing, with an optional reason. */
+export const unchanged = (style: Hairstyle, message?: string): ToolResult => (message ? { style, message } : { style });

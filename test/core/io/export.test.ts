@@ -5,6 +5,7 @@ import { ByteWriter } from '../../../src/core/io/byte-writer.ts';
 import { demoProject } from '../../../src/core/io/demo-project.ts';
 import { exportObj } from '../../../src/core/io/obj.ts';
 import type { ClusterStrands } from '../../../src/core/strands/types.ts';
+import { runs } from '../../support/fc-runs.ts';
 
 describe('number writing', () => {
   it('writes any number to within half a micrometre, and integers exactly', () => {
@@ -17,7 +18,7 @@ describe('number writing', () => {
         expect(a).toMatch(/^-?\d+(\.\d{0,3}[1-9])?$/);
         expect(Number(b)).toBe(i);
       }),
-      { numRuns: 2000 },
+      { numRuns: runs(2000) },
     );
   });
   it('a run of points writes the same text as point after point', () => {

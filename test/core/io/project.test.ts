@@ -9,6 +9,7 @@ import { loadProject, PROJECT_LIMITS, saveProject, type Project } from '../../..
 import type { Vec3 } from '../../../src/core/math/vec3.ts';
 import { defaultCamera } from '../../../src/core/view/camera.ts';
 import { FIXTURES } from '../../support/paths.ts';
+import { runs } from '../../support/fc-runs.ts';
 
 const BAD = join(FIXTURES, 'bad-projects');
 
@@ -61,7 +62,7 @@ describe('project files', () => {
         }
         expect(saveProject(q)).toBe(text);
       }),
-      { numRuns: 60 },
+      { numRuns: runs(60) },
     );
   });
 
@@ -89,7 +90,7 @@ describe('project files', () => {
     const base = demoProject({ clusters: 1, points: 3 });
     const p: Project = {
       ...base,
-      style: { ...base.style, surface: { kind: 'default-head', params: { width: 15.5, seed: 3 } } },
+      style: { ...base.style, surface: { kind: 'default-head', params: { width: 15.5 } } },
     };
     expect(mustLoad(saveProject(p)).style.surface).toEqual(p.style.surface);
   });

@@ -1,6 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { GRAMMAR, chooseRow, type StrokeFacts, type Under } from '../../../src/core/sketch/grammar.ts';
+import { chooseRow, grammarOf, rowMatches, type StrokeFacts } from '../../../src/core/sketch/grammar.ts';
+import type { Under } from '../../../src/core/sketch/targets.ts';
+import { GRAMMAR, TOOLS } from '../../../src/core/tools/index.ts';
 import type { Gesture } from '../../../src/core/sketch/gestures/recognize.ts';
 
 const facts = (f: Partial<Omit<StrokeFacts, 'under'>> & { under?: Under[] }): StrokeFacts => ({
@@ -11,7 +13,7 @@ const facts = (f: Partial<Omit<StrokeFacts, 'under'>> & { under?: Under[] }): St
   ...f,
   under: new Set(f.under ?? ['cluster', 'surface']),
 });
-const tool = (f: Parameters<typeof facts>[0]) => chooseRow(facts(f))?.tool ?? null;
+const tool = (f: Parameters<typeof facts>[0]) => chooseRow(facts(f), GRAMMAR)?.tool ?? null;
 
 describe('the stroke grammar', () => {
   it('has every row of the paper', () => {
@@ -52,7 +54,7 @@ describe('the stroke grammar', () => {
     expect(tool({ gesture: 'smooth', level: 2, under: ['cluster-end'] })).toBe('comb'); // lengthen is level 1 only
   });
 
-  it('every combination gives at most one tool, and colour whenever nothing is near (property)', () => {
+  it('every combination chooses one tool: the first by precedence, never a tie between tools (property)', () => {
     const gestures: Gesture[] = ['tap', 'straight', 'circle', 'twirl', 'scribble', 'smooth'];
     const unders: Under[] = ['cluster-end', 'cluster', 'surface', 'nothing'];
     fc.assert(
@@ -63,11 +65,37 @@ describe('the stroke grammar', () => {
         fc.subarray(unders),
         fc.boolean(),
         (gesture, end, level, under, doubleTap) => {
-          const row = chooseRow(facts({ gesture, end, level, under, doubleTap }));
+          const f = facts({ gesture, end, level, under, doubleTap });
+          const matching = GRAMMAR.filter((r) => rowMatches(r, f));
+          const row = chooseRow(f, GRAMMAR);
+          expect(row).toBe(matching[0] ?? null);
+          // where two tools' triggers match, their precedences differ: the order of the tool list never decides
+          const tools = new Set(matching.map((r) => r.tool));
+          const top = matching.filter((r) => r.precedence === row?.precedence);
+          expect(new Set(top.map((r) => r.tool)).size).toBeLessThanOrEqual(1);
           if (under.includes('nothing')) expect(row?.tool).toBe('colour');
-          if (row) expect(GRAMMAR).toContain(row);
+          // colour owns empty space; elsewhere no stroke reaches it
+          if (!under.includes('nothing')) expect(tools.has('colour')).toBe(false);
         },
       ),
     );
+  });
+
+  it("is the tools' own triggers, by precedence", () => {
+    expect(GRAMMAR).toEqual(grammarOf(TOOLS));
+    expect(GRAMMAR.map((r) => r.tool)).toEqual([
+      'colour',
+      'hairpin',
+      'cut',
+      'density',
+      'twist',
+      'frizz',
+      'lengthen',
+      'comb',
+      'implant',
+    ]);
+    for (let i = 1; i < GRAMMAR.length; i++)
+      expect(GRAMMAR[i]!.precedence).toBeGreaterThanOrEqual(GRAMMAR[i - 1]!.precedence);
+    expect(new Set(TOOLS.map((t) => t.precedence)).size).toBe(TOOLS.length);
   });
 });

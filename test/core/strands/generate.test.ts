@@ -13,6 +13,7 @@ import type { ClusterStrands } from '../../../src/core/strands/types.ts';
 import { defaultSurface } from '../../../src/core/surface/default.ts';
 import { exactSignedDistance, type DistanceField } from '../../../src/core/surface/distance-field.ts';
 import { buildPseudoNormals } from '../../../src/core/surface/pseudo-normals.ts';
+import { runs } from '../../support/fc-runs.ts';
 
 /** The ground plane y = 0 as an exact field: hair rooted on it and rising never touches it again. */
 const plane: DistanceField = {
@@ -58,7 +59,7 @@ describe('strand generation (paper, Section 3)', () => {
         expect(s.positions.length).toBe(s.strandCount * points.length * 3);
         expect(s.clusterId).toBe(1);
       }),
-      { numRuns: 40 },
+      { numRuns: runs(40) },
     );
     expect(
       generateClusterStrands(
@@ -91,7 +92,7 @@ describe('strand generation (paper, Section 3)', () => {
               expect(dist(point(s, i, k), points[k]!)).toBeLessThanOrEqual(radius + F32);
         },
       ),
-      { numRuns: 60 },
+      { numRuns: runs(60) },
     );
   });
 
@@ -110,7 +111,7 @@ describe('strand generation (paper, Section 3)', () => {
           }
         }
       }),
-      { numRuns: 40 },
+      { numRuns: runs(40) },
     );
   });
 
@@ -139,7 +140,7 @@ describe('strand generation (paper, Section 3)', () => {
           }
         },
       ),
-      { numRuns: 40 },
+      { numRuns: runs(40) },
     );
   });
 
@@ -167,7 +168,7 @@ describe('strand generation (paper, Section 3)', () => {
         const other = generateClusterStrands(withChanges(c, { seed: seed + 1 }), plane).positions;
         expect(Buffer.from(a.buffer).equals(Buffer.from(other.buffer))).toBe(false);
       }),
-      { numRuns: 30 },
+      { numRuns: runs(30) },
     );
   });
 
@@ -331,7 +332,7 @@ describe('tessellation', () => {
           expect(Math.hypot(tangents[q]!, tangents[q + 1]!, tangents[q + 2]!)).toBeCloseTo(1, 5);
         expect(tessellateStrands(s, n)).toEqual(positions);
       }),
-      { numRuns: 30 },
+      { numRuns: runs(30) },
     );
   });
 

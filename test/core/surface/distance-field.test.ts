@@ -12,6 +12,7 @@ import type { TriMesh } from '../../../src/core/surface/mesh.ts';
 import { buildPseudoNormals } from '../../../src/core/surface/pseudo-normals.ts';
 import { Surface } from '../../../src/core/surface/surface.ts';
 import { HEADS } from '../../support/paths.ts';
+import { runs } from '../../support/fc-runs.ts';
 
 /** A UV sphere of radius r; `upTo` < PI leaves it open at the bottom (a cap, like a head without neck). */
 function sphereMesh(r: number, upTo = Math.PI, rings = 40, segs = 64): TriMesh {
@@ -78,7 +79,7 @@ function makeCase(name: string, mesh: TriMesh): Case {
  * outside meet off the surface) trilinear interpolation cannot follow, so points whose cell
  * corners disagree in sign are left out.
  */
-function checkAgainstExact(c: Case, runs = 150): void {
+function checkAgainstExact(c: Case, count = 150): void {
   const pn = buildPseudoNormals(c.surface.mesh);
   const exact = (x: number, y: number, z: number): number => exactSignedDistance(c.surface, pn, x, y, z, null);
   const { min, max } = c.field.bounds;
@@ -104,7 +105,7 @@ function checkAgainstExact(c: Case, runs = 150): void {
       // exact in the band, propagated closest points further out: within half a cell
       expect(Math.abs(got - ref)).toBeLessThan(0.5 * h);
     }),
-    { numRuns: runs },
+    { numRuns: runs(count) },
   );
 }
 

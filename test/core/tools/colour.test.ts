@@ -8,7 +8,7 @@ import {
   WHEEL_RADIUS_PX,
 } from '../../../src/core/sketch/colour-wheel.ts';
 import { colourTool, pickColour } from '../../../src/core/tools/colour.ts';
-import { context, line, stroke, styleOf, hanging } from '../../support/tools-fixtures.ts';
+import { context, line, stroke, styleOf, hanging, run } from '../../support/tools-fixtures.ts';
 
 describe('colour wheel (paper 4.7)', () => {
   it('hue goes round the wheel, saturation grows outwards; the hole and the outside choose nothing', () => {
@@ -61,6 +61,6 @@ describe('colour wheel (paper 4.7)', () => {
     expect(pickColour(stroke(line([100, 100], [400, 100], 10), 2))).toBeNull(); // off the wheel
     expect(pickColour(stroke([], 2))).toBeNull();
     const style = styleOf([hanging(1, [0, 0.5, 0.866])]);
-    expect(colourTool.apply(style, s, context())).toBe(style);
+    expect(run(colourTool, style, s, context())).toBe(style);
   });
 });

@@ -14,6 +14,7 @@ import {
   straight,
   stroke,
   styleOf,
+  run,
 } from '../../support/tools-fixtures.ts';
 
 const ctx = context();
@@ -31,7 +32,7 @@ describe('comb and curl (paper 4.5)', () => {
 
   it('level 1 pushes the cluster along the stroke; the root never moves; segments keep 2 cm', () => {
     const p = px(ctx, a.points[4]!);
-    const out = combTool.apply(styleOf([a]), stroke(line([p.x, p.y], [p.x + 240, p.y + 40], 60), 1), ctx);
+    const out = run(combTool, styleOf([a]), stroke(line([p.x, p.y], [p.x + 240, p.y + 40], 60), 1), ctx);
     const c = byId(out, 1);
     expect(c).not.toBe(a);
     expect(c.points[0]).toEqual(a.points[0]);
@@ -49,10 +50,10 @@ describe('comb and curl (paper 4.5)', () => {
     const front = hanging(2, [0, 0.3, 0.954], 8);
     const p = px(ctx, front.points[4]!);
     const s = line([p.x, p.y], [p.x + 200, p.y], 40);
-    const l1 = combTool.apply(styleOf([back, front]), stroke(s, 1), ctx);
+    const l1 = run(combTool, styleOf([back, front]), stroke(s, 1), ctx);
     expect(byId(l1, 1)).toBe(back);
     expect(byId(l1, 2)).not.toBe(front);
-    const l2 = combTool.apply(styleOf([back, front]), stroke(s, 2), ctx);
+    const l2 = run(combTool, styleOf([back, front]), stroke(s, 2), ctx);
     expect(byId(l2, 1)).not.toBe(back);
     expect(byId(l2, 2)).not.toBe(front);
   });
@@ -60,7 +61,7 @@ describe('comb and curl (paper 4.5)', () => {
   it('nothing between the root and the last pin moves; past it the comb works', () => {
     const pinned = hanging(1, [0, 0.5, 0.866], 8, { pins: [2, 5] });
     const p = px(ctx, pinned.points[6]!);
-    const out = combTool.apply(styleOf([pinned]), stroke(line([p.x, p.y], [p.x + 200, p.y + 50], 60), 1), ctx);
+    const out = run(combTool, styleOf([pinned]), stroke(line([p.x, p.y], [p.x + 200, p.y + 50], 60), 1), ctx);
     const c = byId(out, 1);
     expect(c.points.slice(0, 6)).toEqual(pinned.points.slice(0, 6));
     expect(c.points.slice(6)).not.toEqual(pinned.points.slice(6));
@@ -76,7 +77,7 @@ describe('comb and curl (paper 4.5)', () => {
       twist: c0.twist.slice(0, 9),
     };
     const p = px(ctx, cut.points[5]!);
-    const c = byId(combTool.apply(styleOf([cut]), stroke(line([p.x, p.y], [p.x + 150, p.y], 30), 1), ctx), 1);
+    const c = byId(run(combTool, styleOf([cut]), stroke(line([p.x, p.y], [p.x + 150, p.y], 30), 1), ctx), 1);
     const l = lengths(c);
     expect(l[l.length - 1]).toBeCloseTo(0.7, 9);
     for (const v of l.slice(0, -1)) expect(v).toBeCloseTo(2, 6);
@@ -86,14 +87,14 @@ describe('comb and curl (paper 4.5)', () => {
     const pinned = hanging(1, [0, 0.5, 0.866], 8, { pins: [8] });
     const p = px(ctx, pinned.points[4]!);
     const style = styleOf([pinned]);
-    expect(combTool.apply(style, stroke(line([p.x, p.y], [p.x + 200, p.y], 40), 1), ctx)).toBe(style);
+    expect(run(combTool, style, stroke(line([p.x, p.y], [p.x + 200, p.y], 40), 1), ctx)).toBe(style);
   });
 
   it('a comb that would push hair into the head leaves it outside, with its length and parts', () => {
     // Out of the right side, combed from the tip leftwards straight across the head.
     const side = straight(1, [1, 0, 0], [1, 0, 0], 8);
     const tip = px(ctx, side.points[8]!);
-    const out = combTool.apply(styleOf([side]), stroke(line([tip.x, tip.y], [tip.x - 500, tip.y], 80), 1), ctx);
+    const out = run(combTool, styleOf([side]), stroke(line([tip.x, tip.y], [tip.x - 500, tip.y], 80), 1), ctx);
     const c = byId(out, 1);
     expect(c.points.length).toBe(9);
     expect(c.points[0]).toEqual(side.points[0]);
@@ -104,11 +105,12 @@ describe('comb and curl (paper 4.5)', () => {
 
   it('a comb over empty space, or a one-point stroke, changes nothing', () => {
     const style = styleOf([a]);
-    expect(combTool.apply(style, stroke(line([20, 20], [200, 40]), 1), ctx)).toBe(style);
+    expect(run(combTool, style, stroke(line([20, 20], [200, 40]), 1), ctx)).toBe(style);
     const p = px(ctx, a.points[4]!);
-    expect(combTool.apply(style, stroke([[p.x, p.y]], 1), ctx)).toBe(style);
+    expect(run(combTool, style, stroke([[p.x, p.y]], 1), ctx)).toBe(style);
     expect(
-      combTool.apply(
+      run(
+        combTool,
         style,
         stroke(
           [
@@ -129,11 +131,11 @@ describe('comb and curl (paper 4.5)', () => {
     const gather = px(ctx, cs[1]!.points[5]!);
     for (const c of [cs[0]!, cs[2]!]) {
       const p = px(ctx, c.points[4]!);
-      style = combTool.apply(style, stroke(line([p.x, p.y], [gather.x, gather.y], 30), 1), ctx);
+      style = run(combTool, style, stroke(line([p.x, p.y], [gather.x, gather.y], 30), 1), ctx);
     }
     // One hard double tap where they meet pins every cluster on the ray.
     const band = px(ctx, style.clusters[1]!.points[6]!);
-    style = hairpinTool.apply(style, stroke([[band.x, band.y]], 2), ctx);
+    style = run(hairpinTool, style, stroke([[band.x, band.y]], 2), ctx);
     expect(style.clusters.every((c) => c.pins.length === 1)).toBe(true);
     const held = style.clusters.map((c) => c.points.slice(0, c.pins[0]! + 1));
     const spread = (s: typeof style) => {
@@ -143,7 +145,7 @@ describe('comb and curl (paper 4.5)', () => {
     expect(spread(style)).toBeLessThan(0.25 * spread(styleOf(cs)));
     // Comb the tails sideways at level 2: everything up to the pins stays.
     const t = px(ctx, style.clusters[1]!.points[8]!);
-    const combed = combTool.apply(style, stroke(line([t.x, t.y], [t.x + 200, t.y + 60], 40), 2), ctx);
+    const combed = run(combTool, style, stroke(line([t.x, t.y], [t.x + 200, t.y + 60], 40), 2), ctx);
     expect(combed.clusters.map((c, i) => c.points.slice(0, style.clusters[i]!.pins[0]! + 1))).toEqual(held);
     expect(combed.clusters.every((c, i) => c !== style.clusters[i])).toBe(true);
     expect(allFinite(combed)).toBe(true);

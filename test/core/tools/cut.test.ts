@@ -11,6 +11,7 @@ import {
   straight,
   stroke,
   styleOf,
+  run,
 } from '../../support/tools-fixtures.ts';
 import type { Cluster } from '../../../src/core/hair/cluster.ts';
 
@@ -40,7 +41,7 @@ describe('cut (paper 4.3)', () => {
   it('level 1: the cluster is shorter and ends exactly where the stroke crossed it', () => {
     const mid = px(ctx, side.points[4]!);
     const x = mid.x + 7; // between control points 4 and 5
-    const out = cutTool.apply(styleOf([side]), stroke(line([x, mid.y - 60], [x + 3, mid.y + 60]), 1, true), ctx);
+    const out = run(cutTool, styleOf([side]), stroke(line([x, mid.y - 60], [x + 3, mid.y + 60]), 1, true), ctx);
     const c = out.clusters[0]!;
     expect(c.id).toBe(side.id);
     expect(c.points.length).toBe(6);
@@ -61,10 +62,10 @@ describe('cut (paper 4.3)', () => {
     const x = px(ctx, front.points[6]!).x;
     const y = px(ctx, front.points[6]!).y;
     const s = line([x, y - 80], [x, y + 80]);
-    const l1 = cutTool.apply(styleOf([back, front]), stroke(s, 1, true), ctx);
+    const l1 = run(cutTool, styleOf([back, front]), stroke(s, 1, true), ctx);
     expect(l1.clusters.find((c) => c.id === 1)).toBe(back);
     expect(l1.clusters.find((c) => c.id === 2)!.points.length).toBeLessThan(front.points.length);
-    const l2 = cutTool.apply(styleOf([back, front]), stroke(s, 2, true), ctx);
+    const l2 = run(cutTool, styleOf([back, front]), stroke(s, 2, true), ctx);
     expect(l2.clusters.find((c) => c.id === 1)!.points.length).toBeLessThan(back.points.length);
     expect(l2.clusters.find((c) => c.id === 2)!.points.length).toBeLessThan(front.points.length);
   });
@@ -73,7 +74,7 @@ describe('cut (paper 4.3)', () => {
     const front = hanging(1, [0.2, 0.5, 0.85], 8);
     const behind = hanging(2, [0.2, 0.5, -0.85], 8);
     const p = px(ctx, front.points[3]!);
-    const out = cutTool.apply(styleOf([front, behind]), stroke(line([p.x - 60, p.y], [p.x + 60, p.y]), 2, true), ctx);
+    const out = run(cutTool, styleOf([front, behind]), stroke(line([p.x - 60, p.y], [p.x + 60, p.y]), 2, true), ctx);
     expect(out.clusters.find((c) => c.id === 1)!.points.length).toBe(4);
     expect(out.clusters.find((c) => c.id === 2)).toBe(behind);
   });
@@ -82,11 +83,11 @@ describe('cut (paper 4.3)', () => {
     const mid = px(ctx, side.points[4]!);
     const style = styleOf([side]);
     // Starts outside, crosses the curve, ends inside the silhouette (8 px past the centre line).
-    expect(cutTool.apply(style, stroke(line([mid.x, mid.y - 60], [mid.x, mid.y + 8]), 1, true), ctx)).toBe(style);
+    expect(run(cutTool, style, stroke(line([mid.x, mid.y - 60], [mid.x, mid.y + 8]), 1, true), ctx)).toBe(style);
     // Wholly inside the silhouette.
-    expect(cutTool.apply(style, stroke(line([mid.x, mid.y - 6], [mid.x, mid.y + 6]), 2, true), ctx)).toBe(style);
+    expect(run(cutTool, style, stroke(line([mid.x, mid.y - 6], [mid.x, mid.y + 6]), 2, true), ctx)).toBe(style);
     // Along the cluster without crossing it.
-    expect(cutTool.apply(style, stroke(line([mid.x - 80, mid.y - 40], [mid.x + 80, mid.y - 40]), 1, true), ctx)).toBe(
+    expect(run(cutTool, style, stroke(line([mid.x - 80, mid.y - 40], [mid.x + 80, mid.y - 40]), 1, true), ctx)).toBe(
       style,
     );
   });
@@ -94,7 +95,8 @@ describe('cut (paper 4.3)', () => {
   it('a cut at the root keeps a short stub and never loses the cluster', () => {
     const facing = straight(1, [0.6, 0, 0.8], [1, 0, 0], 8);
     const r = px(ctx, facing.points[0]!);
-    const out = cutTool.apply(
+    const out = run(
+      cutTool,
       styleOf([facing]),
       stroke(line([r.x + 0.5, r.y - 60], [r.x + 0.5, r.y + 60]), 1, true),
       ctx,
@@ -109,7 +111,7 @@ describe('cut (paper 4.3)', () => {
   it('keeps the pins on the root side and drops those past the cut', () => {
     const pinned = straight(1, [1, 0, 0], [1, 0, 0], 8, { pins: [2, 7] });
     const p = px(ctx, pinned.points[4]!);
-    const out = cutTool.apply(styleOf([pinned]), stroke(line([p.x + 5, p.y - 60], [p.x + 5, p.y + 60]), 1, true), ctx);
+    const out = run(cutTool, styleOf([pinned]), stroke(line([p.x + 5, p.y - 60], [p.x + 5, p.y + 60]), 1, true), ctx);
     expect(out.clusters[0]!.pins).toEqual([2]);
   });
 
@@ -117,20 +119,21 @@ describe('cut (paper 4.3)', () => {
     const a = hanging(1, [0.3, 0.6, 0.75], 6);
     const b = hanging(2, [-0.4, 0.6, 0.7], 6);
     const r = px(ctx, a.points[0]!);
-    const out = cutTool.apply(styleOf([a, b]), stroke(line([r.x - 30, r.y - 20], [r.x + 30, r.y + 20]), 3, true), ctx);
+    const out = run(cutTool, styleOf([a, b]), stroke(line([r.x - 30, r.y - 20], [r.x + 30, r.y + 20]), 3, true), ctx);
     expect(out.clusters.map((c) => c.id)).toEqual([2]);
     // A stroke over bare scalp removes nothing.
     const bare = px(ctx, onSphere([0, -0.2, 1]));
     const style = styleOf([a, b]);
-    expect(cutTool.apply(style, stroke(line([bare.x - 30, bare.y], [bare.x + 30, bare.y]), 3, true), ctx)).toBe(style);
+    expect(run(cutTool, style, stroke(line([bare.x - 30, bare.y], [bare.x + 30, bare.y]), 3, true), ctx)).toBe(style);
   });
 
   it('bad strokes change nothing', () => {
     const style = styleOf([side]);
     const mid = px(ctx, side.points[4]!);
-    expect(cutTool.apply(style, stroke([[mid.x, mid.y]], 1, true), ctx)).toBe(style);
+    expect(run(cutTool, style, stroke([[mid.x, mid.y]], 1, true), ctx)).toBe(style);
     expect(
-      cutTool.apply(
+      run(
+        cutTool,
         style,
         stroke(
           [
@@ -143,7 +146,7 @@ describe('cut (paper 4.3)', () => {
         ctx,
       ),
     ).toBe(style);
-    expect(cutTool.apply(style, stroke([], 3, true), ctx)).toBe(style);
-    expect(cutTool.apply(styleOf([]), stroke(line([0, 0], [500, 500]), 1, true), ctx).clusters).toEqual([]);
+    expect(run(cutTool, style, stroke([], 3, true), ctx)).toBe(style);
+    expect(run(cutTool, styleOf([]), stroke(line([0, 0], [500, 500]), 1, true), ctx).clusters).toEqual([]);
   });
 });

@@ -4,12 +4,15 @@ import { makeCluster } from '../../../src/core/hair/cluster.ts';
 import { emptyHairstyle, type Hairstyle } from '../../../src/core/hair/hairstyle.ts';
 import { defaultCamera, project, type Camera } from '../../../src/core/view/camera.ts';
 import { implant, neighbourDensity } from '../../../src/core/tools/implant.ts';
-import { lengthen, LENGTHEN_RADIUS_PX } from '../../../src/core/tools/lengthen.ts';
-import { ToolMessage, type ToolContext } from '../../../src/core/tools/tool.ts';
+import { lengthen } from '../../../src/core/tools/lengthen.ts';
+import { LENGTHEN_RADIUS_PX } from '../../../src/core/sketch/targets.ts';
+import type { ToolContext } from '../../../src/core/tools/tool.ts';
 import { OUTSIDE_MARGIN_CM, equalSegments2D, liftPolyline } from '../../../src/core/sketch/depth.ts';
 import type { Stroke } from '../../../src/core/sketch/sample.ts';
 import { distance, type Vec3 } from '../../../src/core/math/vec3.ts';
 import { penPath, sphereScene } from '../../support/sketch-fixtures.ts';
+import { refusal, run } from '../../support/tools-fixtures.ts';
+import { runs } from '../../support/fc-runs.ts';
 
 const { surface, field } = sphereScene();
 const front = defaultCamera(1024, 768);
@@ -30,7 +33,8 @@ const seg = (c: { points: readonly Vec3[] }) =>
 describe('implanting', () => {
   it('roots a cluster where the ray through the start meets the head, 2 cm segments, outside', () => {
     const top = screen(front, [0, 13, 6]);
-    const s = implant.apply(
+    const s = run(
+      implant,
       emptyHairstyle(),
       stroke([top, [top[0] + 10, top[1] - 60], [top[0] + 60, top[1] - 120]]),
       ctxFor(front),
@@ -60,7 +64,8 @@ describe('implanting', () => {
           // a point on the front of the crown of the test sphere (radius 9 round (0, 6, 0))
           const rootOnTop: Vec3 = [x0, 6 + Math.sqrt(81 - x0 * x0 - z0 * z0), z0];
           const [sx, sy] = screen(front, rootOnTop);
-          const s = implant.apply(
+          const s = run(
+            implant,
             emptyHairstyle(),
             stroke([
               [sx, sy],
@@ -74,14 +79,15 @@ describe('implanting', () => {
           for (const p of c.points.slice(1)) expect(field.distance(...p)).toBeGreaterThan(OUTSIDE_MARGIN_CM - 0.01);
         },
       ),
-      { numRuns: 60, seed: 4141 },
+      { numRuns: runs(60) },
     );
   });
 
   it('refuses strokes that start off the head, single points and tiny strokes', () => {
     const style = emptyHairstyle();
-    expect(() =>
-      implant.apply(
+    expect(
+      refusal(
+        implant,
         style,
         stroke([
           [5, 5],
@@ -89,10 +95,10 @@ describe('implanting', () => {
         ]),
         ctxFor(front),
       ),
-    ).toThrow(ToolMessage);
+    ).toMatch(/start the stroke on the head/);
     const top = screen(front, [0, 13, 6]);
-    expect(() => implant.apply(style, stroke([top]), ctxFor(front))).toThrow(/single point/);
-    expect(() => implant.apply(style, stroke([top, [top[0] + 5, top[1]]]), ctxFor(front))).toThrow(
+    expect(refusal(implant, style, stroke([top]), ctxFor(front))).toMatch(/single point/);
+    expect(refusal(implant, style, stroke([top, [top[0] + 5, top[1]]]), ctxFor(front))).toMatch(
       /shorter than one 2 cm segment/,
     );
   });
@@ -100,10 +106,11 @@ describe('implanting', () => {
   it('a root inside an existing cluster replaces it, in its place in the order', () => {
     const top = screen(front, [0, 13, 6]);
     const ctx = ctxFor(front);
-    let s = implant.apply(emptyHairstyle(), stroke([top, [top[0], top[1] + 150]]), ctx);
+    let s = run(implant, emptyHairstyle(), stroke([top, [top[0], top[1] + 150]]), ctx);
     const far = screen(front, [-6, 10, 6]);
-    s = implant.apply(s, stroke([far, [far[0] - 10, far[1] + 150]]), ctx);
-    const again = implant.apply(
+    s = run(implant, s, stroke([far, [far[0] - 10, far[1] + 150]]), ctx);
+    const again = run(
+      implant,
       s,
       stroke([
         [top[0] + 3, top[1]],
@@ -148,7 +155,7 @@ describe('implanting', () => {
     // (a) from the side (camera on +x, screen right = -z): a cluster above the ear sweeping back and down
     const above = screen(side, [9, 8, 2.2]);
     const sideStroke = stroke([above, [above[0] + 90, above[1] + 60], [above[0] + 140, above[1] + 200]]);
-    const one = implant.apply(emptyHairstyle(), sideStroke, ctxFor(side));
+    const one = run(implant, emptyHairstyle(), sideStroke, ctxFor(side));
     const first = one.clusters[0]!;
     const goesBack = first.points[0]![2] - first.points[first.points.length - 1]![2];
     expect(goesBack).toBeGreaterThan(5);
@@ -156,7 +163,7 @@ describe('implanting', () => {
     const fp = first.points.map((p) => screen(front, p));
     const dx = -25; // about 1.2 cm towards the middle of the face at this depth
     const frontStroke = stroke(fp.map(([x, y]) => [x + dx, y] as [number, number]));
-    const two = implant.apply(one, frontStroke, ctxFor(front));
+    const two = run(implant, one, frontStroke, ctxFor(front));
     expect(two.clusters).toHaveLength(2);
     const second = two.clusters[1]!;
     expect(distance(second.points[0]!, first.points[0]!)).toBeGreaterThan(first.radius); // not a replacement
@@ -168,7 +175,7 @@ describe('implanting', () => {
     const back2 = second.points[0]![2] - second.points[n - 1]![2];
     expect(back2).toBeGreaterThan(0.75 * (first.points[0]![2] - first.points[n - 1]![2]));
     // the same stroke on a bald head stays in the view plane, only pushed out of the sphere
-    const alone = implant.apply(emptyHairstyle(), frontStroke, ctxFor(front)).clusters[0]!;
+    const alone = run(implant, emptyHairstyle(), frontStroke, ctxFor(front)).clusters[0]!;
     const backAlone = alone.points[0]![2] - alone.points[alone.points.length - 1]![2];
     expect(backAlone).toBeLessThan(0.5 * back2);
   });
@@ -245,7 +252,7 @@ describe('implanting', () => {
 describe('lengthening', () => {
   const base = (): Hairstyle => {
     const top = screen(front, [0, 13, 6]);
-    return implant.apply(emptyHairstyle(), stroke([top, [top[0] + 80, top[1] + 10]]), ctxFor(front));
+    return run(implant, emptyHairstyle(), stroke([top, [top[0] + 80, top[1] + 10]]), ctxFor(front));
   };
 
   it('a stroke from near the end grows the cluster along it; old points stay', () => {
@@ -253,7 +260,8 @@ describe('lengthening', () => {
     const c = s.clusters[0]!;
     const end = screen(front, c.points[c.points.length - 1]!);
     const start: [number, number] = [end[0] + 4, end[1] + 3];
-    const out = lengthen.apply(
+    const out = run(
+      lengthen,
       s,
       stroke([start, [start[0] + 40, start[1] + 60], [start[0] + 60, start[1] + 160]], 1),
       ctxFor(front),
@@ -283,7 +291,8 @@ describe('lengthening', () => {
     const style: Hairstyle = { ...s, clusters: [cut] };
     const end = screen(front, cutTip);
     const start: [number, number] = [end[0] + 3, end[1] + 2];
-    const out = lengthen.apply(
+    const out = run(
+      lengthen,
       style,
       stroke([start, [start[0] + 30, start[1] + 70], [start[0] + 50, start[1] + 170]], 1),
       ctxFor(front),
@@ -305,8 +314,9 @@ describe('lengthening', () => {
     const s = base();
     const c = s.clusters[0]!;
     const end = screen(front, c.points[c.points.length - 1]!);
-    expect(() =>
-      lengthen.apply(
+    expect(
+      refusal(
+        lengthen,
         s,
         stroke(
           [
@@ -317,6 +327,6 @@ describe('lengthening', () => {
         ),
         ctxFor(front),
       ),
-    ).toThrow(/cluster's end/);
+    ).toMatch(/cluster's end/);
   });
 });

@@ -54,7 +54,7 @@ describe('ponytail session log', () => {
     );
     expect(tipSpread(done)).toBeLessThan(0.5 * tipSpread(implanted!));
     // undoing every step gives the bald head back
-    while (e.history.canUndo) e.handle({ type: 'command', name: 'undo', t: 1e9 });
+    while (e.canUndo) e.handle({ type: 'command', name: 'undo', t: 1e9 });
     expect(e.committed.clusters).toEqual([]);
   });
 });

@@ -6,7 +6,7 @@ import { densityTool } from '../../../src/core/tools/density.ts';
 import { hairpinTool } from '../../../src/core/tools/hairpin.ts';
 import { selfIntersections, scribbleAmplitude } from '../../../src/core/sketch/gestures/analysis.ts';
 import { pointsOf } from '../../../src/core/sketch/gestures/geometry.ts';
-import { viewOf, projectPoints, closestControlPoint } from '../../../src/core/tools/screen.ts';
+import { viewOf, projectPoints, closestControlPoint } from '../../../src/core/sketch/screen.ts';
 import type { Cluster } from '../../../src/core/hair/cluster.ts';
 import {
   allFinite,
@@ -19,6 +19,7 @@ import {
   styleOf,
   twirl,
   zigzag,
+  run,
 } from '../../support/tools-fixtures.ts';
 
 const ctx = context();
@@ -33,7 +34,7 @@ describe('twist (paper 4.5)', () => {
     const pts = twirl(p.x, p.y, 10, 4, 1);
     const overlaps = selfIntersections(pointsOf(stroke(pts)));
     expect(overlaps.length).toBeGreaterThanOrEqual(3);
-    const out = twistTool.apply(styleOf([back]), stroke(pts, 1), ctx);
+    const out = run(twistTool, styleOf([back]), stroke(pts, 1), ctx);
     const c = byId(out, 1);
     const P = projectPoints(viewOf(ctx.camera), back.points);
     const expected = new Array(back.points.length).fill(0);
@@ -48,35 +49,35 @@ describe('twist (paper 4.5)', () => {
     const p = px(ctx, back.points[4]!);
     const pts = twirl(p.x, p.y, 10, 3, -1);
     const n = selfIntersections(pointsOf(stroke(pts))).length;
-    const c = byId(twistTool.apply(styleOf([back]), stroke(pts, 1), ctx), 1);
+    const c = byId(run(twistTool, styleOf([back]), stroke(pts, 1), ctx), 1);
     expect(c.twist.reduce((a, b) => a + b, 0)).toBe(-15 * n);
   });
 
   it('level 1 twists the front cluster only, level 2 both on the ray', () => {
     const p = px(ctx, front.points[4]!);
     const pts = twirl(p.x, p.y, 8, 3, 1);
-    const l1 = twistTool.apply(styleOf([back, front]), stroke(pts, 1), ctx);
+    const l1 = run(twistTool, styleOf([back, front]), stroke(pts, 1), ctx);
     expect(byId(l1, 1)).toBe(back);
     expect(byId(l1, 2).twist.some((t) => t > 0)).toBe(true);
-    const l2 = twistTool.apply(styleOf([back, front]), stroke(pts, 2), ctx);
+    const l2 = run(twistTool, styleOf([back, front]), stroke(pts, 2), ctx);
     expect(byId(l2, 1).twist.some((t) => t > 0)).toBe(true);
     expect(byId(l2, 2).twist.some((t) => t > 0)).toBe(true);
   });
 
   it('level 3 twists the clusters rooted under the start', () => {
     const r = px(ctx, lone.points[0]!);
-    const out = twistTool.apply(styleOf([lone]), stroke(twirl(r.x, r.y, 8, 3, 1), 3), ctx);
+    const out = run(twistTool, styleOf([lone]), stroke(twirl(r.x, r.y, 8, 3, 1), 3), ctx);
     expect(byId(out, 3).twist.some((t) => t > 0)).toBe(true);
   });
 
   it('a twirl over empty space or off the silhouette is a no-op', () => {
     const style = styleOf([back, front]);
-    expect(twistTool.apply(style, stroke(twirl(60, 60, 10, 4, 1), 1), ctx)).toBe(style);
+    expect(run(twistTool, style, stroke(twirl(60, 60, 10, 4, 1), 1), ctx)).toBe(style);
     // Starts on the cluster, but the loops are all 80 px to its side.
     const p = px(ctx, front.points[4]!);
     const off = [[p.x, p.y], ...twirl(p.x + 80, p.y, 10, 4, 1)] as [number, number][];
-    expect(twistTool.apply(style, stroke(off, 1), ctx)).toBe(style);
-    expect(twistTool.apply(style, stroke([[p.x, p.y]], 1), ctx)).toBe(style);
+    expect(run(twistTool, style, stroke(off, 1), ctx)).toBe(style);
+    expect(run(twistTool, style, stroke([[p.x, p.y]], 1), ctx)).toBe(style);
   });
 });
 
@@ -96,13 +97,13 @@ describe('frizz (paper 4.5)', () => {
     const p = px(ctx, back.points[4]!);
     const D = projectedDiameter(viewOf(ctx.camera), back, p.x, p.y);
     expect(D).toBeGreaterThan(20);
-    const big = frizzTool.apply(styleOf([back]), stroke(zigzag(p.x, p.y, 1.3 * D), 1), ctx);
+    const big = run(frizzTool, styleOf([back]), stroke(zigzag(p.x, p.y, 1.3 * D), 1), ctx);
     expect(byId(big, 1).frizz).toBe(1);
     const frizzy = styleOf([{ ...back, frizz: 0.7 }]);
-    const tiny = frizzTool.apply(frizzy, stroke(zigzag(p.x, p.y, D / 10), 1), ctx);
+    const tiny = run(frizzTool, frizzy, stroke(zigzag(p.x, p.y, D / 10), 1), ctx);
     expect(byId(tiny, 1).frizz).toBe(0);
     const midPts = zigzag(p.x, p.y, 0.6 * D);
-    const mid = frizzTool.apply(styleOf([back]), stroke(midPts, 1), ctx);
+    const mid = run(frizzTool, styleOf([back]), stroke(midPts, 1), ctx);
     const f = byId(mid, 1).frizz;
     expect(f).toBeCloseTo(frizzFor(scribbleAmplitude(pointsOf(stroke(midPts))), D), 12);
     expect(f).toBeGreaterThan(0.1);
@@ -111,25 +112,25 @@ describe('frizz (paper 4.5)', () => {
 
   it('level 3 frizzes the clusters rooted under the start, and only those', () => {
     const r = px(ctx, lone.points[0]!);
-    const out = frizzTool.apply(styleOf([back, front, lone]), stroke(zigzag(r.x, r.y, 90), 3), ctx);
+    const out = run(frizzTool, styleOf([back, front, lone]), stroke(zigzag(r.x, r.y, 90), 3), ctx);
     expect(byId(out, 3).frizz).toBe(1);
     expect(byId(out, 1)).toBe(back);
     expect(byId(out, 2)).toBe(front);
     // a scribble starting on bare scalp, away from every root, changes nothing
     const bare = px(ctx, onSphere([-0.6, 0.5, 0.62]));
     const style = styleOf([back, front, lone]);
-    expect(frizzTool.apply(style, stroke(zigzag(bare.x, bare.y, 90), 3), ctx)).toBe(style);
+    expect(run(frizzTool, style, stroke(zigzag(bare.x, bare.y, 90), 3), ctx)).toBe(style);
   });
 
   it('level 1 frizzes the front cluster, level 2 both; nothing under the start: no-op', () => {
     const p = px(ctx, front.points[4]!);
     const s = zigzag(p.x, p.y, 90);
-    const l1 = frizzTool.apply(styleOf([back, front]), stroke(s, 1), ctx);
+    const l1 = run(frizzTool, styleOf([back, front]), stroke(s, 1), ctx);
     expect([byId(l1, 1).frizz, byId(l1, 2).frizz]).toEqual([0, 1]);
-    const l2 = frizzTool.apply(styleOf([back, front]), stroke(s, 2), ctx);
+    const l2 = run(frizzTool, styleOf([back, front]), stroke(s, 2), ctx);
     expect([byId(l2, 1).frizz, byId(l2, 2).frizz]).toEqual([1, 1]);
     const style = styleOf([back, front]);
-    expect(frizzTool.apply(style, stroke(zigzag(40, 40, 60), 2), ctx)).toBe(style);
+    expect(run(frizzTool, style, stroke(zigzag(40, 40, 60), 2), ctx)).toBe(style);
   });
 });
 
@@ -138,10 +139,10 @@ describe('density (paper 4.4)', () => {
     const p = px(ctx, front.points[4]!);
     const style = styleOf([back, front]);
     for (const turns of [1, 2, 3]) {
-      const up = densityTool.apply(style, stroke(circle(p.x, p.y, 25, turns, 1), 1, true), ctx);
+      const up = run(densityTool, style, stroke(circle(p.x, p.y, 25, turns, 1), 1, true), ctx);
       expect(byId(up, 2).density).toBe([0.55, 0.6, 0.65][turns - 1]);
       expect(byId(up, 1)).toBe(back);
-      const down = densityTool.apply(style, stroke(circle(p.x, p.y, 25, turns, -1), 1, true), ctx);
+      const down = run(densityTool, style, stroke(circle(p.x, p.y, 25, turns, -1), 1, true), ctx);
       expect(byId(down, 2).density).toBe([0.45, 0.4, 0.35][turns - 1]);
     }
   });
@@ -152,7 +153,7 @@ describe('density (paper 4.4)', () => {
     const pts = circle(p.x, p.y, 25, 3, 1);
     const seen = new Set<number>();
     for (let n = 2; n <= pts.length; n++)
-      seen.add(byId(densityTool.apply(style, stroke(pts.slice(0, n), 1, true), ctx), 2).density);
+      seen.add(byId(run(densityTool, style, stroke(pts.slice(0, n), 1, true), ctx), 2).density);
     expect([...seen].sort()).toEqual([0.5, 0.55, 0.6, 0.65]);
     expect(densityTool.live).toBe(true);
   });
@@ -162,31 +163,31 @@ describe('density (paper 4.4)', () => {
     const far = px(ctx, lone.points[4]!);
     expect(Math.hypot(far.x - p.x, far.y - p.y)).toBeGreaterThan(60);
     const style = styleOf([back, front, lone]);
-    const l2 = densityTool.apply(style, stroke(circle(p.x, p.y, 40, 2, 1), 2, true), ctx);
+    const l2 = run(densityTool, style, stroke(circle(p.x, p.y, 40, 2, 1), 2, true), ctx);
     expect(l2.clusters.map((c) => c.density)).toEqual([0.6, 0.6, 0.5]);
     const r = px(ctx, lone.points[0]!);
-    const l3 = densityTool.apply(style, stroke(circle(r.x, r.y, 20, 1, -1), 3, true), ctx);
+    const l3 = run(densityTool, style, stroke(circle(r.x, r.y, 20, 1, -1), 3, true), ctx);
     expect(l3.clusters.map((c) => c.density)).toEqual([0.5, 0.5, 0.45]);
   });
 
   it('clamps to [0, 1]', () => {
     const p = px(ctx, front.points[4]!);
     const full = styleOf([{ ...front, density: 0.98 }]);
-    expect(byId(densityTool.apply(full, stroke(circle(p.x, p.y, 25, 3, 1), 1, true), ctx), 2).density).toBe(1);
+    expect(byId(run(densityTool, full, stroke(circle(p.x, p.y, 25, 3, 1), 1, true), ctx), 2).density).toBe(1);
     const thin = styleOf([{ ...front, density: 0.02 }]);
-    expect(byId(densityTool.apply(thin, stroke(circle(p.x, p.y, 25, 3, -1), 1, true), ctx), 2).density).toBe(0);
+    expect(byId(run(densityTool, thin, stroke(circle(p.x, p.y, 25, 3, -1), 1, true), ctx), 2).density).toBe(0);
     const zero = styleOf([{ ...front, density: 0 }]);
-    expect(densityTool.apply(zero, stroke(circle(p.x, p.y, 25, 1, -1), 1, true), ctx)).toBe(zero);
+    expect(run(densityTool, zero, stroke(circle(p.x, p.y, 25, 1, -1), 1, true), ctx)).toBe(zero);
   });
 
   it('a circle of zero radius, a half circle, or circles over nothing change nothing', () => {
     const p = px(ctx, front.points[4]!);
     const style = styleOf([front]);
-    expect(densityTool.apply(style, stroke(circle(p.x, p.y, 0, 3, 1), 1, true), ctx)).toBe(style);
-    expect(densityTool.apply(style, stroke(circle(p.x, p.y, 25, 0.5, 1), 1, true), ctx)).toBe(style);
-    expect(densityTool.apply(style, stroke(circle(60, 60, 25, 2, 1), 2, true), ctx)).toBe(style);
+    expect(run(densityTool, style, stroke(circle(p.x, p.y, 0, 3, 1), 1, true), ctx)).toBe(style);
+    expect(run(densityTool, style, stroke(circle(p.x, p.y, 25, 0.5, 1), 1, true), ctx)).toBe(style);
+    expect(run(densityTool, style, stroke(circle(60, 60, 25, 2, 1), 2, true), ctx)).toBe(style);
     const bare = px(ctx, onSphere([0.2, -0.5, 1]));
-    expect(densityTool.apply(style, stroke(circle(bare.x, bare.y, 20, 2, 1), 3, true), ctx)).toBe(style);
+    expect(run(densityTool, style, stroke(circle(bare.x, bare.y, 20, 2, 1), 3, true), ctx)).toBe(style);
   });
 });
 
@@ -194,25 +195,25 @@ describe('hairpins (paper 4.6)', () => {
   it('a double tap pins the closest control point; another on the pin removes it', () => {
     const q = px(ctx, front.points[5]!);
     const style = styleOf([back, front]);
-    const pinned = hairpinTool.apply(style, stroke([[q.x + 3, q.y - 4]], 1), ctx);
+    const pinned = run(hairpinTool, style, stroke([[q.x + 3, q.y - 4]], 1), ctx);
     expect(byId(pinned, 2).pins).toEqual([5]);
     expect(byId(pinned, 1)).toBe(back);
-    const unpinned = hairpinTool.apply(pinned, stroke([[q.x - 2, q.y + 2]], 1), ctx);
+    const unpinned = run(hairpinTool, pinned, stroke([[q.x - 2, q.y + 2]], 1), ctx);
     expect(byId(unpinned, 2).pins).toEqual([]);
   });
 
   it('level 2 pins every cluster on the ray', () => {
     const q = px(ctx, front.points[5]!);
-    const out = hairpinTool.apply(styleOf([back, front]), stroke([[q.x, q.y]], 2), ctx);
+    const out = run(hairpinTool, styleOf([back, front]), stroke([[q.x, q.y]], 2), ctx);
     expect(byId(out, 2).pins).toEqual([5]);
     expect(byId(out, 1).pins.length).toBe(1);
   });
 
   it('a double tap on nothing changes nothing', () => {
     const style = styleOf([back, front]);
-    expect(hairpinTool.apply(style, stroke([[30, 30]], 1), ctx)).toBe(style);
-    expect(hairpinTool.apply(style, stroke([[NaN, 30]], 1), ctx)).toBe(style);
-    expect(hairpinTool.apply(style, stroke([], 2), ctx)).toBe(style);
+    expect(run(hairpinTool, style, stroke([[30, 30]], 1), ctx)).toBe(style);
+    expect(run(hairpinTool, style, stroke([[NaN, 30]], 1), ctx)).toBe(style);
+    expect(run(hairpinTool, style, stroke([], 2), ctx)).toBe(style);
     expect(allFinite(style)).toBe(true);
   });
 });

@@ -10,6 +10,7 @@ import {
   recognizeWithScores,
 } from '../../../../src/core/sketch/gestures/recognize.ts';
 import { synthStroke } from '../../../support/synth.ts';
+import { runs } from '../../../support/fc-runs.ts';
 
 const KINDS: readonly Gesture[] = ['tap', 'straight', 'smooth', 'circle', 'twirl', 'scribble'];
 const SHAPES: readonly Gesture[] = ['straight', 'smooth', 'circle', 'twirl', 'scribble'];
@@ -64,7 +65,7 @@ describe('recognize on clean shapes', () => {
           expect(recognize(transform(st, a, s, dx, dy))).toBe(kind);
         },
       ),
-      { numRuns: 150 },
+      { numRuns: runs(150) },
     );
   });
 });
@@ -170,7 +171,7 @@ describe('recognize on bad input', () => {
         if (r.features)
           for (const [k, v] of Object.entries(r.features)) if (k !== 'retrace') expect(Number.isNaN(v), k).toBe(false);
       }),
-      { numRuns: 300 },
+      { numRuns: runs(300) },
     );
   });
 });

@@ -1,10 +1,7 @@
-// Image-space geometry the styling tools share (paper, Sections 4.3-4.6 all work on the
+// Image-space geometry of strokes and clusters (paper, Sections 4.3-4.6 all work on the
 // projection of control curves): projected curves, silhouette hits, what lies in front of the head.
-import type { Cluster, Hairstyle } from '../hair/hairstyle.ts';
-import { findCluster } from '../hair/hairstyle.ts';
-import { pick } from '../sketch/picking.ts';
+import type { Cluster } from '../hair/hairstyle.ts';
 import type { Vec3 } from '../math/vec3.ts';
-import { distance } from '../math/vec3.ts';
 import type { Basis, Camera } from '../view/camera.ts';
 import { basis, pixelRay, project } from '../view/camera.ts';
 import type { Surface } from '../surface/surface.ts';
@@ -85,42 +82,6 @@ export const inFront = (depth: number, head: number, slack: number): boolean => 
 export function rootVisible(v: View, surface: Surface, c: Cluster, root: ScreenPoint): boolean {
   if (root.depth <= v.cam.near) return false;
   return inFront(root.depth, headDepth(v, surface, root.x, root.y), c.radius);
-}
-
-export interface Picked {
-  readonly cluster: Cluster;
-  /** Distance along the ray through the pixel (level 3: to the surface point). */
-  readonly t: number;
-}
-
-/**
- * The clusters a styling stroke starting at (x, y) acts on (paper, Section 4), through the
- * app's picking: level 1 the closest cluster along the ray, level 2 every cluster the ray
- * meets between the viewer and the head (front to back), level 3 the clusters whose footprint
- * (root disc) holds the surface point under the pixel.
- */
-export function clustersAt(
-  style: Hairstyle,
-  v: View,
-  surface: Surface,
-  x: number,
-  y: number,
-  level: 1 | 2 | 3,
-): Picked[] {
-  const p = pick(style, v.cam, surface, x, y, level);
-  if (level === 3) {
-    const s = p.surface;
-    if (!s) return [];
-    return style.clusters
-      .filter((c) => distance(c.points[0]!, s.point) <= c.radius)
-      .map((c) => ({ cluster: c, t: s.distance }));
-  }
-  const out: Picked[] = [];
-  for (const h of p.clusters) {
-    const c = findCluster(style, h.clusterId);
-    if (c) out.push({ cluster: c, t: h.t });
-  }
-  return out;
 }
 
 /** Index of the control point (never the root) whose projection is closest to (x, y). */

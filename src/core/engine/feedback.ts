@@ -1,0 +1,128 @@
+// What the page draws on top of the model, all derived from the engine's state: the cursor of
+// the tool a stroke would choose here, the level, the lengthening highlight, the footprint of a
+// new cluster, the ink, the colour wheel and the last message.
+import { CLUSTER_RADIUS_CM } from '../hair/constants.ts';
+import type { Vec3 } from '../math/vec3.ts';
+import type { PointerInput } from '../io/session.ts';
+import { hiddenWheel, nextWheel, type WheelState } from '../sketch/colour-wheel.ts';
+import type { Level } from '../sketch/pressure.ts';
+import type { Sample } from '../sketch/sample.ts';
+import type { Targets } from '../sketch/targets.ts';
+import type { CursorKind } from '../tools/tool.ts';
+
+export type { CursorKind };
+
+/** Hair opacity while working on the scalp at level 3 (paper, 4.1). */
+export const LEVEL3_HAIR_OPACITY = 0.15;
+
+export interface Feedback {
+  readonly cursor: CursorKind;
+  /** The level shown: the stroke's level while drawing, otherwise the chosen (sticky) level. */
+  readonly level: Level;
+  readonly eraser: boolean;
+  readonly hairOpacity: number;
+  /** The cluster that a lengthening stroke would grow (tinted green). */
+  readonly highlightIds: readonly number[];
+  /** Outline of a new cluster's footprint on the scalp (level 3). */
+  readonly footprint: { readonly centre: Vec3; readonly normal: Vec3; readonly radius: number } | null;
+  /** Where the pointer is (CSS px), or null when it is not over the view. */
+  readonly pointer: { readonly x: number; readonly y: number } | null;
+  /** The stroke being drawn, for the ink overlay. */
+  readonly ink: readonly { readonly x: number; readonly y: number }[];
+  readonly eraserInk: boolean;
+  readonly dragging: 'rotate' | 'pan' | null;
+  /** The colour wheel (paper, 4.7): shown where no geometry is near the pointer. */
+  readonly wheel: WheelState;
+  /** The last thing the engine wants to tell the person (a refused stroke, a missing tool). */
+  readonly message: string | null;
+  readonly canUndo: boolean;
+  readonly canRedo: boolean;
+}
+
+export interface FeedbackState {
+  /** The stroke being drawn, if any. */
+  readonly stroke: {
+    readonly samples: readonly Sample[];
+    readonly level: Level;
+    readonly eraser: boolean;
+    readonly targets: Targets;
+  } | null;
+  readonly dragging: 'rotate' | 'pan' | null;
+  readonly hover: { readonly x: number; readonly y: number; readonly pointerType: Sample['pointerType'] } | null;
+  readonly level: Level;
+  readonly eraser: boolean;
+  /** Targets of a stroke that would start at (x, y) now. */
+  targetsAt(x: number, y: number, level: Level): Targets;
+  /** The cursor of the tool a drawn stroke with these targets would choose. */
+  cursorFor(targets: Targets, eraser: boolean): CursorKind;
+  readonly wheel: WheelState;
+  readonly message: string | null;
+  readonly canUndo: boolean;
+  readonly canRedo: boolean;
+}
+
+export function computeFeedback(s: FeedbackState): Feedback {
+  const stroke = s.stroke;
+  const level = stroke ? stroke.level : s.level;
+  const eraser = stroke ? stroke.eraser : s.eraser;
+  const h = s.hover;
+  let cursor: CursorKind = 'default';
+  let footprint: Feedback['footprint'] = null;
+  let highlightIds: number[] = [];
+  // pen hover has no pressure yet: only a chosen level (mouse, or a pen without pressure) shows level 3 early
+  const level3 = stroke ? level === 3 && !stroke.eraser : s.level === 3 && !s.eraser && h?.pointerType !== 'pen';
+  if (!s.dragging && (h || stroke)) {
+    const targets = stroke ? stroke.targets : s.targetsAt(h!.x, h!.y, level);
+    cursor = s.cursorFor(targets, eraser);
+    // the new cluster's footprint: under the cursor before the stroke, at its root while drawing
+    if (level3) {
+      const hit = targets.surface;
+      if (hit) footprint = { centre: hit.point, normal: hit.normal, radius: CLUSTER_RADIUS_CM };
+    }
+    // the lengthening target turns green as soon as the pen presses at level 1
+    if (stroke && !eraser && level === 1 && stroke.targets.end) highlightIds = [stroke.targets.end.id];
+  }
+  return {
+    cursor,
+    level,
+    eraser,
+    hairOpacity: level3 ? LEVEL3_HAIR_OPACITY : 1,
+    highlightIds,
+    footprint,
+    pointer: h ? { x: h.x, y: h.y } : null,
+    ink: stroke ? stroke.samples : [],
+    eraserInk: stroke?.eraser ?? false,
+    dragging: s.dragging,
+    wheel: s.wheel,
+    message: s.message,
+    canUndo: s.canUndo,
+    canRedo: s.canRedo,
+  };
+}
+
+/** The colour wheel after a pointer event, given the feedback that event produced. */
+export function wheelAfter(prev: WheelState, ev: PointerInput, fb: Feedback): WheelState {
+  const nearGeometry = fb.cursor !== 'colour';
+  if (ev.phase === 'up' || ev.phase === 'cancel')
+    return nextWheel(hiddenWheel, { x: ev.x, y: ev.y, level: null, nearGeometry });
+  return nextWheel(prev, { x: ev.x, y: ev.y, level: ev.buttons && fb.ink.length ? fb.level : null, nearGeometry });
+}
+
+export function sameFeedback(a: Feedback, b: Feedback): boolean {
+  return (
+    a.cursor === b.cursor &&
+    a.level === b.level &&
+    a.eraser === b.eraser &&
+    a.hairOpacity === b.hairOpacity &&
+    a.highlightIds.join() === b.highlightIds.join() &&
+    a.footprint?.centre.join() === b.footprint?.centre.join() &&
+    a.pointer?.x === b.pointer?.x &&
+    a.pointer?.y === b.pointer?.y &&
+    a.ink.length === b.ink.length &&
+    a.dragging === b.dragging &&
+    a.wheel === b.wheel &&
+    a.message === b.message &&
+    a.canUndo === b.canUndo &&
+    a.canRedo === b.canRedo
+  );
+}

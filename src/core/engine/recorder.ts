@@ -1,0 +1,42 @@
+// Session recording: everything fed to the engine, in order, with what it started from, so a
+// log replays through a fresh engine to the same hairstyle (in the page or in `hairsketch replay`).
+import type { Hairstyle } from '../hair/hairstyle.ts';
+import type { SessionEvent, SessionLog } from '../io/session.ts';
+import { SESSION_FORMAT, SESSION_VERSION } from '../io/session.ts';
+import type { Camera } from '../view/camera.ts';
+
+export interface RecordingStart {
+  readonly camera: Camera;
+  readonly settings: SessionLog['settings'];
+  readonly style?: Hairstyle;
+  readonly history?: { readonly past: readonly Hairstyle[]; readonly future: readonly Hairstyle[] };
+}
+
+export class SessionRecorder {
+  private readonly recorded: SessionEvent[] = [];
+
+  constructor(private readonly start: RecordingStart) {}
+
+  record(ev: SessionEvent): void {
+    this.recorded.push(ev);
+  }
+
+  get events(): readonly SessionEvent[] {
+    return this.recorded;
+  }
+
+  /** The log of everything recorded so far. */
+  log(): SessionLog {
+    const { camera, settings, style, history } = this.start;
+    return {
+      format: SESSION_FORMAT,
+      version: SESSION_VERSION,
+      viewport: { width: camera.width, height: camera.height },
+      camera,
+      settings,
+      ...(style ? { style } : {}),
+      ...(history ? { history: { past: history.past, future: history.future } } : {}),
+      events: this.recorded.slice(),
+    };
+  }
+}
