@@ -5,13 +5,6 @@ import { isFiniteVec } from '../math/vec3.ts';
 import type { DistanceField } from '../surface/distance-field.ts';
 import { SEGMENT_CM } from './constants.ts';
 
-/** Length of a polyline. */
-export function polylineLength(points: readonly Vec3[]): number {
-  let s = 0;
-  for (let i = 1; i < points.length; i++) s += dist(points[i - 1]!, points[i]!);
-  return s;
-}
-
 /**
  * Resamples a polyline into a chain whose segments are all exactly `segment` long (chord length,
  * so the result is a polyline with equal segments as the paper assumes), starting at points[0]
@@ -77,12 +70,6 @@ export function resample(points: readonly Vec3[], segment: number = SEGMENT_CM):
   const left = Math.sqrt(lx * lx + ly * ly + lz * lz);
   if (left >= seg / 2) out.push([cx + (lx / left) * seg, cy + (ly / left) * seg, cz + (lz / left) * seg]);
   return out;
-}
-
-/** The control points a cluster's hairpins hold during relaxation (paper 4.6): root to last pin. */
-export function heldByPins(pins: readonly number[]): number[] {
-  const last = pins.length ? Math.max(...pins) : 0;
-  return Array.from({ length: last + 1 }, (_, i) => i);
 }
 
 export interface RelaxOptions {
@@ -362,11 +349,4 @@ export function chainOutside(
     out.push([a[0] + ux * seg, a[1] + uy * seg, a[2] + uz * seg]);
   }
   return out;
-}
-
-function dist(a: Vec3, b: Vec3): number {
-  const dx = a[0] - b[0],
-    dy = a[1] - b[1],
-    dz = a[2] - b[2];
-  return Math.sqrt(dx * dx + dy * dy + dz * dz);
 }

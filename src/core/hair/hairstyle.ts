@@ -22,11 +22,6 @@ export const emptyHairstyle = (surface: SurfaceRef = { kind: 'default-head' }): 
   nextId: 1,
 });
 
-export function addCluster(style: Hairstyle, make: (id: number) => Cluster): Hairstyle {
-  const c = make(style.nextId);
-  return { ...style, clusters: [...style.clusters, c], nextId: Math.max(style.nextId, c.id) + 1 };
-}
-
 /** Replace clusters by id; `undefined` from fn keeps the cluster, `null` removes it. */
 export function mapClusters(style: Hairstyle, fn: (c: Cluster) => Cluster | null | undefined): Hairstyle {
   let changed = false;

@@ -69,7 +69,6 @@ export const SessionEventSchema = z.discriminatedUnion('type', [
 export type PointerInput = z.infer<typeof PointerEventSchema>;
 export type KeyInput = z.infer<typeof KeyEventSchema>;
 export type WheelInput = z.infer<typeof WheelEventSchema>;
-export type ResizeInput = z.infer<typeof ResizeEventSchema>;
 export type CommandInput = z.infer<typeof CommandEventSchema>;
 export type SessionEvent = z.infer<typeof SessionEventSchema>;
 

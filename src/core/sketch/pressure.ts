@@ -5,8 +5,6 @@ import type { Sample } from './sample.ts';
 
 export type Level = 1 | 2 | 3;
 
-export const isLevel = (v: unknown): v is Level => v === 1 || v === 2 || v === 3;
-
 /** The level of one pressure in [0, 1]: [0, 1/3) -> 1, [1/3, 2/3) -> 2, [2/3, 1] -> 3; NaN -> null. */
 export function levelOfPressure(p: number): Level | null {
   if (typeof p !== 'number' || !Number.isFinite(p)) return null;

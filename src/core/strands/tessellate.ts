@@ -1,6 +1,5 @@
 // Smooth display curves through strand control points: uniform Catmull-Rom, which passes
 // through every control point (paper, Section 3). End tangents come from mirrored end points.
-import type { Vec3 } from '../math/vec3.ts';
 
 /** Points per tessellated strand: N per segment plus the last point. */
 export const tessellatedCount = (pointsPerStrand: number, subdivisions: number): number =>
@@ -119,27 +118,4 @@ export function tessellateStrands(
     }
   }
   return dst;
-}
-
-/** Tessellates strands and returns positions and unit tangents (for hair shading). */
-export function tessellateWithTangents(
-  strands: StrandsLike,
-  subdivisions = 4,
-): { positions: Float32Array; tangents: Float32Array } {
-  const n = tessellatedCount(strands.pointsPerStrand, Math.max(1, Math.floor(subdivisions))) * strands.strandCount * 3;
-  const positions = new Float32Array(n),
-    tangents = new Float32Array(n);
-  tessellateStrands(strands, subdivisions, positions, tangents);
-  return { positions, tangents };
-}
-
-/** One smooth curve through control points (e.g. a cluster's control curve for an overlay). */
-export function tessellateCurve(points: readonly Vec3[], subdivisions = 8): Float32Array {
-  const flat = new Float64Array(points.length * 3);
-  points.forEach((p, i) => {
-    flat[i * 3] = p[0];
-    flat[i * 3 + 1] = p[1];
-    flat[i * 3 + 2] = p[2];
-  });
-  return tessellateStrands({ strandCount: 1, pointsPerStrand: points.length, positions: flat }, subdivisions);
 }

@@ -1,13 +1,6 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import {
-  chainOutside,
-  heldByPins,
-  keepOutside,
-  polylineLength,
-  relax,
-  resample,
-} from '../../../src/core/hair/curve.ts';
+import { chainOutside, keepOutside, relax, resample } from '../../../src/core/hair/curve.ts';
 import type { Vec3 } from '../../../src/core/math/vec3.ts';
 import type { DistanceField } from '../../../src/core/surface/distance-field.ts';
 
@@ -117,7 +110,9 @@ describe('relax', () => {
         fc.array(fc.nat(30), { maxLength: 3 }),
         fc.integer({ min: 20, max: 90 }),
         (pts, pins, maxAngleDeg) => {
-          const held = heldByPins(pins.filter((i) => i < pts.length));
+          // pins hold the root and every point up to the last pin (paper 4.6)
+          const last = Math.max(0, ...pins.filter((i) => i < pts.length));
+          const held = Array.from({ length: last + 1 }, (_, i) => i);
           const out = relax(pts, held, { maxAngleDeg });
           const lastHeld = held.length - 1;
           for (let i = lastHeld + 1; i < out.length; i++) expect(len(out[i - 1]!, out[i]!)).toBeCloseTo(2, 6);
@@ -172,7 +167,6 @@ describe('keepOutside', () => {
       [0, 13, 0],
     ];
     expect(keepOutside(pts, sphere)).toBe(pts);
-    expect(polylineLength(pts)).toBeCloseTo(5, 12);
   });
 });
 

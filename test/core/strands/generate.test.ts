@@ -8,7 +8,7 @@ import type { Vec3 } from '../../../src/core/math/vec3.ts';
 import { StrandCache } from '../../../src/core/strands/cache.ts';
 import { generateClusterStrands } from '../../../src/core/strands/generate.ts';
 import { createNodeStrandPool } from '../../../src/core/strands/parallel.ts';
-import { tessellateStrands, tessellatedCount, tessellateWithTangents } from '../../../src/core/strands/tessellate.ts';
+import { tessellateStrands, tessellatedCount } from '../../../src/core/strands/tessellate.ts';
 import type { ClusterStrands } from '../../../src/core/strands/types.ts';
 import { defaultSurface } from '../../../src/core/surface/default.ts';
 import { exactSignedDistance, type DistanceField } from '../../../src/core/surface/distance-field.ts';
@@ -319,8 +319,10 @@ describe('tessellation', () => {
     fc.assert(
       fc.property(risingCurve, fc.integer({ min: 1, max: 8 }), (points, n) => {
         const s = generateClusterStrands(makeCluster({ id: 1, points, density: 0.01, frizz: 0.5 }), plane);
-        const { positions, tangents } = tessellateWithTangents(s, n);
         const per = tessellatedCount(points.length, n);
+        const positions = new Float32Array(s.strandCount * per * 3),
+          tangents = new Float32Array(s.strandCount * per * 3);
+        tessellateStrands(s, n, positions, tangents);
         expect(positions.length).toBe(s.strandCount * per * 3);
         for (let i = 0; i < s.strandCount; i++)
           for (let k = 0; k < points.length; k++) {
