@@ -8,11 +8,12 @@ import type { Vec3 } from '../../../src/core/math/vec3.ts';
 import { StrandCache } from '../../../src/core/strands/cache.ts';
 import { generateClusterStrands } from '../../../src/core/strands/generate.ts';
 import { createNodeStrandPool } from '../../../src/core/strands/parallel.ts';
-import { tessellateStrands, tessellatedCount, tessellateWithTangents } from '../../../src/core/strands/tessellate.ts';
+import { tessellateStrands, tessellatedCount } from '../../../src/core/strands/tessellate.ts';
 import type { ClusterStrands } from '../../../src/core/strands/types.ts';
 import { defaultSurface } from '../../../src/core/surface/default.ts';
 import { exactSignedDistance, type DistanceField } from '../../../src/core/surface/distance-field.ts';
 import { buildPseudoNormals } from '../../../src/core/surface/pseudo-normals.ts';
+import { runs } from '../../support/fc-runs.ts';
 
 /** The ground plane y = 0 as an exact field: hair rooted on it and rising never touches it again. */
 const plane: DistanceField = {
@@ -58,7 +59,7 @@ describe('strand generation (paper, Section 3)', () => {
         expect(s.positions.length).toBe(s.strandCount * points.length * 3);
         expect(s.clusterId).toBe(1);
       }),
-      { numRuns: 40 },
+      { numRuns: runs(40) },
     );
     expect(
       generateClusterStrands(
@@ -91,7 +92,7 @@ describe('strand generation (paper, Section 3)', () => {
               expect(dist(point(s, i, k), points[k]!)).toBeLessThanOrEqual(radius + F32);
         },
       ),
-      { numRuns: 60 },
+      { numRuns: runs(60) },
     );
   });
 
@@ -110,7 +111,7 @@ describe('strand generation (paper, Section 3)', () => {
           }
         }
       }),
-      { numRuns: 40 },
+      { numRuns: runs(40) },
     );
   });
 
@@ -139,7 +140,7 @@ describe('strand generation (paper, Section 3)', () => {
           }
         },
       ),
-      { numRuns: 40 },
+      { numRuns: runs(40) },
     );
   });
 
@@ -167,7 +168,7 @@ describe('strand generation (paper, Section 3)', () => {
         const other = generateClusterStrands(withChanges(c, { seed: seed + 1 }), plane).positions;
         expect(Buffer.from(a.buffer).equals(Buffer.from(other.buffer))).toBe(false);
       }),
-      { numRuns: 30 },
+      { numRuns: runs(30) },
     );
   });
 
@@ -318,8 +319,10 @@ describe('tessellation', () => {
     fc.assert(
       fc.property(risingCurve, fc.integer({ min: 1, max: 8 }), (points, n) => {
         const s = generateClusterStrands(makeCluster({ id: 1, points, density: 0.01, frizz: 0.5 }), plane);
-        const { positions, tangents } = tessellateWithTangents(s, n);
         const per = tessellatedCount(points.length, n);
+        const positions = new Float32Array(s.strandCount * per * 3),
+          tangents = new Float32Array(s.strandCount * per * 3);
+        tessellateStrands(s, n, positions, tangents);
         expect(positions.length).toBe(s.strandCount * per * 3);
         for (let i = 0; i < s.strandCount; i++)
           for (let k = 0; k < points.length; k++) {
@@ -331,7 +334,7 @@ describe('tessellation', () => {
           expect(Math.hypot(tangents[q]!, tangents[q + 1]!, tangents[q + 2]!)).toBeCloseTo(1, 5);
         expect(tessellateStrands(s, n)).toEqual(positions);
       }),
-      { numRuns: 30 },
+      { numRuns: runs(30) },
     );
   });
 
