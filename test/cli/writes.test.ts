@@ -5,12 +5,12 @@ import { mkdirSync, mkdtempSync, readdirSync, readFileSync, rmSync, writeFileSyn
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { afterAll, describe, expect, it } from 'vitest';
-import { main } from '../../src/cli/main.ts';
 import { escapeControl, oneLine, writeFileAtomic } from '../../src/cli/output.ts';
 import { demoProject } from '../../src/core/io/demo-project.ts';
 import { meshHash } from '../../src/core/io/mesh-hash.ts';
 import { saveProject } from '../../src/core/io/project.ts';
 import { ROOT } from '../support/paths.ts';
+import { runCli } from '../support/run-cli.ts';
 
 const dir = mkdtempSync(join(tmpdir(), 'hairsketch-writes-'));
 afterAll(() => rmSync(dir, { recursive: true, force: true }));
@@ -18,21 +18,7 @@ const file = join(dir, 'p.hairsketch.json');
 const text = saveProject(demoProject({ clusters: 2, points: 4, density: 0.02 }));
 writeFileSync(file, text);
 
-/** Runs the command line in this process, capturing what it prints. */
-async function cli(...args: string[]): Promise<{ code: number; err: string; out: string }> {
-  const err: string[] = [],
-    out: string[] = [];
-  const e = process.stderr.write.bind(process.stderr),
-    o = process.stdout.write.bind(process.stdout);
-  process.stderr.write = ((s: string) => err.push(String(s)) > 0) as typeof process.stderr.write;
-  process.stdout.write = ((s: string) => out.push(String(s)) > 0) as typeof process.stdout.write;
-  try {
-    return { code: await main(args), err: err.join(''), out: out.join('') };
-  } finally {
-    process.stderr.write = e;
-    process.stdout.write = o;
-  }
-}
+const cli = runCli;
 
 describe('the command line writes safely', () => {
   it('refuses -o naming the input, and leaves it as it was', async () => {

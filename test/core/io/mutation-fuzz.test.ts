@@ -7,13 +7,13 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import fc from 'fast-check';
 import { afterAll, describe, expect, it } from 'vitest';
-import { main } from '../../../src/cli/main.ts';
 import { Engine } from '../../../src/core/engine.ts';
 import { demoProject } from '../../../src/core/io/demo-project.ts';
 import { saveProject } from '../../../src/core/io/project.ts';
 import { stringifySessionLog } from '../../../src/core/io/session.ts';
 import { defaultSurface } from '../../../src/core/surface/default.ts';
 import { defaultCamera } from '../../../src/core/view/camera.ts';
+import { runCli } from '../../support/run-cli.ts';
 
 const RUNS = Number(process.env.HAIRSKETCH_FUZZ_RUNS ?? 300);
 const dir = mkdtempSync(join(tmpdir(), 'hairsketch-fuzz-'));
@@ -125,19 +125,7 @@ function mutate(text: string, m: Mutation): string {
   }
 }
 
-async function cli(args: string[]): Promise<{ code: number; err: string }> {
-  const err: string[] = [];
-  const e = process.stderr.write.bind(process.stderr),
-    o = process.stdout.write.bind(process.stdout);
-  process.stderr.write = ((s: string) => err.push(String(s)) > 0) as typeof process.stderr.write;
-  process.stdout.write = (() => true) as typeof process.stdout.write;
-  try {
-    return { code: await main(args), err: err.join('') };
-  } finally {
-    process.stderr.write = e;
-    process.stdout.write = o;
-  }
-}
+const cli = (args: string[]) => runCli(...args);
 
 function checkOutcome(r: { code: number; err: string }, out: string | null, complete: (text: string) => boolean) {
   expect([0, 1]).toContain(r.code);
