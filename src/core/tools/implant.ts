@@ -32,7 +32,7 @@ export function neighbourDensity(clusters: readonly Cluster[], root: Vec3): numb
   return den > 0 ? num / den : DEFAULT_DENSITY;
 }
 
-export const implant = defineTool({
+export const implantTool = defineTool({
   name: 'implant',
   precedence: 80,
   // not limited to strokes starting on the surface: the tool itself says where to start instead

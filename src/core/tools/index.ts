@@ -7,11 +7,21 @@ import { cutTool } from './cut.ts';
 import { densityTool } from './density.ts';
 import { frizzTool } from './frizz.ts';
 import { hairpinTool } from './hairpin.ts';
-import { implant } from './implant.ts';
-import { lengthen } from './lengthen.ts';
+import { implantTool } from './implant.ts';
+import { lengthenTool } from './lengthen.ts';
 import { twistTool } from './twist.ts';
 
-export const TOOLS = [implant, lengthen, cutTool, densityTool, twistTool, frizzTool, combTool, hairpinTool, colourTool];
+export const TOOLS = [
+  implantTool,
+  lengthenTool,
+  cutTool,
+  densityTool,
+  twistTool,
+  frizzTool,
+  combTool,
+  hairpinTool,
+  colourTool,
+];
 
 export type ToolName = (typeof TOOLS)[number]['name'];
 

@@ -13,7 +13,7 @@ import { finiteSamples } from './implant.ts';
 /** A last segment shorter than 2 cm by more than this (cm) is a cut tip: lengthening regrows it. */
 export const SHORT_TIP_TOL_CM = 1e-3;
 
-export const lengthen = defineTool({
+export const lengthenTool = defineTool({
   name: 'lengthen',
   precedence: 60,
   when: [
