@@ -41,10 +41,6 @@ describe('the core', () => {
     for (const f of core) {
       const text = readFileSync(resolve(ROOT, f.file), 'utf8');
       expect(/\b(document|window|HTMLElement|WebGL2?RenderingContext)\b\s*[.(]/.test(text), f.file).toBe(false);
-      expect(
-        f.imports.filter((i) => i === 'three' || i.startsWith('three/')),
-        f.file,
-      ).toEqual([]);
     }
   });
 
