@@ -1,8 +1,12 @@
-// Prints the recognizer's confusion table on synthetic strokes:
-//   npx tsx scripts/confusion.ts [perKind=200] [seed=2026] [noise=1]
-import { confusion, formatConfusion } from '../test/support/confusion.ts';
+// Prints the recognizer's confusion table on synthetic strokes, and the combing family by shape and speed:
+//   npx tsx scripts/confusion.ts [perKind=200] [seed=2026] [noise=1] [recognizer version=2]
+import { combConfusion, confusion, formatComb, formatConfusion } from '../test/support/confusion.ts';
+import type { RecognizerVersion } from '../src/core/sketch/gestures/recognize.ts';
 const perKind = Number(process.argv[2] ?? 200);
 const seed = Number(process.argv[3] ?? 2026);
 const noise = Number(process.argv[4] ?? 1);
-console.log(`${perKind} strokes per kind, seed ${seed}, noise ${noise}\n`);
-console.log(formatConfusion(confusion(perKind, seed, noise)));
+const version = Number(process.argv[5] ?? 2) as RecognizerVersion;
+console.log(`${perKind} strokes per kind, seed ${seed}, noise ${noise}, recognizer version ${version}\n`);
+console.log(formatConfusion(confusion(perKind, seed, noise, version)));
+console.log(`\nCombing family, ${Math.round(perKind / 3)} strokes per shape and speed\n`);
+console.log(formatComb(combConfusion(Math.round(perKind / 3), seed + 100, noise, version)));

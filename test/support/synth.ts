@@ -33,7 +33,26 @@ export interface SynthOptions {
   readonly loops?: number;
   /** Time of the first sample, ms. */
   readonly t0?: number;
+  /** Combing strokes: which shape (random when left out). */
+  readonly comb?: CombShape;
+  /** Combing strokes: how fast the hand moves (random when left out). */
+  readonly speed?: Speed;
 }
+
+/**
+ * What an artist draws to comb a wave: a curly brace, an S with a sharp turn in the middle, or a
+ * wave of up to one and a quarter periods, each with hooks at both ends. At most two direction
+ * reversals along any axis, away from the hooks: every one is a smooth stroke.
+ */
+export type CombShape = 'brace' | 's-cusp' | 'wave';
+export const COMB_SHAPES: readonly CombShape[] = ['brace', 's-cusp', 'wave'];
+export type Speed = 'slow' | 'medium' | 'fast';
+export const SPEEDS: readonly Speed[] = ['slow', 'medium', 'fast'];
+/** Mean pen speed, px/s, for each speed class. */
+const SPEED_RANGE: Record<Speed, [number, number]> = { slow: [120, 400], medium: [400, 1200], fast: [1200, 3500] };
+
+/** A generated kind: a gesture, or 'comb' (the combing family above, drawn to be read as smooth). */
+export type SynthKind = Gesture | 'comb';
 
 const uniform = (r: Random, a: number, b: number): number => a + (b - a) * r.next();
 const logUniform = (r: Random, a: number, b: number): number => Math.exp(uniform(r, Math.log(a), Math.log(b)));
@@ -131,22 +150,29 @@ function smoothCandidate(r: Random, size: number): P2[] {
       const last = ctrl[ctrl.length - 1];
       ctrl.push([last[0] + Math.cos(h), last[1] + Math.sin(h)]);
     }
-    for (let k = 0; k + 1 < ctrl.length; k++) {
-      const p0 = ctrl[Math.max(0, k - 1)],
-        p1 = ctrl[k],
-        p2 = ctrl[k + 1],
-        p3 = ctrl[Math.min(ctrl.length - 1, k + 2)];
-      for (let m = 1; m <= 40; m++) {
-        const t = m / 40,
-          t2 = t * t,
-          t3 = t2 * t;
-        const f = (a: number, b: number, c: number, d: number): number =>
-          0.5 * (2 * b + (-a + c) * t + (2 * a - 5 * b + 4 * c - d) * t2 + (-a + 3 * b - 3 * c + d) * t3);
-        pts.push([f(p0[0], p1[0], p2[0], p3[0]), f(p0[1], p1[1], p2[1], p3[1])]);
-      }
-    }
+    pts = pts.concat(catmullRom(ctrl, 40));
   }
   return fitSize(pts, size);
+}
+
+/** A Catmull-Rom curve through ctrl, `per` points per span, without the first control point. */
+function catmullRom(ctrl: readonly P2[], per: number): P2[] {
+  const pts: P2[] = [];
+  for (let k = 0; k + 1 < ctrl.length; k++) {
+    const p0 = ctrl[Math.max(0, k - 1)],
+      p1 = ctrl[k],
+      p2 = ctrl[k + 1],
+      p3 = ctrl[Math.min(ctrl.length - 1, k + 2)];
+    for (let m = 1; m <= per; m++) {
+      const t = m / per,
+        t2 = t * t,
+        t3 = t2 * t;
+      const f = (a: number, b: number, c: number, d: number): number =>
+        0.5 * (2 * b + (-a + c) * t + (2 * a - 5 * b + 4 * c - d) * t2 + (-a + 3 * b - 3 * c + d) * t3);
+      pts.push([f(p0[0], p1[0], p2[0], p3[0]), f(p0[1], p1[1], p2[1], p3[1])]);
+    }
+  }
+  return pts;
 }
 
 /** Scale so the bounding-box diagonal is `size`, centred on the origin. */
@@ -254,6 +280,51 @@ function scribbleShape(r: Random, leg: number, noise: number, legs: number): P2[
   const dense = resample2d(corners, leg / 60, true);
   const round = Math.round(uniform(r, 0.03, 0.15) * 60);
   return smooth2d(dense, round).map((p) => [p[1], p[0]] as P2);
+}
+
+/**
+ * A combing stroke of the given shape, size px (bounding-box diagonal before the hooks), with
+ * hooks at both ends where the pen lands and lifts: sharp (a cusp) or rounded corners as the
+ * hand makes them.
+ */
+function combShape(r: Random, shape: CombShape, size: number): P2[] {
+  const sign = (): number => (r.next() < 0.5 ? -1 : 1);
+  const deg = Math.PI / 180;
+  let path: P2[];
+  if (shape === 'brace') {
+    // Like "{" drawn in one go (y down, the cusp D pointing to -x): from the serif end A the pen
+    // sweeps to B (at or past the stem, a rounded corner), bows out to C and runs into the
+    // cusp D; the lower half mirrors it with its own proportions. Each half is rounded on its
+    // own, so the cusp stays sharp.
+    const half = (dir: 1 | -1): P2[] => {
+      const w = uniform(r, 0.12, 0.35);
+      const b: P2 = [-uniform(r, 0, 1) * w * 0.8, dir * (0.5 - uniform(r, 0.06, 0.2))];
+      const c: P2 = [uniform(r, 0, 0.7) * w, dir * uniform(r, 0.12, 0.3)];
+      const poly: P2[] = [[w, dir * 0.5], b, c, [-uniform(r, 0.06, 0.2), 0]];
+      const dense = resample2d(poly, 0.005, true);
+      return smooth2d(dense, Math.round(uniform(r, 2, 25)));
+    };
+    const bottom = half(1);
+    path = [...half(-1), ...bottom.reverse().slice(1)];
+  } else if (shape === 's-cusp') {
+    const t1 = sign() * uniform(r, 50, 150) * deg;
+    const corner = sign() * uniform(r, 40, 150) * deg;
+    const t2 = -Math.sign(t1) * uniform(r, 50, 150) * deg;
+    const first = arc([0, 0], 0, t1, 1);
+    const mid = first[first.length - 1];
+    path = [[0, 0], ...first, ...arc(mid, t1 + corner, t2, uniform(r, 0.6, 1.4))];
+  } else {
+    const periods = uniform(r, 0.5, 1.25);
+    const amp = uniform(r, 0.08, 0.3);
+    path = [];
+    for (let k = 0; k <= 160; k++) path.push([k / 160, amp * Math.sin(2 * Math.PI * periods * (k / 160))]);
+  }
+  // Some hands round the cusp a little.
+  const dense = resample2d(fitSize(path, size), size / 200, true);
+  const rounded = r.next() < 0.5 ? smooth2d(dense, Math.round(uniform(r, 1, 6))) : dense;
+  const hookLen = (): number => uniform(r, 0.04, 0.14) * size;
+  const hookTurn = (): number => sign() * uniform(r, Math.PI / 3, Math.PI);
+  return hook(hook(rounded, false, hookLen(), hookTurn()), true, hookLen(), hookTurn());
 }
 
 /** A short curl at one end of the path, of length len px, turning by turn radians. */
@@ -366,7 +437,7 @@ function sampleInTime(
   return { pts, ts };
 }
 
-function idealShape(kind: Gesture, r: Random, o: SynthOptions, noise: number): P2[] {
+function idealShape(kind: SynthKind, r: Random, o: SynthOptions, noise: number): P2[] {
   const dir = o.direction ?? (r.next() < 0.5 ? 1 : -1);
   switch (kind) {
     case 'straight':
@@ -385,6 +456,8 @@ function idealShape(kind: Gesture, r: Random, o: SynthOptions, noise: number): P
       const legs = o.loops ?? Math.floor(uniform(r, 5, 15));
       return scribbleShape(r, o.size ?? logUniform(r, 12, 200), noise, legs);
     }
+    case 'comb':
+      return combShape(r, o.comb ?? pick(r, COMB_SHAPES), o.size ?? logUniform(r, 30, 600));
     case 'tap':
       return [[0, 0]];
   }
@@ -416,7 +489,7 @@ function scribbleLegs(path: readonly P2[]): number {
 }
 
 /** One synthetic stroke of the given kind. */
-export function synthStroke(kind: Gesture, r: Random, o: SynthOptions = {}): Stroke {
+export function synthStroke(kind: SynthKind, r: Random, o: SynthOptions = {}): Stroke {
   const noise = Math.max(0, Math.min(2, o.noise ?? 1));
   const level = o.level ?? pick(r, [1, 2, 3] as const);
   const eraser = o.eraser ?? r.next() < 0.5;
@@ -433,7 +506,10 @@ export function synthStroke(kind: Gesture, r: Random, o: SynthOptions = {}): Str
   if (kind === 'circle') duration = units * uniform(r, 180, 600);
   else if (kind === 'twirl') duration = units * uniform(r, 130, 400);
   else if (kind === 'scribble') duration = legs * uniform(r, 60, 160);
-  else duration = Math.max((1000 * len) / uniform(r, 250, 1500), uniform(r, 80, 200));
+  else if (kind === 'comb') {
+    const [slow, fast] = SPEED_RANGE[o.speed ?? pick(r, SPEEDS)];
+    duration = Math.max((1000 * len) / uniform(r, slow, fast), uniform(r, 80, 200));
+  } else duration = Math.max((1000 * len) / uniform(r, 250, 1500), uniform(r, 80, 200));
   const speed = Math.max(len, 1) / (duration / 1000);
   if (kind === 'tap') {
     const n = noise > 0 ? Math.floor(uniform(r, 1, 6)) : 2;
@@ -459,8 +535,11 @@ export function synthStroke(kind: Gesture, r: Random, o: SynthOptions = {}): Str
     if (r.next() < 0.25) path = tremor(r, path, noise * uniform(r, 0.3, 1.2), 1 / uniform(r, 30, 120));
     const hookLen = (): number => noise * Math.min(uniform(r, 3, 15), 0.1 * Math.min(size, ext));
     const hookTurn = (): number => (r.next() < 0.5 ? -1 : 1) * uniform(r, Math.PI / 3, Math.PI);
-    if (r.next() < 0.6) path = hook(path, true, hookLen(), hookTurn());
-    if (r.next() < 0.3) path = hook(path, false, hookLen(), hookTurn());
+    // Combing strokes come with their own hooks.
+    if (kind !== 'comb') {
+      if (r.next() < 0.6) path = hook(path, true, hookLen(), hookTurn());
+      if (r.next() < 0.3) path = hook(path, false, hookLen(), hookTurn());
+    }
   }
   const c = Math.cos(rot),
     s = Math.sin(rot);
@@ -497,7 +576,7 @@ export function synthStroke(kind: Gesture, r: Random, o: SynthOptions = {}): Str
 }
 
 /** `count` strokes of one kind from a fixed seed. */
-export function synthStrokes(kind: Gesture, count: number, seed: number, o: SynthOptions = {}): Stroke[] {
+export function synthStrokes(kind: SynthKind, count: number, seed: number, o: SynthOptions = {}): Stroke[] {
   const r = createRandom(seed);
   return Array.from({ length: count }, () => synthStroke(kind, r, o));
 }

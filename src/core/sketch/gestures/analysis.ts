@@ -324,6 +324,35 @@ export interface Scribble {
   readonly hysteresis: number;
   /** Share of the path length spent going back and forth along the axis (about 0.9 for a scribble, 0.64 for a circle, near 0 for a line). */
   readonly backAndForth: number;
+  /** Reversals once the hooks are off: an end leg under half the median inner leg is a hook, not a leg. */
+  readonly bodyReversals: number;
+  /**
+   * The larger end leg (hooks off) / the median inner leg, along the axis; 0 without inner legs.
+   * About 1 or less for a scribble, whose legs are alike; well above for a curly brace, whose
+   * serifs sweep wider than the wiggles between them.
+   */
+  readonly endSweep: number;
+}
+
+function median(xs: readonly number[]): number {
+  const s = [...xs].sort((a, b) => a - b);
+  const n = s.length;
+  if (n === 0) return NaN;
+  return n % 2 ? s[n >> 1] : (s[n / 2 - 1] + s[n / 2]) / 2;
+}
+
+/** See Scribble.bodyReversals and endSweep; `ends` are the excursions from pen down to pen up, extrema between. */
+function bodyLegs(ends: readonly number[]): { bodyReversals: number; endSweep: number } {
+  let legs = ends.slice(1).map((v, k) => Math.abs(v - ends[k]));
+  const m = median(legs.slice(1, -1));
+  while (legs.length > 1 && legs[0] < 0.5 * m) legs = legs.slice(1);
+  while (legs.length > 1 && legs[legs.length - 1] < 0.5 * m) legs = legs.slice(0, -1);
+  const inner = legs.slice(1, -1);
+  const mid = median(inner);
+  return {
+    bodyReversals: legs.length - 1,
+    endSweep: inner.length > 0 && mid > 0 ? Math.max(legs[0], legs[legs.length - 1]) / mid : 0,
+  };
 }
 
 /**
@@ -350,6 +379,8 @@ export function scribble(pts: readonly P2[]): Scribble {
     legStraightness: 1,
     hysteresis: 0,
     backAndForth: 0,
+    bodyReversals: 0,
+    endSweep: 0,
   };
   if (q.length < 3) return none;
   let best = -1;
@@ -408,7 +439,15 @@ export function scribble(pts: readonly P2[]): Scribble {
     }
   }
   if (ext.length < 2)
-    return { ...none, amplitude: (hi - lo) / 2, reversals: ext.length, axis, hysteresis: h, backAndForth };
+    return {
+      ...none,
+      amplitude: (hi - lo) / 2,
+      reversals: ext.length,
+      axis,
+      hysteresis: h,
+      backAndForth,
+      bodyReversals: ext.length,
+    };
   // The extreme of the unaveraged path within the averaging window of each reversal.
   const peak = ext.map((e, m) => {
     const up = m + 1 < ext.length ? proj[e] > proj[ext[m + 1]] : proj[e] > proj[ext[m - 1]];
@@ -435,6 +474,7 @@ export function scribble(pts: readonly P2[]): Scribble {
     legStraightness: straight / legs,
     hysteresis: h,
     backAndForth,
+    ...bodyLegs([proj[0], ...peak, proj[proj.length - 1]]),
   };
 }
 

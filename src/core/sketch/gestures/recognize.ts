@@ -58,6 +58,9 @@ export interface Features {
   readonly legStraightness: number;
   /** Share of the path spent going back and forth along the scribble axis. */
   readonly backAndForth: number;
+  /** Reversals with the hooks at the ends left out, and how much wider the end legs sweep (see Scribble). */
+  readonly bodyReversals: number;
+  readonly endSweep: number;
 }
 
 export interface Recognition {
@@ -85,6 +88,8 @@ function zeroFeatures(points: number, ext: number): Features {
     reversals: 0,
     legStraightness: 1,
     backAndForth: 0,
+    bodyReversals: 0,
+    endSweep: 0,
   };
 }
 
@@ -227,6 +232,8 @@ export function features(stroke: Stroke, withCrossings = true): Features | null 
     reversals: sc.reversals,
     legStraightness: sc.legStraightness,
     backAndForth: sc.backAndForth,
+    bodyReversals: sc.bodyReversals,
+    endSweep: sc.endSweep,
   };
 }
 
@@ -260,10 +267,30 @@ export const THRESHOLDS = {
   straightBend: 0.26,
 } as const;
 
-export function classify(f: Features | null): Gesture {
+/**
+ * Versions of the decision. 1: reversals counted with the hooks at the ends, so a curly brace or
+ * a hooked S could read as a scribble. 2: a scribble needs several alike legs once the hooks are
+ * off, so a stroke with at most two reversals (however sharp) is never one, and a brace, whose
+ * serifs sweep wider than its middle, is not one either. Session logs recorded before version 2
+ * name no version and replay with 1.
+ */
+export type RecognizerVersion = 1 | 2;
+export const RECOGNIZER_VERSION: RecognizerVersion = 2;
+
+/** What version 2 adds to THRESHOLDS. */
+export const THRESHOLDS_V2 = {
+  /** A back-and-forth whose wider end leg sweeps this many times its median inner leg ... */
+  braceSweep: 1.5,
+  /** ... and that has at most this many reversals (hooks off) is a brace, not a scribble. */
+  braceReversals: 6,
+} as const;
+
+export function classify(f: Features | null, version: RecognizerVersion = RECOGNIZER_VERSION): Gesture {
   const T = THRESHOLDS;
   if (!f || f.length === 0) return 'tap';
-  const backAndForth = f.reversals >= T.scribbleReversals && f.backAndForth >= T.scribbleBackAndForth;
+  const reversals = version === 1 ? f.reversals : f.bodyReversals;
+  const brace = version > 1 && f.endSweep >= THRESHOLDS_V2.braceSweep && reversals <= THRESHOLDS_V2.braceReversals;
+  const backAndForth = reversals >= T.scribbleReversals && f.backAndForth >= T.scribbleBackAndForth && !brace;
   // A stroke that keeps turning one way (about a full turn per two reversals) is looping,
   // however narrow its loops: it is decided below, with the loops.
   const looping =
@@ -273,7 +300,7 @@ export function classify(f: Features | null): Gesture {
   if (backAndForth && !oneWay && f.legStraightness + f.cornerShare >= T.scribbleSharpness) return 'scribble';
   if (looping) {
     // Loops with sharp corners are a scribble whose reversals happen to turn the same way.
-    if (backAndForth && f.reversals >= T.scribbleReversals + 2 && f.cornerShare >= T.scribbleCorners) return 'scribble';
+    if (backAndForth && reversals >= T.scribbleReversals + 2 && f.cornerShare >= T.scribbleCorners) return 'scribble';
     // Loops around one centre (the whole stroke winds around its centroid and stays within
     // one loop's box) may drift more before they count as travelling.
     const centred = f.centred >= T.circleCentred && f.travel < T.circleTravel;
@@ -283,7 +310,7 @@ export function classify(f: Features | null): Gesture {
     return isCircle ? 'circle' : 'twirl';
   }
   // Going back and forth many times without looping: a scribble, however wobbly its legs.
-  if (backAndForth && f.reversals >= T.scribbleReversals + 1) return 'scribble';
+  if (backAndForth && reversals >= T.scribbleReversals + 1) return 'scribble';
   if (
     f.deviation <= T.straightDeviation + (T.straightNoise * f.jitter) / Math.max(f.chord, 1) &&
     f.bend <= T.straightBend
@@ -292,12 +319,12 @@ export function classify(f: Features | null): Gesture {
   return 'smooth';
 }
 
-export function recognizeWithScores(stroke: Stroke): Recognition {
+export function recognizeWithScores(stroke: Stroke, version: RecognizerVersion = RECOGNIZER_VERSION): Recognition {
   const f = features(stroke);
-  return { gesture: classify(f), features: f };
+  return { gesture: classify(f, version), features: f };
 }
 
 /** The gesture of a finished stroke; 'tap' for a stroke with no usable geometry (empty, NaN, one point). */
-export function recognize(stroke: Stroke): Gesture {
-  return classify(features(stroke, false));
+export function recognize(stroke: Stroke, version: RecognizerVersion = RECOGNIZER_VERSION): Gesture {
+  return classify(features(stroke, false), version);
 }
