@@ -16,7 +16,12 @@ import type { Sample, Stroke } from './sketch/sample.ts';
 import { levelIsFixed, levelOf, type Level } from './sketch/pressure.ts';
 import { geometryNear, nearestClusterEnd, pickCluster, pickSurface } from './sketch/picking.ts';
 import { GRAMMAR, chooseRow, type PenEnd, type Under } from './sketch/grammar.ts';
-import { recognize as recognizeGesture, type Gesture } from './sketch/gestures/recognize.ts';
+import {
+  type Gesture,
+  RECOGNIZER_VERSION,
+  type RecognizerVersion,
+  recognize as recognizeGesture,
+} from './sketch/gestures/recognize.ts';
 import { isDoubleTap } from './sketch/gestures/analysis.ts';
 import { tools as defaultTools, type ToolRegistry } from './tools/index.ts';
 import { LENGTHEN_RADIUS_PX } from './tools/lengthen.ts';
@@ -78,6 +83,8 @@ export interface EngineOptions {
   readonly activeColour?: Colour;
   readonly tools?: ToolRegistry;
   readonly recognize?: (stroke: Stroke) => Gesture;
+  /** Which gesture decision to read strokes with (default the newest); a replayed log names its own. */
+  readonly recognizer?: RecognizerVersion;
   /** Undo and redo steps to start with (an autosaved session); its present is the style. */
   readonly history?: { readonly past: readonly Hairstyle[]; readonly future: readonly Hairstyle[] };
 }
@@ -142,7 +149,8 @@ export class Engine {
     this.surface = opts.surface;
     this.field = opts.field;
     this.tools = opts.tools ?? defaultTools;
-    this.recognize = opts.recognize ?? recognizeGesture;
+    const recognizer = opts.recognizer ?? RECOGNIZER_VERSION;
+    this.recognize = opts.recognize ?? ((s) => recognizeGesture(s, recognizer));
     this.cam = opts.camera;
     this.startCamera = opts.camera;
     this.stickyLevel = opts.level ?? 3;
@@ -152,6 +160,7 @@ export class Engine {
       level: this.stickyLevel,
       eraser: this.eraserMode,
       activeColour: [...this.colour] as [number, number, number],
+      recognizer,
     };
     this.startStyle = opts.style;
     this.history = new History(opts.style ?? emptyHairstyle());
@@ -597,6 +606,7 @@ export function replay(
     level: log.settings.level,
     eraser: log.settings.eraser,
     activeColour: log.settings.activeColour,
+    recognizer: log.settings.recognizer ?? 1,
     tools,
   });
   for (const ev of log.events) engine.handle(ev);

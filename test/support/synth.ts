@@ -296,14 +296,16 @@ function combShape(r: Random, shape: CombShape, size: number): P2[] {
     // sweeps to B (at or past the stem, a rounded corner), bows out to C and runs into the
     // cusp D; the lower half mirrors it with its own proportions. Each half is rounded on its
     // own, so the cusp stays sharp.
-    const half = (dir: 1 | -1): P2[] => {
-      const w = uniform(r, 0.12, 0.35);
-      const b: P2 = [-uniform(r, 0, 1) * w * 0.8, dir * (0.5 - uniform(r, 0.06, 0.2))];
-      const c: P2 = [uniform(r, 0, 0.7) * w, dir * uniform(r, 0.12, 0.3)];
-      const poly: P2[] = [[w, dir * 0.5], b, c, [-uniform(r, 0.06, 0.2), 0]];
-      const dense = resample2d(poly, 0.005, true);
-      return smooth2d(dense, Math.round(uniform(r, 2, 25)));
-    };
+    const half = (dir: 1 | -1): P2[] =>
+      braceHalf(dir, {
+        width: uniform(r, 0.12, 0.35),
+        overshoot: uniform(r, 0, 1),
+        serif: uniform(r, 0.06, 0.2),
+        bulge: uniform(r, 0, 0.7),
+        shoulder: uniform(r, 0.12, 0.3),
+        cusp: uniform(r, 0.06, 0.2),
+        round: Math.round(uniform(r, 2, 25)),
+      });
     const bottom = half(1);
     path = [...half(-1), ...bottom.reverse().slice(1)];
   } else if (shape === 's-cusp') {
@@ -325,6 +327,37 @@ function combShape(r: Random, shape: CombShape, size: number): P2[] {
   const hookLen = (): number => uniform(r, 0.04, 0.14) * size;
   const hookTurn = (): number => sign() * uniform(r, Math.PI / 3, Math.PI);
   return hook(hook(rounded, false, hookLen(), hookTurn()), true, hookLen(), hookTurn());
+}
+
+/** The proportions of one half of a curly brace, as shares of its height (see braceHalf). */
+export interface BraceHalf {
+  /** How far the serif end A lies out from the stem. */
+  readonly width: number;
+  /** How far past the stem the serif's corner B swings, as a share of 0.8 x width. */
+  readonly overshoot: number;
+  /** How far below the serif end B lies. */
+  readonly serif: number;
+  /** How far the limb bows back out at C, as a share of width; and C's height above the cusp. */
+  readonly bulge: number;
+  readonly shoulder: number;
+  /** How far the cusp D points out. */
+  readonly cusp: number;
+  /** Corner rounding, moving-average half-width in points (200 points per unit). */
+  readonly round: number;
+}
+
+/**
+ * One half of "{" (height 1, y down, the cusp at the origin pointing to -x), from the serif end
+ * (dir -1: the top half, dir 1: the bottom half) to the cusp.
+ */
+export function braceHalf(dir: 1 | -1, h: BraceHalf): P2[] {
+  const poly: P2[] = [
+    [h.width, dir * 0.5],
+    [-h.overshoot * h.width * 0.8, dir * (0.5 - h.serif)],
+    [h.bulge * h.width, dir * h.shoulder],
+    [-h.cusp, 0],
+  ];
+  return smooth2d(resample2d(poly, 0.005, true), h.round);
 }
 
 /** A short curl at one end of the path, of length len px, turning by turn radians. */

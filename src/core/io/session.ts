@@ -119,6 +119,8 @@ export const SessionLogSchema = z.object({
     level: z.union([z.literal(1), z.literal(2), z.literal(3)]),
     eraser: z.boolean(),
     activeColour: z.tuple([unit, unit, unit]),
+    /** Which gesture decision the strokes were read with (see RecognizerVersion); absent: 1, as logs made before it. */
+    recognizer: z.union([z.literal(1), z.literal(2)]).optional(),
   }),
   /** The hairstyle when recording started (a loaded project); absent: a bald head. */
   style: HairstyleSchema.optional(),
