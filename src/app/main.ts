@@ -11,6 +11,7 @@ import { createHairView } from '../render/hair-view.ts';
 import { attachInput } from './input.ts';
 import { attachColourWheel } from './colour-wheel.ts';
 import { createToolbar } from './toolbar.ts';
+import { changedClusters, outcomeText } from '../core/sketch/outcome.ts';
 import { createHelp } from './help.ts';
 import { cursorUpdater } from './cursor.ts';
 import { createInk } from './ink.ts';
@@ -63,6 +64,9 @@ function useEngine(next: Engine): void {
   engine = next;
   unsubscribe = engine.subscribe(schedule);
   shownStyle = null;
+  seenStroke = next.lastStroke;
+  seenCommitted = null;
+  outcome = null;
   fit();
   schedule();
 }
@@ -132,7 +136,25 @@ function draw(): void {
   }
   ink.draw(fb);
   setCursor(fb.cursor);
-  toolbar.update(fb, { clusters: style.clusters.length, strands: strandTotal() });
+  toolbar.update(fb, { clusters: style.clusters.length, strands: strandTotal(), outcome: strokeOutcome() });
+}
+
+// What the last stroke did, for the status line. The engine's outcome may not count clusters
+// yet: then they are counted here, as the clusters that are new objects since the last draw
+// before the stroke ended (the committed style does not change while a stroke is drawn).
+let seenStroke: Engine['lastStroke'] = engine.lastStroke;
+let seenCommitted: Hairstyle | null = null;
+let outcome: string | null = null;
+function strokeOutcome(): string | null {
+  const last = engine.lastStroke;
+  if (last !== seenStroke) {
+    const counted = (last as { clusters?: number } | null)?.clusters;
+    const clusters = counted ?? (seenCommitted ? changedClusters(seenCommitted, engine.committed) : undefined);
+    outcome = last ? outcomeText({ ...last, clusters }) : null;
+    seenStroke = last;
+  }
+  seenCommitted = engine.committed;
+  return outcome;
 }
 
 const toolbar = createToolbar(hud, app, {

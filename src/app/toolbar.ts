@@ -1,4 +1,4 @@
-// The buttons along the top and the status line (level, pen end, message).
+// The buttons along the top and the status line (level, pen end, what the last stroke did, message).
 import type { Feedback } from '../core/engine.ts';
 import type { Level } from '../core/sketch/pressure.ts';
 
@@ -15,7 +15,8 @@ export interface ToolbarActions {
 }
 
 export interface Toolbar {
-  update(fb: Feedback, info: { clusters: number; strands: number }): void;
+  /** `outcome`: what the last stroke did (see outcomeText), shown until the next stroke. */
+  update(fb: Feedback, info: { clusters: number; strands: number; outcome?: string | null }): void;
 }
 
 export function createToolbar(hud: HTMLElement, app: HTMLElement, act: ToolbarActions): Toolbar {
@@ -81,6 +82,12 @@ export function createToolbar(hud: HTMLElement, app: HTMLElement, act: ToolbarAc
       });
       eraser.classList.toggle('on', fb.eraser);
       status.innerHTML = `Level <b>${fb.level}</b> · <b>${fb.eraser ? 'eraser' : 'tip'}</b> · ${info.clusters} clusters, ${info.strands} strands`;
+      if (info.outcome) {
+        const last = document.createElement('span');
+        last.id = 'outcome';
+        last.textContent = info.outcome;
+        status.append(' · ', last);
+      }
       status.dataset.level = String(fb.level);
       status.dataset.eraser = String(fb.eraser);
       message.textContent = fb.message ?? '';

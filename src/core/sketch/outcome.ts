@@ -1,0 +1,48 @@
+// What the status line says after a stroke: the gesture read and the tool that acted, so that a
+// misread stroke is noticed (and undone) at once. Pure, so it is tested in Node.
+import type { Gesture } from './gestures/recognize.ts';
+import type { Level } from './pressure.ts';
+
+export interface Outcome {
+  readonly gesture: Gesture;
+  /** The tool the grammar chose; null when no tool takes this stroke. */
+  readonly tool: string | null;
+  readonly level: Level;
+  /** Clusters the stroke changed, added or removed; undefined when not known. */
+  readonly clusters?: number;
+  /** False when the tool ran and changed nothing. */
+  readonly changed?: boolean;
+  /** What the engine said about the stroke (a refusal, a missing tool), if anything. */
+  readonly message?: string | null;
+}
+
+/** "scribble -> frizz, level 2, 3 clusters"; "circle -> no tool, level 1"; a message after a colon. */
+export function outcomeText(o: Outcome): string {
+  const parts = [`${o.gesture} -> ${o.tool ?? 'no tool'}`, `level ${o.level}`];
+  if (o.tool !== null) {
+    if (o.changed === false || o.clusters === 0) parts.push('nothing changed');
+    else if (o.clusters !== undefined) parts.push(`${o.clusters} ${o.clusters === 1 ? 'cluster' : 'clusters'}`);
+  }
+  const text = parts.join(', ');
+  return o.message ? `${text}: ${o.message}` : text;
+}
+
+interface HasClusters {
+  readonly clusters: readonly { readonly id: number }[];
+}
+
+/**
+ * Clusters that differ between two hairstyles: those of `after` that are not the very same object
+ * in `before` (changed or new), plus those of `before` that are gone. Clusters are immutable
+ * values, so object identity is the change signal.
+ */
+export function changedClusters(before: HasClusters, after: HasClusters): number {
+  if (before === after) return 0;
+  const old = new Map(before.clusters.map((c) => [c.id, c]));
+  let n = 0;
+  for (const c of after.clusters) {
+    if (old.get(c.id) !== c) n++;
+    old.delete(c.id);
+  }
+  return n + old.size;
+}
