@@ -1,7 +1,8 @@
 // Stroke recognition speed: recognize_us is the median time per stroke (microseconds) over a
 // mixed set of realistic strokes of about 100 samples (all six kinds, seeded); recognize_long_us
 // the same over long strokes of exactly 1000 samples (circles, twirls, scribbles, curves drawn
-// for several seconds).
+// for several seconds); recognize_comb_us over combing strokes (braces, S-curves with cusps, hooked
+// waves) of 80..120 samples, where the scribble test has to look at every leg.
 import { medianMs } from './util.ts';
 import { recognize, type Gesture } from '../src/core/sketch/gestures/recognize.ts';
 import { synthStroke, synthStrokes } from '../test/support/synth.ts';
@@ -42,8 +43,16 @@ function longStrokes(n: number): Stroke[] {
   return out;
 }
 
+/** 30 combing strokes of 80..120 samples. */
+function combStrokes(): Stroke[] {
+  return synthStrokes('comb', 600, 9100)
+    .filter((s) => s.samples.length >= 80 && s.samples.length <= 120)
+    .slice(0, 30);
+}
+
 export async function run(): Promise<Record<string, number>> {
   const set = strokes();
+  const comb = combStrokes();
   const long = longStrokes(1000);
   const per = async (fn: (s: Stroke) => unknown, strokes = set): Promise<number> => {
     const times: number[] = [];
@@ -54,6 +63,7 @@ export async function run(): Promise<Record<string, number>> {
   return {
     recognize_us: await per(recognize),
     recognize_long_us: await per(recognize, long),
+    recognize_comb_us: await per(recognize, comb),
     self_intersections_us: await per((s) => selfIntersections(pointsOf(s))),
     circles_us: await per((s) => circles(pointsOf(s))),
   };

@@ -4,7 +4,7 @@ import { GESTURES, confusion, formatConfusion } from '../../../support/confusion
 // Held-out seeds: the thresholds were set while looking at seeds 2026 and 77 (see README,
 // "Stroke grammar"); these test other strokes from the same generator.
 describe('confusion of the recognizer on realistic synthetic strokes', () => {
-  it('recognizes each kind at least 95% of the time (200 per kind, realistic noise)', () => {
+  it('recognizes each kind at least 95% of the time and combing strokes 98% as smooth (200 per kind, realistic noise)', () => {
     const c = confusion(200, 31337, 1);
     for (const g of GESTURES) expect(c.accuracy[g], `${g}\n${formatConfusion(c)}`).toBeGreaterThanOrEqual(0.95);
     // Rows add up: every stroke got exactly one gesture.
