@@ -9,9 +9,10 @@ import type { Vec3 } from '../core/math/vec3.ts';
 import type { ClusterStrands } from '../core/strands/types.ts';
 import { createHairView } from '../render/hair-view.ts';
 import { attachInput } from './input.ts';
-import { attachColourWheel } from './colour-wheel.ts';
+import { mountColourWheel } from './colour-wheel.ts';
+import { sessionTime } from './clock.ts';
 import { createToolbar } from './toolbar.ts';
-import { changedClusters, outcomeText } from '../core/sketch/outcome.ts';
+import { outcomeText } from '../core/sketch/outcome.ts';
 import { createHelp } from './help.ts';
 import { cursorUpdater } from './cursor.ts';
 import { createInk } from './ink.ts';
@@ -56,8 +57,7 @@ let shownOverlay = '';
 let redraw = true;
 
 const send = (ev: SessionEvent): void => engine.handle(ev);
-const t0 = performance.now();
-const stamp = (): number => Math.round((performance.now() - t0) * 1000) / 1000;
+const stamp = (): number => sessionTime();
 
 function useEngine(next: Engine): void {
   unsubscribe();
@@ -65,7 +65,6 @@ function useEngine(next: Engine): void {
   unsubscribe = engine.subscribe(schedule);
   shownStyle = null;
   seenStroke = next.lastStroke;
-  seenCommitted = null;
   outcome = null;
   fit();
   schedule();
@@ -135,25 +134,21 @@ function draw(): void {
     frames++;
   }
   ink.draw(fb);
+  wheel.update(fb.wheel);
+  wheel.setActive(engine.activeColour);
   setCursor(fb.cursor);
   toolbar.update(fb, { clusters: style.clusters.length, strands: strandTotal(), outcome: strokeOutcome() });
 }
 
-// What the last stroke did, for the status line. The engine's outcome may not count clusters
-// yet: then they are counted here, as the clusters that are new objects since the last draw
-// before the stroke ended (the committed style does not change while a stroke is drawn).
+// What the last stroke did, for the status line: kept until the next stroke.
 let seenStroke: Engine['lastStroke'] = engine.lastStroke;
-let seenCommitted: Hairstyle | null = null;
 let outcome: string | null = null;
 function strokeOutcome(): string | null {
   const last = engine.lastStroke;
   if (last !== seenStroke) {
-    const counted = (last as { clusters?: number } | null)?.clusters;
-    const clusters = counted ?? (seenCommitted ? changedClusters(seenCommitted, engine.committed) : undefined);
-    outcome = last ? outcomeText({ ...last, clusters }) : null;
+    outcome = last ? outcomeText(last) : null;
     seenStroke = last;
   }
-  seenCommitted = engine.committed;
   return outcome;
 }
 
@@ -209,12 +204,7 @@ attachInput({
     return false;
   },
 });
-// after the input handlers, so the engine has seen each pointer event before the wheel reads it
-attachColourWheel(app, canvas, {
-  colourHere: () => engine.feedback.cursor === 'colour',
-  strokeLevel: () => (engine.feedback.ink.length ? engine.feedback.level : null),
-  activeColour: () => engine.activeColour,
-});
+const wheel = mountColourWheel(app);
 addEventListener('resize', fit);
 fit();
 loading.remove();

@@ -8,7 +8,7 @@ export interface Outcome {
   /** The tool the grammar chose; null when no tool takes this stroke. */
   readonly tool: string | null;
   readonly level: Level;
-  /** Clusters the stroke changed, added or removed; undefined when not known. */
+  /** Clusters the stroke added, changed or removed; undefined when not known. */
   readonly clusters?: number;
   /** False when the tool ran and changed nothing. */
   readonly changed?: boolean;
@@ -25,24 +25,4 @@ export function outcomeText(o: Outcome): string {
   }
   const text = parts.join(', ');
   return o.message ? `${text}: ${o.message}` : text;
-}
-
-interface HasClusters {
-  readonly clusters: readonly { readonly id: number }[];
-}
-
-/**
- * Clusters that differ between two hairstyles: those of `after` that are not the very same object
- * in `before` (changed or new), plus those of `before` that are gone. Clusters are immutable
- * values, so object identity is the change signal.
- */
-export function changedClusters(before: HasClusters, after: HasClusters): number {
-  if (before === after) return 0;
-  const old = new Map(before.clusters.map((c) => [c.id, c]));
-  let n = 0;
-  for (const c of after.clusters) {
-    if (old.get(c.id) !== c) n++;
-    old.delete(c.id);
-  }
-  return n + old.size;
 }

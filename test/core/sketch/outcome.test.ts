@@ -1,6 +1,5 @@
-import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { changedClusters, outcomeText } from '../../../src/core/sketch/outcome.ts';
+import { outcomeText } from '../../../src/core/sketch/outcome.ts';
 
 describe('outcomeText', () => {
   it('names the gesture, the tool, the level and how many clusters changed', () => {
@@ -26,36 +25,5 @@ describe('outcomeText', () => {
         message: 'a tip circle stroke at level 2 does nothing here',
       }),
     ).toBe('circle -> no tool, level 2: a tip circle stroke at level 2 does nothing here');
-  });
-});
-
-describe('changedClusters', () => {
-  const c = (id: number) => ({ id });
-
-  it('counts changed, new and removed clusters by object identity', () => {
-    const a = c(1);
-    const b = c(2);
-    const before = { clusters: [a, b, c(3)] };
-    expect(changedClusters(before, before)).toBe(0);
-    expect(changedClusters(before, { clusters: [a, b, before.clusters[2]] })).toBe(0);
-    // 2 changed (a new object with the same id), 3 removed, 4 added
-    expect(changedClusters(before, { clusters: [a, c(2), c(4)] })).toBe(3);
-  });
-
-  it('is the size of the symmetric difference when every cluster is its own object (property)', () => {
-    fc.assert(
-      fc.property(
-        fc.uniqueArray(fc.integer({ min: 1, max: 50 })),
-        fc.uniqueArray(fc.integer({ min: 1, max: 50 })),
-        (xs, ys) => {
-          const pool = new Map(xs.map((id) => [id, c(id)]));
-          const before = { clusters: xs.map((id) => pool.get(id)!) };
-          // after keeps the objects of ids in both; every id only in ys is new
-          const after = { clusters: ys.map((id) => pool.get(id) ?? c(id)) };
-          const only = (p: number[], q: number[]) => p.filter((id) => !q.includes(id)).length;
-          expect(changedClusters(before, after)).toBe(only(xs, ys) + only(ys, xs));
-        },
-      ),
-    );
   });
 });

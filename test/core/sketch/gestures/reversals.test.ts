@@ -1,9 +1,8 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { recognize } from '../../../../src/core/sketch/gestures/recognize.ts';
+import { runs } from '../../../support/fc-runs.ts';
 import { type LegStroke, legStroke } from '../../../support/legs.ts';
-
-const runs = Number(process.env.FC_RUNS) || 300;
 
 /** One to three legs (at most two reversals), any corners, hooks up to a third of the shortest leg. */
 const fewLegs = (maxLegs: number): fc.Arbitrary<LegStroke> =>
@@ -36,7 +35,7 @@ describe('direction reversals and scribbles', () => {
       fc.property(fewLegs(3), (s) => {
         expect(recognize(legStroke(s))).not.toBe('scribble');
       }),
-      { numRuns: runs },
+      { numRuns: runs(300) },
     );
   });
 
