@@ -1,10 +1,9 @@
 // The sketching page with real pen events (pressure through CDP): implant, lengthen, rotate,
 // undo, implanting feedback, and the recorded session log replayed in Node.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { mkdirSync } from 'node:fs';
 import type { Page } from 'playwright-core';
-import { startHarness, type Harness } from './harness.ts';
-import { pen, type Pen } from './sketch-pen.ts';
+import type { Harness } from './harness.ts';
+import { openSketchPage, settle as settled, type Pen } from './sketch-pen.ts';
 import { parseSessionLog } from '../src/core/io/session.ts';
 import { replay } from '../src/core/engine.ts';
 import { defaultSurface } from '../src/core/surface/default.ts';
@@ -15,11 +14,7 @@ let p: Pen;
 type XY = [number, number];
 
 beforeAll(async () => {
-  mkdirSync('/tmp/shots', { recursive: true });
-  h = await startHarness();
-  page = await h.newPage('/', { width: 960, height: 720 });
-  await page.waitForFunction(() => (window as any).hairsketch?.ready === true, null, { timeout: 150_000 });
-  p = await pen(page);
+  ({ h, page, p } = await openSketchPage());
 });
 afterAll(async () => {
   await h?.close();
@@ -46,7 +41,7 @@ const scalp = (side: number, forward: number): Promise<XY> =>
     [side, forward] as const,
   );
 /** Waits until the page has drawn what the engine holds. */
-const settle = () => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+const settle = () => settled(page);
 /** How many pixels of the WebGL view differ from a snapshot taken by `snap`. */
 const snap = () =>
   page.evaluate(() => {

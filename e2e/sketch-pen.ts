@@ -1,6 +1,8 @@
 // Pen input for the browser tests: real pointer events with pressure through CDP
 // (Input.dispatchMouseEvent with pointerType 'pen', force, and tilt on every event).
+import { mkdirSync } from 'node:fs';
 import type { CDPSession, Page } from 'playwright-core';
+import { type Harness, startHarness } from './harness.ts';
 
 export interface Pen {
   /** A pen stroke through the points (CSS px), one event every `step` px, at one pressure. */
@@ -55,3 +57,16 @@ export async function pen(page: Page): Promise<Pen> {
     },
   };
 }
+
+/** The sketching page at 960 x 720, ready to draw on, with a pen; close `h` when done. */
+export async function openSketchPage(): Promise<{ h: Harness; page: Page; p: Pen }> {
+  mkdirSync('/tmp/shots', { recursive: true });
+  const h = await startHarness();
+  const page = await h.newPage('/', { width: 960, height: 720 });
+  await page.waitForFunction(() => (window as any).hairsketch?.ready === true, null, { timeout: 150_000 });
+  return { h, page, p: await pen(page) };
+}
+
+/** Waits until the page has drawn what the engine holds. */
+export const settle = (page: Page): Promise<unknown> =>
+  page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));

@@ -1,9 +1,8 @@
 // The status line names the gesture read and the tool that acted, until the next stroke.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { mkdirSync } from 'node:fs';
 import type { Page } from 'playwright-core';
-import { startHarness, type Harness } from './harness.ts';
-import { pen, type Pen } from './sketch-pen.ts';
+import type { Harness } from './harness.ts';
+import { openSketchPage, type Pen, settle as settled } from './sketch-pen.ts';
 
 let h: Harness;
 let page: Page;
@@ -11,17 +10,13 @@ let p: Pen;
 type XY = [number, number];
 
 beforeAll(async () => {
-  mkdirSync('/tmp/shots', { recursive: true });
-  h = await startHarness();
-  page = await h.newPage('/', { width: 960, height: 720 });
-  await page.waitForFunction(() => (window as any).hairsketch?.ready === true, null, { timeout: 150_000 });
-  p = await pen(page);
+  ({ h, page, p } = await openSketchPage());
 });
 afterAll(async () => {
   await h?.close();
 });
 
-const settle = () => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+const settle = () => settled(page);
 const outcome = () => page.evaluate(() => document.getElementById('outcome')?.textContent ?? null);
 const lastStroke = () => page.evaluate(() => (window as any).hairsketch.state().lastStroke);
 
