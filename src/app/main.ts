@@ -12,6 +12,7 @@ import { attachInput } from './input.ts';
 import { mountColourWheel } from './colour-wheel.ts';
 import { sessionTime } from './clock.ts';
 import { createToolbar } from './toolbar.ts';
+import { outcomeText } from '../core/sketch/outcome.ts';
 import { createHelp } from './help.ts';
 import { cursorUpdater } from './cursor.ts';
 import { createInk } from './ink.ts';
@@ -63,6 +64,8 @@ function useEngine(next: Engine): void {
   engine = next;
   unsubscribe = engine.subscribe(schedule);
   shownStyle = null;
+  seenStroke = next.lastStroke;
+  outcome = null;
   fit();
   schedule();
 }
@@ -134,7 +137,19 @@ function draw(): void {
   wheel.update(fb.wheel);
   wheel.setActive(engine.activeColour);
   setCursor(fb.cursor);
-  toolbar.update(fb, { clusters: style.clusters.length, strands: strandTotal() });
+  toolbar.update(fb, { clusters: style.clusters.length, strands: strandTotal(), outcome: strokeOutcome() });
+}
+
+// What the last stroke did, for the status line: kept until the next stroke.
+let seenStroke: Engine['lastStroke'] = engine.lastStroke;
+let outcome: string | null = null;
+function strokeOutcome(): string | null {
+  const last = engine.lastStroke;
+  if (last !== seenStroke) {
+    outcome = last ? outcomeText(last) : null;
+    seenStroke = last;
+  }
+  return outcome;
 }
 
 const toolbar = createToolbar(hud, app, {
