@@ -25,7 +25,8 @@ async function start(env: NodeJS.ProcessEnv): Promise<{ out: string; url: string
   const port = await freePort();
   const child = spawn('npm', ['start', '--', '--port', String(port), '--strictPort'], {
     cwd: root,
-    env,
+    // no colours, so the output reads as plain text
+    env: { ...env, NO_COLOR: '1', FORCE_COLOR: '0' },
     detached: true,
     stdio: ['ignore', 'pipe', 'pipe'],
   });
@@ -35,7 +36,7 @@ async function start(env: NodeJS.ProcessEnv): Promise<{ out: string; url: string
   try {
     const url = await new Promise<string>((ok, fail) => {
       const tick = setInterval(() => {
-        const m = /Local:\s+(http:\/\/\S+)/.exec(out.replace(/\x1b\[[0-9;]*m/g, ''));
+        const m = /Local:\s+(http:\/\/\S+)/.exec(out);
         if (m) {
           clearInterval(tick);
           ok(m[1]!);
@@ -49,7 +50,7 @@ async function start(env: NodeJS.ProcessEnv): Promise<{ out: string; url: string
     const status = (await fetch(url)).status;
     // give a browser opener (if anything tried one) time to fail and print
     await new Promise((r) => setTimeout(r, 1500));
-    return { out: out.replace(/\x1b\[[0-9;]*m/g, ''), url, status };
+    return { out, url, status };
   } finally {
     if (child.pid) process.kill(-child.pid, 'SIGTERM');
   }
