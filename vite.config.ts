@@ -3,6 +3,8 @@ import { resolve } from 'node:path';
 
 // Pages: the app (index.html), the render benchmark (bench.html) and the render demo (demo.html).
 export default defineConfig({
+  // relative asset URLs: the built site works from any folder of any static web server
+  base: './',
   server: { host: '127.0.0.1', port: 5173 },
   preview: { host: '127.0.0.1', port: 4173 },
   build: {

@@ -46,7 +46,7 @@ export function createHelp(parent: HTMLElement): {
     <h3>What a stroke does</h3>
     <table>${GRAMMAR.map((r) => `<tr><td>${esc(r.tool)}</td><td>${esc(r.says)}</td></tr>`).join('')}</table>
     <h3>Cursors</h3>
-    <div class="cursors">${CURSOR_NAMES.map(([k, n]) => `<span>${CURSOR_SVG[k].replace('<svg ', '<svg style="background:#444;border-radius:4px" ')}${esc(n)}</span>`).join('')}</div>
+    <div class="cursors">${CURSOR_NAMES.map(([k, n]) => `<span>${CURSOR_SVG[k]}${esc(n)}</span>`).join('')}</div>
     <h3>Buttons</h3>
     <p>Load and Save read and write a session log until project files arrive; Log downloads the session log
     (replay it with <code>npx hairsketch replay session.json -o out.json</code>). Press ? or click to close.</p>

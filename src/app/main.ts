@@ -1,5 +1,6 @@
 // The page: one perspective view of the head, the buttons, the help, and the engine fed by the
 // pointer. Small on purpose: each part lives in its own module and is wired here.
+import './no-eval.ts';
 import { Engine, replay } from '../core/engine.ts';
 import type { Hairstyle } from '../core/hair/hairstyle.ts';
 import { parseSessionLog, stringifySessionLog, type SessionEvent, type SessionLog } from '../core/io/session.ts';
@@ -18,6 +19,7 @@ import { StrandCache } from '../core/strands/cache.ts';
 import { downloadText } from './files.ts';
 import { createProjectFiles } from './project-files.ts';
 import { resumeFromAutosave, startAutosave } from './autosave.ts';
+import { loadDefaultHead } from './head-cache.ts';
 import type { EmbeddedMesh } from '../core/io/project.ts';
 import type { Scene } from '../core/io/project-surface.ts';
 
@@ -30,6 +32,7 @@ canvas.tabIndex = 0;
 
 // let the "building" note paint before the head and its distance field are built
 await new Promise((r) => requestAnimationFrame(() => setTimeout(r, 0)));
+const headSource = await loadDefaultHead();
 // the work autosaved before a reload, a crash or a closed tab, or else the default head
 const resumed = await resumeFromAutosave(Math.max(1, innerWidth), Math.max(1, innerHeight));
 let scene: Scene = resumed && 'scene' in resumed ? resumed.scene : defaultSurface();
@@ -233,5 +236,9 @@ draw();
   files,
   autosave,
   resumed: resumed ? ('error' in resumed ? resumed.error : (resumed.note ?? 'resumed')) : null,
+  /** Where the default head came from: 'cache' (IndexedDB) or 'built'. */
+  headSource,
+  /** Milliseconds from navigation to the head drawn and input accepted. */
+  readyAt: performance.now(),
   ready: true,
 };

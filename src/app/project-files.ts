@@ -85,9 +85,10 @@ function download(name: string, blob: Blob): void {
 const isMeshName = (name: string): boolean => MESH_EXTENSIONS.some((e) => name.toLowerCase().endsWith(e));
 
 export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: FilesHost): ProjectFiles {
-  const style = document.createElement('style');
-  style.textContent = CSS;
-  document.head.appendChild(style);
+  // a constructed sheet, not a <style> element: a strict Content-Security-Policy allows it
+  const sheet = new CSSStyleSheet();
+  sheet.replaceSync(CSS);
+  document.adoptedStyleSheets = [...document.adoptedStyleSheets, sheet];
   const box = Object.assign(document.createElement('div'), { id: 'io-message', hidden: true });
   const drop = Object.assign(document.createElement('div'), {
     id: 'io-drop',

@@ -16,6 +16,12 @@ export interface HeadParams {
 
 export const DEFAULT_HEAD_PARAMS = { cell: 0.3, neckBottom: -16 } as const;
 
+/**
+ * Bump on any change to the head this file makes: the page caches the built head and its
+ * distance field under this number, so a new head replaces the cached one.
+ */
+export const DEFAULT_HEAD_VERSION = 1;
+
 // --- the shape -------------------------------------------------------------------------------
 
 /** Approximate signed distance to an axis-aligned ellipsoid centred at the origin. */

@@ -19,6 +19,9 @@ export interface DistanceField {
   readonly bounds?: { readonly min: Vec3; readonly max: Vec3 };
 }
 
+/** Bump on any change to the values buildDistanceField computes (the page caches the head's field). */
+export const DISTANCE_FIELD_VERSION = 1;
+
 /** A field's grid as plain data: what a worker needs to rebuild the field (transferable). */
 export interface FieldGrid {
   readonly origin: Vec3;

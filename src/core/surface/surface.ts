@@ -1,9 +1,16 @@
 import { BufferAttribute, BufferGeometry, Ray, Vector3 } from 'three';
-import { MeshBVH } from 'three-mesh-bvh';
+import { MeshBVH, type SerializedBVH } from 'three-mesh-bvh';
 import type { Vec3 } from '../math/vec3.ts';
 import { normalize } from '../math/vec3.ts';
 import type { TriMesh } from './mesh.ts';
-import { validateMesh } from './mesh.ts';
+import { MeshError, validateMesh } from './mesh.ts';
+
+/** A built BVH as plain data (for a cache): its node buffers; the triangle order is the mesh's. */
+export interface PrebuiltBVH {
+  readonly roots: readonly ArrayBuffer[];
+  /** three-mesh-bvh's serialization format version. */
+  readonly version: number;
+}
 
 export interface SurfaceHit {
   readonly point: Vec3;
@@ -26,8 +33,10 @@ export class Surface {
   private readonly ray = new Ray();
   private readonly tmp = new Vector3();
 
-  constructor(mesh: TriMesh) {
+  /** With `prebuilt`, the BVH is taken as given (mesh.indices must be in its order), not built. */
+  constructor(mesh: TriMesh, prebuilt?: PrebuiltBVH) {
     const valid = validateMesh(mesh);
+    if (prebuilt && valid !== mesh) throw new MeshError('a prebuilt BVH needs a mesh without degenerate triangles');
     // The BVH reorders the triangles of its index buffer: give it a copy, so the caller's mesh
     // is left as it was, and keep the reordered copy so face indices agree with the BVH.
     const indices = valid.indices === mesh.indices ? valid.indices.slice() : valid.indices;
@@ -35,8 +44,25 @@ export class Surface {
     g.setAttribute('position', new BufferAttribute(valid.positions, 3));
     g.setIndex(new BufferAttribute(indices, 1));
     this.geometry = g;
-    this.bvh = new MeshBVH(g);
+    this.bvh = prebuilt
+      ? MeshBVH.deserialize(
+          {
+            roots: [...prebuilt.roots],
+            index: indices,
+            indirectBuffer: null,
+            version: prebuilt.version,
+          } as SerializedBVH,
+          g,
+          { setIndex: false },
+        )
+      : new MeshBVH(g);
     this.mesh = { ...valid, indices: g.index!.array as Uint32Array };
+  }
+
+  /** The BVH as plain data, for Surface(mesh, prebuilt) to take up again without building it. */
+  prebuiltBVH(): PrebuiltBVH {
+    const s = MeshBVH.serialize(this.bvh) as SerializedBVH & { version?: number };
+    return { roots: s.roots, version: s.version ?? 0 };
   }
 
   /** First hit along origin + t*dir (dir need not be unit), both faces; null when it misses. */
