@@ -6,7 +6,7 @@ import { type Browser, chromium, type Page } from 'playwright-core';
 import { afterAll, beforeAll, expect, it } from 'vitest';
 import { CHROMIUM, CHROMIUM_ARGS } from './harness.ts';
 import { pen } from './sketch-pen.ts';
-import { buildSite, type StaticSite, serveStatic } from './static-site.ts';
+import { buildSite, openApp, type StaticSite, serveStatic, waitForHeadCache } from './static-site.ts';
 
 let dir: string;
 let site: StaticSite;
@@ -34,22 +34,15 @@ function watch(page: Page): string[] {
   return problems;
 }
 
-async function openApp(page: Page): Promise<void> {
+async function open(page: Page): Promise<void> {
   await page.addInitScript(() => {
     const seen: string[] = [];
     (window as unknown as { cspViolations: string[] }).cspViolations = seen;
     addEventListener('securitypolicyviolation', (e) =>
-      seen.push(`${e.violatedDirective} ${e.blockedURI} ${e.sourceFile}:${e.lineNumber}:${e.columnNumber} ${e.sample}`),
+      seen.push(`${e.violatedDirective} ${e.blockedURI} ${e.sourceFile}:${e.lineNumber}:${e.columnNumber}`),
     );
   });
-  await page.goto(site.url);
-  await page.waitForFunction(
-    () => (window as unknown as { hairsketch?: { ready?: boolean } }).hairsketch?.ready,
-    null,
-    {
-      timeout: 90_000,
-    },
-  );
+  await openApp(page, site.url);
 }
 
 type Probe = { headSource: string; clusters: string; frames: number; csp: string[] };
@@ -98,34 +91,19 @@ it('the built app works from a sub-path under a strict CSP, and a second visit u
   const context = await browser.newContext({ viewport: { width: 960, height: 720 } });
   const first = await context.newPage();
   const problems = watch(first);
-  await openApp(first);
+  await open(first);
   const before = await probe(first);
   expect(before.headSource).toBe('built');
   expect(before.frames).toBeGreaterThan(0);
   const a = await implant(first);
   // the head is written to the cache once the page is idle
-  await first.waitForFunction(
-    () =>
-      new Promise<boolean>((ok) => {
-        const req = indexedDB.open('hairsketch-head');
-        req.onsuccess = () => {
-          const db = req.result;
-          const tx = db.transaction('surfaces', 'readonly');
-          const n = tx.objectStore('surfaces').count();
-          n.onsuccess = () => ok(n.result === 1);
-          n.onerror = () => ok(false);
-        };
-        req.onerror = () => ok(false);
-      }),
-    null,
-    { timeout: 60_000, polling: 500 },
-  );
+  await waitForHeadCache(first);
   await first.close();
 
   // the autosave would bring the cluster back: start from an empty head on the second visit
   const second = await context.newPage();
   problems.push(...watch(second));
-  await openApp(second);
+  await open(second);
   await second.evaluate(() =>
     (window as unknown as { hairsketch: { engine: { handle(e: unknown): void } } }).hairsketch.engine.handle({
       type: 'command',

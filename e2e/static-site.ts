@@ -5,6 +5,7 @@ import { createReadStream, existsSync, mkdtempSync, statSync } from 'node:fs';
 import { createServer, type Server } from 'node:http';
 import { tmpdir } from 'node:os';
 import { extname, join, normalize, resolve, sep } from 'node:path';
+import type { Page } from 'playwright-core';
 import { build } from 'vite';
 
 const root = resolve(import.meta.dirname, '..');
@@ -81,4 +82,39 @@ export async function serveStatic(dir: string, prefix = '/hairsketch/', csp = ST
     url: `http://127.0.0.1:${port}${prefix}`,
     close: () => new Promise((ok) => server.close(() => ok())),
   };
+}
+
+/** Waits until the page has written the default head to its IndexedDB cache (it does so when idle). */
+export async function waitForHeadCache(page: Page): Promise<void> {
+  await page.waitForFunction(
+    () =>
+      new Promise<boolean>((ok) => {
+        const req = indexedDB.open('hairsketch-head');
+        req.onsuccess = () => {
+          const db = req.result;
+          const n = db.transaction('surfaces', 'readonly').objectStore('surfaces').count();
+          n.onsuccess = () => {
+            db.close();
+            ok(n.result === 1);
+          };
+          n.onerror = () => ok(false);
+        };
+        req.onerror = () => ok(false);
+      }),
+    null,
+    { timeout: 60_000, polling: 500 },
+  );
+}
+
+/** Opens the app and waits until it says it is ready; returns when that was (ms after navigation). */
+export async function openApp(page: Page, url: string): Promise<number> {
+  await page.goto(url);
+  await page.waitForFunction(
+    () => (window as unknown as { hairsketch?: { ready?: boolean } }).hairsketch?.ready,
+    null,
+    {
+      timeout: 90_000,
+    },
+  );
+  return page.evaluate(() => (window as unknown as { hairsketch: { readyAt: number } }).hairsketch.readyAt);
 }
