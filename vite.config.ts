@@ -9,6 +9,8 @@ export default defineConfig({
   preview: { host: '127.0.0.1', port: 4173 },
   build: {
     target: 'es2022',
+    // three.js alone is about 770 kB minified (200 kB gzipped): expected, not worth a warning
+    chunkSizeWarningLimit: 1024,
     rollupOptions: {
       input: {
         main: resolve(import.meta.dirname, 'index.html'),

@@ -39,7 +39,7 @@ export async function buildSite(): Promise<string> {
   await build({
     root,
     configFile: resolve(root, 'vite.config.ts'),
-    build: { outDir, emptyOutDir: true, reportCompressedSize: false, chunkSizeWarningLimit: 4096 },
+    build: { outDir, emptyOutDir: true, reportCompressedSize: false },
     logLevel: 'error',
   });
   return outDir;
