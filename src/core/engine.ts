@@ -20,7 +20,7 @@ import {
   recognize as recognizeGesture,
 } from './sketch/gestures/recognize.ts';
 import { TapTracker } from './sketch/double-tap.ts';
-import { Targets } from './sketch/targets.ts';
+import { PICKING_VERSION, type PickingVersion, Targets } from './sketch/targets.ts';
 import { hiddenWheel, type WheelState } from './sketch/colour-wheel.ts';
 import { TOOLS } from './tools/index.ts';
 import type { CursorKind, Tool, ToolContext, ToolResult } from './tools/tool.ts';
@@ -52,6 +52,8 @@ export interface EngineOptions {
   readonly recognize?: (stroke: Stroke) => Gesture;
   /** Which gesture decision to read strokes with (default the newest); a replayed log names its own. */
   readonly recognizer?: RecognizerVersion;
+  /** How strokes find what lies under them (default the newest); a replayed log names its own. */
+  readonly picking?: PickingVersion;
   /** Undo and redo steps to start with (an autosaved session); its present is the style. */
   readonly history?: { readonly past: readonly Hairstyle[]; readonly future: readonly Hairstyle[] };
 }
@@ -97,6 +99,7 @@ export class Engine {
   private readonly recorder: SessionRecorder;
   private readonly taps = new TapTracker();
   private readonly listeners = new Set<() => void>();
+  private readonly picking: PickingVersion;
 
   private cam: Camera;
   private stickyLevel: Level;
@@ -121,6 +124,7 @@ export class Engine {
     this.byName = new Map(this.tools.map((t) => [t.name, t]));
     const recognizer = opts.recognizer ?? RECOGNIZER_VERSION;
     this.recognize = opts.recognize ?? ((s) => recognizeGesture(s, recognizer));
+    this.picking = opts.picking ?? PICKING_VERSION;
     this.cam = opts.camera;
     this.stickyLevel = opts.level ?? 3;
     this.eraserMode = opts.eraser ?? false;
@@ -135,6 +139,7 @@ export class Engine {
         eraser: this.eraserMode,
         activeColour: [...this.colour] as [number, number, number],
         recognizer,
+        picking: this.picking,
       },
       style: opts.style,
       history: opts.history,
@@ -354,7 +359,7 @@ export class Engine {
       kind: 'stroke',
       samples: [first],
       eraser,
-      targets: new Targets(this.committed, this.cam, this.surface, ev.x, ev.y, level),
+      targets: new Targets(this.committed, this.cam, this.surface, ev.x, ev.y, level, this.picking),
       level,
       levelFixed: false,
       truncated: false,
@@ -447,7 +452,7 @@ export class Engine {
       hover: this.hover,
       level: this.stickyLevel,
       eraser: this.eraserMode,
-      targetsAt: (x, y, level) => new Targets(this.committed, this.cam, this.surface, x, y, level),
+      targetsAt: (x, y, level) => new Targets(this.committed, this.cam, this.surface, x, y, level, this.picking),
       cursorFor: (targets, eraser) => this.cursorFor(targets, eraser),
       wheel: this.wheel,
       message: this.lastMessage,
@@ -474,7 +479,7 @@ export class Engine {
 
 /** The same targets at another level (the start facts already found are kept). */
 function retarget(t: Targets, level: Level): Targets {
-  return new Targets(t.style, t.camera, t.model, t.x, t.y, level);
+  return new Targets(t.style, t.camera, t.model, t.x, t.y, level, t.picking);
 }
 
 /** How many clusters differ between two hairstyles (added, changed or removed). */
@@ -516,6 +521,7 @@ export function replay(
     eraser: log.settings.eraser,
     activeColour: log.settings.activeColour,
     recognizer: log.settings.recognizer ?? 1,
+    picking: log.settings.picking ?? 1,
     tools,
   });
   for (const ev of log.events) engine.handle(ev);

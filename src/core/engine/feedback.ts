@@ -100,12 +100,16 @@ export function computeFeedback(s: FeedbackState): Feedback {
   };
 }
 
-/** The colour wheel after a pointer event, given the feedback that event produced. */
+/**
+ * The colour wheel after a pointer event, given the feedback that event produced. It goes with
+ * the stroke that used it, and shows faintly again only where the pointer rests in empty space
+ * at level 1 (a hovering pen has no pressure yet, so it counts as level 1).
+ */
 export function wheelAfter(prev: WheelState, ev: PointerInput, fb: Feedback): WheelState {
-  const nearGeometry = fb.cursor !== 'colour';
-  if (ev.phase === 'up' || ev.phase === 'cancel')
-    return nextWheel(hiddenWheel, { x: ev.x, y: ev.y, level: null, nearGeometry });
-  return nextWheel(prev, { x: ev.x, y: ev.y, level: ev.buttons && fb.ink.length ? fb.level : null, nearGeometry });
+  if (ev.phase === 'up' || ev.phase === 'cancel') return hiddenWheel;
+  const pressed = ev.buttons !== 0 && fb.ink.length > 0;
+  if (!pressed && !(ev.pointerType === 'pen' || fb.level === 1)) return hiddenWheel;
+  return nextWheel(prev, { x: ev.x, y: ev.y, level: pressed ? fb.level : null, nearGeometry: fb.cursor !== 'colour' });
 }
 
 export function sameFeedback(a: Feedback, b: Feedback): boolean {

@@ -220,10 +220,16 @@ export function geometryNear(
   x: number,
   y: number,
   radiusPx: number,
+  /** Measure from the hair as drawn (the cluster's silhouette), not from its control curve. */
+  silhouette = false,
 ): boolean {
   if (!Number.isFinite(x) || !Number.isFinite(y)) return false;
   const b = basis(cam);
-  for (const c of style.clusters) if (screenDistance(c, cam, x, y, b).px <= radiusPx) return true;
+  for (const c of style.clusters) {
+    const d = screenDistance(c, cam, x, y, b);
+    const halfWidth = silhouette && d.depth > 0 ? (c.radius * b.focal) / d.depth : 0;
+    if (d.px - halfWidth <= radiusPx) return true;
+  }
   if (!surface) return false;
   // quick reject: the projected bounding sphere of the model is far from the cursor
   const bs = boundsOf(surface);

@@ -29,6 +29,14 @@ import {
 
 /** A lengthening stroke must start within this many pixels of a cluster's projected end. */
 export const LENGTHEN_RADIUS_PX = 16;
+/**
+ * How "no hair or head within 30 px" (the colour wheel's clearance, paper 4.7) is measured:
+ * 1 from a cluster's control curve (logs made before version 2), 2 from the hair as drawn, its
+ * silhouette, so a stroke that starts on the edge of a lock acts on the lock.
+ */
+export type PickingVersion = 1 | 2;
+export const PICKING_VERSION: PickingVersion = 2;
+
 /** A tap this close to a pin (or within the cluster's projected radius, if larger) hits the pin. */
 export const PIN_HIT_PX = 8;
 
@@ -132,6 +140,7 @@ export class Targets {
     readonly x: number,
     readonly y: number,
     readonly level: Level,
+    readonly picking: PickingVersion = PICKING_VERSION,
   ) {
     this.view = viewOf(camera);
   }
@@ -195,7 +204,8 @@ export class Targets {
   get under(): ReadonlySet<Under> {
     if (this.memo.under === undefined) {
       const under = new Set<Under>();
-      if (!geometryNear(this.style, this.camera, this.model, this.x, this.y, COLOUR_WHEEL_RADIUS_PX))
+      const silhouette = this.picking >= 2;
+      if (!geometryNear(this.style, this.camera, this.model, this.x, this.y, COLOUR_WHEEL_RADIUS_PX, silhouette))
         under.add('nothing');
       else {
         if (this.end) under.add('cluster-end');
@@ -235,7 +245,7 @@ export class Targets {
    * the centre, else the one whose projected curve comes nearest, inside the circle.
    */
   nearestToCentre(cx: number, cy: number, radius: number): Cluster | null {
-    const atCentre = new Targets(this.style, this.camera, this.model, cx, cy, 1).closest;
+    const atCentre = new Targets(this.style, this.camera, this.model, cx, cy, 1, this.picking).closest;
     if (atCentre) return atCentre;
     const v = this.view;
     let best: Cluster | null = null,
