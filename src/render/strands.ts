@@ -1,0 +1,312 @@
+// The hair: one three.js mesh per cluster in each pass (colour, depth prepass, light depth,
+// light opacity), all sharing the cluster's own strand texture, so an edit re-uploads only the
+// clusters whose strands changed.
+import * as THREE from 'three';
+import type { Hairstyle } from '../core/hair/hairstyle.ts';
+import type { ClusterStrands } from '../core/strands/types.ts';
+import { DEFAULT_COLOUR } from '../core/hair/cluster.ts';
+import { DEPTH_FRAG, HAIR_FRAG, HAIR_VERT, OPACITY_FRAG } from './shaders.ts';
+import { emptyBounds, packStrands, usableStrands, type Bounds } from './strand-buffer.ts';
+import { ADDITIVE, mergeBounds, opacityCommon, type Lighting } from './lighting.ts';
+
+/** Most ribbon pieces per 2 cm control segment; fewer when the hair is small on screen. */
+export const MAX_SUB = 4;
+/** Target on-screen length of one ribbon piece, px. */
+const PIECE_PX = 8;
+
+interface ClusterGpu {
+  strands: ClusterStrands;
+  /** Control points per strand and strands drawn (texture width and height). */
+  P: number;
+  rows: number;
+  texture: THREE.DataTexture | null;
+  geometry: THREE.InstancedBufferGeometry;
+  colourMesh: THREE.Mesh;
+  /** Depth-only pass before blended (level 3) hair, so each pixel blends only the nearest strand. */
+  prepassMesh: THREE.Mesh;
+  depthMesh: THREE.Mesh;
+  opacityMesh: THREE.Mesh;
+  materials: THREE.RawShaderMaterial[];
+  colourMaterial: THREE.RawShaderMaterial;
+  /** Per-cluster uniforms shared by the cluster's materials. */
+  points: { value: THREE.DataTexture | null };
+  pointsPerStrand: { value: number };
+  bounds: Bounds;
+}
+
+/** Index buffer of one strand's ribbon: `ends` pairs of vertices, two triangles between pairs. */
+function ribbonGeometry(P: number): THREE.InstancedBufferGeometry {
+  const geometry = new THREE.InstancedBufferGeometry();
+  const ends = P >= 2 ? (P - 1) * MAX_SUB + 1 : 0;
+  const idx: number[] = [];
+  for (let e = 0; e + 1 < ends; e++) {
+    const a = 2 * e;
+    idx.push(a, a + 1, a + 2, a + 2, a + 1, a + 3);
+  }
+  geometry.setIndex(idx);
+  // Shaders place everything; bounds are only for three's bookkeeping (culling is off).
+  geometry.boundingSphere = new THREE.Sphere(new THREE.Vector3(), 1e6);
+  return geometry;
+}
+
+export interface StrandScenes {
+  colour: THREE.Scene;
+  depth: THREE.Scene;
+  opacity: THREE.Scene;
+}
+
+export class StrandLayer {
+  /** Uniforms of the colour and prepass materials shared by every cluster. */
+  readonly shared;
+  readonly bounds = emptyBounds();
+  strandTotal = 0;
+  private readonly clusters = new Map<number, ClusterGpu>();
+  private readonly lightUniforms;
+  private readonly opacityUniforms;
+  private opacity = 1;
+  private highlight = new Set<number>();
+
+  constructor(
+    private readonly renderer: THREE.WebGLRenderer,
+    lighting: Lighting,
+    private readonly scenes: StrandScenes,
+    headCentre: THREE.Vector3,
+    private readonly maxTexture: number,
+    samples: number,
+  ) {
+    this.shared = {
+      ...lighting.shadows.uniforms,
+      ...lighting.uniforms,
+      uHeadCentre: { value: headCentre },
+      uViewport: { value: new THREE.Vector2(1, 1) },
+      uWidth: { value: 0.04 },
+      uMinPx: { value: samples > 1 ? 0.7 : 1 },
+      uSub: { value: MAX_SUB },
+      uOpacity: { value: 1 },
+      uSpec: { value: new THREE.Vector4(-0.12, 90, 0.12, 24) },
+      uSpecGain: { value: new THREE.Vector2(0.6, 0.5) },
+    };
+    this.lightUniforms = {
+      uViewport: { value: lighting.shadows.mapSize },
+      uWidth: this.shared.uWidth,
+      uMinPx: { value: 1 },
+      uSub: this.shared.uSub,
+    };
+    this.opacityUniforms = {
+      ...this.lightUniforms,
+      ...opacityCommon(lighting.shadows),
+      uAlpha: { value: 0.5 },
+      uDepthOffset: { value: 0 },
+    };
+  }
+
+  /** Shows these strands: only clusters whose ClusterStrands object changed are re-uploaded. */
+  set(style: Hairstyle, strands: ReadonlyMap<number, ClusterStrands>): boolean {
+    let changed = false;
+    for (const [id, c] of this.clusters) {
+      if (!strands.has(id)) {
+        this.drop(c);
+        this.clusters.delete(id);
+        changed = true;
+      }
+    }
+    for (const [id, cs] of strands) {
+      const c = this.clusters.get(id);
+      if (c && c.strands === cs) continue;
+      changed = true;
+      if (c) this.update(c, cs);
+      else this.clusters.set(id, this.make(cs));
+    }
+    this.strandTotal = 0;
+    for (const c of this.clusters.values()) {
+      c.colourMaterial.uniforms.uColour!.value.set(DEFAULT_COLOUR[0], DEFAULT_COLOUR[1], DEFAULT_COLOUR[2]);
+      this.strandTotal += c.rows;
+    }
+    for (const cl of style.clusters) {
+      const c = this.clusters.get(cl.id);
+      if (!c) continue;
+      const col = cl.colour;
+      c.colourMaterial.uniforms.uColour!.value.set(col[0], col[1], col[2]);
+      c.colourMaterial.uniforms.uSeed!.value = cl.seed % 65536;
+    }
+    this.applyHighlight();
+    if (changed) this.recomputeBounds();
+    return changed;
+  }
+
+  /** Level 3 draws the hair semi-transparent over a depth prepass; 1 is opaque. */
+  setOpacity(opacity: number): void {
+    const blended = opacity < 0.999;
+    this.shared.uOpacity.value = blended ? Math.max(0, opacity) : 1;
+    const was = this.opacity < 0.999;
+    this.opacity = opacity;
+    if (blended === was) return;
+    for (const c of this.clusters.values()) {
+      this.applyBlend(c.colourMaterial);
+      c.prepassMesh.visible = c.colourMesh.visible && blended;
+    }
+  }
+
+  setHighlight(ids: readonly number[]): void {
+    this.highlight = new Set(ids);
+    this.applyHighlight();
+  }
+
+  setViewport(width: number, height: number): void {
+    this.shared.uViewport.value.set(width, height);
+  }
+
+  setWidth(cm: number, minPx?: number): void {
+    if (Number.isFinite(cm) && cm > 0) this.shared.uWidth.value = cm;
+    if (minPx !== undefined && Number.isFinite(minPx) && minPx > 0) this.shared.uMinPx.value = minPx;
+  }
+
+  /** Ribbon pieces per control segment from the on-screen size of a 2 cm segment at the hair. */
+  chooseDetail(eye: THREE.Vector3, fovDeg: number, heightPx: number): void {
+    const b = this.bounds;
+    let dist = 60;
+    if (b.valid) {
+      const cx = (b.min[0] + b.max[0]) / 2,
+        cy = (b.min[1] + b.max[1]) / 2,
+        cz = (b.min[2] + b.max[2]) / 2;
+      dist = Math.max(1, Math.hypot(cx - eye.x, cy - eye.y, cz - eye.z));
+    }
+    const focal = heightPx / 2 / Math.tan((fovDeg * Math.PI) / 360);
+    const sub = Math.min(MAX_SUB, Math.max(1, Math.ceil((2 * focal) / dist / PIECE_PX)));
+    if (sub === this.shared.uSub.value) return;
+    this.shared.uSub.value = sub;
+    for (const c of this.clusters.values()) c.geometry.setDrawRange(0, 6 * Math.max(0, c.P - 1) * sub);
+  }
+
+  get size(): number {
+    return this.clusters.size;
+  }
+
+  /** Bounds of all the hair. */
+  recomputeBounds(): void {
+    const b = this.bounds;
+    b.min[0] = b.min[1] = b.min[2] = Infinity;
+    b.max[0] = b.max[1] = b.max[2] = -Infinity;
+    b.valid = false;
+    for (const c of this.clusters.values()) mergeBounds(b, c.bounds);
+  }
+
+  dispose(): void {
+    for (const c of this.clusters.values()) this.drop(c);
+    this.clusters.clear();
+  }
+
+  private applyHighlight(): void {
+    for (const [id, c] of this.clusters) c.colourMaterial.uniforms.uHighlight!.value = this.highlight.has(id) ? 1 : 0;
+  }
+
+  private applyBlend(m: THREE.RawShaderMaterial): void {
+    const blended = this.opacity < 0.999;
+    m.transparent = blended;
+    m.depthWrite = !blended;
+    m.blending = THREE.NormalBlending;
+    m.needsUpdate = true;
+  }
+
+  private make(cs: ClusterStrands): ClusterGpu {
+    const points = { value: null as THREE.DataTexture | null };
+    const pointsPerStrand = { value: 2 };
+    const own = { uPoints: points, uPointsPerStrand: pointsPerStrand };
+    const raw = (p: THREE.ShaderMaterialParameters): THREE.RawShaderMaterial =>
+      new THREE.RawShaderMaterial({ glslVersion: THREE.GLSL3, vertexShader: HAIR_VERT, side: THREE.DoubleSide, ...p });
+    const colourMaterial = raw({
+      fragmentShader: HAIR_FRAG,
+      uniforms: {
+        ...this.shared,
+        ...own,
+        uColour: { value: new THREE.Vector3(...DEFAULT_COLOUR) },
+        uSeed: { value: (cs.clusterId * 40503) % 65536 },
+        uHighlight: { value: 0 },
+      },
+    });
+    this.applyBlend(colourMaterial);
+    const prepassMaterial = raw({
+      fragmentShader: DEPTH_FRAG,
+      uniforms: { ...this.shared, ...own },
+      colorWrite: false,
+    });
+    const depthMaterial = raw({ fragmentShader: DEPTH_FRAG, uniforms: { ...this.lightUniforms, ...own } });
+    const opacityMaterial = raw({
+      fragmentShader: OPACITY_FRAG,
+      ...ADDITIVE,
+      uniforms: { ...this.opacityUniforms, ...own },
+    });
+    const geometry = ribbonGeometry(2);
+    const mk = (m: THREE.Material, sc: THREE.Scene): THREE.Mesh => {
+      const mesh = new THREE.Mesh(geometry, m);
+      mesh.frustumCulled = false;
+      mesh.matrixAutoUpdate = false;
+      sc.add(mesh);
+      return mesh;
+    };
+    const { colour, depth, opacity } = this.scenes;
+    const c: ClusterGpu = {
+      strands: cs,
+      P: 2,
+      rows: 0,
+      texture: null,
+      geometry,
+      colourMesh: mk(colourMaterial, colour),
+      prepassMesh: mk(prepassMaterial, colour),
+      depthMesh: mk(depthMaterial, depth),
+      opacityMesh: mk(opacityMaterial, opacity),
+      materials: [colourMaterial, prepassMaterial, depthMaterial, opacityMaterial],
+      colourMaterial,
+      points,
+      pointsPerStrand,
+      bounds: emptyBounds(),
+    };
+    this.update(c, cs);
+    return c;
+  }
+
+  private drop(c: ClusterGpu): void {
+    for (const m of [c.colourMesh, c.prepassMesh, c.depthMesh, c.opacityMesh]) m.removeFromParent();
+    c.geometry.dispose();
+    c.texture?.dispose();
+    for (const m of c.materials) m.dispose();
+  }
+
+  /** Puts a cluster's new strands on the GPU: refills its own texture when the size is unchanged. */
+  private update(c: ClusterGpu, cs: ClusterStrands): void {
+    const P = Math.max(0, Math.floor(cs.pointsPerStrand));
+    const rows = P >= 2 && P <= this.maxTexture ? usableStrands(cs, this.maxTexture) : 0;
+    c.strands = cs;
+    c.rows = rows;
+    if (P !== c.P) {
+      c.geometry.dispose();
+      c.geometry = ribbonGeometry(P);
+      c.colourMesh.geometry = c.prepassMesh.geometry = c.depthMesh.geometry = c.opacityMesh.geometry = c.geometry;
+      c.P = P;
+    }
+    c.pointsPerStrand.value = P;
+    c.geometry.instanceCount = rows;
+    c.geometry.setDrawRange(0, 6 * Math.max(0, P - 1) * this.shared.uSub.value);
+    const visible = rows > 0;
+    c.colourMesh.visible = c.depthMesh.visible = c.opacityMesh.visible = visible;
+    c.prepassMesh.visible = visible && this.opacity < 0.999;
+    if (!visible) {
+      c.bounds = emptyBounds();
+      return;
+    }
+    let tex = c.texture;
+    if (!tex || tex.image.width !== P || tex.image.height !== rows) {
+      tex?.dispose();
+      tex = new THREE.DataTexture(new Float32Array(P * rows * 4), P, rows, THREE.RGBAFormat, THREE.FloatType);
+      tex.minFilter = THREE.NearestFilter;
+      tex.magFilter = THREE.NearestFilter;
+      tex.generateMipmaps = false;
+      c.texture = tex;
+      c.points.value = tex;
+    }
+    c.bounds = packStrands(cs, rows, tex.image.data as Float32Array);
+    tex.needsUpdate = true;
+    // Upload now rather than at the next draw, so the cost lands on the edit, not on a frame.
+    this.renderer.initTexture(tex);
+  }
+}
