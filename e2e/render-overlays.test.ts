@@ -58,17 +58,18 @@ it('overlays change the pixels they should', async () => {
   await setOverlay(page, { hairOpacity: 0.25 });
   const seeThrough = await frame(page);
   await savePng(page, '/tmp/shots/render-test-level3.png');
-  // Where the opaque render shows hair over the head (dark, not background), red rises towards skin.
+  // The head alone (hair fully transparent) says where the skin is.
+  await setOverlay(page, { hairOpacity: 0 });
+  const bare = await frame(page);
+  await setOverlay(page, { hairOpacity: 0.25 });
+  // Where the opaque render shows dark hair over the head, red rises towards skin.
   let before = 0,
     after = 0,
     n = 0;
-  const bg = [base.data[0]!, base.data[1]!, base.data[2]!];
   for (let i = 0; i < W * H; i++) {
-    const r = base.data[i * 4]!,
-      g = base.data[i * 4 + 1]!,
-      b = base.data[i * 4 + 2]!;
-    const isBg = Math.abs(r - bg[0]!) + Math.abs(g - bg[1]!) + Math.abs(b - bg[2]!) < 12;
-    if (isBg || r > 45) continue;
+    // (thin hair is partly transparent even at full opacity: take the pixels it darkens clearly)
+    const r = base.data[i * 4]!;
+    if (bare.data[i * 4]! < 120 || r > bare.data[i * 4]! - 50) continue;
     before += r;
     after += seeThrough.data[i * 4]!;
     n++;

@@ -1,5 +1,6 @@
 // /demo.html: the default head with generated clusters, rendered by HairView. Drag to turn it.
-// ?view=front|side|back|three  ?hair=dark|blond|brown  ?clusters=60  ?scalp=1  ?opacity=0.25
+// ?view=front|side|back|three  ?hair=dark|blond|brown|red  ?clusters=60  ?scalp=1  ?opacity=0.25
+// ?dist=62 (camera distance, cm; 30 is a close-up)  ?transparency=oit|msaa
 import { createHairView } from './hair-view.ts';
 import { defaultSurface } from '../core/surface/default.ts';
 import { sampleHairstyle } from '../core/hair/sample-style.ts';
@@ -11,14 +12,20 @@ import { defaultCamera, trackball, withViewport, type Camera } from '../core/vie
 const q = new URLSearchParams(location.search);
 const canvas = document.getElementById('view') as HTMLCanvasElement;
 const view = createHairView(canvas);
+if (q.get('transparency') === 'msaa') view.setTransparency('msaa');
 const angles: Record<string, number> = { front: 0, side: 90, back: 180, three: 35 };
 const a = ((angles[q.get('view') ?? 'three'] ?? 35) * Math.PI) / 180;
-let cam: Camera = { ...defaultCamera(innerWidth, innerHeight), eye: [62 * Math.sin(a), 12, 62 * Math.cos(a)] };
+const dist = Math.max(10, Math.min(200, Number(q.get('dist') ?? 62) || 62));
+let cam: Camera = {
+  ...defaultCamera(innerWidth, innerHeight),
+  eye: [dist * Math.sin(a), 12, dist * Math.cos(a)],
+};
 
 const colours: Record<string, Colour> = {
   dark: [0.012, 0.008, 0.006],
   blond: [0.62, 0.45, 0.24],
   brown: [0.16, 0.1, 0.06],
+  red: [0.42, 0.09, 0.035],
 };
 const colour = colours[q.get('hair') ?? 'brown'] ?? colours.brown!;
 const { surface, field, mesh } = defaultSurface();

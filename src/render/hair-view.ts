@@ -14,6 +14,12 @@ import { HeadLayer } from './head.ts';
 import { StrandLayer } from './strands.ts';
 import { Overlays } from './overlays.ts';
 import { emptyBounds } from './strand-buffer.ts';
+import { OitPass } from './oit.ts';
+import { encodePng, pictureSize, renderTiled, sheetCameras, type TileRenderer } from './picture.ts';
+import type { PictureOptions } from './types.ts';
+
+/** Share of the strands drawn while a stroke is drawn or the view turns. */
+export const MOVING_FRACTION = 0.25;
 const BACKGROUND = new THREE.Color().setRGB(0.2, 0.21, 0.23, THREE.SRGBColorSpace);
 
 export interface RenderStats {
@@ -45,6 +51,14 @@ export interface HairViewDebug extends HairView {
   readPixels(): { width: number; height: number; data: Uint8Array };
   /** Strand width in cm (default 0.04) and the narrowest ribbon in px (default 0.7 with MSAA, else 1). */
   setStrandWidth(cm: number, minPx?: number): void;
+  /** Weighted blended OIT (the default where float targets blend) or opaque MSAA ribbons. */
+  setTransparency(mode: 'oit' | 'msaa'): void;
+  /** Key light fixed in the world (towards the light), or null to follow the camera again. */
+  setKeyLight(dir: readonly [number, number, number] | null): void;
+  /** Gains of the Marschner lobes R, TT and TRT (defaults 0.75, 0.9, 1). */
+  setLobes(r: number, tt: number, trt: number): void;
+  /** The transparency mode in use and the fraction of strands drawn. */
+  readonly mode: { transparency: 'oit' | 'msaa'; fraction: number };
   readonly renderer: THREE.WebGLRenderer;
 }
 
@@ -66,21 +80,33 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
   const floatBlend =
     renderer.extensions.has('EXT_color_buffer_float') || renderer.extensions.has('EXT_color_buffer_half_float');
 
-  const scene = new THREE.Scene();
+  // The head, the hair and the pins are drawn in that order, each from its own scene; the
+  // light's depth and opacity passes and the view's occluder (head depth) have theirs.
+  const headScene = new THREE.Scene();
+  const hairScene = new THREE.Scene();
+  const overlayScene = new THREE.Scene();
   const depthScene = new THREE.Scene();
   const opacityScene = new THREE.Scene();
+  const occluderScene = new THREE.Scene();
   const camera = new THREE.PerspectiveCamera(35, 1, 1, 500);
+  const lookTarget = new THREE.Vector3();
   const lighting = new Lighting(floatBlend);
-  const head = new HeadLayer(lighting, [scene, depthScene, opacityScene]);
+  const head = new HeadLayer(lighting, [headScene, depthScene, opacityScene, occluderScene]);
   const hair = new StrandLayer(
     renderer,
     lighting,
-    { colour: scene, depth: depthScene, opacity: opacityScene },
+    { colour: hairScene, depth: depthScene, opacity: opacityScene },
     head.centre,
     maxTexture,
     samples,
   );
-  const overlays = new Overlays(scene, head, hair);
+  const overlays = new Overlays(overlayScene, head, hair);
+  const oit = new OitPass();
+  const msaaMinPx = samples > 1 ? 0.7 : 1;
+  let transparency: 'oit' | 'msaa' = floatBlend ? 'oit' : 'msaa';
+  hair.setTransparency(transparency, msaaMinPx);
+  let fraction = 1;
+  let moving = false;
   const bounds = emptyBounds();
   let size = { width: 1, height: 1 };
   let frames = 0;
@@ -108,6 +134,7 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
       camera.position.set(cam.eye[0], cam.eye[1], cam.eye[2]);
       camera.up.set(cam.up[0], cam.up[1], cam.up[2]);
       camera.lookAt(cam.target[0], cam.target[1], cam.target[2]);
+      lookTarget.set(cam.target[0], cam.target[1], cam.target[2]);
       camera.updateProjectionMatrix();
       camera.updateMatrixWorld(true);
       lighting.follow(camera);
@@ -134,13 +161,45 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
 
     render(): void {
       renderer.info.reset();
-      hair.chooseDetail(lighting.eye, camera.fov, size.height);
-      lighting.update(renderer, bounds, depthScene, opacityScene);
-      renderer.setRenderTarget(null);
-      renderer.clear(true, true, false);
-      renderer.render(scene, camera);
+      setFraction(moving ? MOVING_FRACTION : 1);
+      draw(null, camera, size.width, size.height, false, false);
       drawCalls = renderer.info.render.calls;
       frames++;
+    },
+
+    async picture(options: PictureOptions = {}): Promise<Blob> {
+      const aspect = size.width / Math.max(1, size.height);
+      const sheet = options.sheet === true;
+      const longest = options.size ?? Math.max(size.width, size.height);
+      const full = pictureSize(longest, aspect);
+      const cell = sheet ? pictureSize(Math.max(16, Math.floor(longest / 2)), aspect) : full;
+      const c2 = document.createElement('canvas');
+      c2.width = sheet ? 2 * cell.width : cell.width;
+      c2.height = sheet ? 2 * cell.height : cell.height;
+      const ctx = c2.getContext('2d')!;
+      const cams = sheet ? sheetCameras(camera, lookTarget) : [camera.clone()];
+      const clean = overlays.clean();
+      const was = fraction;
+      setFraction(1);
+      const tile: TileRenderer = (target, cam, fw, fh) =>
+        draw(target, cam, fw, fh, true, options.transparent === true, target.width, target.height);
+      try {
+        cams.forEach((cam, i) => {
+          cam.aspect = cell.width / cell.height;
+          lighting.follow(cam);
+          renderTiled(renderer, tile, cam, cell.width, cell.height, ctx, (i % 2) * cell.width, (i >> 1) * cell.height);
+        });
+      } finally {
+        clean.restore();
+        lighting.follow(camera);
+        setFraction(was);
+        renderer.setRenderTarget(null);
+      }
+      return await encodePng(c2);
+    },
+
+    setMoving(on: boolean): void {
+      moving = on;
     },
 
     async toPNG(): Promise<Blob> {
@@ -152,9 +211,7 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
       const img = ctx.createImageData(width, height);
       img.data.set(data);
       ctx.putImageData(img, 0, 0);
-      return await new Promise<Blob>((resolve, reject) =>
-        c2.toBlob((b) => (b ? resolve(b) : reject(new Error('PNG encoding failed'))), 'image/png'),
-      );
+      return await encodePng(c2);
     },
 
     readPixels() {
@@ -193,15 +250,78 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
       hair.setWidth(cm, minPx);
       lighting.dirty = true;
     },
+    setTransparency(mode: 'oit' | 'msaa'): void {
+      transparency = mode === 'oit' && floatBlend ? 'oit' : 'msaa';
+      hair.setTransparency(transparency, msaaMinPx);
+    },
+    setKeyLight(dir): void {
+      lighting.keyOverride = dir ? new THREE.Vector3(dir[0], dir[1], dir[2]) : null;
+      lighting.follow(camera);
+      lighting.dirty = true;
+    },
+    setLobes(r: number, tt: number, trt: number): void {
+      hair.shared.uLobes.value.set(r, tt, trt);
+    },
+    get mode() {
+      return { transparency, fraction };
+    },
 
     dispose(): void {
       hair.dispose();
       head.dispose();
       overlays.dispose();
       lighting.dispose();
+      oit.dispose();
       renderer.dispose();
     },
   };
+
+  function setFraction(f: number): void {
+    if (f === fraction) return;
+    fraction = f;
+    hair.setFraction(f);
+    lighting.dirty = true;
+  }
+
+  /**
+   * One frame into `target` (null: the canvas) through `cam`, whose full picture is
+   * fullWidth x fullHeight px (a tile's camera has a view offset); `clean` leaves out the
+   * overlays' pins, `transparent` clears to alpha 0.
+   */
+  function draw(
+    target: THREE.WebGLRenderTarget | null,
+    cam: THREE.PerspectiveCamera,
+    fullWidth: number,
+    fullHeight: number,
+    clean: boolean,
+    transparent: boolean,
+    width = fullWidth,
+    height = fullHeight,
+  ): void {
+    hair.chooseDetail(lighting.eye, cam.fov, fullHeight);
+    lighting.update(renderer, bounds, depthScene, opacityScene);
+    hair.setViewport(width, height);
+    hair.shared.uNearCm.value = nearestHair(cam.position);
+    renderer.setRenderTarget(target);
+    renderer.setClearColor(BACKGROUND, transparent ? 0 : 1);
+    renderer.clear(true, true, false);
+    renderer.render(headScene, cam);
+    if (hair.oit) oit.render(renderer, target, width, height, occluderScene, hairScene, cam);
+    else renderer.render(hairScene, cam);
+    if (!clean) renderer.render(overlayScene, cam);
+    renderer.setClearColor(BACKGROUND, 1);
+    if (target) hair.setViewport(size.width, size.height);
+  }
+
+  /** Distance from `eye` to the hair's bounding box (0 inside): the OIT weights start there. */
+  function nearestHair(eye: THREE.Vector3): number {
+    const b = hair.bounds;
+    if (!b.valid) return 0;
+    const dx = Math.max(b.min[0] - eye.x, 0, eye.x - b.max[0]),
+      dy = Math.max(b.min[1] - eye.y, 0, eye.y - b.max[1]),
+      dz = Math.max(b.min[2] - eye.z, 0, eye.z - b.max[2]);
+    return Math.hypot(dx, dy, dz);
+  }
 
   view.resize(canvas.clientWidth || canvas.width || 300, canvas.clientHeight || canvas.height || 150);
   return view;

@@ -18,7 +18,12 @@ export class HeadLayer {
 
   constructor(
     lighting: Lighting,
-    private readonly scenes: readonly [colour: THREE.Scene, depth: THREE.Scene, opacity: THREE.Scene],
+    private readonly scenes: readonly [
+      colour: THREE.Scene,
+      depth: THREE.Scene,
+      opacity: THREE.Scene,
+      occluder: THREE.Scene,
+    ],
   ) {
     this.uniforms = {
       ...lighting.shadows.uniforms,
@@ -41,6 +46,8 @@ export class HeadLayer {
         ...ADDITIVE,
         uniforms: { ...opacityCommon(lighting.shadows), uAlpha: { value: 6 }, uDepthOffset: { value: 0.5 } },
       }),
+      // Depth only, in the view: hides the hair behind the head in the transparent hair pass.
+      raw({ fragmentShader: DEPTH_FRAG, uniforms: {}, colorWrite: false }),
     ];
   }
 

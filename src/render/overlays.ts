@@ -8,6 +8,8 @@ import { PinMarkers } from './pins.ts';
 
 export class Overlays {
   private readonly pins = new PinMarkers();
+  /** What was last asked for, so a clean picture can put it back. */
+  private state: Partial<Overlay> = {};
 
   constructor(
     scene: THREE.Scene,
@@ -18,11 +20,25 @@ export class Overlays {
   }
 
   set(o: Partial<Overlay>): void {
+    this.state = { ...this.state, ...o };
     if (o.hairOpacity !== undefined && Number.isFinite(o.hairOpacity))
       this.hair.setOpacity(Math.min(1, Math.max(0, o.hairOpacity)));
     if (o.highlightIds !== undefined) this.hair.setHighlight(o.highlightIds);
     if (o.pins !== undefined) this.pins.set(o.pins);
     this.head.setOverlay(o);
+  }
+
+  /** Hair opaque, nothing highlighted or outlined (pins are left out by the caller) until restore(). */
+  clean(): { restore(): void } {
+    const saved = this.state;
+    const { pins: _pins, ...rest } = saved;
+    this.set({ hairOpacity: 1, highlightIds: [], showScalp: false, footprint: null });
+    return {
+      restore: () => {
+        this.set({ hairOpacity: 1, highlightIds: [], showScalp: false, footprint: null, ...rest });
+        this.state = saved;
+      },
+    };
   }
 
   dispose(): void {

@@ -66,6 +66,15 @@ vec3 lightCoord(vec3 world) {
   vec4 lc = uLightViewProj * vec4(world, 1.0);
   return (lc.xyz / lc.w) * 0.5 + 0.5; // orthographic: w = 1
 }
+// Hair opacity between a point and the outside of the hair towards the key light, from one
+// filtered sample; capped, so that hair behind the head is not taken for the inside of a bun.
+float hairDepthOpacity(vec3 world) {
+  if (uShadowOn < 0.5) return 0.0;
+  vec3 c = lightCoord(world);
+  if (c.x <= 0.0 || c.y <= 0.0 || c.x >= 1.0 || c.y >= 1.0) return 0.0;
+  float dd = (c.z - texture(uDepthMap, c.xy).r) * uDepthRange - 0.08;
+  return min(layerOpacity(texture(uOpacityMap, c.xy), dd), 6.0);
+}
 float transmittance(vec3 world) {
   if (uShadowOn < 0.5) return 1.0;
   vec3 c = lightCoord(world);
@@ -104,9 +113,12 @@ precision highp int;
 precision highp sampler2D;
 uniform mat4 projectionMatrix;
 uniform mat4 viewMatrix;
+uniform vec3 cameraPosition;
 uniform vec2 uViewport;   // drawing buffer (or shadow map) size in pixels
-uniform float uWidth;     // strand width at the root, cm
+uniform float uWidth;     // strand width at the root, cm (already widened by the level of detail)
 uniform float uMinPx;     // narrowest ribbon drawn, px
+uniform float uPushCm;    // moves the ribbon away from the eye (the OIT depth prepass)
+uniform float uAaPx;      // extra width for the analytic edge fall-off (OIT), px
 uniform int uSub;         // ribbon pieces per control segment
 uniform sampler2D uPoints; // texel (k, s): control point k of strand s (xyz)
 uniform int uPointsPerStrand;
@@ -114,6 +126,8 @@ out vec3 vWorld;
 out vec3 vTangent;
 out float vCoverage;
 out float vU;
+out float vSide;
+out float vHalfPx;
 flat out float vStrand;
 
 void main() {
@@ -135,7 +149,7 @@ void main() {
   T = dot(T, T) > 1e-12 ? normalize(T) : normalize(p1 - p0 + vec3(0.0, 1e-6, 0.0));
   float u = (float(seg) + t) / float(P - 1);
 
-  vec4 c = projectionMatrix * (viewMatrix * vec4(P3, 1.0));
+  vec4 c = projectionMatrix * (viewMatrix * vec4(P3 + uPushCm * normalize(P3 - cameraPosition), 1.0));
   // Screen direction of the tangent: derivative of c.xy / c.w along T.
   vec4 ct = projectionMatrix * (viewMatrix * vec4(T, 0.0));
   vec2 dir = (ct.xy * c.w - c.xy * ct.w) * uViewport;
@@ -143,15 +157,77 @@ void main() {
   vec2 nrm = vec2(-dir.y, dir.x);
   // Pixels per cm at this depth; the same expression holds for the orthographic light camera.
   float pxPerCm = projectionMatrix[1][1] * 0.5 * uViewport.y / c.w;
-  float wPx = uWidth * mix(1.0, 0.45, u * u) * pxPerCm;
-  float drawPx = max(wPx, uMinPx);
+  // Width tapers over the outer half of the strand to a fifth at the tip.
+  float wPx = uWidth * (1.0 - 0.8 * smoothstep(0.45, 1.0, u)) * pxPerCm;
+  float drawPx = max(wPx, uMinPx) + uAaPx;
   c.xy += nrm * side * (0.5 * drawPx) * 2.0 / uViewport * c.w;
   gl_Position = c;
   vWorld = P3;
   vTangent = T;
-  vCoverage = wPx / drawPx;
+  vCoverage = wPx / max(wPx, uMinPx);
+  vHalfPx = uAaPx > 0.0 ? 0.5 * drawPx : 1e6;
   vU = u;
+  vSide = side;
   vStrand = float(s);
+}
+`;
+
+/** sRGB transfer: hair colours and the light rig are linear; the canvas shows sRGB. */
+const SRGB_GLSL = /* glsl */ `
+vec3 toSrgb(vec3 c) {
+  c = clamp(c, 0.0, 1.0);
+  return mix(12.92 * c, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(0.0031308, c));
+}`;
+
+/**
+ * The three lights every lit material shares, all turning with the camera: a key (casts the
+ * deep opacity shadows), a fill from the other side and low, and a rim from behind that
+ * outlines the silhouette. Their strengths sum to about 1 on a surface facing the viewer, so a
+ * colour renders as itself there.
+ */
+const LIGHTS_GLSL = /* glsl */ `
+uniform vec3 uEye;
+uniform vec3 uLightDir;     // key, towards the light
+uniform vec3 uLightColour;
+uniform vec3 uFillDir;
+uniform vec3 uFillColour;
+uniform vec3 uRimDir;
+uniform vec3 uRimColour;
+uniform vec3 uAmbient;`;
+
+/**
+ * A hair fragment's alpha in the transparent pass: analytic anti-aliasing (a ribbon narrower
+ * than its drawn pixel covers only part of it, its edges fall off smoothly), the tip fade and
+ * the fibre's own translucency.
+ */
+const HAIR_ALPHA_GLSL = /* glsl */ `
+float hairAlpha(float coverage, float u, float side, float halfPx) {
+  // Tips fade over the last part of the strand, so ends look like hair, not a broom.
+  float tip = 1.0 - 0.85 * smoothstep(0.82, 1.0, u);
+  // Share of the pixel on the ribbon's side of its edge (the ribbon is drawn a pixel wider).
+  float edge = clamp((1.0 - abs(side)) * halfPx, 0.0, 1.0);
+  return clamp(0.82 * coverage * tip * edge, 0.0, 1.0);
+}`;
+
+/**
+ * Depth prepass of the hair. For level 3's blended hair: every pixel keeps only the nearest
+ * strand. For OIT: pushed uPushCm back and only where the hair is nearly opaque, so the
+ * transparent pass blends the front few millimetres of hair (and faint tips over what lies
+ * behind them) while the hair deeper inside, hidden anyway, does not muddy the average.
+ */
+export const HAIR_PREPASS_FRAG = /* glsl */ `
+precision highp float;
+${HAIR_ALPHA_GLSL}
+in float vCoverage;
+in float vU;
+in float vSide;
+in float vHalfPx;
+out vec4 fragColor;
+void main() {
+#ifdef OIT
+  if (hairAlpha(vCoverage, vU, vSide, vHalfPx) < 0.35) discard;
+#endif
+  fragColor = vec4(1.0);
 }
 `;
 
@@ -159,61 +235,122 @@ export const HAIR_FRAG = /* glsl */ `
 precision highp float;
 precision highp int;
 ${SHADOW_LOOKUP}
-uniform vec3 uEye;
-uniform vec3 uLightDir;     // towards the light
-uniform vec3 uLightColour;
-uniform vec3 uAmbient;
+${LIGHTS_GLSL}
+${SRGB_GLSL}
+${HAIR_ALPHA_GLSL}
 uniform vec3 uHeadCentre;
 uniform vec3 uColour;       // linear RGB
 uniform float uSeed;
 uniform float uHighlight;   // 1: tinted green
 uniform float uOpacity;     // overlay opacity (level 3 draws hair semi-transparent)
-uniform vec4 uSpec;         // primary shift, primary exponent, secondary shift, secondary exponent
-uniform vec2 uSpecGain;     // primary strength, secondary strength
+uniform vec3 uLobes;        // gains of the R, TT and TRT lobes
+uniform float uAoKappa;     // inner-hair darkening per unit of deep opacity
+uniform float uNearCm;      // distance from the eye to the nearest hair (OIT weights)
+uniform float uHairGain;
 in vec3 vWorld;
 in vec3 vTangent;
 in float vU;
+in float vCoverage;
+in float vSide;
+in float vHalfPx;
 flat in float vStrand;
+#ifdef OIT
+layout(location = 0) out vec4 accum;
+layout(location = 1) out vec4 revealWeight;
+#else
 out vec4 fragColor;
+#endif
 
 float hash01(uint x) {
   x ^= x >> 16; x *= 0x7feb352du; x ^= x >> 15; x *= 0x846ca68bu; x ^= x >> 16;
   return float(x) / 4294967295.0;
 }
-float kk(float tDotH, float shift, float e) {
-  float t = clamp(tDotH + shift, -1.0, 1.0);
-  return pow(sqrt(max(0.0, 1.0 - t * t)), e);
+// Longitudinal lobe (unnormalised Gaussian in the half angle).
+float lobe(float x, float beta) { return exp(-0.5 * x * x / (beta * beta)); }
+
+// Marschner-style scattering (Marschner et al. 2003, in the simplified form of Karis 2016):
+// R reflects off the cuticle (white, shifted towards the root), TT passes through the fibre
+// (tinted, strongest with the light behind), TRT reflects inside it (tinted, shifted to the tip).
+vec3 marschner(vec3 T, vec3 V, vec3 L, vec3 base, float shift) {
+  float sinI = clamp(dot(T, L), -1.0, 1.0), sinO = clamp(dot(T, V), -1.0, 1.0);
+  float thI = asin(sinI), thO = asin(sinO);
+  float thH = 0.5 * (thI + thO);
+  float cosD = max(cos(0.5 * (thO - thI)), 0.2);
+  vec3 Lp = L - sinI * T, Vp = V - sinO * T;
+  float cosPhi = dot(Lp, Vp) * inversesqrt(max(dot(Lp, Lp) * dot(Vp, Vp), 1e-8));
+  float a = -0.07 + shift;
+  float r = lobe(thH - a, 0.16) * 0.25 * sqrt(0.5 + 0.5 * cosPhi);
+  float tt = lobe(thH + 0.5 * a, 0.09) * exp(-3.65 * cosPhi - 3.98);
+  float trt = lobe(thH + 1.5 * a, 0.3) * exp(17.0 * cosPhi - 16.78);
+  vec3 tint = pow(base, vec3(0.5 / cosD));
+  return uLobes.x * r * mix(vec3(1.0), base, 0.4) + uLobes.y * tt * tint + uLobes.z * trt * base;
 }
 
 void main() {
   uint id = uint(vStrand) * 2654435761u + uint(uSeed);
   float r1 = hash01(id), r2 = hash01(id ^ 0x9e3779b9u), r3 = hash01(id + 0x68bc21ebu);
-  vec3 base = uColour * (0.78 + 0.44 * r1);
-  base *= mix(vec3(1.0), vec3(1.08, 0.98, 0.88), r2); // a little warmer or cooler per strand
+  // Per strand: a little lighter or darker, warmer or cooler, averaging to the chosen colour.
+  vec3 base = uColour * (0.8 + 0.4 * r1) * mix(vec3(0.97, 1.0, 1.04), vec3(1.03, 1.0, 0.96), r2);
   vec3 T = normalize(vTangent);
   vec3 V = normalize(uEye - vWorld);
-  vec3 L = uLightDir;
-  vec3 H = normalize(L + V);
-  // Kajiya-Kay: diffuse from the angle between tangent and light, specular from tangent and half vector.
-  float tl = dot(T, L);
-  float diff = sqrt(max(0.0, 1.0 - tl * tl));
-  // Strands on the side of the head away from the light get less of it (volume, not a flat sheet).
   vec3 N = normalize(vWorld - uHeadCentre);
-  float facing = clamp((dot(N, L) + 0.35) / 1.35, 0.0, 1.0);
-  float th = dot(T, H);
   float jitter = (r3 - 0.5) * 0.08;
-  float s1 = kk(th, uSpec.x + jitter, uSpec.y) * uSpecGain.x;
-  float s2 = kk(th, uSpec.z + jitter, uSpec.w) * uSpecGain.y;
   float sh = transmittance(vWorld);
-  float ao = mix(0.5, 1.0, smoothstep(0.0, 0.3, vU));
-  vec3 lit = uLightColour * sh * facing;
-  vec3 col = base * (uAmbient * ao + lit * diff * 0.9)
-    + lit * (s1 * vec3(1.0) + s2 * base * 3.0) * ao;
-  col = mix(col, vec3(0.15, 0.85, 0.25), 0.6 * uHighlight);
-  col = pow(max(col, 0.0), vec3(1.0 / 2.2));
+  // The same deep opacity layers say how deep inside the hair a point lies: ambient occlusion.
+  float ao = exp(-uAoKappa * hairDepthOpacity(vWorld)) * mix(0.55, 1.0, smoothstep(0.0, 0.3, vU));
+  // Kajiya-Kay diffuse, each light weighted by which side of the hair volume it reaches.
+  float tl = dot(T, uLightDir), tf = dot(T, uFillDir), tr = dot(T, uRimDir);
+  float keyFacing = clamp((dot(N, uLightDir) + 0.6) / 1.6, 0.0, 1.0);
+  float fillFacing = clamp((dot(N, uFillDir) + 0.5) / 1.5, 0.0, 1.0);
+  vec3 diffuse = uLightColour * sh * keyFacing * sqrt(max(0.0, 1.0 - tl * tl));
+  diffuse += uFillColour * ao * fillFacing * sqrt(max(0.0, 1.0 - tf * tf));
+  diffuse += uRimColour * ao * 0.4 * sqrt(max(0.0, 1.0 - tr * tr));
+  diffuse += uAmbient * ao;
+  vec3 spec = uLightColour * sh * marschner(T, V, uLightDir, base, jitter);
+  spec += uRimColour * ao * marschner(T, V, uRimDir, base, jitter);
+  // Kajiya-Kay's diffuse (the sine to the tangent) averages well under a Lambert surface's
+  // facing term: the gain brings lit hair back to its chosen colour.
+  vec3 col = base * diffuse * uHairGain + spec;
+  // A soft shoulder on the brightest channel, scaling all three alike: a highlight on blond
+  // hair gets brighter without clipping one channel first and turning yellow-white.
+  float peak = max(col.r, max(col.g, col.b));
+  if (peak > 0.7) col *= (0.7 + 0.3 * (1.0 - exp((0.7 - peak) / 0.3))) / peak;
+  col = mix(col, vec3(0.02, 0.6, 0.06), 0.6 * uHighlight);
+#ifdef OIT
+  // Weighted blended OIT (McGuire and Bavoil 2013); the weight falls off behind the nearest
+  // hair and is scaled to keep faint layers out of half-float subnormals, dense ones below 65504.
+  float a = hairAlpha(vCoverage, vU, vSide, vHalfPx) * uOpacity;
+  float d = max(0.0, length(uEye - vWorld) - uNearCm);
+  float w = 8.0 * a * max(exp(-2.0 * d), 1e-3);
+  accum = vec4(col * w, a);
+  revealWeight = vec4(w, 0.0, 0.0, 0.0);
+#else
   // Opaque ribbons at their true width (never under uMinPx): MSAA samples give the coverage,
   // which adds up correctly where strands overlap. Level 3 blends the whole hair instead.
-  fragColor = vec4(col, uOpacity);
+  fragColor = vec4(toSrgb(col), uOpacity);
+#endif
+}
+`;
+
+/** Resolves the weighted blended hair layer over the opaque frame (premultiplied over). */
+export const OIT_VERT = /* glsl */ `
+in vec3 position;
+void main() { gl_Position = vec4(position.xy, 0.0, 1.0); }
+`;
+export const OIT_COMPOSITE_FRAG = /* glsl */ `
+precision highp float;
+${SRGB_GLSL}
+uniform sampler2D uAccum;
+uniform sampler2D uWeight;
+out vec4 fragColor;
+void main() {
+  ivec2 p = ivec2(gl_FragCoord.xy);
+  vec4 acc = texelFetch(uAccum, p, 0);
+  float w = texelFetch(uWeight, p, 0).r;
+  float cover = 1.0 - acc.a;
+  if (cover < 1e-4) discard;
+  vec3 c = acc.rgb / max(w, 1e-6);
+  fragColor = vec4(toSrgb(c) * cover, cover);
 }
 `;
 
@@ -267,10 +404,8 @@ void main() {
 export const HEAD_FRAG = /* glsl */ `
 precision highp float;
 ${SHADOW_LOOKUP}
-uniform vec3 uEye;
-uniform vec3 uLightDir;
-uniform vec3 uLightColour;
-uniform vec3 uAmbient;
+${LIGHTS_GLSL}
+${SRGB_GLSL}
 uniform vec3 uSkin;
 uniform float uShowScalp;
 uniform vec3 uFootCentre;
@@ -298,7 +433,12 @@ void main() {
   float spec = pow(max(0.0, dot(N, H)), 18.0) * 0.05 * step(0.0, ndl);
   float rim = pow(1.0 - max(0.0, dot(N, V)), 3.0) * 0.06;
   vec3 amb = uAmbient * mix(0.55, 1.0, N.y * 0.5 + 0.5);
-  vec3 col = uSkin * (amb + uLightColour * sh * (wrapD + scatter)) + uLightColour * sh * spec + rim;
+  // The fill softens what the key's shadow leaves (the nose's shadow on the lip is no hard
+  // wedge); the rim outlines the silhouette from behind.
+  float fill = max(0.0, (dot(N, uFillDir) + 0.3) / 1.3);
+  float rimL = max(0.0, dot(N, uRimDir)) * pow(1.0 - max(0.0, dot(N, V)), 2.0);
+  vec3 col = uSkin * (amb + uLightColour * sh * (wrapD + scatter) + uFillColour * fill) + uLightColour * sh * spec
+    + uRimColour * rimL * 0.6 + rim;
   if (uShowScalp > 0.5) {
     float w = max(fwidth(vScalp), 1e-4);
     float line = 1.0 - smoothstep(0.0, 1.5 * w, abs(vScalp - 0.5));
@@ -313,7 +453,6 @@ void main() {
     float ring = (1.0 - smoothstep(0.0, 1.5 * w, abs(rr - uFootRadius))) * step(abs(h), uFootRadius);
     col = mix(col, vec3(1.0, 1.0, 1.0), ring);
   }
-  col = pow(max(col, 0.0), vec3(1.0 / 2.2));
-  fragColor = vec4(col, 1.0);
+  fragColor = vec4(toSrgb(col), 1.0);
 }
 `;

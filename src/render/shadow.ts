@@ -26,7 +26,7 @@ export class DeepOpacityMaps {
     uLightY: { value: new THREE.Vector3(0, 1, 0) },
     uMapCm: { value: new THREE.Vector2(40, 40) },
     /** Radius of the head's soft shadow filter, cm: a broad studio key light, not a point. */
-    uSoftCm: { value: 0.2 },
+    uSoftCm: { value: 0.45 },
   };
   readonly mapSize = new THREE.Vector2(SHADOW_SIZE, SHADOW_SIZE);
   private readonly centre = new THREE.Vector3();

@@ -5,12 +5,14 @@ import * as THREE from 'three';
 import type { Hairstyle } from '../core/hair/hairstyle.ts';
 import type { ClusterStrands } from '../core/strands/types.ts';
 import { DEFAULT_COLOUR } from '../core/hair/cluster.ts';
-import { DEPTH_FRAG, HAIR_FRAG, HAIR_VERT, OPACITY_FRAG } from './shaders.ts';
+import { DEPTH_FRAG, HAIR_FRAG, HAIR_PREPASS_FRAG, HAIR_VERT, OPACITY_FRAG } from './shaders.ts';
 import { emptyBounds, packStrands, usableStrands, type Bounds } from './strand-buffer.ts';
 import { ADDITIVE, mergeBounds, opacityCommon, type Lighting } from './lighting.ts';
 
 /** Most ribbon pieces per 2 cm control segment; fewer when the hair is small on screen. */
 export const MAX_SUB = 4;
+/** Depth of hair the OIT pass blends behind the nearest nearly opaque strand, cm. */
+const OIT_DEPTH_CM = 0.3;
 /** Target on-screen length of one ribbon piece, px. */
 const PIECE_PX = 8;
 
@@ -65,6 +67,12 @@ export class StrandLayer {
   private readonly opacityUniforms;
   private opacity = 1;
   private highlight = new Set<number>();
+  /** Weighted blended transparency (when the GPU can blend float targets) or opaque MSAA ribbons. */
+  private transparency: 'oit' | 'msaa' = 'msaa';
+  private width = 0.04;
+  /** How far behind the front hair the OIT pass still blends, cm. */
+  private readonly push = { value: 0 };
+  private fraction = 1;
 
   constructor(
     private readonly renderer: THREE.WebGLRenderer,
@@ -83,19 +91,26 @@ export class StrandLayer {
       uMinPx: { value: samples > 1 ? 0.7 : 1 },
       uSub: { value: MAX_SUB },
       uOpacity: { value: 1 },
-      uSpec: { value: new THREE.Vector4(-0.12, 90, 0.12, 24) },
-      uSpecGain: { value: new THREE.Vector2(0.6, 0.5) },
+      uLobes: { value: new THREE.Vector3(0.75, 0.9, 1.0) },
+      uAoKappa: { value: 0.3 },
+      uHairGain: { value: 1.3 },
+      uNearCm: { value: 0 },
+      uPushCm: { value: 0 },
+      uAaPx: { value: 0 },
     };
     this.lightUniforms = {
       uViewport: { value: lighting.shadows.mapSize },
       uWidth: this.shared.uWidth,
       uMinPx: { value: 1 },
       uSub: this.shared.uSub,
+      uPushCm: { value: 0 },
+      uAaPx: { value: 0 },
     };
     this.opacityUniforms = {
       ...this.lightUniforms,
       ...opacityCommon(lighting.shadows),
-      uAlpha: { value: 0.5 },
+      // A strand passes most of the light: lower than its visible alpha, as in Yuksel and Keyser.
+      uAlpha: { value: 0.4 },
       uDepthOffset: { value: 0 },
     };
   }
@@ -140,11 +155,56 @@ export class StrandLayer {
     this.shared.uOpacity.value = blended ? Math.max(0, opacity) : 1;
     const was = this.opacity < 0.999;
     this.opacity = opacity;
-    if (blended === was) return;
+    if (blended !== was) this.applyBlendAll();
+  }
+
+  /**
+   * Order-independent transparency or opaque MSAA. Level 3's see-through hair always takes the
+   * MSAA path with its prepass: many blended layers of faint hair would hide the scalp again.
+   */
+  setTransparency(mode: 'oit' | 'msaa', msaaMinPx: number): void {
+    if (mode === this.transparency) return;
+    this.transparency = mode;
+    this.shared.uMinPx.value = mode === 'oit' ? 1 : msaaMinPx;
+    this.applyBlendAll();
+  }
+
+  /** True when this frame's hair goes to the OIT targets. */
+  get oit(): boolean {
+    return this.transparency === 'oit' && this.opacity >= 0.999;
+  }
+
+  /**
+   * Level of detail: draws the first `fraction` of every cluster's strands (their roots are
+   * spread at random over the footprint, so any prefix is an even thinning), each widened by
+   * 1 / fraction so the hair covers as much of the picture.
+   */
+  setFraction(fraction: number): void {
+    const f = Math.min(1, Math.max(0.01, Number.isFinite(fraction) ? fraction : 1));
+    if (f === this.fraction) return;
+    this.fraction = f;
+    this.shared.uWidth.value = this.width / f;
+    for (const c of this.clusters.values()) c.geometry.instanceCount = this.drawn(c.rows);
+  }
+
+  /** Strands drawn of a cluster's `rows`. */
+  private drawn(rows: number): number {
+    return rows > 0 ? Math.max(1, Math.ceil(rows * this.fraction)) : 0;
+  }
+
+  private applyBlendAll(): void {
+    this.push.value = this.oit ? OIT_DEPTH_CM : 0;
+    this.shared.uAaPx.value = this.oit ? 1 : 0;
     for (const c of this.clusters.values()) {
       this.applyBlend(c.colourMaterial);
-      c.prepassMesh.visible = c.colourMesh.visible && blended;
+      this.applyBlend(c.materials[1]!, true);
+      c.prepassMesh.visible = this.prepassShown(c.colourMesh.visible);
     }
+  }
+
+  /** The prepass runs for OIT and for level 3's blended hair. */
+  private prepassShown(visible: boolean): boolean {
+    return visible && (this.oit || this.opacity < 0.999);
   }
 
   setHighlight(ids: readonly number[]): void {
@@ -157,7 +217,8 @@ export class StrandLayer {
   }
 
   setWidth(cm: number, minPx?: number): void {
-    if (Number.isFinite(cm) && cm > 0) this.shared.uWidth.value = cm;
+    if (Number.isFinite(cm) && cm > 0) this.width = cm;
+    this.shared.uWidth.value = this.width / this.fraction;
     if (minPx !== undefined && Number.isFinite(minPx) && minPx > 0) this.shared.uMinPx.value = minPx;
   }
 
@@ -200,11 +261,31 @@ export class StrandLayer {
     for (const [id, c] of this.clusters) c.colourMaterial.uniforms.uHighlight!.value = this.highlight.has(id) ? 1 : 0;
   }
 
-  private applyBlend(m: THREE.RawShaderMaterial): void {
-    const blended = this.opacity < 0.999;
-    m.transparent = blended;
-    m.depthWrite = !blended;
-    m.blending = THREE.NormalBlending;
+  private applyBlend(m: THREE.RawShaderMaterial, prepass = false): void {
+    if (prepass) {
+      m.defines = this.oit ? { OIT: '' } : {};
+      m.needsUpdate = true;
+      return;
+    }
+    if (this.oit) {
+      // accum.rgb adds colour x weight, accum.a keeps the product of (1 - alpha); the second
+      // target adds the weights in its red channel. One blend state serves both targets.
+      m.defines = { OIT: '' };
+      m.transparent = true;
+      m.depthWrite = false;
+      m.blending = THREE.CustomBlending;
+      m.blendEquation = m.blendEquationAlpha = THREE.AddEquation;
+      m.blendSrc = THREE.OneFactor;
+      m.blendDst = THREE.OneFactor;
+      m.blendSrcAlpha = THREE.ZeroFactor;
+      m.blendDstAlpha = THREE.OneMinusSrcAlphaFactor;
+    } else {
+      const blended = this.opacity < 0.999;
+      m.defines = {};
+      m.transparent = blended;
+      m.depthWrite = !blended;
+      m.blending = THREE.NormalBlending;
+    }
     m.needsUpdate = true;
   }
 
@@ -226,10 +307,11 @@ export class StrandLayer {
     });
     this.applyBlend(colourMaterial);
     const prepassMaterial = raw({
-      fragmentShader: DEPTH_FRAG,
-      uniforms: { ...this.shared, ...own },
+      fragmentShader: HAIR_PREPASS_FRAG,
+      uniforms: { ...this.shared, ...own, uPushCm: this.push },
       colorWrite: false,
     });
+    this.applyBlend(prepassMaterial, true);
     const depthMaterial = raw({ fragmentShader: DEPTH_FRAG, uniforms: { ...this.lightUniforms, ...own } });
     const opacityMaterial = raw({
       fragmentShader: OPACITY_FRAG,
@@ -285,11 +367,11 @@ export class StrandLayer {
       c.P = P;
     }
     c.pointsPerStrand.value = P;
-    c.geometry.instanceCount = rows;
+    c.geometry.instanceCount = this.drawn(rows);
     c.geometry.setDrawRange(0, 6 * Math.max(0, P - 1) * this.shared.uSub.value);
     const visible = rows > 0;
     c.colourMesh.visible = c.depthMesh.visible = c.opacityMesh.visible = visible;
-    c.prepassMesh.visible = visible && this.opacity < 0.999;
+    c.prepassMesh.visible = this.prepassShown(visible);
     if (!visible) {
       c.bounds = emptyBounds();
       return;

@@ -18,6 +18,16 @@ export interface Overlay {
   readonly showScalp: boolean;
 }
 
+/** A picture for export: the hair opaque, no overlays, rendered apart from the view. */
+export interface PictureOptions {
+  /** Longest side in px, 16 to 4096 (the view's size when absent). */
+  readonly size?: number;
+  /** Transparent background instead of the view's grey. */
+  readonly transparent?: boolean;
+  /** Front, side, back and three-quarter views in a 2 x 2 sheet instead of the current view. */
+  readonly sheet?: boolean;
+}
+
 /** The renderer as the app sees it. Lives in src/render, uses three.js and WebGL2. */
 export interface HairView {
   setSurface(mesh: TriMesh): void;
@@ -30,7 +40,14 @@ export interface HairView {
   setOverlay(overlay: Partial<Overlay>): void;
   resize(width: number, height: number, pixelRatio?: number): void;
   render(): void;
-  /** PNG of the current view. */
+  /** PNG of the current view, as it is on screen. */
   toPNG(): Promise<Blob>;
+  /** PNG for export (see PictureOptions); throws a RangeError for a size out of range. */
+  picture(options?: PictureOptions): Promise<Blob>;
+  /**
+   * While a stroke is drawn or the view turns: a fraction of the strands, widened to keep the
+   * coverage; false returns to the full hair on the next render.
+   */
+  setMoving(moving: boolean): void;
   dispose(): void;
 }
