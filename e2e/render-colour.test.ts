@@ -3,7 +3,7 @@
 // for dark brown, blond, black and red; the highlight is brighter but keeps the hair's hue.
 import { afterAll, beforeAll, expect, it } from 'vitest';
 import { startHarness, type Harness } from './harness.ts';
-import { camera, coveredMask, renderScene, savePng, type Frame, type PlainStrands } from './render-helpers.ts';
+import { camera, coveredMask, lock, renderScene, savePng, type Frame, type PlainStrands } from './render-helpers.ts';
 import { deltaE2000, linearToLab, srgb8ToLab, type Lab } from '../test/support/colour.ts';
 import { project } from '../src/core/view/camera.ts';
 
@@ -21,23 +21,6 @@ const COLOURS: Record<string, [number, number, number]> = {
   black: [0.012, 0.008, 0.006],
   red: [0.42, 0.09, 0.035],
 };
-
-/** A lock hanging in front of the face: 6 cm wide, half a cm thick, 14 cm long, gently waved. */
-function lock(id: number, n = 1200, P = 8): PlainStrands {
-  const positions: number[] = [];
-  let s = 12345;
-  const rnd = (): number => {
-    s = (s * 1103515245 + 12345) % 2147483648;
-    return s / 2147483648;
-  };
-  for (let i = 0; i < n; i++) {
-    const x = -3 + 6 * rnd(),
-      z = 7.75 + 0.5 * rnd(),
-      ph = rnd() * 6;
-    for (let k = 0; k < P; k++) positions.push(x + 0.25 * Math.sin(0.6 * k + ph), 12 - 2 * k, z);
-  }
-  return { clusterId: id, strandCount: n, pointsPerStrand: P, positions };
-}
 
 const W = 200,
   H = 200;

@@ -173,3 +173,20 @@ export async function savePng(page: Page, path: string): Promise<void> {
   mkdirSync('/tmp/shots', { recursive: true });
   writeFileSync(path, Buffer.from(b64, 'base64'));
 }
+
+/** A lock hanging in front of the face: 6 cm wide, half a cm thick, 14 cm long, gently waved. */
+export function lock(id: number, n = 1200, P = 8): PlainStrands {
+  const positions: number[] = [];
+  let s = 12345;
+  const rnd = (): number => {
+    s = (s * 1103515245 + 12345) % 2147483648;
+    return s / 2147483648;
+  };
+  for (let i = 0; i < n; i++) {
+    const x = -3 + 6 * rnd(),
+      z = 7.75 + 0.5 * rnd(),
+      ph = rnd() * 6;
+    for (let k = 0; k < P; k++) positions.push(x + 0.25 * Math.sin(0.6 * k + ph), 12 - 2 * k, z);
+  }
+  return { clusterId: id, strandCount: n, pointsPerStrand: P, positions };
+}

@@ -55,7 +55,10 @@ export function helpHtml(grammar: readonly GrammarRow[] = GRAMMAR): string {
   </div>`;
 }
 
-export function createHelp(parent: HTMLElement, grammar: readonly GrammarRow[] = GRAMMAR): {
+export function createHelp(
+  parent: HTMLElement,
+  grammar: readonly GrammarRow[] = GRAMMAR,
+): {
   toggle(show?: boolean): void;
   readonly shown: boolean;
   readonly el: HTMLElement;

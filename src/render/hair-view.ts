@@ -55,7 +55,7 @@ export interface HairViewDebug extends HairView {
   setTransparency(mode: 'oit' | 'msaa'): void;
   /** Key light fixed in the world (towards the light), or null to follow the camera again. */
   setKeyLight(dir: readonly [number, number, number] | null): void;
-  /** Gains of the Marschner lobes R, TT and TRT (defaults 0.75, 0.9, 1). */
+  /** Gains of the Marschner lobes R, TT and TRT (defaults 0.75, 1.2, 1). */
   setLobes(r: number, tt: number, trt: number): void;
   /** The transparency mode in use and the fraction of strands drawn. */
   readonly mode: { transparency: 'oit' | 'msaa'; fraction: number };

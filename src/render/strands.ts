@@ -91,7 +91,7 @@ export class StrandLayer {
       uMinPx: { value: samples > 1 ? 0.7 : 1 },
       uSub: { value: MAX_SUB },
       uOpacity: { value: 1 },
-      uLobes: { value: new THREE.Vector3(0.75, 0.9, 1.0) },
+      uLobes: { value: new THREE.Vector3(0.75, 1.2, 1.0) },
       uAoKappa: { value: 0.3 },
       uHairGain: { value: 1.3 },
       uNearCm: { value: 0 },

@@ -22,10 +22,34 @@ export interface KeyBinding {
 }
 
 export const KEY_BINDINGS: readonly KeyBinding[] = [
-  { key: '1', ctrl: false, label: '1', says: 'choose the level for mouse, touch and pens without pressure', action: { kind: 'level', level: 1 } },
-  { key: '2', ctrl: false, label: '2', says: 'choose the level for mouse, touch and pens without pressure', action: { kind: 'level', level: 2 } },
-  { key: '3', ctrl: false, label: '3', says: 'choose the level for mouse, touch and pens without pressure', action: { kind: 'level', level: 3 } },
-  { key: 'e', ctrl: false, label: 'E', says: 'eraser on/off for mouse and touch (or hold Alt while drawing)', action: { kind: 'eraser' } },
+  {
+    key: '1',
+    ctrl: false,
+    label: '1',
+    says: 'choose the level for mouse, touch and pens without pressure',
+    action: { kind: 'level', level: 1 },
+  },
+  {
+    key: '2',
+    ctrl: false,
+    label: '2',
+    says: 'choose the level for mouse, touch and pens without pressure',
+    action: { kind: 'level', level: 2 },
+  },
+  {
+    key: '3',
+    ctrl: false,
+    label: '3',
+    says: 'choose the level for mouse, touch and pens without pressure',
+    action: { kind: 'level', level: 3 },
+  },
+  {
+    key: 'e',
+    ctrl: false,
+    label: 'E',
+    says: 'eraser on/off for mouse and touch (or hold Alt while drawing)',
+    action: { kind: 'eraser' },
+  },
   { key: 'z', ctrl: true, shift: false, label: 'Ctrl+Z', says: 'undo', action: { kind: 'undo' } },
   { key: 'z', ctrl: true, shift: true, label: 'Ctrl+Shift+Z', says: 'redo', action: { kind: 'redo' } },
   { key: 'y', ctrl: true, label: 'Ctrl+Y', says: 'redo', action: { kind: 'redo' } },

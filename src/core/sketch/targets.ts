@@ -195,7 +195,8 @@ export class Targets {
   get under(): ReadonlySet<Under> {
     if (this.memo.under === undefined) {
       const under = new Set<Under>();
-      if (!geometryNear(this.style, this.camera, this.model, this.x, this.y, COLOUR_WHEEL_RADIUS_PX)) under.add('nothing');
+      if (!geometryNear(this.style, this.camera, this.model, this.x, this.y, COLOUR_WHEEL_RADIUS_PX))
+        under.add('nothing');
       else {
         if (this.end) under.add('cluster-end');
         if (this.closest) under.add('cluster');

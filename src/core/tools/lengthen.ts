@@ -60,6 +60,8 @@ export const lengthen = defineTool({
     if (tail.length === 0) return unchanged(style, 'lengthen: the stroke is too short to add a segment');
     const points = [...kept, ...tail];
     const twist = [...c.twist.slice(0, kept.length), ...tail.map(() => 0)];
-    return { style: { ...style, clusters: style.clusters.map((k) => (k === c ? withChanges(c, { points, twist }) : k)) } };
+    return {
+      style: { ...style, clusters: style.clusters.map((k) => (k === c ? withChanges(c, { points, twist }) : k)) },
+    };
   },
 });
