@@ -100,6 +100,18 @@ function pinPositions(style: Hairstyle): Vec3[] {
   return pinsOf.pins;
 }
 
+let lastFullStyle: Hairstyle | null = null;
+let settle: ReturnType<typeof setTimeout> | undefined;
+/** Redraws the full hair once nothing has moved for a moment. */
+function settleSoon(): void {
+  clearTimeout(settle);
+  settle = setTimeout(() => {
+    lastFullStyle = shownStyle;
+    redraw = true;
+    schedule();
+  }, 200);
+}
+
 // render only when something changed (the engine says so through subscribe)
 function draw(): void {
   queued = false;
@@ -122,6 +134,11 @@ function draw(): void {
   const overlayKey = JSON.stringify(overlay);
   // the 3D view only when the hair, the camera or the overlay changed (not for ink or the cursor)
   if (redraw || engine.camera !== shownCamera || overlayKey !== shownOverlay) {
+    // a turning view or hair changing under the pen draws a level of detail; full hair once idle
+    const moving = engine.camera !== shownCamera || shownStyle !== lastFullStyle;
+    view.setMoving(moving);
+    if (moving) settleSoon();
+    else lastFullStyle = shownStyle;
     view.setCamera(engine.camera);
     view.setOverlay(overlay);
     view.render();

@@ -51,7 +51,7 @@ export interface ProjectFiles {
   /** Asks for a file and opens it. */
   load(): void;
   open(file: File, opts?: ReadOptions): Promise<boolean>;
-  exportAs(kind: 'usd-strands' | 'usd-guides' | 'obj' | 'png'): Promise<void>;
+  exportAs(kind: 'usd-strands' | 'usd-guides' | 'obj' | 'png' | 'png-sheet'): Promise<void>;
   /** Shows a message in the page. */
   notify(text: string, error?: boolean): void;
   /** The last message shown (tests read it). */
@@ -246,10 +246,17 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
     say(`Saved ${name}${PROJECT_EXTENSION}.`);
   }
 
-  async function exportAs(kind: 'usd-strands' | 'usd-guides' | 'obj' | 'png'): Promise<void> {
+  async function exportAs(kind: 'usd-strands' | 'usd-guides' | 'obj' | 'png' | 'png-sheet'): Promise<void> {
     try {
-      if (kind === 'png') {
-        download(`${name}.png`, await host.view.toPNG());
+      if (kind === 'png' || kind === 'png-sheet') {
+        // A clean picture: hair opaque, no overlays, at the size chosen beside the buttons.
+        const size = Number(sizeSelect.value) || undefined;
+        const file = `${name}${kind === 'png-sheet' ? '-sheet' : ''}.png`;
+        download(
+          file,
+          await host.view.picture({ size, transparent: transparent.checked, sheet: kind === 'png-sheet' }),
+        );
+        say(`Exported ${file}.`);
         return;
       }
       const styleNow = host.engine().committed;
@@ -280,7 +287,8 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
     ['USD', 'Export every strand as USD (.usda): Blender, Houdini, Maya, Omniverse', 'usd-strands'],
     ['USD guides', "Export only each cluster's control curve as USD", 'usd-guides'],
     ['OBJ', 'Export the head and every strand as OBJ polylines', 'obj'],
-    ['PNG', 'Save a picture of the current view', 'png'],
+    ['PNG', 'Save a picture of the current view without the editing overlays', 'png'],
+    ['Sheet', 'Save front, side, back and three-quarter views in one picture', 'png-sheet'],
   ];
   for (const [label, title, kind] of exports) {
     const b = document.createElement('button');
@@ -294,6 +302,21 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
     });
     group.append(b);
   }
+  // Picture size (longest side) and background for the PNG and Sheet buttons.
+  const sizeSelect = document.createElement('select');
+  sizeSelect.id = 'export-size';
+  sizeSelect.title = 'Picture size (longest side, pixels)';
+  for (const [label, v] of [
+    ['view size', ''],
+    ['1024 px', '1024'],
+    ['2048 px', '2048'],
+    ['4096 px', '4096'],
+  ])
+    sizeSelect.append(Object.assign(document.createElement('option'), { textContent: label, value: v }));
+  const transparent = Object.assign(document.createElement('input'), { type: 'checkbox', id: 'export-transparent' });
+  const tLabel = Object.assign(document.createElement('label'), { title: 'Transparent background for pictures' });
+  tLabel.append(transparent, ' transparent');
+  group.append(sizeSelect, tLabel);
   const sep = Object.assign(document.createElement('div'), { className: 'sep' });
   hud.append(sep, group);
 
