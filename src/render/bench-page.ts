@@ -1,4 +1,4 @@
-// /bench.html?strands=100000[&frames=20][&shadowFrames=20][&w=800&h=600]: renders a fixed synthetic scene of N
+// /bench.html?strands=100000[&frames=20][&shadowFrames=20][&w=800&h=600][&transparency=msaa]: renders a fixed synthetic scene of N
 // strands and reports the median ms per frame with the GPU work finished (a 1-pixel readPixels
 // after each frame waits for it) as window.benchResult, and in the page. Two figures: frames
 // that reuse the shadow maps (camera and hair still) and frames that re-render them (editing).
@@ -44,11 +44,19 @@ const median = (xs: number[]): number => {
 
 const yieldToPage = (): Promise<void> => new Promise((r) => setTimeout(r, 0));
 
-async function bench(n: number, frames: number, shadowFrames: number, w: number, h: number): Promise<BenchResult> {
+async function bench(
+  n: number,
+  frames: number,
+  shadowFrames: number,
+  w: number,
+  h: number,
+  transparency: 'oit' | 'msaa',
+): Promise<BenchResult> {
   await yieldToPage(); // let the page finish loading first
   const canvas = document.createElement('canvas');
   document.body.appendChild(canvas);
   const view = createHairView(canvas);
+  view.setTransparency(transparency);
   view.resize(w, h, 1);
   view.setSurface(ellipsoidHead());
   const clusters = syntheticStrands(n);
@@ -96,7 +104,7 @@ if (q.has('strands')) {
   const shadowFrames = Math.max(0, Math.min(500, Number(q.get('shadowFrames') ?? frames) || 0));
   const w = Math.max(1, Number(q.get('w')) || 800),
     h = Math.max(1, Number(q.get('h')) || 600);
-  bench(n, frames, shadowFrames, w, h).then(
+  bench(n, frames, shadowFrames, w, h, q.get('transparency') === 'msaa' ? 'msaa' : 'oit').then(
     (r) => {
       window.benchResult = r;
       out.textContent = JSON.stringify(r);
