@@ -13,7 +13,12 @@ import type { DistanceField } from './surface/distance-field.ts';
 import type { Sample, Stroke } from './sketch/sample.ts';
 import { levelIsFixed, levelOf, type Level } from './sketch/pressure.ts';
 import { chooseRow, grammarOf, type GrammarRow, type PenEnd } from './sketch/grammar.ts';
-import { recognize as recognizeGesture, type Gesture } from './sketch/gestures/recognize.ts';
+import {
+  type Gesture,
+  RECOGNIZER_VERSION,
+  type RecognizerVersion,
+  recognize as recognizeGesture,
+} from './sketch/gestures/recognize.ts';
 import { TapTracker } from './sketch/double-tap.ts';
 import { Targets } from './sketch/targets.ts';
 import { hiddenWheel, type WheelState } from './sketch/colour-wheel.ts';
@@ -45,6 +50,8 @@ export interface EngineOptions {
   /** The tools strokes can choose (the built-in list when absent). */
   readonly tools?: readonly Tool[];
   readonly recognize?: (stroke: Stroke) => Gesture;
+  /** Which gesture decision to read strokes with (default the newest); a replayed log names its own. */
+  readonly recognizer?: RecognizerVersion;
   /** Undo and redo steps to start with (an autosaved session); its present is the style. */
   readonly history?: { readonly past: readonly Hairstyle[]; readonly future: readonly Hairstyle[] };
 }
@@ -112,7 +119,8 @@ export class Engine {
     this.tools = opts.tools ?? TOOLS;
     this.grammar = grammarOf(this.tools);
     this.byName = new Map(this.tools.map((t) => [t.name, t]));
-    this.recognize = opts.recognize ?? recognizeGesture;
+    const recognizer = opts.recognizer ?? RECOGNIZER_VERSION;
+    this.recognize = opts.recognize ?? ((s) => recognizeGesture(s, recognizer));
     this.cam = opts.camera;
     this.stickyLevel = opts.level ?? 3;
     this.eraserMode = opts.eraser ?? false;
@@ -126,6 +134,7 @@ export class Engine {
         level: this.stickyLevel,
         eraser: this.eraserMode,
         activeColour: [...this.colour] as [number, number, number],
+        recognizer,
       },
       style: opts.style,
       history: opts.history,
@@ -506,6 +515,7 @@ export function replay(
     level: log.settings.level,
     eraser: log.settings.eraser,
     activeColour: log.settings.activeColour,
+    recognizer: log.settings.recognizer ?? 1,
     tools,
   });
   for (const ev of log.events) engine.handle(ev);
