@@ -1,6 +1,7 @@
-// The hair renderer: matte head (head.ts), Kajiya-Kay strands as camera-facing ribbons
-// (strands.ts), deep opacity shadow maps from a key light (lighting.ts, shadow.ts) and the
-// editing overlays (overlays.ts). This file wires them into one HairView.
+// The hair renderer: matte head (head.ts), strands as camera-facing ribbons (strands.ts) shaded
+// Kajiya-Kay plus Marschner and blended order-independently (oit.ts), key, fill and rim lights
+// with deep opacity shadow maps (lighting.ts, shadow.ts), the editing overlays (overlays.ts)
+// and clean pictures for export (picture.ts). This file wires them into one HairView.
 import * as THREE from 'three';
 import type { HairView, Overlay } from './types.ts';
 import type { Camera } from '../core/view/camera.ts';
