@@ -68,12 +68,24 @@ vec3 lightCoord(vec3 world) {
 }
 // Hair opacity between a point and the outside of the hair towards the key light, from one
 // filtered sample; capped, so that hair behind the head is not taken for the inside of a bun.
+// The depth map is blended over the four nearest texels, as in bilinearTrans: a nearest lookup
+// would show its texels as blocks.
+float texelOpacity(ivec2 t, ivec2 last, float z, vec4 o) {
+  float dd = (z - texelFetch(uDepthMap, clamp(t, ivec2(0), last), 0).r) * uDepthRange - 0.08;
+  return layerOpacity(o, dd);
+}
 float hairDepthOpacity(vec3 world) {
   if (uShadowOn < 0.5) return 0.0;
   vec3 c = lightCoord(world);
   if (c.x <= 0.0 || c.y <= 0.0 || c.x >= 1.0 || c.y >= 1.0) return 0.0;
-  float dd = (c.z - texture(uDepthMap, c.xy).r) * uDepthRange - 0.08;
-  return min(layerOpacity(texture(uOpacityMap, c.xy), dd), 6.0);
+  ivec2 size = textureSize(uDepthMap, 0);
+  vec2 p = c.xy * vec2(size) - 0.5;
+  vec2 f = fract(p);
+  ivec2 i = ivec2(floor(p)), last = size - 1;
+  vec4 o = texture(uOpacityMap, c.xy);
+  float a = texelOpacity(i, last, c.z, o), b = texelOpacity(i + ivec2(1, 0), last, c.z, o);
+  float d = texelOpacity(i + ivec2(0, 1), last, c.z, o), e = texelOpacity(i + ivec2(1, 1), last, c.z, o);
+  return min(mix(mix(a, b, f.x), mix(d, e, f.x), f.y), 6.0);
 }
 float transmittance(vec3 world) {
   if (uShadowOn < 0.5) return 1.0;
