@@ -1,107 +1,136 @@
-// Records docs/picture/session.json, the session behind the README's picture: real pen strokes in
-// the page (headless Chromium, pointer events through CDP) that implant hair from the crown down
-// all round the head, turning the view with the barrel button between rounds. Run it again only
-// to change the hairstyle itself (npx tsx scripts/picture-record.ts); `npm run picture` replays it.
+// Records docs/picture/session.json, the session behind the README's picture: pen strokes that
+// implant hair from the crown down all round the head, the view turned with the barrel button
+// between rounds. The pointer events go through the app's engine exactly as the page feeds them
+// (the same events a session log holds), here in Node, because drawing every pointer move in
+// software WebGL makes recording in a headless browser take many minutes. Run it again only to
+// change the hairstyle itself (npx tsx scripts/picture-record.ts); `npm run picture` renders it.
 import { writeFileSync } from 'node:fs';
 import { resolve } from 'node:path';
-import type { Page } from 'playwright-core';
-import { startHarness } from '../e2e/harness.ts';
-import { pen } from '../e2e/sketch-pen.ts';
+import { Engine } from '../src/core/engine.ts';
+import type { PointerInput as LogPointer } from '../src/core/io/session.ts';
+import { stringifySessionLog } from '../src/core/io/session.ts';
+import { defaultSurface } from '../src/core/surface/default.ts';
+import { defaultCamera, project } from '../src/core/view/camera.ts';
 
 export const VIEWPORT = { width: 900, height: 700 };
 /** The picture's view: turned this many degrees from the front. */
 export const PICTURE_YAW = 40;
 const OUT = resolve(import.meta.dirname, '..', 'docs', 'picture', 'session.json');
 
-type XY = [number, number];
-interface Hs {
-  pixelOf(p: readonly number[]): XY;
-  surfaceHit(o: readonly number[], d: readonly number[]): number[] | null;
-  state(): { style: { clusters: unknown[] } };
-  sessionLog(): unknown;
-}
+type XY = readonly [number, number];
 
-/** Where the scalp point straight below (x, top, z) shows on screen, or null off the head. */
-const scalpPixel = (page: Page, x: number, z: number): Promise<XY | null> =>
-  page.evaluate(
-    ([x, z]) => {
-      const h = (window as unknown as { hairsketch: Hs }).hairsketch;
-      const p = h.surfaceHit([x, 40, z], [0, -1, 0]);
-      return p ? h.pixelOf(p) : null;
-    },
-    [x, z] as const,
-  );
+/** Feeds pen and barrel input to an engine as pointer events, 16 ms apart. */
+export class Hand {
+  t = 0;
+  constructor(
+    readonly send: (ev: LogPointer) => void,
+    readonly size: { width: number; height: number } = VIEWPORT,
+  ) {}
 
-/** Turns the view about its vertical by `deg` degrees with horizontal barrel drags through the middle. */
-export async function turn(page: Page, deg: number): Promise<void> {
-  const p = await pen(page);
-  const { width, height } = page.viewportSize() ?? VIEWPORT;
-  const r = Math.min(width, height) / 2;
-  const cx = width / 2,
-    cy = height / 2;
-  // a drag from -s to +s (in trackball radii) through the centre turns by 2 asin(s)
-  for (let left = deg; Math.abs(left) > 1e-6; ) {
-    const step = Math.sign(left) * Math.min(40, Math.abs(left));
-    const s = Math.sin(((step / 2) * Math.PI) / 180);
-    await p.rightDrag([cx - s * r, cy], [cx + s * r, cy], 8);
-    left -= step;
+  private ev(phase: LogPointer['phase'], [x, y]: XY, pressure: number, buttons: number, pointerType: 'pen' | 'mouse') {
+    this.t += 16;
+    this.send({
+      type: 'pointer',
+      phase,
+      x,
+      y,
+      pressure,
+      pointerType,
+      eraser: false,
+      barrel: false,
+      buttons,
+      t: this.t,
+    });
+  }
+
+  /** A pen stroke through the points at one pressure, a sample every `step` px. */
+  stroke(points: readonly XY[], pressure: number, step = 6): void {
+    this.ev('move', points[0]!, 0, 0, 'pen');
+    this.ev('down', points[0]!, pressure, 1, 'pen');
+    for (let i = 1; i < points.length; i++) {
+      const [ax, ay] = points[i - 1]!,
+        [bx, by] = points[i]!;
+      const n = Math.max(1, Math.ceil(Math.hypot(bx - ax, by - ay) / step));
+      for (let k = 1; k <= n; k++)
+        this.ev('move', [ax + ((bx - ax) * k) / n, ay + ((by - ay) * k) / n], pressure, 1, 'pen');
+    }
+    this.ev('up', points[points.length - 1]!, 0, 0, 'pen');
+    this.t += 300; // a pause between strokes, so no two read as a double tap
+  }
+
+  /** Turns the view about its vertical by `deg` degrees: horizontal right-button drags through the middle. */
+  turn(deg: number): void {
+    const r = Math.min(this.size.width, this.size.height) / 2;
+    const cx = this.size.width / 2,
+      cy = this.size.height / 2;
+    // a drag from -s to +s (in trackball radii) through the centre turns by 2 asin(s)
+    for (let left = deg; Math.abs(left) > 1e-6; ) {
+      const step = Math.sign(left) * Math.min(40, Math.abs(left));
+      const s = Math.sin(((step / 2) * Math.PI) / 180);
+      const from: XY = [cx - s * r, cy],
+        to: XY = [cx + s * r, cy];
+      this.ev('down', from, 0.5, 2, 'mouse');
+      for (let k = 1; k <= 8; k++) this.ev('move', [from[0] + ((to[0] - from[0]) * k) / 8, cy], 0.5, 2, 'mouse');
+      this.ev('up', to, 0, 0, 'mouse');
+      left -= step;
+    }
   }
 }
 
-/**
- * One round of implants seen from the current view: roots along a line of scalp points (x, z),
- * each stroke falling `fall` px and swaying `sway` px sideways as it goes.
- */
-async function round(page: Page, roots: [number, number][], fall: number, sway: (i: number) => number): Promise<void> {
-  const p = await pen(page);
-  for (let i = 0; i < roots.length; i++) {
-    const at = await scalpPixel(page, roots[i]![0], roots[i]![1]);
-    if (!at) continue;
-    const [x, y] = at;
-    const dx = sway(i);
-    await p.stroke(
-      [
-        [x, y],
-        [x + dx * 0.35, y + fall * 0.3],
-        [x + dx * 0.8, y + fall * 0.7],
-        [x + dx, y + fall],
-      ],
-      0.9,
-    );
-  }
+function record(): Engine {
+  const scene = defaultSurface();
+  const engine = new Engine({ ...scene, camera: defaultCamera(VIEWPORT.width, VIEWPORT.height) });
+  const hand = new Hand((ev) => engine.handle(ev));
+  /** Where the scalp point straight below (x, z) shows in the current view. */
+  const scalpPixel = (x: number, z: number): XY | null => {
+    const hit = scene.surface.raycast([x, 40, z], [0, -1, 0]);
+    if (!hit) return null;
+    const q = project(engine.camera, hit.point);
+    return [q.x, q.y];
+  };
+  /** One round of implants: roots along a line of scalp points, each stroke falling and swaying. */
+  const round = (a: XY, b: XY, n: number, fall: number, sway: (i: number) => number): void => {
+    for (let i = 0; i < n; i++) {
+      const at = scalpPixel(a[0] + ((b[0] - a[0]) * i) / (n - 1), a[1] + ((b[1] - a[1]) * i) / (n - 1));
+      if (!at) continue;
+      const [x, y] = at,
+        dx = sway(i);
+      hand.stroke(
+        [
+          [x, y],
+          [x + dx * 0.35, y + fall * 0.3],
+          [x + dx * 0.8, y + fall * 0.7],
+          [x + dx, y + fall],
+        ],
+        0.9,
+      );
+    }
+  };
+  // front: a fringe swept to the sides from a parting, and the top combed the same way
+  round([-5, 5], [5, 5], 9, 150, (i) => (i - 4) * 12);
+  round([-4, 2], [4, 2], 5, 190, (i) => (i - 2) * 34);
+  hand.turn(90);
+  // the head's right side (seen from the right)
+  round([6, 3], [6, -7], 6, 300, (i) => -10 + i * 5);
+  round([3.5, 1], [3.5, -8], 5, 330, (i) => -6 + i * 4);
+  hand.turn(90);
+  // the back: long hair from the crown
+  round([-6, -2], [6, -2], 7, 340, (i) => (i - 3) * 12);
+  round([-6, -5.5], [6, -5.5], 7, 330, (i) => (i - 3) * 14);
+  round([-5, -9], [5, -9], 6, 310, (i) => (i - 2.5) * 16);
+  hand.turn(90);
+  // the head's left side
+  round([-6, -7], [-6, 3], 6, 300, (i) => 10 - i * 5);
+  round([-3.5, -8], [-3.5, 1], 5, 330, (i) => 6 - i * 4);
+  // on round to a three-quarter view of the face; the level back to 1, as the toolbar sets it,
+  // so the hair shows opaque and the scalp outline is gone
+  hand.turn(90 + PICTURE_YAW);
+  engine.handle({ type: 'command', name: 'level', level: 1, t: (hand.t += 16) });
+  return engine;
 }
 
-const line = (a: [number, number], b: [number, number], n: number): [number, number][] =>
-  Array.from({ length: n }, (_, i) => [a[0] + ((b[0] - a[0]) * i) / (n - 1), a[1] + ((b[1] - a[1]) * i) / (n - 1)]);
-
-async function main(): Promise<void> {
-  const h = await startHarness();
-  try {
-    const page = await h.newPage('/', VIEWPORT);
-    await page.waitForFunction(() => (window as unknown as { hairsketch?: { ready?: boolean } }).hairsketch?.ready);
-    // front: a fringe swept to the sides from a parting
-    await round(page, line([-5, 5], [5, 5], 7), 170, (i) => (i - 3) * 35);
-    await turn(page, 90);
-    // the head's right side (seen from the right)
-    await round(page, line([6, 3], [6, -7], 5), 300, (i) => -10 + i * 6);
-    await turn(page, 90);
-    // the back: long hair from the crown
-    await round(page, line([-6, -5], [6, -5], 7), 330, (i) => (i - 3) * 14);
-    await round(page, line([-5, -9], [5, -9], 5), 320, (i) => (i - 2) * 18);
-    await turn(page, 90);
-    // the head's left side
-    await round(page, line([-6, -7], [-6, 3], 5), 300, (i) => 10 - i * 6);
-    // round to a three-quarter view of the face for the picture
-    await turn(page, 90 + PICTURE_YAW);
-    const log = await page.evaluate(() => (window as unknown as { hairsketch: Hs }).hairsketch.sessionLog());
-    writeFileSync(OUT, `${JSON.stringify(log)}\n`);
-    const n = await page.evaluate(
-      () => (window as unknown as { hairsketch: Hs }).hairsketch.state().style.clusters.length,
-    );
-    console.log(`wrote ${OUT}: ${n} clusters`);
-  } finally {
-    await h.close();
-  }
+if (import.meta.url === `file://${process.argv[1]}`) {
+  const engine = record();
+  writeFileSync(OUT, stringifySessionLog(engine.sessionLog()));
+  console.log(`wrote ${OUT}: ${engine.committed.clusters.length} clusters`);
 }
-
-if (import.meta.url === `file://${process.argv[1]}`) await main();

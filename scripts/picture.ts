@@ -7,7 +7,7 @@ import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import type { Page } from 'playwright-core';
 import { startHarness } from '../e2e/harness.ts';
-import { PICTURE_YAW, turn } from './picture-record.ts';
+import { Hand, PICTURE_YAW } from './picture-record.ts';
 
 const DIR = resolve(import.meta.dirname, '..', 'docs', 'picture');
 const LOG = resolve(DIR, 'session.json');
@@ -55,7 +55,7 @@ async function main(): Promise<void> {
     await page.waitForFunction(() => (window as unknown as { hairsketch?: { ready?: boolean } }).hairsketch?.ready);
     await page.evaluate((l) => (window as unknown as { hairsketch: Hs }).hairsketch.load(l), log);
     // only the 3D view: no buttons, messages or help over it
-    await page.addStyleTag({ content: '#hud, #ink, #io-message, #io-drop, #help { display: none !important; }' });
+    await page.addStyleTag({ content: '#app > :not(#view) { display: none !important; }' });
     await settle(page);
     const stats = await page.evaluate(() => {
       const hs = (window as unknown as { hairsketch: Hs }).hairsketch;
@@ -70,13 +70,21 @@ async function main(): Promise<void> {
     );
     if (viewsDir) {
       mkdirSync(viewsDir, { recursive: true });
+      await view.screenshot({ path: resolve(viewsDir, 'picture.png') });
       // turn (with the barrel button, as a person would) to the front, the right side and the back
       for (const [name, by] of [
         ['front', -PICTURE_YAW],
         ['side', 90],
         ['back', 90],
       ] as const) {
-        await turn(page, by);
+        const events: unknown[] = [];
+        const hand = new Hand((ev) => events.push(ev), log.viewport);
+        hand.t = 1e7; // after everything in the log
+        hand.turn(by);
+        await page.evaluate((evs) => {
+          const hs = (window as unknown as { hairsketch: { engine: { handle(ev: unknown): void } } }).hairsketch;
+          for (const ev of evs) hs.engine.handle(ev);
+        }, events);
         await settle(page);
         const file = resolve(viewsDir, `${name}.png`);
         await view.screenshot({ path: file });
