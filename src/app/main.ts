@@ -10,8 +10,10 @@ import type { Vec3 } from '../core/math/vec3.ts';
 import type { ClusterStrands } from '../core/strands/types.ts';
 import { createHairView } from '../render/hair-view.ts';
 import { attachInput } from './input.ts';
-import { attachColourWheel } from './colour-wheel.ts';
+import { mountColourWheel } from './colour-wheel.ts';
+import { sessionTime } from './clock.ts';
 import { createToolbar } from './toolbar.ts';
+import { outcomeText } from '../core/sketch/outcome.ts';
 import { createHelp } from './help.ts';
 import { cursorUpdater } from './cursor.ts';
 import { createInk } from './ink.ts';
@@ -58,14 +60,15 @@ let shownOverlay = '';
 let redraw = true;
 
 const send = (ev: SessionEvent): void => engine.handle(ev);
-const t0 = performance.now();
-const stamp = (): number => Math.round((performance.now() - t0) * 1000) / 1000;
+const stamp = (): number => sessionTime();
 
 function useEngine(next: Engine): void {
   unsubscribe();
   engine = next;
   unsubscribe = engine.subscribe(schedule);
   shownStyle = null;
+  seenStroke = next.lastStroke;
+  outcome = null;
   fit();
   schedule();
 }
@@ -134,8 +137,22 @@ function draw(): void {
     frames++;
   }
   ink.draw(fb);
+  wheel.update(fb.wheel);
+  wheel.setActive(engine.activeColour);
   setCursor(fb.cursor);
-  toolbar.update(fb, { clusters: style.clusters.length, strands: strandTotal() });
+  toolbar.update(fb, { clusters: style.clusters.length, strands: strandTotal(), outcome: strokeOutcome() });
+}
+
+// What the last stroke did, for the status line: kept until the next stroke.
+let seenStroke: Engine['lastStroke'] = engine.lastStroke;
+let outcome: string | null = null;
+function strokeOutcome(): string | null {
+  const last = engine.lastStroke;
+  if (last !== seenStroke) {
+    outcome = last ? outcomeText(last) : null;
+    seenStroke = last;
+  }
+  return outcome;
 }
 
 const toolbar = createToolbar(hud, app, {
@@ -190,12 +207,7 @@ attachInput({
     return false;
   },
 });
-// after the input handlers, so the engine has seen each pointer event before the wheel reads it
-attachColourWheel(app, canvas, {
-  colourHere: () => engine.feedback.cursor === 'colour',
-  strokeLevel: () => (engine.feedback.ink.length ? engine.feedback.level : null),
-  activeColour: () => engine.activeColour,
-});
+const wheel = mountColourWheel(app);
 addEventListener('resize', fit);
 fit();
 loading.remove();
