@@ -7,6 +7,7 @@ import { decodeHistory, encodeHistory, type HistorySnapshot } from '../core/io/h
 import { clusterJson, loadProject, saveProject, type EmbeddedMesh, type Project } from '../core/io/project.ts';
 import { projectScene, type Scene } from '../core/io/project-surface.ts';
 import { withViewport } from '../core/view/camera.ts';
+import { openDb as openIdb, transactionDone } from './idb.ts';
 
 const DB = 'hairsketch';
 const STORE = 'autosave';
@@ -19,23 +20,17 @@ interface AutosaveRecord {
   readonly history: string;
 }
 
-function openDb(): Promise<IDBDatabase> {
-  return new Promise((resolve, reject) => {
-    const req = indexedDB.open(DB, 1);
-    req.onupgradeneeded = () => req.result.createObjectStore(STORE);
-    req.onsuccess = () => resolve(req.result);
-    req.onerror = () => reject(req.error ?? new Error('IndexedDB could not be opened'));
-  });
-}
+const openDb = (): Promise<IDBDatabase> => openIdb(DB, STORE);
 
-function request<T>(db: IDBDatabase, mode: IDBTransactionMode, f: (s: IDBObjectStore) => IDBRequest<T>): Promise<T> {
-  return new Promise((resolve, reject) => {
-    const tx = db.transaction(STORE, mode);
-    const req = f(tx.objectStore(STORE));
-    tx.oncomplete = () => resolve(req.result);
-    tx.onerror = () => reject(tx.error ?? new Error('IndexedDB transaction failed'));
-    tx.onabort = () => reject(tx.error ?? new Error('IndexedDB transaction aborted (the disk may be full)'));
-  });
+async function request<T>(
+  db: IDBDatabase,
+  mode: IDBTransactionMode,
+  f: (s: IDBObjectStore) => IDBRequest<T>,
+): Promise<T> {
+  const tx = db.transaction(STORE, mode);
+  const req = f(tx.objectStore(STORE));
+  await transactionDone(tx);
+  return req.result;
 }
 
 export interface Restored {

@@ -7,29 +7,13 @@ import {
   defaultSurfaceSnapshot,
   restoreDefaultSurface,
 } from '../core/surface/default.ts';
+import { openDb, transactionDone } from './idb.ts';
 
 const DB = 'hairsketch-head';
 const STORE = 'surfaces';
 
 /** Where the default head came from on this visit, for tests and the benchmark. */
 export type HeadSource = 'cache' | 'built';
-
-function openDb(): Promise<IDBDatabase> {
-  return new Promise((resolve, reject) => {
-    const req = indexedDB.open(DB, 1);
-    req.onupgradeneeded = () => req.result.createObjectStore(STORE);
-    req.onsuccess = () => resolve(req.result);
-    req.onerror = () => reject(req.error ?? new Error('IndexedDB could not be opened'));
-  });
-}
-
-function done(tx: IDBTransaction): Promise<void> {
-  return new Promise((resolve, reject) => {
-    tx.oncomplete = () => resolve();
-    tx.onerror = () => reject(tx.error ?? new Error('IndexedDB transaction failed'));
-    tx.onabort = () => reject(tx.error ?? new Error('IndexedDB transaction aborted (the disk may be full)'));
-  });
-}
 
 /**
  * Makes defaultSurface() ready: from the cache when it holds this head, else built (and then
@@ -38,10 +22,10 @@ function done(tx: IDBTransaction): Promise<void> {
 export async function loadDefaultHead(): Promise<HeadSource> {
   let db: IDBDatabase | null = null;
   try {
-    db = await openDb();
+    db = await openDb(DB, STORE);
     const tx = db.transaction(STORE, 'readonly');
     const req = tx.objectStore(STORE).get(DEFAULT_SURFACE_KEY);
-    await done(tx);
+    await transactionDone(tx);
     if (req.result !== undefined) {
       restoreDefaultSurface(req.result);
       db.close();
@@ -64,7 +48,7 @@ async function store(db: IDBDatabase): Promise<void> {
     const s = tx.objectStore(STORE);
     s.clear();
     s.put(defaultSurfaceSnapshot(), DEFAULT_SURFACE_KEY);
-    await done(tx);
+    await transactionDone(tx);
   } catch (e) {
     // no space or private browsing: the head is simply built again next time
     console.warn(`hairsketch: the head could not be cached (${(e as Error).message})`);
