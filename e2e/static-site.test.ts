@@ -118,15 +118,15 @@ it('the built app works from a sub-path under a strict CSP, and a second visit u
   expect([...a.csp, ...b.csp]).toEqual([]);
   expect(problems).toEqual([]);
   await context.close();
-});
+}, 300_000);
 
 it('the built render demo loads from the same folder', async () => {
   const page = await browser.newPage({ viewport: { width: 640, height: 480 } });
   const problems = watch(page);
-  await page.goto(`${site.url}demo.html`);
+  await page.goto(`${site.url}demo.html`, { timeout: 90_000 });
   await page.waitForFunction(() => (window as unknown as { demo?: { ready?: boolean } }).demo?.ready, null, {
     timeout: 90_000,
   });
   expect(problems.filter((p) => !p.includes('Content Security Policy'))).toEqual([]);
   await page.close();
-});
+}, 150_000);

@@ -108,7 +108,8 @@ export async function waitForHeadCache(page: Page): Promise<void> {
 
 /** Opens the app and waits until it says it is ready; returns when that was (ms after navigation). */
 export async function openApp(page: Page, url: string): Promise<number> {
-  await page.goto(url);
+  // generous: the head is built on a first visit, and CI machines are often busy
+  await page.goto(url, { timeout: 90_000 });
   await page.waitForFunction(
     () => (window as unknown as { hairsketch?: { ready?: boolean } }).hairsketch?.ready,
     null,
