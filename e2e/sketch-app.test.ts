@@ -7,7 +7,7 @@ import { startHarness, type Harness } from './harness.ts';
 import { pen, type Pen } from './sketch-pen.ts';
 import { parseSessionLog } from '../src/core/io/session.ts';
 import { replay } from '../src/core/engine.ts';
-import { defaultSurface } from '../src/core/surface/default.ts';
+import { defaultSurface, headVersion } from '../src/core/surface/default.ts';
 
 let h: Harness;
 let page: Page;
@@ -302,7 +302,7 @@ describe('the sketching page', () => {
     });
     const parsed = parseSessionLog(log);
     expect(parsed.events.some((e) => e.type === 'pointer' && e.pointerType === 'pen')).toBe(true);
-    const engine = replay(parsed, defaultSurface());
+    const engine = replay(parsed, defaultSurface(headVersion(parsed.style?.surface)));
     expect(JSON.stringify(engine.committed)).toBe(style);
   });
 });

@@ -1,9 +1,9 @@
 // The page: one perspective view of the head, the buttons, the help, and the engine fed by the
 // pointer. Small on purpose: each part lives in its own module and is wired here.
 import { Engine, replay } from '../core/engine.ts';
-import type { Hairstyle } from '../core/hair/hairstyle.ts';
+import { emptyHairstyle, NEW_HEAD, type Hairstyle } from '../core/hair/hairstyle.ts';
 import { parseSessionLog, stringifySessionLog, type SessionEvent, type SessionLog } from '../core/io/session.ts';
-import { defaultSurface } from '../core/surface/default.ts';
+import { defaultSurface, headVersion } from '../core/surface/default.ts';
 import { defaultCamera, project } from '../core/view/camera.ts';
 import type { Vec3 } from '../core/math/vec3.ts';
 import type { ClusterStrands } from '../core/strands/types.ts';
@@ -32,7 +32,7 @@ canvas.tabIndex = 0;
 await new Promise((r) => requestAnimationFrame(() => setTimeout(r, 0)));
 // the work autosaved before a reload, a crash or a closed tab, or else the default head
 const resumed = await resumeFromAutosave(Math.max(1, innerWidth), Math.max(1, innerHeight));
-let scene: Scene = resumed && 'scene' in resumed ? resumed.scene : defaultSurface();
+let scene: Scene = resumed && 'scene' in resumed ? resumed.scene : defaultSurface(headVersion(NEW_HEAD));
 let embedded: EmbeddedMesh | undefined = resumed && 'scene' in resumed ? resumed.embedded : undefined;
 const view = createHairView(canvas);
 view.setSurface(scene.mesh);
@@ -44,7 +44,11 @@ const help = createHelp(app);
 let engine =
   resumed && 'engine' in resumed
     ? resumed.engine
-    : new Engine({ ...scene, camera: defaultCamera(Math.max(1, innerWidth), Math.max(1, innerHeight)) });
+    : new Engine({
+        ...scene,
+        camera: defaultCamera(Math.max(1, innerWidth), Math.max(1, innerHeight)),
+        style: emptyHairstyle(NEW_HEAD),
+      });
 let unsubscribe = engine.subscribe(schedule);
 let shownStyle: Hairstyle | null = null;
 let shownStrands: ReadonlyMap<number, ClusterStrands> = new Map();
@@ -57,6 +61,21 @@ let redraw = true;
 const send = (ev: SessionEvent): void => engine.handle(ev);
 const t0 = performance.now();
 const stamp = (): number => Math.round((performance.now() - t0) * 1000) / 1000;
+
+function showScene(next: Scene): void {
+  if (next === scene) return;
+  scene = next;
+  view.setSurface(next.mesh);
+  strands = new StrandCache(next.field);
+}
+
+/** Replays a log on the head it was recorded on (a log without a style: the first default head). */
+function replayOnItsHead(log: SessionLog): void {
+  const ref = log.style?.surface;
+  if (ref?.kind !== 'mesh') showScene(defaultSurface(headVersion(ref)));
+  useEngine(replay(log, scene));
+  autosave.watch(engine);
+}
 
 function useEngine(next: Engine): void {
   unsubscribe();
@@ -153,20 +172,13 @@ const files = createProjectFiles(app, hud, {
   scene: () => scene,
   embedded: () => embedded,
   show(next, nextEngine, nextEmbedded) {
-    if (next !== scene) {
-      scene = next;
-      view.setSurface(next.mesh);
-      strands = new StrandCache(next.field);
-    }
+    showScene(next);
     embedded = nextEmbedded;
     useEngine(nextEngine);
     autosave.watch(nextEngine);
   },
   strands: (style) => strands.update(style),
-  replayLog: (text) => {
-    useEngine(replay(parseSessionLog(text), scene));
-    autosave.watch(engine);
-  },
+  replayLog: (text) => replayOnItsHead(parseSessionLog(text)),
   view,
 });
 
@@ -226,10 +238,7 @@ draw();
   surfaceHit: (origin: Vec3, dir: Vec3) => scene.surface.raycast(origin, dir)?.point ?? null,
   sessionLog: (): SessionLog => engine.sessionLog(),
   /** Replays a log (object or JSON text) into a fresh engine and shows it. */
-  load: (log: unknown) => {
-    useEngine(replay(parseSessionLog(log), scene));
-    autosave.watch(engine);
-  },
+  load: (log: unknown) => replayOnItsHead(parseSessionLog(log)),
   files,
   autosave,
   resumed: resumed ? ('error' in resumed ? resumed.error : (resumed.note ?? 'resumed')) : null,

@@ -4,7 +4,7 @@ import { readFileSync, writeFileSync } from 'node:fs';
 import { replay } from '../core/engine.ts';
 import type { Hairstyle } from '../core/hair/hairstyle.ts';
 import { parseSessionLog, SessionLogError } from '../core/io/session.ts';
-import { defaultSurface } from '../core/surface/default.ts';
+import { defaultSurface, headVersion } from '../core/surface/default.ts';
 
 const USAGE = 'usage: hairsketch replay <session.json> -o <out.json>\n';
 
@@ -53,7 +53,7 @@ export async function replayCommand(args: string[]): Promise<number> {
       );
       return 1;
     }
-    const engine = replay(log, defaultSurface());
+    const engine = replay(log, defaultSurface(headVersion(log.style?.surface)));
     writeFileSync(output, hairstyleJson(engine.committed));
     process.stdout.write(
       `${input}: ${log.events.length} events -> ${engine.committed.clusters.length} clusters, written to ${output}\n`,

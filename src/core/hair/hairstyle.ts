@@ -5,7 +5,12 @@ import type { Cluster, Colour } from './cluster.ts';
  * with its BVH and distance field is built from it and kept in the context, not in the value).
  */
 export type SurfaceRef =
-  | { readonly kind: 'default-head'; readonly params?: Readonly<Record<string, number>> }
+  | {
+      readonly kind: 'default-head';
+      /** Which default head: absent is the first one (old projects and logs), 2 the mannequin. */
+      readonly version?: 2;
+      readonly params?: Readonly<Record<string, number>>;
+    }
   | { readonly kind: 'mesh'; readonly name: string; readonly hash: string };
 
 /** An ordered set of clusters plus the surface they grow on. Immutable value. */
@@ -15,6 +20,9 @@ export interface Hairstyle {
   /** Next free cluster id (ids are never reused within a hairstyle). */
   readonly nextId: number;
 }
+
+/** The head new hairstyles grow on (the mannequin); a ref without a version is the first head. */
+export const NEW_HEAD: SurfaceRef = { kind: 'default-head', version: 2 };
 
 export const emptyHairstyle = (surface: SurfaceRef = { kind: 'default-head' }): Hairstyle => ({
   surface,

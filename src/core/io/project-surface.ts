@@ -3,7 +3,8 @@
 import { strandCount } from '../hair/cluster.ts';
 import type { Hairstyle } from '../hair/hairstyle.ts';
 import { createDefaultHead, type HeadParams } from '../surface/default-head.ts';
-import { defaultSurface } from '../surface/default.ts';
+import { defaultSurface, headVersion } from '../surface/default.ts';
+import { createMannequinHead } from '../surface/mannequin-head.ts';
 import { buildDistanceField, type DistanceField } from '../surface/distance-field.ts';
 import type { TriMesh } from '../surface/mesh.ts';
 import { Surface } from '../surface/surface.ts';
@@ -17,7 +18,8 @@ export function surfaceMesh(p: Project): TriMesh {
     if (!p.mesh) throw new Error(`the project's surface "${s.name}" is not embedded in it`);
     return p.mesh.mesh;
   }
-  return createDefaultHead((s.params ?? {}) as HeadParams);
+  const params = (s.params ?? {}) as HeadParams;
+  return s.version === 2 ? createMannequinHead(params) : createDefaultHead(params);
 }
 
 export function describeSurface(p: Project): string {
@@ -25,7 +27,7 @@ export function describeSurface(p: Project): string {
   if (s.kind === 'mesh')
     return `mesh "${s.name}" (read as ${p.mesh?.sourceUnits ?? '?'}, ${p.mesh?.sourceUpAxis ?? '?'} up)`;
   const params = s.params && Object.keys(s.params).length ? ` ${JSON.stringify(s.params)}` : '';
-  return `default head${params}`;
+  return `${s.version === 2 ? 'mannequin head' : 'default head'}${params}`;
 }
 
 /** Strands and points a hairstyle has (one point per control point per strand). */
@@ -56,7 +58,8 @@ export interface Scene {
 /** Surface, BVH and distance field for a project (the plain default head comes from the cache). */
 export function projectScene(p: Project): Scene {
   const s = p.style.surface;
-  if (s.kind === 'default-head' && (!s.params || Object.keys(s.params).length === 0)) return defaultSurface();
+  if (s.kind === 'default-head' && (!s.params || Object.keys(s.params).length === 0))
+    return defaultSurface(headVersion(s));
   return meshScene(surfaceMesh(p));
 }
 

@@ -111,6 +111,7 @@ export const clusterSchema = z
 const defaultHeadSchema = z
   .object({
     kind: z.literal('default-head'),
+    version: z.literal(2).optional(),
     params: z.record(z.string().max(64), z.number()).optional(),
   })
   .strict()
@@ -223,9 +224,14 @@ export const clusterJson = (c: Cluster): string =>
     seed: c.seed,
   });
 
+/** A default-head ref with only the keys it has (an old project's ref keeps its old bytes). */
+function headRef(version: 2 | undefined, params: Readonly<Record<string, number>> | undefined): SurfaceRef {
+  return { kind: 'default-head', ...(version ? { version } : {}), ...(params ? { params } : {}) };
+}
+
 function surfaceJson(p: Project): Record<string, unknown> {
   const s = p.style.surface;
-  if (s.kind === 'default-head') return s.params ? { kind: s.kind, params: s.params } : { kind: s.kind };
+  if (s.kind === 'default-head') return headRef(s.version, s.params);
   const m = p.mesh;
   if (!m) throw new Error('saveProject: the hairstyle grows on a mesh, but no mesh was given');
   const hash = meshHash(m.mesh);
@@ -425,7 +431,7 @@ export function loadProject(text: string): LoadResult {
     mesh = m;
     surface = { kind: 'mesh', name: j.surface.name, hash: j.surface.hash };
   } else {
-    surface = j.surface.params ? { kind: 'default-head', params: j.surface.params } : { kind: 'default-head' };
+    surface = headRef(j.surface.version, j.surface.params);
   }
   const style: Hairstyle = { surface, clusters, nextId: j.nextId };
   const camera: Camera = { ...j.camera };

@@ -85,7 +85,11 @@ const CameraSchema = z.object({
 });
 
 const SurfaceRefSchema = z.union([
-  z.object({ kind: z.literal('default-head'), params: z.record(z.string(), num).optional() }),
+  z.object({
+    kind: z.literal('default-head'),
+    version: z.literal(2).optional(),
+    params: z.record(z.string(), num).optional(),
+  }),
   z.object({ kind: z.literal('mesh'), name: z.string(), hash: z.string() }),
 ]);
 

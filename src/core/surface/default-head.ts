@@ -1,4 +1,6 @@
 import type { TriMesh } from './mesh.ts';
+import { ellipsoid, smin, taperedCapsule } from './sdf.ts';
+import { meshImplicit } from './surface-nets.ts';
 
 /**
  * The default head: a smooth mannequin head with neck, in centimetres, +Y up, facing +Z, crown at
@@ -17,52 +19,6 @@ export interface HeadParams {
 export const DEFAULT_HEAD_PARAMS = { cell: 0.3, neckBottom: -16 } as const;
 
 // --- the shape -------------------------------------------------------------------------------
-
-/** Approximate signed distance to an axis-aligned ellipsoid centred at the origin. */
-function ellipsoid(x: number, y: number, z: number, a: number, b: number, c: number): number {
-  const px = x / a,
-    py = y / b,
-    pz = z / c;
-  const k0 = Math.sqrt(px * px + py * py + pz * pz);
-  const qx = px / a,
-    qy = py / b,
-    qz = pz / c;
-  const k1 = Math.sqrt(qx * qx + qy * qy + qz * qz);
-  return k1 > 1e-12 ? (k0 * (k0 - 1)) / k1 : -Math.min(a, b, c);
-}
-
-/** Polynomial smooth minimum (blends two shapes over a band of width k). */
-function smin(a: number, b: number, k: number): number {
-  const h = Math.max(k - Math.abs(a - b), 0) / k;
-  return Math.min(a, b) - (h * h * k) / 4;
-}
-
-/** Distance to the segment (x0,y0,z0)-(x1,y1,z1) minus a radius growing from r0 to r1. */
-function taperedCapsule(
-  x: number,
-  y: number,
-  z: number,
-  x0: number,
-  y0: number,
-  z0: number,
-  x1: number,
-  y1: number,
-  z1: number,
-  r0: number,
-  r1: number,
-): number {
-  const ux = x1 - x0,
-    uy = y1 - y0,
-    uz = z1 - z0;
-  const wx = x - x0,
-    wy = y - y0,
-    wz = z - z0;
-  const t = Math.min(1, Math.max(0, (wx * ux + wy * uy + wz * uz) / (ux * ux + uy * uy + uz * uz)));
-  const dx = wx - ux * t,
-    dy = wy - uy * t,
-    dz = wz - uz * t;
-  return Math.sqrt(dx * dx + dy * dy + dz * dz) - (r0 + (r1 - r0) * t);
-}
 
 // Ellipsoids of the head, in blending order: centre x (applied to |x| when mirrored), y, z,
 // radii a, b, c, blend width k, and +1 to add (smooth union) or -1 to carve (smooth difference).
@@ -229,19 +185,25 @@ function hairlineAt(deg: number): number {
   return HAIRLINE[HAIRLINE.length - 1]![1];
 }
 
-/** Scalp weight at a surface point: 1 where hair grows (top, back, sides above the ears), 0 elsewhere. */
-export function scalpWeight(x: number, y: number, z: number): number {
+/** The hairline alone: 1 above it (top, back, sides), 0 below, a smooth step 1.2 cm wide between. */
+export function hairlineWeight(x: number, y: number, z: number): number {
   const deg = (Math.abs(Math.atan2(x, z + 1)) * 180) / Math.PI;
   const h = hairlineAt(deg);
   const t = Math.min(1, Math.max(0, (y - h + 0.6) / 1.2));
-  let w = t * t * (3 - 2 * t);
-  // never on the ears themselves
-  const ear = ellipsoid(Math.abs(x) - 7.0, y - 4.0, z + 0.9, 0.85, 2.9, 1.6);
-  if (ear < 0.4) w = 0;
-  return w;
+  return t * t * (3 - 2 * t);
 }
 
-// --- meshing (surface nets) --------------------------------------------------------------------
+/** Hair keeps this far (cm, roughly) off the ears. */
+export const EAR_MARGIN_CM = 0.4;
+
+/** Scalp weight at a surface point: 1 where hair grows (top, back, sides above the ears), 0 elsewhere. */
+export function scalpWeight(x: number, y: number, z: number): number {
+  // never on the ears themselves
+  const ear = ellipsoid(Math.abs(x) - 7.0, y - 4.0, z + 0.9, 0.85, 2.9, 1.6);
+  return ear < EAR_MARGIN_CM ? 0 : hairlineWeight(x, y, z);
+}
+
+// --- meshing ----------------------------------------------------------------------------------
 
 export function createDefaultHead(params: HeadParams = {}): TriMesh {
   const h =
@@ -252,182 +214,16 @@ export function createDefaultHead(params: HeadParams = {}): TriMesh {
     params.neckBottom !== undefined && Number.isFinite(params.neckBottom)
       ? Math.min(-8, Math.max(-40, params.neckBottom))
       : DEFAULT_HEAD_PARAMS.neckBottom;
-  const x0 = -9.6,
-    y0 = bottom,
-    z0 = -12;
-  const nx = Math.ceil(19.2 / h) + 1,
-    ny = Math.ceil((18.4 - bottom) / h) + 1,
-    nz = Math.ceil(24.6 / h) + 1;
-  const F = new Float64Array(nx * ny * nz);
-  const node = (i: number, j: number, k: number): number => i + nx * (j + ny * k);
-  for (let k = 0; k < nz; k++)
-    for (let j = 0; j < ny; j++)
-      for (let i = 0; i < nx; i++) F[node(i, j, k)] = headShape(x0 + i * h, y0 + j * h, z0 + k * h);
-
-  // One vertex per cell that the surface crosses, at the mean of its edge crossings.
-  const cx = nx - 1,
-    cy = ny - 1,
-    cz = nz - 1;
-  const cellVertex = new Int32Array(cx * cy * cz).fill(-1);
-  const pos: number[] = [];
-  const bottomRow: boolean[] = [];
-  const corner = [
-    [0, 0, 0],
-    [1, 0, 0],
-    [0, 1, 0],
-    [1, 1, 0],
-    [0, 0, 1],
-    [1, 0, 1],
-    [0, 1, 1],
-    [1, 1, 1],
-  ] as const;
-  const edges = [
-    [0, 1],
-    [2, 3],
-    [4, 5],
-    [6, 7],
-    [0, 2],
-    [1, 3],
-    [4, 6],
-    [5, 7],
-    [0, 4],
-    [1, 5],
-    [2, 6],
-    [3, 7],
-  ] as const;
-  const v = new Float64Array(8);
-  for (let k = 0; k < cz; k++)
-    for (let j = 0; j < cy; j++)
-      for (let i = 0; i < cx; i++) {
-        let inside = 0;
-        for (let c = 0; c < 8; c++) {
-          const o = corner[c]!;
-          v[c] = F[node(i + o[0], j + o[1], k + o[2])]!;
-          if (v[c]! < 0) inside++;
-        }
-        if (inside === 0 || inside === 8) continue;
-        let sx = 0,
-          sy = 0,
-          sz = 0,
-          n = 0;
-        for (const [a, b] of edges) {
-          const va = v[a]!,
-            vb = v[b]!;
-          if (va < 0 === vb < 0) continue;
-          const t = va / (va - vb);
-          const oa = corner[a]!,
-            ob = corner[b]!;
-          sx += oa[0] + (ob[0] - oa[0]) * t;
-          sy += oa[1] + (ob[1] - oa[1]) * t;
-          sz += oa[2] + (ob[2] - oa[2]) * t;
-          n++;
-        }
-        cellVertex[i + cx * (j + cy * k)] = pos.length / 3;
-        pos.push(x0 + (i + sx / n) * h, y0 + (j + sy / n) * h, z0 + (k + sz / n) * h);
-        bottomRow.push(j === 0);
-      }
-
-  // One quad per grid edge that the surface crosses, joining the four cells around that edge,
-  // wound so that its normal points out of the shape.
-  const tris: number[] = [];
-  const quad = (a: number, b: number, c: number, d: number, flip: boolean): void => {
-    if (a < 0 || b < 0 || c < 0 || d < 0) return;
-    if (flip) [b, d] = [d, b];
-    // split along the shorter diagonal
-    const dac = dist2(pos, a, c),
-      dbd = dist2(pos, b, d);
-    if (dac <= dbd) tris.push(a, b, c, a, c, d);
-    else tris.push(a, b, d, b, c, d);
-  };
-  const cell = (i: number, j: number, k: number): number => cellVertex[i + cx * (j + cy * k)]!;
-  for (let k = 0; k < nz; k++)
-    for (let j = 0; j < ny; j++)
-      for (let i = 0; i < nx; i++) {
-        const f0 = F[node(i, j, k)]! < 0;
-        if (i + 1 < nx && j > 0 && k > 0 && j < cy && k < cz && f0 !== F[node(i + 1, j, k)]! < 0)
-          quad(cell(i, j - 1, k - 1), cell(i, j, k - 1), cell(i, j, k), cell(i, j - 1, k), !f0);
-        if (j + 1 < ny && i > 0 && k > 0 && i < cx && k < cz && f0 !== F[node(i, j + 1, k)]! < 0)
-          quad(cell(i - 1, j, k - 1), cell(i - 1, j, k), cell(i, j, k), cell(i, j, k - 1), !f0);
-        if (k + 1 < nz && i > 0 && j > 0 && i < cx && j < cy && f0 !== F[node(i, j, k + 1)]! < 0)
-          quad(cell(i - 1, j - 1, k), cell(i, j - 1, k), cell(i, j, k), cell(i - 1, j, k), !f0);
-      }
-
-  const positions = new Float32Array(pos.length);
-  smoothOntoShape(pos, tris, bottomRow, bottom);
-  for (let i = 0; i < pos.length; i++) positions[i] = pos[i]!;
+  // the grid stops at the bottom of the neck, which leaves the neck open there
+  const { pos, tris } = meshImplicit(
+    headShape,
+    { x0: -9.6, y0: bottom, z0: -12 },
+    [19.2, 18.4 - bottom, 24.6],
+    h,
+    true,
+  );
+  const positions = Float32Array.from(pos);
   const scalp = new Float32Array(pos.length / 3);
   for (let i = 0; i < scalp.length; i++) scalp[i] = scalpWeight(pos[i * 3]!, pos[i * 3 + 1]!, pos[i * 3 + 2]!);
   return { positions, indices: Uint32Array.from(tris), scalp };
-}
-
-function dist2(p: readonly number[], a: number, b: number): number {
-  const dx = p[a * 3]! - p[b * 3]!,
-    dy = p[a * 3 + 1]! - p[b * 3 + 1]!,
-    dz = p[a * 3 + 2]! - p[b * 3 + 2]!;
-  return dx * dx + dy * dy + dz * dz;
-}
-
-/**
- * Newton steps that move a point onto the zero set of the shape. The gradient is taken once
- * (central differences): the point moves by a fraction of a cell, where it hardly changes.
- */
-function project(p: number[], o: number): void {
-  const e = 1e-3;
-  let x = p[o]!,
-    y = p[o + 1]!,
-    z = p[o + 2]!;
-  let f = headShape(x, y, z);
-  if (Math.abs(f) < 1e-5) return;
-  const gx = (headShape(x + e, y, z) - headShape(x - e, y, z)) / (2 * e);
-  const gy = (headShape(x, y + e, z) - headShape(x, y - e, z)) / (2 * e);
-  const gz = (headShape(x, y, z + e) - headShape(x, y, z - e)) / (2 * e);
-  const g2 = gx * gx + gy * gy + gz * gz;
-  if (g2 < 1e-12) return;
-  for (let it = 0; it < 4 && Math.abs(f) >= 1e-5; it++) {
-    x -= (f * gx) / g2;
-    y -= (f * gy) / g2;
-    z -= (f * gz) / g2;
-    f = headShape(x, y, z);
-  }
-  p[o] = x;
-  p[o + 1] = y;
-  p[o + 2] = z;
-}
-
-/**
- * Evens out the surface-nets vertices (a few Laplacian steps) and puts them back on the shape,
- * so triangles are well shaped and the head is smooth. Vertices of the bottom cell row form the
- * open rim of the neck: they are set to the bottom plane so the rim is a clean ring.
- */
-function smoothOntoShape(pos: number[], tris: readonly number[], bottomRow: readonly boolean[], bottom: number): void {
-  const nv = pos.length / 3;
-  const sum = new Float64Array(nv * 3);
-  const cnt = new Uint16Array(nv);
-  for (let it = 0; it < 3; it++) {
-    sum.fill(0);
-    cnt.fill(0);
-    for (let t = 0; t < tris.length; t += 3) {
-      for (let e = 0; e < 3; e++) {
-        const a = tris[t + e]!,
-          b = tris[t + ((e + 1) % 3)]!;
-        sum[a * 3] += pos[b * 3]!;
-        sum[a * 3 + 1] += pos[b * 3 + 1]!;
-        sum[a * 3 + 2] += pos[b * 3 + 2]!;
-        sum[b * 3] += pos[a * 3]!;
-        sum[b * 3 + 1] += pos[a * 3 + 1]!;
-        sum[b * 3 + 2] += pos[a * 3 + 2]!;
-        cnt[a]++;
-        cnt[b]++;
-      }
-    }
-    for (let i = 0; i < nv; i++) {
-      const c = cnt[i]!;
-      if (c === 0) continue;
-      for (let d = 0; d < 3; d++) pos[i * 3 + d] = 0.5 * pos[i * 3 + d]! + (0.5 * sum[i * 3 + d]!) / c;
-    }
-    for (let i = 0; i < nv; i++) {
-      project(pos, i * 3);
-      if (bottomRow[i]) pos[i * 3 + 1] = bottom;
-    }
-  }
 }

@@ -1,5 +1,7 @@
+import type { SurfaceRef } from '../hair/hairstyle.ts';
 import { createDefaultHead } from './default-head.ts';
 import { buildDistanceField, type GridDistanceField } from './distance-field.ts';
+import { createMannequinHead } from './mannequin-head.ts';
 import type { TriMesh } from './mesh.ts';
 import { Surface } from './surface.ts';
 
@@ -9,14 +11,25 @@ export interface DefaultSurface {
   readonly mesh: TriMesh;
 }
 
-let cached: DefaultSurface | undefined;
+/** Default head versions: 1 is the first head (refs without a version), 2 the mannequin. */
+export type HeadVersion = 1 | 2;
 
-/** The default head with its BVH and distance field, built once per process (about a second). */
-export function defaultSurface(): DefaultSurface {
-  if (!cached) {
-    const mesh = createDefaultHead();
-    const surface = new Surface(mesh);
-    cached = { surface, field: buildDistanceField(surface), mesh: surface.mesh };
+const cached = new Map<HeadVersion, DefaultSurface>();
+
+/**
+ * A default head with its BVH and distance field, built once per process and version (about a
+ * second). Without a version, the first head: what old projects and session logs were made on.
+ */
+export function defaultSurface(version: HeadVersion = 1): DefaultSurface {
+  let s = cached.get(version);
+  if (!s) {
+    const surface = new Surface(version === 2 ? createMannequinHead() : createDefaultHead());
+    s = { surface, field: buildDistanceField(surface), mesh: surface.mesh };
+    cached.set(version, s);
   }
-  return cached;
+  return s;
 }
+
+/** The head version a surface ref names (only meaningful for the default head). */
+export const headVersion = (ref: SurfaceRef | undefined): HeadVersion =>
+  ref?.kind === 'default-head' && ref.version === 2 ? 2 : 1;
