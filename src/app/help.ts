@@ -1,4 +1,5 @@
-// The help overlay ('?'): every control, the stroke grammar (from the one table) and the cursors.
+// The help overlay ('?'): a short how-to first, then every control, the stroke grammar (from
+// the one table), the cursors and the buttons; laid out in columns to fit an 800 px tall window.
 import { GRAMMAR } from '../core/sketch/grammar.ts';
 import { CURSOR_SVG } from './cursor.ts';
 import type { CursorKind } from '../core/engine.ts';
@@ -17,7 +18,30 @@ const CONTROLS: [string, string][] = [
   ['Ctrl+Z', 'undo'],
   ['Ctrl+Shift+Z, Ctrl+Y', 'redo'],
   ['Esc', 'drop the stroke being drawn'],
+  ['Home', 'back to the front view'],
   ['?', 'this help'],
+];
+
+/** The first things to know, in the order one meets them. */
+const HOW_TO: string[] = [
+  'Grow hair: press hard (level 3) on the scalp and draw the way the hair should fall.',
+  'Shape it: a light stroke (level 1) over a lock combs or curls it, a scribble frizzes it, a loop twists it; a stroke from its end lengthens it.',
+  'Cut with the eraser end (or E): draw across the hair. Eraser circles thicken it (clockwise) or thin it.',
+  'Turn the head with the right button (or the pen barrel), zoom with the wheel, Home for the front view.',
+];
+
+const BUTTONS: [string, string][] = [
+  [
+    'Load',
+    'open a project, a mesh to grow hair on (OBJ, glTF, GLB, PLY, STL) or a session log; or drop it on the page',
+  ],
+  ['Save', 'write the project (.hairsketch.json): hair, head, camera and colour'],
+  ['New', 'start a new hairstyle, back at the front view'],
+  ['Front', 'back to the front view (Home)'],
+  ['Log', 'download the session log (replay it: npx hairsketch replay session.json -o out.json)'],
+  ['USD, USD guides', "export every strand, or each cluster's control curve, as USD (.usda)"],
+  ['OBJ', 'export the head and every strand as OBJ polylines'],
+  ['PNG', 'save a picture of the view'],
 ];
 
 const CURSOR_NAMES: [CursorKind, string][] = [
@@ -41,15 +65,23 @@ export function createHelp(parent: HTMLElement): {
   const rows = (list: [string, string][]) =>
     list.map(([k, v]) => `<tr><td>${esc(k)}</td><td>${esc(v)}</td></tr>`).join('');
   el.innerHTML = `<div class="card">
-    <h2>hairsketch: controls</h2>
-    <table>${rows(CONTROLS)}</table>
-    <h3>What a stroke does</h3>
-    <table>${GRAMMAR.map((r) => `<tr><td>${esc(r.tool)}</td><td>${esc(r.says)}</td></tr>`).join('')}</table>
-    <h3>Cursors</h3>
-    <div class="cursors">${CURSOR_NAMES.map(([k, n]) => `<span>${CURSOR_SVG[k].replace('<svg ', '<svg style="background:#444;border-radius:4px" ')}${esc(n)}</span>`).join('')}</div>
-    <h3>Buttons</h3>
-    <p>Load and Save read and write a session log until project files arrive; Log downloads the session log
-    (replay it with <code>npx hairsketch replay session.json -o out.json</code>). Press ? or click to close.</p>
+    <h2>hairsketch</h2>
+    <ol class="howto">${HOW_TO.map((t) => `<li>${esc(t)}</li>`).join('')}</ol>
+    <div class="columns">
+      <div>
+        <h3>Controls</h3>
+        <table>${rows(CONTROLS)}</table>
+        <h3>Buttons</h3>
+        <table>${rows(BUTTONS)}</table>
+      </div>
+      <div>
+        <h3>What a stroke does</h3>
+        <table>${GRAMMAR.map((r) => `<tr><td>${esc(r.tool)}</td><td>${esc(r.says)}</td></tr>`).join('')}</table>
+        <h3>Cursors</h3>
+        <div class="cursors">${CURSOR_NAMES.map(([k, n]) => `<span>${CURSOR_SVG[k].replace('<svg ', '<svg style="background:#444;border-radius:4px" ')}${esc(n)}</span>`).join('')}</div>
+        <p class="close">Press ? or Esc, or click, to close.</p>
+      </div>
+    </div>
   </div>`;
   el.addEventListener('click', () => api.toggle(false));
   parent.appendChild(el);

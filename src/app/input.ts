@@ -48,11 +48,20 @@ export function attachInput(opts: InputOptions): () => void {
     }
     send(toEvent(e, 'down'));
   };
-  const move = (e: PointerEvent): void => {
-    // while drawing, every coalesced sample counts; hovering needs only the latest
+  // While a button is down, samples come from pointerrawupdate where the browser has it: it is
+  // sent as each sample arrives, whereas pointermove waits for the next animation frame (seconds
+  // on a software renderer with much hair). Hovering needs only the latest position per frame.
+  const raw = 'onpointerrawupdate' in window;
+  const feed = (e: PointerEvent): void => {
     const list = e.buttons !== 0 && typeof e.getCoalescedEvents === 'function' ? e.getCoalescedEvents() : [];
     if (list.length > 1) for (const c of list) send(toEvent(c, 'move'));
     else send(toEvent(e, 'move'));
+  };
+  const move = (e: PointerEvent): void => {
+    if (!(raw && e.buttons !== 0)) feed(e);
+  };
+  const rawMove = (e: Event): void => {
+    if ((e as PointerEvent).buttons !== 0) feed(e as PointerEvent);
   };
   const up = (e: PointerEvent): void => {
     send(toEvent(e, 'up'));
@@ -77,9 +86,9 @@ export function attachInput(opts: InputOptions): () => void {
     if (e.target instanceof HTMLInputElement) return;
     if (opts.onPageKey?.(e)) return;
     const ctrl = e.ctrlKey || e.metaKey;
-    // keys the engine knows: levels, eraser, undo/redo, escape
+    // keys the engine knows: levels, eraser, undo/redo, escape, home (the start view)
     const k = e.key.length === 1 ? e.key.toLowerCase() : e.key;
-    const known = ctrl ? k === 'z' || k === 'y' : ['1', '2', '3', 'e', 'Escape'].includes(k);
+    const known = ctrl ? k === 'z' || k === 'y' : ['1', '2', '3', 'e', 'Escape', 'Home'].includes(k);
     if (!known || e.repeat) return;
     e.preventDefault();
     send({ type: 'key', key: e.key, ctrl, shift: e.shiftKey, alt: e.altKey, t: now(e.timeStamp) });
@@ -88,6 +97,7 @@ export function attachInput(opts: InputOptions): () => void {
 
   canvas.addEventListener('pointerdown', down);
   canvas.addEventListener('pointermove', move);
+  if (raw) canvas.addEventListener('pointerrawupdate', rawMove);
   canvas.addEventListener('pointerup', up);
   canvas.addEventListener('pointercancel', cancel);
   canvas.addEventListener('pointerleave', leave);
@@ -97,6 +107,7 @@ export function attachInput(opts: InputOptions): () => void {
   return () => {
     canvas.removeEventListener('pointerdown', down);
     canvas.removeEventListener('pointermove', move);
+    canvas.removeEventListener('pointerrawupdate', rawMove);
     canvas.removeEventListener('pointerup', up);
     canvas.removeEventListener('pointercancel', cancel);
     canvas.removeEventListener('pointerleave', leave);

@@ -1,6 +1,6 @@
 // The page: one perspective view of the head, the buttons, the help, and the engine fed by the
 // pointer. Small on purpose: each part lives in its own module and is wired here.
-import { Engine, replay } from '../core/engine.ts';
+import { Engine, replay, type Feedback } from '../core/engine.ts';
 import { emptyHairstyle, NEW_HEAD, type Hairstyle } from '../core/hair/hairstyle.ts';
 import { parseSessionLog, stringifySessionLog, type SessionEvent, type SessionLog } from '../core/io/session.ts';
 import { defaultSurface, headVersion } from '../core/surface/default.ts';
@@ -12,6 +12,8 @@ import { attachInput } from './input.ts';
 import { attachColourWheel } from './colour-wheel.ts';
 import { createToolbar } from './toolbar.ts';
 import { createHelp } from './help.ts';
+import { createHint } from './hint.ts';
+import { scalpNote } from './scalp-note.ts';
 import { cursorUpdater } from './cursor.ts';
 import { createInk } from './ink.ts';
 import { StrandCache } from '../core/strands/cache.ts';
@@ -40,6 +42,8 @@ let strands = new StrandCache(scene.field);
 const ink = createInk(inkCanvas);
 const setCursor = cursorUpdater(canvas);
 const help = createHelp(app);
+const hint = createHint(app);
+const noteOf = scalpNote();
 
 let engine =
   resumed && 'engine' in resumed
@@ -49,7 +53,7 @@ let engine =
         camera: defaultCamera(Math.max(1, innerWidth), Math.max(1, innerHeight)),
         style: emptyHairstyle(NEW_HEAD),
       });
-let unsubscribe = engine.subscribe(schedule);
+let unsubscribe = engine.subscribe(changed);
 let shownStyle: Hairstyle | null = null;
 let shownStrands: ReadonlyMap<number, ClusterStrands> = new Map();
 let frames = 0;
@@ -80,7 +84,7 @@ function replayOnItsHead(log: SessionLog): void {
 function useEngine(next: Engine): void {
   unsubscribe();
   engine = next;
-  unsubscribe = engine.subscribe(schedule);
+  unsubscribe = engine.subscribe(changed);
   shownStyle = null;
   fit();
   schedule();
@@ -119,7 +123,40 @@ function pinPositions(style: Hairstyle): Vec3[] {
   return pinsOf.pins;
 }
 
-// render only when something changed (the engine says so through subscribe)
+// What the 3D view shows besides hair and camera: hairpins as green highlights; the footprint
+// and the scalp outline while implanting (level 3).
+const overlayKey = (fb: Feedback): string =>
+  JSON.stringify([fb.hairOpacity, fb.highlightIds, fb.footprint?.centre, fb.footprint?.radius]);
+
+/**
+ * The engine changed (it says so after each event): the ink, cursor and status line are drawn
+ * now, on their 2D and DOM layers; the 3D view waits for the next animation frame, and only
+ * if it shows something that changed. So input never waits for a 3D frame.
+ */
+function changed(): void {
+  drawOverlays();
+  if (
+    redraw ||
+    engine.style !== shownStyle ||
+    engine.camera !== shownCamera ||
+    overlayKey(engine.feedback) !== shownOverlay
+  )
+    schedule();
+}
+
+function drawOverlays(): void {
+  const fb = engine.feedback;
+  ink.draw(fb);
+  setCursor(fb.cursor);
+  const note = noteOf(engine.lastStroke, engine.committed, scene.surface);
+  toolbar.update(fb, { clusters: engine.style.clusters.length, strands: strandTotal(), note });
+  if (engine.lastStroke) hint.strokeDone();
+}
+
+// the Home key's event, recorded like any key (a new style goes back to the front view with it)
+const home = (): void => send({ type: 'key', key: 'Home', ctrl: false, shift: false, alt: false, t: stamp() });
+
+// at most once per animation frame
 function draw(): void {
   queued = false;
   const style = engine.style;
@@ -130,34 +167,33 @@ function draw(): void {
     redraw = true;
   }
   const fb = engine.feedback;
-  // hairpins show as green highlights; the scalp outline shows while implanting (level 3)
-  const overlay = {
-    hairOpacity: fb.hairOpacity,
-    highlightIds: fb.highlightIds,
-    footprint: fb.footprint,
-    pins: pinPositions(style),
-    showScalp: fb.hairOpacity < 1,
-  };
-  const overlayKey = JSON.stringify(overlay);
-  // the 3D view only when the hair, the camera or the overlay changed (not for ink or the cursor)
-  if (redraw || engine.camera !== shownCamera || overlayKey !== shownOverlay) {
+  const key = overlayKey(fb);
+  if (redraw || engine.camera !== shownCamera || key !== shownOverlay) {
     view.setCamera(engine.camera);
-    view.setOverlay(overlay);
+    view.setOverlay({
+      hairOpacity: fb.hairOpacity,
+      highlightIds: fb.highlightIds,
+      footprint: fb.footprint,
+      pins: pinPositions(style),
+      showScalp: fb.hairOpacity < 1,
+    });
     view.render();
     shownCamera = engine.camera;
-    shownOverlay = overlayKey;
+    shownOverlay = key;
     redraw = false;
     frames++;
   }
-  ink.draw(fb);
-  setCursor(fb.cursor);
-  toolbar.update(fb, { clusters: style.clusters.length, strands: strandTotal() });
+  drawOverlays(); // the strand count follows the hair shown
 }
 
 const toolbar = createToolbar(hud, app, {
   load: () => files.load(),
   save: () => files.save(),
-  newStyle: () => send({ type: 'command', name: 'new', t: stamp() }),
+  newStyle: () => {
+    send({ type: 'command', name: 'new', t: stamp() });
+    home();
+  },
+  home: () => home(),
   undo: () => send({ type: 'command', name: 'undo', t: stamp() }),
   redo: () => send({ type: 'command', name: 'redo', t: stamp() }),
   downloadLog: () => saveLog(`hairsketch-session-${new Date().toISOString().replace(/[:.]/g, '-')}.json`),

@@ -9,13 +9,15 @@ export interface ToolbarActions {
   undo(): void;
   redo(): void;
   downloadLog(): void;
+  home(): void;
   level(l: Level): void;
   eraser(): void;
   help(): void;
 }
 
 export interface Toolbar {
-  update(fb: Feedback, info: { clusters: number; strands: number }): void;
+  /** `note`: a remark on the last stroke for the status line (an implant outside the scalp). */
+  update(fb: Feedback, info: { clusters: number; strands: number; note?: string | null }): void;
 }
 
 export function createToolbar(hud: HTMLElement, app: HTMLElement, act: ToolbarActions): Toolbar {
@@ -54,7 +56,8 @@ export function createToolbar(hud: HTMLElement, app: HTMLElement, act: ToolbarAc
         'btn-load',
       ),
       button('Save', 'Save the project (.hairsketch.json)', act.save, 'btn-save'),
-      button('New', 'Start a new hairstyle', act.newStyle, 'btn-new'),
+      button('New', 'Start a new hairstyle (and go back to the front view)', act.newStyle, 'btn-new'),
+      button('Front', 'Back to the front view (Home)', act.home, 'btn-home'),
     ),
     sep(),
     group(undo, redo),
@@ -71,6 +74,7 @@ export function createToolbar(hud: HTMLElement, app: HTMLElement, act: ToolbarAc
   const message = document.createElement('div');
   message.id = 'message';
   app.append(status, message);
+  let shown = '';
 
   return {
     update(fb, info) {
@@ -80,10 +84,16 @@ export function createToolbar(hud: HTMLElement, app: HTMLElement, act: ToolbarAc
         b.classList.toggle('on', fb.level === i + 1);
       });
       eraser.classList.toggle('on', fb.eraser);
-      status.innerHTML = `Level <b>${fb.level}</b> · <b>${fb.eraser ? 'eraser' : 'tip'}</b> · ${info.clusters} clusters, ${info.strands} strands`;
-      status.dataset.level = String(fb.level);
-      status.dataset.eraser = String(fb.eraser);
-      message.textContent = fb.message ?? '';
+      // written on every engine change (each pointer sample): touch the DOM only when the text changes
+      const html = `Level <b>${fb.level}</b> · <b>${fb.eraser ? 'eraser' : 'tip'}</b> · ${info.clusters} clusters, ${info.strands} strands${info.note ? ` · <i>${info.note}</i>` : ''}`;
+      if (html !== shown) {
+        shown = html;
+        status.innerHTML = html;
+        status.dataset.level = String(fb.level);
+        status.dataset.eraser = String(fb.eraser);
+      }
+      const text = fb.message ?? '';
+      if (message.textContent !== text) message.textContent = text;
     },
   };
 }

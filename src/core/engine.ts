@@ -283,6 +283,11 @@ export class Engine {
     if (k === '1' || k === '2' || k === '3') this.stickyLevel = Number(k) as Level;
     else if (k === 'e') this.eraserMode = !this.eraserMode;
     else if (k === 'Escape') this.cancelDrag();
+    else if (k === 'Home') {
+      // back to the view the session started with (the front view on a new page)
+      if (this.drag?.kind !== 'stroke') this.drag = null;
+      this.cam = withViewport(this.startCamera, this.cam.width, this.cam.height);
+    }
   }
 
   private undo(): void {
