@@ -20,12 +20,13 @@ type XY = [number, number];
 beforeAll(async () => {
   mkdirSync(SHOTS, { recursive: true });
   h = await startHarness();
-  const ctx = await h.browser.newContext({ viewport: { width: 1280, height: 800 } });
+  // small, so that SwiftShader frames stay short; the help is checked at 1280 x 800
+  const ctx = await h.browser.newContext({ viewport: { width: 720, height: 540 } });
   page = await ctx.newPage();
   page.on('response', (r) => {
     if (r.status() >= 400) missing.push(`${r.status()} ${r.url()}`);
   });
-  await page.goto(h.baseUrl + '/');
+  await page.goto(h.baseUrl + '/', { timeout: 120_000 });
   await page.waitForFunction(() => (window as any).hairsketch?.ready === true, null, { timeout: 150_000 });
   p = await pen(page);
 });
@@ -110,7 +111,7 @@ describe('the page', () => {
       w.hairsketch.view.setCamera(w.hairsketch.state().camera);
       w.hairsketch.view.render();
     });
-  });
+  }, 600_000);
 
   it('shows the hint over the view on a first visit, until the first stroke', async () => {
     const hint = page.locator('#hint');
@@ -132,7 +133,7 @@ describe('the page', () => {
     await page.reload();
     await page.waitForFunction(() => (window as any).hairsketch?.ready === true, null, { timeout: 150_000 });
     expect(await page.locator('#hint').isVisible()).toBe(false);
-  });
+  }, 600_000);
 
   it('says "outside the scalp" after an implant below the hairline, and still implants', async () => {
     const before = (await hs<unknown[]>('hs.state().style.clusters')).length;
@@ -149,9 +150,10 @@ describe('the page', () => {
     expect(await hs('hs.state().lastStroke.tool')).toBe('implant');
     expect((await hs<unknown[]>('hs.state().style.clusters')).length).toBe(before + 1);
     expect(await status()).toMatch(/outside the scalp/);
-  });
+  }, 600_000);
 
   it('fits the help in an 800 px tall window: a how-to first, then the reference with every button', async () => {
+    await page.setViewportSize({ width: 1280, height: 800 });
     await page.keyboard.press('?');
     const card = page.locator('#help .card');
     expect(await card.isVisible()).toBe(true);
@@ -177,20 +179,20 @@ describe('the page', () => {
     await page.screenshot({ path: `${SHOTS}/help-1280x800.png` });
     await page.keyboard.press('Escape');
     expect(await card.isVisible()).toBe(false);
-  });
+    await page.setViewportSize({ width: 720, height: 540 });
+  }, 600_000);
 
   it('goes back to the front view with Home, the Front button and New, recorded in the log', async () => {
     const front = await camera();
-    await p.rightDrag([640, 400], [760, 430]);
-    await page.waitForFunction((e) => (window as any).hairsketch.state().camera.eye[0] !== e, front.eye[0]);
+    await p.rightDrag([360, 270], [460, 290]);
     expect((await camera()).eye).not.toEqual(front.eye);
     await page.locator('#view').focus();
     await page.keyboard.press('Home');
     expect(await camera()).toMatchObject({ eye: front.eye, target: front.target, up: front.up });
-    await p.rightDrag([640, 400], [500, 380]);
+    await p.rightDrag([360, 270], [260, 250]);
     await page.locator('#btn-home').click();
     expect(await camera()).toMatchObject({ eye: front.eye, target: front.target, up: front.up });
-    await p.rightDrag([640, 400], [700, 300]);
+    await p.rightDrag([360, 270], [420, 200]);
     await page.locator('#btn-new').click();
     expect(await hs<unknown[]>('hs.state().style.clusters')).toEqual([]);
     expect(await camera()).toMatchObject({ eye: front.eye, target: front.target, up: front.up });
@@ -200,5 +202,5 @@ describe('the page', () => {
     const e = replay(log, defaultSurface(headVersion(log.style?.surface)));
     expect(e.camera.eye).toEqual(front.eye);
     expect(JSON.stringify(e.committed)).toBe(JSON.stringify(await hs('hs.state().style')));
-  });
+  }, 600_000);
 });

@@ -51,7 +51,8 @@ export async function startHarness(): Promise<Harness> {
       const page = await browser.newPage({ viewport });
       page.on('pageerror', (e) => console.error('[page error]', e.message));
       pages.push(page);
-      await page.goto(baseUrl + path);
+      // the dev server transforms the app on first load: slow while the machine is busy
+      await page.goto(baseUrl + path, { timeout: 120_000 });
       return page;
     },
     async close() {

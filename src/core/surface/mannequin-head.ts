@@ -25,7 +25,7 @@ const smax = (a: number, b: number, k: number): number => -smin(-a, -b, k);
 const sphere = (x: number, y: number, z: number, r: number): number => Math.sqrt(x * x + y * y + z * z) - r;
 
 // The eye: centre of the eyeball (right eye, +x) and its radius.
-const EYE = { x: 3.05, y: 4.95, z: 6.6, r: 1.22 } as const;
+const EYE = { x: 3.05, y: 4.95, z: 6.64, r: 1.22 } as const;
 
 function eye(ax: number, y: number, z: number, d: number): number {
   const ex = ax - EYE.x,
@@ -34,13 +34,13 @@ function eye(ax: number, y: number, z: number, d: number): number {
   // a gentle hollow under the brow and above the cheek
   d = smax(d, -ellipsoid(ex, ey + 0.1, ez - 1.9, 1.9, 1.3, 1.2), 1.0);
   // the upper lid's fold, a soft roll above the opening
-  d = smin(d, ellipsoid(ex, ey - 0.68, ez - 1.1, 1.5, 0.45, 0.5), 0.35);
+  d = smin(d, ellipsoid(ex, ey - 0.8, ez - 1.0, 1.5, 0.42, 0.5), 0.35);
   // and the lower lid's, smaller
-  d = smin(d, ellipsoid(ex, ey + 0.66, ez - 1.05, 1.3, 0.3, 0.42), 0.3);
+  d = smin(d, ellipsoid(ex, ey + 0.74, ez - 0.98, 1.3, 0.28, 0.42), 0.3);
   // the opening between the lids: an almond, wider than tall, cut through to the eyeball (and
   // narrower than the eyeball, so no corner of it opens into the socket)
-  const top = 0.52 - 0.36 * ex * ex,
-    bottom = -0.46 + 0.3 * ex * ex;
+  const top = 0.62 - 0.42 * ex * ex,
+    bottom = -0.52 + 0.34 * ex * ex;
   const slot = Math.max(ey - top, bottom - ey, -ez);
   d = smax(d, -slot, 0.16);
   // the eyeball, with a shallow carved iris (as in sculpture, not painted)
