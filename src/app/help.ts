@@ -38,6 +38,8 @@ const BUTTONS: [string, string][] = [
   ['Save', 'write the project (.hairsketch.json): hair, head, camera and colour'],
   ['New', 'start a new hairstyle, back at the front view'],
   ['Front', 'back to the front view (Home)'],
+  ['Undo, Redo', 'as Ctrl+Z and Ctrl+Shift+Z'],
+  ['1, 2, 3, Eraser', 'the level and the eraser end for mouse and touch (keys 1, 2, 3 and E)'],
   ['Log', 'download the session log (replay it: npx hairsketch replay session.json -o out.json)'],
   ['USD, USD guides', "export every strand, or each cluster's control curve, as USD (.usda)"],
   ['OBJ', 'export the head and every strand as OBJ polylines'],
