@@ -1,10 +1,12 @@
-// The help overlay ('?'): a short how-to first, then every control, the stroke grammar (from
-// the one table), the cursors and the buttons; laid out in columns to fit an 800 px tall window.
-import { GRAMMAR } from '../core/sketch/grammar.ts';
-import { CURSOR_SVG } from './cursor.ts';
+// The help overlay ('?'): a short how-to first, then every control, the buttons, the stroke
+// grammar (from the tool list) and the cursors, in two columns that fit an 800 px tall window.
 import type { CursorKind } from '../core/engine.ts';
+import { KEY_BINDINGS } from '../core/engine/keys.ts';
+import type { GrammarRow } from '../core/sketch/grammar.ts';
+import { GRAMMAR } from '../core/tools/index.ts';
+import { CURSOR_SVG } from './cursor.ts';
 
-const CONTROLS: [string, string][] = [
+const POINTER_CONTROLS: [string, string][] = [
   ['Pen tip', 'draw; pressure picks the level at the start of the stroke (light 1, medium 2, heavy 3)'],
   ['Pen eraser end', 'eraser strokes (cut, density)'],
   ['Pen barrel button + drag', 'turn the head (virtual trackball)'],
@@ -13,14 +15,18 @@ const CONTROLS: [string, string][] = [
   ['Mouse right drag', 'turn the head'],
   ['Mouse middle drag', 'pan'],
   ['Wheel', 'zoom'],
-  ['1 / 2 / 3', 'choose the level for mouse, touch and pens without pressure (stays until changed)'],
-  ['E, or hold Alt', 'eraser on/off for mouse and touch'],
-  ['Ctrl+Z', 'undo'],
-  ['Ctrl+Shift+Z, Ctrl+Y', 'redo'],
-  ['Esc', 'drop the stroke being drawn'],
-  ['Home', 'back to the front view'],
-  ['?', 'this help'],
 ];
+
+/** The engine's keys, one row per meaning ("1 / 2 / 3"), then the page's own. */
+function keyRows(): [string, string][] {
+  const rows: [string, string][] = [];
+  for (const b of KEY_BINDINGS) {
+    const same = rows.find((r) => r[1] === b.says);
+    if (same) same[0] += ` / ${b.label}`;
+    else rows.push([b.label, b.says]);
+  }
+  return [...rows, ['?', 'this help']];
+}
 
 /** The first things to know, in the order one meets them. */
 const HOW_TO: string[] = [
@@ -56,7 +62,36 @@ const CURSOR_NAMES: [CursorKind, string][] = [
 
 const esc = (s: string): string => s.replace(/[&<>]/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;' })[c]!);
 
-export function createHelp(parent: HTMLElement): {
+const rows = (list: [string, string][]): string =>
+  list.map(([k, v]) => `<tr><td>${esc(k)}</td><td>${esc(v)}</td></tr>`).join('');
+
+/** The overlay's content for a stroke grammar (the page passes its engine's). */
+export function helpHtml(grammar: readonly GrammarRow[] = GRAMMAR): string {
+  return `<div class="card">
+    <h2>hairsketch</h2>
+    <ol class="howto">${HOW_TO.map((t) => `<li>${esc(t)}</li>`).join('')}</ol>
+    <div class="columns">
+      <div>
+        <h3>Controls</h3>
+        <table>${rows([...POINTER_CONTROLS, ...keyRows()])}</table>
+        <h3>Buttons</h3>
+        <table>${rows(BUTTONS)}</table>
+      </div>
+      <div>
+        <h3>What a stroke does</h3>
+        <table>${rows(grammar.map((r) => [r.tool, r.says]))}</table>
+        <h3>Cursors</h3>
+        <div class="cursors">${CURSOR_NAMES.map(([k, n]) => `<span>${CURSOR_SVG[k].replace('<svg ', '<svg style="background:#444;border-radius:4px" ')}${esc(n)}</span>`).join('')}</div>
+        <p class="close">Press ? or Esc, or click, to close.</p>
+      </div>
+    </div>
+  </div>`;
+}
+
+export function createHelp(
+  parent: HTMLElement,
+  grammar: readonly GrammarRow[] = GRAMMAR,
+): {
   toggle(show?: boolean): void;
   readonly shown: boolean;
   readonly el: HTMLElement;
@@ -64,27 +99,7 @@ export function createHelp(parent: HTMLElement): {
   const el = document.createElement('div');
   el.id = 'help';
   el.hidden = true;
-  const rows = (list: [string, string][]) =>
-    list.map(([k, v]) => `<tr><td>${esc(k)}</td><td>${esc(v)}</td></tr>`).join('');
-  el.innerHTML = `<div class="card">
-    <h2>hairsketch</h2>
-    <ol class="howto">${HOW_TO.map((t) => `<li>${esc(t)}</li>`).join('')}</ol>
-    <div class="columns">
-      <div>
-        <h3>Controls</h3>
-        <table>${rows(CONTROLS)}</table>
-        <h3>Buttons</h3>
-        <table>${rows(BUTTONS)}</table>
-      </div>
-      <div>
-        <h3>What a stroke does</h3>
-        <table>${GRAMMAR.map((r) => `<tr><td>${esc(r.tool)}</td><td>${esc(r.says)}</td></tr>`).join('')}</table>
-        <h3>Cursors</h3>
-        <div class="cursors">${CURSOR_NAMES.map(([k, n]) => `<span>${CURSOR_SVG[k].replace('<svg ', '<svg style="background:#444;border-radius:4px" ')}${esc(n)}</span>`).join('')}</div>
-        <p class="close">Press ? or Esc, or click, to close.</p>
-      </div>
-    </div>
-  </div>`;
+  el.innerHTML = helpHtml(grammar);
   el.addEventListener('click', () => api.toggle(false));
   parent.appendChild(el);
   const api = {
