@@ -57,16 +57,30 @@ describe('the page', () => {
 
   it('grows on the mannequin head, and shows it front, side, back and close up', async () => {
     expect(await hs('hs.state().style.surface')).toEqual({ kind: 'default-head', version: 2 });
-    await idle();
+    // the first head too, for comparison: an old log (no style) replays on it
+    const mannequinLog = await page.evaluate(() => JSON.stringify((window as any).hairsketch.sessionLog()));
+    const firstHeadLog = JSON.stringify({ ...JSON.parse(mannequinLog), style: undefined });
+    for (const [prefix, log] of [
+      ['first-head', firstHeadLog],
+      ['mannequin', mannequinLog],
+    ] as const) {
+      await page.evaluate((l) => (window as any).hairsketch.load(l), log);
+      await idle();
+      await shoot(prefix);
+    }
+    expect(await hs('hs.state().style.surface')).toEqual({ kind: 'default-head', version: 2 });
+  }, 900_000);
+
+  async function shoot(prefix: string): Promise<void> {
     const cam = await camera();
-    const views: [string, number, number, number][] = [
-      ['front', 0, 0, 1],
-      ['side', 90, 0, 1],
-      ['back', 180, 0, 1],
-      ['three-quarter', 35, 0, 1],
-      ['close-up', 20, 0, 0.4],
+    const views: [string, number, number][] = [
+      ['front', 0, 1],
+      ['side', 90, 1],
+      ['back', 180, 1],
+      ['three-quarter', 35, 1],
+      ['close-up', 20, 0.4],
     ];
-    for (const [name, yaw, , zoom] of views) {
+    for (const [name, yaw, zoom] of views) {
       const covered = await page.evaluate(
         ([c, yawDeg, z]) => {
           const w = window as any;
@@ -101,7 +115,7 @@ describe('the page', () => {
         },
         [cam, yaw, zoom] as const,
       );
-      await page.screenshot({ path: `${SHOTS}/mannequin-${name}.png` });
+      await page.screenshot({ path: `${SHOTS}/${prefix}-${name}.png` });
       expect(covered.fraction).toBeGreaterThan(0.03);
       if (name === 'front' || name === 'back') expect(covered.mirrored).toBeGreaterThan(0.9); // symmetric
     }
@@ -111,7 +125,7 @@ describe('the page', () => {
       w.hairsketch.view.setCamera(w.hairsketch.state().camera);
       w.hairsketch.view.render();
     });
-  }, 600_000);
+  }
 
   it('shows the hint over the view on a first visit, until the first stroke', async () => {
     const hint = page.locator('#hint');
