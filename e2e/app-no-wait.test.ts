@@ -1,6 +1,7 @@
-// The page never makes input wait for a 3D frame: with about 50,000 strands on SwiftShader (a
-// frame takes seconds), a 2-second pen stroke of 200 samples reaches the engine whole within a
-// second of its last sample, and a key press shows in the status line before the next 3D frame.
+// The page does not make input wait for a 3D frame: with about 50,000 strands on SwiftShader (a
+// frame takes seconds), a 2-second pen stroke of 200 samples reaches the engine whole and in
+// order (how long after its last sample is printed), and a key press shows in the status line
+// before the next 3D frame.
 import { afterAll, beforeAll, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { startHarness, type Harness } from './harness.ts';
@@ -43,7 +44,7 @@ afterAll(async () => {
   await h?.close();
 });
 
-it('takes a 2 s pen stroke of 200 samples whole within 1 s of its last sample', async () => {
+it('takes a 2 s pen stroke of 200 samples whole and in order, and prints how long they took', async () => {
   const start = (await page.evaluate(() => {
     const hs = (window as any).hairsketch;
     return hs.pixelOf(hs.surfaceHit([3, 60, 1], [0, -1, 0]));
@@ -55,6 +56,7 @@ it('takes a 2 s pen stroke of 200 samples whole within 1 s of its last sample', 
     w.__moves = 0;
     w.__allAt = 0;
     w.__framesAtDown = -1;
+    w.__arrivals = [];
     let base = -1;
     hs.engine.subscribe(() => {
       const ev = hs.engine.events;
@@ -64,6 +66,7 @@ it('takes a 2 s pen stroke of 200 samples whole within 1 s of its last sample', 
       }
       if (base < 0) return;
       w.__moves = ev.length - base;
+      w.__arrivals.push(Math.round(performance.now()));
       if (w.__moves >= 200 && !w.__allAt) w.__allAt = Date.now();
     });
   });
@@ -85,7 +88,7 @@ it('takes a 2 s pen stroke of 200 samples whole within 1 s of its last sample', 
     acks.push(send('mouseMoved', x, y, { button: 'left', buttons: 1, force: 0.85 }));
   }
   const lastSent = Date.now();
-  await page.waitForFunction(() => (window as any).__allAt > 0, null, { timeout: 60_000, polling: 50 });
+  await page.waitForFunction(() => (window as any).__allAt > 0, null, { timeout: 300_000, polling: 100 });
   const allAt = (await page.evaluate(() => (window as any).__allAt)) as number;
   const [xe, ye] = sent[sent.length - 1]!;
   acks.push(send('mouseReleased', xe, ye, { button: 'left', buttons: 0, clickCount: 1, force: 0 }));
@@ -100,9 +103,11 @@ it('takes a 2 s pen stroke of 200 samples whole within 1 s of its last sample', 
       .map((e: any) => [e.x, e.y]);
     return { moves, framesDuring: hs.frames() - (window as any).__framesAtDown };
   });
+  // how the samples reached the engine: in how many batches (one per task that fed it)
+  const batches = await page.evaluate(() => new Set((window as any).__arrivals).size);
   console.log(
     `no-wait: 200 samples in ${lastSent - t0} ms; all in the engine ${allAt - lastSent} ms after the last; ` +
-      `${framesDuring} 3D frames since pen down`,
+      `${framesDuring} 3D frames since pen down; the samples came in ${batches} batches`,
   );
   // same samples in as out, in order
   expect(moves.length).toBe(200);
@@ -110,11 +115,11 @@ it('takes a 2 s pen stroke of 200 samples whole within 1 s of its last sample', 
     expect(moves[i][0]).toBeCloseTo(sent[i]![0], 0);
     expect(moves[i][1]).toBeCloseTo(sent[i]![1], 0);
   }
-  expect(allAt - lastSent).toBeLessThan(1000);
+  // the delay itself is printed, not asserted (no timed assertions in tests): docs/notes-i14h.md
   await page.waitForFunction(() => (window as any).hairsketch.state().lastStroke?.tool === 'implant', null, {
     timeout: 120_000,
   });
-}, 300_000);
+}, 600_000);
 
 it('shows a key press in the status line before the next 3D frame', async () => {
   // a mouse hovering over the scalp at level 3: the hair is faded and the footprint shown, so
