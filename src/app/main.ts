@@ -1,5 +1,6 @@
 // The page: one perspective view of the head, the buttons, the help, and the engine fed by the
 // pointer. Small on purpose: each part lives in its own module and is wired here.
+import './no-eval.ts';
 import { Engine, replay, type Feedback } from '../core/engine.ts';
 import { emptyHairstyle, NEW_HEAD, type Hairstyle } from '../core/hair/hairstyle.ts';
 import { parseSessionLog, stringifySessionLog, type SessionEvent, type SessionLog } from '../core/io/session.ts';
@@ -12,6 +13,7 @@ import { attachInput } from './input.ts';
 import { mountColourWheel } from './colour-wheel.ts';
 import { sessionTime } from './clock.ts';
 import { createToolbar } from './toolbar.ts';
+import { outcomeText } from '../core/sketch/outcome.ts';
 import { createHelp } from './help.ts';
 import { createHint } from './hint.ts';
 import { scalpNote } from './scalp-note.ts';
@@ -21,6 +23,7 @@ import { StrandCache } from '../core/strands/cache.ts';
 import { downloadText } from './files.ts';
 import { createProjectFiles } from './project-files.ts';
 import { resumeFromAutosave, startAutosave } from './autosave.ts';
+import { loadDefaultHead } from './head-cache.ts';
 import type { EmbeddedMesh } from '../core/io/project.ts';
 import type { Scene } from '../core/io/project-surface.ts';
 
@@ -33,6 +36,7 @@ canvas.tabIndex = 0;
 
 // let the "building" note paint before the head and its distance field are built
 await new Promise((r) => requestAnimationFrame(() => setTimeout(r, 0)));
+const headSource = await loadDefaultHead(headVersion(NEW_HEAD));
 // the work autosaved before a reload, a crash or a closed tab, or else the default head
 const resumed = await resumeFromAutosave(Math.max(1, innerWidth), Math.max(1, innerHeight));
 let scene: Scene = resumed && 'scene' in resumed ? resumed.scene : defaultSurface(headVersion(NEW_HEAD));
@@ -86,6 +90,8 @@ function useEngine(next: Engine): void {
   engine = next;
   unsubscribe = engine.subscribe(changed);
   shownStyle = null;
+  seenStroke = next.lastStroke;
+  outcome = null;
   fit();
   schedule();
 }
@@ -151,7 +157,12 @@ function drawOverlays(): void {
   wheel.setActive(engine.activeColour);
   setCursor(fb.cursor);
   const note = noteOf(engine.lastStroke, engine.committed, scene.surface);
-  toolbar.update(fb, { clusters: engine.style.clusters.length, strands: strandTotal(), note });
+  toolbar.update(fb, {
+    clusters: engine.style.clusters.length,
+    strands: strandTotal(),
+    outcome: strokeOutcome(),
+    note,
+  });
   if (engine.lastStroke) hint.strokeDone();
 }
 
@@ -186,6 +197,18 @@ function draw(): void {
     frames++;
   }
   drawOverlays(); // the strand count follows the hair shown
+}
+
+// What the last stroke did, for the status line: kept until the next stroke.
+let seenStroke: Engine['lastStroke'] = engine.lastStroke;
+let outcome: string | null = null;
+function strokeOutcome(): string | null {
+  const last = engine.lastStroke;
+  if (last !== seenStroke) {
+    outcome = last ? outcomeText(last) : null;
+    seenStroke = last;
+  }
+  return outcome;
 }
 
 const toolbar = createToolbar(hud, app, {
@@ -275,5 +298,9 @@ draw();
   files,
   autosave,
   resumed: resumed ? ('error' in resumed ? resumed.error : (resumed.note ?? 'resumed')) : null,
+  /** Where the default head came from: 'cache' (IndexedDB) or 'built'. */
+  headSource,
+  /** Milliseconds from navigation to the head drawn and input accepted. */
+  readyAt: performance.now(),
   ready: true,
 };

@@ -1,4 +1,4 @@
-// The buttons along the top and the status line (level, pen end, message).
+// The buttons along the top and the status line (level, pen end, what the last stroke did, message).
 import type { Feedback } from '../core/engine.ts';
 import type { Level } from '../core/sketch/pressure.ts';
 
@@ -16,8 +16,12 @@ export interface ToolbarActions {
 }
 
 export interface Toolbar {
-  /** `note`: a remark on the last stroke for the status line (an implant outside the scalp). */
-  update(fb: Feedback, info: { clusters: number; strands: number; note?: string | null }): void;
+  /** `outcome`: what the last stroke did (see outcomeText), shown until the next stroke; `note`: a
+   * remark on it (an implant outside the scalp). */
+  update(
+    fb: Feedback,
+    info: { clusters: number; strands: number; outcome?: string | null; note?: string | null },
+  ): void;
 }
 
 export function createToolbar(hud: HTMLElement, app: HTMLElement, act: ToolbarActions): Toolbar {
@@ -84,11 +88,23 @@ export function createToolbar(hud: HTMLElement, app: HTMLElement, act: ToolbarAc
         b.classList.toggle('on', fb.level === i + 1);
       });
       eraser.classList.toggle('on', fb.eraser);
-      // written on every engine change (each pointer sample): touch the DOM only when the text changes
-      const html = `Level <b>${fb.level}</b> · <b>${fb.eraser ? 'eraser' : 'tip'}</b> · ${info.clusters} clusters, ${info.strands} strands${info.note ? ` · <i>${info.note}</i>` : ''}`;
-      if (html !== shown) {
-        shown = html;
-        status.innerHTML = html;
+      // written on every engine change (each pointer sample): touch the DOM only when something shown changed
+      const key = [fb.level, fb.eraser, info.clusters, info.strands, info.outcome, info.note].join('|');
+      if (key !== shown) {
+        shown = key;
+        status.innerHTML = `Level <b>${fb.level}</b> · <b>${fb.eraser ? 'eraser' : 'tip'}</b> · ${info.clusters} clusters, ${info.strands} strands`;
+        if (info.outcome) {
+          const last = document.createElement('span');
+          last.id = 'outcome';
+          last.textContent = info.outcome;
+          status.append(' · ', last);
+        }
+        if (info.note) {
+          const note = document.createElement('i');
+          note.id = 'scalp-note';
+          note.textContent = info.note;
+          status.append(' · ', note);
+        }
         status.dataset.level = String(fb.level);
         status.dataset.eraser = String(fb.eraser);
       }

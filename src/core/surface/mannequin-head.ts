@@ -19,6 +19,9 @@ export interface MannequinParams {
 
 export const MANNEQUIN_PARAMS = { cell: 0.3, neckBottom: -16 } as const;
 
+/** Bump when the mannequin's mesh changes: cached copies (the page's IndexedDB) are then rebuilt. */
+export const MANNEQUIN_GENERATOR_VERSION = 1;
+
 /** Smooth maximum (smooth intersection, or difference as smax(a, -b)). */
 const smax = (a: number, b: number, k: number): number => -smin(-a, -b, k);
 
