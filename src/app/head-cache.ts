@@ -2,10 +2,11 @@
 // them (about a second). The record is keyed by the generator's and the field's versions: a new
 // head or field algorithm misses the cache, is built, and replaces the old record.
 import {
-  DEFAULT_SURFACE_KEY,
   defaultSurface,
   defaultSurfaceSnapshot,
+  type HeadVersion,
   restoreDefaultSurface,
+  surfaceKey,
 } from '../core/surface/default.ts';
 import { openDb, transactionDone } from './idb.ts';
 
@@ -19,35 +20,36 @@ export type HeadSource = 'cache' | 'built';
  * Makes defaultSurface() ready: from the cache when it holds this head, else built (and then
  * cached in the background). A cache that cannot be read or holds something else is only a miss.
  */
-export async function loadDefaultHead(): Promise<HeadSource> {
+export async function loadDefaultHead(version: HeadVersion = 1): Promise<HeadSource> {
   let db: IDBDatabase | null = null;
   try {
     db = await openDb(DB, STORE);
     const tx = db.transaction(STORE, 'readonly');
-    const req = tx.objectStore(STORE).get(DEFAULT_SURFACE_KEY);
+    const req = tx.objectStore(STORE).get(surfaceKey(version));
     await transactionDone(tx);
     if (req.result !== undefined) {
-      restoreDefaultSurface(req.result);
+      restoreDefaultSurface(req.result, version);
       db.close();
       return 'cache';
     }
   } catch (e) {
     console.warn(`hairsketch: the cached head was not used (${(e as Error).message}); building it`);
   }
-  defaultSurface();
+  defaultSurface(version);
   // once the page is up, so writing the cache does not hold back the first stroke
   const idle = db;
-  if (idle) (globalThis.requestIdleCallback ?? ((f: () => void) => setTimeout(f, 1000)))(() => void store(idle));
+  if (idle)
+    (globalThis.requestIdleCallback ?? ((f: () => void) => setTimeout(f, 1000)))(() => void store(idle, version));
   return 'built';
 }
 
 /** Writes this head under its key and drops records of other heads. */
-async function store(db: IDBDatabase): Promise<void> {
+async function store(db: IDBDatabase, version: HeadVersion): Promise<void> {
   try {
     const tx = db.transaction(STORE, 'readwrite');
     const s = tx.objectStore(STORE);
     s.clear();
-    s.put(defaultSurfaceSnapshot(), DEFAULT_SURFACE_KEY);
+    s.put(defaultSurfaceSnapshot(version), surfaceKey(version));
     await transactionDone(tx);
   } catch (e) {
     // no space or private browsing: the head is simply built again next time

@@ -9,14 +9,19 @@ export interface ToolbarActions {
   undo(): void;
   redo(): void;
   downloadLog(): void;
+  home(): void;
   level(l: Level): void;
   eraser(): void;
   help(): void;
 }
 
 export interface Toolbar {
-  /** `outcome`: what the last stroke did (see outcomeText), shown until the next stroke. */
-  update(fb: Feedback, info: { clusters: number; strands: number; outcome?: string | null }): void;
+  /** `outcome`: what the last stroke did (see outcomeText), shown until the next stroke; `note`: a
+   * remark on it (an implant outside the scalp). */
+  update(
+    fb: Feedback,
+    info: { clusters: number; strands: number; outcome?: string | null; note?: string | null },
+  ): void;
 }
 
 export function createToolbar(hud: HTMLElement, app: HTMLElement, act: ToolbarActions): Toolbar {
@@ -55,7 +60,8 @@ export function createToolbar(hud: HTMLElement, app: HTMLElement, act: ToolbarAc
         'btn-load',
       ),
       button('Save', 'Save the project (.hairsketch.json)', act.save, 'btn-save'),
-      button('New', 'Start a new hairstyle', act.newStyle, 'btn-new'),
+      button('New', 'Start a new hairstyle (and go back to the front view)', act.newStyle, 'btn-new'),
+      button('Front', 'Back to the front view (Home)', act.home, 'btn-home'),
     ),
     sep(),
     group(undo, redo),
@@ -72,6 +78,7 @@ export function createToolbar(hud: HTMLElement, app: HTMLElement, act: ToolbarAc
   const message = document.createElement('div');
   message.id = 'message';
   app.append(status, message);
+  let shown = '';
 
   return {
     update(fb, info) {
@@ -81,16 +88,28 @@ export function createToolbar(hud: HTMLElement, app: HTMLElement, act: ToolbarAc
         b.classList.toggle('on', fb.level === i + 1);
       });
       eraser.classList.toggle('on', fb.eraser);
-      status.innerHTML = `Level <b>${fb.level}</b> · <b>${fb.eraser ? 'eraser' : 'tip'}</b> · ${info.clusters} clusters, ${info.strands} strands`;
-      if (info.outcome) {
-        const last = document.createElement('span');
-        last.id = 'outcome';
-        last.textContent = info.outcome;
-        status.append(' · ', last);
+      // written on every engine change (each pointer sample): touch the DOM only when something shown changed
+      const key = [fb.level, fb.eraser, info.clusters, info.strands, info.outcome, info.note].join('|');
+      if (key !== shown) {
+        shown = key;
+        status.innerHTML = `Level <b>${fb.level}</b> · <b>${fb.eraser ? 'eraser' : 'tip'}</b> · ${info.clusters} clusters, ${info.strands} strands`;
+        if (info.outcome) {
+          const last = document.createElement('span');
+          last.id = 'outcome';
+          last.textContent = info.outcome;
+          status.append(' · ', last);
+        }
+        if (info.note) {
+          const note = document.createElement('i');
+          note.id = 'scalp-note';
+          note.textContent = info.note;
+          status.append(' · ', note);
+        }
+        status.dataset.level = String(fb.level);
+        status.dataset.eraser = String(fb.eraser);
       }
-      status.dataset.level = String(fb.level);
-      status.dataset.eraser = String(fb.eraser);
-      message.textContent = fb.message ?? '';
+      const text = fb.message ?? '';
+      if (message.textContent !== text) message.textContent = text;
     },
   };
 }

@@ -102,6 +102,7 @@ export class Engine {
   private readonly picking: PickingVersion;
 
   private cam: Camera;
+  private readonly homeCamera: Camera;
   private stickyLevel: Level;
   private eraserMode: boolean;
   private colour: Colour;
@@ -126,6 +127,7 @@ export class Engine {
     this.recognize = opts.recognize ?? ((s) => recognizeGesture(s, recognizer));
     this.picking = opts.picking ?? PICKING_VERSION;
     this.cam = opts.camera;
+    this.homeCamera = opts.camera;
     this.stickyLevel = opts.level ?? 3;
     this.eraserMode = opts.eraser ?? false;
     this.colour = opts.activeColour ?? DEFAULT_COLOUR;
@@ -257,6 +259,11 @@ export class Engine {
         break;
       case 'cancel':
         this.cancelDrag();
+        break;
+      case 'home':
+        // back to the view the session started with (the front view on a new page)
+        if (this.drag?.kind !== 'stroke') this.drag = null;
+        this.cam = withViewport(this.homeCamera, this.cam.width, this.cam.height);
         break;
     }
   }

@@ -7,7 +7,8 @@ export type EngineAction =
   | { readonly kind: 'redo' }
   | { readonly kind: 'level'; readonly level: Level }
   | { readonly kind: 'eraser' }
-  | { readonly kind: 'cancel' };
+  | { readonly kind: 'cancel' }
+  | { readonly kind: 'home' };
 
 export interface KeyBinding {
   /** KeyboardEvent.key, lower case for letters. */
@@ -54,6 +55,13 @@ export const KEY_BINDINGS: readonly KeyBinding[] = [
   { key: 'z', ctrl: true, shift: true, label: 'Ctrl+Shift+Z', says: 'redo', action: { kind: 'redo' } },
   { key: 'y', ctrl: true, label: 'Ctrl+Y', says: 'redo', action: { kind: 'redo' } },
   { key: 'Escape', ctrl: false, label: 'Esc', says: 'drop the stroke being drawn', action: { kind: 'cancel' } },
+  {
+    key: 'Home',
+    ctrl: false,
+    label: 'Home',
+    says: 'back to the front view (the view the session started with)',
+    action: { kind: 'home' },
+  },
 ];
 
 const keyName = (key: string): string => (key.length === 1 ? key.toLowerCase() : key);

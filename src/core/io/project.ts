@@ -73,6 +73,7 @@ const rgb = rgbSchema;
 const defaultHeadSchema = z
   .object({
     kind: z.literal('default-head'),
+    version: z.literal(2).optional(),
     params: z.record(z.string().max(64), z.number()).optional(),
   })
   .strict()
@@ -154,9 +155,14 @@ export function exactJson(v: unknown): string {
 /** One cluster as JSON text, fields in file order. */
 export const clusterJson = (c: Cluster): string => exactJson(clusterFields(c));
 
+/** A default-head ref with only the keys it has (an old project's ref keeps its old bytes). */
+function headRef(version: 2 | undefined, params: Readonly<Record<string, number>> | undefined): SurfaceRef {
+  return { kind: 'default-head', ...(version ? { version } : {}), ...(params ? { params } : {}) };
+}
+
 function surfaceJson(p: Project): Record<string, unknown> {
   const s = p.style.surface;
-  if (s.kind === 'default-head') return s.params ? { kind: s.kind, params: s.params } : { kind: s.kind };
+  if (s.kind === 'default-head') return headRef(s.version, s.params);
   const m = p.mesh;
   if (!m) throw new Error('saveProject: the hairstyle grows on a mesh, but no mesh was given');
   const hash = meshHash(m.mesh);
@@ -361,7 +367,7 @@ export function loadProject(text: string): LoadResult {
     mesh = embedded;
     surface = { kind: 'mesh', name: j.surface.name, hash };
   } else {
-    surface = j.surface.params ? { kind: 'default-head', params: j.surface.params } : { kind: 'default-head' };
+    surface = headRef(j.surface.version, j.surface.params);
   }
   const style: Hairstyle = { surface, clusters, nextId: j.nextId };
   const camera: Camera = { ...j.camera };
