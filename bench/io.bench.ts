@@ -1,4 +1,4 @@
-// Project save and load, and the USD export, for a 100,000-strand project (196 full clusters of
+// Project save and load, and the USD and Alembic exports, for a 100,000-strand project (196 full clusters of
 // 15 control points on the default head). load_ms counts parse + schema check + every strand
 // generated and ready to draw, on the 2-worker strand pool the app uses (load_serial_ms: on
 // this thread alone).
@@ -7,6 +7,7 @@ import { createNodeStrandPool } from '../src/core/strands/parallel.ts';
 import { generateAllStrands } from '../src/core/io/strands-of.ts';
 import { loadProject, saveProject, type Project } from '../src/core/io/project.ts';
 import { exportUsd } from '../src/core/io/usd.ts';
+import { exportAbc } from '../src/core/io/abc.ts';
 import { defaultSurface } from '../src/core/surface/default.ts';
 import { defaultCamera } from '../src/core/view/camera.ts';
 import { medianMs } from './util.ts';
@@ -44,5 +45,6 @@ export async function run(): Promise<Record<string, number>> {
   );
   const parse_ms = await medianMs(() => loadProject(text), 15, 3);
   const export_usd_ms = await medianMs(() => exportUsd({ style, mesh, mode: 'strands', strands }), 9, 2);
-  return { save_ms, load_ms, load_serial_ms, load_parse_only_ms: parse_ms, export_usd_ms };
+  const export_abc_ms = await medianMs(() => exportAbc({ style, mesh, mode: 'strands', strands }), 9, 2);
+  return { save_ms, load_ms, load_serial_ms, load_parse_only_ms: parse_ms, export_usd_ms, export_abc_ms };
 }

@@ -3,6 +3,7 @@
 // new hairstyle on; the Export buttons write USD, OBJ and PNG. A file that cannot be opened
 // is said in the page and changes nothing.
 import { Engine } from '../core/engine.ts';
+import { exportAbc } from '../core/io/abc.ts';
 import type { Hairstyle } from '../core/hair/hairstyle.ts';
 import { emptyHairstyle } from '../core/hair/hairstyle.ts';
 import { meshHash } from '../core/io/mesh-hash.ts';
@@ -30,6 +31,8 @@ import { MeshError } from '../core/surface/mesh.ts';
 import { withViewport } from '../core/view/camera.ts';
 import type { HairView } from '../render/types.ts';
 
+export type ExportKind = 'usd-strands' | 'usd-guides' | 'abc' | 'obj' | 'png';
+
 export interface FilesHost {
   engine(): Engine;
   scene(): Scene;
@@ -51,7 +54,7 @@ export interface ProjectFiles {
   /** Asks for a file and opens it. */
   load(): void;
   open(file: File, opts?: ReadOptions): Promise<boolean>;
-  exportAs(kind: 'usd-strands' | 'usd-guides' | 'obj' | 'png'): Promise<void>;
+  exportAs(kind: ExportKind): Promise<void>;
   /** Shows a message in the page. */
   notify(text: string, error?: boolean): void;
   /** The last message shown (tests read it). */
@@ -246,7 +249,7 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
     say(`Saved ${name}${PROJECT_EXTENSION}.`);
   }
 
-  async function exportAs(kind: 'usd-strands' | 'usd-guides' | 'obj' | 'png'): Promise<void> {
+  async function exportAs(kind: ExportKind): Promise<void> {
     try {
       if (kind === 'png') {
         download(`${name}.png`, await host.view.toPNG());
@@ -260,12 +263,15 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
         mode,
         strands: mode === 'strands' ? host.strands(styleNow) : undefined,
       } as const;
-      const bytes = kind === 'obj' ? exportObj(input) : exportUsd(input);
-      const file = kind === 'obj' ? `${name}.obj` : `${name}${kind === 'usd-guides' ? '-guides' : ''}.usda`;
-      download(
-        file,
-        new Blob([bytes as Uint8Array<ArrayBuffer>], { type: kind === 'obj' ? 'model/obj' : 'model/vnd.usda' }),
-      );
+      const bytes = kind === 'obj' ? exportObj(input) : kind === 'abc' ? exportAbc(input) : exportUsd(input);
+      const file =
+        kind === 'obj'
+          ? `${name}.obj`
+          : kind === 'abc'
+            ? `${name}.abc`
+            : `${name}${kind === 'usd-guides' ? '-guides' : ''}.usda`;
+      const type = kind === 'obj' ? 'model/obj' : kind === 'abc' ? 'application/octet-stream' : 'model/vnd.usda';
+      download(file, new Blob([bytes as Uint8Array<ArrayBuffer>], { type }));
       say(`Exported ${file} (${(bytes.length / 1048576).toFixed(1)} MB).`);
     } catch (e) {
       say(`Export failed: ${(e as Error).message}`, true);
@@ -279,6 +285,11 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
   const exports: [string, string, Parameters<typeof exportAs>[0]][] = [
     ['USD', 'Export every strand as USD (.usda): Blender, Houdini, Maya, Omniverse', 'usd-strands'],
     ['USD guides', "Export only each cluster's control curve as USD", 'usd-guides'],
+    [
+      'Alembic',
+      'Export every strand and guide as Alembic curves (.abc) with groom attributes: Unreal, Houdini, Maya',
+      'abc',
+    ],
     ['OBJ', 'Export the head and every strand as OBJ polylines', 'obj'],
     ['PNG', 'Save a picture of the current view', 'png'],
   ];

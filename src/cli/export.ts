@@ -1,5 +1,6 @@
-// hairsketch export project.json --format usd|obj --guides|--strands -o file
+// hairsketch export project.json --format usd|abc|obj --guides|--strands -o file
 import { writeFileSync } from 'node:fs';
+import { exportAbc } from '../core/io/abc.ts';
 import { exportObj } from '../core/io/obj.ts';
 import { projectScene, surfaceMesh } from '../core/io/project-surface.ts';
 import { generateAllStrands } from '../core/io/strands-of.ts';
@@ -7,11 +8,11 @@ import { exportUsd } from '../core/io/usd.ts';
 import { CliError, readProjectFile } from './info.ts';
 
 const USAGE =
-  'usage: hairsketch export project.hairsketch.json --format usd|obj [--strands|--guides] -o FILE (- for stdout)';
+  'usage: hairsketch export project.hairsketch.json --format usd|abc|obj [--strands|--guides] -o FILE (- for stdout)';
 
 interface ExportArgs {
   readonly project: string;
-  readonly format: 'usd' | 'obj';
+  readonly format: 'usd' | 'abc' | 'obj';
   readonly mode: 'strands' | 'guides';
   readonly out: string;
 }
@@ -44,9 +45,11 @@ export function parseExportArgs(args: readonly string[]): ExportArgs {
   if (!format) {
     if (/\.usda?$/i.test(out)) format = 'usd';
     else if (/\.obj$/i.test(out)) format = 'obj';
-    else throw new CliError(`say --format usd or --format obj (cannot tell from "${out}")`, 2);
+    else if (/\.abc$/i.test(out)) format = 'abc';
+    else throw new CliError(`say --format usd, abc or obj (cannot tell from "${out}")`, 2);
   }
-  if (format !== 'usd' && format !== 'obj') throw new CliError(`unknown format "${format}"; expected usd or obj`, 2);
+  if (format !== 'usd' && format !== 'obj' && format !== 'abc')
+    throw new CliError(`unknown format "${format}"; expected usd, abc or obj`, 2);
   if (format === 'usd' && /\.(usdc|usdz)$/i.test(out))
     throw new CliError('hairsketch writes USD as text: name the file .usda', 2);
   return { project, format, mode: mode ?? 'strands', out };
@@ -61,7 +64,7 @@ export async function exportCommand(args: string[]): Promise<number> {
     const mesh = scene ? scene.mesh : surfaceMesh(p);
     const strands = scene ? generateAllStrands(p.style, scene.field) : undefined;
     const input = { style: p.style, mesh, mode: a.mode, strands };
-    const bytes = a.format === 'usd' ? exportUsd(input) : exportObj(input);
+    const bytes = a.format === 'usd' ? exportUsd(input) : a.format === 'abc' ? exportAbc(input) : exportObj(input);
     if (a.out === '-') process.stdout.write(bytes);
     else {
       try {
