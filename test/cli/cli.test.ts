@@ -6,6 +6,7 @@ import { join, resolve } from 'node:path';
 import { afterAll, describe, expect, it } from 'vitest';
 import { demoProject } from '../../src/core/io/demo-project.ts';
 import { saveProject } from '../../src/core/io/project.ts';
+import { prop, readAbc, values } from '../support/abc-read.ts';
 import { FIXTURES, ROOT } from '../support/paths.ts';
 
 const BIN = resolve(ROOT, 'bin', 'hairsketch.mjs');
@@ -64,6 +65,22 @@ describe('hairsketch export', () => {
     const lines = readFileSync(join(dir, 'guides.obj'), 'utf8').split('\n');
     expect(lines.filter((l) => l.startsWith('l ')).length).toBe(3);
     expect(lines.filter((l) => l.startsWith('g cluster_')).length).toBe(3);
+  });
+
+  it('Alembic, by --format abc or by the .abc extension: strands and guides as curves', () => {
+    for (const args of [
+      ['--format', 'abc', '-o', 'hair.abc'],
+      ['-o', 'same.abc'],
+    ]) {
+      const r = run('export', file, ...args);
+      expect(r.code).toBe(0);
+      expect(r.err).toContain('78 strands');
+      const a = readAbc(readFileSync(join(dir, args[args.length - 1]!)));
+      expect(a.top.children.map((c) => c.name)).toEqual(['hair', 'guides']);
+      expect(values(prop(a.top.children[0]!.props, '.geom', 'nVertices'), Int32Array)).toEqual(
+        new Int32Array(78).fill(6),
+      );
+    }
   });
 
   it('refuses bad arguments with exit code 2 and a bad project or output with 1', () => {

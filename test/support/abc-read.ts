@@ -192,5 +192,5 @@ export function values<T extends Float32Array | Float64Array | Int32Array | Int1
   p: ReadValue,
   Type: { new (b: ArrayBuffer): T },
 ): T {
-  return new Type(p.bytes.slice().buffer);
+  return new Type(Uint8Array.from(p.bytes).buffer); // a copy: a Buffer's slice would be a view of its pool
 }
