@@ -102,6 +102,7 @@ export async function resumeFromAutosave(
       camera: withViewport(p.camera, width, height),
       style: p.style,
       activeColour: p.activeColour,
+      embedded: p.mesh,
       ...(r.history ? { history: r.history } : {}),
     });
     return { scene, engine, embedded: p.mesh, note: r.note };

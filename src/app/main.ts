@@ -1,6 +1,6 @@
 // The page: one perspective view of the head, the buttons, the help, and the engine fed by the
 // pointer. Small on purpose: each part lives in its own module and is wired here.
-import { Engine, replay } from '../core/engine.ts';
+import { Engine } from '../core/engine.ts';
 import type { Hairstyle } from '../core/hair/hairstyle.ts';
 import { parseSessionLog, stringifySessionLog, type SessionEvent, type SessionLog } from '../core/io/session.ts';
 import { defaultSurface } from '../core/surface/default.ts';
@@ -20,6 +20,7 @@ import { createProjectFiles } from './project-files.ts';
 import { resumeFromAutosave, startAutosave } from './autosave.ts';
 import type { EmbeddedMesh } from '../core/io/project.ts';
 import type { Scene } from '../core/io/project-surface.ts';
+import { replaySession } from '../core/io/session-scene.ts';
 
 const app = document.getElementById('app')!;
 const canvas = document.getElementById('view') as HTMLCanvasElement;
@@ -163,12 +164,22 @@ const files = createProjectFiles(app, hud, {
     autosave.watch(nextEngine);
   },
   strands: (style) => strands.update(style),
-  replayLog: (text) => {
-    useEngine(replay(parseSessionLog(text), scene));
-    autosave.watch(engine);
-  },
+  replayLog: (text) => showReplay(replaySession(parseSessionLog(text))),
+  now: stamp,
   view,
 });
+
+/** Shows a replayed engine on the surface its log ended on (the current scene if it is that one). */
+function showReplay(next: Engine): void {
+  if (next.surface !== scene.surface) {
+    scene = { surface: next.surface, field: next.field, mesh: next.surface.mesh };
+    view.setSurface(scene.mesh);
+    strands = new StrandCache(scene.field);
+  }
+  embedded = next.embedded;
+  useEngine(next);
+  autosave.watch(next);
+}
 
 const saveLog = (name: string): void => downloadText(name, stringifySessionLog(engine.sessionLog()));
 
@@ -226,10 +237,7 @@ draw();
   surfaceHit: (origin: Vec3, dir: Vec3) => scene.surface.raycast(origin, dir)?.point ?? null,
   sessionLog: (): SessionLog => engine.sessionLog(),
   /** Replays a log (object or JSON text) into a fresh engine and shows it. */
-  load: (log: unknown) => {
-    useEngine(replay(parseSessionLog(log), scene));
-    autosave.watch(engine);
-  },
+  load: (log: unknown) => showReplay(replaySession(parseSessionLog(log))),
   files,
   autosave,
   resumed: resumed ? ('error' in resumed ? resumed.error : (resumed.note ?? 'resumed')) : null,

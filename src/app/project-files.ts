@@ -5,8 +5,6 @@
 import { Engine } from '../core/engine.ts';
 import { exportAbc } from '../core/io/abc.ts';
 import type { Hairstyle } from '../core/hair/hairstyle.ts';
-import { emptyHairstyle } from '../core/hair/hairstyle.ts';
-import { meshHash } from '../core/io/mesh-hash.ts';
 import {
   describeLoadedMesh,
   MESH_EXTENSIONS,
@@ -23,7 +21,7 @@ import {
   type EmbeddedMesh,
   type Project,
 } from '../core/io/project.ts';
-import { framingCamera, meshScene, projectScene, type Scene } from '../core/io/project-surface.ts';
+import { meshScene, projectScene, type Scene } from '../core/io/project-surface.ts';
 import { UNITS, UP_AXES, type Units, type UpAxis } from '../core/io/units.ts';
 import { exportUsd } from '../core/io/usd.ts';
 import type { ClusterStrands } from '../core/strands/types.ts';
@@ -46,6 +44,8 @@ export interface FilesHost {
   strands(style: Hairstyle): ReadonlyMap<number, ClusterStrands>;
   /** Opens a session log (hairsketch-session JSON); throws with a message when it is bad. */
   replayLog(text: string): void;
+  /** The time stamp the page gives its events (ms). */
+  now(): number;
   readonly view: HairView;
 }
 
@@ -150,6 +150,7 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
       camera: withViewport(p.camera, cur.width, cur.height),
       style: p.style,
       activeColour: p.activeColour,
+      embedded: p.mesh,
     });
     host.show(scene, engine, p.mesh);
     name = baseName(fileName);
@@ -171,14 +172,11 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
     )
       return false;
     const scene = meshScene(m.mesh);
-    const ref = { kind: 'mesh' as const, name: file.name, hash: meshHash(m.mesh) };
-    const engine = new Engine({
-      ...scene,
-      camera: framingCamera(scene.mesh, host.engine().camera),
-      style: emptyHairstyle(ref),
-      activeColour: host.engine().activeColour,
-    });
-    host.show(scene, engine, { mesh: m.mesh, name: file.name, sourceUnits: m.units, sourceUpAxis: m.upAxis });
+    const embedded = { mesh: m.mesh, name: file.name, sourceUnits: m.units, sourceUpAxis: m.upAxis };
+    // the same engine, so the session log records the load (and each units or axis change)
+    const engine = host.engine();
+    engine.loadMesh(embedded, scene, host.now());
+    host.show(scene, engine, embedded);
     name = baseName(file.name);
     say(`${describeLoadedMesh(m)}.`, false, meshChoices(file, m.units, m.unitsGuessed, m.upAxis));
     return true;

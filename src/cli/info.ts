@@ -1,7 +1,10 @@
-// hairsketch info project.json: what a project holds (clusters, strands, points, surface).
+// hairsketch info project.json: what a project holds (clusters, strands, points, surface); a
+// session log is replayed first.
 import { readFileSync, statSync } from 'node:fs';
 import { loadProject, PROJECT_LIMITS, type Project } from '../core/io/project.ts';
 import { describeSurface, hairCounts, surfaceMesh } from '../core/io/project-surface.ts';
+import { parseSessionLog, SessionLogError } from '../core/io/session.ts';
+import { engineProject, replaySession } from '../core/io/session-scene.ts';
 
 export class CliError extends Error {
   constructor(
@@ -27,9 +30,22 @@ export function readProjectFile(path: string): Project {
     throw new CliError(
       `${path}: the file is ${(size / 1048576).toFixed(1)} MB; the limit for a project is ${PROJECT_LIMITS.maxFileChars / 1048576} MB`,
     );
-  const r = loadProject(readFileSync(path, 'utf8'));
+  const text = readFileSync(path, 'utf8');
+  if (/^\s*\{\s*"format"\s*:\s*"hairsketch-session"/.test(text.slice(0, 256))) return replayedProject(path, text);
+  const r = loadProject(text);
   if (!r.ok) throw new CliError(`${path}: ${r.error}`);
   return r.project;
+}
+
+/** A session log given where a project is expected: replayed on its own surface first. */
+function replayedProject(path: string, text: string): Project {
+  try {
+    return engineProject(replaySession(parseSessionLog(text)));
+  } catch (e) {
+    throw new CliError(
+      `${path}: ${e instanceof SessionLogError ? e.message : `replay failed: ${(e as Error).message}`}`,
+    );
+  }
 }
 
 export async function infoCommand(args: string[]): Promise<number> {
@@ -38,7 +54,9 @@ export async function infoCommand(args: string[]): Promise<number> {
   const bad = files.find((a) => a.startsWith('-'));
   if (bad || files.length !== 1) {
     process.stderr.write(
-      bad ? `hairsketch info: unknown option ${bad}\n` : 'usage: hairsketch info project.hairsketch.json [--json]\n',
+      bad
+        ? `hairsketch info: unknown option ${bad}\n`
+        : 'usage: hairsketch info project.hairsketch.json|session.json [--json]\n',
     );
     return 2;
   }

@@ -1,12 +1,13 @@
 // hairsketch replay session.json -o out.json: runs a recorded session log through the same engine
-// as the page, in Node, and writes the resulting hairstyle.
+// as the page, in Node, on the surface the log holds, and writes the resulting project or hairstyle.
 import { readFileSync, writeFileSync } from 'node:fs';
-import { replay } from '../core/engine.ts';
 import type { Hairstyle } from '../core/hair/hairstyle.ts';
 import { parseSessionLog, SessionLogError } from '../core/io/session.ts';
-import { defaultSurface } from '../core/surface/default.ts';
+import { PROJECT_EXTENSION, saveProject } from '../core/io/project.ts';
+import { engineProject, replaySession } from '../core/io/session-scene.ts';
 
-const USAGE = 'usage: hairsketch replay <session.json> -o <out.json>\n';
+const USAGE =
+  'usage: hairsketch replay <session.json> -o <out.hairsketch.json> (a project; any other name: the bare hairstyle)\n';
 
 /**
  * The hairstyle as written by replay: the Hairstyle value itself (surface, clusters in order with
@@ -47,14 +48,10 @@ export async function replayCommand(args: string[]): Promise<number> {
   }
   try {
     const log = parseSessionLog(text);
-    if (log.style && log.style.surface.kind !== 'default-head') {
-      process.stderr.write(
-        `hairsketch replay: ${input} was recorded on a loaded mesh; replay supports the default head only\n`,
-      );
-      return 1;
-    }
-    const engine = replay(log, defaultSurface());
-    writeFileSync(output, hairstyleJson(engine.committed));
+    const engine = replaySession(log);
+    // a project (surface embedded) for .hairsketch.json; the bare hairstyle value otherwise, as before
+    const project = output.toLowerCase().endsWith(PROJECT_EXTENSION);
+    writeFileSync(output, project ? saveProject(engineProject(engine)) : hairstyleJson(engine.committed));
     process.stdout.write(
       `${input}: ${log.events.length} events -> ${engine.committed.clusters.length} clusters, written to ${output}\n`,
     );

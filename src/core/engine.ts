@@ -23,8 +23,10 @@ import { LENGTHEN_RADIUS_PX } from './tools/lengthen.ts';
 import type { Tool, ToolContext, ToolName } from './tools/tool.ts';
 import { ToolMessage } from './tools/tool.ts';
 import { History } from './history.ts';
-import type { CommandInput, KeyInput, PointerInput, SessionEvent, SessionLog } from './io/session.ts';
-import { SESSION_FORMAT, SESSION_VERSION } from './io/session.ts';
+import type { CommandInput, KeyInput, PointerInput, SessionEvent, SessionLog, SurfaceInput } from './io/session.ts';
+import { SESSION_FORMAT, SESSION_VERSION, SessionLogError } from './io/session.ts';
+import { type EmbeddedMesh, embeddedMeshJson, readMesh } from './io/project.ts';
+import { framingCamera, meshScene, type Scene } from './io/project-surface.ts';
 
 /** A tool that also chooses the colour for new clusters (the colour wheel, paper 4.7). */
 export interface ColourChooser {
@@ -80,6 +82,8 @@ export interface EngineOptions {
   readonly recognize?: (stroke: Stroke) => Gesture;
   /** Undo and redo steps to start with (an autosaved session); its present is the style. */
   readonly history?: { readonly past: readonly Hairstyle[]; readonly future: readonly Hairstyle[] };
+  /** The mesh the style grows on when it is not the default head (recorded in the session log). */
+  readonly embedded?: EmbeddedMesh;
 }
 
 interface StrokeDrag {
@@ -110,8 +114,13 @@ export interface StrokeOutcome {
 const finite = (v: number): boolean => typeof v === 'number' && Number.isFinite(v);
 
 export class Engine {
-  readonly surface: Surface;
-  readonly field: DistanceField;
+  /** The surface and its field; a 'surface' event (a mesh opened) replaces them. */
+  surface: Surface;
+  field: DistanceField;
+  /** The mesh hair grows on now, when it is not the default head. */
+  embedded: EmbeddedMesh | undefined;
+  private readonly startMesh: EmbeddedMesh | undefined;
+  private builtScene: Scene | null = null;
   readonly tools: ToolRegistry;
   readonly history: History<Hairstyle>;
   private readonly recognize: (stroke: Stroke) => Gesture;
@@ -141,6 +150,7 @@ export class Engine {
   constructor(opts: EngineOptions) {
     this.surface = opts.surface;
     this.field = opts.field;
+    this.embedded = this.startMesh = opts.embedded;
     this.tools = opts.tools ?? defaultTools;
     this.recognize = opts.recognize ?? recognizeGesture;
     this.cam = opts.camera;
@@ -209,6 +219,9 @@ export class Engine {
       camera: this.startCamera,
       settings: this.startSettings,
       ...(this.startStyle ? { style: this.startStyle } : {}),
+      ...(this.startMesh && this.startStyle?.surface.kind === 'mesh'
+        ? { surface: embeddedMeshJson(this.startMesh, this.startStyle.surface.name) }
+        : {}),
       ...(this.startHistory ? { history: { past: this.startHistory.past, future: this.startHistory.future } } : {}),
       events: this.recorded.slice(),
     };
@@ -236,12 +249,40 @@ export class Engine {
       case 'command':
         this.onCommand(ev);
         break;
+      case 'surface':
+        this.onSurface(ev);
+        break;
     }
     this.fb = this.computeFeedback();
     if (before.style !== this.style || before.cam !== this.cam || !sameFeedback(before.fb, this.fb)) {
       this.version++;
       for (const fn of this.listeners) fn();
     }
+  }
+
+  /** The page opened a mesh whose scene it already built: recorded as a 'surface' event. */
+  loadMesh(mesh: EmbeddedMesh, scene: Scene, t: number): void {
+    this.builtScene = scene;
+    this.handle({ type: 'surface', mesh: embeddedMeshJson(mesh), t });
+  }
+
+  private onSurface(ev: SurfaceInput): void {
+    const m = readMesh(ev.mesh);
+    if (typeof m === 'string') throw new SessionLogError(`session log's mesh "${ev.mesh.name}": ${m}`);
+    const scene = this.builtScene ?? meshScene(m.mesh);
+    this.builtScene = null;
+    this.cancelDrag();
+    this.prevTap = null;
+    this.surface = scene.surface;
+    this.field = scene.field;
+    this.embedded = m;
+    // a new hairstyle on the new mesh: undo never brings back hair grown on another surface
+    this.history.restore({
+      past: [],
+      present: emptyHairstyle({ kind: 'mesh', name: m.name, hash: ev.mesh.hash }),
+      future: [],
+    });
+    this.cam = framingCamera(scene.mesh, this.cam);
   }
 
   private onCommand(ev: CommandInput): void {
@@ -585,7 +626,7 @@ export function validStyle(s: Hairstyle): boolean {
 /** Replays a session log through a fresh engine. */
 export function replay(
   log: SessionLog,
-  scene: { surface: Surface; field: DistanceField },
+  scene: { surface: Surface; field: DistanceField; embedded?: EmbeddedMesh },
   tools?: ToolRegistry,
 ): Engine {
   const engine = new Engine({
@@ -593,6 +634,7 @@ export function replay(
     field: scene.field,
     camera: withViewport(log.camera, log.viewport.width, log.viewport.height),
     style: log.style,
+    embedded: scene.embedded,
     history: log.history,
     level: log.settings.level,
     eraser: log.settings.eraser,

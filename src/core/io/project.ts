@@ -119,7 +119,8 @@ const defaultHeadSchema = z
     path: ['params'],
   });
 
-const meshSurfaceSchema = z
+/** An embedded mesh as project files (and session logs) hold it. */
+export const meshSurfaceSchema = z
   .object({
     kind: z.literal('mesh'),
     name: z.string().max(256),
@@ -168,8 +169,6 @@ const projectSchema = z
     clusters: z.array(clusterSchema).max(L.maxClusters),
   })
   .strict();
-
-type ProjectJson = z.infer<typeof projectSchema>;
 
 /**
  * A checked cluster as a Cluster, every number exactly as written. Not through makeCluster:
@@ -230,10 +229,17 @@ function surfaceJson(p: Project): Record<string, unknown> {
   if (!m) throw new Error('saveProject: the hairstyle grows on a mesh, but no mesh was given');
   const hash = meshHash(m.mesh);
   if (hash !== s.hash) throw new Error(`saveProject: the mesh's hash ${hash} is not the surface's ${s.hash}`);
-  const out: Record<string, unknown> = {
+  return embeddedMeshJson(m, s.name);
+}
+
+export type MeshSurfaceJson = z.infer<typeof meshSurfaceSchema>;
+
+/** An embedded mesh as JSON (the `surface` of a project file on a mesh), under `name`. */
+export function embeddedMeshJson(m: EmbeddedMesh, name = m.name): MeshSurfaceJson {
+  const out: MeshSurfaceJson = {
     kind: 'mesh',
-    name: s.name,
-    hash,
+    name,
+    hash: meshHash(m.mesh),
     units: 'cm',
     upAxis: '+Y',
     source: { units: m.sourceUnits, upAxis: m.sourceUpAxis },
@@ -337,7 +343,8 @@ function checkHeader(raw: unknown): string | null {
   return null;
 }
 
-function readMesh(s: Extract<ProjectJson['surface'], { kind: 'mesh' }>): EmbeddedMesh | string {
+/** Decodes and checks an embedded mesh; a message saying what is wrong otherwise. */
+export function readMesh(s: MeshSurfaceJson): EmbeddedMesh | string {
   const positions = decodeFloat32(s.positions);
   if (!positions) return 'surface.positions: expected base64 of little-endian float32 values';
   if (positions.length !== s.vertexCount * 3)

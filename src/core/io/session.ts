@@ -5,6 +5,7 @@ import { z } from 'zod';
 import { makeCluster } from '../hair/cluster.ts';
 import type { Hairstyle } from '../hair/hairstyle.ts';
 import type { Camera } from '../view/camera.ts';
+import { meshSurfaceSchema } from './project.ts';
 
 export const SESSION_FORMAT = 'hairsketch-session';
 export const SESSION_VERSION = 1;
@@ -58,12 +59,20 @@ export const CommandEventSchema = z.object({
   t: time,
 });
 
+/**
+ * A mesh opened during the session (also each change of its units or up axis, which reads the
+ * file again): the mesh itself as project files embed it, converted to cm and +Y up, with the
+ * units and axis it was read as. The hairstyle starts anew on it.
+ */
+export const SurfaceEventSchema = z.object({ type: z.literal('surface'), mesh: meshSurfaceSchema, t: time });
+
 export const SessionEventSchema = z.discriminatedUnion('type', [
   PointerEventSchema,
   KeyEventSchema,
   WheelEventSchema,
   ResizeEventSchema,
   CommandEventSchema,
+  SurfaceEventSchema,
 ]);
 
 export type PointerInput = z.infer<typeof PointerEventSchema>;
@@ -71,6 +80,7 @@ export type KeyInput = z.infer<typeof KeyEventSchema>;
 export type WheelInput = z.infer<typeof WheelEventSchema>;
 export type ResizeInput = z.infer<typeof ResizeEventSchema>;
 export type CommandInput = z.infer<typeof CommandEventSchema>;
+export type SurfaceInput = z.infer<typeof SurfaceEventSchema>;
 export type SessionEvent = z.infer<typeof SessionEventSchema>;
 
 const CameraSchema = z.object({
@@ -122,6 +132,8 @@ export const SessionLogSchema = z.object({
   }),
   /** The hairstyle when recording started (a loaded project); absent: a bald head. */
   style: HairstyleSchema.optional(),
+  /** The mesh that hairstyle grows on, embedded; absent: the default head. */
+  surface: meshSurfaceSchema.optional(),
   /** Undo and redo steps the engine started with (a resumed autosave), nearest the present last. */
   history: z.object({ past: z.array(HairstyleSchema), future: z.array(HairstyleSchema) }).optional(),
   events: z.array(SessionEventSchema),
@@ -177,6 +189,17 @@ export function parseSessionLog(input: unknown): SessionLog {
     return st;
   };
   const style = log.style ? rebuild(log.style, 'starting hairstyle') : undefined;
+  const start = style?.surface ?? { kind: 'default-head' };
+  if (start.kind === 'mesh' && start.hash !== log.surface?.hash)
+    throw new SessionLogError(
+      log.surface
+        ? `session log's starting mesh "${log.surface.name}" is not the one its hairstyle grows on ("${start.name}")`
+        : `session log was recorded on the mesh "${start.name}", which it does not hold (logs from before meshes were recorded cannot be replayed)`,
+    );
+  if (start.kind !== 'mesh' && log.surface)
+    throw new SessionLogError(
+      `session log holds the mesh "${log.surface.name}", but its hairstyle grows on the default head`,
+    );
   const history = log.history
     ? {
         past: log.history.past.map((h, i) => rebuild(h, `undo step ${i}`)),
