@@ -1,10 +1,13 @@
 // Projects, meshes and autosave in the page: work survives a reload (undo included), a bad
-// file is refused with a message and changes nothing, and the two real heads carry hair.
+// file is refused with a message and changes nothing, and the two real heads carry hair (and
+// the page's session log on them replays to the same hairstyle).
 import { existsSync, mkdirSync, readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { loadProject } from '../src/core/io/project.ts';
+import { parseSessionLog } from '../src/core/io/session.ts';
+import { engineProject, replaySession } from '../src/core/io/session-scene.ts';
 import { startHarness, type Harness } from './harness.ts';
 import { pen } from './sketch-pen.ts';
 
@@ -176,8 +179,33 @@ describe.skipIf(!existsSync(HEADS))('the two real heads', () => {
       // the project file carries the mesh and the hair, and reads back
       const download = page.waitForEvent('download');
       await page.click('#btn-save');
-      const saved = loadProject(readFileSync((await (await download).path())!, 'utf8'));
+      const savedText = readFileSync((await (await download).path())!, 'utf8');
+      const saved = loadProject(savedText);
       if (!saved.ok) throw new Error(saved.error);
+      // the page's session log (default head, the mesh opened, the strokes) is complete: replayed
+      // in the page it gives the same hairstyle, byte for byte; replayed in Node, the same clusters
+      // to the last bits that Node's and Chromium's Math.acos/atan2/tan may round differently
+      const log = await page.evaluate(() => JSON.stringify((window as any).hairsketch.sessionLog()));
+      const fromNode = engineProject(replaySession(parseSessionLog(log)));
+      expect(fromNode.mesh?.name).toBe(file);
+      expect(fromNode.style.clusters.map((c) => c.id)).toEqual(saved.project.style.clusters.map((c) => c.id));
+      let worst = 0;
+      fromNode.style.clusters.forEach((c, i) => {
+        const q = saved.project.style.clusters[i]!.points;
+        expect(c.points.length).toBe(q.length);
+        c.points.forEach((p, j) => {
+          for (let k = 0; k < 3; k++) worst = Math.max(worst, Math.abs(p[k]! - q[j]![k]!));
+        });
+      });
+      console.log(`${file}: Node replay of the page's log differs from the page by at most ${worst} cm`);
+      expect(worst).toBeLessThan(1e-9);
+      const inPage = await page.evaluate((l) => {
+        const hs = (window as any).hairsketch;
+        const live = JSON.stringify(hs.state().style);
+        hs.load(l);
+        return { live, replayed: JSON.stringify(hs.state().style) };
+      }, log);
+      expect(inPage.replayed).toBe(inPage.live);
       expect(saved.project.style.clusters.length).toBe(n);
       expect(saved.project.mesh?.name).toBe(file);
       expect(saved.project.mesh?.mesh.positions.length).toBe(file.startsWith('ict') ? 11_248 * 3 : 4_244 * 3);
