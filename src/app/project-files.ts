@@ -29,7 +29,7 @@ import { MeshError } from '../core/surface/mesh.ts';
 import { withViewport } from '../core/view/camera.ts';
 import type { HairView } from '../render/types.ts';
 
-export type ExportKind = 'usd-strands' | 'usd-guides' | 'abc' | 'obj' | 'png';
+export type ExportKind = 'usd-strands' | 'usd-guides' | 'abc' | 'obj' | 'obj-m' | 'png';
 
 export interface FilesHost {
   engine(): Engine;
@@ -261,14 +261,18 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
         mode,
         strands: mode === 'strands' ? host.strands(styleNow) : undefined,
       } as const;
-      const bytes = kind === 'obj' ? exportObj(input) : kind === 'abc' ? exportAbc(input) : exportUsd(input);
-      const file =
-        kind === 'obj'
-          ? `${name}.obj`
-          : kind === 'abc'
-            ? `${name}.abc`
-            : `${name}${kind === 'usd-guides' ? '-guides' : ''}.usda`;
-      const type = kind === 'obj' ? 'model/obj' : kind === 'abc' ? 'application/octet-stream' : 'model/vnd.usda';
+      const obj = kind === 'obj' || kind === 'obj-m';
+      const bytes = obj
+        ? exportObj({ ...input, units: kind === 'obj-m' ? 'm' : 'cm' })
+        : kind === 'abc'
+          ? exportAbc(input)
+          : exportUsd(input);
+      const file = obj
+        ? `${name}${kind === 'obj-m' ? '-m' : ''}.obj`
+        : kind === 'abc'
+          ? `${name}.abc`
+          : `${name}${kind === 'usd-guides' ? '-guides' : ''}.usda`;
+      const type = obj ? 'model/obj' : kind === 'abc' ? 'application/octet-stream' : 'model/vnd.usda';
       download(file, new Blob([bytes as Uint8Array<ArrayBuffer>], { type }));
       say(`Exported ${file} (${(bytes.length / 1048576).toFixed(1)} MB).`);
     } catch (e) {
@@ -288,7 +292,8 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
       'Export every strand and guide as Alembic curves (.abc) with groom attributes: Unreal, Houdini, Maya',
       'abc',
     ],
-    ['OBJ', 'Export the head and every strand as OBJ polylines', 'obj'],
+    ['OBJ', 'Export the head and every strand as OBJ polylines, in centimetres', 'obj'],
+    ['OBJ (m)', 'The same OBJ in metres (what Blender assumes for OBJ numbers)', 'obj-m'],
     ['PNG', 'Save a picture of the current view', 'png'],
   ];
   for (const [label, title, kind] of exports) {

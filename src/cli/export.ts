@@ -1,27 +1,30 @@
 // hairsketch export project.json --format usd|abc|obj --guides|--strands -o file
 import { writeFileSync } from 'node:fs';
 import { exportAbc } from '../core/io/abc.ts';
-import { exportObj } from '../core/io/obj.ts';
+import { exportObj, type ObjUnits } from '../core/io/obj.ts';
 import { projectScene, surfaceMesh } from '../core/io/project-surface.ts';
 import { generateAllStrands } from '../core/io/strands-of.ts';
 import { exportUsd } from '../core/io/usd.ts';
 import { CliError, readProjectFile } from './info.ts';
 
 const USAGE =
-  'usage: hairsketch export project.hairsketch.json --format usd|abc|obj [--strands|--guides] -o FILE (- for stdout)';
+  'usage: hairsketch export project.hairsketch.json --format usd|abc|obj [--strands|--guides] [--units cm|m (OBJ)] -o FILE (- for stdout)';
 
 interface ExportArgs {
   readonly project: string;
   readonly format: 'usd' | 'abc' | 'obj';
   readonly mode: 'strands' | 'guides';
   readonly out: string;
+  /** OBJ only: write centimetres (default) or metres. */
+  readonly units?: ObjUnits;
 }
 
 export function parseExportArgs(args: readonly string[]): ExportArgs {
   let project: string | undefined,
     format: string | undefined,
     out: string | undefined,
-    mode: 'strands' | 'guides' | undefined;
+    mode: 'strands' | 'guides' | undefined,
+    units: string | undefined;
   for (let i = 0; i < args.length; i++) {
     const a = args[i]!;
     const value = (): string => {
@@ -32,6 +35,8 @@ export function parseExportArgs(args: readonly string[]): ExportArgs {
     if (a === '--format' || a === '-f') format = value();
     else if (a.startsWith('--format=')) format = a.slice(9);
     else if (a === '-o' || a === '--output') out = value();
+    else if (a === '--units') units = value();
+    else if (a.startsWith('--units=')) units = a.slice(8);
     else if (a === '--strands' || a === '--guides') {
       const m = a === '--strands' ? 'strands' : 'guides';
       if (mode && mode !== m) throw new CliError('choose one of --strands and --guides', 2);
@@ -52,7 +57,11 @@ export function parseExportArgs(args: readonly string[]): ExportArgs {
     throw new CliError(`unknown format "${format}"; expected usd, abc or obj`, 2);
   if (format === 'usd' && /\.(usdc|usdz)$/i.test(out))
     throw new CliError('hairsketch writes USD as text: name the file .usda', 2);
-  return { project, format, mode: mode ?? 'strands', out };
+  if (units !== undefined && units !== 'cm' && units !== 'm')
+    throw new CliError(`unknown units "${units}"; expected cm or m`, 2);
+  if (units !== undefined && format !== 'obj')
+    throw new CliError('--units is for OBJ files (USD and Alembic say their units themselves)', 2);
+  return { project, format, mode: mode ?? 'strands', out, ...(units ? { units } : {}) };
 }
 
 export async function exportCommand(args: string[]): Promise<number> {
@@ -63,7 +72,7 @@ export async function exportCommand(args: string[]): Promise<number> {
     const scene = a.mode === 'strands' ? projectScene(p) : null;
     const mesh = scene ? scene.mesh : surfaceMesh(p);
     const strands = scene ? generateAllStrands(p.style, scene.field) : undefined;
-    const input = { style: p.style, mesh, mode: a.mode, strands };
+    const input = { style: p.style, mesh, mode: a.mode, strands, units: a.units };
     const bytes = a.format === 'usd' ? exportUsd(input) : a.format === 'abc' ? exportAbc(input) : exportObj(input);
     if (a.out === '-') process.stdout.write(bytes);
     else {

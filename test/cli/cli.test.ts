@@ -65,6 +65,8 @@ describe('hairsketch export', () => {
     const lines = readFileSync(join(dir, 'guides.obj'), 'utf8').split('\n');
     expect(lines.filter((l) => l.startsWith('l ')).length).toBe(3);
     expect(lines.filter((l) => l.startsWith('g cluster_')).length).toBe(3);
+    expect(run('export', file, '--guides', '--units', 'm', '-o', 'guides-m.obj').code).toBe(0);
+    expect(readFileSync(join(dir, 'guides-m.obj'), 'utf8')).toContain('\n# units: m ');
   });
 
   it('Alembic, by --format abc or by the .abc extension: strands and guides as curves', () => {
@@ -90,6 +92,8 @@ describe('hairsketch export', () => {
       [file, '--format', 'usd'],
       [file, '-o', 'x.dat'],
       [file, '--colour', '-o', 'x.usda'],
+      [file, '--units', 'ft', '-o', 'x.obj'],
+      [file, '--units', 'm', '-o', 'x.usda'],
       ['--format', 'usd', '-o', 'x.usda'],
     ]) {
       const r = run('export', ...args);

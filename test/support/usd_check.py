@@ -47,6 +47,16 @@ def main() -> int:
         counts = mesh.GetFaceVertexCountsAttr().Get()
         found["meshFaces"] = len(counts)
         found["meshIndices"] = len(mesh.GetFaceVertexIndicesAttr().Get())
+        normals = mesh.GetNormalsAttr().Get()
+        found["meshNormals"] = len(normals) if normals else 0
+        if found["meshNormals"] != found["meshPoints"] or mesh.GetNormalsInterpolation() != "vertex":
+            problems.append("mesh normals (one per point)")
+        elif any(abs(n.GetLength() - 1) > 1e-3 for n in normals):
+            problems.append("mesh normals not unit length")
+    root = stage.GetPrimAtPath("/hairsketch")
+    found["kind"] = str(Usd.ModelAPI(root).GetKind()) if root else None
+    if found["kind"] != "component":
+        problems.append("root prim kind")
         if found["meshPoints"] != expected["meshPoints"] or found["meshFaces"] != expected["meshFaces"]:
             problems.append("mesh counts")
         if found["meshIndices"] != sum(counts) or max(mesh.GetFaceVertexIndicesAttr().Get()) >= found["meshPoints"]:

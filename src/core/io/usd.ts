@@ -70,6 +70,40 @@ function writeExtent(w: ByteWriter, a: ArrayLike<number>, pad: number, indent: s
   w.num(e[3]).text(', ').num(e[4]).text(', ').num(e[5]).text(')]\n');
 }
 
+/** Area-weighted vertex normals (unit length; +Y where a vertex has no area around it). */
+function vertexNormals(mesh: TriMesh): Float32Array {
+  const P = mesh.positions,
+    I = mesh.indices;
+  const n = new Float64Array(P.length);
+  for (let t = 0; t < I.length; t += 3) {
+    const a = I[t]! * 3,
+      b = I[t + 1]! * 3,
+      c = I[t + 2]! * 3;
+    const ux = P[b]! - P[a]!,
+      uy = P[b + 1]! - P[a + 1]!,
+      uz = P[b + 2]! - P[a + 2]!;
+    const vx = P[c]! - P[a]!,
+      vy = P[c + 1]! - P[a + 1]!,
+      vz = P[c + 2]! - P[a + 2]!;
+    // the cross product's length is twice the area: the weight comes for free
+    const x = uy * vz - uz * vy,
+      y = uz * vx - ux * vz,
+      z = ux * vy - uy * vx;
+    for (const v of [a, b, c]) {
+      n[v] += x;
+      n[v + 1] += y;
+      n[v + 2] += z;
+    }
+  }
+  const out = new Float32Array(P.length);
+  for (let i = 0; i < n.length; i += 3) {
+    const l = Math.sqrt(n[i]! * n[i]! + n[i + 1]! * n[i + 1]! + n[i + 2]! * n[i + 2]!);
+    if (l > 0) out.set([n[i]! / l, n[i + 1]! / l, n[i + 2]! / l], i);
+    else out[i + 1] = 1;
+  }
+  return out;
+}
+
 /** The .usda text as bytes (ASCII). */
 export function exportUsd(input: ExportInput): Uint8Array {
   const { style, mesh, mode } = input;
@@ -81,7 +115,8 @@ export function exportUsd(input: ExportInput): Uint8Array {
     `    doc = "hairsketch: ${curves.counts.length} ${mode === 'guides' ? 'guide curves' : 'strands'} of ${style.clusters.length} clusters"\n`,
   );
   w.text('    defaultPrim = "hairsketch"\n    metersPerUnit = 0.01\n    upAxis = "Y"\n)\n\n');
-  w.text('def Xform "hairsketch"\n{\n');
+  // a component model: asset resolvers, Omniverse and Houdini's Solaris treat it as one asset
+  w.text('def Xform "hairsketch" (\n    kind = "component"\n)\n{\n');
 
   w.text('    def Mesh "surface"\n    {\n');
   writeExtent(w, mesh.positions, 0, '        ');
@@ -90,6 +125,9 @@ export function exportUsd(input: ExportInput): Uint8Array {
   for (let i = 0; i < nt; i++) w.text(i ? (i % 32 === 0 ? ',\n            3' : ', 3') : '3');
   w.text(']\n        int[] faceVertexIndices = ');
   writeInts(w, mesh.indices);
+  w.text('\n        normal3f[] normals = ');
+  writeVec3s(w, vertexNormals(mesh));
+  w.text(' (\n            interpolation = "vertex"\n        )');
   w.text('\n        point3f[] points = ');
   writeVec3s(w, mesh.positions);
   w.text('\n        uniform token subdivisionScheme = "none"\n    }\n');

@@ -100,6 +100,19 @@ describe('OBJ export', () => {
       for (const [k, x] of c.points[j]!.entries()) expect(Math.abs(o.v[vi - 1]![k]! - x)).toBeLessThanOrEqual(0.00005);
   });
 
+  it('says its units; in metres every number is the centimetre value / 100, to a micrometre', () => {
+    const cm = new TextDecoder().decode(exportObj({ style: p.style, mesh, mode: 'guides' }));
+    const m = new TextDecoder().decode(exportObj({ style: p.style, mesh, mode: 'guides', units: 'm' }));
+    expect(cm.split('\n')[1]).toMatch(/^# units: cm\b/);
+    expect(m.split('\n')[1]).toMatch(/^# units: m\b/);
+    const a = parse(cm),
+      b = parse(m);
+    expect(b.l).toEqual(a.l);
+    expect(b.v.length).toBe(a.v.length);
+    for (let i = 0; i < a.v.length; i++)
+      for (let k = 0; k < 3; k++) expect(Math.abs(b.v[i]![k]! * 100 - a.v[i]![k]!)).toBeLessThanOrEqual(0.00005 + 1e-9);
+  });
+
   it('refuses strands that were not generated', () => {
     expect(() => exportObj({ style: p.style, mesh, mode: 'strands', strands: new Map() })).toThrow(
       /no strands were generated for cluster 1/,
