@@ -9,6 +9,7 @@ import { strandCount } from '../../../src/core/hair/cluster.ts';
 import { sampleHairstyle } from '../../../src/core/hair/sample-style.ts';
 import { generateAllStrands } from '../../../src/core/io/strands-of.ts';
 import { exportUsd } from '../../../src/core/io/usd.ts';
+import { collectCurves } from '../../../src/core/io/curves.ts';
 import { defaultSurface } from '../../../src/core/surface/default.ts';
 import { ROOT } from '../../support/paths.ts';
 
@@ -100,5 +101,34 @@ describe.skipIf(!hasUsd)('USD export, checked by usd-core', () => {
     const col = /displayColor = \[\(([^)]*)\)/.exec(text)![1]!.split(', ').map(Number);
     for (const [k, v] of p.style.clusters[0]!.colour.entries())
       expect(Math.abs(col[k]! - v)).toBeLessThanOrEqual(0.00005);
+  });
+});
+
+const BLENDER = resolve(ROOT, 'test', 'support', 'abc_blender.py');
+const hasBpy = hasUsd && spawnSync(PY, ['-c', 'import bpy'], { stdio: 'ignore' }).status === 0;
+if (!hasBpy && process.env.CI === 'true') throw new Error(`CI needs the bpy module in ${PY} (.ci/run installs it)`);
+if (!hasBpy) console.warn(`io-usd: Blender check skipped, no bpy in ${PY} (.venv/bin/pip install bpy==5.0.1)`);
+
+describe.skipIf(!hasBpy)('USD export, opened by Blender 5.0', () => {
+  it('the mesh and one curve per strand, points within 1e-4 cm, cluster index and colour read as attributes', () => {
+    const { mesh: head, field } = defaultSurface();
+    const style = sampleHairstyle(defaultSurface().surface, field, 3, { points: 7, density: 0.1 });
+    const strands = generateAllStrands(style, field);
+    const file = join(dir, 'blender.usda');
+    writeFileSync(file, exportUsd({ style, mesh: head, mode: 'strands', strands }));
+    const r = spawnSync(PY, [BLENDER, file], { encoding: 'utf8', maxBuffer: 1 << 28 });
+    const line = r.stdout.trim().split('\n').pop() ?? '';
+    if (r.status !== 0 || !line.startsWith('{')) throw new Error(`abc_blender.py failed (${r.status}): ${r.stderr}`);
+    const objects = JSON.parse(line).objects;
+    expect(objects.surface).toMatchObject({ type: 'MESH', vertices: head.positions.length / 3 });
+    expect(objects.surface.faces).toBe(head.indices.length / 3);
+    const want = collectCurves(style, 'strands', strands);
+    const hair = objects.hair;
+    expect(hair.curves).toBe(want.counts.length);
+    expect(hair.points).toBe(want.points.length / 3);
+    expect(hair.attributes).toEqual(expect.arrayContaining(['clusterIndex', 'displayColor', 'radius']));
+    let worst = 0;
+    for (let i = 0; i < want.points.length; i++) worst = Math.max(worst, Math.abs(hair.positions[i] - want.points[i]!));
+    expect(worst).toBeLessThan(1e-4);
   });
 });
