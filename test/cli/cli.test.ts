@@ -85,6 +85,17 @@ describe('hairsketch export', () => {
     }
   });
 
+  it('--units takes cm or m, and only for OBJ', () => {
+    for (const args of [
+      [file, '--units', 'ft', '-o', 'x.obj'],
+      [file, '--units', 'm', '-o', 'x.usda'],
+    ]) {
+      const r = run('export', ...args);
+      expect(r.code, args.join(' ')).toBe(2);
+      expect(r.err).toMatch(/units/);
+    }
+  });
+
   it('refuses bad arguments with exit code 2 and a bad project or output with 1', () => {
     for (const args of [
       [file, '--guides', '--strands', '-o', 'x.usda'],
@@ -92,8 +103,6 @@ describe('hairsketch export', () => {
       [file, '--format', 'usd'],
       [file, '-o', 'x.dat'],
       [file, '--colour', '-o', 'x.usda'],
-      [file, '--units', 'ft', '-o', 'x.obj'],
-      [file, '--units', 'm', '-o', 'x.usda'],
       ['--format', 'usd', '-o', 'x.usda'],
     ]) {
       const r = run('export', ...args);

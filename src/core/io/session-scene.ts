@@ -4,7 +4,7 @@ import { type Engine, replay } from '../engine.ts';
 import type { Hairstyle } from '../hair/hairstyle.ts';
 import { createDefaultHead, type HeadParams } from '../surface/default-head.ts';
 import { defaultSurface } from '../surface/default.ts';
-import type { ToolRegistry } from '../tools/index.ts';
+import type { Tool } from '../tools/tool.ts';
 import { type EmbeddedMesh, type Project, readMesh } from './project.ts';
 import { meshScene, type Scene } from './project-surface.ts';
 import { type SessionLog, SessionLogError } from './session.ts';
@@ -25,7 +25,7 @@ export function logScene(log: SessionLog): LogScene {
 }
 
 /** Replays a log on its own surface. */
-export function replaySession(log: SessionLog, tools?: ToolRegistry): Engine {
+export function replaySession(log: SessionLog, tools?: readonly Tool[]): Engine {
   return replay(log, logScene(log), tools);
 }
 

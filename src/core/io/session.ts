@@ -78,7 +78,6 @@ export const SessionEventSchema = z.discriminatedUnion('type', [
 export type PointerInput = z.infer<typeof PointerEventSchema>;
 export type KeyInput = z.infer<typeof KeyEventSchema>;
 export type WheelInput = z.infer<typeof WheelEventSchema>;
-export type ResizeInput = z.infer<typeof ResizeEventSchema>;
 export type CommandInput = z.infer<typeof CommandEventSchema>;
 export type SurfaceInput = z.infer<typeof SurfaceEventSchema>;
 export type SessionEvent = z.infer<typeof SessionEventSchema>;
@@ -129,6 +128,8 @@ export const SessionLogSchema = z.object({
     level: z.union([z.literal(1), z.literal(2), z.literal(3)]),
     eraser: z.boolean(),
     activeColour: z.tuple([unit, unit, unit]),
+    /** Which gesture decision the strokes were read with (see RecognizerVersion); absent: 1, as logs made before it. */
+    recognizer: z.union([z.literal(1), z.literal(2)]).optional(),
   }),
   /** The hairstyle when recording started (a loaded project); absent: a bald head. */
   style: HairstyleSchema.optional(),

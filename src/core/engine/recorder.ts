@@ -1,0 +1,46 @@
+// Session recording: everything fed to the engine, in order, with what it started from, so a
+// log replays through a fresh engine to the same hairstyle (in the page or in `hairsketch replay`).
+import type { Hairstyle } from '../hair/hairstyle.ts';
+import type { MeshSurfaceJson } from '../io/project.ts';
+import type { SessionEvent, SessionLog } from '../io/session.ts';
+import { SESSION_FORMAT, SESSION_VERSION } from '../io/session.ts';
+import type { Camera } from '../view/camera.ts';
+
+export interface RecordingStart {
+  readonly camera: Camera;
+  readonly settings: SessionLog['settings'];
+  readonly style?: Hairstyle;
+  readonly history?: { readonly past: readonly Hairstyle[]; readonly future: readonly Hairstyle[] };
+  /** The mesh the starting style grows on, embedded (absent on the default head). */
+  readonly mesh?: MeshSurfaceJson;
+}
+
+export class SessionRecorder {
+  private readonly recorded: SessionEvent[] = [];
+
+  constructor(private readonly start: RecordingStart) {}
+
+  record(ev: SessionEvent): void {
+    this.recorded.push(ev);
+  }
+
+  get events(): readonly SessionEvent[] {
+    return this.recorded;
+  }
+
+  /** The log of everything recorded so far. */
+  log(): SessionLog {
+    const { camera, settings, style, history, mesh } = this.start;
+    return {
+      format: SESSION_FORMAT,
+      version: SESSION_VERSION,
+      viewport: { width: camera.width, height: camera.height },
+      camera,
+      settings,
+      ...(style ? { style } : {}),
+      ...(mesh ? { surface: mesh } : {}),
+      ...(history ? { history: { past: history.past, future: history.future } } : {}),
+      events: this.recorded.slice(),
+    };
+  }
+}
