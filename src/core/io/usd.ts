@@ -4,6 +4,7 @@
 import type { Hairstyle } from '../hair/hairstyle.ts';
 import type { ClusterStrands } from '../strands/types.ts';
 import type { TriMesh } from '../surface/mesh.ts';
+import { faceCross } from '../surface/triangle.ts';
 import { ByteWriter } from './byte-writer.ts';
 import { collectCurves, GUIDE_WIDTH_CM, STRAND_ROOT_WIDTH_CM, STRAND_TIP_WIDTH_CM, type CurveMode } from './curves.ts';
 
@@ -76,19 +77,11 @@ function vertexNormals(mesh: TriMesh): Float32Array {
     I = mesh.indices;
   const n = new Float64Array(P.length);
   for (let t = 0; t < I.length; t += 3) {
+    // the cross product's length is twice the area: the weight comes for free
+    const [x, y, z] = faceCross(P, I, t / 3);
     const a = I[t]! * 3,
       b = I[t + 1]! * 3,
       c = I[t + 2]! * 3;
-    const ux = P[b]! - P[a]!,
-      uy = P[b + 1]! - P[a + 1]!,
-      uz = P[b + 2]! - P[a + 2]!;
-    const vx = P[c]! - P[a]!,
-      vy = P[c + 1]! - P[a + 1]!,
-      vz = P[c + 2]! - P[a + 2]!;
-    // the cross product's length is twice the area: the weight comes for free
-    const x = uy * vz - uz * vy,
-      y = uz * vx - ux * vz,
-      z = ux * vy - uy * vx;
     for (const v of [a, b, c]) {
       n[v] += x;
       n[v + 1] += y;

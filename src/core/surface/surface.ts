@@ -4,6 +4,7 @@ import type { Vec3 } from '../math/vec3.ts';
 import { normalize } from '../math/vec3.ts';
 import type { TriMesh } from './mesh.ts';
 import { validateMesh } from './mesh.ts';
+import { faceCross } from './triangle.ts';
 
 export interface SurfaceHit {
   readonly point: Vec3;
@@ -68,16 +69,6 @@ export class Surface {
   }
 
   faceNormal(face: number): Vec3 {
-    const { positions: P, indices: I } = this.mesh;
-    const a = I[face * 3]! * 3,
-      b = I[face * 3 + 1]! * 3,
-      c = I[face * 3 + 2]! * 3;
-    const ux = P[b]! - P[a]!,
-      uy = P[b + 1]! - P[a + 1]!,
-      uz = P[b + 2]! - P[a + 2]!;
-    const vx = P[c]! - P[a]!,
-      vy = P[c + 1]! - P[a + 1]!,
-      vz = P[c + 2]! - P[a + 2]!;
-    return normalize([uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx]);
+    return normalize(faceCross(this.mesh.positions, this.mesh.indices, face));
   }
 }

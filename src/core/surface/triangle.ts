@@ -117,3 +117,17 @@ export function closestOnTriangle(
   out[3] = f;
   out[4] = dx * dx + dy * dy + dz * dz;
 }
+
+/** The cross product (b - a) x (c - a) of triangle `face`: its normal, twice its area long. */
+export function faceCross(P: ArrayLike<number>, I: ArrayLike<number>, face: number): [number, number, number] {
+  const a = I[face * 3]! * 3,
+    b = I[face * 3 + 1]! * 3,
+    c = I[face * 3 + 2]! * 3;
+  const ux = P[b]! - P[a]!,
+    uy = P[b + 1]! - P[a + 1]!,
+    uz = P[b + 2]! - P[a + 2]!;
+  const vx = P[c]! - P[a]!,
+    vy = P[c + 1]! - P[a + 1]!,
+    vz = P[c + 2]! - P[a + 2]!;
+  return [uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx];
+}

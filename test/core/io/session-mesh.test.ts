@@ -10,35 +10,19 @@ import { Engine } from '../../../src/core/engine.ts';
 import { readMesh } from '../../../src/core/io/mesh-readers.ts';
 import { type EmbeddedMesh, loadProject, saveProject } from '../../../src/core/io/project.ts';
 import { meshScene } from '../../../src/core/io/project-surface.ts';
-import {
-  type PointerInput,
-  parseSessionLog,
-  SessionLogError,
-  stringifySessionLog,
-} from '../../../src/core/io/session.ts';
+import { parseSessionLog, SessionLogError, stringifySessionLog } from '../../../src/core/io/session.ts';
 import { engineProject, replaySession } from '../../../src/core/io/session-scene.ts';
 import type { Vec3 } from '../../../src/core/math/vec3.ts';
 import { createDefaultHead } from '../../../src/core/surface/default-head.ts';
 import { defaultSurface } from '../../../src/core/surface/default.ts';
 import { defaultCamera, project } from '../../../src/core/view/camera.ts';
 import { HEADS } from '../../support/paths.ts';
+import { penClock } from '../../support/pen-events.ts';
 
 const dir = mkdtempSync(join(tmpdir(), 'hairsketch-session-mesh-'));
 afterAll(() => rmSync(dir, { recursive: true, force: true }));
 
-let t = 0;
-const ptr = (phase: PointerInput['phase'], x: number, y: number, pressure: number): PointerInput => ({
-  type: 'pointer',
-  phase,
-  x,
-  y,
-  pressure,
-  pointerType: 'pen',
-  eraser: false,
-  barrel: false,
-  buttons: phase === 'up' ? 0 : 1,
-  t: (t += 7),
-});
+const { ptr, tick } = penClock();
 
 /** Three hard pen strokes from points on top of the surface, dragged down the screen (implants). */
 function implantThree(e: Engine): void {
@@ -87,7 +71,7 @@ describe('session logs on a loaded mesh', () => {
   it('a mesh opened during the session is recorded with its units and axis, and replays to the same bytes', () => {
     const e = new Engine({ ...defaultSurface(), camera: defaultCamera(960, 720) });
     implantThree(e);
-    e.loadMesh(otherHead, meshScene(otherHead.mesh), (t += 7));
+    e.loadMesh(otherHead, meshScene(otherHead.mesh), tick());
     expect(e.committed.clusters).toEqual([]);
     expect(e.committed.surface).toMatchObject({ kind: 'mesh', name: 'long-head.obj' });
     implantThree(e);
@@ -102,11 +86,11 @@ describe('session logs on a loaded mesh', () => {
   it('undo after a mesh load never brings back hair of the previous surface; New is recorded', () => {
     const e = new Engine({ ...defaultSurface(), camera: defaultCamera(960, 720) });
     implantThree(e);
-    e.loadMesh(otherHead, meshScene(otherHead.mesh), (t += 7));
-    e.handle({ type: 'command', name: 'undo', t: (t += 7) });
+    e.loadMesh(otherHead, meshScene(otherHead.mesh), tick());
+    e.handle({ type: 'command', name: 'undo', t: tick() });
     expect(e.committed.clusters).toEqual([]);
     implantThree(e);
-    e.handle({ type: 'command', name: 'new', t: (t += 7) });
+    e.handle({ type: 'command', name: 'new', t: tick() });
     expect(e.committed.clusters).toEqual([]);
     expect(e.committed.surface.kind).toBe('mesh');
     sameReplay(e);
@@ -150,7 +134,7 @@ for (const [file, units] of [
       const m = await readMesh(readFileSync(path), file, { units });
       const embedded: EmbeddedMesh = { mesh: m.mesh, name: file, sourceUnits: m.units, sourceUpAxis: m.upAxis };
       const e = new Engine({ ...defaultSurface(), camera: defaultCamera(960, 720) });
-      e.loadMesh(embedded, meshScene(m.mesh), (t += 7));
+      e.loadMesh(embedded, meshScene(m.mesh), tick());
       implantThree(e);
       expect(e.committed.clusters.length).toBeGreaterThan(0);
       sameReplay(e);

@@ -5,31 +5,15 @@ import { tmpdir } from 'node:os';
 import { Engine } from '../../../src/core/engine.ts';
 import { defaultSurface } from '../../../src/core/surface/default.ts';
 import { defaultCamera, project } from '../../../src/core/view/camera.ts';
-import {
-  parseSessionLog,
-  SessionLogError,
-  stringifySessionLog,
-  type PointerInput,
-} from '../../../src/core/io/session.ts';
+import { parseSessionLog, SessionLogError, stringifySessionLog } from '../../../src/core/io/session.ts';
 import { main } from '../../../src/cli/main.ts';
 import type { Vec3 } from '../../../src/core/math/vec3.ts';
+import { penClock } from '../../support/pen-events.ts';
 
 const dir = mkdtempSync(join(tmpdir(), 'hairsketch-replay-'));
 afterAll(() => rmSync(dir, { recursive: true, force: true }));
 
-let t = 0;
-const ptr = (phase: PointerInput['phase'], x: number, y: number, pressure: number): PointerInput => ({
-  type: 'pointer',
-  phase,
-  x,
-  y,
-  pressure,
-  pointerType: 'pen',
-  eraser: false,
-  barrel: false,
-  buttons: phase === 'up' ? 0 : 1,
-  t: (t += 7),
-});
+const { ptr } = penClock();
 
 /** A scalp point of the default head seen from the camera: straight down onto the crown, a bit forward. */
 function scalpPixel(e: Engine, forward: number, side: number): [number, number] {
