@@ -48,7 +48,7 @@ export function helpHtml(grammar: readonly GrammarRow[] = GRAMMAR): string {
     <h3>What a stroke does</h3>
     <table>${rows(grammar.map((r) => [r.tool, r.says]))}</table>
     <h3>Cursors</h3>
-    <div class="cursors">${CURSOR_NAMES.map(([k, n]) => `<span>${CURSOR_SVG[k].replace('<svg ', '<svg style="background:#444;border-radius:4px" ')}${esc(n)}</span>`).join('')}</div>
+    <div class="cursors">${CURSOR_NAMES.map(([k, n]) => `<span>${CURSOR_SVG[k]}${esc(n)}</span>`).join('')}</div>
     <h3>Buttons</h3>
     <p>Load opens a project, a mesh or a session log; Save writes the project (.hairsketch.json); Log downloads
     the session log (replay it with <code>npx hairsketch replay session.json -o out.json</code>). Press ? or click to close.</p>
