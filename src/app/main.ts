@@ -1,7 +1,7 @@
 // The page: one perspective view of the head, the buttons, the help, and the engine fed by the
 // pointer. Small on purpose: each part lives in its own module and is wired here.
 import './no-eval.ts';
-import { Engine, replay, type Feedback } from '../core/engine.ts';
+import { Engine, type Feedback } from '../core/engine.ts';
 import { emptyHairstyle, NEW_HEAD, type Hairstyle } from '../core/hair/hairstyle.ts';
 import { parseSessionLog, stringifySessionLog, type SessionEvent, type SessionLog } from '../core/io/session.ts';
 import { defaultSurface, headVersion } from '../core/surface/default.ts';
@@ -26,6 +26,7 @@ import { resumeFromAutosave, startAutosave } from './autosave.ts';
 import { loadDefaultHead } from './head-cache.ts';
 import type { EmbeddedMesh } from '../core/io/project.ts';
 import type { Scene } from '../core/io/project-surface.ts';
+import { replaySession } from '../core/io/session-scene.ts';
 
 const app = document.getElementById('app')!;
 const canvas = document.getElementById('view') as HTMLCanvasElement;
@@ -75,14 +76,6 @@ function showScene(next: Scene): void {
   scene = next;
   view.setSurface(next.mesh);
   strands = new StrandCache(next.field);
-}
-
-/** Replays a log on the head it was recorded on (a log without a style: the first default head). */
-function replayOnItsHead(log: SessionLog): void {
-  const ref = log.style?.surface;
-  if (ref?.kind !== 'mesh') showScene(defaultSurface(headVersion(ref)));
-  useEngine(replay(log, scene));
-  autosave.watch(engine);
 }
 
 function useEngine(next: Engine): void {
@@ -257,9 +250,22 @@ const files = createProjectFiles(app, hud, {
     autosave.watch(nextEngine);
   },
   strands: (style) => strands.update(style),
-  replayLog: (text) => replayOnItsHead(parseSessionLog(text)),
+  replayLog: (text) => showReplay(replaySession(parseSessionLog(text))),
+  now: stamp,
   view,
 });
+
+/** Shows a replayed engine on the surface its log ended on (the current scene if it is that one). */
+function showReplay(next: Engine): void {
+  if (next.surface !== scene.surface) {
+    scene = { surface: next.surface, field: next.field, mesh: next.surface.mesh };
+    view.setSurface(scene.mesh);
+    strands = new StrandCache(scene.field);
+  }
+  embedded = next.embedded;
+  useEngine(next);
+  autosave.watch(next);
+}
 
 const saveLog = (name: string): void => downloadText(name, stringifySessionLog(engine.sessionLog()));
 
@@ -322,7 +328,7 @@ draw();
   surfaceHit: (origin: Vec3, dir: Vec3) => scene.surface.raycast(origin, dir)?.point ?? null,
   sessionLog: (): SessionLog => engine.sessionLog(),
   /** Replays a log (object or JSON text) into a fresh engine and shows it. */
-  load: (log: unknown) => replayOnItsHead(parseSessionLog(log)),
+  load: (log: unknown) => showReplay(replaySession(parseSessionLog(log))),
   files,
   autosave,
   resumed: resumed ? ('error' in resumed ? resumed.error : (resumed.note ?? 'resumed')) : null,

@@ -1,5 +1,6 @@
-// hairsketch export project.json --format usd|obj --guides|--strands -o file
-import { exportObj } from '../core/io/obj.ts';
+// hairsketch export project.json --format usd|abc|obj --guides|--strands -o file
+import { exportAbc } from '../core/io/abc.ts';
+import { exportObj, type ObjUnits } from '../core/io/obj.ts';
 import { projectScene, surfaceMesh } from '../core/io/project-surface.ts';
 import { generateAllStrands } from '../core/io/strands-of.ts';
 import { exportUsd } from '../core/io/usd.ts';
@@ -7,20 +8,23 @@ import { CliError, readProjectFile } from './info.ts';
 import { oneLine, sameFile, writeFileAtomic } from './output.ts';
 
 const USAGE =
-  'usage: hairsketch export project.hairsketch.json --format usd|obj [--strands|--guides] -o FILE (- for stdout)';
+  'usage: hairsketch export project.hairsketch.json --format usd|abc|obj [--strands|--guides] [--units cm|m (OBJ)] -o FILE (- for stdout)';
 
 interface ExportArgs {
   readonly project: string;
-  readonly format: 'usd' | 'obj';
+  readonly format: 'usd' | 'abc' | 'obj';
   readonly mode: 'strands' | 'guides';
   readonly out: string;
+  /** OBJ only: write centimetres (default) or metres. */
+  readonly units?: ObjUnits;
 }
 
 export function parseExportArgs(args: readonly string[]): ExportArgs {
   let project: string | undefined,
     format: string | undefined,
     out: string | undefined,
-    mode: 'strands' | 'guides' | undefined;
+    mode: 'strands' | 'guides' | undefined,
+    units: string | undefined;
   for (let i = 0; i < args.length; i++) {
     const a = args[i]!;
     const value = (): string => {
@@ -31,6 +35,8 @@ export function parseExportArgs(args: readonly string[]): ExportArgs {
     if (a === '--format' || a === '-f') format = value();
     else if (a.startsWith('--format=')) format = a.slice(9);
     else if (a === '-o' || a === '--output') out = value();
+    else if (a === '--units') units = value();
+    else if (a.startsWith('--units=')) units = a.slice(8);
     else if (a === '--strands' || a === '--guides') {
       const m = a === '--strands' ? 'strands' : 'guides';
       if (mode && mode !== m) throw new CliError('choose one of --strands and --guides', 2);
@@ -42,16 +48,26 @@ export function parseExportArgs(args: readonly string[]): ExportArgs {
   if (!project) throw new CliError(`no project file given`, 2);
   if (!out) throw new CliError(`no output file given (-o FILE)`, 2);
   if (/\.(usdc|usdz)$/i.test(out)) throw new CliError('hairsketch writes USD as text: name the file .usda', 2);
-  const implied = /\.usda?$/i.test(out) ? 'usd' : /\.obj$/i.test(out) ? 'obj' : undefined;
-  if (format !== undefined && format !== 'usd' && format !== 'obj')
-    throw new CliError(`unknown format ${JSON.stringify(format)}; expected usd or obj`, 2);
+  const implied = /\.usda?$/i.test(out) ? 'usd' : /\.obj$/i.test(out) ? 'obj' : /\.abc$/i.test(out) ? 'abc' : undefined;
+  if (format !== undefined && format !== 'usd' && format !== 'obj' && format !== 'abc')
+    throw new CliError(`unknown format ${JSON.stringify(format)}; expected usd, abc or obj`, 2);
   if (format && implied && format !== implied)
     throw new CliError(`--format ${format} does not match the output file's extension (${implied})`, 2);
   format ??= implied;
-  if (!format) throw new CliError(`say --format usd or --format obj (cannot tell from ${JSON.stringify(out)})`, 2);
+  if (!format) throw new CliError(`say --format usd, abc or obj (cannot tell from ${JSON.stringify(out)})`, 2);
+  if (units !== undefined && units !== 'cm' && units !== 'm')
+    throw new CliError(`unknown units ${JSON.stringify(units)}; expected cm or m`, 2);
+  if (units !== undefined && format !== 'obj')
+    throw new CliError('--units is for OBJ files (USD and Alembic say their units themselves)', 2);
   if (out !== '-' && sameFile(out, project))
     throw new CliError('the output file is the project itself: choose another name with -o', 2);
-  return { project, format: format as ExportArgs['format'], mode: mode ?? 'strands', out };
+  return {
+    project,
+    format: format as ExportArgs['format'],
+    mode: mode ?? 'strands',
+    out,
+    ...(units ? { units: units as ObjUnits } : {}),
+  };
 }
 
 export async function exportCommand(args: string[]): Promise<number> {
@@ -62,8 +78,8 @@ export async function exportCommand(args: string[]): Promise<number> {
     const scene = a.mode === 'strands' ? projectScene(p) : null;
     const mesh = scene ? scene.mesh : surfaceMesh(p);
     const strands = scene ? generateAllStrands(p.style, scene.field) : undefined;
-    const input = { style: p.style, mesh, mode: a.mode, strands };
-    const bytes = a.format === 'usd' ? exportUsd(input) : exportObj(input);
+    const input = { style: p.style, mesh, mode: a.mode, strands, units: a.units };
+    const bytes = a.format === 'usd' ? exportUsd(input) : a.format === 'abc' ? exportAbc(input) : exportObj(input);
     if (a.out === '-') process.stdout.write(bytes);
     else {
       try {

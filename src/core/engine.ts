@@ -25,7 +25,10 @@ import { hiddenWheel, type WheelState } from './sketch/colour-wheel.ts';
 import { TOOLS } from './tools/index.ts';
 import type { CursorKind, Tool, ToolContext, ToolResult } from './tools/tool.ts';
 import { History } from './history.ts';
-import type { CommandInput, KeyInput, PointerInput, SessionEvent, SessionLog } from './io/session.ts';
+import type { CommandInput, KeyInput, PointerInput, SessionEvent, SessionLog, SurfaceInput } from './io/session.ts';
+import { SessionLogError } from './io/session.ts';
+import { type EmbeddedMesh, embeddedMeshJson, readMesh } from './io/project.ts';
+import { framingCamera, meshScene, type Scene } from './io/project-surface.ts';
 import { computeFeedback, type Feedback, sameFeedback, wheelAfter } from './engine/feedback.ts';
 import { keyAction, type EngineAction } from './engine/keys.ts';
 import { liveRow, previewDue } from './engine/live.ts';
@@ -56,6 +59,8 @@ export interface EngineOptions {
   readonly picking?: PickingVersion;
   /** Undo and redo steps to start with (an autosaved session); its present is the style. */
   readonly history?: { readonly past: readonly Hairstyle[]; readonly future: readonly Hairstyle[] };
+  /** The mesh the style grows on when it is not the default head (recorded in the session log). */
+  readonly embedded?: EmbeddedMesh;
 }
 
 interface StrokeDrag {
@@ -88,8 +93,12 @@ export interface StrokeOutcome {
 const finite = (v: number): boolean => typeof v === 'number' && Number.isFinite(v);
 
 export class Engine {
-  readonly surface: Surface;
-  readonly field: DistanceField;
+  /** The surface and its field; a 'surface' event (a mesh opened) replaces them. */
+  surface: Surface;
+  field: DistanceField;
+  /** The mesh hair grows on now, when it is not the default head. */
+  embedded: EmbeddedMesh | undefined;
+  private builtScene: Scene | null = null;
   readonly tools: readonly Tool[];
   /** The stroke grammar of these tools. */
   readonly grammar: readonly GrammarRow[];
@@ -120,6 +129,7 @@ export class Engine {
   constructor(opts: EngineOptions) {
     this.surface = opts.surface;
     this.field = opts.field;
+    this.embedded = opts.embedded;
     this.tools = opts.tools ?? TOOLS;
     this.grammar = grammarOf(this.tools);
     this.byName = new Map(this.tools.map((t) => [t.name, t]));
@@ -145,6 +155,9 @@ export class Engine {
       },
       style: opts.style,
       history: opts.history,
+      ...(opts.embedded && opts.style?.surface.kind === 'mesh'
+        ? { mesh: embeddedMeshJson(opts.embedded, opts.style.surface.name) }
+        : {}),
     });
     this.fb = this.feedbackNow();
   }
@@ -229,6 +242,9 @@ export class Engine {
       case 'command':
         this.onCommand(ev);
         break;
+      case 'surface':
+        this.onSurface(ev);
+        break;
     }
     this.fb = this.feedbackNow();
     if (ev.type === 'pointer' && finite(ev.x) && finite(ev.y)) {
@@ -239,6 +255,30 @@ export class Engine {
       this.version++;
       for (const fn of this.listeners) fn();
     }
+  }
+
+  /** The page opened a mesh whose scene it already built: recorded as a 'surface' event. */
+  loadMesh(mesh: EmbeddedMesh, scene: Scene, t: number): void {
+    this.builtScene = scene;
+    this.handle({ type: 'surface', mesh: embeddedMeshJson(mesh), t });
+  }
+
+  private onSurface(ev: SurfaceInput): void {
+    const m = readMesh(ev.mesh);
+    if (typeof m === 'string') throw new SessionLogError(`session log's mesh "${ev.mesh.name}": ${m}`);
+    const scene = this.builtScene ?? meshScene(m.mesh);
+    this.builtScene = null;
+    this.cancelDrag();
+    this.surface = scene.surface;
+    this.field = scene.field;
+    this.embedded = m;
+    // a new hairstyle on the new mesh: undo never brings back hair grown on another surface
+    this.history.restore({
+      past: [],
+      present: emptyHairstyle({ kind: 'mesh', name: m.name, hash: ev.mesh.hash }),
+      future: [],
+    });
+    this.cam = framingCamera(scene.mesh, this.cam);
   }
 
   private act(a: EngineAction): void {
@@ -503,7 +543,7 @@ function clustersChanged(a: Hairstyle, b: Hairstyle): number {
 /** Replays a session log through a fresh engine. */
 export function replay(
   log: SessionLog,
-  scene: { surface: Surface; field: DistanceField },
+  scene: { surface: Surface; field: DistanceField; embedded?: EmbeddedMesh },
   tools?: readonly Tool[],
 ): Engine {
   const engine = new Engine({
@@ -511,6 +551,7 @@ export function replay(
     field: scene.field,
     camera: withViewport(log.camera, log.viewport.width, log.viewport.height),
     style: log.style,
+    embedded: scene.embedded,
     history: log.history,
     level: log.settings.level,
     eraser: log.settings.eraser,

@@ -82,7 +82,8 @@ const defaultHeadSchema = z
     path: ['params'],
   });
 
-const meshSurfaceSchema = z
+/** An embedded mesh as project files (and session logs) hold it. */
+export const meshSurfaceSchema = z
   .object({
     kind: z.literal('mesh'),
     name: z.string().max(256),
@@ -167,10 +168,17 @@ function surfaceJson(p: Project): Record<string, unknown> {
   if (!m) throw new Error('saveProject: the hairstyle grows on a mesh, but no mesh was given');
   const hash = meshHash(m.mesh);
   if (hash !== s.hash) throw new Error(`saveProject: the mesh's hash ${hash} is not the surface's ${s.hash}`);
-  const out: Record<string, unknown> = {
+  return embeddedMeshJson(m, s.name);
+}
+
+export type MeshSurfaceJson = z.infer<typeof meshSurfaceSchema>;
+
+/** An embedded mesh as JSON (the `surface` of a project file on a mesh), under `name`. */
+export function embeddedMeshJson(m: EmbeddedMesh, name = m.name): MeshSurfaceJson {
+  const out: MeshSurfaceJson = {
     kind: 'mesh',
-    name: s.name,
-    hash,
+    name,
+    hash: meshHash(m.mesh),
     units: 'cm',
     upAxis: '+Y',
     source: { units: m.sourceUnits, upAxis: m.sourceUpAxis },
@@ -282,7 +290,8 @@ function checkHeader(raw: unknown): string | null {
   return oversizedClusters(o.clusters, 'clusters');
 }
 
-function readMesh(s: Extract<ProjectJson['surface'], { kind: 'mesh' }>): (EmbeddedMesh & { hash: string }) | string {
+/** Decodes and checks an embedded mesh; a message saying what is wrong otherwise. */
+export function readMesh(s: MeshSurfaceJson): (EmbeddedMesh & { hash: string }) | string {
   const positions = decodeFloat32(s.positions);
   if (!positions) return 'surface.positions: expected base64 of little-endian float32 values';
   if (positions.length !== s.vertexCount * 3)
