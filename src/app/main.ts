@@ -215,8 +215,10 @@ const toolbar = createToolbar(hud, app, {
   load: () => files.load(),
   save: () => files.save(),
   newStyle: () => {
-    send({ type: 'command', name: 'new', t: stamp() });
-    home();
+    if (files.mayReplace('Start a new hairstyle')) {
+      send({ type: 'command', name: 'new', t: stamp() });
+      home();
+    }
   },
   home: () => home(),
   undo: () => send({ type: 'command', name: 'undo', t: stamp() }),
@@ -264,8 +266,18 @@ const wheel = mountColourWheel(app);
 addEventListener('resize', fit);
 fit();
 loading.remove();
-if (resumed && 'error' in resumed) files.notify(`Autosaved work could not be restored: ${resumed.error}`, true);
-else if (resumed)
+if (resumed && 'error' in resumed) {
+  // The damaged record is kept aside in the database; this offers it as a file too.
+  const damaged = resumed.damaged;
+  const keep = damaged
+    ? Object.assign(document.createElement('button'), {
+        id: 'btn-damaged-autosave',
+        textContent: 'Download it',
+        onclick: () => downloadText('damaged-autosave.hairsketch.json', damaged),
+      })
+    : undefined;
+  files.notify(`Autosaved work could not be restored: ${resumed.error}`, true, keep);
+} else if (resumed)
   files.notify(resumed.note ? `Restored your work; ${resumed.note}.` : 'Restored your work from the autosave.');
 draw();
 

@@ -5,7 +5,7 @@
 import type { Colour, Hairstyle } from './hair/hairstyle.ts';
 import { emptyHairstyle } from './hair/hairstyle.ts';
 import { DEFAULT_COLOUR } from './hair/cluster.ts';
-import { isFiniteVec } from './math/vec3.ts';
+import { validStyle } from './hair/cluster-schema.ts';
 import type { Camera } from './view/camera.ts';
 import { pan, trackball, withViewport, zoom } from './view/camera.ts';
 import type { Surface } from './surface/surface.ts';
@@ -20,7 +20,7 @@ import {
   recognize as recognizeGesture,
 } from './sketch/gestures/recognize.ts';
 import { TapTracker } from './sketch/double-tap.ts';
-import { Targets } from './sketch/targets.ts';
+import { PICKING_VERSION, type PickingVersion, Targets } from './sketch/targets.ts';
 import { hiddenWheel, type WheelState } from './sketch/colour-wheel.ts';
 import { TOOLS } from './tools/index.ts';
 import type { CursorKind, Tool, ToolContext, ToolResult } from './tools/tool.ts';
@@ -52,6 +52,8 @@ export interface EngineOptions {
   readonly recognize?: (stroke: Stroke) => Gesture;
   /** Which gesture decision to read strokes with (default the newest); a replayed log names its own. */
   readonly recognizer?: RecognizerVersion;
+  /** How strokes find what lies under them (default the newest); a replayed log names its own. */
+  readonly picking?: PickingVersion;
   /** Undo and redo steps to start with (an autosaved session); its present is the style. */
   readonly history?: { readonly past: readonly Hairstyle[]; readonly future: readonly Hairstyle[] };
 }
@@ -97,6 +99,7 @@ export class Engine {
   private readonly recorder: SessionRecorder;
   private readonly taps = new TapTracker();
   private readonly listeners = new Set<() => void>();
+  private readonly picking: PickingVersion;
 
   private cam: Camera;
   private readonly homeCamera: Camera;
@@ -122,6 +125,7 @@ export class Engine {
     this.byName = new Map(this.tools.map((t) => [t.name, t]));
     const recognizer = opts.recognizer ?? RECOGNIZER_VERSION;
     this.recognize = opts.recognize ?? ((s) => recognizeGesture(s, recognizer));
+    this.picking = opts.picking ?? PICKING_VERSION;
     this.cam = opts.camera;
     this.homeCamera = opts.camera;
     this.stickyLevel = opts.level ?? 3;
@@ -137,6 +141,7 @@ export class Engine {
         eraser: this.eraserMode,
         activeColour: [...this.colour] as [number, number, number],
         recognizer,
+        picking: this.picking,
       },
       style: opts.style,
       history: opts.history,
@@ -361,7 +366,7 @@ export class Engine {
       kind: 'stroke',
       samples: [first],
       eraser,
-      targets: new Targets(this.committed, this.cam, this.surface, ev.x, ev.y, level),
+      targets: new Targets(this.committed, this.cam, this.surface, ev.x, ev.y, level, this.picking),
       level,
       levelFixed: false,
       truncated: false,
@@ -454,7 +459,7 @@ export class Engine {
       hover: this.hover,
       level: this.stickyLevel,
       eraser: this.eraserMode,
-      targetsAt: (x, y, level) => new Targets(this.committed, this.cam, this.surface, x, y, level),
+      targetsAt: (x, y, level) => new Targets(this.committed, this.cam, this.surface, x, y, level, this.picking),
       cursorFor: (targets, eraser) => this.cursorFor(targets, eraser),
       wheel: this.wheel,
       message: this.lastMessage,
@@ -481,7 +486,7 @@ export class Engine {
 
 /** The same targets at another level (the start facts already found are kept). */
 function retarget(t: Targets, level: Level): Targets {
-  return new Targets(t.style, t.camera, t.model, t.x, t.y, level);
+  return new Targets(t.style, t.camera, t.model, t.x, t.y, level, t.picking);
 }
 
 /** How many clusters differ between two hairstyles (added, changed or removed). */
@@ -493,18 +498,6 @@ function clustersChanged(a: Hairstyle, b: Hairstyle): number {
     before.delete(c.id);
   }
   return n + before.size;
-}
-
-/** Cheap sanity check of a tool's output: finite control points, ids unique. */
-export function validStyle(s: Hairstyle): boolean {
-  const ids = new Set<number>();
-  for (const c of s.clusters) {
-    if (ids.has(c.id) || c.points.length < 2) return false;
-    ids.add(c.id);
-    for (const p of c.points) if (!isFiniteVec(p)) return false;
-    if (!(c.density >= 0 && c.density <= 1) || !(c.frizz >= 0 && c.frizz <= 1)) return false;
-  }
-  return true;
 }
 
 /** Replays a session log through a fresh engine. */
@@ -523,6 +516,7 @@ export function replay(
     eraser: log.settings.eraser,
     activeColour: log.settings.activeColour,
     recognizer: log.settings.recognizer ?? 1,
+    picking: log.settings.picking ?? 1,
     tools,
   });
   for (const ev of log.events) engine.handle(ev);
