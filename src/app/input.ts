@@ -40,6 +40,7 @@ export function attachInput(opts: InputOptions): () => void {
 
   const down = (e: PointerEvent): void => {
     e.preventDefault();
+    rawSeen = false;
     canvas.focus({ preventScroll: true });
     try {
       canvas.setPointerCapture(e.pointerId);
@@ -57,11 +58,16 @@ export function attachInput(opts: InputOptions): () => void {
     if (list.length > 1) for (const c of list) send(toEvent(c, 'move'));
     else send(toEvent(e, 'move'));
   };
+  // a press whose samples came as pointerrawupdate skips the pointermove copies of them; events
+  // that never get one (synthetic ones, older browsers) still count
+  let rawSeen = false;
   const move = (e: PointerEvent): void => {
-    if (!(raw && e.buttons !== 0)) feed(e);
+    if (!(rawSeen && e.buttons !== 0)) feed(e);
   };
   const rawMove = (e: Event): void => {
-    if ((e as PointerEvent).buttons !== 0) feed(e as PointerEvent);
+    if ((e as PointerEvent).buttons === 0) return;
+    rawSeen = true;
+    feed(e as PointerEvent);
   };
   const up = (e: PointerEvent): void => {
     send(toEvent(e, 'up'));
