@@ -133,8 +133,6 @@ const projectSchema = z
   })
   .strict();
 
-type ProjectJson = z.infer<typeof projectSchema>;
-
 // ---- save ---------------------------------------------------------------------------------
 
 // JSON.stringify writes -0 as 0; mark it and put "-0" back (JSON.parse reads that as -0).
