@@ -1,6 +1,7 @@
 // Autosave: after every finished edit the whole project and its undo history go into IndexedDB,
 // so a reload, a crash or a closed tab brings the work back, undo included (up to
 // HISTORY_FILE_LIMITS.steps steps each way). Camera moves are saved too, a moment later.
+import { NEW_WORK } from './new-work.ts';
 import { Engine } from '../core/engine.ts';
 import type { Hairstyle } from '../core/hair/hairstyle.ts';
 import { decodeHistory, encodeHistory, type HistorySnapshot } from '../core/io/history-file.ts';
@@ -99,6 +100,7 @@ export async function resumeFromAutosave(
     const scene = projectScene(p);
     const engine = new Engine({
       ...scene,
+      ...NEW_WORK,
       camera: withViewport(p.camera, width, height),
       style: p.style,
       activeColour: p.activeColour,

@@ -1,5 +1,6 @@
 // The page: one perspective view of the head, the buttons, the help, and the engine fed by the
 // pointer. Small on purpose: each part lives in its own module and is wired here.
+import { NEW_WORK } from './new-work.ts';
 import { Engine, replay } from '../core/engine.ts';
 import type { Hairstyle } from '../core/hair/hairstyle.ts';
 import { parseSessionLog, stringifySessionLog, type SessionEvent, type SessionLog } from '../core/io/session.ts';
@@ -44,7 +45,7 @@ const help = createHelp(app);
 let engine =
   resumed && 'engine' in resumed
     ? resumed.engine
-    : new Engine({ ...scene, camera: defaultCamera(Math.max(1, innerWidth), Math.max(1, innerHeight)) });
+    : new Engine({ ...scene, ...NEW_WORK, camera: defaultCamera(Math.max(1, innerWidth), Math.max(1, innerHeight)) });
 let unsubscribe = engine.subscribe(schedule);
 let shownStyle: Hairstyle | null = null;
 let shownStrands: ReadonlyMap<number, ClusterStrands> = new Map();

@@ -2,6 +2,7 @@
 // drag-and-drop open a project, a session log, or a mesh (OBJ, glTF/GLB, PLY, STL) to grow a
 // new hairstyle on; the Export buttons write USD, OBJ and PNG. A file that cannot be opened
 // is said in the page and changes nothing.
+import { NEW_WORK } from './new-work.ts';
 import { Engine } from '../core/engine.ts';
 import type { Hairstyle } from '../core/hair/hairstyle.ts';
 import { emptyHairstyle } from '../core/hair/hairstyle.ts';
@@ -144,6 +145,7 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
     const cur = host.engine().camera;
     const engine = new Engine({
       ...scene,
+      ...NEW_WORK,
       camera: withViewport(p.camera, cur.width, cur.height),
       style: p.style,
       activeColour: p.activeColour,
@@ -171,6 +173,7 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
     const ref = { kind: 'mesh' as const, name: file.name, hash: meshHash(m.mesh) };
     const engine = new Engine({
       ...scene,
+      ...NEW_WORK,
       camera: framingCamera(scene.mesh, host.engine().camera),
       style: emptyHairstyle(ref),
       activeColour: host.engine().activeColour,

@@ -78,6 +78,8 @@ export interface EngineOptions {
   readonly activeColour?: Colour;
   readonly tools?: ToolRegistry;
   readonly recognize?: (stroke: Stroke) => Gesture;
+  /** New curves take their depth from the head (issue 10); absent: the paper's depth only. */
+  readonly followHead?: boolean;
   /** Undo and redo steps to start with (an autosaved session); its present is the style. */
   readonly history?: { readonly past: readonly Hairstyle[]; readonly future: readonly Hairstyle[] };
 }
@@ -120,6 +122,7 @@ export class Engine {
   private readonly startSettings: SessionLog['settings'];
   private readonly startStyle: Hairstyle | undefined;
   private readonly startHistory: EngineOptions['history'];
+  private readonly followHead: boolean;
   private readonly recorded: SessionEvent[] = [];
   private readonly listeners = new Set<() => void>();
 
@@ -152,7 +155,9 @@ export class Engine {
       level: this.stickyLevel,
       eraser: this.eraserMode,
       activeColour: [...this.colour] as [number, number, number],
+      ...(opts.followHead ? { followHead: true } : {}),
     };
+    this.followHead = opts.followHead === true;
     this.startStyle = opts.style;
     this.history = new History(opts.style ?? emptyHairstyle());
     this.startHistory = opts.history;
@@ -409,7 +414,8 @@ export class Engine {
   }
 
   private ctx(): ToolContext {
-    return { camera: this.cam, surface: this.surface, field: this.field, activeColour: this.colour };
+    const ctx = { camera: this.cam, surface: this.surface, field: this.field, activeColour: this.colour };
+    return this.followHead ? { ...ctx, followHead: true } : ctx;
   }
 
   /**
@@ -597,6 +603,7 @@ export function replay(
     level: log.settings.level,
     eraser: log.settings.eraser,
     activeColour: log.settings.activeColour,
+    followHead: log.settings.followHead,
     tools,
   });
   for (const ev of log.events) engine.handle(ev);

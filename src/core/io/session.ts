@@ -119,6 +119,8 @@ export const SessionLogSchema = z.object({
     level: z.union([z.literal(1), z.literal(2), z.literal(3)]),
     eraser: z.boolean(),
     activeColour: z.tuple([unit, unit, unit]),
+    /** New curves take their depth from the head (absent: the paper's depth only, as before). */
+    followHead: z.boolean().optional(),
   }),
   /** The hairstyle when recording started (a loaded project); absent: a bald head. */
   style: HairstyleSchema.optional(),

@@ -64,14 +64,14 @@ export function equalSegments2D(path: readonly Pt2[], step: number, maxSegments 
   return out;
 }
 
-interface ProjectedCluster {
+export interface ProjectedCluster {
   readonly points: readonly Vec3[];
   readonly depth: Float64Array;
   readonly sx: Float64Array;
   readonly sy: Float64Array;
 }
 
-function projectCluster(cam: Camera, c: Cluster, b = basis(cam)): ProjectedCluster {
+export function projectCluster(cam: Camera, c: Cluster, b = basis(cam)): ProjectedCluster {
   const n = c.points.length;
   const depth = new Float64Array(n),
     sx = new Float64Array(n),
@@ -97,6 +97,18 @@ function depthSlope(
   tau: number,
   form: DepthSlopeForm,
 ): number | null {
+  return weightedDepthSlope(prev, dx, dy, neighbours, tau, form)?.slope ?? null;
+}
+
+/** b_i with the sum of the neighbours' weights (how much the paper's estimate has to go on). */
+export function weightedDepthSlope(
+  prev: Vec3,
+  dx: number,
+  dy: number,
+  neighbours: readonly ProjectedCluster[],
+  tau: number = DEPTH_TAU_CM,
+  form: DepthSlopeForm = DEPTH_SLOPE_FORM,
+): { slope: number; weight: number } | null {
   const pl = Math.hypot(dx, dy);
   if (!(pl > 0)) return null;
   const px = dx / pl,
@@ -132,7 +144,7 @@ function depthSlope(
     num += w * cos * slope;
     den += w;
   }
-  return den > 0 ? num / den : null;
+  return den > 0 ? { slope: num / den, weight: den } : null;
 }
 
 /**

@@ -8,6 +8,7 @@ import { CLUSTER_RADIUS_CM, DEFAULT_DENSITY, MAX_CONTROL_POINTS, SEGMENT_CM } fr
 import { basis, project } from '../view/camera.ts';
 import { pickSurface } from '../sketch/picking.ts';
 import { DEPTH_TAU_CM, equalSegments2D, finishCurve, liftPolyline, smoothPolyline, type Pt2 } from '../sketch/depth.ts';
+import { liftFollowingHead } from '../sketch/head-depth.ts';
 import type { Sample } from '../sketch/sample.ts';
 
 import { ToolMessage, type Tool } from './tool.ts';
@@ -63,7 +64,9 @@ export const implant: Tool = {
     });
     const others = style.clusters.filter((_, i) => i !== replaced);
 
-    const lifted = liftPolyline(poly, root, cam, others);
+    const lifted = ctx.followHead
+      ? liftFollowingHead(poly, root, cam, others, ctx.surface)
+      : liftPolyline(poly, root, cam, others);
     const points = finishCurve(smoothPolyline(lifted, 1), ctx.field, SEGMENT_CM).slice(0, MAX_CONTROL_POINTS);
     if (points.length < 2) throw new ToolMessage('implant: the stroke is too short for a cluster');
     const cluster = makeCluster({

@@ -8,6 +8,7 @@ import { basis, project } from '../view/camera.ts';
 import { nearestClusterEnd } from '../sketch/picking.ts';
 import { equalSegments2D, finishCurve, liftPolyline, smoothPolyline, type Pt2 } from '../sketch/depth.ts';
 
+import { arrivingSlope, liftFollowingHead } from '../sketch/head-depth.ts';
 import { ToolMessage, type Tool } from './tool.ts';
 import { finiteSamples } from './implant.ts';
 
@@ -47,7 +48,9 @@ export const lengthen: Tool = {
     if (poly.length < 2)
       throw new ToolMessage(`lengthen: the stroke is shorter than one 2 cm segment (${stepPx.toFixed(0)} px here)`);
     const others = style.clusters.filter((k) => k.id !== c.id);
-    const lifted = liftPolyline(poly, tip, cam, others);
+    const lifted = ctx.followHead
+      ? liftFollowingHead(poly, tip, cam, others, ctx.surface, { startSlope: arrivingSlope(kept, cam) })
+      : liftPolyline(poly, tip, cam, others);
     // smooth across the joint (the old curve's last segment steers it) but move no old point
     const joined = smoothPolyline([...kept, ...lifted.slice(1)], kept.length);
     const tail = finishCurve(joined.slice(kept.length - 1), ctx.field, SEGMENT_CM).slice(1, room + 1);

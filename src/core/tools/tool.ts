@@ -11,6 +11,8 @@ export interface ToolContext {
   readonly field: DistanceField;
   /** The colour new clusters take (paper, 4.7). */
   readonly activeColour: Colour;
+  /** New curves take their depth from the head where no neighbours guide them (absent: the paper's view plane). */
+  readonly followHead?: boolean;
 }
 
 export type ToolName = 'implant' | 'lengthen' | 'cut' | 'density' | 'twist' | 'frizz' | 'comb' | 'hairpin' | 'colour';
