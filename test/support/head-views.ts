@@ -34,12 +34,12 @@ export function topOfHead(ctx: ToolContext, x: number): number | null {
 }
 
 /** Locks drawn from the crown straight down the screen, `drop` px long, at the given columns. */
-export function drawLocks(style: Hairstyle, ctx: ToolContext, columns: readonly number[], drop = 440) {
+export function drawLocks(style: Hairstyle, ctx: ToolContext, columns: readonly number[], drop = 440, below = 24) {
   const locks: { id: number; view: Camera }[] = [];
   for (const x of columns) {
     const top = topOfHead(ctx, x);
     if (top === null) continue;
-    const y0 = top + 24;
+    const y0 = top + below;
     const pts: [number, number][] = [];
     for (let i = 0; i <= 60; i++) pts.push([x, y0 + (drop * i) / 60]);
     const next = implant.apply(style, stroke(pts, 3), ctx);
@@ -47,4 +47,25 @@ export function drawLocks(style: Hairstyle, ctx: ToolContext, columns: readonly 
     style = next;
   }
   return { style, locks };
+}
+
+/** The camera at `deg` degrees round the head from the front (towards +x), at the default distance. */
+export const around = (deg: number): Camera => {
+  const a = (deg * Math.PI) / 180;
+  return viewFrom([62 * Math.sin(a), 8, 62 * Math.cos(a)]);
+};
+
+/**
+ * 24 locks over the whole scalp, drawn from the crown down from eight views round the head: two
+ * near the top of each view and one lower down (the back and sides: above the nape and the ears).
+ */
+export function scalpLocks(style: Hairstyle, ctx: Omit<ToolContext, 'camera'>): Hairstyle {
+  for (let v = 0; v < 8; v++) {
+    const ctxV = { ...ctx, camera: around(v * 45) };
+    const shift = v % 2 ? 40 : 0; // the diagonal views' locks would meet the front and back ones
+    style = drawLocks(style, ctxV, [W / 2 - 110 + shift, W / 2 + 110 + shift], 440, 30).style;
+    const below = v === 0 || v === 1 || v === 7 ? 40 : v >= 3 && v <= 5 ? 220 : 150;
+    style = drawLocks(style, ctxV, [W / 2], 440, below).style;
+  }
+  return style;
 }

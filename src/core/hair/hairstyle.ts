@@ -8,13 +8,26 @@ export type SurfaceRef =
   | { readonly kind: 'default-head'; readonly params?: Readonly<Record<string, number>> }
   | { readonly kind: 'mesh'; readonly name: string; readonly hash: string };
 
+/** Hair grown between the clusters (issue 10): on or off, and how dense, 0 to 1. */
+export interface FillSetting {
+  readonly on: boolean;
+  /** 0.5 (the default) with clusters of the default density: about 100,000 strands on the default head. */
+  readonly density: number;
+}
+export const DEFAULT_FILL: FillSetting = { on: true, density: 0.5 };
+
 /** An ordered set of clusters plus the surface they grow on. Immutable value. */
 export interface Hairstyle {
   readonly surface: SurfaceRef;
   readonly clusters: readonly Cluster[];
   /** Next free cluster id (ids are never reused within a hairstyle). */
   readonly nextId: number;
+  /** Fill between the clusters; absent (every hairstyle made before it existed): off. */
+  readonly fill?: FillSetting;
 }
+
+/** Is fill on for this hairstyle? */
+export const fillOn = (s: Hairstyle): boolean => s.fill?.on === true && s.fill.density > 0;
 
 export const emptyHairstyle = (surface: SurfaceRef = { kind: 'default-head' }): Hairstyle => ({
   surface,

@@ -45,7 +45,7 @@ function scratchFor(n: number): Float64Array {
  * up inside its box: outside it the surface is far anyway, and a worker's copy of the grid
  * (which has no closest-point fallback) then gives exactly the same strands.
  */
-const inBox = (field: DistanceField, x: number, y: number, z: number, inset: number): boolean => {
+export const inBox = (field: DistanceField, x: number, y: number, z: number, inset: number): boolean => {
   const b = field.bounds;
   if (!b) return true;
   return (
