@@ -59,7 +59,7 @@ export async function exportCommand(args: string[]): Promise<number> {
     // strands need the distance field (a second or so to build); guides only the mesh
     const scene = a.mode === 'strands' ? projectScene(p) : null;
     const mesh = scene ? scene.mesh : surfaceMesh(p);
-    const strands = scene ? generateAllStrands(p.style, scene.field) : undefined;
+    const strands = scene ? generateAllStrands(p.style, scene.field, scene.mesh) : undefined;
     const input = { style: p.style, mesh, mode: a.mode, strands };
     const bytes = a.format === 'usd' ? exportUsd(input) : exportObj(input);
     if (a.out === '-') process.stdout.write(bytes);

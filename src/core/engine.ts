@@ -23,6 +23,8 @@ import { LENGTHEN_RADIUS_PX } from './tools/lengthen.ts';
 import type { Tool, ToolContext, ToolName } from './tools/tool.ts';
 import { ToolMessage } from './tools/tool.ts';
 import { History } from './history.ts';
+import { DEFAULT_FILL } from './hair/hairstyle.ts';
+import { type MirrorPlane, mirrorEffect } from './hair/mirror.ts';
 import type { CommandInput, KeyInput, PointerInput, SessionEvent, SessionLog } from './io/session.ts';
 import { SESSION_FORMAT, SESSION_VERSION } from './io/session.ts';
 
@@ -66,6 +68,10 @@ export interface Feedback {
   readonly message: string | null;
   readonly canUndo: boolean;
   readonly canRedo: boolean;
+  /** The committed hairstyle's fill is on. */
+  readonly fill: boolean;
+  /** Strokes are mirrored (the plane), or null. */
+  readonly mirror: MirrorPlane | null;
 }
 
 export interface EngineOptions {
@@ -80,6 +86,12 @@ export interface EngineOptions {
   readonly recognize?: (stroke: Stroke) => Gesture;
   /** New curves take their depth from the head (issue 10); absent: the paper's depth only. */
   readonly followHead?: boolean;
+  /** New hairstyles (the start one when no style is given, and 'new') have fill on. */
+  readonly fill?: boolean;
+  /** Mirror every stroke across this plane from the start. */
+  readonly mirror?: MirrorPlane;
+  /** Where the mirror plane goes when it is switched on (default: x = 0, the default head's). */
+  readonly mirrorPlane?: MirrorPlane;
   /** Undo and redo steps to start with (an autosaved session); its present is the style. */
   readonly history?: { readonly past: readonly Hairstyle[]; readonly future: readonly Hairstyle[] };
 }
@@ -123,6 +135,9 @@ export class Engine {
   private readonly startStyle: Hairstyle | undefined;
   private readonly startHistory: EngineOptions['history'];
   private readonly followHead: boolean;
+  private readonly newFill: boolean;
+  private mirrorPlane: MirrorPlane | null;
+  private mirrorAt: MirrorPlane;
   private readonly recorded: SessionEvent[] = [];
   private readonly listeners = new Set<() => void>();
 
@@ -156,10 +171,16 @@ export class Engine {
       eraser: this.eraserMode,
       activeColour: [...this.colour] as [number, number, number],
       ...(opts.followHead ? { followHead: true } : {}),
+      ...(opts.fill ? { fill: true } : {}),
+      ...(opts.mirror ? { mirror: { axis: opts.mirror.axis, at: opts.mirror.at } } : {}),
+      ...(opts.mirrorPlane ? { mirrorPlane: { axis: opts.mirrorPlane.axis, at: opts.mirrorPlane.at } } : {}),
     };
     this.followHead = opts.followHead === true;
+    this.newFill = opts.fill === true;
+    this.mirrorPlane = opts.mirror ?? null;
+    this.mirrorAt = opts.mirror ?? opts.mirrorPlane ?? { axis: 'x', at: 0 };
     this.startStyle = opts.style;
-    this.history = new History(opts.style ?? emptyHairstyle());
+    this.history = new History(opts.style ?? this.emptyStyle(emptyHairstyle()));
     this.startHistory = opts.history;
     if (opts.history)
       this.history.restore({ past: opts.history.past, present: this.history.present, future: opts.history.future });
@@ -169,6 +190,15 @@ export class Engine {
         .map((t) => t!.name),
     );
     this.fb = this.computeFeedback();
+  }
+
+  private emptyStyle(s: Hairstyle): Hairstyle {
+    return this.newFill ? { ...s, fill: DEFAULT_FILL } : s;
+  }
+
+  /** The stroke's result with its effect mirrored too, when mirror is on. */
+  private mirrored(pre: Hairstyle, out: Hairstyle): Hairstyle {
+    return this.mirrorPlane && out !== pre ? mirrorEffect(pre, out, this.mirrorPlane) : out;
   }
 
   // ---- reading -------------------------------------------------------------------------------
@@ -259,7 +289,7 @@ export class Engine {
         break;
       case 'new':
         this.cancelDrag();
-        this.commit(emptyHairstyle(this.committed.surface));
+        this.commit(this.emptyStyle(emptyHairstyle(this.committed.surface)));
         break;
       case 'level':
         if (ev.level) this.stickyLevel = ev.level;
@@ -270,7 +300,23 @@ export class Engine {
       case 'colour':
         if (ev.colour) this.colour = ev.colour;
         break;
+      case 'fill':
+        this.toggleFill(ev.on);
+        break;
+      case 'mirror':
+        if (ev.axis && ev.at !== undefined) this.mirrorAt = { axis: ev.axis, at: ev.at };
+        this.mirrorPlane = (ev.on ?? !this.mirrorPlane) ? this.mirrorAt : null;
+        break;
     }
+  }
+
+  /** Fill on or off for the committed hairstyle: an undo step of its own. */
+  private toggleFill(on?: boolean): void {
+    this.cancelDrag();
+    const s = this.committed;
+    const want = on ?? !(s.fill?.on === true);
+    if ((s.fill?.on === true) === want) return;
+    this.commit({ ...s, fill: { on: want, density: s.fill?.density ?? DEFAULT_FILL.density } });
   }
 
   private onKey(ev: KeyInput): void {
@@ -287,6 +333,8 @@ export class Engine {
     if (ev.ctrl || ev.alt) return;
     if (k === '1' || k === '2' || k === '3') this.stickyLevel = Number(k) as Level;
     else if (k === 'e') this.eraserMode = !this.eraserMode;
+    else if (k === 'f') this.toggleFill();
+    else if (k === 'm') this.mirrorPlane = this.mirrorPlane ? null : this.mirrorAt;
     else if (k === 'Escape') this.cancelDrag();
   }
 
@@ -449,7 +497,7 @@ export class Engine {
     }
     const tool = this.tools[rows[0]!.tool]!;
     const out = this.runTool(tool, d.pre, this.strokeOf(d));
-    this.preview = out.style === d.pre ? null : out.style;
+    this.preview = out.style === d.pre ? null : this.mirrored(d.pre, out.style);
   }
 
   private runTool(tool: Tool, style: Hairstyle, stroke: Stroke): { style: Hairstyle; message: string | null } {
@@ -495,7 +543,7 @@ export class Engine {
         }
         const out = this.runTool(tool, d.pre, stroke);
         message = out.message ?? message;
-        changed = this.commit(out.style);
+        changed = this.commit(this.mirrored(d.pre, out.style));
       }
     }
     if (d.truncated)
@@ -544,7 +592,8 @@ export class Engine {
       cursor,
       level,
       eraser,
-      hairOpacity: level3 ? LEVEL3_HAIR_OPACITY : 1,
+      // see-through only while the pointer is over the head at level 3 (paper 4.1), never just for being at level 3
+      hairOpacity: level3 && footprint ? LEVEL3_HAIR_OPACITY : 1,
       highlightIds,
       footprint,
       pointer: h ? { x: h.x, y: h.y } : null,
@@ -554,6 +603,8 @@ export class Engine {
       message: this.lastMessage,
       canUndo: this.history.canUndo,
       canRedo: this.history.canRedo,
+      fill: this.committed.fill?.on === true,
+      mirror: this.mirrorPlane,
     };
   }
 }
@@ -572,7 +623,9 @@ function sameFeedback(a: Feedback, b: Feedback): boolean {
     a.dragging === b.dragging &&
     a.message === b.message &&
     a.canUndo === b.canUndo &&
-    a.canRedo === b.canRedo
+    a.canRedo === b.canRedo &&
+    a.fill === b.fill &&
+    a.mirror === b.mirror
   );
 }
 
@@ -604,6 +657,9 @@ export function replay(
     eraser: log.settings.eraser,
     activeColour: log.settings.activeColour,
     followHead: log.settings.followHead,
+    fill: log.settings.fill,
+    mirror: log.settings.mirror,
+    mirrorPlane: log.settings.mirrorPlane,
     tools,
   });
   for (const ev of log.events) engine.handle(ev);

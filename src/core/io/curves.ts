@@ -57,6 +57,17 @@ export function collectCurves(
     nc += s.strandCount;
     nf += s.strandCount * s.pointsPerStrand * 3;
   }
+  // fill groups (ids below 0: minus the id of the cluster they are nearest to) follow, coloured as it
+  const byId = new Map(cl.map((c, i) => [c.id, i]));
+  const owner: number[] = list.map((_, i) => i);
+  for (const [id, s] of strands) {
+    const i = id < 0 ? byId.get(-id) : undefined;
+    if (i === undefined) continue;
+    list.push(s);
+    owner.push(i);
+    nc += s.strandCount;
+    nf += s.strandCount * s.pointsPerStrand * 3;
+  }
   const counts = new Int32Array(nc),
     clusterIndex = new Int32Array(nc),
     points = new Float32Array(nf);
@@ -64,7 +75,7 @@ export function collectCurves(
     o = 0;
   list.forEach((s, i) => {
     counts.fill(s.pointsPerStrand, k, k + s.strandCount);
-    clusterIndex.fill(i, k, k + s.strandCount);
+    clusterIndex.fill(owner[i]!, k, k + s.strandCount);
     k += s.strandCount;
     points.set(s.positions.subarray(0, s.strandCount * s.pointsPerStrand * 3), o);
     o += s.strandCount * s.pointsPerStrand * 3;

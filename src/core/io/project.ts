@@ -166,6 +166,8 @@ const projectSchema = z
       .min(1)
       .max(2 ** 31 + 1),
     clusters: z.array(clusterSchema).max(L.maxClusters),
+    /** Fill between the clusters (absent in older projects: off). */
+    fill: z.object({ on: z.boolean(), density: unit }).strict().optional(),
   })
   .strict();
 
@@ -265,6 +267,7 @@ export function saveProject(p: Project): string {
     `"camera":${exactJson(camera)},\n` +
     `"activeColour":${exactJson(p.activeColour)},\n` +
     `"nextId":${JSON.stringify(p.style.nextId)},\n` +
+    (p.style.fill ? `"fill":${exactJson({ on: p.style.fill.on, density: p.style.fill.density })},\n` : '') +
     `"clusters":[`;
   const body = p.style.clusters.map(clusterJson).join(',\n');
   return head + (body ? '\n' + body + '\n' : '') + ']}\n';
@@ -427,7 +430,9 @@ export function loadProject(text: string): LoadResult {
   } else {
     surface = j.surface.params ? { kind: 'default-head', params: j.surface.params } : { kind: 'default-head' };
   }
-  const style: Hairstyle = { surface, clusters, nextId: j.nextId };
+  const style: Hairstyle = j.fill
+    ? { surface, clusters, nextId: j.nextId, fill: { on: j.fill.on, density: j.fill.density } }
+    : { surface, clusters, nextId: j.nextId };
   const camera: Camera = { ...j.camera };
   const activeColour = [...j.activeColour] as unknown as Colour;
   return { ok: true, project: mesh ? { style, camera, activeColour, mesh } : { style, camera, activeColour } };

@@ -48,13 +48,19 @@ export const ResizeEventSchema = z.object({
   t: time,
 });
 
-/** Buttons on the page: undo, redo, new hairstyle, level and eraser choice, a chosen colour. */
+/** The mirror plane: normal along an axis, through `at` on that axis (cm). */
+export const MirrorSchema = z.object({ axis: z.enum(['x', 'y', 'z']), at: num }).strict();
+
+/** Buttons on the page: undo, redo, new hairstyle, level and eraser choice, a chosen colour, fill and mirror toggles. */
 export const CommandEventSchema = z.object({
   type: z.literal('command'),
-  name: z.enum(['undo', 'redo', 'new', 'level', 'eraser', 'colour']),
+  name: z.enum(['undo', 'redo', 'new', 'level', 'eraser', 'colour', 'fill', 'mirror']),
   level: z.union([z.literal(1), z.literal(2), z.literal(3)]).optional(),
   on: z.boolean().optional(),
   colour: z.tuple([unit, unit, unit]).optional(),
+  /** For 'mirror': the plane to mirror across from now on. */
+  axis: z.enum(['x', 'y', 'z']).optional(),
+  at: num.optional(),
   t: time,
 });
 
@@ -106,6 +112,7 @@ const HairstyleSchema = z.object({
   surface: SurfaceRefSchema,
   clusters: z.array(ClusterSchema),
   nextId: z.number().int().min(1),
+  fill: z.object({ on: z.boolean(), density: unit }).optional(),
 });
 
 export const SessionLogSchema = z.object({
@@ -121,6 +128,12 @@ export const SessionLogSchema = z.object({
     activeColour: z.tuple([unit, unit, unit]),
     /** New curves take their depth from the head (absent: the paper's depth only, as before). */
     followHead: z.boolean().optional(),
+    /** New hairstyles (the bald head it starts on, 'new') have fill on (absent: off, as before). */
+    fill: z.boolean().optional(),
+    /** Strokes are mirrored across this plane (absent: no mirror). */
+    mirror: MirrorSchema.optional(),
+    /** Where mirror goes when switched on (absent: x = 0, the default head's mid-plane). */
+    mirrorPlane: MirrorSchema.optional(),
   }),
   /** The hairstyle when recording started (a loaded project); absent: a bald head. */
   style: HairstyleSchema.optional(),

@@ -9,7 +9,6 @@
 //
 // Strands are grouped by their nearest cluster (the renderer draws a group like a cluster, in
 // that cluster's colour); a group's strands all have that cluster's number of points.
-import type { Cluster } from '../hair/cluster.ts';
 import { DEFAULT_DENSITY } from '../hair/constants.ts';
 import type { Hairstyle } from '../hair/hairstyle.ts';
 import { unitDirections } from '../math/directions.ts';

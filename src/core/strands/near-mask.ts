@@ -15,7 +15,7 @@ const ALWAYS: NearMask = { near: () => true };
 /** The mask of a field for a margin (made once per grid and margin); fields without a grid check everywhere. */
 export function nearMask(field: DistanceField, margin: number): NearMask {
   const grid = (field as { grid?: FieldGrid }).grid;
-  if (!grid || !grid.values || !grid.dims) return ALWAYS;
+  if (!grid?.values || !grid.dims) return ALWAYS;
   let byMargin = masks.get(grid);
   if (!byMargin) masks.set(grid, (byMargin = new Map()));
   let m = byMargin.get(margin);

@@ -1,0 +1,139 @@
+// Mirror (issue 10, part 3): a stroke's effect applied again across the head's mid-plane. A pure
+// step from (style before the stroke, style after it) to the style with both sides: clusters the
+// stroke made get a mirrored twin (unless they cross the plane: no doubles), clusters it removed
+// lose theirs, and what it changed on a cluster (points, twist, density, frizz, colour, pins,
+// radius) is changed the same way on the cluster mirrored to it. Reflection reverses handedness,
+// so twist changes sign. The engine commits the result as one undo step.
+import type { Vec3 } from '../math/vec3.ts';
+import { type Cluster, makeCluster, withChanges } from './cluster.ts';
+import type { Hairstyle } from './hairstyle.ts';
+
+export type MirrorAxis = 'x' | 'y' | 'z';
+
+/** The plane: normal along `axis`, through `at` on that axis (cm). */
+export interface MirrorPlane {
+  readonly axis: MirrorAxis;
+  readonly at: number;
+}
+
+/** The default head's mid-plane. */
+export const DEFAULT_MIRROR: MirrorPlane = { axis: 'x', at: 0 };
+
+const index = (a: MirrorAxis): 0 | 1 | 2 => (a === 'x' ? 0 : a === 'y' ? 1 : 2);
+
+export function reflectPoint(p: Vec3, plane: MirrorPlane): Vec3 {
+  const i = index(plane.axis);
+  const q: [number, number, number] = [p[0], p[1], p[2]];
+  q[i] = 2 * plane.at - p[i];
+  return q;
+}
+
+export function reflectDirection(v: Vec3, plane: MirrorPlane): Vec3 {
+  const i = index(plane.axis);
+  const q: [number, number, number] = [v[0], v[1], v[2]];
+  q[i] = -v[i];
+  return q;
+}
+
+/** Distance of a point from the plane (cm). */
+export const planeDistance = (p: Vec3, plane: MirrorPlane): number => Math.abs(p[index(plane.axis)] - plane.at);
+
+/** A cluster crosses the plane when its footprint does: it is its own mirror image. */
+const crosses = (c: Cluster, plane: MirrorPlane): boolean => planeDistance(c.points[0]!, plane) < c.radius;
+
+/** The cluster (other than c) whose root is nearest to c's mirrored root, within its footprint. */
+function partnerOf(c: Cluster, among: readonly Cluster[], plane: MirrorPlane): Cluster | undefined {
+  const m = reflectPoint(c.points[0]!, plane);
+  let best: Cluster | undefined,
+    bestD = Infinity;
+  for (const k of among) {
+    if (k.id === c.id) continue;
+    const r = k.points[0]!;
+    const d = Math.hypot(r[0] - m[0], r[1] - m[1], r[2] - m[2]);
+    if (d < k.radius && d < bestD) {
+      best = k;
+      bestD = d;
+    }
+  }
+  return best;
+}
+
+/** The mirror image of c (id and seed given). */
+function mirrored(c: Cluster, id: number, seed: number, plane: MirrorPlane): Cluster {
+  return makeCluster({
+    ...c,
+    id,
+    seed,
+    points: c.points.map((p) => reflectPoint(p, plane)),
+    twist: c.twist.map(negate),
+    rootNormal: reflectDirection(c.rootNormal, plane),
+  });
+}
+
+/** -t, but 0 stays 0 (not -0, which a project file would write as "-0"). */
+const negate = (t: number): number => (t === 0 ? 0 : -t);
+
+const sameList = (a: readonly number[], b: readonly number[]): boolean =>
+  a.length === b.length && a.every((v, i) => v === b[i]);
+
+/** What changed from c0 to c1, mirrored, applied to the partner p. */
+function mirrorChange(c0: Cluster, c1: Cluster, p: Cluster, plane: MirrorPlane): Cluster {
+  const changes: { -readonly [K in keyof Omit<Cluster, 'id'>]?: Cluster[K] } = {};
+  const pointsChanged = c0.points.length !== c1.points.length || c0.points.some((q, i) => q !== c1.points[i]);
+  if (pointsChanged) {
+    // the partner's root stays exactly where it is (its reflection can differ in the last bit)
+    changes.points = c1.points.map((q, i) => (i === 0 ? p.points[0]! : reflectPoint(q, plane)));
+  }
+  if (pointsChanged || !sameList(c0.twist, c1.twist)) changes.twist = c1.twist.map(negate);
+  if (c0.density !== c1.density) changes.density = c1.density;
+  if (c0.frizz !== c1.frizz) changes.frizz = c1.frizz;
+  if (c0.radius !== c1.radius) changes.radius = c1.radius;
+  if (c0.colour.some((v, i) => v !== c1.colour[i])) changes.colour = c1.colour;
+  if (pointsChanged || !sameList(c0.pins, c1.pins)) changes.pins = c1.pins;
+  return Object.keys(changes).length === 0 ? p : withChanges(p, changes);
+}
+
+/**
+ * The style after a stroke with its effect also applied mirrored across the plane. Returns
+ * `after` itself when there is nothing to mirror.
+ */
+export function mirrorEffect(before: Hairstyle, after: Hairstyle, plane: MirrorPlane): Hairstyle {
+  if (after === before) return after;
+  const was = new Map(before.clusters.map((c) => [c.id, c]));
+  const now = new Set(after.clusters.map((c) => c.id));
+  const touched = after.clusters.filter((c) => was.get(c.id) !== c);
+  const removed = before.clusters.filter((c) => !now.has(c.id));
+  const replace = new Map<number, Cluster | null>(); // partner id -> new partner (null: remove)
+  const twins: Cluster[] = [];
+  let nextId = after.nextId;
+  const touchedIds = new Set(touched.map((c) => c.id));
+  for (const c of removed) {
+    const p = partnerOf(c, before.clusters, plane);
+    if (p && now.has(p.id) && !touchedIds.has(p.id) && !crosses(c, plane)) replace.set(p.id, null);
+  }
+  for (const c of touched) {
+    const c0 = was.get(c.id);
+    if (crosses(c, plane)) continue;
+    if (!c0) {
+      // a new cluster: a twin on the other side, unless one is already there
+      const there = partnerOf(c, after.clusters, plane);
+      if (there && !touchedIds.has(there.id) && !replace.has(there.id)) continue;
+      const id = nextId++;
+      twins.push(mirrored(c, id, Math.imul(id, 2654435761) >>> 0, plane));
+      continue;
+    }
+    const p = partnerOf(c0, before.clusters, plane);
+    // a partner the stroke changed itself (a stroke across both sides) keeps what it did
+    if (!p || touchedIds.has(p.id) || !now.has(p.id)) continue;
+    replace.set(p.id, mirrorChange(c0, c, p, plane));
+  }
+  if (replace.size === 0 && twins.length === 0) return after;
+  const clusters: Cluster[] = [];
+  for (const c of after.clusters) {
+    const r = replace.get(c.id);
+    if (r === null) continue;
+    clusters.push(r ?? c);
+  }
+  clusters.push(...twins);
+  return { ...after, clusters, nextId };
+}

@@ -1,0 +1,59 @@
+// The engine's issue-10 settings: level-3 see-through only over the head, the fill toggle, and
+// what a session log records of them (an old log, without them, replays as before).
+import { describe, expect, it } from 'vitest';
+import { Engine, replay } from '../../src/core/engine.ts';
+import { parseSessionLog } from '../../src/core/io/session.ts';
+import { defaultSurface } from '../../src/core/surface/default.ts';
+import { defaultCamera, project } from '../../src/core/view/camera.ts';
+
+const { surface, field } = defaultSurface();
+const cam = defaultCamera(800, 600);
+const key = (k: string, t = 0) => ({ type: 'key' as const, key: k, ctrl: false, shift: false, alt: false, t });
+const hover = (x: number, y: number, t = 0) => ({
+  type: 'pointer' as const,
+  phase: 'move' as const,
+  x,
+  y,
+  pressure: 0,
+  pointerType: 'mouse' as const,
+  eraser: false,
+  barrel: false,
+  buttons: 0,
+  t,
+});
+
+describe('level-3 see-through hair', () => {
+  it('shows only while the mouse is over the head at level 3, not after a reload or off the head', () => {
+    const e = new Engine({ surface, field, camera: cam, level: 3 });
+    expect(e.feedback.hairOpacity).toBe(1); // nothing hovered yet (a reload)
+    const top = project(cam, [0, 13, 6]);
+    e.handle(hover(top.x, top.y));
+    expect(e.feedback.hairOpacity).toBe(0.15);
+    e.handle(hover(10, 10, 1));
+    expect(e.feedback.hairOpacity).toBe(1);
+    e.handle(key('1', 2));
+    e.handle(hover(top.x, top.y, 3));
+    expect(e.feedback.hairOpacity).toBe(1);
+  });
+});
+
+describe('fill setting', () => {
+  it('is on for new hairstyles when asked, toggled by F as one undo step, and recorded in the log', () => {
+    const e = new Engine({ surface, field, camera: cam, fill: true, followHead: true });
+    expect(e.style.fill).toEqual({ on: true, density: 0.5 });
+    expect(e.feedback.fill).toBe(true);
+    e.handle(key('f'));
+    expect(e.style.fill?.on).toBe(false);
+    e.handle({ type: 'command', name: 'undo', t: 1 });
+    expect(e.style.fill?.on).toBe(true);
+    const log = parseSessionLog(JSON.stringify(e.sessionLog()));
+    expect(log.settings).toMatchObject({ fill: true, followHead: true });
+    expect(replay(log, { surface, field }).style).toEqual(e.style);
+  });
+
+  it('is absent from an engine without it (an old log): the hairstyle has no fill field', () => {
+    const e = new Engine({ surface, field, camera: cam });
+    expect('fill' in e.style).toBe(false);
+    expect(Object.keys(e.sessionLog().settings).sort()).toEqual(['activeColour', 'eraser', 'level']);
+  });
+});

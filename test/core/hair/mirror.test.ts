@@ -1,0 +1,127 @@
+// Mirror (issue 10, part 3): every stroke's effect applied again across the mid-plane.
+import { describe, expect, it } from 'vitest';
+import { type Cluster, withChanges } from '../../../src/core/hair/cluster.ts';
+import { mapClusters } from '../../../src/core/hair/hairstyle.ts';
+import { mirrorEffect, reflectPoint } from '../../../src/core/hair/mirror.ts';
+import { Engine, replay } from '../../../src/core/engine.ts';
+import { defaultSurface } from '../../../src/core/surface/default.ts';
+import { defaultCamera, project } from '../../../src/core/view/camera.ts';
+import { hanging, styleOf } from '../../support/tools-fixtures.ts';
+
+const X0 = { axis: 'x', at: 0 } as const;
+const left = hanging(1, [0.4, 0.6, 0.7]);
+const right = hanging(2, [-0.4, 0.6, 0.7]);
+const other = hanging(3, [0.1, 0.9, -0.4]);
+const before = styleOf([left, right, other]);
+
+/** The style after a stroke changed cluster 1 only. */
+const afterChange = (changes: Partial<Omit<Cluster, 'id'>>) =>
+  mapClusters(before, (c) => (c.id === 1 ? withChanges(c, changes) : c));
+const byId = (s: typeof before, id: number) => s.clusters.find((c) => c.id === id)!;
+const mirrorOf = (pts: readonly (readonly [number, number, number])[]) => pts.map((p) => reflectPoint(p, X0));
+
+describe('mirrorEffect', () => {
+  it('implant: a new cluster at x = 3 gets a twin at x = -3, twist reversed', () => {
+    const made = hanging(4, [3 / 8, 0.5, Math.sqrt(1 - (3 / 8) ** 2 - 0.25)], 6, { twist: [0, 0, 20, 20, 0, 0, 0] });
+    const after = { ...before, clusters: [...before.clusters, made], nextId: 5 };
+    const out = mirrorEffect(before, after, X0);
+    expect(out.clusters.length).toBe(5);
+    const twin = out.clusters[4]!;
+    expect(twin.id).toBe(5);
+    expect(out.nextId).toBe(6);
+    expect(twin.points[0]![0]).toBeCloseTo(-made.points[0]![0], 12);
+    expect(twin.points).toEqual(mirrorOf(made.points));
+    expect(twin.twist).toEqual([0, 0, -20, -20, 0, 0, 0]);
+    expect(twin.colour).toEqual(made.colour);
+  });
+
+  it('implant across the mid-plane: no double', () => {
+    const made = hanging(4, [0.05, 0.7, 0.7]);
+    const after = { ...before, clusters: [...before.clusters, made], nextId: 5 };
+    expect(mirrorEffect(before, after, X0)).toBe(after);
+  });
+
+  it('cut and comb: the partner takes the mirrored points, its root unmoved', () => {
+    for (const points of [
+      left.points.slice(0, 4),
+      left.points.map((p, i) => (i ? ([p[0] + 1, p[1], p[2]] as const) : p)),
+    ]) {
+      const out = mirrorEffect(before, afterChange({ points }), X0);
+      const r = byId(out, 2);
+      expect(r.points.length).toBe(points.length);
+      expect(r.points[0]).toEqual(right.points[0]);
+      expect(r.points.slice(1)).toEqual(mirrorOf(points).slice(1));
+      expect(byId(out, 3)).toBe(other);
+    }
+  });
+
+  it('density, frizz, colour and pins are copied to the partner; twist reversed', () => {
+    const cases: [Partial<Omit<Cluster, 'id'>>, (c: Cluster) => unknown, unknown][] = [
+      [{ density: 0.8 }, (c) => c.density, 0.8],
+      [{ frizz: 0.4 }, (c) => c.frizz, 0.4],
+      [{ colour: [0.7, 0.2, 0.1] }, (c) => c.colour, [0.7, 0.2, 0.1]],
+      [{ pins: [3] }, (c) => c.pins, [3]],
+      [{ twist: [0, 15, 15, 0, 0, 0, 0, 0, 0] }, (c) => c.twist, [0, -15, -15, 0, 0, 0, 0, 0, 0]],
+    ];
+    for (const [changes, read, want] of cases) {
+      const out = mirrorEffect(before, afterChange(changes), X0);
+      expect(read(byId(out, 2))).toEqual(want);
+    }
+  });
+
+  it('a stroke that changed both sides keeps what it did; one that changed nothing is kept as it is', () => {
+    const both = mapClusters(before, (c) => (c.id !== 3 ? withChanges(c, { density: c.id === 1 ? 0.9 : 0.2 }) : c));
+    const out = mirrorEffect(before, both, X0);
+    expect(byId(out, 1).density).toBe(0.9);
+    expect(byId(out, 2).density).toBe(0.2);
+    expect(mirrorEffect(before, before, X0)).toBe(before);
+  });
+
+  it('a removed cluster takes its partner with it', () => {
+    const after = { ...before, clusters: [right, other] };
+    expect(mirrorEffect(before, after, X0).clusters.map((c) => c.id)).toEqual([3]);
+  });
+});
+
+describe('mirror in the engine', () => {
+  const { surface, field } = defaultSurface();
+  const cam = defaultCamera(800, 600);
+  function implantAt(e: Engine, x: number): void {
+    const a = project(cam, [x, 14, 5]);
+    const pts = Array.from({ length: 40 }, (_, i) => ({ x: a.x, y: a.y + i * 6 }));
+    pts.forEach((p, i) =>
+      e.handle({
+        type: 'pointer',
+        phase: i === 0 ? 'down' : i === pts.length - 1 ? 'up' : 'move',
+        x: p.x,
+        y: p.y,
+        pressure: 0.9,
+        pointerType: 'pen',
+        eraser: false,
+        barrel: false,
+        buttons: i === pts.length - 1 ? 0 : 1,
+        t: i * 8,
+      }),
+    );
+  }
+
+  it('an implant at x = 3 with mirror on makes twins in one undo step, and the log replays to the same bytes', () => {
+    const e = new Engine({ surface, field, camera: cam, level: 3, followHead: true });
+    e.handle({ type: 'key', key: 'm', ctrl: false, shift: false, alt: false, t: 0 });
+    expect(e.feedback.mirror).toEqual({ axis: 'x', at: 0 });
+    implantAt(e, 3);
+    expect(e.style.clusters.length).toBe(2);
+    const [a, b] = e.style.clusters;
+    expect(b!.points[0]![0]).toBeCloseTo(-a!.points[0]![0], 9);
+    const again = replay(JSON.parse(JSON.stringify(e.sessionLog())), { surface, field });
+    expect(JSON.stringify(again.style)).toBe(JSON.stringify(e.style));
+    e.handle({ type: 'command', name: 'undo', t: 1000 });
+    expect(e.style.clusters.length).toBe(0);
+  });
+
+  it('with mirror off (an older log) an implant makes one cluster', () => {
+    const e = new Engine({ surface, field, camera: cam, level: 3 });
+    implantAt(e, 3);
+    expect(e.style.clusters.length).toBe(1);
+  });
+});
