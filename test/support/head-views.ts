@@ -3,9 +3,9 @@
 import { basis, defaultCamera, type Camera } from '../../src/core/view/camera.ts';
 import type { Vec3 } from '../../src/core/math/vec3.ts';
 import type { Hairstyle } from '../../src/core/hair/hairstyle.ts';
-import { implant } from '../../src/core/tools/implant.ts';
+import { implantTool } from '../../src/core/tools/implant.ts';
 import type { ToolContext } from '../../src/core/tools/tool.ts';
-import { stroke } from './tools-fixtures.ts';
+import { run, stroke } from './tools-fixtures.ts';
 
 export const W = 1024,
   H = 768;
@@ -42,7 +42,7 @@ export function drawLocks(style: Hairstyle, ctx: ToolContext, columns: readonly 
     const y0 = top + below;
     const pts: [number, number][] = [];
     for (let i = 0; i <= 60; i++) pts.push([x, y0 + (drop * i) / 60]);
-    const next = implant.apply(style, stroke(pts, 3), ctx);
+    const next = run(implantTool, style, stroke(pts, 3), ctx);
     locks.push({ id: style.nextId, view: ctx.camera });
     style = next;
   }

@@ -89,7 +89,7 @@ describe('mirror in the engine', () => {
   function implantAt(e: Engine, x: number): void {
     const a = project(cam, [x, 14, 5]);
     const pts = Array.from({ length: 40 }, (_, i) => ({ x: a.x, y: a.y + i * 6 }));
-    pts.forEach((p, i) =>
+    pts.forEach((p, i) => {
       e.handle({
         type: 'pointer',
         phase: i === 0 ? 'down' : i === pts.length - 1 ? 'up' : 'move',
@@ -101,8 +101,8 @@ describe('mirror in the engine', () => {
         barrel: false,
         buttons: i === pts.length - 1 ? 0 : 1,
         t: i * 8,
-      }),
-    );
+      });
+    });
   }
 
   it('an implant at x = 3 with mirror on makes twins in one undo step, and the log replays to the same bytes', () => {

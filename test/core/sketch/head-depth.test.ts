@@ -9,13 +9,13 @@ import { DEFAULT_COLOUR } from '../../../src/core/hair/cluster.ts';
 import { SEGMENT_CM } from '../../../src/core/hair/constants.ts';
 import { basis, project, type Camera } from '../../../src/core/view/camera.ts';
 import { distance, dot, type Vec3 } from '../../../src/core/math/vec3.ts';
-import { implant } from '../../../src/core/tools/implant.ts';
+import { implantTool } from '../../../src/core/tools/implant.ts';
 import type { ToolContext } from '../../../src/core/tools/tool.ts';
 import { Surface } from '../../../src/core/surface/surface.ts';
 import { buildDistanceField, type DistanceField } from '../../../src/core/surface/distance-field.ts';
 import { readMesh } from '../../../src/core/io/mesh-readers.ts';
 import { HEADS } from '../../support/paths.ts';
-import { stroke } from '../../support/tools-fixtures.ts';
+import { run, stroke } from '../../support/tools-fixtures.ts';
 import { VIEWS, drawLocks, viewFrom } from '../../support/head-views.ts';
 
 /** The default head's jaw line: the chin's lowest point is near y = -7 cm. */
@@ -105,7 +105,7 @@ describe.skipIf(!existsSync(resolve(HEADS, 'makehuman-head.obj')))('on the MakeH
     const pts: [number, number][] = [];
     for (let i = 0; i <= 60; i++) pts.push([t.x - 3, t.y + (260 * i) / 60]);
     const ctx = sceneCtx(surface, field, cam, true);
-    const c = implant.apply(emptyHairstyle(), stroke(pts, 3), ctx).clusters[0]!;
+    const c = run(implantTool, emptyHairstyle(), stroke(pts, 3), ctx).clusters[0]!;
     expect(c.points.length).toBeGreaterThan(4);
     for (let i = 1; i < c.points.length; i++) {
       const p = c.points[i]!;
