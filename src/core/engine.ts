@@ -13,7 +13,12 @@ import type { DistanceField } from './surface/distance-field.ts';
 import type { Sample, Stroke } from './sketch/sample.ts';
 import { levelIsFixed, levelOf, type Level } from './sketch/pressure.ts';
 import { chooseRow, grammarOf, type GrammarRow, type PenEnd } from './sketch/grammar.ts';
-import { recognize as recognizeGesture, type Gesture } from './sketch/gestures/recognize.ts';
+import {
+  type Gesture,
+  RECOGNIZER_VERSION,
+  type RecognizerVersion,
+  recognize as recognizeGesture,
+} from './sketch/gestures/recognize.ts';
 import { TapTracker } from './sketch/double-tap.ts';
 import { Targets } from './sketch/targets.ts';
 import { hiddenWheel, type WheelState } from './sketch/colour-wheel.ts';
@@ -55,6 +60,8 @@ export interface EngineOptions {
   readonly mirror?: MirrorPlane;
   /** Where the mirror plane goes when it is switched on (default: x = 0, the default head's). */
   readonly mirrorPlane?: MirrorPlane;
+  /** Which gesture decision to read strokes with (default the newest); a replayed log names its own. */
+  readonly recognizer?: RecognizerVersion;
   /** Undo and redo steps to start with (an autosaved session); its present is the style. */
   readonly history?: { readonly past: readonly Hairstyle[]; readonly future: readonly Hairstyle[] };
 }
@@ -126,7 +133,8 @@ export class Engine {
     this.tools = opts.tools ?? TOOLS;
     this.grammar = grammarOf(this.tools);
     this.byName = new Map(this.tools.map((t) => [t.name, t]));
-    this.recognize = opts.recognize ?? recognizeGesture;
+    const recognizer = opts.recognizer ?? RECOGNIZER_VERSION;
+    this.recognize = opts.recognize ?? ((s) => recognizeGesture(s, recognizer));
     this.cam = opts.camera;
     this.stickyLevel = opts.level ?? 3;
     this.eraserMode = opts.eraser ?? false;
@@ -148,6 +156,7 @@ export class Engine {
         ...(opts.fill ? { fill: true } : {}),
         ...(opts.mirror ? { mirror: { axis: opts.mirror.axis, at: opts.mirror.at } } : {}),
         ...(opts.mirrorPlane ? { mirrorPlane: { axis: opts.mirrorPlane.axis, at: opts.mirrorPlane.at } } : {}),
+        recognizer,
       },
       style: opts.style,
       history: opts.history,
@@ -567,6 +576,7 @@ export function replay(
     fill: log.settings.fill,
     mirror: log.settings.mirror,
     mirrorPlane: log.settings.mirrorPlane,
+    recognizer: log.settings.recognizer ?? 1,
     tools,
   });
   for (const ev of log.events) engine.handle(ev);

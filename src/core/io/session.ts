@@ -133,6 +133,8 @@ export const SessionLogSchema = z.object({
     mirror: MirrorSchema.optional(),
     /** Where mirror goes when switched on (absent: x = 0, the default head's mid-plane). */
     mirrorPlane: MirrorSchema.optional(),
+    /** Which gesture decision the strokes were read with (see RecognizerVersion); absent: 1, as logs made before it. */
+    recognizer: z.union([z.literal(1), z.literal(2)]).optional(),
   }),
   /** The hairstyle when recording started (a loaded project); absent: a bald head. */
   style: HairstyleSchema.optional(),
