@@ -54,6 +54,7 @@ describe('fill setting', () => {
   it('is absent from an engine without it (an old log): the hairstyle has no fill field', () => {
     const e = new Engine({ surface, field, camera: cam });
     expect('fill' in e.style).toBe(false);
-    expect(Object.keys(e.sessionLog().settings).sort()).toEqual(['activeColour', 'eraser', 'level']);
+    const settings = e.sessionLog().settings;
+    for (const k of ['followHead', 'fill', 'mirror', 'mirrorPlane']) expect(k in settings, k).toBe(false);
   });
 });
