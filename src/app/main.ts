@@ -19,6 +19,8 @@ import { createHelp } from './help.ts';
 import { cursorUpdater } from './cursor.ts';
 import { createInk } from './ink.ts';
 import { StrandCache } from '../core/strands/cache.ts';
+import { FillCache } from '../core/strands/fill-cache.ts';
+import type { Cluster } from '../core/hair/cluster.ts';
 import { downloadText } from './files.ts';
 import { createProjectFiles } from './project-files.ts';
 import { resumeFromAutosave, startAutosave } from './autosave.ts';
@@ -43,6 +45,7 @@ let embedded: EmbeddedMesh | undefined = resumed && 'scene' in resumed ? resumed
 const view = createHairView(canvas);
 view.setSurface(scene.mesh);
 let strands = new StrandCache(scene.field);
+let fill = new FillCache(scene.mesh, scene.field);
 const ink = createInk(inkCanvas);
 const setCursor = cursorUpdater(canvas);
 const help = createHelp(app);
@@ -107,13 +110,33 @@ function pinPositions(style: Hairstyle): Vec3[] {
   return pinsOf.pins;
 }
 
+/**
+ * The clusters' strands and the fill's, and the hairstyle as the renderer reads it: each fill group
+ * is drawn like one more cluster, in the colour of the cluster it is nearest to.
+ */
+function hairOf(style: Hairstyle): { style: Hairstyle; strands: ReadonlyMap<number, ClusterStrands> } {
+  const byCluster = strands.update(style);
+  const groups = fill.update(style);
+  if (groups.size === 0) return { style, strands: byCluster };
+  const all = new Map<number, ClusterStrands>(byCluster);
+  const extra: Cluster[] = [];
+  const byId = new Map(style.clusters.map((c) => [c.id, c]));
+  for (const [id, g] of groups) {
+    all.set(id, g);
+    const src = byId.get(g.sourceId);
+    if (src) extra.push({ ...src, id });
+  }
+  return { style: { ...style, clusters: [...style.clusters, ...extra] }, strands: all };
+}
+
 // render only when something changed (the engine says so through subscribe)
 function draw(): void {
   queued = false;
   const style = engine.style;
   if (style !== shownStyle) {
-    shownStrands = strands.update(style);
-    view.setHair(style, shownStrands);
+    const hair = hairOf(style);
+    shownStrands = hair.strands;
+    view.setHair(hair.style, shownStrands);
     shownStyle = style;
     redraw = true;
   }
@@ -165,6 +188,8 @@ const toolbar = createToolbar(hud, app, {
   downloadLog: () => saveLog(`hairsketch-session-${new Date().toISOString().replace(/[:.]/g, '-')}.json`),
   level: (level) => send({ type: 'command', name: 'level', level, t: stamp() }),
   eraser: () => send({ type: 'command', name: 'eraser', t: stamp() }),
+  fill: () => send({ type: 'command', name: 'fill', t: stamp() }),
+  mirror: () => send({ type: 'command', name: 'mirror', t: stamp() }),
   help: () => help.toggle(),
 });
 
@@ -178,12 +203,13 @@ const files = createProjectFiles(app, hud, {
       scene = next;
       view.setSurface(next.mesh);
       strands = new StrandCache(next.field);
+      fill = new FillCache(next.mesh, next.field);
     }
     embedded = nextEmbedded;
     useEngine(nextEngine);
     autosave.watch(nextEngine);
   },
-  strands: (style) => strands.update(style),
+  strands: (style) => hairOf(style).strands,
   replayLog: (text) => {
     useEngine(replay(parseSessionLog(text), scene));
     autosave.watch(engine);

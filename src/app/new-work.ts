@@ -2,4 +2,4 @@
 // replayed log or a loaded project without them keeps the old one (their absence means off).
 import type { EngineOptions } from '../core/engine.ts';
 
-export const NEW_WORK: Pick<EngineOptions, 'followHead'> = { followHead: true };
+export const NEW_WORK: Pick<EngineOptions, 'followHead' | 'fill'> = { followHead: true, fill: true };

@@ -3,6 +3,7 @@
 // new hairstyle on; the Export buttons write USD, OBJ and PNG. A file that cannot be opened
 // is said in the page and changes nothing.
 import { NEW_WORK } from './new-work.ts';
+import { midPlane } from '../core/hair/mirror.ts';
 import { Engine } from '../core/engine.ts';
 import type { Hairstyle } from '../core/hair/hairstyle.ts';
 import { emptyHairstyle } from '../core/hair/hairstyle.ts';
@@ -148,6 +149,7 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
       ...scene,
       ...NEW_WORK,
       camera: withViewport(p.camera, cur.width, cur.height),
+      ...(p.mesh ? { mirrorPlane: midPlane(scene.mesh) } : {}),
       style: p.style,
       activeColour: p.activeColour,
     });
@@ -176,6 +178,7 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
       ...scene,
       ...NEW_WORK,
       camera: framingCamera(scene.mesh, host.engine().camera),
+      mirrorPlane: midPlane(scene.mesh),
       style: emptyHairstyle(ref),
       activeColour: host.engine().activeColour,
     });

@@ -11,6 +11,8 @@ export interface ToolbarActions {
   downloadLog(): void;
   level(l: Level): void;
   eraser(): void;
+  fill(): void;
+  mirror(): void;
   help(): void;
 }
 
@@ -46,6 +48,13 @@ export function createToolbar(hud: HTMLElement, app: HTMLElement, act: ToolbarAc
     button(String(l), `Level ${l} for mouse and touch (key ${l})`, () => act.level(l), `btn-level-${l}`),
   );
   const eraser = button('Eraser', 'Eraser end for mouse and touch (E, or hold Alt)', act.eraser, 'btn-eraser');
+  const fill = button('Fill', 'Fill between the clusters on/off (F)', act.fill, 'btn-fill');
+  const mirror = button(
+    'Mirror',
+    "Mirror every stroke across the head's mid-plane on/off (M)",
+    act.mirror,
+    'btn-mirror',
+  );
   hud.append(
     group(
       button(
@@ -61,6 +70,8 @@ export function createToolbar(hud: HTMLElement, app: HTMLElement, act: ToolbarAc
     group(undo, redo),
     sep(),
     group(...levels, eraser),
+    sep(),
+    group(fill, mirror),
     sep(),
     group(
       button('Log', 'Download the session log', act.downloadLog, 'btn-log'),
@@ -81,7 +92,9 @@ export function createToolbar(hud: HTMLElement, app: HTMLElement, act: ToolbarAc
         b.classList.toggle('on', fb.level === i + 1);
       });
       eraser.classList.toggle('on', fb.eraser);
-      status.innerHTML = `Level <b>${fb.level}</b> · <b>${fb.eraser ? 'eraser' : 'tip'}</b> · ${info.clusters} clusters, ${info.strands} strands`;
+      fill.classList.toggle('on', fb.fill);
+      mirror.classList.toggle('on', fb.mirror !== null);
+      status.innerHTML = `Level <b>${fb.level}</b> · <b>${fb.eraser ? 'eraser' : 'tip'}</b> · ${info.clusters} clusters, ${info.strands} strands${fb.fill ? ' · fill' : ''}${fb.mirror ? ` · mirror ${fb.mirror.axis} = ${fb.mirror.at.toFixed(1)}` : ''}`;
       if (info.outcome) {
         const last = document.createElement('span');
         last.id = 'outcome';

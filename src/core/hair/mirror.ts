@@ -137,3 +137,15 @@ export function mirrorEffect(before: Hairstyle, after: Hairstyle, plane: MirrorP
   clusters.push(...twins);
   return { ...after, clusters, nextId };
 }
+
+/** A loaded mesh's mid-plane: across its width (x), through the middle of its bounds. */
+export function midPlane(mesh: { readonly positions: Float32Array }, axis: MirrorAxis = 'x'): MirrorPlane {
+  const i = index(axis);
+  let lo = Infinity,
+    hi = -Infinity;
+  for (let k = i; k < mesh.positions.length; k += 3) {
+    lo = Math.min(lo, mesh.positions[k]!);
+    hi = Math.max(hi, mesh.positions[k]!);
+  }
+  return { axis, at: Number.isFinite(lo + hi) ? (lo + hi) / 2 : 0 };
+}
