@@ -3,6 +3,8 @@
 // new hairstyle on; the Export buttons write USD, OBJ and PNG. A file that cannot be opened
 // is said in the page and changes nothing.
 import { parseSessionLog } from '../core/io/session.ts';
+import { NEW_WORK } from './new-work.ts';
+import { midPlane } from '../core/hair/mirror.ts';
 import { Engine } from '../core/engine.ts';
 import { exportAbc } from '../core/io/abc.ts';
 import type { Hairstyle } from '../core/hair/hairstyle.ts';
@@ -151,7 +153,9 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
     const cur = host.engine().camera;
     const engine = new Engine({
       ...scene,
+      ...NEW_WORK,
       camera: withViewport(p.camera, cur.width, cur.height),
+      ...(p.mesh ? { mirrorPlane: midPlane(scene.mesh) } : {}),
       style: p.style,
       activeColour: p.activeColour,
       embedded: p.mesh,

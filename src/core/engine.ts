@@ -29,6 +29,8 @@ import type { CommandInput, KeyInput, PointerInput, SessionEvent, SessionLog, Su
 import { SessionLogError } from './io/session.ts';
 import { type EmbeddedMesh, embeddedMeshJson, readMesh } from './io/project.ts';
 import { framingCamera, meshScene, type Scene } from './io/project-surface.ts';
+import { DEFAULT_FILL } from './hair/hairstyle.ts';
+import { type MirrorPlane, mirrorEffect } from './hair/mirror.ts';
 import { computeFeedback, type Feedback, sameFeedback, wheelAfter } from './engine/feedback.ts';
 import { keyAction, type EngineAction } from './engine/keys.ts';
 import { liveRow, previewDue } from './engine/live.ts';
@@ -53,6 +55,14 @@ export interface EngineOptions {
   /** The tools strokes can choose (the built-in list when absent). */
   readonly tools?: readonly Tool[];
   readonly recognize?: (stroke: Stroke) => Gesture;
+  /** New curves take their depth from the head (issue 10); absent: the paper's depth only. */
+  readonly followHead?: boolean;
+  /** New hairstyles (the start one when no style is given, and 'new') have fill on. */
+  readonly fill?: boolean;
+  /** Mirror every stroke across this plane from the start. */
+  readonly mirror?: MirrorPlane;
+  /** Where the mirror plane goes when it is switched on (default: x = 0, the default head's). */
+  readonly mirrorPlane?: MirrorPlane;
   /** Which gesture decision to read strokes with (default the newest); a replayed log names its own. */
   readonly recognizer?: RecognizerVersion;
   /** How strokes find what lies under them (default the newest); a replayed log names its own. */
@@ -108,6 +118,10 @@ export class Engine {
   private readonly recorder: SessionRecorder;
   private readonly taps = new TapTracker();
   private readonly listeners = new Set<() => void>();
+  private readonly followHead: boolean;
+  private readonly newFill: boolean;
+  private mirrorPlane: MirrorPlane | null;
+  private mirrorAt: MirrorPlane;
   private readonly picking: PickingVersion;
 
   private cam: Camera;
@@ -141,7 +155,11 @@ export class Engine {
     this.stickyLevel = opts.level ?? 3;
     this.eraserMode = opts.eraser ?? false;
     this.colour = opts.activeColour ?? DEFAULT_COLOUR;
-    this.history = new History(opts.style ?? emptyHairstyle());
+    this.followHead = opts.followHead === true;
+    this.newFill = opts.fill === true;
+    this.mirrorPlane = opts.mirror ?? null;
+    this.mirrorAt = opts.mirror ?? opts.mirrorPlane ?? { axis: 'x', at: 0 };
+    this.history = new History(opts.style ?? this.emptyStyle(emptyHairstyle()));
     if (opts.history)
       this.history.restore({ past: opts.history.past, present: this.history.present, future: opts.history.future });
     this.recorder = new SessionRecorder({
@@ -150,6 +168,10 @@ export class Engine {
         level: this.stickyLevel,
         eraser: this.eraserMode,
         activeColour: [...this.colour] as [number, number, number],
+        ...(opts.followHead ? { followHead: true } : {}),
+        ...(opts.fill ? { fill: true } : {}),
+        ...(opts.mirror ? { mirror: { axis: opts.mirror.axis, at: opts.mirror.at } } : {}),
+        ...(opts.mirrorPlane ? { mirrorPlane: { axis: opts.mirrorPlane.axis, at: opts.mirrorPlane.at } } : {}),
         recognizer,
         picking: this.picking,
       },
@@ -160,6 +182,24 @@ export class Engine {
         : {}),
     });
     this.fb = this.feedbackNow();
+  }
+
+  private emptyStyle(s: Hairstyle): Hairstyle {
+    return this.newFill ? { ...s, fill: DEFAULT_FILL } : s;
+  }
+
+  /** The stroke's result with its effect mirrored too, when mirror is on. */
+  private mirrored(pre: Hairstyle, out: Hairstyle): Hairstyle {
+    return this.mirrorPlane && out !== pre ? mirrorEffect(pre, out, this.mirrorPlane) : out;
+  }
+
+  /** Fill on or off for the committed hairstyle: an undo step of its own. */
+  private toggleFill(on?: boolean): void {
+    this.cancelDrag();
+    const s = this.committed;
+    const want = on ?? !(s.fill?.on === true);
+    if ((s.fill?.on === true) === want) return;
+    this.history.push({ ...s, fill: { on: want, density: s.fill?.density ?? DEFAULT_FILL.density } });
   }
 
   // ---- reading -------------------------------------------------------------------------------
@@ -305,6 +345,12 @@ export class Engine {
         if (this.drag?.kind !== 'stroke') this.drag = null;
         this.cam = withViewport(this.homeCamera, this.cam.width, this.cam.height);
         break;
+      case 'fill':
+        this.toggleFill();
+        break;
+      case 'mirror':
+        this.mirrorPlane = this.mirrorPlane ? null : this.mirrorAt;
+        break;
     }
   }
 
@@ -316,7 +362,7 @@ export class Engine {
         break;
       case 'new':
         this.cancelDrag();
-        this.history.push(emptyHairstyle(this.committed.surface));
+        this.history.push(this.emptyStyle(emptyHairstyle(this.committed.surface)));
         break;
       case 'level':
         if (ev.level) this.stickyLevel = ev.level;
@@ -326,6 +372,13 @@ export class Engine {
         break;
       case 'colour':
         if (ev.colour) this.colour = ev.colour;
+        break;
+      case 'fill':
+        this.toggleFill(ev.on);
+        break;
+      case 'mirror':
+        if (ev.axis && ev.at !== undefined) this.mirrorAt = { axis: ev.axis, at: ev.at };
+        this.mirrorPlane = (ev.on ?? !this.mirrorPlane) ? this.mirrorAt : null;
         break;
     }
   }
@@ -435,7 +488,8 @@ export class Engine {
 
   /** A tool works in the view the stroke was started in. */
   private ctx(targets: Targets): ToolContext {
-    return { camera: targets.camera, surface: this.surface, field: this.field, activeColour: this.colour };
+    const ctx = { camera: targets.camera, surface: this.surface, field: this.field, activeColour: this.colour };
+    return this.followHead ? { ...ctx, followHead: true } : ctx;
   }
 
   private livePreview(d: StrokeDrag): void {
@@ -447,7 +501,7 @@ export class Engine {
       return;
     }
     const out = this.run(this.byName.get(row.tool)!, this.strokeOf(d), d.targets);
-    this.preview = out.style === d.targets.style ? null : out.style;
+    this.preview = out.style === d.targets.style ? null : this.mirrored(d.targets.style, out.style);
   }
 
   /** One tool's step, checked: a tool that fails or makes an invalid hairstyle changes nothing. */
@@ -480,8 +534,9 @@ export class Engine {
       const out = this.run(this.byName.get(row.tool)!, stroke, d.targets);
       if (out.colour) this.colour = out.colour;
       message = out.message ?? null;
-      changed = this.history.push(out.style);
-      if (changed) clusters = clustersChanged(d.targets.style, out.style);
+      const style = this.mirrored(d.targets.style, out.style);
+      changed = this.history.push(style);
+      if (changed) clusters = clustersChanged(d.targets.style, style);
     }
     if (d.truncated)
       message = `the stroke was longer than ${MAX_STROKE_SAMPLES} samples; the rest was ignored${message ? `; ${message}` : ''}`;
@@ -505,6 +560,8 @@ export class Engine {
       message: this.lastMessage,
       canUndo: this.history.canUndo,
       canRedo: this.history.canRedo,
+      fill: this.committed.fill?.on === true,
+      mirror: this.mirrorPlane,
     });
   }
 
@@ -556,6 +613,10 @@ export function replay(
     level: log.settings.level,
     eraser: log.settings.eraser,
     activeColour: log.settings.activeColour,
+    followHead: log.settings.followHead,
+    fill: log.settings.fill,
+    mirror: log.settings.mirror,
+    mirrorPlane: log.settings.mirrorPlane,
     recognizer: log.settings.recognizer ?? 1,
     picking: log.settings.picking ?? 1,
     tools,

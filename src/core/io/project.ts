@@ -130,6 +130,11 @@ const projectSchema = z
       .min(1)
       .max(2 ** 31 + 1),
     clusters: z.array(clusterSchema).max(L.maxClusters),
+    /** Fill between the clusters (absent in older projects: off). */
+    fill: z
+      .object({ on: z.boolean(), density: z.number().min(0).max(1) })
+      .strict()
+      .optional(),
   })
   .strict();
 
@@ -208,6 +213,7 @@ export function saveProject(p: Project): string {
     `"camera":${exactJson(camera)},\n` +
     `"activeColour":${exactJson(p.activeColour)},\n` +
     `"nextId":${JSON.stringify(p.style.nextId)},\n` +
+    (p.style.fill ? `"fill":${exactJson({ on: p.style.fill.on, density: p.style.fill.density })},\n` : '') +
     `"clusters":[`;
   const body = p.style.clusters.map(clusterJson).join(',\n');
   return head + (body ? '\n' + body + '\n' : '') + ']}\n';
@@ -376,7 +382,9 @@ export function loadProject(text: string): LoadResult {
   } else {
     surface = headRef(j.surface.version, j.surface.params);
   }
-  const style: Hairstyle = { surface, clusters, nextId: j.nextId };
+  const style: Hairstyle = j.fill
+    ? { surface, clusters, nextId: j.nextId, fill: { on: j.fill.on, density: j.fill.density } }
+    : { surface, clusters, nextId: j.nextId };
   const camera: Camera = { ...j.camera };
   const activeColour = [...j.activeColour] as unknown as Colour;
   return { ok: true, project: mesh ? { style, camera, activeColour, mesh } : { style, camera, activeColour } };

@@ -52,13 +52,19 @@ export const ResizeEventSchema = z.object({
   t: time,
 });
 
-/** Buttons on the page: undo, redo, new hairstyle, level and eraser choice, a chosen colour. */
+/** The mirror plane: normal along an axis, through `at` on that axis (cm). */
+export const MirrorSchema = z.object({ axis: z.enum(['x', 'y', 'z']), at: num }).strict();
+
+/** Buttons on the page: undo, redo, new hairstyle, level and eraser choice, a chosen colour, fill and mirror toggles. */
 export const CommandEventSchema = z.object({
   type: z.literal('command'),
-  name: z.enum(['undo', 'redo', 'new', 'level', 'eraser', 'colour']),
+  name: z.enum(['undo', 'redo', 'new', 'level', 'eraser', 'colour', 'fill', 'mirror']),
   level: z.union([z.literal(1), z.literal(2), z.literal(3)]).optional(),
   on: z.boolean().optional(),
   colour: z.tuple([unit, unit, unit]).optional(),
+  /** For 'mirror': the plane to mirror across from now on. */
+  axis: z.enum(['x', 'y', 'z']).optional(),
+  at: num.optional(),
   t: time,
 });
 
@@ -115,6 +121,7 @@ const HairstyleSchema = z.object({
     .int()
     .min(1)
     .max(MAX_CLUSTER_ID + 1),
+  fill: z.object({ on: z.boolean(), density: unit }).optional(),
 });
 
 export const SessionLogSchema = z.object({
@@ -128,6 +135,14 @@ export const SessionLogSchema = z.object({
     level: z.union([z.literal(1), z.literal(2), z.literal(3)]),
     eraser: z.boolean(),
     activeColour: z.tuple([unit, unit, unit]),
+    /** New curves take their depth from the head (absent: the paper's depth only, as before). */
+    followHead: z.boolean().optional(),
+    /** New hairstyles (the bald head it starts on, 'new') have fill on (absent: off, as before). */
+    fill: z.boolean().optional(),
+    /** Strokes are mirrored across this plane (absent: no mirror). */
+    mirror: MirrorSchema.optional(),
+    /** Where mirror goes when switched on (absent: x = 0, the default head's mid-plane). */
+    mirrorPlane: MirrorSchema.optional(),
     /** Which gesture decision the strokes were read with (see RecognizerVersion); absent: 1, as logs made before it. */
     recognizer: z.union([z.literal(1), z.literal(2)]).optional(),
     /** How the colour wheel's 30 px clearance is measured (see PickingVersion); absent: 1, as logs made before it. */

@@ -7,6 +7,7 @@ import type { Cluster } from '../hair/hairstyle.ts';
 import { CLUSTER_RADIUS_CM, DEFAULT_DENSITY, MAX_CONTROL_POINTS, SEGMENT_CM } from '../hair/constants.ts';
 import { basis, project } from '../view/camera.ts';
 import { DEPTH_TAU_CM, equalSegments2D, finishCurve, liftPolyline, smoothPolyline, type Pt2 } from '../sketch/depth.ts';
+import { liftFollowingHead } from '../sketch/head-depth.ts';
 import type { Sample } from '../sketch/sample.ts';
 
 import { defineTool, unchanged } from './tool.ts';
@@ -73,7 +74,9 @@ export const implantTool = defineTool({
     });
     const others = style.clusters.filter((_, i) => i !== replaced);
 
-    const lifted = liftPolyline(poly, root, cam, others);
+    const lifted = ctx.followHead
+      ? liftFollowingHead(poly, root, cam, others, ctx.surface)
+      : liftPolyline(poly, root, cam, others);
     const points = finishCurve(smoothPolyline(lifted, 1), ctx.field, SEGMENT_CM).slice(0, MAX_CONTROL_POINTS);
     if (points.length < 2) return unchanged(style, 'implant: the stroke is too short for a cluster');
     const cluster = makeCluster({
