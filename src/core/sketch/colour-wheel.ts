@@ -7,6 +7,7 @@
 // Releasing in the small hole in the middle, or off the wheel, chooses nothing.
 import type { Colour } from '../hair/cluster.ts';
 import { COLOUR_WHEEL_RADIUS_PX } from '../hair/constants.ts';
+import type { Level } from './pressure.ts';
 
 /** Outer radius of the drawn wheel, px. */
 export const WHEEL_RADIUS_PX = 72;
@@ -59,7 +60,7 @@ export interface WheelInput {
   readonly x: number;
   readonly y: number;
   /** The pressed stroke's level, or null while hovering / after the pen lifted. */
-  readonly level: 1 | 2 | 3 | null;
+  readonly level: Level | null;
   /** Hair or head lies within WHEEL_CLEARANCE_PX of the cursor. */
   readonly nearGeometry: boolean;
 }

@@ -1,6 +1,7 @@
 // Turning a 2D stroke into a 3D control curve (paper, 4.1): the depth of each new control
 // point follows the depth changes of nearby clusters that flow the same way on screen.
 // Shared by implanting and lengthening.
+import type { P2 } from './gestures/geometry.ts';
 import type { Vec3 } from '../math/vec3.ts';
 import { distance } from '../math/vec3.ts';
 import { chainOutside, keepOutside, resample } from '../hair/curve.ts';
@@ -34,30 +35,25 @@ export const DEPTH_SLOPE_FORM: DepthSlopeForm = 'across';
 /** Steepest depth change per cm across the view that a neighbour can impose (about 72 degrees). */
 export const MAX_DEPTH_SLOPE = 3;
 
-export interface Pt2 {
-  readonly x: number;
-  readonly y: number;
-}
-
 /**
  * Walks the pixel path and returns points `step` px apart along it (by arc length), starting at
  * path[0]; the remainder shorter than a step is dropped. At most maxSegments segments.
  */
-export function equalSegments2D(path: readonly Pt2[], step: number, maxSegments = Infinity): Pt2[] {
+export function equalSegments2D(path: readonly P2[], step: number, maxSegments = Infinity): P2[] {
   if (path.length === 0 || !(step > 0)) return [];
-  const out: Pt2[] = [path[0]!];
+  const out: P2[] = [path[0]!];
   let carried = 0; // arc length walked since the last emitted point
   for (let i = 1; i < path.length && out.length - 1 < maxSegments; i++) {
     const a = path[i - 1]!,
       b = path[i]!;
-    const len = Math.hypot(b.x - a.x, b.y - a.y);
+    const len = Math.hypot(b[0] - a[0], b[1] - a[1]);
     if (!(len > 0)) continue;
     let used = 0;
     while (carried + (len - used) >= step && out.length - 1 < maxSegments) {
       used += step - carried;
       carried = 0;
       const s = used / len;
-      out.push({ x: a.x + (b.x - a.x) * s, y: a.y + (b.y - a.y) * s });
+      out.push([a[0] + (b[0] - a[0]) * s, a[1] + (b[1] - a[1]) * s]);
     }
     carried += len - used;
   }
@@ -156,7 +152,7 @@ export function weightedDepthSlope(
  * depth, so that b_i (a depth change per cm of curve) keeps its units.
  */
 export function liftPolyline(
-  poly: readonly Pt2[],
+  poly: readonly P2[],
   start: Vec3,
   cam: Camera,
   neighbours: readonly Cluster[],
@@ -170,12 +166,12 @@ export function liftPolyline(
   for (let i = 1; i < poly.length; i++) {
     const p0 = poly[i - 1]!,
       p1 = poly[i]!;
-    const dx = p1.x - p0.x,
-      dy = p1.y - p0.y;
+    const dx = p1[0] - p0[0],
+      dy = p1[1] - p0[1];
     const slope = depthSlope(out[i - 1]!, dx, dy, near, tau, form) ?? 0;
     const lenCm = (Math.hypot(dx, dy) * z) / b.focal;
     z = Math.max(cam.near * 1.01, z + slope * lenCm);
-    out.push(unproject(cam, p1.x, p1.y, z, b));
+    out.push(unproject(cam, p1[0], p1[1], z, b));
   }
   return out;
 }

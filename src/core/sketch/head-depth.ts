@@ -3,12 +3,13 @@
 // under the pen, and past the silhouette it carries on with the depth slope it left the head
 // with, fading out, so a lock wraps a little way round and then falls in the view plane. Where
 // neighbour clusters qualify, the paper's depth is blended in by how much weight they carry.
+import type { P2 } from './gestures/geometry.ts';
 import type { Vec3 } from '../math/vec3.ts';
 import type { Cluster } from '../hair/cluster.ts';
 import type { Camera } from '../view/camera.ts';
 import { basis, pixelRay, project, unproject } from '../view/camera.ts';
 import type { Surface } from '../surface/surface.ts';
-import { DEPTH_TAU_CM, projectCluster, weightedDepthSlope, type Pt2 } from './depth.ts';
+import { DEPTH_TAU_CM, projectCluster, weightedDepthSlope } from './depth.ts';
 
 /** How far outside the surface seen under the pen a head-following curve lies (cm). */
 export const HEAD_SHELL_CM = 0.5;
@@ -46,7 +47,7 @@ function shellDepth(cam: Camera, surface: Surface, x: number, y: number, b = bas
  * poly[0] is where `start` projects and stays.
  */
 export function liftFollowingHead(
-  poly: readonly Pt2[],
+  poly: readonly P2[],
   start: Vec3,
   cam: Camera,
   neighbours: readonly Cluster[],
@@ -62,10 +63,10 @@ export function liftFollowingHead(
   for (let i = 1; i < poly.length; i++) {
     const p0 = poly[i - 1]!,
       p1 = poly[i]!;
-    const dx = p1.x - p0.x,
-      dy = p1.y - p0.y;
+    const dx = p1[0] - p0[0],
+      dy = p1[1] - p0[1];
     const lenCm = (Math.hypot(dx, dy) * z) / b.focal;
-    const shell = shellDepth(cam, surface, p1.x, p1.y, b);
+    const shell = shellDepth(cam, surface, p1[0], p1[1], b);
     let zHead: number;
     if (shell !== null) {
       zHead = shell;
@@ -81,7 +82,7 @@ export function liftFollowingHead(
       zNew = beta * (z + paper.slope * lenCm) + (1 - beta) * zHead;
     }
     z = Math.max(cam.near * 1.01, zNew);
-    out.push(unproject(cam, p1.x, p1.y, z, b));
+    out.push(unproject(cam, p1[0], p1[1], z, b));
   }
   return out;
 }

@@ -1,3 +1,5 @@
+import type { Level } from './pressure.ts';
+
 /** One pointer sample as the app records it (and as a session log stores it). */
 export interface Sample {
   /** CSS pixels in the viewport, origin top-left. May lie outside the canvas. */
@@ -17,5 +19,5 @@ export interface Stroke {
   readonly samples: readonly Sample[];
   readonly eraser: boolean;
   /** Pressure level 1..3, fixed at the start of the stroke (paper, Section 4). */
-  readonly level: 1 | 2 | 3;
+  readonly level: Level;
 }

@@ -1,12 +1,13 @@
 // Implanting (paper, 4.1): a level-3 tip stroke that starts on the head grows a new cluster
 // from the ray's hit under the stroke's start, flowing along the stroke.
+import type { P2 } from '../sketch/gestures/geometry.ts';
 import type { Vec3 } from '../math/vec3.ts';
 import { distance } from '../math/vec3.ts';
 import { makeCluster } from '../hair/cluster.ts';
 import type { Cluster } from '../hair/hairstyle.ts';
 import { CLUSTER_RADIUS_CM, DEFAULT_DENSITY, MAX_CONTROL_POINTS, SEGMENT_CM } from '../hair/constants.ts';
 import { basis, project } from '../view/camera.ts';
-import { DEPTH_TAU_CM, equalSegments2D, finishCurve, liftPolyline, smoothPolyline, type Pt2 } from '../sketch/depth.ts';
+import { DEPTH_TAU_CM, equalSegments2D, finishCurve, liftPolyline, smoothPolyline } from '../sketch/depth.ts';
 import { liftFollowingHead } from '../sketch/head-depth.ts';
 import type { Sample } from '../sketch/sample.ts';
 
@@ -57,7 +58,7 @@ export const implantTool = defineTool({
     const root = hit.point;
     const rootDepth = project(cam, root, b).depth;
     const stepPx = (SEGMENT_CM * b.focal) / rootDepth;
-    const path: Pt2[] = samples.map((s) => ({ x: s.x, y: s.y }));
+    const path: P2[] = samples.map((s) => [s.x, s.y] as const);
     const poly = equalSegments2D(path, stepPx, MAX_CONTROL_POINTS - 1);
     if (poly.length < 2)
       return unchanged(style, `implant: the stroke is shorter than one 2 cm segment (${stepPx.toFixed(0)} px here)`);

@@ -1,11 +1,12 @@
 // Lengthening (paper, 4.2): a level-1 tip stroke that starts near the end of a cluster grows
 // that cluster along the stroke, with the same depth estimation as implanting.
+import type { P2 } from '../sketch/gestures/geometry.ts';
 import { withChanges } from '../hair/cluster.ts';
 import { distance } from '../math/vec3.ts';
 import { MAX_CONTROL_POINTS, SEGMENT_CM } from '../hair/constants.ts';
 import { basis, project } from '../view/camera.ts';
 import { LENGTHEN_RADIUS_PX } from '../sketch/targets.ts';
-import { equalSegments2D, finishCurve, liftPolyline, smoothPolyline, type Pt2 } from '../sketch/depth.ts';
+import { equalSegments2D, finishCurve, liftPolyline, smoothPolyline } from '../sketch/depth.ts';
 
 import { arrivingSlope, liftFollowingHead } from '../sketch/head-depth.ts';
 import { defineTool, unchanged } from './tool.ts';
@@ -48,8 +49,8 @@ export const lengthenTool = defineTool({
     const tp = project(cam, tip, b);
     const stepPx = (SEGMENT_CM * b.focal) / tp.depth;
     // the new part starts at the cluster's end (through the dropped tip) and then follows the stroke
-    const via: Pt2[] = short ? [project(cam, c.points[n0 - 1]!, b)].map((q) => ({ x: q.x, y: q.y })) : [];
-    const path: Pt2[] = [{ x: tp.x, y: tp.y }, ...via, ...samples.map((s) => ({ x: s.x, y: s.y }))];
+    const via: P2[] = short ? [project(cam, c.points[n0 - 1]!, b)].map((q) => [q.x, q.y] as const) : [];
+    const path: P2[] = [[tp.x, tp.y], ...via, ...samples.map((s) => [s.x, s.y] as const)];
     const poly = equalSegments2D(path, stepPx, room);
     if (poly.length < 2)
       return unchanged(style, `lengthen: the stroke is shorter than one 2 cm segment (${stepPx.toFixed(0)} px here)`);

@@ -189,7 +189,7 @@ describe('implanting', () => {
     const start: Vec3 = [0, 12, 8];
     const p0 = project(front, start);
     // a stroke straight down the screen, 40 px per segment
-    const poly = [0, 1, 2].map((k) => ({ x: p0.x, y: p0.y + 40 * k }));
+    const poly = [0, 1, 2].map((k) => [p0.x, p0.y + 40 * k] as const);
     const depth = (p: Vec3) => project(front, p).depth;
     const across = liftPolyline(poly, start, front, [nb]);
     const paper = liftPolyline(poly, start, front, [nb], undefined, 'paper');
@@ -205,7 +205,7 @@ describe('implanting', () => {
     expect(d1(paper) / d1(across)).toBeCloseTo(Math.SQRT1_2, 1);
     // a stroke at right angles on screen is not steered by it (30 degree filter)
     const sideways = liftPolyline(
-      [0, 1, 2].map((k) => ({ x: p0.x + 40 * k, y: p0.y })),
+      [0, 1, 2].map((k) => [p0.x + 40 * k, p0.y] as const),
       start,
       front,
       [nb],
@@ -231,17 +231,17 @@ describe('implanting', () => {
         ),
         (pts) => {
           const poly = equalSegments2D(
-            pts.map(([x, y]) => ({ x, y })),
+            pts.map(([x, y]) => [x, y] as const),
             20,
           );
           if (poly.length < 2) return;
           const start = [0, 10, 20] as Vec3;
           const p0 = project(front, start);
-          const shifted = poly.map((p) => ({ x: p.x - poly[0]!.x + p0.x, y: p.y - poly[0]!.y + p0.y }));
+          const shifted = poly.map((p) => [p[0] - poly[0]![0] + p0.x, p[1] - poly[0]![1] + p0.y] as const);
           const lifted = liftPolyline(shifted, start, front, [nb]);
           lifted.forEach((q, i) => {
             const s = project(front, q);
-            expect(Math.hypot(s.x - shifted[i]!.x, s.y - shifted[i]!.y)).toBeLessThan(1e-6);
+            expect(Math.hypot(s.x - shifted[i]![0], s.y - shifted[i]![1])).toBeLessThan(1e-6);
           });
         },
       ),

@@ -10,10 +10,9 @@ import { runs } from '../../support/fc-runs.ts';
 describe('styling tools: long random sessions through the engine', () => {
   it('keep every hairstyle valid, every tool acting, and undo back to the start exactly', () => {
     const stats = randomSessions(TOOLS, runs(12), [180, 260]);
-    console.log(
-      `strokes: ${stats.strokes}; chosen/acted: ${JSON.stringify(Object.fromEntries([...stats.byTool].sort()))}; worst inner segment off 2 cm by ${worst.segment.toFixed(4)} cm`,
-    );
     expect(stats.strokes).toBeGreaterThan(2000);
+    // every inner segment of every cluster stays 2 cm (each is checked within 0.1 cm on the way)
+    expect(worst.segment).toBeLessThan(1e-3);
     expect(fairShares(stats, TOOLS, 0.15)).toEqual([]);
   });
 });
