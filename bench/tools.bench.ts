@@ -1,12 +1,14 @@
 // Styling-tool figures. comb_ms: a 40-segment (30 px each) comb stroke at level 2 over 10
 // clusters on the default head, from the stroke to regenerated strands of the clusters it moved
-// (what the engine's StrandCache does after a change).
+// (what the engine's StrandCache does after a change). copy_ms: one copy (a straight eraser drag
+// from the front cluster to the forehead, level 1) and the copy's regenerated strands.
 import { defaultSurface } from '../src/core/surface/default.ts';
 import { defaultCamera, project } from '../src/core/view/camera.ts';
 import { makeCluster, type Cluster } from '../src/core/hair/cluster.ts';
 import type { Hairstyle } from '../src/core/hair/hairstyle.ts';
 import type { Vec3 } from '../src/core/math/vec3.ts';
 import { combTool, combSegments } from '../src/core/tools/comb.ts';
+import { copyTool } from '../src/core/tools/copy.ts';
 import { Targets } from '../src/core/sketch/targets.ts';
 import { generateClusterStrands } from '../src/core/strands/generate.ts';
 import type { Stroke } from '../src/core/sketch/sample.ts';
@@ -64,5 +66,31 @@ export async function run(): Promise<Record<string, number>> {
     3,
   );
   if (moved !== 10) throw new Error(`bench: the comb moved ${moved} clusters, not 10`);
-  return { comb_ms };
+  const a = project(camera, clusters[9]!.points[3]!),
+    b = project(camera, [0, y0 + 4, 0]);
+  const copyStroke: Stroke = {
+    samples: Array.from({ length: 21 }, (_, i) => ({
+      x: a.x + ((b.x - a.x) * i) / 20,
+      y: a.y + ((b.y - a.y) * i) / 20,
+      pressure: 0.2,
+      pointerType: 'pen',
+      eraser: true,
+      t: i * 8,
+    })),
+    eraser: true,
+    level: 1,
+  };
+  let copies = 0;
+  const copy_ms = await medianMs(
+    () => {
+      const t = new Targets(style, camera, surface, a.x, a.y, 1);
+      const out = copyTool.apply(style, copyStroke, t, ctx).style;
+      copies = out.clusters.length - style.clusters.length;
+      generateClusterStrands(out.clusters[out.clusters.length - 1]!, field);
+    },
+    21,
+    3,
+  );
+  if (copies !== 1) throw new Error(`bench: the copy stroke made ${copies} copies, not 1`);
+  return { comb_ms, copy_ms };
 }

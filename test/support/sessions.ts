@@ -228,8 +228,13 @@ export function step(e: Engine, kind: Step, level: Level, r: Random): number {
     return 2;
   }
   const [a, b] = SIZES[`${gesture}@${trigger.startsOn}`] ?? SIZES[gesture] ?? [30, 150];
+  if (trigger.doubleTap) {
+    // a tap, then the drag begins there at once
+    feed(e, placed('tap', r, at[0], at[1], { level: lv, eraser, size: 4 }));
+    clock -= 250;
+  }
   feed(e, placed(gesture, r, at[0], at[1], { level: lv, eraser, size: size(a, b) }));
-  return 1;
+  return trigger.doubleTap ? 2 : 1;
 }
 
 // ---- whole sessions --------------------------------------------------------------------

@@ -3,6 +3,7 @@
 import { grammarOf } from '../sketch/grammar.ts';
 import { colourTool } from './colour.ts';
 import { combTool } from './comb.ts';
+import { copyTool } from './copy.ts';
 import { cutTool } from './cut.ts';
 import { densityTool } from './density.ts';
 import { frizzTool } from './frizz.ts';
@@ -21,6 +22,7 @@ export const TOOLS = [
   combTool,
   hairpinTool,
   colourTool,
+  copyTool,
 ];
 
 export type ToolName = (typeof TOOLS)[number]['name'];

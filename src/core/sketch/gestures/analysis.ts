@@ -480,7 +480,15 @@ export function isTap(stroke: Stroke | undefined): boolean {
  * stroke's last sample time when that is not finite), and within DOUBLE_TAP_PX (12 px) of it.
  */
 export function isDoubleTap(prev: Stroke | undefined, prevEndTime: number, cur: Stroke): boolean {
-  if (!prev || !isTap(prev) || !isTap(cur) || prev.eraser !== cur.eraser) return false;
+  return isTap(cur) && followsTap(prev, prevEndTime, cur);
+}
+
+/**
+ * Whether cur starts where the tap prev ended, at once: the same pen end, at most DOUBLE_TAP_MS
+ * later and within DOUBLE_TAP_PX (the second half of a double tap, or a tap-then-drag).
+ */
+export function followsTap(prev: Stroke | undefined, prevEndTime: number, cur: Stroke): boolean {
+  if (!prev || !isTap(prev) || prev.eraser !== cur.eraser) return false;
   const end = Number.isFinite(prevEndTime) ? prevEndTime : lastFiniteTime(prev);
   const gap = firstFiniteTime(cur) - end;
   if (!(gap >= 0 && gap <= DOUBLE_TAP_MS)) return false;
