@@ -86,6 +86,7 @@ describe('the stroke grammar', () => {
     expect(GRAMMAR.map((r) => r.tool)).toEqual([
       'colour',
       'hairpin',
+      'copy',
       'cut',
       'density',
       'twist',
