@@ -496,6 +496,7 @@ export function validStyle(s: Hairstyle): boolean {
     ids.add(c.id);
     for (const p of c.points) if (!isFiniteVec(p)) return false;
     if (!(c.density >= 0 && c.density <= 1) || !(c.frizz >= 0 && c.frizz <= 1)) return false;
+    if (c.clump !== undefined && !(c.clump > 0 && c.clump <= 1)) return false;
   }
   return true;
 }

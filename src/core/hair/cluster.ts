@@ -31,6 +31,11 @@ export interface Cluster {
   readonly rootNormal: Vec3;
   /** Seed of this cluster's strands (uint32). */
   readonly seed: number;
+  /**
+   * How far the strands gather toward the control curve toward the tip, 0..1 (a lock). Absent
+   * means 0: only set when above 0, so clusters, files and logs from before it stay byte for byte.
+   */
+  readonly clump?: number;
 }
 
 /** v limited to [lo, hi]; NaN gives lo, infinities give the nearer end. */
@@ -87,8 +92,13 @@ export function makeCluster(input: ClusterInput): Cluster {
     pins,
     rootNormal: unitOr(input.rootNormal, [0, 1, 0]),
     seed: Number.isFinite(input.seed) ? input.seed! >>> 0 : Math.imul(input.id, 2654435761) >>> 0,
+    ...clumpField(input.clump),
   };
 }
+
+/** `{ clump }` when it is above 0, else nothing (absent is 0). */
+export const clumpField = (clump: number | undefined): { clump?: number } =>
+  clump !== undefined && clump > 0 ? { clump: clamp(clump, 0, 1) } : {};
 
 /** A unit vector along v, or the fallback when v is missing, zero or not finite. */
 function unitOr(v: Vec3 | undefined, fallback: Vec3): Vec3 {

@@ -4,7 +4,7 @@
 // of little-endian Float32/Uint32 arrays: exact as well, and a third of the size of number lists.
 import { z } from 'zod';
 import type { Cluster, Colour } from '../hair/cluster.ts';
-import { MAX_RADIUS_CM, MAX_TWIST_DEG, MIN_RADIUS_CM } from '../hair/cluster.ts';
+import { clumpField, MAX_RADIUS_CM, MAX_TWIST_DEG, MIN_RADIUS_CM } from '../hair/cluster.ts';
 import { MAX_CONTROL_POINTS } from '../hair/constants.ts';
 import type { Hairstyle, SurfaceRef } from '../hair/hairstyle.ts';
 import type { TriMesh } from '../surface/mesh.ts';
@@ -76,6 +76,7 @@ export const clusterSchema = z
     pins: z.array(z.number().int().min(1)).max(L.maxControlPoints),
     rootNormal: vec3,
     seed: z.number().int().min(0).max(0xffffffff),
+    clump: unit.optional(),
   })
   .strict()
   .superRefine((c, ctx) => {
@@ -188,6 +189,7 @@ export function clusterFromJson(c: z.infer<typeof clusterSchema>): Cluster {
     pins: c.pins.slice(),
     rootNormal: [c.rootNormal[0], c.rootNormal[1], c.rootNormal[2]],
     seed: c.seed,
+    ...clumpField(c.clump),
   };
 }
 
@@ -221,6 +223,7 @@ export const clusterJson = (c: Cluster): string =>
     pins: c.pins,
     rootNormal: c.rootNormal,
     seed: c.seed,
+    ...clumpField(c.clump),
   });
 
 function surfaceJson(p: Project): Record<string, unknown> {

@@ -99,6 +99,7 @@ const ClusterSchema = z.object({
   pins: z.array(z.number().int().min(1)),
   rootNormal: vec3,
   seed: z.number().int().min(0),
+  clump: unit.optional(),
 });
 
 const HairstyleSchema = z.object({

@@ -20,11 +20,24 @@ import type { ClusterStrands } from './types.ts';
 export const STRAND_MARGIN_CM = 0.02;
 /** Control points are kept this far out of the surface (cm). */
 export const CONTROL_MARGIN_CM = 0.05;
+/** At clump 1 the tip's strands lie within (1 - this) of the cluster radius of the curve. */
+export const CLUMP_TIP_GATHER = 0.85;
+
+/**
+ * How much of the gathering is done at t along the curve (0 root, 1 tip): smoothstep, flat at
+ * the root (no pinch where the strands leave the scalp), narrowing through the middle and flat
+ * again at the tip, so a lock keeps its fullness near the head and its tail reads as one
+ * bundle: an ogive, not the straight taper of a cone.
+ */
+export const lockProfile = (t: number): number => {
+  const u = t > 0 ? Math.min(t, 1) : 0; // NaN gives 0
+  return u * u * (3 - 2 * u);
+};
 
 /** The cluster data generation reads: a Cluster, or the same fields sent to a worker. */
 export type ClusterLike = Pick<
   Cluster,
-  'id' | 'points' | 'twist' | 'radius' | 'density' | 'frizz' | 'rootNormal' | 'seed'
+  'id' | 'points' | 'twist' | 'radius' | 'density' | 'frizz' | 'rootNormal' | 'seed' | 'clump'
 >;
 
 let scratch = new Float64Array(0);
@@ -36,7 +49,7 @@ const g = new Float64Array(3);
 const sc = new Float64Array(2);
 
 function scratchFor(n: number): Float64Array {
-  if (scratch.length < n * 13) scratch = new Float64Array(Math.max(n * 13, 64 * 13));
+  if (scratch.length < n * 14) scratch = new Float64Array(Math.max(n * 14, 64 * 14));
   return scratch;
 }
 
@@ -79,10 +92,14 @@ export function generateInto(cluster: ClusterLike, field: DistanceField, out: Fl
   const sigma = Number.isFinite(cluster.frizz) ? Math.min(1, Math.max(0, cluster.frizz)) : 0;
   const step = sigma * r;
   const S = scratchFor(n);
-  // layout: C (3n) control points, R (9n) cumulative twist rotations, near (n)
+  // layout: C (3n) control points, R (9n) cumulative twist rotations, near (n), gather (n)
   const C = 0,
     R = 3 * n,
-    NEAR = 12 * n;
+    NEAR = 12 * n,
+    GATHER = 13 * n;
+  const clump = cluster.clump !== undefined && cluster.clump > 0 ? Math.min(1, cluster.clump) : 0;
+  if (clump > 0)
+    for (let k = 0; k < n; k++) S[GATHER + k] = 1 - CLUMP_TIP_GATHER * clump * lockProfile(n > 1 ? k / (n - 1) : 0);
 
   // control points, kept out of the surface (the root stays where it is)
   for (let k = 0; k < n; k++) {
@@ -270,9 +287,16 @@ export function generateInto(cluster: ClusterLike, field: DistanceField, out: Fl
         } // rounding only
       }
       const o = R + 9 * k;
-      const qx = S[o]! * dx + S[o + 1]! * dy + S[o + 2]! * dz;
-      const qy = S[o + 3]! * dx + S[o + 4]! * dy + S[o + 5]! * dz;
-      const qz = S[o + 6]! * dx + S[o + 7]! * dy + S[o + 8]! * dz;
+      let qx = S[o]! * dx + S[o + 1]! * dy + S[o + 2]! * dz;
+      let qy = S[o + 3]! * dx + S[o + 4]! * dy + S[o + 5]! * dz;
+      let qz = S[o + 6]! * dx + S[o + 7]! * dy + S[o + 8]! * dz;
+      if (clump > 0) {
+        // the strand's offset from the curve, drawn in toward it (not d itself: the walk goes on unclumped)
+        const f = S[GATHER + k]!;
+        qx *= f;
+        qy *= f;
+        qz *= f;
+      }
       px = S[C + 3 * k]! + qx;
       py = S[C + 3 * k + 1]! + qy;
       pz = S[C + 3 * k + 2]! + qz;

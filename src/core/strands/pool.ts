@@ -1,6 +1,7 @@
 // A pool of strand workers behind a tiny interface, so Node (worker_threads) and the browser
 // (Web Workers) share the same splitting, protocol and result assembly.
 import type { Cluster } from '../hair/cluster.ts';
+import { clumpField } from '../hair/cluster.ts';
 import type { DistanceField, FieldGrid } from '../surface/distance-field.ts';
 import type { ClusterLike } from './generate.ts';
 import type { ClusterStrands } from './types.ts';
@@ -43,6 +44,7 @@ const plain = (c: ClusterLike): ClusterLike => ({
   frizz: c.frizz,
   rootNormal: c.rootNormal,
   seed: c.seed,
+  ...clumpField(c.clump),
 });
 
 export class StrandPool {

@@ -2,6 +2,7 @@
 // the help overlay and the README's grammar table are all derived from it.
 import { grammarOf } from '../sketch/grammar.ts';
 import { colourTool } from './colour.ts';
+import { clumpTool } from './clump.ts';
 import { combTool } from './comb.ts';
 import { copyTool } from './copy.ts';
 import { cutTool } from './cut.ts';
@@ -23,6 +24,7 @@ export const TOOLS = [
   hairpinTool,
   colourTool,
   copyTool,
+  clumpTool,
 ];
 
 export type ToolName = (typeof TOOLS)[number]['name'];

@@ -49,7 +49,7 @@ describe('the stroke grammar', () => {
 
   it('leaves strokes with no meaning alone', () => {
     expect(tool({ gesture: 'tap' })).toBeNull(); // a single tap
-    expect(tool({ end: 'eraser', gesture: 'scribble' })).toBeNull();
+    expect(tool({ end: 'eraser', gesture: 'scribble' })).toBe('clump'); // an eraser scribble clumps
     expect(tool({ end: 'eraser', gesture: 'tap' })).toBeNull();
     expect(tool({ gesture: 'smooth', level: 2, under: ['cluster-end'] })).toBe('comb'); // lengthen is level 1 only
   });
@@ -91,6 +91,7 @@ describe('the stroke grammar', () => {
       'density',
       'twist',
       'frizz',
+      'clump',
       'lengthen',
       'comb',
       'implant',

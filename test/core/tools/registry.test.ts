@@ -13,7 +13,9 @@ import { synthStroke } from '../../support/synth.ts';
 import { makeCluster } from '../../../src/core/hair/cluster.ts';
 import type { Vec3 } from '../../../src/core/math/vec3.ts';
 
-const tools = [...TOOLS, thinTool];
+// the thin tool takes the eraser scribble, which the built-in clump tool holds: leave clump out
+const builtIn = TOOLS.filter((t) => t.name !== 'clump');
+const tools = [...builtIn, thinTool];
 
 describe('registering a tool', () => {
   it('puts its trigger in the grammar at its precedence, and in the help overlay', () => {
@@ -25,9 +27,9 @@ describe('registering a tool', () => {
     // empty space still belongs to the colour wheel
     expect(chooseRow({ ...f, under: new Set(['nothing'] as const) }, grammar)?.tool).toBe('colour');
     // without it, an eraser scribble means nothing
-    expect(chooseRow({ ...f, under: new Set(['cluster'] as const) }, grammarOf(TOOLS))).toBeNull();
+    expect(chooseRow({ ...f, under: new Set(['cluster'] as const) }, grammarOf(builtIn))).toBeNull();
     expect(helpHtml(grammar)).toContain('halve the density');
-    expect(helpHtml(grammarOf(TOOLS))).not.toContain('halve the density');
+    expect(helpHtml(grammarOf(builtIn))).not.toContain('halve the density');
   });
 
   it('lets the engine route strokes to it', () => {
