@@ -1,4 +1,5 @@
-// The help overlay ('?'): every control, the stroke grammar (from the tool list) and the cursors.
+// The help overlay ('?'): a short how-to first, then every control, the buttons, the stroke
+// grammar (from the tool list) and the cursors, in two columns that fit an 800 px tall window.
 import type { CursorKind } from '../core/engine.ts';
 import { KEY_BINDINGS } from '../core/engine/keys.ts';
 import type { GrammarRow } from '../core/sketch/grammar.ts';
@@ -27,6 +28,30 @@ function keyRows(): [string, string][] {
   return [...rows, ['?', 'this help']];
 }
 
+/** The first things to know, in the order one meets them. */
+const HOW_TO: string[] = [
+  'Grow hair: press hard (level 3) on the scalp and draw the way the hair should fall.',
+  'Shape it: a light stroke (level 1) over a lock combs or curls it, a scribble frizzes it, a loop twists it; a stroke from its end lengthens it.',
+  'Cut with the eraser end (or E): draw across the hair. Eraser circles thicken it (clockwise) or thin it.',
+  'Turn the head with the right button (or the pen barrel), zoom with the wheel, Home for the front view.',
+];
+
+const BUTTONS: [string, string][] = [
+  [
+    'Load',
+    'open a project, a mesh to grow hair on (OBJ, glTF, GLB, PLY, STL) or a session log; or drop it on the page',
+  ],
+  ['Save', 'write the project (.hairsketch.json): hair, head, camera and colour'],
+  ['New', 'start a new hairstyle, back at the front view'],
+  ['Front', 'back to the front view (Home)'],
+  ['Undo, Redo', 'as Ctrl+Z and Ctrl+Shift+Z'],
+  ['1, 2, 3, Eraser', 'the level and the eraser end for mouse and touch (keys 1, 2, 3 and E)'],
+  ['Log', 'download the session log (replay it: npx hairsketch replay session.json -o out.json)'],
+  ['USD, USD guides', "export every strand, or each cluster's control curve, as USD (.usda)"],
+  ['OBJ', 'export the head and every strand as OBJ polylines'],
+  ['PNG', 'save a picture of the view'],
+];
+
 const CURSOR_NAMES: [CursorKind, string][] = [
   ['default', 'default'],
   ['implant', 'implanting'],
@@ -43,15 +68,23 @@ const rows = (list: [string, string][]): string =>
 /** The overlay's content for a stroke grammar (the page passes its engine's). */
 export function helpHtml(grammar: readonly GrammarRow[] = GRAMMAR): string {
   return `<div class="card">
-    <h2>hairsketch: controls</h2>
-    <table>${rows([...POINTER_CONTROLS, ...keyRows()])}</table>
-    <h3>What a stroke does</h3>
-    <table>${rows(grammar.map((r) => [r.tool, r.says]))}</table>
-    <h3>Cursors</h3>
-    <div class="cursors">${CURSOR_NAMES.map(([k, n]) => `<span>${CURSOR_SVG[k]}${esc(n)}</span>`).join('')}</div>
-    <h3>Buttons</h3>
-    <p>Load opens a project, a mesh or a session log; Save writes the project (.hairsketch.json); Log downloads
-    the session log (replay it with <code>npx hairsketch replay session.json -o out.json</code>). Press ? or click to close.</p>
+    <h2>hairsketch</h2>
+    <ol class="howto">${HOW_TO.map((t) => `<li>${esc(t)}</li>`).join('')}</ol>
+    <div class="columns">
+      <div>
+        <h3>Controls</h3>
+        <table>${rows([...POINTER_CONTROLS, ...keyRows()])}</table>
+        <h3>Buttons</h3>
+        <table>${rows(BUTTONS)}</table>
+      </div>
+      <div>
+        <h3>What a stroke does</h3>
+        <table>${rows(grammar.map((r) => [r.tool, r.says]))}</table>
+        <h3>Cursors</h3>
+        <div class="cursors">${CURSOR_NAMES.map(([k, n]) => `<span>${CURSOR_SVG[k]}${esc(n)}</span>`).join('')}</div>
+        <p class="close">Press ? or Esc, or click, to close.</p>
+      </div>
+    </div>
   </div>`;
 }
 

@@ -48,11 +48,20 @@ export function attachInput(opts: InputOptions): () => void {
     }
     send(toEvent(e, 'down'));
   };
-  const move = (e: PointerEvent): void => {
-    // while drawing, every coalesced sample counts; hovering needs only the latest
+  // While a button is down, samples come from pointerrawupdate where the browser has it: it is
+  // sent as each sample arrives, whereas pointermove waits for the next animation frame (seconds
+  // on a software renderer with much hair). Hovering needs only the latest position per frame.
+  const raw = 'onpointerrawupdate' in window;
+  const feed = (e: PointerEvent): void => {
     const list = e.buttons !== 0 && typeof e.getCoalescedEvents === 'function' ? e.getCoalescedEvents() : [];
     if (list.length > 1) for (const c of list) send(toEvent(c, 'move'));
     else send(toEvent(e, 'move'));
+  };
+  const move = (e: PointerEvent): void => {
+    if (!(raw && e.buttons !== 0)) feed(e);
+  };
+  const rawMove = (e: Event): void => {
+    if ((e as PointerEvent).buttons !== 0) feed(e as PointerEvent);
   };
   const up = (e: PointerEvent): void => {
     send(toEvent(e, 'up'));
@@ -85,6 +94,7 @@ export function attachInput(opts: InputOptions): () => void {
 
   canvas.addEventListener('pointerdown', down);
   canvas.addEventListener('pointermove', move);
+  if (raw) canvas.addEventListener('pointerrawupdate', rawMove);
   canvas.addEventListener('pointerup', up);
   canvas.addEventListener('pointercancel', cancel);
   canvas.addEventListener('pointerleave', leave);
@@ -94,6 +104,7 @@ export function attachInput(opts: InputOptions): () => void {
   return () => {
     canvas.removeEventListener('pointerdown', down);
     canvas.removeEventListener('pointermove', move);
+    canvas.removeEventListener('pointerrawupdate', rawMove);
     canvas.removeEventListener('pointerup', up);
     canvas.removeEventListener('pointercancel', cancel);
     canvas.removeEventListener('pointerleave', leave);

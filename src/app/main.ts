@@ -1,10 +1,10 @@
 // The page: one perspective view of the head, the buttons, the help, and the engine fed by the
 // pointer. Small on purpose: each part lives in its own module and is wired here.
 import './no-eval.ts';
-import { Engine, replay } from '../core/engine.ts';
-import type { Hairstyle } from '../core/hair/hairstyle.ts';
+import { Engine, replay, type Feedback } from '../core/engine.ts';
+import { emptyHairstyle, NEW_HEAD, type Hairstyle } from '../core/hair/hairstyle.ts';
 import { parseSessionLog, stringifySessionLog, type SessionEvent, type SessionLog } from '../core/io/session.ts';
-import { defaultSurface } from '../core/surface/default.ts';
+import { defaultSurface, headVersion } from '../core/surface/default.ts';
 import { defaultCamera, project } from '../core/view/camera.ts';
 import type { Vec3 } from '../core/math/vec3.ts';
 import type { ClusterStrands } from '../core/strands/types.ts';
@@ -15,6 +15,8 @@ import { sessionTime } from './clock.ts';
 import { createToolbar } from './toolbar.ts';
 import { outcomeText } from '../core/sketch/outcome.ts';
 import { createHelp } from './help.ts';
+import { createHint } from './hint.ts';
+import { scalpNote } from './scalp-note.ts';
 import { cursorUpdater } from './cursor.ts';
 import { createInk } from './ink.ts';
 import { StrandCache } from '../core/strands/cache.ts';
@@ -34,10 +36,10 @@ canvas.tabIndex = 0;
 
 // let the "building" note paint before the head and its distance field are built
 await new Promise((r) => requestAnimationFrame(() => setTimeout(r, 0)));
-const headSource = await loadDefaultHead();
+const headSource = await loadDefaultHead(headVersion(NEW_HEAD));
 // the work autosaved before a reload, a crash or a closed tab, or else the default head
 const resumed = await resumeFromAutosave(Math.max(1, innerWidth), Math.max(1, innerHeight));
-let scene: Scene = resumed && 'scene' in resumed ? resumed.scene : defaultSurface();
+let scene: Scene = resumed && 'scene' in resumed ? resumed.scene : defaultSurface(headVersion(NEW_HEAD));
 let embedded: EmbeddedMesh | undefined = resumed && 'scene' in resumed ? resumed.embedded : undefined;
 const view = createHairView(canvas);
 view.setSurface(scene.mesh);
@@ -45,12 +47,18 @@ let strands = new StrandCache(scene.field);
 const ink = createInk(inkCanvas);
 const setCursor = cursorUpdater(canvas);
 const help = createHelp(app);
+const hint = createHint(app);
+const noteOf = scalpNote();
 
 let engine =
   resumed && 'engine' in resumed
     ? resumed.engine
-    : new Engine({ ...scene, camera: defaultCamera(Math.max(1, innerWidth), Math.max(1, innerHeight)) });
-let unsubscribe = engine.subscribe(schedule);
+    : new Engine({
+        ...scene,
+        camera: defaultCamera(Math.max(1, innerWidth), Math.max(1, innerHeight)),
+        style: emptyHairstyle(NEW_HEAD),
+      });
+let unsubscribe = engine.subscribe(changed);
 let shownStyle: Hairstyle | null = null;
 let shownStrands: ReadonlyMap<number, ClusterStrands> = new Map();
 let frames = 0;
@@ -62,10 +70,25 @@ let redraw = true;
 const send = (ev: SessionEvent): void => engine.handle(ev);
 const stamp = (): number => sessionTime();
 
+function showScene(next: Scene): void {
+  if (next === scene) return;
+  scene = next;
+  view.setSurface(next.mesh);
+  strands = new StrandCache(next.field);
+}
+
+/** Replays a log on the head it was recorded on (a log without a style: the first default head). */
+function replayOnItsHead(log: SessionLog): void {
+  const ref = log.style?.surface;
+  if (ref?.kind !== 'mesh') showScene(defaultSurface(headVersion(ref)));
+  useEngine(replay(log, scene));
+  autosave.watch(engine);
+}
+
 function useEngine(next: Engine): void {
   unsubscribe();
   engine = next;
-  unsubscribe = engine.subscribe(schedule);
+  unsubscribe = engine.subscribe(changed);
   shownStyle = null;
   seenStroke = next.lastStroke;
   outcome = null;
@@ -106,7 +129,59 @@ function pinPositions(style: Hairstyle): Vec3[] {
   return pinsOf.pins;
 }
 
-// render only when something changed (the engine says so through subscribe)
+let lastFullStyle: Hairstyle | null = null;
+let settle: ReturnType<typeof setTimeout> | undefined;
+/** Redraws the full hair once nothing has moved for a moment. */
+function settleSoon(): void {
+  clearTimeout(settle);
+  settle = setTimeout(() => {
+    lastFullStyle = shownStyle;
+    redraw = true;
+    schedule();
+  }, 200);
+}
+
+// What the 3D view shows besides hair and camera: hairpins as green highlights; the footprint
+// and the scalp outline while implanting (level 3).
+const overlayKey = (fb: Feedback): string =>
+  JSON.stringify([fb.hairOpacity, fb.highlightIds, fb.footprint?.centre, fb.footprint?.radius]);
+
+/**
+ * The engine changed (it says so after each event): the ink, cursor and status line are drawn
+ * now, on their 2D and DOM layers; the 3D view waits for the next animation frame, and only
+ * if it shows something that changed. So input never waits for a 3D frame.
+ */
+function changed(): void {
+  drawOverlays();
+  if (
+    redraw ||
+    engine.style !== shownStyle ||
+    engine.camera !== shownCamera ||
+    overlayKey(engine.feedback) !== shownOverlay
+  )
+    schedule();
+}
+
+function drawOverlays(): void {
+  const fb = engine.feedback;
+  ink.draw(fb);
+  wheel.update(fb.wheel);
+  wheel.setActive(engine.activeColour);
+  setCursor(fb.cursor);
+  const note = noteOf(engine.lastStroke, engine.committed, scene.surface);
+  toolbar.update(fb, {
+    clusters: engine.style.clusters.length,
+    strands: strandTotal(),
+    outcome: strokeOutcome(),
+    note,
+  });
+  if (engine.lastStroke) hint.strokeDone();
+}
+
+// the Home key's event, recorded like any key (a new style goes back to the front view with it)
+const home = (): void => send({ type: 'key', key: 'Home', ctrl: false, shift: false, alt: false, t: stamp() });
+
+// at most once per animation frame
 function draw(): void {
   queued = false;
   const style = engine.style;
@@ -117,30 +192,28 @@ function draw(): void {
     redraw = true;
   }
   const fb = engine.feedback;
-  // hairpins show as green highlights; the scalp outline shows while implanting (level 3)
-  const overlay = {
-    hairOpacity: fb.hairOpacity,
-    highlightIds: fb.highlightIds,
-    footprint: fb.footprint,
-    pins: pinPositions(style),
-    showScalp: fb.hairOpacity < 1,
-  };
-  const overlayKey = JSON.stringify(overlay);
-  // the 3D view only when the hair, the camera or the overlay changed (not for ink or the cursor)
-  if (redraw || engine.camera !== shownCamera || overlayKey !== shownOverlay) {
+  const key = overlayKey(fb);
+  if (redraw || engine.camera !== shownCamera || key !== shownOverlay) {
+    // a turning view or hair changing under the pen draws a level of detail; full hair once idle
+    const moving = engine.camera !== shownCamera || shownStyle !== lastFullStyle;
+    view.setMoving(moving);
+    if (moving) settleSoon();
+    else lastFullStyle = shownStyle;
     view.setCamera(engine.camera);
-    view.setOverlay(overlay);
+    view.setOverlay({
+      hairOpacity: fb.hairOpacity,
+      highlightIds: fb.highlightIds,
+      footprint: fb.footprint,
+      pins: pinPositions(style),
+      showScalp: fb.hairOpacity < 1,
+    });
     view.render();
     shownCamera = engine.camera;
-    shownOverlay = overlayKey;
+    shownOverlay = key;
     redraw = false;
     frames++;
   }
-  ink.draw(fb);
-  wheel.update(fb.wheel);
-  wheel.setActive(engine.activeColour);
-  setCursor(fb.cursor);
-  toolbar.update(fb, { clusters: style.clusters.length, strands: strandTotal(), outcome: strokeOutcome() });
+  drawOverlays(); // the strand count follows the hair shown
 }
 
 // What the last stroke did, for the status line: kept until the next stroke.
@@ -158,7 +231,12 @@ function strokeOutcome(): string | null {
 const toolbar = createToolbar(hud, app, {
   load: () => files.load(),
   save: () => files.save(),
-  newStyle: () => send({ type: 'command', name: 'new', t: stamp() }),
+  newStyle: () => {
+    if (!files.mayReplace('Start a new hairstyle')) return;
+    send({ type: 'command', name: 'new', t: stamp() });
+    home();
+  },
+  home: () => home(),
   undo: () => send({ type: 'command', name: 'undo', t: stamp() }),
   redo: () => send({ type: 'command', name: 'redo', t: stamp() }),
   downloadLog: () => saveLog(`hairsketch-session-${new Date().toISOString().replace(/[:.]/g, '-')}.json`),
@@ -173,20 +251,13 @@ const files = createProjectFiles(app, hud, {
   scene: () => scene,
   embedded: () => embedded,
   show(next, nextEngine, nextEmbedded) {
-    if (next !== scene) {
-      scene = next;
-      view.setSurface(next.mesh);
-      strands = new StrandCache(next.field);
-    }
+    showScene(next);
     embedded = nextEmbedded;
     useEngine(nextEngine);
     autosave.watch(nextEngine);
   },
   strands: (style) => strands.update(style),
-  replayLog: (text) => {
-    useEngine(replay(parseSessionLog(text), scene));
-    autosave.watch(engine);
-  },
+  replayLog: (text) => replayOnItsHead(parseSessionLog(text)),
   view,
 });
 
@@ -211,8 +282,18 @@ const wheel = mountColourWheel(app);
 addEventListener('resize', fit);
 fit();
 loading.remove();
-if (resumed && 'error' in resumed) files.notify(`Autosaved work could not be restored: ${resumed.error}`, true);
-else if (resumed)
+if (resumed && 'error' in resumed) {
+  // The damaged record is kept aside in the database; this offers it as a file too.
+  const damaged = resumed.damaged;
+  const keep = damaged
+    ? Object.assign(document.createElement('button'), {
+        id: 'btn-damaged-autosave',
+        textContent: 'Download it',
+        onclick: () => downloadText('damaged-autosave.hairsketch.json', damaged),
+      })
+    : undefined;
+  files.notify(`Autosaved work could not be restored: ${resumed.error}`, true, keep);
+} else if (resumed)
   files.notify(resumed.note ? `Restored your work; ${resumed.note}.` : 'Restored your work from the autosave.');
 draw();
 
@@ -241,10 +322,7 @@ draw();
   surfaceHit: (origin: Vec3, dir: Vec3) => scene.surface.raycast(origin, dir)?.point ?? null,
   sessionLog: (): SessionLog => engine.sessionLog(),
   /** Replays a log (object or JSON text) into a fresh engine and shows it. */
-  load: (log: unknown) => {
-    useEngine(replay(parseSessionLog(log), scene));
-    autosave.watch(engine);
-  },
+  load: (log: unknown) => replayOnItsHead(parseSessionLog(log)),
   files,
   autosave,
   resumed: resumed ? ('error' in resumed ? resumed.error : (resumed.note ?? 'resumed')) : null,

@@ -2,6 +2,7 @@
 // drag-and-drop open a project, a session log, or a mesh (OBJ, glTF/GLB, PLY, STL) to grow a
 // new hairstyle on; the Export buttons write USD, OBJ and PNG. A file that cannot be opened
 // is said in the page and changes nothing.
+import { parseSessionLog } from '../core/io/session.ts';
 import { Engine } from '../core/engine.ts';
 import type { Hairstyle } from '../core/hair/hairstyle.ts';
 import { emptyHairstyle } from '../core/hair/hairstyle.ts';
@@ -51,9 +52,11 @@ export interface ProjectFiles {
   /** Asks for a file and opens it. */
   load(): void;
   open(file: File, opts?: ReadOptions): Promise<boolean>;
-  exportAs(kind: 'usd-strands' | 'usd-guides' | 'obj' | 'png'): Promise<void>;
-  /** Shows a message in the page. */
-  notify(text: string, error?: boolean): void;
+  exportAs(kind: 'usd-strands' | 'usd-guides' | 'obj' | 'png' | 'png-sheet'): Promise<void>;
+  /** Asks before the hairstyle is replaced (when it has clusters); false: keep the work. */
+  mayReplace(what: string): boolean;
+  /** Shows a message in the page, with an optional control after it (a button). */
+  notify(text: string, error?: boolean, extra?: HTMLElement): void;
   /** The last message shown (tests read it). */
   readonly message: { text: string; error: boolean } | null;
 }
@@ -156,18 +159,24 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
     );
   }
 
+  /**
+   * Every action that replaces the hairstyle (open a project, a log or a mesh, New) asks the
+   * same question first when there is work to lose; false: the person said no.
+   */
+  function mayReplace(what: string): boolean {
+    const n = host.engine().committed.clusters.length;
+    return (
+      n === 0 ||
+      confirm(
+        `${what}? The current hairstyle (${n} cluster${n > 1 ? 's' : ''}) will be replaced; save first to keep it.`,
+      )
+    );
+  }
+
   async function openMesh(file: File, opts: ReadOptions, ask: boolean): Promise<boolean> {
     const bytes = new Uint8Array(await file.arrayBuffer());
     const m = await readMesh(bytes, file.name, opts);
-    const current = host.engine().committed;
-    if (
-      ask &&
-      current.clusters.length > 0 &&
-      !confirm(
-        `Start a new hairstyle on ${file.name}? The current ${current.clusters.length} clusters will be replaced (save first to keep them).`,
-      )
-    )
-      return false;
+    if (ask && !mayReplace(`Start a new hairstyle on ${file.name}`)) return false;
     const scene = meshScene(m.mesh);
     const ref = { kind: 'mesh' as const, name: file.name, hash: meshHash(m.mesh) };
     const engine = new Engine({
@@ -201,6 +210,8 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
       }
       const text = await file.text();
       if (/"format"\s*:\s*"hairsketch-session"/.test(text.slice(0, 4096))) {
+        parseSessionLog(text); // a bad log says why before anything is asked or replaced
+        if (ask && !mayReplace(`Replay ${file.name}`)) return false;
         host.replayLog(text);
         name = baseName(file.name.replace(/\.session\.json$/i, '.json'));
         say(`Replayed the session log ${file.name}.`);
@@ -211,12 +222,7 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
         say(`Could not open ${file.name}: ${r.error}.${unchanged}`, true);
         return false;
       }
-      if (
-        ask &&
-        host.engine().committed.clusters.length > 0 &&
-        !confirm(`Open ${file.name}? The current hairstyle will be replaced (save first to keep it).`)
-      )
-        return false;
+      if (ask && !mayReplace(`Open ${file.name}`)) return false;
       openProject(r.project, file.name);
       return true;
     } catch (e) {
@@ -247,10 +253,17 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
     say(`Saved ${name}${PROJECT_EXTENSION}.`);
   }
 
-  async function exportAs(kind: 'usd-strands' | 'usd-guides' | 'obj' | 'png'): Promise<void> {
+  async function exportAs(kind: 'usd-strands' | 'usd-guides' | 'obj' | 'png' | 'png-sheet'): Promise<void> {
     try {
-      if (kind === 'png') {
-        download(`${name}.png`, await host.view.toPNG());
+      if (kind === 'png' || kind === 'png-sheet') {
+        // A clean picture: hair opaque, no overlays, at the size chosen beside the buttons.
+        const size = Number(sizeSelect.value) || undefined;
+        const file = `${name}${kind === 'png-sheet' ? '-sheet' : ''}.png`;
+        download(
+          file,
+          await host.view.picture({ size, transparent: transparent.checked, sheet: kind === 'png-sheet' }),
+        );
+        say(`Exported ${file}.`);
         return;
       }
       const styleNow = host.engine().committed;
@@ -281,7 +294,8 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
     ['USD', 'Export every strand as USD (.usda): Blender, Houdini, Maya, Omniverse', 'usd-strands'],
     ['USD guides', "Export only each cluster's control curve as USD", 'usd-guides'],
     ['OBJ', 'Export the head and every strand as OBJ polylines', 'obj'],
-    ['PNG', 'Save a picture of the current view', 'png'],
+    ['PNG', 'Save a picture of the current view without the editing overlays', 'png'],
+    ['Sheet', 'Save front, side, back and three-quarter views in one picture', 'png-sheet'],
   ];
   for (const [label, title, kind] of exports) {
     const b = document.createElement('button');
@@ -295,6 +309,21 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
     });
     group.append(b);
   }
+  // Picture size (longest side) and background for the PNG and Sheet buttons.
+  const sizeSelect = document.createElement('select');
+  sizeSelect.id = 'export-size';
+  sizeSelect.title = 'Picture size (longest side, pixels)';
+  for (const [label, v] of [
+    ['view size', ''],
+    ['1024 px', '1024'],
+    ['2048 px', '2048'],
+    ['4096 px', '4096'],
+  ])
+    sizeSelect.append(Object.assign(document.createElement('option'), { textContent: label, value: v }));
+  const transparent = Object.assign(document.createElement('input'), { type: 'checkbox', id: 'export-transparent' });
+  const tLabel = Object.assign(document.createElement('label'), { title: 'Transparent background for pictures' });
+  tLabel.append(transparent, ' transparent');
+  group.append(sizeSelect, tLabel);
   const sep = Object.assign(document.createElement('div'), { className: 'sep' });
   hud.append(sep, group);
 
@@ -323,7 +352,8 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
     load: pick,
     open,
     exportAs,
-    notify: (text, error = false) => say(text, error),
+    notify: (text, error = false, extra) => say(text, error, extra),
+    mayReplace,
     get message() {
       return last;
     },

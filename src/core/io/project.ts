@@ -4,12 +4,22 @@
 // of little-endian Float32/Uint32 arrays: exact as well, and a third of the size of number lists.
 import { z } from 'zod';
 import type { Cluster, Colour } from '../hair/cluster.ts';
-import { clumpField, MAX_RADIUS_CM, MAX_TWIST_DEG, MIN_RADIUS_CM } from '../hair/cluster.ts';
-import { MAX_CONTROL_POINTS } from '../hair/constants.ts';
+import {
+  clusterFields,
+  clusterFromData,
+  clusterSchema,
+  HAIR_BUDGET,
+  overBudget,
+  oversizedClusters,
+  rgbSchema,
+  vec3Schema,
+} from '../hair/cluster-schema.ts';
+import { MAX_CLUSTERS, MAX_CONTROL_POINTS, MAX_COORDINATE_CM } from '../hair/constants.ts';
 import type { Hairstyle, SurfaceRef } from '../hair/hairstyle.ts';
-import type { TriMesh } from '../surface/mesh.ts';
+import { type TriMesh, validateMesh } from '../surface/mesh.ts';
 import type { Camera } from '../view/camera.ts';
 import { decodeFloat32, decodeUint32, encodeFloat32, encodeUint32 } from './base64.ts';
+import { formatPath, parseJsonText } from './json-text.ts';
 import { meshHash } from './mesh-hash.ts';
 import { UNITS, UP_AXES, type Units, type UpAxis } from './units.ts';
 
@@ -21,12 +31,14 @@ export const PROJECT_EXTENSION = '.hairsketch.json';
 export const PROJECT_LIMITS = {
   /** Characters of JSON text (about bytes: the file is ASCII). */
   maxFileChars: 64 * 1024 * 1024,
-  maxClusters: 10_000,
+  maxClusters: MAX_CLUSTERS,
   maxControlPoints: MAX_CONTROL_POINTS,
   maxVertices: 1_000_000,
   maxTriangles: 1_000_000,
   /** Largest absolute coordinate, cm (10 m). */
-  maxCoordinate: 1000,
+  maxCoordinate: MAX_COORDINATE_CM,
+  /** Strands and strand points the hairstyle generates (what export and display must hold). */
+  ...HAIR_BUDGET,
 } as const;
 
 /** The mesh a hairstyle grows on when it is not the default head, as embedded in the file. */
@@ -55,63 +67,13 @@ export type LoadResult =
 // ---- schema -------------------------------------------------------------------------------
 
 const L = PROJECT_LIMITS;
-const coord = z.number().min(-L.maxCoordinate).max(L.maxCoordinate);
-const vec3 = z.tuple([coord, coord, coord]);
-const unit = z.number().min(0).max(1);
-const rgb = z.tuple([unit, unit, unit]);
-
-export const clusterSchema = z
-  .object({
-    id: z
-      .number()
-      .int()
-      .min(1)
-      .max(2 ** 31),
-    points: z.array(vec3).min(2).max(L.maxControlPoints),
-    twist: z.array(z.number().min(-MAX_TWIST_DEG).max(MAX_TWIST_DEG)).max(L.maxControlPoints),
-    radius: z.number().min(MIN_RADIUS_CM).max(MAX_RADIUS_CM),
-    density: unit,
-    frizz: unit,
-    colour: rgb,
-    pins: z.array(z.number().int().min(1)).max(L.maxControlPoints),
-    rootNormal: vec3,
-    seed: z.number().int().min(0).max(0xffffffff),
-    clump: unit.optional(),
-  })
-  .strict()
-  .superRefine((c, ctx) => {
-    const n = c.points.length;
-    if (c.twist.length !== n)
-      ctx.addIssue({
-        code: 'custom',
-        path: ['twist'],
-        message: `expected ${n} values (one per control point), got ${c.twist.length}`,
-      });
-    else if (c.twist[0] !== 0)
-      ctx.addIssue({ code: 'custom', path: ['twist', 0], message: 'the root twist must be 0' });
-    const [nx, ny, nz] = c.rootNormal;
-    if (!(Math.abs(Math.hypot(nx, ny, nz) - 1) < 1e-9))
-      ctx.addIssue({
-        code: 'custom',
-        path: ['rootNormal'],
-        message: `expected a unit vector, got length ${Math.hypot(nx, ny, nz)}`,
-      });
-    for (let i = 0; i < c.pins.length; i++) {
-      const p = c.pins[i]!;
-      if (p >= n)
-        ctx.addIssue({
-          code: 'custom',
-          path: ['pins', i],
-          message: `pin ${p} is not a control point (the cluster has ${n})`,
-        });
-      else if (i > 0 && p <= c.pins[i - 1]!)
-        ctx.addIssue({ code: 'custom', path: ['pins', i], message: 'pins must be sorted and unique' });
-    }
-  });
+const vec3 = vec3Schema;
+const rgb = rgbSchema;
 
 const defaultHeadSchema = z
   .object({
     kind: z.literal('default-head'),
+    version: z.literal(2).optional(),
     params: z.record(z.string().max(64), z.number()).optional(),
   })
   .strict()
@@ -172,27 +134,6 @@ const projectSchema = z
 
 type ProjectJson = z.infer<typeof projectSchema>;
 
-/**
- * A checked cluster as a Cluster, every number exactly as written. Not through makeCluster:
- * it re-normalizes the root normal, which can move its last bit; the schema has already
- * enforced every rule makeCluster would.
- */
-export function clusterFromJson(c: z.infer<typeof clusterSchema>): Cluster {
-  return {
-    id: c.id,
-    points: c.points.map((p) => [p[0], p[1], p[2]] as const),
-    twist: c.twist.slice(),
-    radius: c.radius,
-    density: c.density,
-    frizz: c.frizz,
-    colour: [c.colour[0], c.colour[1], c.colour[2]],
-    pins: c.pins.slice(),
-    rootNormal: [c.rootNormal[0], c.rootNormal[1], c.rootNormal[2]],
-    seed: c.seed,
-    ...clumpField(c.clump),
-  };
-}
-
 // ---- save ---------------------------------------------------------------------------------
 
 // JSON.stringify writes -0 as 0; mark it and put "-0" back (JSON.parse reads that as -0).
@@ -211,24 +152,17 @@ export function exactJson(v: unknown): string {
   return sawNeg0 ? s.replaceAll(NEG0_TEXT, '-0') : s;
 }
 
-export const clusterJson = (c: Cluster): string =>
-  exactJson({
-    id: c.id,
-    points: c.points,
-    twist: c.twist,
-    radius: c.radius,
-    density: c.density,
-    frizz: c.frizz,
-    colour: c.colour,
-    pins: c.pins,
-    rootNormal: c.rootNormal,
-    seed: c.seed,
-    ...clumpField(c.clump),
-  });
+/** One cluster as JSON text, fields in file order. */
+export const clusterJson = (c: Cluster): string => exactJson(clusterFields(c));
+
+/** A default-head ref with only the keys it has (an old project's ref keeps its old bytes). */
+function headRef(version: 2 | undefined, params: Readonly<Record<string, number>> | undefined): SurfaceRef {
+  return { kind: 'default-head', ...(version ? { version } : {}), ...(params ? { params } : {}) };
+}
 
 function surfaceJson(p: Project): Record<string, unknown> {
   const s = p.style.surface;
-  if (s.kind === 'default-head') return s.params ? { kind: s.kind, params: s.params } : { kind: s.kind };
+  if (s.kind === 'default-head') return headRef(s.version, s.params);
   const m = p.mesh;
   if (!m) throw new Error('saveProject: the hairstyle grows on a mesh, but no mesh was given');
   const hash = meshHash(m.mesh);
@@ -277,12 +211,7 @@ export function saveProject(p: Project): string {
 
 const fail = (error: string): LoadResult => ({ ok: false, error });
 
-/** `clusters[3].points[1][0]` from a zod path. */
-export function formatPath(path: readonly PropertyKey[]): string {
-  let s = '';
-  for (const k of path) s += typeof k === 'number' ? `[${k}]` : s ? `.${String(k)}` : String(k);
-  return s || '(top level)';
-}
+export { formatPath };
 
 function valueAt(root: unknown, path: readonly PropertyKey[]): unknown {
   let v = root;
@@ -306,20 +235,35 @@ const describe = (v: unknown): string =>
             ? 'an object'
             : `${typeof v} ${String(v)}`;
 
+/** A value as JSON text for a message, cut at `max` characters (saying how long it was). */
+export function quote(v: unknown, max = 60): string {
+  const s = JSON.stringify(v) ?? 'nothing';
+  return s.length > max ? `${s.slice(0, max)}... (${s.length} characters)` : s;
+}
+
 export function issueText(raw: unknown, issue: z.core.$ZodIssue): string {
   const where = formatPath(issue.path);
   const value = valueAt(raw, issue.path);
   if (issue.code === 'invalid_type' && typeof value === 'number' && !Number.isFinite(value))
     return `${where}: expected a finite number, got ${value}`;
   if (issue.code === 'invalid_union' && issue.discriminator === 'kind')
-    return `${where}: expected "default-head" or "mesh", got ${JSON.stringify(value) ?? 'nothing'}`;
+    return `${where}: expected "default-head" or "mesh", got ${quote(value)}`;
   if (issue.code === 'invalid_type')
     return `${where}: expected ${issue.expected === 'int' ? 'an integer' : issue.expected}, got ${describe(valueAt(raw, issue.path))}`;
   if (issue.code === 'unrecognized_keys')
-    return `${where}: unknown field${issue.keys.length > 1 ? 's' : ''} ${issue.keys.map((k) => `"${k}"`).join(', ')}`;
+    return `${where}: unknown field${issue.keys.length > 1 ? 's' : ''} ${issue.keys
+      .slice(0, 3)
+      .map((k) => quote(k))
+      .join(', ')}${issue.keys.length > 3 ? ` and ${issue.keys.length - 3} more` : ''}`;
   if (issue.code === 'invalid_value')
-    return `${where}: expected ${issue.values.map((v) => JSON.stringify(v)).join(' or ')}, got ${JSON.stringify(valueAt(raw, issue.path)) ?? 'nothing'}`;
+    return `${where}: expected ${issue.values.map((v) => quote(v)).join(' or ')}, got ${quote(valueAt(raw, issue.path))}`;
   return `${where}: ${issue.message.replace(/^Invalid input: /, '')}`;
+}
+
+/** The first three problems, and how many more there were. */
+export function issuesText(raw: unknown, issues: readonly z.core.$ZodIssue[]): string {
+  const shown = issues.slice(0, 3).map((i) => issueText(raw, i));
+  return shown.join('; ') + (issues.length > 3 ? `; and ${issues.length - 3} more problems` : '');
 }
 
 function checkHeader(raw: unknown): string | null {
@@ -327,20 +271,18 @@ function checkHeader(raw: unknown): string | null {
     return `expected a JSON object at the top level, got ${describe(raw)}`;
   const o = raw as Record<string, unknown>;
   if (o.format !== PROJECT_FORMAT)
-    return `not a hairsketch project: "format" is ${JSON.stringify(o.format) ?? 'missing'}, expected "${PROJECT_FORMAT}"`;
+    return `not a hairsketch project: "format" is ${o.format === undefined ? 'missing' : quote(o.format)}, expected "${PROJECT_FORMAT}"`;
   if (typeof o.version !== 'number')
-    return `"version" is ${JSON.stringify(o.version) ?? 'missing'}, expected ${PROJECT_VERSION}`;
+    return `"version" is ${o.version === undefined ? 'missing' : quote(o.version)}, expected ${PROJECT_VERSION}`;
   if (o.version > PROJECT_VERSION)
     return `the file is version ${o.version}, made by a newer hairsketch; this one reads version ${PROJECT_VERSION}`;
   if (o.version !== PROJECT_VERSION)
     return `unknown version ${o.version}; this hairsketch reads version ${PROJECT_VERSION}`;
   // Refuse huge arrays before the schema walks them.
-  if (Array.isArray(o.clusters) && o.clusters.length > L.maxClusters)
-    return `clusters: ${o.clusters.length} clusters; the limit is ${L.maxClusters}`;
-  return null;
+  return oversizedClusters(o.clusters, 'clusters');
 }
 
-function readMesh(s: Extract<ProjectJson['surface'], { kind: 'mesh' }>): EmbeddedMesh | string {
+function readMesh(s: Extract<ProjectJson['surface'], { kind: 'mesh' }>): (EmbeddedMesh & { hash: string }) | string {
   const positions = decodeFloat32(s.positions);
   if (!positions) return 'surface.positions: expected base64 of little-endian float32 values';
   if (positions.length !== s.vertexCount * 3)
@@ -369,10 +311,17 @@ function readMesh(s: Extract<ProjectJson['surface'], { kind: 'mesh' }>): Embedde
     scalp = w;
   }
   const mesh: TriMesh = scalp ? { positions, indices, scalp } : { positions, indices };
+  try {
+    validateMesh(mesh, L.maxTriangles); // what export and the page will do with it
+  } catch (e) {
+    return `surface: ${(e as Error).message}`;
+  }
   const hash = meshHash(mesh);
-  if (hash !== s.hash)
+  // Files written before the hash covered scalp weights carry the hash of positions and indices alone.
+  const legacy = scalp !== undefined && hash !== s.hash && meshHash({ positions, indices }) === s.hash;
+  if (hash !== s.hash && !legacy)
     return `surface.hash: the mesh data hashes to ${hash}, not ${s.hash} (the file was changed or damaged)`;
-  return { mesh, name: s.name, sourceUnits: s.source.units, sourceUpAxis: s.source.upAxis };
+  return { mesh, hash, name: s.name, sourceUnits: s.source.units, sourceUpAxis: s.source.upAxis };
 }
 
 /**
@@ -386,27 +335,14 @@ export function loadProject(text: string): LoadResult {
     return fail(
       `the file is ${(text.length / 1048576).toFixed(1)} MB; the limit for a project is ${L.maxFileChars / 1048576} MB`,
     );
-  let raw: unknown;
-  try {
-    raw = JSON.parse(text);
-  } catch (e) {
-    const msg = (e as Error).message;
-    const at = /position (\d+)/.exec(msg);
-    const atEnd = /end of JSON|Unterminated/i.test(msg) || (at !== null && Number(at[1]) >= text.trimEnd().length);
-    const hint = /\b(NaN|-?Infinity)\b/.test(text)
-      ? ' (NaN and Infinity are not numbers in JSON)'
-      : atEnd
-        ? ' (the file looks truncated)'
-        : '';
-    return fail(`not valid JSON: ${msg}${hint}`);
-  }
+  const json = parseJsonText(text);
+  if (!json.ok) return fail(json.error);
+  const raw = json.value;
   const header = checkHeader(raw);
   if (header) return fail(header);
   const parsed = projectSchema.safeParse(raw);
   if (!parsed.success) {
-    const issues = parsed.error.issues;
-    const shown = issues.slice(0, 3).map((i) => issueText(raw, i));
-    return fail(shown.join('; ') + (issues.length > 3 ? `; and ${issues.length - 3} more problems` : ''));
+    return fail(issuesText(raw, parsed.error.issues));
   }
   const j = parsed.data;
 
@@ -417,18 +353,21 @@ export function loadProject(text: string): LoadResult {
     if (ids.has(c.id)) return fail(`clusters[${i}].id: id ${c.id} is used by an earlier cluster`);
     if (c.id >= j.nextId) return fail(`clusters[${i}].id: id ${c.id} is not below nextId ${j.nextId}`);
     ids.add(c.id);
-    clusters.push(clusterFromJson(c));
+    clusters.push(clusterFromData(c));
   }
+  const budget = overBudget(clusters);
+  if (budget) return fail(budget);
 
   let surface: SurfaceRef;
   let mesh: EmbeddedMesh | undefined;
   if (j.surface.kind === 'mesh') {
     const m = readMesh(j.surface);
     if (typeof m === 'string') return fail(m);
-    mesh = m;
-    surface = { kind: 'mesh', name: j.surface.name, hash: j.surface.hash };
+    const { hash, ...embedded } = m;
+    mesh = embedded;
+    surface = { kind: 'mesh', name: j.surface.name, hash };
   } else {
-    surface = j.surface.params ? { kind: 'default-head', params: j.surface.params } : { kind: 'default-head' };
+    surface = headRef(j.surface.version, j.surface.params);
   }
   const style: Hairstyle = { surface, clusters, nextId: j.nextId };
   const camera: Camera = { ...j.camera };

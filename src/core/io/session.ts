@@ -3,8 +3,12 @@
 // hairstyle exactly; it is how tests and bug reports reproduce a sketch.
 import { z } from 'zod';
 import { makeCluster } from '../hair/cluster.ts';
+import { clusterSchema, MAX_CLUSTER_ID, overBudget, oversizedClusters } from '../hair/cluster-schema.ts';
 import type { Hairstyle } from '../hair/hairstyle.ts';
 import type { Camera } from '../view/camera.ts';
+import { HISTORY_FILE_LIMITS } from './history-file.ts';
+import { parseJsonText } from './json-text.ts';
+import { issuesText, PROJECT_LIMITS } from './project.ts';
 
 export const SESSION_FORMAT = 'hairsketch-session';
 export const SESSION_VERSION = 1;
@@ -84,28 +88,24 @@ const CameraSchema = z.object({
 });
 
 const SurfaceRefSchema = z.union([
-  z.object({ kind: z.literal('default-head'), params: z.record(z.string(), num).optional() }),
+  z.object({
+    kind: z.literal('default-head'),
+    version: z.literal(2).optional(),
+    params: z.record(z.string(), num).optional(),
+  }),
   z.object({ kind: z.literal('mesh'), name: z.string(), hash: z.string() }),
 ]);
 
-const ClusterSchema = z.object({
-  id: z.number().int().min(1),
-  points: z.array(vec3).min(2),
-  twist: z.array(num),
-  radius: z.number().positive(),
-  density: unit,
-  frizz: unit,
-  colour: z.tuple([unit, unit, unit]),
-  pins: z.array(z.number().int().min(1)),
-  rootNormal: vec3,
-  seed: z.number().int().min(0),
-  clump: unit.optional(),
-});
-
+// The same cluster rules and limits as a project file: a log's starting hairstyle must be one
+// that autosave can store and a project can load.
 const HairstyleSchema = z.object({
   surface: SurfaceRefSchema,
-  clusters: z.array(ClusterSchema),
-  nextId: z.number().int().min(1),
+  clusters: z.array(clusterSchema).max(PROJECT_LIMITS.maxClusters),
+  nextId: z
+    .number()
+    .int()
+    .min(1)
+    .max(MAX_CLUSTER_ID + 1),
 });
 
 export const SessionLogSchema = z.object({
@@ -121,6 +121,8 @@ export const SessionLogSchema = z.object({
     activeColour: z.tuple([unit, unit, unit]),
     /** Which gesture decision the strokes were read with (see RecognizerVersion); absent: 1, as logs made before it. */
     recognizer: z.union([z.literal(1), z.literal(2)]).optional(),
+    /** How the colour wheel's 30 px clearance is measured (see PickingVersion); absent: 1, as logs made before it. */
+    picking: z.union([z.literal(1), z.literal(2)]).optional(),
   }),
   /** The hairstyle when recording started (a loaded project); absent: a bald head. */
   style: HairstyleSchema.optional(),
@@ -128,6 +130,9 @@ export const SessionLogSchema = z.object({
   history: z.object({ past: z.array(HairstyleSchema), future: z.array(HairstyleSchema) }).optional(),
   events: z.array(SessionEventSchema),
 });
+
+// The log without its events, which parseSessionLog checks one at a time.
+const LogHeadSchema = SessionLogSchema.extend({ events: z.array(z.unknown()) });
 
 export type SessionLog = Omit<z.infer<typeof SessionLogSchema>, 'camera' | 'style' | 'history'> & {
   camera: Camera;
@@ -143,11 +148,9 @@ export class SessionLogError extends Error {
 export function parseSessionLog(input: unknown): SessionLog {
   let value = input;
   if (typeof input === 'string') {
-    try {
-      value = JSON.parse(input);
-    } catch (e) {
-      throw new SessionLogError(`session log is not JSON: ${(e as Error).message}`);
-    }
+    const json = parseJsonText(input);
+    if (!json.ok) throw new SessionLogError(`session log is not JSON: ${json.error}`);
+    value = json.value;
   }
   if (typeof value !== 'object' || value === null) throw new SessionLogError('session log must be a JSON object');
   const v = value as Record<string, unknown>;
@@ -156,13 +159,42 @@ export function parseSessionLog(input: unknown): SessionLog {
     throw new SessionLogError(
       `session log version ${v.version} is newer than this hairsketch understands (${SESSION_VERSION})`,
     );
-  const r = SessionLogSchema.safeParse(value);
-  if (!r.success) {
-    const first = r.error.issues.slice(0, 3).map((i) => `${i.path.join('.') || '(top)'}: ${i.message}`);
-    const more = r.error.issues.length > 3 ? ` (and ${r.error.issues.length - 3} more problems)` : '';
-    throw new SessionLogError(`session log is malformed: ${first.join('; ')}${more}`);
+  const malformed = (why: string): SessionLogError => new SessionLogError(`session log is malformed: ${why}`);
+  // Huge arrays are refused before the schema walks them, and events are checked one at a
+  // time, stopping at the first bad one: a million bad values must not make a million issues.
+  const styles: [unknown, string][] = [[v.style, 'style']];
+  const h = v.history as Record<string, unknown> | undefined;
+  for (const side of ['past', 'future'] as const) {
+    const list = h && typeof h === 'object' ? h[side] : undefined;
+    if (Array.isArray(list)) {
+      if (list.length > HISTORY_FILE_LIMITS.steps)
+        throw malformed(`history.${side}: ${list.length} steps; the limit is ${HISTORY_FILE_LIMITS.steps}`);
+      for (let i = 0; i < list.length; i++) styles.push([list[i], `history.${side}[${i}]`]);
+    }
   }
-  const log = r.data;
+  for (const [st, where] of styles) {
+    const big = oversizedClusters((st as { clusters?: unknown } | null)?.clusters, `${where}.clusters`);
+    if (big) throw malformed(big);
+  }
+  const r = LogHeadSchema.safeParse(value);
+  if (!r.success) throw malformed(issuesText(value, r.error.issues));
+  const events: SessionEvent[] = [];
+  for (let i = 0; i < r.data.events.length; i++) {
+    const e = SessionEventSchema.safeParse(r.data.events[i]);
+    if (!e.success)
+      throw malformed(
+        issuesText(
+          value,
+          e.error.issues.map((is) => ({ ...is, path: ['events', i, ...is.path] })),
+        ),
+      );
+    events.push(e.data);
+  }
+  for (const [st, where] of styles) {
+    const over = st ? overBudget((st as Hairstyle).clusters) : null;
+    if (over) throw malformed(`${where}.${over}`);
+  }
+  const log = { ...r.data, events };
   const rebuild = (raw: z.infer<typeof HairstyleSchema>, what: string): Hairstyle => {
     let st: Hairstyle;
     try {
