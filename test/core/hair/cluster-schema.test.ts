@@ -49,7 +49,9 @@ const logError = (text: string): string => {
 
 describe('one definition of a cluster', () => {
   it('lists exactly the fields makeCluster builds, in the order files write them', () => {
-    expect(Object.keys(good)).toEqual(CLUSTER_FIELDS);
+    // clump is optional: makeCluster writes it only above 0, so an unclumped cluster has the fields from before it
+    expect(Object.keys(good)).toEqual(CLUSTER_FIELDS.filter((k) => k !== 'clump'));
+    expect(Object.keys(makeCluster({ ...good, clump: 0.5 }))).toEqual(CLUSTER_FIELDS);
     expect(saveProject({ style: styleOf(good), camera: defaultCamera(), activeColour: [0, 0, 0] })).toContain(
       '{"id":1,"points":[[0,10,0],[0,8,0],[0,6,0]],"twist":[0,0,0],"radius":1,"density":0.5,"frizz":0,' +
         '"colour":[0.16,0.1,0.06],"pins":[],"rootNormal":[0,1,0],"seed":2654435761}',
