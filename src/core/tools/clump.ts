@@ -19,7 +19,7 @@ export const clumpTool = defineTool({
       end: 'eraser',
       levels: [1, 2, 3],
       startsOn: 'hair',
-      says: 'eraser, scribble: clump into a lock by the scribble amplitude (1 closest, 2 all on the ray, 3 clusters rooted under the start)',
+      says: 'eraser, scribble: clump into a lock by the amplitude (1 closest, 2 on the ray, 3 rooted under)',
     },
   ],
   cursor: 'style',

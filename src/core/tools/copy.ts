@@ -124,7 +124,7 @@ export const copyTool = defineTool({
       levels: [1, 2],
       doubleTap: true,
       startsOn: 'hair',
-      says: 'eraser, tap on hair then drag from there at once: copy (1 closest, 2 all on the ray); a straight drag puts one copy at its end, a curved one stamps a copy every cluster width',
+      says: 'eraser, tap on hair and drag from it at once: copy (1 closest, 2 on the ray); a curve stamps a hairline',
     },
   ],
   cursor: 'implant',
