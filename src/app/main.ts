@@ -1,8 +1,9 @@
 // The page: one perspective view of the head, the buttons, the help, and the engine fed by the
 // pointer. Small on purpose: each part lives in its own module and is wired here.
 import './no-eval.ts';
-import { Engine, replay, type Feedback } from '../core/engine.ts';
+import { Engine, type Feedback } from '../core/engine.ts';
 import { emptyHairstyle, NEW_HEAD, type Hairstyle } from '../core/hair/hairstyle.ts';
+import { NEW_WORK } from './new-work.ts';
 import { parseSessionLog, stringifySessionLog, type SessionEvent, type SessionLog } from '../core/io/session.ts';
 import { defaultSurface, headVersion } from '../core/surface/default.ts';
 import { defaultCamera, project } from '../core/view/camera.ts';
@@ -20,12 +21,15 @@ import { scalpNote } from './scalp-note.ts';
 import { cursorUpdater } from './cursor.ts';
 import { createInk } from './ink.ts';
 import { StrandCache } from '../core/strands/cache.ts';
+import { FillCache } from '../core/strands/fill-cache.ts';
+import type { Cluster } from '../core/hair/cluster.ts';
 import { downloadText } from './files.ts';
 import { createProjectFiles } from './project-files.ts';
 import { resumeFromAutosave, startAutosave } from './autosave.ts';
 import { loadDefaultHead } from './head-cache.ts';
 import type { EmbeddedMesh } from '../core/io/project.ts';
 import type { Scene } from '../core/io/project-surface.ts';
+import { replaySession } from '../core/io/session-scene.ts';
 
 const app = document.getElementById('app')!;
 const canvas = document.getElementById('view') as HTMLCanvasElement;
@@ -44,6 +48,7 @@ let embedded: EmbeddedMesh | undefined = resumed && 'scene' in resumed ? resumed
 const view = createHairView(canvas);
 view.setSurface(scene.mesh);
 let strands = new StrandCache(scene.field);
+let fill = new FillCache(scene.mesh, scene.field);
 const ink = createInk(inkCanvas);
 const setCursor = cursorUpdater(canvas);
 const help = createHelp(app);
@@ -55,6 +60,7 @@ let engine =
     ? resumed.engine
     : new Engine({
         ...scene,
+        ...NEW_WORK,
         camera: defaultCamera(Math.max(1, innerWidth), Math.max(1, innerHeight)),
         style: emptyHairstyle(NEW_HEAD),
       });
@@ -75,14 +81,7 @@ function showScene(next: Scene): void {
   scene = next;
   view.setSurface(next.mesh);
   strands = new StrandCache(next.field);
-}
-
-/** Replays a log on the head it was recorded on (a log without a style: the first default head). */
-function replayOnItsHead(log: SessionLog): void {
-  const ref = log.style?.surface;
-  if (ref?.kind !== 'mesh') showScene(defaultSurface(headVersion(ref)));
-  useEngine(replay(log, scene));
-  autosave.watch(engine);
+  fill = new FillCache(next.mesh, next.field);
 }
 
 function useEngine(next: Engine): void {
@@ -127,6 +126,25 @@ function pinPositions(style: Hairstyle): Vec3[] {
     pinsOf = { style, pins };
   }
   return pinsOf.pins;
+}
+
+/**
+ * The clusters' strands and the fill's, and the hairstyle as the renderer reads it: each fill group
+ * is drawn like one more cluster, in the colour of the cluster it is nearest to.
+ */
+function hairOf(style: Hairstyle): { style: Hairstyle; strands: ReadonlyMap<number, ClusterStrands> } {
+  const byCluster = strands.update(style);
+  const groups = fill.update(style);
+  if (groups.size === 0) return { style, strands: byCluster };
+  const all = new Map<number, ClusterStrands>(byCluster);
+  const extra: Cluster[] = [];
+  const byId = new Map(style.clusters.map((c) => [c.id, c]));
+  for (const [id, g] of groups) {
+    all.set(id, g);
+    const src = byId.get(g.sourceId);
+    if (src) extra.push({ ...src, id });
+  }
+  return { style: { ...style, clusters: [...style.clusters, ...extra] }, strands: all };
 }
 
 let lastFullStyle: Hairstyle | null = null;
@@ -186,8 +204,9 @@ function draw(): void {
   queued = false;
   const style = engine.style;
   if (style !== shownStyle) {
-    shownStrands = strands.update(style);
-    view.setHair(style, shownStrands);
+    const hair = hairOf(style);
+    shownStrands = hair.strands;
+    view.setHair(hair.style, shownStrands);
     shownStyle = style;
     redraw = true;
   }
@@ -242,6 +261,8 @@ const toolbar = createToolbar(hud, app, {
   downloadLog: () => saveLog(`hairsketch-session-${new Date().toISOString().replace(/[:.]/g, '-')}.json`),
   level: (level) => send({ type: 'command', name: 'level', level, t: stamp() }),
   eraser: () => send({ type: 'command', name: 'eraser', t: stamp() }),
+  fill: () => send({ type: 'command', name: 'fill', t: stamp() }),
+  mirror: () => send({ type: 'command', name: 'mirror', t: stamp() }),
   help: () => help.toggle(),
 });
 
@@ -256,10 +277,23 @@ const files = createProjectFiles(app, hud, {
     useEngine(nextEngine);
     autosave.watch(nextEngine);
   },
-  strands: (style) => strands.update(style),
-  replayLog: (text) => replayOnItsHead(parseSessionLog(text)),
+  strands: (style) => hairOf(style).strands,
+  replayLog: (text) => showReplay(replaySession(parseSessionLog(text))),
+  now: stamp,
   view,
 });
+
+/** Shows a replayed engine on the surface its log ended on (the current scene if it is that one). */
+function showReplay(next: Engine): void {
+  if (next.surface !== scene.surface) {
+    scene = { surface: next.surface, field: next.field, mesh: next.surface.mesh };
+    view.setSurface(scene.mesh);
+    strands = new StrandCache(scene.field);
+  }
+  embedded = next.embedded;
+  useEngine(next);
+  autosave.watch(next);
+}
 
 const saveLog = (name: string): void => downloadText(name, stringifySessionLog(engine.sessionLog()));
 
@@ -322,7 +356,7 @@ draw();
   surfaceHit: (origin: Vec3, dir: Vec3) => scene.surface.raycast(origin, dir)?.point ?? null,
   sessionLog: (): SessionLog => engine.sessionLog(),
   /** Replays a log (object or JSON text) into a fresh engine and shows it. */
-  load: (log: unknown) => replayOnItsHead(parseSessionLog(log)),
+  load: (log: unknown) => showReplay(replaySession(parseSessionLog(log))),
   files,
   autosave,
   resumed: resumed ? ('error' in resumed ? resumed.error : (resumed.note ?? 'resumed')) : null,

@@ -3,10 +3,11 @@
 // new hairstyle on; the Export buttons write USD, OBJ and PNG. A file that cannot be opened
 // is said in the page and changes nothing.
 import { parseSessionLog } from '../core/io/session.ts';
+import { NEW_WORK } from './new-work.ts';
+import { midPlane } from '../core/hair/mirror.ts';
 import { Engine } from '../core/engine.ts';
+import { exportAbc } from '../core/io/abc.ts';
 import type { Hairstyle } from '../core/hair/hairstyle.ts';
-import { emptyHairstyle } from '../core/hair/hairstyle.ts';
-import { meshHash } from '../core/io/mesh-hash.ts';
 import {
   describeLoadedMesh,
   MESH_EXTENSIONS,
@@ -23,13 +24,15 @@ import {
   type EmbeddedMesh,
   type Project,
 } from '../core/io/project.ts';
-import { framingCamera, meshScene, projectScene, type Scene } from '../core/io/project-surface.ts';
+import { meshScene, projectScene, type Scene } from '../core/io/project-surface.ts';
 import { UNITS, UP_AXES, type Units, type UpAxis } from '../core/io/units.ts';
 import { exportUsd } from '../core/io/usd.ts';
 import type { ClusterStrands } from '../core/strands/types.ts';
 import { MeshError } from '../core/surface/mesh.ts';
 import { withViewport } from '../core/view/camera.ts';
 import type { HairView } from '../render/types.ts';
+
+export type ExportKind = 'usd-strands' | 'usd-guides' | 'abc' | 'obj' | 'obj-m' | 'png' | 'png-sheet';
 
 export interface FilesHost {
   engine(): Engine;
@@ -44,6 +47,8 @@ export interface FilesHost {
   strands(style: Hairstyle): ReadonlyMap<number, ClusterStrands>;
   /** Opens a session log (hairsketch-session JSON); throws with a message when it is bad. */
   replayLog(text: string): void;
+  /** The time stamp the page gives its events (ms). */
+  now(): number;
   readonly view: HairView;
 }
 
@@ -52,7 +57,7 @@ export interface ProjectFiles {
   /** Asks for a file and opens it. */
   load(): void;
   open(file: File, opts?: ReadOptions): Promise<boolean>;
-  exportAs(kind: 'usd-strands' | 'usd-guides' | 'obj' | 'png' | 'png-sheet'): Promise<void>;
+  exportAs(kind: ExportKind): Promise<void>;
   /** Asks before the hairstyle is replaced (when it has clusters); false: keep the work. */
   mayReplace(what: string): boolean;
   /** Shows a message in the page, with an optional control after it (a button). */
@@ -148,9 +153,12 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
     const cur = host.engine().camera;
     const engine = new Engine({
       ...scene,
+      ...NEW_WORK,
       camera: withViewport(p.camera, cur.width, cur.height),
+      ...(p.mesh ? { mirrorPlane: midPlane(scene.mesh) } : {}),
       style: p.style,
       activeColour: p.activeColour,
+      embedded: p.mesh,
     });
     host.show(scene, engine, p.mesh);
     name = baseName(fileName);
@@ -178,14 +186,11 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
     const m = await readMesh(bytes, file.name, opts);
     if (ask && !mayReplace(`Start a new hairstyle on ${file.name}`)) return false;
     const scene = meshScene(m.mesh);
-    const ref = { kind: 'mesh' as const, name: file.name, hash: meshHash(m.mesh) };
-    const engine = new Engine({
-      ...scene,
-      camera: framingCamera(scene.mesh, host.engine().camera),
-      style: emptyHairstyle(ref),
-      activeColour: host.engine().activeColour,
-    });
-    host.show(scene, engine, { mesh: m.mesh, name: file.name, sourceUnits: m.units, sourceUpAxis: m.upAxis });
+    const embedded = { mesh: m.mesh, name: file.name, sourceUnits: m.units, sourceUpAxis: m.upAxis };
+    // the same engine, so the session log records the load (and each units or axis change)
+    const engine = host.engine();
+    engine.loadMesh(embedded, scene, host.now());
+    host.show(scene, engine, embedded);
     name = baseName(file.name);
     say(`${describeLoadedMesh(m)}.`, false, meshChoices(file, m.units, m.unitsGuessed, m.upAxis));
     return true;
@@ -253,7 +258,7 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
     say(`Saved ${name}${PROJECT_EXTENSION}.`);
   }
 
-  async function exportAs(kind: 'usd-strands' | 'usd-guides' | 'obj' | 'png' | 'png-sheet'): Promise<void> {
+  async function exportAs(kind: ExportKind): Promise<void> {
     try {
       if (kind === 'png' || kind === 'png-sheet') {
         // A clean picture: hair opaque, no overlays, at the size chosen beside the buttons.
@@ -274,12 +279,19 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
         mode,
         strands: mode === 'strands' ? host.strands(styleNow) : undefined,
       } as const;
-      const bytes = kind === 'obj' ? exportObj(input) : exportUsd(input);
-      const file = kind === 'obj' ? `${name}.obj` : `${name}${kind === 'usd-guides' ? '-guides' : ''}.usda`;
-      download(
-        file,
-        new Blob([bytes as Uint8Array<ArrayBuffer>], { type: kind === 'obj' ? 'model/obj' : 'model/vnd.usda' }),
-      );
+      const obj = kind === 'obj' || kind === 'obj-m';
+      const bytes = obj
+        ? exportObj({ ...input, units: kind === 'obj-m' ? 'm' : 'cm' })
+        : kind === 'abc'
+          ? exportAbc(input)
+          : exportUsd(input);
+      const file = obj
+        ? `${name}${kind === 'obj-m' ? '-m' : ''}.obj`
+        : kind === 'abc'
+          ? `${name}.abc`
+          : `${name}${kind === 'usd-guides' ? '-guides' : ''}.usda`;
+      const type = obj ? 'model/obj' : kind === 'abc' ? 'application/octet-stream' : 'model/vnd.usda';
+      download(file, new Blob([bytes as Uint8Array<ArrayBuffer>], { type }));
       say(`Exported ${file} (${(bytes.length / 1048576).toFixed(1)} MB).`);
     } catch (e) {
       say(`Export failed: ${(e as Error).message}`, true);
@@ -293,7 +305,13 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
   const exports: [string, string, Parameters<typeof exportAs>[0]][] = [
     ['USD', 'Export every strand as USD (.usda): Blender, Houdini, Maya, Omniverse', 'usd-strands'],
     ['USD guides', "Export only each cluster's control curve as USD", 'usd-guides'],
-    ['OBJ', 'Export the head and every strand as OBJ polylines', 'obj'],
+    [
+      'Alembic',
+      'Export every strand and guide as Alembic curves (.abc) with groom attributes: Unreal, Houdini, Maya',
+      'abc',
+    ],
+    ['OBJ', 'Export the head and every strand as OBJ polylines, in centimetres', 'obj'],
+    ['OBJ (m)', 'The same OBJ in metres (what Blender assumes for OBJ numbers)', 'obj-m'],
     ['PNG', 'Save a picture of the current view without the editing overlays', 'png'],
     ['Sheet', 'Save front, side, back and three-quarter views in one picture', 'png-sheet'],
   ];

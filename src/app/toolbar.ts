@@ -12,6 +12,8 @@ export interface ToolbarActions {
   home(): void;
   level(l: Level): void;
   eraser(): void;
+  fill(): void;
+  mirror(): void;
   help(): void;
 }
 
@@ -51,6 +53,13 @@ export function createToolbar(hud: HTMLElement, app: HTMLElement, act: ToolbarAc
     button(String(l), `Level ${l} for mouse and touch (key ${l})`, () => act.level(l), `btn-level-${l}`),
   );
   const eraser = button('Eraser', 'Eraser end for mouse and touch (E, or hold Alt)', act.eraser, 'btn-eraser');
+  const fill = button('Fill', 'Fill between the clusters on/off (F)', act.fill, 'btn-fill');
+  const mirror = button(
+    'Mirror',
+    "Mirror every stroke across the head's mid-plane on/off (M)",
+    act.mirror,
+    'btn-mirror',
+  );
   hud.append(
     group(
       button(
@@ -67,6 +76,8 @@ export function createToolbar(hud: HTMLElement, app: HTMLElement, act: ToolbarAc
     group(undo, redo),
     sep(),
     group(...levels, eraser),
+    sep(),
+    group(fill, mirror),
     sep(),
     group(
       button('Log', 'Download the session log', act.downloadLog, 'btn-log'),
@@ -88,11 +99,14 @@ export function createToolbar(hud: HTMLElement, app: HTMLElement, act: ToolbarAc
         b.classList.toggle('on', fb.level === i + 1);
       });
       eraser.classList.toggle('on', fb.eraser);
+      fill.classList.toggle('on', fb.fill);
+      mirror.classList.toggle('on', fb.mirror !== null);
       // written on every engine change (each pointer sample): touch the DOM only when something shown changed
-      const key = [fb.level, fb.eraser, info.clusters, info.strands, info.outcome, info.note].join('|');
+      const modes = `${fb.fill ? ' · fill' : ''}${fb.mirror ? ` · mirror ${fb.mirror.axis} = ${fb.mirror.at.toFixed(1)}` : ''}`;
+      const key = [fb.level, fb.eraser, info.clusters, info.strands, info.outcome, info.note, modes].join('|');
       if (key !== shown) {
         shown = key;
-        status.innerHTML = `Level <b>${fb.level}</b> · <b>${fb.eraser ? 'eraser' : 'tip'}</b> · ${info.clusters} clusters, ${info.strands} strands`;
+        status.innerHTML = `Level <b>${fb.level}</b> · <b>${fb.eraser ? 'eraser' : 'tip'}</b> · ${info.clusters} clusters, ${info.strands} strands${modes}`;
         if (info.outcome) {
           const last = document.createElement('span');
           last.id = 'outcome';

@@ -9,6 +9,7 @@ import type { Level } from '../sketch/pressure.ts';
 import type { Sample } from '../sketch/sample.ts';
 import type { Targets } from '../sketch/targets.ts';
 import type { CursorKind } from '../tools/tool.ts';
+import type { MirrorPlane } from '../hair/mirror.ts';
 
 export type { CursorKind };
 
@@ -37,6 +38,10 @@ export interface Feedback {
   readonly message: string | null;
   readonly canUndo: boolean;
   readonly canRedo: boolean;
+  /** The committed hairstyle's fill is on. */
+  readonly fill: boolean;
+  /** Strokes are mirrored (the plane), or null. */
+  readonly mirror: MirrorPlane | null;
 }
 
 export interface FeedbackState {
@@ -59,6 +64,8 @@ export interface FeedbackState {
   readonly message: string | null;
   readonly canUndo: boolean;
   readonly canRedo: boolean;
+  readonly fill: boolean;
+  readonly mirror: MirrorPlane | null;
 }
 
 export function computeFeedback(s: FeedbackState): Feedback {
@@ -86,7 +93,8 @@ export function computeFeedback(s: FeedbackState): Feedback {
     cursor,
     level,
     eraser,
-    hairOpacity: level3 ? LEVEL3_HAIR_OPACITY : 1,
+    // see-through only while the pointer is over the head at level 3 (paper 4.1), not for being at level 3
+    hairOpacity: level3 && footprint ? LEVEL3_HAIR_OPACITY : 1,
     highlightIds,
     footprint,
     pointer: h ? { x: h.x, y: h.y } : null,
@@ -97,6 +105,8 @@ export function computeFeedback(s: FeedbackState): Feedback {
     message: s.message,
     canUndo: s.canUndo,
     canRedo: s.canRedo,
+    fill: s.fill,
+    mirror: s.mirror,
   };
 }
 
@@ -127,6 +137,8 @@ export function sameFeedback(a: Feedback, b: Feedback): boolean {
     a.wheel === b.wheel &&
     a.message === b.message &&
     a.canUndo === b.canUndo &&
-    a.canRedo === b.canRedo
+    a.canRedo === b.canRedo &&
+    a.fill === b.fill &&
+    a.mirror === b.mirror
   );
 }

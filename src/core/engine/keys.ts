@@ -8,7 +8,9 @@ export type EngineAction =
   | { readonly kind: 'level'; readonly level: Level }
   | { readonly kind: 'eraser' }
   | { readonly kind: 'cancel' }
-  | { readonly kind: 'home' };
+  | { readonly kind: 'home' }
+  | { readonly kind: 'fill' }
+  | { readonly kind: 'mirror' };
 
 export interface KeyBinding {
   /** KeyboardEvent.key, lower case for letters. */
@@ -50,6 +52,14 @@ export const KEY_BINDINGS: readonly KeyBinding[] = [
     label: 'E',
     says: 'eraser on/off for mouse and touch (or hold Alt while drawing)',
     action: { kind: 'eraser' },
+  },
+  { key: 'f', ctrl: false, label: 'F', says: 'fill between the clusters on/off', action: { kind: 'fill' } },
+  {
+    key: 'm',
+    ctrl: false,
+    label: 'M',
+    says: "mirror every stroke across the head's mid-plane on/off",
+    action: { kind: 'mirror' },
   },
   { key: 'z', ctrl: true, shift: false, label: 'Ctrl+Z', says: 'undo', action: { kind: 'undo' } },
   { key: 'z', ctrl: true, shift: true, label: 'Ctrl+Shift+Z', says: 'redo', action: { kind: 'redo' } },

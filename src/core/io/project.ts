@@ -82,7 +82,8 @@ const defaultHeadSchema = z
     path: ['params'],
   });
 
-const meshSurfaceSchema = z
+/** An embedded mesh as project files (and session logs) hold it. */
+export const meshSurfaceSchema = z
   .object({
     kind: z.literal('mesh'),
     name: z.string().max(256),
@@ -129,10 +130,13 @@ const projectSchema = z
       .min(1)
       .max(2 ** 31 + 1),
     clusters: z.array(clusterSchema).max(L.maxClusters),
+    /** Fill between the clusters (absent in older projects: off). */
+    fill: z
+      .object({ on: z.boolean(), density: z.number().min(0).max(1) })
+      .strict()
+      .optional(),
   })
   .strict();
-
-type ProjectJson = z.infer<typeof projectSchema>;
 
 // ---- save ---------------------------------------------------------------------------------
 
@@ -167,10 +171,17 @@ function surfaceJson(p: Project): Record<string, unknown> {
   if (!m) throw new Error('saveProject: the hairstyle grows on a mesh, but no mesh was given');
   const hash = meshHash(m.mesh);
   if (hash !== s.hash) throw new Error(`saveProject: the mesh's hash ${hash} is not the surface's ${s.hash}`);
-  const out: Record<string, unknown> = {
+  return embeddedMeshJson(m, s.name);
+}
+
+export type MeshSurfaceJson = z.infer<typeof meshSurfaceSchema>;
+
+/** An embedded mesh as JSON (the `surface` of a project file on a mesh), under `name`. */
+export function embeddedMeshJson(m: EmbeddedMesh, name = m.name): MeshSurfaceJson {
+  const out: MeshSurfaceJson = {
     kind: 'mesh',
-    name: s.name,
-    hash,
+    name,
+    hash: meshHash(m.mesh),
     units: 'cm',
     upAxis: '+Y',
     source: { units: m.sourceUnits, upAxis: m.sourceUpAxis },
@@ -202,6 +213,7 @@ export function saveProject(p: Project): string {
     `"camera":${exactJson(camera)},\n` +
     `"activeColour":${exactJson(p.activeColour)},\n` +
     `"nextId":${JSON.stringify(p.style.nextId)},\n` +
+    (p.style.fill ? `"fill":${exactJson({ on: p.style.fill.on, density: p.style.fill.density })},\n` : '') +
     `"clusters":[`;
   const body = p.style.clusters.map(clusterJson).join(',\n');
   return head + (body ? '\n' + body + '\n' : '') + ']}\n';
@@ -282,7 +294,8 @@ function checkHeader(raw: unknown): string | null {
   return oversizedClusters(o.clusters, 'clusters');
 }
 
-function readMesh(s: Extract<ProjectJson['surface'], { kind: 'mesh' }>): (EmbeddedMesh & { hash: string }) | string {
+/** Decodes and checks an embedded mesh; a message saying what is wrong otherwise. */
+export function readMesh(s: MeshSurfaceJson): (EmbeddedMesh & { hash: string }) | string {
   const positions = decodeFloat32(s.positions);
   if (!positions) return 'surface.positions: expected base64 of little-endian float32 values';
   if (positions.length !== s.vertexCount * 3)
@@ -369,7 +382,9 @@ export function loadProject(text: string): LoadResult {
   } else {
     surface = headRef(j.surface.version, j.surface.params);
   }
-  const style: Hairstyle = { surface, clusters, nextId: j.nextId };
+  const style: Hairstyle = j.fill
+    ? { surface, clusters, nextId: j.nextId, fill: { on: j.fill.on, density: j.fill.density } }
+    : { surface, clusters, nextId: j.nextId };
   const camera: Camera = { ...j.camera };
   const activeColour = [...j.activeColour] as unknown as Colour;
   return { ok: true, project: mesh ? { style, camera, activeColour, mesh } : { style, camera, activeColour } };

@@ -8,7 +8,7 @@ import type { Hairstyle } from '../hair/hairstyle.ts';
 import type { Camera } from '../view/camera.ts';
 import { HISTORY_FILE_LIMITS } from './history-file.ts';
 import { parseJsonText } from './json-text.ts';
-import { issuesText, PROJECT_LIMITS } from './project.ts';
+import { issuesText, meshSurfaceSchema, PROJECT_LIMITS } from './project.ts';
 
 export const SESSION_FORMAT = 'hairsketch-session';
 export const SESSION_VERSION = 1;
@@ -52,15 +52,28 @@ export const ResizeEventSchema = z.object({
   t: time,
 });
 
-/** Buttons on the page: undo, redo, new hairstyle, level and eraser choice, a chosen colour. */
+/** The mirror plane: normal along an axis, through `at` on that axis (cm). */
+export const MirrorSchema = z.object({ axis: z.enum(['x', 'y', 'z']), at: num }).strict();
+
+/** Buttons on the page: undo, redo, new hairstyle, level and eraser choice, a chosen colour, fill and mirror toggles. */
 export const CommandEventSchema = z.object({
   type: z.literal('command'),
-  name: z.enum(['undo', 'redo', 'new', 'level', 'eraser', 'colour']),
+  name: z.enum(['undo', 'redo', 'new', 'level', 'eraser', 'colour', 'fill', 'mirror']),
   level: z.union([z.literal(1), z.literal(2), z.literal(3)]).optional(),
   on: z.boolean().optional(),
   colour: z.tuple([unit, unit, unit]).optional(),
+  /** For 'mirror': the plane to mirror across from now on. */
+  axis: z.enum(['x', 'y', 'z']).optional(),
+  at: num.optional(),
   t: time,
 });
+
+/**
+ * A mesh opened during the session (also each change of its units or up axis, which reads the
+ * file again): the mesh itself as project files embed it, converted to cm and +Y up, with the
+ * units and axis it was read as. The hairstyle starts anew on it.
+ */
+export const SurfaceEventSchema = z.object({ type: z.literal('surface'), mesh: meshSurfaceSchema, t: time });
 
 export const SessionEventSchema = z.discriminatedUnion('type', [
   PointerEventSchema,
@@ -68,12 +81,14 @@ export const SessionEventSchema = z.discriminatedUnion('type', [
   WheelEventSchema,
   ResizeEventSchema,
   CommandEventSchema,
+  SurfaceEventSchema,
 ]);
 
 export type PointerInput = z.infer<typeof PointerEventSchema>;
 export type KeyInput = z.infer<typeof KeyEventSchema>;
 export type WheelInput = z.infer<typeof WheelEventSchema>;
 export type CommandInput = z.infer<typeof CommandEventSchema>;
+export type SurfaceInput = z.infer<typeof SurfaceEventSchema>;
 export type SessionEvent = z.infer<typeof SessionEventSchema>;
 
 const CameraSchema = z.object({
@@ -106,6 +121,7 @@ const HairstyleSchema = z.object({
     .int()
     .min(1)
     .max(MAX_CLUSTER_ID + 1),
+  fill: z.object({ on: z.boolean(), density: unit }).optional(),
 });
 
 export const SessionLogSchema = z.object({
@@ -119,6 +135,14 @@ export const SessionLogSchema = z.object({
     level: z.union([z.literal(1), z.literal(2), z.literal(3)]),
     eraser: z.boolean(),
     activeColour: z.tuple([unit, unit, unit]),
+    /** New curves take their depth from the head (absent: the paper's depth only, as before). */
+    followHead: z.boolean().optional(),
+    /** New hairstyles (the bald head it starts on, 'new') have fill on (absent: off, as before). */
+    fill: z.boolean().optional(),
+    /** Strokes are mirrored across this plane (absent: no mirror). */
+    mirror: MirrorSchema.optional(),
+    /** Where mirror goes when switched on (absent: x = 0, the default head's mid-plane). */
+    mirrorPlane: MirrorSchema.optional(),
     /** Which gesture decision the strokes were read with (see RecognizerVersion); absent: 1, as logs made before it. */
     recognizer: z.union([z.literal(1), z.literal(2)]).optional(),
     /** How the colour wheel's 30 px clearance is measured (see PickingVersion); absent: 1, as logs made before it. */
@@ -126,6 +150,8 @@ export const SessionLogSchema = z.object({
   }),
   /** The hairstyle when recording started (a loaded project); absent: a bald head. */
   style: HairstyleSchema.optional(),
+  /** The mesh that hairstyle grows on, embedded; absent: the default head. */
+  surface: meshSurfaceSchema.optional(),
   /** Undo and redo steps the engine started with (a resumed autosave), nearest the present last. */
   history: z.object({ past: z.array(HairstyleSchema), future: z.array(HairstyleSchema) }).optional(),
   events: z.array(SessionEventSchema),
@@ -211,6 +237,17 @@ export function parseSessionLog(input: unknown): SessionLog {
     return st;
   };
   const style = log.style ? rebuild(log.style, 'starting hairstyle') : undefined;
+  const start = style?.surface ?? { kind: 'default-head' };
+  if (start.kind === 'mesh' && start.hash !== log.surface?.hash)
+    throw new SessionLogError(
+      log.surface
+        ? `session log's starting mesh "${log.surface.name}" is not the one its hairstyle grows on ("${start.name}")`
+        : `session log was recorded on the mesh "${start.name}", which it does not hold (logs from before meshes were recorded cannot be replayed)`,
+    );
+  if (start.kind !== 'mesh' && log.surface)
+    throw new SessionLogError(
+      `session log holds the mesh "${log.surface.name}", but its hairstyle grows on the default head`,
+    );
   const history = log.history
     ? {
         past: log.history.past.map((h, i) => rebuild(h, `undo step ${i}`)),
