@@ -27,6 +27,8 @@ const clusterShape = {
   pins: z.array(z.number().int().min(1)).max(MAX_CONTROL_POINTS),
   rootNormal: vec3Schema,
   seed: z.number().int().min(0).max(0xffffffff),
+  /** Absent means 0 (files from before it); makeCluster writes it only above 0. */
+  clump: unit.optional(),
 };
 
 /** The fields of a cluster, in the order files write them. */
@@ -77,7 +79,7 @@ void fieldsMatch;
 /** A checked cluster as a Cluster, every number exactly as written (the schema enforced every rule). */
 export function clusterFromData(c: ClusterData): Cluster {
   const out: Record<string, unknown> = {};
-  for (const k of CLUSTER_FIELDS) out[k] = c[k];
+  for (const k of CLUSTER_FIELDS) if (c[k] !== undefined) out[k] = c[k]; // an absent optional stays absent
   return out as unknown as Cluster;
 }
 
@@ -87,7 +89,8 @@ export function clusterFields<K extends keyof Cluster = never>(
   skip: readonly K[] = [],
 ): Omit<Cluster, K> {
   const out: Record<string, unknown> = {};
-  for (const k of CLUSTER_FIELDS) if (!skip.includes(k as K)) out[k] = (c as Cluster)[k];
+  for (const k of CLUSTER_FIELDS)
+    if (!skip.includes(k as K) && (c as Cluster)[k] !== undefined) out[k] = (c as Cluster)[k];
   return out as Omit<Cluster, K>;
 }
 

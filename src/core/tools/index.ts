@@ -2,7 +2,9 @@
 // the help overlay and the README's grammar table are all derived from it.
 import { grammarOf } from '../sketch/grammar.ts';
 import { colourTool } from './colour.ts';
+import { clumpTool } from './clump.ts';
 import { combTool } from './comb.ts';
+import { copyTool } from './copy.ts';
 import { cutTool } from './cut.ts';
 import { densityTool } from './density.ts';
 import { frizzTool } from './frizz.ts';
@@ -21,6 +23,8 @@ export const TOOLS = [
   combTool,
   hairpinTool,
   colourTool,
+  copyTool,
+  clumpTool,
 ];
 
 export type ToolName = (typeof TOOLS)[number]['name'];
