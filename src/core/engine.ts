@@ -116,7 +116,7 @@ export class Engine {
   private readonly recognize: (stroke: Stroke) => Gesture;
   private readonly history: History<Hairstyle>;
   private readonly recorder: SessionRecorder;
-  private readonly taps = new TapTracker();
+  private readonly taps: TapTracker;
   private readonly listeners = new Set<() => void>();
   private readonly followHead: boolean;
   private readonly newFill: boolean;
@@ -150,6 +150,7 @@ export class Engine {
     const recognizer = opts.recognizer ?? RECOGNIZER_VERSION;
     this.recognize = opts.recognize ?? ((s) => recognizeGesture(s, recognizer));
     this.picking = opts.picking ?? PICKING_VERSION;
+    this.taps = new TapTracker(this.picking >= 2);
     this.cam = opts.camera;
     this.homeCamera = opts.camera;
     this.stickyLevel = opts.level ?? 3;

@@ -7,6 +7,9 @@ import type { Stroke } from './sample.ts';
 export class TapTracker {
   private prev: { stroke: Stroke; end: number } | null = null;
 
+  /** tapThenDrag: an eraser drag right after an eraser tap counts too (off for logs made before copying). */
+  constructor(private readonly tapThenDrag = true) {}
+
   /**
    * Whether this finished stroke is the second tap of a double tap, or an eraser drag begun at
    * once where an eraser tap ended (copying); a first tap is remembered. Tip drags after a tap
@@ -18,7 +21,7 @@ export class TapTracker {
       this.prev !== null &&
       (gesture === 'tap'
         ? isDoubleTap(this.prev.stroke, this.prev.end, stroke)
-        : stroke.eraser && followsTap(this.prev.stroke, this.prev.end, stroke));
+        : this.tapThenDrag && stroke.eraser && followsTap(this.prev.stroke, this.prev.end, stroke));
     this.prev = gesture === 'tap' && !double && last ? { stroke, end: last.t } : null;
     return double;
   }

@@ -32,7 +32,8 @@ export const LENGTHEN_RADIUS_PX = 16;
 /**
  * How "no hair or head within 30 px" (the colour wheel's clearance, paper 4.7) is measured:
  * 1 from a cluster's control curve (logs made before version 2), 2 from the hair as drawn, its
- * silhouette, so a stroke that starts on the edge of a lock acts on the lock.
+ * silhouette, so a stroke that starts on the edge of a lock acts on the lock. Version 2 also
+ * reads an eraser drag begun right where an eraser tap ended as one stroke (copying).
  */
 export type PickingVersion = 1 | 2;
 export const PICKING_VERSION: PickingVersion = 2;

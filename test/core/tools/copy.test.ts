@@ -118,6 +118,10 @@ describe('copy', () => {
     const tipTaps = new TapTracker();
     tipTaps.next('tap', stroke([[100, 100]]));
     expect(tipTaps.next('smooth', { ...later, eraser: false })).toBe(false);
+    // logs made before copying (picking version 1) read that pair as a tap and a cut, as they did
+    const old = new TapTracker(false);
+    expect(old.next('tap', tap)).toBe(false);
+    expect(old.next('smooth', later)).toBe(false);
   });
 
   it('turnBetween is a rotation taking a to b (property)', () => {
