@@ -239,7 +239,7 @@ describe('styling tools in the page', () => {
 
   it('colour wheel: level 2 or 3 away from geometry chooses the colour under the pen, level 1 nothing; the next cluster takes it', async () => {
     await fresh();
-    await tp.pen.stroke(line([60, 90], [100, 70], 10), FORCE[2], 2);
+    await tp.pen.stroke(line([60, 220], [100, 200], 10), FORCE[2], 2);
     expect(await tp.lastStroke()).toMatchObject({ tool: 'colour', level: 2 });
     const stroke = await lastLoggedStroke();
     const a = stroke.samples[0]!,
@@ -247,11 +247,11 @@ describe('styling tools in the page', () => {
     const chosen = colourAt(b.x - a.x, b.y - a.y)!;
     expect(await tp.activeColour()).toEqual([...chosen]);
     // level 1 (the wheel follows the pen) chooses nothing
-    await tp.pen.stroke(line([60, 90], [100, 70], 10), FORCE[1], 2);
+    await tp.pen.stroke(line([60, 220], [100, 200], 10), FORCE[1], 2);
     expect(await tp.lastStroke()).toMatchObject({ tool: 'colour', level: 1 });
     expect(await tp.activeColour()).toEqual([...chosen]);
     // level 3 chooses like level 2
-    await tp.pen.stroke(line([60, 90], [40, 120], 10), FORCE[3], 2);
+    await tp.pen.stroke(line([60, 220], [40, 250], 10), FORCE[3], 2);
     expect(await tp.lastStroke()).toMatchObject({ tool: 'colour', level: 3 });
     const s3 = await lastLoggedStroke();
     const third = colourAt(
@@ -303,21 +303,21 @@ describe('styling tools in the page', () => {
         button: 'left',
         clickCount: 1,
       } as never);
-    await tp.pen.hover(90, 110);
-    expect(await wheel()).toMatchObject({ display: 'block', opacity: '0.5', fixed: 'false', cx: 90, cy: 110 });
-    await tp.pen.hover(100, 120);
-    expect(await wheel()).toMatchObject({ cx: 100, cy: 120 });
+    await tp.pen.hover(90, 240);
+    expect(await wheel()).toMatchObject({ display: 'block', opacity: '0.5', fixed: 'false', cx: 90, cy: 240 });
+    await tp.pen.hover(100, 250);
+    expect(await wheel()).toMatchObject({ cx: 100, cy: 250 });
     // over the head: no wheel
     const [hx, hy] = px(byId(start, 4)!.points[0]!);
     await tp.pen.hover(hx, hy + 40);
     expect((await wheel()).display).toBe('none');
     // press hard away from geometry and move: the wheel stays where the pen went down, opaque
-    await tp.pen.hover(100, 120);
-    await send('mousePressed', 100, 120, FORCE[2], 1);
-    for (let k = 1; k <= 8; k++) await send('mouseMoved', 100 + 5 * k, 120 - 2 * k, FORCE[2], 1);
-    expect(await wheel()).toMatchObject({ display: 'block', opacity: '1', fixed: 'true', cx: 100, cy: 120 });
+    await tp.pen.hover(100, 250);
+    await send('mousePressed', 100, 250, FORCE[2], 1);
+    for (let k = 1; k <= 8; k++) await send('mouseMoved', 100 + 5 * k, 250 - 2 * k, FORCE[2], 1);
+    expect(await wheel()).toMatchObject({ display: 'block', opacity: '1', fixed: 'true', cx: 100, cy: 250 });
     await tp.shot('/tmp/shots/tools-colour-wheel.png');
-    await send('mouseReleased', 140, 104, 0, 0);
+    await send('mouseReleased', 140, 234, 0, 0);
     expect(await tp.lastStroke()).toMatchObject({ tool: 'colour', level: 2 });
     expect(await tp.activeColour()).toEqual([...colourAt(40, -16)!]);
     await tp.shot('/tmp/shots/tools-colour-chosen.png');

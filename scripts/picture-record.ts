@@ -9,7 +9,9 @@ import { resolve } from 'node:path';
 import { Engine } from '../src/core/engine.ts';
 import type { PointerInput as LogPointer } from '../src/core/io/session.ts';
 import { stringifySessionLog } from '../src/core/io/session.ts';
-import { defaultSurface } from '../src/core/surface/default.ts';
+import { defaultSurface, headVersion } from '../src/core/surface/default.ts';
+import { NEW_HEAD } from '../src/core/hair/hairstyle.ts';
+import { NEW_WORK, newWorkStyle } from '../src/app/new-work.ts';
 import { defaultCamera, project } from '../src/core/view/camera.ts';
 
 export const VIEWPORT = { width: 900, height: 700 };
@@ -78,8 +80,14 @@ export class Hand {
 }
 
 function record(): Engine {
-  const scene = defaultSurface();
-  const engine = new Engine({ ...scene, camera: defaultCamera(VIEWPORT.width, VIEWPORT.height) });
+  // as the page starts new work: the mannequin head, locks that follow it, fill between them
+  const scene = defaultSurface(headVersion(NEW_HEAD));
+  const engine = new Engine({
+    ...scene,
+    ...NEW_WORK,
+    camera: defaultCamera(VIEWPORT.width, VIEWPORT.height),
+    style: newWorkStyle(),
+  });
   const hand = new Hand((ev) => engine.handle(ev));
   /** Where the scalp point straight below (x, z) shows in the current view. */
   const scalpPixel = (x: number, z: number): XY | null => {

@@ -47,9 +47,10 @@ const BUTTONS: [string, string][] = [
   ['Undo, Redo', 'as Ctrl+Z and Ctrl+Shift+Z'],
   ['1, 2, 3, Eraser', 'the level and the eraser end for mouse and touch (keys 1, 2, 3 and E)'],
   ['Log', 'download the session log (replay it: npx hairsketch replay session.json -o out.json)'],
-  ['USD, USD guides', "export every strand, or each cluster's control curve, as USD (.usda)"],
-  ['OBJ', 'export the head and every strand as OBJ polylines'],
-  ['PNG', 'save a picture of the view'],
+  ['Fill, Mirror', 'fill the scalp between the clusters; mirror every stroke across the head (keys F and M)'],
+  ['USD, USD guides, Alembic', 'export every strand (or each control curve) as USD, or strands and guides as Alembic'],
+  ['OBJ, OBJ (m)', 'export the head and every strand as OBJ polylines, in cm or in metres'],
+  ['PNG, Sheet', 'a clean picture of the view, or four views in one (size and transparency beside them)'],
 ];
 
 const CURSOR_NAMES: [CursorKind, string][] = [

@@ -2,8 +2,8 @@
 // pointer. Small on purpose: each part lives in its own module and is wired here.
 import './no-eval.ts';
 import { Engine, type Feedback } from '../core/engine.ts';
-import { emptyHairstyle, NEW_HEAD, type Hairstyle } from '../core/hair/hairstyle.ts';
-import { NEW_WORK } from './new-work.ts';
+import { NEW_HEAD, type Hairstyle } from '../core/hair/hairstyle.ts';
+import { NEW_WORK, newWorkStyle } from './new-work.ts';
 import { parseSessionLog, stringifySessionLog, type SessionEvent, type SessionLog } from '../core/io/session.ts';
 import { defaultSurface, headVersion } from '../core/surface/default.ts';
 import { defaultCamera, project } from '../core/view/camera.ts';
@@ -62,7 +62,7 @@ let engine =
         ...scene,
         ...NEW_WORK,
         camera: defaultCamera(Math.max(1, innerWidth), Math.max(1, innerHeight)),
-        style: emptyHairstyle(NEW_HEAD),
+        style: newWorkStyle(),
       });
 let unsubscribe = engine.subscribe(changed);
 let shownStyle: Hairstyle | null = null;

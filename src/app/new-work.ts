@@ -1,5 +1,9 @@
 // Settings the page gives every engine it makes: work drawn now uses the newer behaviour, while a
 // replayed log or a loaded project without them keeps the old one (their absence means off).
 import type { EngineOptions } from '../core/engine.ts';
+import { DEFAULT_FILL, emptyHairstyle, type Hairstyle, NEW_HEAD } from '../core/hair/hairstyle.ts';
 
 export const NEW_WORK: Pick<EngineOptions, 'followHead' | 'fill'> = { followHead: true, fill: true };
+
+/** The hairstyle new work starts from: nothing yet on the mannequin head, fill on. */
+export const newWorkStyle = (): Hairstyle => ({ ...emptyHairstyle(NEW_HEAD), fill: DEFAULT_FILL });

@@ -316,7 +316,7 @@ export class Engine {
     // a new hairstyle on the new mesh: undo never brings back hair grown on another surface
     this.history.restore({
       past: [],
-      present: emptyHairstyle({ kind: 'mesh', name: m.name, hash: ev.mesh.hash }),
+      present: this.emptyStyle(emptyHairstyle({ kind: 'mesh', name: m.name, hash: ev.mesh.hash })),
       future: [],
     });
     this.cam = framingCamera(scene.mesh, this.cam);
