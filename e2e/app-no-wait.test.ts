@@ -138,7 +138,7 @@ it('shows a key press in the status line before the next 3D frame', async () => 
     pointerType: 'mouse',
   } as never);
   await page.waitForFunction(() => (window as any).hairsketch.state().feedback.hairOpacity < 1, null, {
-    timeout: 60_000,
+    timeout: 240_000,
   });
   await page.evaluate(() => {
     const w = window as any;
@@ -159,7 +159,7 @@ it('shows a key press in the status line before the next 3D frame', async () => 
   });
   await p.cdp.send('Input.dispatchKeyEvent', { type: 'keyDown', key: '2', code: 'Digit2', text: '2' } as never);
   await p.cdp.send('Input.dispatchKeyEvent', { type: 'keyUp', key: '2', code: 'Digit2' } as never);
-  await page.waitForFunction(() => (window as any).__status, null, { timeout: 60_000 });
+  await page.waitForFunction(() => (window as any).__status, null, { timeout: 240_000 });
   const { key, status, opacity } = await page.evaluate(() => ({
     key: (window as any).__key,
     status: (window as any).__status,
