@@ -37,20 +37,17 @@ const HOW_TO: string[] = [
 ];
 
 const BUTTONS: [string, string][] = [
-  [
-    'Load',
-    'open a project, a mesh to grow hair on (OBJ, glTF, GLB, PLY, STL) or a session log; or drop it on the page',
-  ],
-  ['Save', 'write the project (.hairsketch.json): hair, head, camera and colour'],
+  ['Load', 'open a project, a mesh (OBJ, glTF, GLB, PLY, STL) or a session log; or drop it'],
+  ['Save', 'write the project (.hairsketch.json)'],
   ['New', 'start a new hairstyle, back at the front view'],
   ['Front', 'back to the front view (Home)'],
   ['Undo, Redo', 'as Ctrl+Z and Ctrl+Shift+Z'],
   ['1, 2, 3, Eraser', 'the level and the eraser end for mouse and touch (keys 1, 2, 3 and E)'],
-  ['Log', 'download the session log (replay it: npx hairsketch replay session.json -o out.json)'],
-  ['Fill, Mirror', 'fill the scalp between the clusters; mirror every stroke across the head (keys F and M)'],
-  ['USD, USD guides, Alembic', 'export every strand (or each control curve) as USD, or strands and guides as Alembic'],
-  ['OBJ, OBJ (m)', 'export the head and every strand as OBJ polylines, in cm or in metres'],
-  ['PNG, Sheet', 'a clean picture of the view, or four views in one (size and transparency beside them)'],
+  ['Log', 'download the session log (npx hairsketch replay it)'],
+  ['Fill, Mirror', 'fill between clusters; mirror strokes (F, M)'],
+  ['USD, USD guides, Alembic', 'export strands, or control curves'],
+  ['OBJ, OBJ (m)', 'strands as polylines, in cm or m'],
+  ['PNG, Sheet', 'a clean picture, or four views in one'],
 ];
 
 const CURSOR_NAMES: [CursorKind, string][] = [
