@@ -207,6 +207,8 @@ describe('the page', () => {
     await page.locator('#btn-home').click();
     expect(await camera()).toMatchObject({ eye: front.eye, target: front.target, up: front.up });
     await p.rightDrag([360, 270], [420, 200]);
+    // New asks before it replaces clusters: say yes
+    page.once('dialog', (d) => void d.accept());
     await page.locator('#btn-new').click();
     expect(await hs<unknown[]>('hs.state().style.clusters')).toEqual([]);
     expect(await camera()).toMatchObject({ eye: front.eye, target: front.target, up: front.up });

@@ -345,7 +345,12 @@ draw();
     activeColour: engine.activeColour,
     lastStroke: engine.lastStroke,
   }),
-  strands: () => ({ clusters: shownStrands.size, strands: strandTotal(), byCluster: shownStrands }),
+  // fill groups have negative ids: clusters counts the clusters' own strand sets
+  strands: () => ({
+    clusters: [...shownStrands.keys()].filter((id) => id > 0).length,
+    strands: strandTotal(),
+    byCluster: shownStrands,
+  }),
   frames: () => frames,
   /** Where a world point shows on screen (CSS px). */
   pixelOf: (p: Vec3) => {
