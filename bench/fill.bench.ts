@@ -1,9 +1,12 @@
 // Fill figures (issue 10): every fill strand of a full head (24 clusters over the scalp, about
-// 100,000 strands with the clusters' own), and one combed cluster's fill regenerated.
+// 100,000 strands with the clusters' own) built as the page builds it, on this thread and one
+// worker (both cores), and one combed cluster's fill regenerated.
 import { DEFAULT_COLOUR, withChanges } from '../src/core/hair/cluster.ts';
 import { emptyHairstyle, mapClusters } from '../src/core/hair/hairstyle.ts';
 import { FillCache } from '../src/core/strands/fill-cache.ts';
 import { fillRoots } from '../src/core/strands/fill-roots.ts';
+import { FillPool } from '../src/core/strands/fill-pool.ts';
+import { spawnNodeWorker } from '../src/core/strands/parallel.ts';
 import { createDefaultHead } from '../src/core/surface/default-head.ts';
 import { defaultSurface } from '../src/core/surface/default.ts';
 import { scalpLocks } from '../test/support/head-views.ts';
@@ -19,16 +22,22 @@ export async function run(): Promise<Record<string, number>> {
   const head = createDefaultHead();
   const roots = await medianMs(() => fillRoots({ ...head }), 3, 0);
   fillRoots(mesh);
-  // one thread: layout (which clusters shape which root) and every fill strand, from a fresh cache
-  const full = await medianMs(() => new FillCache(mesh, field).update(style), 9, 2);
+  // both cores, as the page does it: layout here, then this thread and the worker shape half each
+  const pool = new FillPool(field.grid, spawnNodeWorker);
+  const full = await medianMs(() => new FillCache(mesh, field).build(style, pool), 15, 4); // warm-up starts the worker
+  // CPU time of all threads of the process per build: the work itself, which on a busy machine
+  // can take longer than it would on two free cores
   const cpu: number[] = [];
-  for (let i = 0; i < 5; i++) {
+  for (let i = 0; i < 9; i++) {
     const u0 = process.cpuUsage();
-    new FillCache(mesh, field).update(style);
+    await new FillCache(mesh, field).build(style, pool);
     const u = process.cpuUsage(u0);
     cpu.push((u.user + u.system) / 1000);
   }
   cpu.sort((a, b) => a - b);
+  pool.close();
+  // one thread: what exports and the command line do
+  const single = await medianMs(() => new FillCache(mesh, field).update(style), 9, 2);
   // one cluster combed (its points move, its root stays): the fill strands it shapes, ready to draw
   const cache = new FillCache(mesh, field);
   cache.update(style);
@@ -46,5 +55,11 @@ export async function run(): Promise<Record<string, number>> {
     25,
     3,
   );
-  return { fill_roots_ms: roots, fill100k_ms: full, fill100k_cpu_ms: cpu[2]!, fill_edit_ms: edit };
+  return {
+    fill_roots_ms: roots,
+    fill100k_ms: full,
+    fill100k_cpu_ms: cpu[4]!,
+    fill100k_one_thread_ms: single,
+    fill_edit_ms: edit,
+  };
 }

@@ -9,13 +9,15 @@ import { fillOn } from '../hair/hairstyle.ts';
 import type { DistanceField } from '../surface/distance-field.ts';
 import type { TriMesh } from '../surface/mesh.ts';
 import { type FillLayout, type FillGroup, FILL_NEIGHBOURS, fillLayout, layoutKey, shapeFill } from './fill.ts';
+import { type FillPart, layoutPart, partOffsets, shapePart } from './fill-part.ts';
+import type { FillPool } from './fill-pool.ts';
 import { type FillRoots, fillRoots } from './fill-roots.ts';
 import { sampleCluster, type Sampled } from './fill-sample.ts';
 
 interface GroupEntry {
   readonly group: FillGroup;
-  /** The cluster objects the group's strands were shaped from, by cluster index. */
-  readonly deps: ReadonlyMap<number, Cluster>;
+  /** The cluster objects the group's strands were shaped from, matching the layout group's deps. */
+  readonly deps: readonly Cluster[];
   readonly start: number;
   readonly end: number;
 }
@@ -31,6 +33,8 @@ export class FillCache {
   private key: Float64Array | null = null;
   private layout: FillLayout | null = null;
   private entries = new Map<number, GroupEntry>();
+  /** Marks of stale cluster indices while an update runs (kept to skip an allocation per edit). */
+  private stale = new Uint8Array(0);
   /** Group ids (minus the nearest cluster's id) reshaped by the last update. */
   changed: readonly number[] = [];
   /** Strands reshaped by the last update. */
@@ -40,6 +44,15 @@ export class FillCache {
     readonly mesh: TriMesh,
     readonly field: DistanceField,
   ) {}
+
+  /**
+   * Whether update(style) would shape every strand (fill just turned on, a new surface, a root,
+   * radius or density changed): what build() does on two cores instead.
+   */
+  needsBuild(style: Hairstyle): boolean {
+    if (!fillOn(style) || style.clusters.length === 0) return false;
+    return this.key === null || this.entries.size === 0 || !sameKey(layoutKey(style), this.key);
+  }
 
   /** The fill groups of the style, by group id; empty with fill off. */
   update(style: Hairstyle): ReadonlyMap<number, FillGroup> {
@@ -58,21 +71,36 @@ export class FillCache {
       this.key = key;
     }
     const layout = this.layout!;
+    if (!keep || this.entries.size === 0) {
+      const part = layoutPart(layout, (i) => style.clusters[i]!.points.length, 0, layout.groups.length, false);
+      return this.install(style, layout, [
+        { from: 0, to: layout.groups.length, part, ...this.shapeLocal(style, part) },
+      ]);
+    }
+    const cs = style.clusters;
+    if (this.stale.length < cs.length) this.stale = new Uint8Array(cs.length);
+    const stale = this.stale;
     const next = new Map<number, GroupEntry>();
     const changed: number[] = [];
     for (const g of layout.groups) {
-      const src = style.clusters[g.cluster]!;
+      const src = cs[g.cluster]!;
       const id = -src.id;
       const old = this.entries.get(id);
-      const deps = this.depsOf(style, layout, g.start, g.end);
       let entry: GroupEntry;
-      if (keep && old && old.start === g.start && old.end === g.end) {
-        const stale = [...deps.entries()].filter(([i, c]) => old.deps.get(i) !== c).map(([i]) => i);
-        if (stale.length === 0) entry = old;
-        else if (old.deps.get(g.cluster)!.points.length === src.points.length)
-          entry = this.reshapeSome(style, pool, layout, g, old, deps, new Set(stale));
-        else entry = this.shapeGroup(style, pool, layout, g, deps);
-      } else entry = this.shapeGroup(style, pool, layout, g, deps);
+      if (old && old.start === g.start && old.end === g.end) {
+        let any = false;
+        for (let j = 0; j < g.deps.length; j++) {
+          const i = g.deps[j]!;
+          if (old.deps[j] !== cs[i]) {
+            stale[i] = 1;
+            any = true;
+          }
+        }
+        if (!any) entry = old;
+        else if (old.group.pointsPerStrand === src.points.length) entry = this.reshapeSome(style, pool, layout, g, old);
+        else entry = this.shapeGroup(style, pool, layout, g);
+        for (let j = 0; j < g.deps.length; j++) stale[g.deps[j]!] = 0;
+      } else entry = this.shapeGroup(style, pool, layout, g);
       if (entry !== old) changed.push(id);
       next.set(id, entry);
       out.set(id, entry.group);
@@ -82,19 +110,81 @@ export class FillCache {
     return out;
   }
 
+  /**
+   * Like update, but a full build (needsBuild) is shaped on this thread and the pool's worker at
+   * once; the next update(style) then has nothing left to do. Same bytes as update.
+   */
+  async build(style: Hairstyle, pool: FillPool): Promise<ReadonlyMap<number, FillGroup>> {
+    if (!this.needsBuild(style)) return this.update(style);
+    this.changed = [];
+    this.reshaped = 0;
+    const roots = fillRoots(this.mesh);
+    const key = layoutKey(style);
+    const layout = fillLayout(style, roots);
+    const shares = await pool.shape(
+      style.clusters,
+      roots,
+      layout,
+      (i) => style.clusters[i]!.points.length,
+      (part) => this.shapeLocal(style, part),
+    );
+    this.key = key;
+    this.layout = layout;
+    return this.install(style, layout, shares);
+  }
+
   clear(): void {
     this.entries.clear();
     this.key = null;
     this.layout = null;
   }
 
-  private depsOf(style: Hairstyle, layout: FillLayout, start: number, end: number): Map<number, Cluster> {
-    const deps = new Map<number, Cluster>();
-    for (let q = start * FILL_NEIGHBOURS; q < end * FILL_NEIGHBOURS; q++) {
-      const i = layout.nb[q]!;
-      if (i >= 0 && !deps.has(i)) deps.set(i, style.clusters[i]!);
+  /** A part shaped on this thread, through this cache's sampled curves. */
+  private shapeLocal(style: Hairstyle, part: FillPart): { positions: Float32Array; colours: Float32Array } {
+    const samplers = new Map<number, (i: number) => Sampled>();
+    return shapePart(style.clusters, fillRoots(this.mesh), part, this.field, (i, n) => {
+      let f = samplers.get(n);
+      if (!f) samplers.set(n, (f = this.sampler(style, n)));
+      return f(i);
+    });
+  }
+
+  /** Every group of freshly shaped shares becomes an entry (views into the shares' buffers). */
+  private install(
+    style: Hairstyle,
+    layout: FillLayout,
+    shares: readonly { from: number; to: number; part: FillPart; positions: Float32Array; colours: Float32Array }[],
+  ): ReadonlyMap<number, FillGroup> {
+    const out = new Map<number, FillGroup>();
+    const next = new Map<number, GroupEntry>();
+    const changed: number[] = [];
+    for (const sh of shares) {
+      const { offsets } = partOffsets(sh.part);
+      let s = 0;
+      for (let k = sh.from; k < sh.to; k++) {
+        const g = layout.groups[k]!;
+        const src = style.clusters[g.cluster]!;
+        const n = src.points.length;
+        const count = g.end - g.start;
+        const off = offsets[k - sh.from]!;
+        const group: FillGroup = {
+          clusterId: -src.id,
+          sourceId: src.id,
+          strandCount: count,
+          pointsPerStrand: n,
+          positions: sh.positions.subarray(off, off + count * n * 3),
+          colours: sh.colours.subarray(3 * s, 3 * (s + count)),
+        };
+        s += count;
+        this.reshaped += count;
+        changed.push(group.clusterId);
+        next.set(group.clusterId, { group, deps: depObjects(style, g.deps), start: g.start, end: g.end });
+        out.set(group.clusterId, group);
+      }
     }
-    return deps;
+    this.entries = next;
+    this.changed = changed;
+    return out;
   }
 
   private sampler(style: Hairstyle, n: number): (i: number) => Sampled {
@@ -113,14 +203,27 @@ export class FillCache {
     pool: FillRoots,
     layout: FillLayout,
     g: FillLayout['groups'][number],
-    deps: Map<number, Cluster>,
   ): GroupEntry {
     const src = style.clusters[g.cluster]!;
     const n = src.points.length;
     const count = g.end - g.start;
     const positions = new Float32Array(count * n * 3);
     const colours = new Float32Array(count * 3);
-    shapeFill(style, pool, layout, g.start, g.end, n, [], this.sampler(style, n), this.field, positions, colours, 0);
+    shapeFill(
+      style.clusters,
+      pool,
+      layout,
+      g.start,
+      g.end,
+      n,
+      [],
+      this.sampler(style, n),
+      this.field,
+      positions,
+      colours,
+      0,
+      0,
+    );
     this.reshaped += count;
     const group: FillGroup = {
       clusterId: -src.id,
@@ -130,18 +233,16 @@ export class FillCache {
       positions,
       colours,
     };
-    return { group, deps, start: g.start, end: g.end };
+    return { group, deps: depObjects(style, g.deps), start: g.start, end: g.end };
   }
 
-  /** A copy of the group with only the strands shaped by a stale cluster shaped again. */
+  /** A copy of the group with only the strands shaped by a stale cluster (marked in this.stale) shaped again. */
   private reshapeSome(
     style: Hairstyle,
     pool: FillRoots,
     layout: FillLayout,
     g: FillLayout['groups'][number],
     old: GroupEntry,
-    deps: Map<number, Cluster>,
-    stale: ReadonlySet<number>,
   ): GroupEntry {
     const n = old.group.pointsPerStrand;
     const positions = old.group.positions.slice();
@@ -149,28 +250,34 @@ export class FillCache {
     const sample = this.sampler(style, n);
     const table: (Sampled | undefined)[] = [];
     const K = FILL_NEIGHBOURS;
+    const stale = this.stale,
+      nb = layout.nb;
+    const hit = (q: number): boolean => {
+      for (let j = 0; j < K; j++) {
+        const i = nb[q * K + j]!;
+        if (i >= 0 && stale[i] === 1) return true;
+      }
+      return false;
+    };
     // runs of consecutive stale roots are shaped in one call
     let q = g.start;
     while (q < g.end) {
-      let hit = false;
-      for (let j = 0; j < K; j++) if (stale.has(layout.nb[q * K + j]!)) hit = true;
-      if (!hit) {
+      if (!hit(q)) {
         q++;
         continue;
       }
       let e = q + 1;
-      for (; e < g.end; e++) {
-        let h = false;
-        for (let j = 0; j < K; j++) if (stale.has(layout.nb[e * K + j]!)) h = true;
-        if (!h) break;
-      }
-      shapeFill(style, pool, layout, q, e, n, table, sample, this.field, positions, colours, q - g.start);
+      while (e < g.end && hit(e)) e++;
+      const at = q - g.start;
+      shapeFill(style.clusters, pool, layout, q, e, n, table, sample, this.field, positions, colours, at * n * 3, at);
       this.reshaped += e - q;
       q = e;
     }
-    return { group: { ...old.group, positions, colours }, deps, start: g.start, end: g.end };
+    return { group: { ...old.group, positions, colours }, deps: depObjects(style, g.deps), start: g.start, end: g.end };
   }
 }
+
+const depObjects = (style: Hairstyle, deps: Int32Array): Cluster[] => Array.from(deps, (i) => style.clusters[i]!);
 
 /** Every fill strand of a style at once (exports, the benchmark, tests). */
 export function generateFill(style: Hairstyle, mesh: TriMesh, field: DistanceField): Map<number, FillGroup> {

@@ -4,6 +4,7 @@ import type { Cluster } from '../hair/cluster.ts';
 import { sincos } from '../math/trig.ts';
 import type { DistanceField } from '../surface/distance-field.ts';
 import { FILL_BEND_CM, FILL_LIFT_CM } from './fill.ts';
+import { inBox } from './generate.ts';
 
 const sc = new Float64Array(2);
 
@@ -17,7 +18,7 @@ export interface Sampled {
   readonly twist: { readonly sin: Float64Array; readonly cos: Float64Array; readonly axis: Float64Array } | null;
 }
 
-export function sampleCluster(c: Cluster, n: number, field: DistanceField): Sampled {
+export function sampleCluster(c: Pick<Cluster, 'points' | 'twist'>, n: number, field: DistanceField): Sampled {
   const m = c.points.length;
   const cum = new Float64Array(m);
   for (let k = 1; k < m; k++) {
@@ -50,7 +51,9 @@ export function sampleCluster(c: Cluster, n: number, field: DistanceField): Samp
     o[3 * k + 2] = z - r0[2];
     // turned with the root frame while the curve lies on the head, fading to a plain shift as it
     // leaves it (never back: hair that has left the head hangs)
-    const off = Math.min(1, Math.max(0, (field.distance(x, y, z) - FILL_LIFT_CM) / FILL_BEND_CM));
+    // (outside the field's box the head is far: a worker's copy of the grid then gives the same)
+    const far = inBox(field, x, y, z, 0) ? field.distance(x, y, z) : Infinity;
+    const off = Math.min(1, Math.max(0, (far - FILL_LIFT_CM) / FILL_BEND_CM));
     bend[k] = k === 0 ? 1 : Math.min(bend[k - 1]!, 1 - off);
     if (angle && axis) {
       angle[k] = tw[seg - 1]! + (tw[seg]! - tw[seg - 1]!) * t;

@@ -10,6 +10,7 @@
 // Strands are grouped by their nearest cluster (the renderer draws a group like a cluster, in
 // that cluster's colour); a group's strands all have that cluster's number of points.
 import { DEFAULT_DENSITY } from '../hair/constants.ts';
+import type { Cluster } from '../hair/cluster.ts';
 import type { Hairstyle } from '../hair/hairstyle.ts';
 import { unitDirections } from '../math/directions.ts';
 import type { DistanceField } from '../surface/distance-field.ts';
@@ -20,7 +21,7 @@ import { nearMask } from './near-mask.ts';
 
 /** Clusters rooted farther than this from a fill root (cm) do not shape it. */
 export const FILL_REACH_CM = 7;
-/** At most this many clusters shape one fill strand (the nearest). */
+/** At most this many clusters shape one fill strand (the nearest; fillLayout keeps them in three locals). */
 export const FILL_NEIGHBOURS = 3;
 /** A curve farther than this from the head (cm) starts leaving the fill root's frame... */
 export const FILL_LIFT_CM = 1.5;
@@ -49,8 +50,13 @@ export interface FillLayout {
   readonly nb: Int32Array;
   /** Normalized weights matching nb. */
   readonly w: Float64Array;
-  /** Per group: index of the nearest cluster and its range in roots. */
-  readonly groups: readonly { readonly cluster: number; readonly start: number; readonly end: number }[];
+  /** Per group: index of the nearest cluster, its range in roots and the clusters its strands depend on. */
+  readonly groups: readonly {
+    readonly cluster: number;
+    readonly start: number;
+    readonly end: number;
+    readonly deps: Int32Array;
+  }[];
 }
 
 /** The numbers the layout depends on: fill density, then id, root, radius and density of each cluster. */
@@ -70,123 +76,183 @@ const weightOf = (d: number): number => {
   return (f * f) / (d + 0.5);
 };
 
-/** Assigns each pool root its clusters and keeps the roots the local density lets grow. */
-export function fillLayout(style: Hairstyle, pool: FillRoots): FillLayout {
+/** Side of the cells the layout lists candidate clusters in (cm). */
+const LAYOUT_CELL_CM = 1.5;
+
+/**
+ * Per cell of a grid over the pool roots: the clusters rooted within reach of some point of the
+ * cell, in index order (CSR: list[start[c] .. start[c + 1])). A root then tests only those, about a
+ * quarter of a full head's clusters, instead of every cluster in 2 x 2 x 2 cells of twice the reach.
+ */
+function candidateCells(style: Hairstyle, pool: FillRoots) {
   const cs = style.clusters;
-  const K = FILL_NEIGHBOURS;
-  const density = Math.min(1, Math.max(0, style.fill?.density ?? 0));
-  // cluster roots in a dense grid of cells twice the reach over their bounds (one cell of margin),
-  // chained per cell; a root's clusters within reach lie in the 2 x 2 x 2 cells nearest to it
-  const cell = 2 * FILL_REACH_CM;
+  const P = pool.positions;
   let lx = Infinity,
     ly = Infinity,
     lz = Infinity,
     hx = -Infinity,
     hy = -Infinity,
     hz = -Infinity;
-  let maxDensity = 0;
-  for (const c of cs) {
-    const p = c.points[0]!;
-    lx = Math.min(lx, p[0]);
-    ly = Math.min(ly, p[1]);
-    lz = Math.min(lz, p[2]);
-    hx = Math.max(hx, p[0]);
-    hy = Math.max(hy, p[1]);
-    hz = Math.max(hz, p[2]);
-    maxDensity = Math.max(maxDensity, c.density);
-  }
-  const gx = lx - cell,
-    gy = ly - cell,
-    gz = lz - cell;
-  const dx = Math.floor((hx - gx) / cell) + 2,
-    dy = Math.floor((hy - gy) / cell) + 2,
-    dz = Math.floor((hz - gz) / cell) + 2;
-  const head = new Int32Array(dx * dy * dz).fill(-1),
-    chain = new Int32Array(cs.length);
-  // chained in reverse so each cell lists its clusters in index order
-  for (let i = cs.length - 1; i >= 0; i--) {
-    const p = cs[i]!.points[0]!;
-    const k =
-      Math.floor((p[0] - gx) / cell) + dx * (Math.floor((p[1] - gy) / cell) + dy * Math.floor((p[2] - gz) / cell));
-    chain[i] = head[k]!;
-    head[k] = i;
-  }
-  const limit = (density * maxDensity) / DEFAULT_DENSITY;
-  const P = pool.positions;
-  const bestI = new Int32Array(K),
-    bestD = new Float64Array(K);
-  const keptRoot = new Int32Array(pool.count),
-    keptNb = new Int32Array(pool.count * K),
-    keptW = new Float64Array(pool.count * K);
-  const w = new Float64Array(K);
-  let kept = 0;
   for (let r = 0; r < pool.count; r++) {
-    if (!(pool.rank[r]! < limit)) continue; // too sparse to grow even beside the densest cluster
     const x = P[3 * r]!,
       y = P[3 * r + 1]!,
       z = P[3 * r + 2]!;
-    const fx = (x - gx) / cell - 0.5,
-      fy = (y - gy) / cell - 0.5,
-      fz = (z - gz) / cell - 0.5;
-    const ix = Math.floor(fx),
-      iy = Math.floor(fy),
-      iz = Math.floor(fz);
-    if (ix < -1 || iy < -1 || iz < -1 || ix >= dx || iy >= dy || iz >= dz) continue;
-    bestI.fill(-1);
-    bestD.fill(Infinity);
-    let inside = false;
-    for (let ez = iz; ez <= iz + 1 && !inside; ez++)
-      for (let ey = iy; ey <= iy + 1 && !inside; ey++)
-        for (let ex = ix; ex <= ix + 1 && !inside; ex++) {
-          if (ex < 0 || ey < 0 || ez < 0 || ex >= dx || ey >= dy || ez >= dz) continue;
-          for (let i = head[ex + dx * (ey + dy * ez)]!; i >= 0; i = chain[i]!) {
-            const c = cs[i]!;
-            const p = c.points[0]!;
-            const ax = p[0] - x,
-              ay = p[1] - y,
-              az = p[2] - z;
-            const d = Math.sqrt(ax * ax + ay * ay + az * az);
-            if (d < c.radius) {
-              inside = true;
-              break;
-            }
-            if (!(d < FILL_REACH_CM) || !(d < bestD[K - 1]!)) continue;
-            // insert, nearest first (ties by index, so the order never depends on the grid walk)
-            let j = K - 1;
-            while (j > 0 && (bestD[j - 1]! > d || (bestD[j - 1] === d && bestI[j - 1]! > i))) {
-              bestD[j] = bestD[j - 1]!;
-              bestI[j] = bestI[j - 1]!;
-              j--;
-            }
-            bestD[j] = d;
-            bestI[j] = i;
-          }
+    if (x < lx) lx = x;
+    if (y < ly) ly = y;
+    if (z < lz) lz = z;
+    if (x > hx) hx = x;
+    if (y > hy) hy = y;
+    if (z > hz) hz = z;
+  }
+  const h = LAYOUT_CELL_CM;
+  const dx = Math.max(1, Math.floor((hx - lx) / h) + 1),
+    dy = Math.max(1, Math.floor((hy - ly) / h) + 1),
+    dz = Math.max(1, Math.floor((hz - lz) / h) + 1);
+  const cells = dx * dy * dz;
+  const count = new Int32Array(cells + 1);
+  const reach2 = FILL_REACH_CM * FILL_REACH_CM;
+  // each cluster visits the cells of its reach box; a cell takes it when its box is within reach
+  const visit = (i: number, add: (cell: number) => void): void => {
+    const p = cs[i]!.points[0]!;
+    const x0 = Math.max(0, Math.floor((p[0] - FILL_REACH_CM - lx) / h)),
+      x1 = Math.min(dx - 1, Math.floor((p[0] + FILL_REACH_CM - lx) / h));
+    const y0 = Math.max(0, Math.floor((p[1] - FILL_REACH_CM - ly) / h)),
+      y1 = Math.min(dy - 1, Math.floor((p[1] + FILL_REACH_CM - ly) / h));
+    const z0 = Math.max(0, Math.floor((p[2] - FILL_REACH_CM - lz) / h)),
+      z1 = Math.min(dz - 1, Math.floor((p[2] + FILL_REACH_CM - lz) / h));
+    for (let ez = z0; ez <= z1; ez++) {
+      const bz = lz + ez * h;
+      const qz = p[2] < bz ? bz - p[2] : p[2] > bz + h ? p[2] - bz - h : 0;
+      for (let ey = y0; ey <= y1; ey++) {
+        const by = ly + ey * h;
+        const qy = p[1] < by ? by - p[1] : p[1] > by + h ? p[1] - by - h : 0;
+        for (let ex = x0; ex <= x1; ex++) {
+          const bx = lx + ex * h;
+          const qx = p[0] < bx ? bx - p[0] : p[0] > bx + h ? p[0] - bx - h : 0;
+          // a little slack: rounding must never drop a cluster a root of the cell can reach
+          if (qx * qx + qy * qy + qz * qz < reach2 + 1e-6) add(ex + dx * (ey + dy * ez));
         }
-    if (inside || bestI[0]! < 0) continue;
-    let sw = 0,
-      rho = 0;
-    w.fill(0);
-    for (let j = 0; j < K; j++) {
-      if (bestI[j]! < 0) break;
-      w[j] = weightOf(bestD[j]!);
-      sw += w[j]!;
+      }
     }
-    for (let j = 0; j < K; j++) if (bestI[j]! >= 0) rho += (w[j]! / sw) * cs[bestI[j]!]!.density;
+  };
+  for (let i = 0; i < cs.length; i++) visit(i, (c) => count[c + 1]!++);
+  const start = new Int32Array(cells + 1);
+  for (let c = 0; c < cells; c++) start[c + 1] = start[c]! + count[c + 1]!;
+  const list = new Int32Array(start[cells]!);
+  const at = start.slice(0, cells);
+  for (let i = 0; i < cs.length; i++) visit(i, (c) => (list[at[c]!++] = i));
+  return { lx, ly, lz, dx, dy, dz, start, list };
+}
+
+/** Assigns each pool root its clusters and keeps the roots the local density lets grow. */
+export function fillLayout(style: Hairstyle, pool: FillRoots): FillLayout {
+  const cs = style.clusters;
+  const K = FILL_NEIGHBOURS;
+  const density = Math.min(1, Math.max(0, style.fill?.density ?? 0));
+  let maxDensity = 0;
+  const nc = cs.length;
+  // cluster roots, radii and densities in flat arrays
+  const cx = new Float64Array(nc),
+    cy = new Float64Array(nc),
+    cz = new Float64Array(nc),
+    rad = new Float64Array(nc),
+    cd = new Float64Array(nc);
+  for (let i = 0; i < nc; i++) {
+    const c = cs[i]!;
+    const p = c.points[0]!;
+    cx[i] = p[0];
+    cy[i] = p[1];
+    cz[i] = p[2];
+    rad[i] = c.radius;
+    cd[i] = c.density;
+    maxDensity = Math.max(maxDensity, c.density);
+  }
+  if (pool.count === 0 || nc === 0)
+    return { roots: new Int32Array(0), nb: new Int32Array(0), w: new Float64Array(0), groups: [] };
+  const cells = candidateCells(style, pool);
+  const { lx, ly, lz, dx, dy, dz, start, list } = cells;
+  const h = LAYOUT_CELL_CM;
+  const reach2 = FILL_REACH_CM * FILL_REACH_CM;
+  const limit = (density * maxDensity) / DEFAULT_DENSITY;
+  const P = pool.positions;
+  const keptRoot = new Int32Array(pool.count),
+    keptNb = new Int32Array(pool.count * K),
+    keptW = new Float64Array(pool.count * K);
+  let kept = 0;
+  for (let r = 0; r < pool.count; r++) {
+    const rank = pool.rank[r]!;
+    if (!(rank < limit)) continue; // too sparse to grow even beside the densest cluster
+    const x = P[3 * r]!,
+      y = P[3 * r + 1]!,
+      z = P[3 * r + 2]!;
+    const cell =
+      Math.min(dx - 1, Math.floor((x - lx) / h)) +
+      dx * (Math.min(dy - 1, Math.floor((y - ly) / h)) + dy * Math.min(dz - 1, Math.floor((z - lz) / h)));
+    // the three nearest, nearest first (in locals: this loop runs for every root)
+    let i0 = -1,
+      i1 = -1,
+      i2 = -1,
+      d0 = Infinity,
+      d1 = Infinity,
+      d2 = Infinity;
+    let inside = false;
+    for (let e = start[cell]!, end = start[cell + 1]!; e < end; e++) {
+      const i = list[e]!;
+      const ax = cx[i]! - x,
+        ay = cy[i]! - y,
+        az = cz[i]! - z;
+      const dd = ax * ax + ay * ay + az * az;
+      if (!(dd < reach2)) continue;
+      const d = Math.sqrt(dd);
+      if (d < rad[i]!) {
+        inside = true;
+        break;
+      }
+      // candidates come in index order, so a tie keeps the earlier (lower index) one first
+      if (!(d < FILL_REACH_CM) || !(d < d2)) continue;
+      if (d < d0) {
+        i2 = i1;
+        d2 = d1;
+        i1 = i0;
+        d1 = d0;
+        i0 = i;
+        d0 = d;
+      } else if (d < d1) {
+        i2 = i1;
+        d2 = d1;
+        i1 = i;
+        d1 = d;
+      } else {
+        i2 = i;
+        d2 = d;
+      }
+    }
+    if (inside || i0 < 0) continue;
+    const w0 = weightOf(d0),
+      w1 = i1 >= 0 ? weightOf(d1) : 0,
+      w2 = i2 >= 0 ? weightOf(d2) : 0;
+    const sw = w0 + w1 + w2;
+    let rho = (w0 / sw) * cd[i0]!;
+    if (i1 >= 0) rho += (w1 / sw) * cd[i1]!;
+    if (i2 >= 0) rho += (w2 / sw) * cd[i2]!;
     // the fill is as dense as its clusters: twice the default cluster density reaches every root
-    if (!(pool.rank[r]! < (density * rho) / DEFAULT_DENSITY)) continue;
+    if (!(rank < (density * rho) / DEFAULT_DENSITY)) continue;
     keptRoot[kept] = r;
-    for (let j = 0; j < K; j++) {
-      keptNb[kept * K + j] = bestI[j]!;
-      keptW[kept * K + j] = bestI[j]! >= 0 ? w[j]! / sw : 0;
-    }
+    const o = kept * K;
+    keptNb[o] = i0;
+    keptNb[o + 1] = i1;
+    keptNb[o + 2] = i2;
+    keptW[o] = w0 / sw;
+    keptW[o + 1] = i1 >= 0 ? w1 / sw : 0;
+    keptW[o + 2] = i2 >= 0 ? w2 / sw : 0;
     kept++;
   }
   // counting sort by nearest cluster
   const n = kept;
-  const counts = new Int32Array(cs.length + 1);
+  const counts = new Int32Array(nc + 1);
   for (let r = 0; r < n; r++) counts[keptNb[r * K]! + 1]!++;
-  const starts = new Int32Array(cs.length + 1);
-  for (let i = 1; i <= cs.length; i++) starts[i] = starts[i - 1]! + counts[i - 1]!;
+  const starts = new Int32Array(nc + 1);
+  for (let i = 1; i <= nc; i++) starts[i] = starts[i - 1]! + counts[i - 1]!;
   const fillAt = starts.slice();
   const roots = new Int32Array(n),
     nb = new Int32Array(n * K),
@@ -200,11 +266,23 @@ export function fillLayout(style: Hairstyle, pool: FillRoots): FillLayout {
       ww[o * K + j] = keptW[r * K + j]!;
     }
   }
-  const groups: { cluster: number; start: number; end: number }[] = [];
-  for (let i = 0; i < cs.length; i++) {
+  const groups: FillLayout['groups'][number][] = [];
+  const seen = new Int32Array(nc).fill(-1);
+  for (let i = 0; i < nc; i++) {
     const start = starts[i + 1]!,
       end = start + counts[i + 1]!;
-    if (end > start) groups.push({ cluster: i, start, end });
+    if (end <= start) continue;
+    // the clusters the group's strands depend on, in index order
+    const deps: number[] = [];
+    for (let q = start * K; q < end * K; q++) {
+      const c = nb[q]!;
+      if (c >= 0 && seen[c] !== i) {
+        seen[c] = i;
+        deps.push(c);
+      }
+    }
+    deps.sort((a, b) => a - b);
+    groups.push({ cluster: i, start, end, deps: Int32Array.from(deps) });
   }
   return { roots, nb, w: ww, groups };
 }
@@ -221,14 +299,35 @@ function hash2(a: number, b: number): number {
 
 const grad = new Float64Array(3);
 
+const flatOf = new WeakMap<readonly FillSource[], Float64Array>();
+/** Root xyz, root normal xyz, frizz, colour rgb, radius (and a spare) per cluster, made once per cluster list. */
+function flatSources(cs: readonly FillSource[]): Float64Array {
+  let f = flatOf.get(cs);
+  if (f) return f;
+  f = new Float64Array(12 * cs.length);
+  for (let i = 0; i < cs.length; i++) {
+    const c = cs[i]!;
+    const p = c.points[0]!;
+    f.set(
+      [p[0], p[1], p[2], c.rootNormal[0], c.rootNormal[1], c.rootNormal[2], c.frizz, ...c.colour, c.radius],
+      12 * i,
+    );
+  }
+  flatOf.set(cs, f);
+  return f;
+}
+
+/** What shaping reads of a cluster (a Cluster, or its plain copy in a worker). */
+export type FillSource = Pick<Cluster, 'points' | 'twist' | 'radius' | 'frizz' | 'colour' | 'rootNormal'>;
+
 /**
- * Writes the strands of layout roots [from, to) into out (pointsPerStrand n each, from strand
- * index `first` of out on) and their colours. `sample(i)` gives cluster i sampled at n points, kept in `sampled`.
+ * Writes the strands of layout roots [from, to) into out (pointsPerStrand n each, from float
+ * `outAt` on) and their colours (from strand `colourAt` on). `sample(i)` gives cluster i sampled at n points, kept in `sampled`.
  */
 export function shapeFill(
-  style: Hairstyle,
-  pool: FillRoots,
-  layout: FillLayout,
+  cs: readonly FillSource[],
+  pool: Pick<FillRoots, 'positions' | 'normals'>,
+  layout: Pick<FillLayout, 'roots' | 'nb' | 'w'>,
   from: number,
   to: number,
   n: number,
@@ -237,15 +336,21 @@ export function shapeFill(
   field: DistanceField,
   out: Float32Array,
   colours: Float32Array,
-  first: number,
+  outAt: number,
+  colourAt: number,
 ): void {
   const K = FILL_NEIGHBOURS;
-  const cs = style.clusters;
   const P = pool.positions,
     N = pool.normals;
   const DIRS = unitDirections();
-  const mask = nearMask(field, STRAND_MARGIN_CM);
+  const mask = nearMask(field, STRAND_MARGIN_CM).grid;
+  const bits = mask?.bits;
+  const [mox, moy, moz] = mask?.origin ?? [0, 0, 0];
+  const minv = mask?.inv ?? 0;
+  const [mcx, mcy, mcz] = mask?.cells ?? [0, 0, 0];
   const acc = new Float64Array(3 * n);
+  // per cluster, flat: root, root normal, frizz, colour (read once per strand and neighbour)
+  const flat = flatSources(cs);
   for (let q = from; q < to; q++) {
     const root = layout.roots[q]!;
     const rx = P[3 * root]!,
@@ -254,7 +359,7 @@ export function shapeFill(
     const nx = N[3 * root]!,
       ny = N[3 * root + 1]!,
       nz = N[3 * root + 2]!;
-    acc.fill(0);
+    for (let i = 0; i < acc.length; i++) acc[i] = 0;
     let frizz = 0,
       cr = 0,
       cg = 0,
@@ -263,18 +368,20 @@ export function shapeFill(
       const ci = layout.nb[q * K + j]!;
       if (ci < 0) break;
       const w = layout.w[q * K + j]!;
-      const c = cs[ci]!;
       const S = sampled[ci] ?? (sampled[ci] = sample(ci));
-      frizz += w * c.frizz;
-      cr += w * c.colour[0];
-      cg += w * c.colour[1];
-      cb += w * c.colour[2];
+      const fo = 12 * ci;
+      frizz += w * flat[fo + 6]!;
+      cr += w * flat[fo + 7]!;
+      cg += w * flat[fo + 8]!;
+      cb += w * flat[fo + 9]!;
       // the minimal rotation from the cluster's root normal to the fill root's: Q = I + [v]x + [v]x^2 / (1 + c)
-      const m = c.rootNormal;
-      const vx = m[1] * nz - m[2] * ny,
-        vy = m[2] * nx - m[0] * nz,
-        vz = m[0] * ny - m[1] * nx;
-      const cosA = m[0] * nx + m[1] * ny + m[2] * nz;
+      const m0 = flat[fo + 3]!,
+        m1 = flat[fo + 4]!,
+        m2 = flat[fo + 5]!;
+      const vx = m1 * nz - m2 * ny,
+        vy = m2 * nx - m0 * nz,
+        vz = m0 * ny - m1 * nx;
+      const cosA = m0 * nx + m1 * ny + m2 * nz;
       const f = cosA > -0.99 ? 1 / (1 + cosA) : 0; // opposite normals: no turn at all
       const q00 = 1 - f * (vy * vy + vz * vz),
         q01 = -vz + f * vx * vy,
@@ -285,10 +392,9 @@ export function shapeFill(
       const q20 = -vy + f * vx * vz,
         q21 = vx + f * vy * vz,
         q22 = 1 - f * (vx * vx + vy * vy);
-      const r0 = c.points[0]!;
-      const ddx = rx - r0[0],
-        ddy = ry - r0[1],
-        ddz = rz - r0[2];
+      const ddx = rx - flat[fo]!,
+        ddy = ry - flat[fo + 1]!,
+        ddz = rz - flat[fo + 2]!;
       const so = S.o,
         sb = S.bend;
       for (let k = 0; k < n; k++) {
@@ -309,7 +415,8 @@ export function shapeFill(
       if (S.twist) {
         // twist turns the part of the root's offset within the cluster's radius about the curve
         const dl = Math.sqrt(ddx * ddx + ddy * ddy + ddz * ddz);
-        const clip = dl > c.radius ? c.radius / dl : 1;
+        const radius = flat[fo + 10]!;
+        const clip = dl > radius ? radius / dl : 1;
         const ex = ddx * clip,
           ey = ddy * clip,
           ez = ddz * clip;
@@ -336,7 +443,7 @@ export function shapeFill(
     let fx = 0,
       fy = 0,
       fz = 0;
-    let o = (first + q - from) * n * 3;
+    let o = outAt + (q - from) * n * 3;
     for (let k = 0; k < n; k++) {
       if (k > 0 && step > 0) {
         const bits = hash2(root, k);
@@ -356,20 +463,32 @@ export function shapeFill(
       let x = rx + acc[3 * k]! + fx,
         y = ry + acc[3 * k + 1]! + fy,
         z = rz + acc[3 * k + 2]! + fz;
-      if (k > 0 && mask.near(x, y, z) && inBox(field, x, y, z, 0) && field.distance(x, y, z) < STRAND_MARGIN_CM)
-        for (let it = 0; it < 3; it++) {
-          const d = field.gradient(x, y, z, grad);
-          if (!(d < STRAND_MARGIN_CM)) break;
-          const s = STRAND_MARGIN_CM - d;
-          x += grad[0]! * s;
-          y += grad[1]! * s;
-          z += grad[2]! * s;
+      if (k > 0) {
+        // the mask's byte inline: most points lie in cells that cannot reach the margin
+        let look = true;
+        if (bits) {
+          const gx = (x - mox) * minv,
+            gy = (y - moy) * minv,
+            gz = (z - moz) * minv;
+          if (gx >= 0 && gy >= 0 && gz >= 0 && gx < mcx && gy < mcy && gz < mcz)
+            look = bits[Math.floor(gx) + mcx * (Math.floor(gy) + mcy * Math.floor(gz))] === 1;
         }
+        // the first gradient's distance is the field's distance (the same interpolation)
+        if (look && inBox(field, x, y, z, 0))
+          for (let it = 0; it < 3; it++) {
+            const d = field.gradient(x, y, z, grad);
+            if (!(d < STRAND_MARGIN_CM)) break;
+            const s = STRAND_MARGIN_CM - d;
+            x += grad[0]! * s;
+            y += grad[1]! * s;
+            z += grad[2]! * s;
+          }
+      }
       out[o++] = x;
       out[o++] = y;
       out[o++] = z;
     }
-    const ci = (first + q - from) * 3;
+    const ci = (colourAt + q - from) * 3;
     colours[ci] = cr;
     colours[ci + 1] = cg;
     colours[ci + 2] = cb;

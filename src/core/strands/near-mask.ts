@@ -7,10 +7,20 @@ import type { DistanceField, FieldGrid } from '../surface/distance-field.ts';
 export interface NearMask {
   /** True when a point at (x, y, z) may be closer than the margin (always true outside the grid). */
   near(x: number, y: number, z: number): boolean;
+  /**
+   * The mask itself, for loops that read it inline: one byte per cell (1: may be near), cells of
+   * `cell` from `origin`, `cells` per axis. Null for a field without a grid (near everywhere).
+   */
+  readonly grid: {
+    readonly bits: Uint8Array;
+    readonly origin: readonly [number, number, number];
+    readonly inv: number;
+    readonly cells: readonly [number, number, number];
+  } | null;
 }
 
 const masks = new WeakMap<FieldGrid, Map<number, NearMask>>();
-const ALWAYS: NearMask = { near: () => true };
+const ALWAYS: NearMask = { near: () => true, grid: null };
 
 /** The mask of a field for a margin (made once per grid and margin); fields without a grid check everywhere. */
 export function nearMask(field: DistanceField, margin: number): NearMask {
@@ -51,6 +61,7 @@ function buildMask(grid: FieldGrid, margin: number): NearMask {
   const [ox, oy, oz] = grid.origin;
   const inv = 1 / grid.cell;
   return {
+    grid: { bits, origin: [ox, oy, oz], inv, cells: [cx, cy, cz] },
     near(x, y, z) {
       const fx = (x - ox) * inv,
         fy = (y - oy) * inv,

@@ -5,26 +5,26 @@ import { pathToFileURL } from 'node:url';
 import { Worker } from 'node:worker_threads';
 import type { DistanceField, FieldGrid } from '../surface/distance-field.ts';
 import { StrandPool, type WorkerLike } from './pool.ts';
-import type { ResultMessage, ErrorMessage } from './worker-core.ts';
+import type { WorkerOut } from './worker-core.ts';
+
+/** One strand worker thread (TypeScript: it registers tsx itself, since loader hooks of the parent do not reach it). */
+export function spawnNodeWorker(): WorkerLike {
+  const url = new URL('./node-worker.ts', import.meta.url);
+  const tsx = pathToFileURL(createRequire(import.meta.url).resolve('tsx/esm/api')).href;
+  const boot = `import(${JSON.stringify(tsx)}).then((m) => { m.register(); return import(${JSON.stringify(url.href)}); });`;
+  const w = new Worker(boot, { eval: true });
+  w.unref();
+  return {
+    post: (m, t) => w.postMessage(m, (t ?? []) as ArrayBuffer[]),
+    onReply: (cb) => w.on('message', (m: WorkerOut) => cb(m)),
+    terminate: () => void w.terminate(),
+  };
+}
 
 /**
  * A pool of `count` worker threads (default 2, one per core on the target machines). With
  * `local`, the calling thread also takes a share of each job (see StrandPool).
  */
 export function createNodeStrandPool(grid: FieldGrid, count = 2, local?: DistanceField): StrandPool {
-  const url = new URL('./node-worker.ts', import.meta.url);
-  // The worker is TypeScript. Loader hooks of the parent do not reach worker threads, so the
-  // worker registers tsx itself before importing its entry.
-  const tsx = pathToFileURL(createRequire(import.meta.url).resolve('tsx/esm/api')).href;
-  const boot = `import(${JSON.stringify(tsx)}).then((m) => { m.register(); return import(${JSON.stringify(url.href)}); });`;
-  const spawn = (): WorkerLike => {
-    const w = new Worker(boot, { eval: true });
-    w.unref();
-    return {
-      post: (m, t) => w.postMessage(m, (t ?? []) as ArrayBuffer[]),
-      onReply: (cb) => w.on('message', (m: ResultMessage | ErrorMessage) => cb(m)),
-      terminate: () => void w.terminate(),
-    };
-  };
-  return new StrandPool(grid, spawn, count, local);
+  return new StrandPool(grid, spawnNodeWorker, count, local);
 }

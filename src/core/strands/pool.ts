@@ -5,19 +5,12 @@ import { clusterFields } from '../hair/cluster-schema.ts';
 import type { DistanceField, FieldGrid } from '../surface/distance-field.ts';
 import type { ClusterLike } from './generate.ts';
 import type { ClusterStrands } from './types.ts';
-import {
-  generateBatch,
-  strandFloats,
-  type InitMessage,
-  type JobMessage,
-  type ResultMessage,
-  type ErrorMessage,
-} from './worker-core.ts';
+import { generateBatch, strandFloats, type ResultMessage, type WorkerIn, type WorkerOut } from './worker-core.ts';
 
 /** The little a pool needs from a worker. */
 export interface WorkerLike {
-  post(msg: InitMessage | JobMessage, transfer?: Transferable[]): void;
-  onReply(cb: (msg: ResultMessage | ErrorMessage) => void): void;
+  post(msg: WorkerIn, transfer?: Transferable[]): void;
+  onReply(cb: (msg: WorkerOut) => void): void;
   terminate(): void;
 }
 
@@ -29,7 +22,7 @@ export function webWorkerLike(w: {
 }): WorkerLike {
   return {
     post: (m, t) => w.postMessage(m, t ?? []),
-    onReply: (cb) => w.addEventListener('message', (e) => cb(e.data as ResultMessage | ErrorMessage)),
+    onReply: (cb) => w.addEventListener('message', (e) => cb(e.data as WorkerOut)),
     terminate: () => w.terminate(),
   };
 }
@@ -57,7 +50,7 @@ export class StrandPool {
         if (!p) return;
         this.pending.delete(m.job);
         if (m.type === 'result') p.resolve(m);
-        else p.reject(new Error(m.message));
+        else if (m.type === 'error') p.reject(new Error(m.message));
       });
       const values = grid.values.slice(); // each worker gets its own copy, moved rather than cloned
       w.post({ type: 'init', grid: { origin: grid.origin, cell: grid.cell, dims: grid.dims, values } }, [

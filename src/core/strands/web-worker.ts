@@ -1,9 +1,9 @@
 // Web Worker entry for the strand pool in the browser:
 //   new StrandPool(field.grid, () => webWorkerLike(new Worker(new URL('./web-worker.ts', import.meta.url), { type: 'module' })))
-import { createWorkerHandler, type InitMessage, type JobMessage, type WorkerReply } from './worker-core.ts';
+import { createWorkerHandler, type WorkerIn, type WorkerReply } from './worker-core.ts';
 
 interface WorkerScope {
-  onmessage: ((e: { data: InitMessage | JobMessage }) => void) | null;
+  onmessage: ((e: { data: WorkerIn }) => void) | null;
   postMessage(m: WorkerReply['message'], transfer: ArrayBuffer[]): void;
 }
 

@@ -3,6 +3,8 @@
 import type { Vec3 } from '../math/vec3.ts';
 import { strandCount } from '../hair/cluster.ts';
 import { GridDistanceField, type DistanceField, type FieldGrid } from '../surface/distance-field.ts';
+import type { FillSource } from './fill.ts';
+import { type FillPart, shapePart } from './fill-part.ts';
 import { generateInto, type ClusterLike } from './generate.ts';
 
 /** Main -> worker: the distance field grid, once. */
@@ -33,7 +35,34 @@ export interface ErrorMessage {
   readonly message: string;
 }
 
-export type WorkerReply = { readonly message: ResultMessage | ErrorMessage; readonly transfer: ArrayBuffer[] };
+/** Main -> worker: the fill roots of the surface (positions and normals), once per surface. */
+export interface FillRootsMessage {
+  readonly type: 'fill-roots';
+  readonly positions: Float64Array;
+  readonly normals: Float64Array;
+}
+
+/** Main -> worker: groups of a fill layout to shape, with the clusters that shape them. */
+export interface FillJobMessage {
+  readonly type: 'fill-job';
+  readonly job: number;
+  readonly clusters: readonly FillSource[];
+  readonly part: FillPart;
+}
+
+/** Worker -> main: the part's strands (group after group) and their colours, transferred. */
+export interface FillResultMessage {
+  readonly type: 'fill-result';
+  readonly job: number;
+  readonly positions: Float32Array;
+  readonly colours: Float32Array;
+}
+
+/** Everything main sends a worker, and everything it answers. */
+export type WorkerIn = InitMessage | JobMessage | FillRootsMessage | FillJobMessage;
+export type WorkerOut = ResultMessage | ErrorMessage | FillResultMessage;
+
+export type WorkerReply = { readonly message: WorkerOut; readonly transfer: ArrayBuffer[] };
 
 /** Float count of a cluster's strands. */
 export const strandFloats = (c: Pick<ClusterLike, 'density' | 'points'>): number =>
@@ -59,13 +88,34 @@ export function generateBatch(
 }
 
 /** A message handler holding the worker's field. */
-export function createWorkerHandler(): (msg: InitMessage | JobMessage) => WorkerReply | null {
+export function createWorkerHandler(): (msg: WorkerIn) => WorkerReply | null {
   let field: GridDistanceField | null = null;
+  let roots: Pick<FillRootsMessage, 'positions' | 'normals'> | null = null;
   return (msg) => {
     if (msg.type === 'init') {
       const g = msg.grid;
       field = new GridDistanceField({ origin: g.origin as Vec3, cell: g.cell, dims: g.dims, values: g.values });
       return null;
+    }
+    if (msg.type === 'fill-roots') {
+      roots = msg;
+      return null;
+    }
+    if (msg.type === 'fill-job') {
+      if (!field || !roots)
+        return {
+          message: { type: 'error', job: msg.job, message: 'fill worker got a job before its field and roots' },
+          transfer: [],
+        };
+      try {
+        const { positions, colours } = shapePart(msg.clusters, roots, msg.part, field);
+        return {
+          message: { type: 'fill-result', job: msg.job, positions, colours },
+          transfer: [positions.buffer as ArrayBuffer, colours.buffer as ArrayBuffer],
+        };
+      } catch (e) {
+        return { message: { type: 'error', job: msg.job, message: String(e) }, transfer: [] };
+      }
     }
     if (!field)
       return {

@@ -1,10 +1,12 @@
 // Fill (issue 10, part 2): strands between the clusters of a full head, shaped by their nearest
 // clusters, regenerated only where a cluster changed.
-import { describe, expect, it } from 'vitest';
+import { afterAll, describe, expect, it } from 'vitest';
 import { DEFAULT_COLOUR, withChanges } from '../../../src/core/hair/cluster.ts';
 import { emptyHairstyle, type Hairstyle, mapClusters } from '../../../src/core/hair/hairstyle.ts';
 import { FillCache, generateFill } from '../../../src/core/strands/fill-cache.ts';
 import type { FillGroup } from '../../../src/core/strands/fill.ts';
+import { FillPool } from '../../../src/core/strands/fill-pool.ts';
+import { spawnNodeWorker } from '../../../src/core/strands/parallel.ts';
 import { defaultSurface } from '../../../src/core/surface/default.ts';
 import { allRoots, scalpCoverage } from '../../support/fill-coverage.ts';
 import { scalpLocks } from '../../support/head-views.ts';
@@ -125,5 +127,43 @@ describe('fill on a head of 24 clusters', () => {
     const was = fill.get(-target.id)!.strandCount;
     const now = generateFill(dense, mesh, field).get(-target.id)!.strandCount;
     expect(now).toBeGreaterThan(was * 1.4);
+  });
+
+  describe('built on two threads (this one and a worker, as the page does)', () => {
+    const pool = new FillPool(field.grid, spawnNodeWorker);
+    afterAll(() => pool.close());
+
+    it('gives the same bytes as one thread, and leaves the next update nothing to do', async () => {
+      const cache = new FillCache(mesh, field);
+      expect(cache.needsBuild(full)).toBe(true);
+      const built = await cache.build(full, pool);
+      expect(bytesOf(built)).toEqual(bytesOf(fill));
+      expect(cache.reshaped).toBe(strands(fill));
+      expect(cache.needsBuild(full)).toBe(false);
+      const again = cache.update(full);
+      expect(cache.reshaped).toBe(0);
+      for (const [id, g] of again) expect(g).toBe(built.get(id));
+      // an edit after a parallel build regenerates as after a one-thread one
+      const target = full.clusters[4]!;
+      const combed = mapClusters(full, (c) =>
+        c === target ? withChanges(c, { twist: c.twist.map((_, i) => (i ? 15 : 0)) }) : c,
+      );
+      expect(cache.needsBuild(combed)).toBe(false);
+      expect(bytesOf(cache.update(combed))).toEqual(bytesOf(generateFill(combed, mesh, field)));
+      expect(cache.reshaped).toBeLessThan(strands(fill) / 4);
+    });
+
+    it('builds a hairstyle whose curves leave the field box the same on both threads', async () => {
+      // a lock pulled far below the head: its samples outside the field's box are "far" on both
+      const target = full.clusters[2]!;
+      const long = mapClusters(full, (c) =>
+        c === target ? withChanges(c, { points: c.points.map((p, i) => [p[0], p[1] - 4 * i, p[2]]) }) : c,
+      );
+      const b = field.bounds!;
+      expect(long.clusters[2]!.points.some((p) => p[1] < b.min[1])).toBe(true);
+      expect(bytesOf(await new FillCache(mesh, field).build(long, pool))).toEqual(
+        bytesOf(generateFill(long, mesh, field)),
+      );
+    });
   });
 });

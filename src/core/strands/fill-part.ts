@@ -1,0 +1,105 @@
+// One share of a full fill build: some groups of a layout shaped into one buffer. The calling
+// thread and a worker each take one (fill-pool.ts), so both cores shape at once; the sync build
+// takes them all. Free of any worker API.
+import type { DistanceField } from '../surface/distance-field.ts';
+import { FILL_NEIGHBOURS, type FillLayout, type FillSource, shapeFill } from './fill.ts';
+import type { FillRoots } from './fill-roots.ts';
+import { sampleCluster, type Sampled } from './fill-sample.ts';
+
+/** Groups of a layout to shape: per group its cluster index, root range [start, end) and points per strand. */
+export interface FillPart {
+  readonly roots: Int32Array;
+  readonly nb: Int32Array;
+  readonly w: Float64Array;
+  /** cluster, start, end, n per group (start and end index roots). */
+  readonly groups: Int32Array;
+}
+
+/** Float offsets of each group's strands in a part's buffer, and the buffer's length. */
+export function partOffsets(part: FillPart): { offsets: Int32Array; floats: number } {
+  const G = part.groups.length / 4;
+  const offsets = new Int32Array(G);
+  let floats = 0;
+  for (let g = 0; g < G; g++) {
+    offsets[g] = floats;
+    floats += (part.groups[4 * g + 2]! - part.groups[4 * g + 1]!) * part.groups[4 * g + 3]! * 3;
+  }
+  return { offsets, floats };
+}
+
+/**
+ * The groups [from, to) of a layout as a part: the layout's own arrays when it is the whole
+ * layout (no copy), else copies of their roots (what a worker is sent).
+ */
+export function layoutPart(
+  layout: FillLayout,
+  pointsOf: (cluster: number) => number,
+  from: number,
+  to: number,
+  copy: boolean,
+): FillPart {
+  const K = FILL_NEIGHBOURS;
+  const gs = layout.groups.slice(from, to);
+  const groups = new Int32Array(gs.length * 4);
+  if (!copy) {
+    gs.forEach((g, i) => groups.set([g.cluster, g.start, g.end, pointsOf(g.cluster)], 4 * i));
+    return { roots: layout.roots, nb: layout.nb, w: layout.w, groups };
+  }
+  let count = 0;
+  for (const g of gs) count += g.end - g.start;
+  const roots = new Int32Array(count),
+    nb = new Int32Array(count * K),
+    w = new Float64Array(count * K);
+  let at = 0;
+  gs.forEach((g, i) => {
+    roots.set(layout.roots.subarray(g.start, g.end), at);
+    nb.set(layout.nb.subarray(g.start * K, g.end * K), at * K);
+    w.set(layout.w.subarray(g.start * K, g.end * K), at * K);
+    groups.set([g.cluster, at, at + g.end - g.start, pointsOf(g.cluster)], 4 * i);
+    at += g.end - g.start;
+  });
+  return { roots, nb, w, groups };
+}
+
+/**
+ * Shapes every group of a part into one buffer (group after group) and its colours (per strand).
+ * `sample` gives cluster i sampled at n points (a cache may stand behind it).
+ */
+export function shapePart(
+  clusters: readonly FillSource[],
+  pool: Pick<FillRoots, 'positions' | 'normals'>,
+  part: FillPart,
+  field: DistanceField,
+  sample: (cluster: number, n: number) => Sampled = (i, n) => sampleCluster(clusters[i]!, n, field),
+): { positions: Float32Array; colours: Float32Array } {
+  const { offsets, floats } = partOffsets(part);
+  const G = part.groups.length / 4;
+  let strands = 0;
+  for (let g = 0; g < G; g++) strands += part.groups[4 * g + 2]! - part.groups[4 * g + 1]!;
+  const positions = new Float32Array(floats),
+    colours = new Float32Array(strands * 3);
+  let s = 0;
+  for (let g = 0; g < G; g++) {
+    const start = part.groups[4 * g + 1]!,
+      end = part.groups[4 * g + 2]!,
+      n = part.groups[4 * g + 3]!;
+    const table: (Sampled | undefined)[] = [];
+    shapeFill(
+      clusters,
+      pool,
+      part,
+      start,
+      end,
+      n,
+      table,
+      (i) => sample(i, n),
+      field,
+      positions,
+      colours,
+      offsets[g]!,
+      s,
+    );
+    s += end - start;
+  }
+  return { positions, colours };
+}

@@ -1,0 +1,94 @@
+// A full fill build on both cores: the calling thread and one worker each shape about half the
+// strand points of a layout (FillCache.build). One worker and not two, so that on a 2-core
+// machine the page's own thread works instead of waiting.
+import type { FieldGrid } from '../surface/distance-field.ts';
+import type { FillLayout, FillSource } from './fill.ts';
+import { type FillPart, layoutPart } from './fill-part.ts';
+import type { FillRoots } from './fill-roots.ts';
+import type { WorkerLike } from './pool.ts';
+import type { FillResultMessage } from './worker-core.ts';
+
+/** One share of a build: its groups (indices into layout.groups) and their strands. */
+export interface FillShare {
+  readonly from: number;
+  readonly to: number;
+  readonly part: FillPart;
+  readonly positions: Float32Array;
+  readonly colours: Float32Array;
+}
+
+const sourceOf = (c: FillSource): FillSource => ({
+  points: c.points,
+  twist: c.twist,
+  radius: c.radius,
+  frizz: c.frizz,
+  colour: c.colour,
+  rootNormal: c.rootNormal,
+});
+
+export class FillPool {
+  private readonly worker: WorkerLike;
+  private readonly pending = new Map<number, { resolve: (m: FillResultMessage) => void; reject: (e: Error) => void }>();
+  private nextJob = 1;
+  private sentRoots: FillRoots | null = null;
+
+  /** Sends the field grid (copied) to one worker made by spawn (an entry of worker-core.ts). */
+  constructor(grid: FieldGrid, spawn: () => WorkerLike) {
+    this.worker = spawn();
+    this.worker.onReply((m) => {
+      const p = this.pending.get(m.job);
+      if (!p) return;
+      this.pending.delete(m.job);
+      if (m.type === 'fill-result') p.resolve(m);
+      else if (m.type === 'error') p.reject(new Error(m.message));
+    });
+    const values = grid.values.slice();
+    this.worker.post({ type: 'init', grid: { origin: grid.origin, cell: grid.cell, dims: grid.dims, values } }, [
+      values.buffer,
+    ]);
+  }
+
+  /**
+   * Shapes every group of the layout: the worker takes the first groups, about half the points,
+   * while `local` shapes the rest on this thread. The shares come back in the layout's order.
+   */
+  async shape(
+    clusters: readonly FillSource[],
+    roots: FillRoots,
+    layout: FillLayout,
+    pointsOf: (cluster: number) => number,
+    local: (part: FillPart) => { positions: Float32Array; colours: Float32Array },
+  ): Promise<FillShare[]> {
+    if (this.sentRoots !== roots) {
+      // copies: the caller keeps its roots
+      this.worker.post({ type: 'fill-roots', positions: roots.positions.slice(), normals: roots.normals.slice() });
+      this.sentRoots = roots;
+    }
+    const G = layout.groups.length;
+    let total = 0;
+    for (const g of layout.groups) total += (g.end - g.start) * pointsOf(g.cluster);
+    let split = 0,
+      acc = 0;
+    while (split < G && acc < total / 2) {
+      const g = layout.groups[split++]!;
+      acc += (g.end - g.start) * pointsOf(g.cluster);
+    }
+    const theirs = layoutPart(layout, pointsOf, 0, split, true);
+    const job = this.nextJob++;
+    const reply = new Promise<FillResultMessage>((resolve, reject) => this.pending.set(job, { resolve, reject }));
+    this.worker.post({ type: 'fill-job', job, clusters: clusters.map(sourceOf), part: theirs });
+    const mine = layoutPart(layout, pointsOf, split, G, false);
+    const own = local(mine);
+    const r = await reply;
+    return [
+      { from: 0, to: split, part: theirs, positions: r.positions, colours: r.colours },
+      { from: split, to: G, part: mine, ...own },
+    ];
+  }
+
+  close(): void {
+    this.worker.terminate();
+    for (const p of this.pending.values()) p.reject(new Error('fill pool closed'));
+    this.pending.clear();
+  }
+}
