@@ -42,7 +42,9 @@ export function layoutPart(
   const gs = layout.groups.slice(from, to);
   const groups = new Int32Array(gs.length * 4);
   if (!copy) {
-    gs.forEach((g, i) => groups.set([g.cluster, g.start, g.end, pointsOf(g.cluster)], 4 * i));
+    gs.forEach((g, i) => {
+      groups.set([g.cluster, g.start, g.end, pointsOf(g.cluster)], 4 * i);
+    });
     return { roots: layout.roots, nb: layout.nb, w: layout.w, groups };
   }
   let count = 0;
