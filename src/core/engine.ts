@@ -21,6 +21,8 @@ import {
 } from './sketch/gestures/recognize.ts';
 import { TapTracker } from './sketch/double-tap.ts';
 import { PICKING_VERSION, type PickingVersion, Targets } from './sketch/targets.ts';
+import { FillCache } from './strands/fill-cache.ts';
+import type { FillGroup } from './strands/fill.ts';
 import { hiddenWheel, type WheelState } from './sketch/colour-wheel.ts';
 import { TOOLS } from './tools/index.ts';
 import type { CursorKind, Tool, ToolContext, ToolResult } from './tools/tool.ts';
@@ -123,6 +125,10 @@ export class Engine {
   private mirrorPlane: MirrorPlane | null;
   private mirrorAt: MirrorPlane;
   private readonly picking: PickingVersion;
+  /** Fill strands for picking (made on first use: only strokes far from clusters and head ask). */
+  private fillCache: FillCache | null = null;
+  private readonly fillOf = (style: Hairstyle): ReadonlyMap<number, FillGroup> =>
+    (this.fillCache ??= new FillCache(this.surface.mesh, this.field)).update(style);
 
   private cam: Camera;
   private readonly homeCamera: Camera;
@@ -460,7 +466,7 @@ export class Engine {
       kind: 'stroke',
       samples: [first],
       eraser,
-      targets: new Targets(this.committed, this.cam, this.surface, ev.x, ev.y, level, this.picking),
+      targets: new Targets(this.committed, this.cam, this.surface, ev.x, ev.y, level, this.picking, this.fillOf),
       level,
       levelFixed: false,
       truncated: false,
@@ -555,7 +561,8 @@ export class Engine {
       hover: this.hover,
       level: this.stickyLevel,
       eraser: this.eraserMode,
-      targetsAt: (x, y, level) => new Targets(this.committed, this.cam, this.surface, x, y, level, this.picking),
+      targetsAt: (x, y, level) =>
+        new Targets(this.committed, this.cam, this.surface, x, y, level, this.picking, this.fillOf),
       cursorFor: (targets, eraser) => this.cursorFor(targets, eraser),
       wheel: this.wheel,
       message: this.lastMessage,
@@ -584,7 +591,7 @@ export class Engine {
 
 /** The same targets at another level (the start facts already found are kept). */
 function retarget(t: Targets, level: Level): Targets {
-  return new Targets(t.style, t.camera, t.model, t.x, t.y, level, t.picking);
+  return new Targets(t.style, t.camera, t.model, t.x, t.y, level, t.picking, t.fill);
 }
 
 /** How many clusters differ between two hairstyles (added, changed or removed). */

@@ -146,7 +146,7 @@ export const SessionLogSchema = z.object({
     /** Which gesture decision the strokes were read with (see RecognizerVersion); absent: 1, as logs made before it. */
     recognizer: z.union([z.literal(1), z.literal(2)]).optional(),
     /** How the colour wheel's 30 px clearance is measured (see PickingVersion); absent: 1, as logs made before it. */
-    picking: z.union([z.literal(1), z.literal(2)]).optional(),
+    picking: z.union([z.literal(1), z.literal(2), z.literal(3)]).optional(),
   }),
   /** The hairstyle when recording started (a loaded project); absent: a bald head. */
   style: HairstyleSchema.optional(),

@@ -4,7 +4,8 @@
 // lies under the pen. Start facts are computed once, on first use; facts that depend on the
 // whole stroke (a circle's inside, where a cut crosses) are computed when a tool asks.
 import type { Cluster, Hairstyle } from '../hair/hairstyle.ts';
-import { findCluster } from '../hair/hairstyle.ts';
+import { fillOn, findCluster } from '../hair/hairstyle.ts';
+import type { FillGroup } from '../strands/fill.ts';
 import { COLOUR_WHEEL_RADIUS_PX, COMB_SEGMENT_PX } from '../hair/constants.ts';
 import type { Vec3 } from '../math/vec3.ts';
 import { addScaled, distance, dot, sub } from '../math/vec3.ts';
@@ -12,6 +13,7 @@ import type { Camera } from '../view/camera.ts';
 import type { Surface, SurfaceHit } from '../surface/surface.ts';
 import type { P2 } from './gestures/geometry.ts';
 import type { Level } from './pressure.ts';
+import { fillNear } from './fill-screen.ts';
 import { clustersOnRay, geometryNear, nearestClusterEnd, pickCluster, pickSurface } from './picking.ts';
 import {
   closestOnSegment,
@@ -33,10 +35,15 @@ export const LENGTHEN_RADIUS_PX = 16;
  * How "no hair or head within 30 px" (the colour wheel's clearance, paper 4.7) is measured:
  * 1 from a cluster's control curve (logs made before version 2), 2 from the hair as drawn, its
  * silhouette, so a stroke that starts on the edge of a lock acts on the lock. Version 2 also
- * reads an eraser drag begun right where an eraser tap ended as one stroke (copying).
+ * reads an eraser drag begun right where an eraser tap ended as one stroke (copying). Version 3
+ * counts the fill strands as hair too (with fill on): a stroke that starts on fill far from any
+ * cluster is on hair, not on nothing.
  */
-export type PickingVersion = 1 | 2;
-export const PICKING_VERSION: PickingVersion = 2;
+export type PickingVersion = 1 | 2 | 3;
+export const PICKING_VERSION: PickingVersion = 3;
+
+/** The fill strands of a hairstyle (the engine's fill cache), for picking version 3. */
+export type FillOf = (style: Hairstyle) => ReadonlyMap<number, FillGroup>;
 
 /** A tap this close to a pin (or within the cluster's projected radius, if larger) hits the pin. */
 export const PIN_HIT_PX = 8;
@@ -142,6 +149,8 @@ export class Targets {
     readonly y: number,
     readonly level: Level,
     readonly picking: PickingVersion = PICKING_VERSION,
+    /** The fill strands, where they count as hair (picking 3); absent: clusters only. */
+    readonly fill?: FillOf,
   ) {
     this.view = viewOf(camera);
   }
@@ -206,7 +215,16 @@ export class Targets {
     if (this.memo.under === undefined) {
       const under = new Set<Under>();
       const silhouette = this.picking >= 2;
-      if (!geometryNear(this.style, this.camera, this.model, this.x, this.y, COLOUR_WHEEL_RADIUS_PX, silhouette))
+      const r = COLOUR_WHEEL_RADIUS_PX;
+      if (
+        !geometryNear(this.style, this.camera, this.model, this.x, this.y, r, silhouette) &&
+        !(
+          this.picking >= 3 &&
+          this.fill &&
+          fillOn(this.style) &&
+          fillNear(this.style, this.fill, this.camera, this.x, this.y, r)
+        )
+      )
         under.add('nothing');
       else {
         if (this.end) under.add('cluster-end');
@@ -246,7 +264,7 @@ export class Targets {
    * the centre, else the one whose projected curve comes nearest, inside the circle.
    */
   nearestToCentre(cx: number, cy: number, radius: number): Cluster | null {
-    const atCentre = new Targets(this.style, this.camera, this.model, cx, cy, 1, this.picking).closest;
+    const atCentre = new Targets(this.style, this.camera, this.model, cx, cy, 1, this.picking, this.fill).closest;
     if (atCentre) return atCentre;
     const v = this.view;
     let best: Cluster | null = null,
