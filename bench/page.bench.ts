@@ -29,12 +29,18 @@ export async function run(): Promise<Record<string, number>> {
       await waitForHeadCache(first);
       await first.close();
       const second = await context.newPage();
+      const said: string[] = [];
+      second.on('console', (m) => {
+        if (m.type() === 'warning' || m.type() === 'error') said.push(m.text());
+      });
       warm.push(await openApp(second, site.url));
       const source = await second.evaluate(
         () => (window as unknown as { hairsketch: { headSource: string } }).hairsketch.headSource,
       );
       if (source !== 'cache')
-        throw new Error(`page bench: the second visit ${source} the head instead of reading the cache`);
+        throw new Error(
+          `page bench: the second visit ${source} the head instead of reading the cache (visit ${i + 1}; it said: ${said.join(' | ') || 'nothing'})`,
+        );
       await context.close();
     }
   } finally {

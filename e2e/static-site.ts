@@ -86,24 +86,34 @@ export async function serveStatic(dir: string, prefix = '/hairsketch/', csp = ST
 
 /** Waits until the page has written the default head to its IndexedDB cache (it does so when idle). */
 export async function waitForHeadCache(page: Page): Promise<void> {
-  await page.waitForFunction(
-    () =>
-      new Promise<boolean>((ok) => {
-        const req = indexedDB.open('hairsketch-head');
-        req.onsuccess = () => {
-          const db = req.result;
-          const n = db.transaction('surfaces', 'readonly').objectStore('surfaces').count();
-          n.onsuccess = () => {
-            db.close();
-            ok(n.result === 1);
+  // page.evaluate awaits the count (a promise handed to waitForFunction may read as truthy at once)
+  const count = (): Promise<number> =>
+    page.evaluate(
+      () =>
+        new Promise<number>((ok) => {
+          const req = indexedDB.open('hairsketch-head');
+          req.onsuccess = () => {
+            const db = req.result;
+            if (!db.objectStoreNames.contains('surfaces')) {
+              db.close();
+              ok(0);
+              return;
+            }
+            const n = db.transaction('surfaces', 'readonly').objectStore('surfaces').count();
+            n.onsuccess = () => {
+              db.close();
+              ok(n.result);
+            };
+            n.onerror = () => ok(0);
           };
-          n.onerror = () => ok(false);
-        };
-        req.onerror = () => ok(false);
-      }),
-    null,
-    { timeout: 60_000, polling: 500 },
-  );
+          req.onerror = () => ok(0);
+        }),
+    );
+  const until = Date.now() + 60_000;
+  while ((await count()) !== 1) {
+    if (Date.now() > until) throw new Error('the head was not cached within 60 s');
+    await new Promise((r) => setTimeout(r, 500));
+  }
 }
 
 /** Opens the app and waits until it says it is ready; returns when that was (ms after navigation). */
