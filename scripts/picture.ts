@@ -17,15 +17,21 @@ const QUALITY = 0.86;
 interface Hs {
   load(log: unknown): void;
   frames(): number;
+  fillPending?(): boolean;
   strands(): { strands: number };
   state(): { style: { clusters: unknown[] }; camera: Record<string, unknown> };
 }
 
-/** Waits for the page to draw what the engine holds (two quiet animation frames). */
-const settle = (page: Page): Promise<void> =>
-  page.evaluate(
+/** Waits for the page to draw what the engine holds (the fill built, then two quiet animation frames). */
+const settle = async (page: Page): Promise<void> => {
+  await page.evaluate(() => new Promise<void>((ok) => requestAnimationFrame(() => ok())));
+  await page.waitForFunction(() => !(window as unknown as { hairsketch: Hs }).hairsketch.fillPending?.(), null, {
+    timeout: 120_000,
+  });
+  await page.evaluate(
     () => new Promise<void>((ok) => requestAnimationFrame(() => requestAnimationFrame(() => setTimeout(ok, 50)))),
   );
+};
 
 /** The view canvas as WebP bytes (Chromium encodes it; screenshots come only as PNG or JPEG). */
 async function webp(page: Page, png: Buffer): Promise<Buffer> {

@@ -22,6 +22,10 @@ import { cursorUpdater } from './cursor.ts';
 import { createInk } from './ink.ts';
 import { StrandCache } from '../core/strands/cache.ts';
 import { FillCache } from '../core/strands/fill-cache.ts';
+import type { FillGroup } from '../core/strands/fill.ts';
+import { FillPool } from '../core/strands/fill-pool.ts';
+import { webWorkerLike } from '../core/strands/pool.ts';
+import type { FieldGrid } from '../core/surface/distance-field.ts';
 import type { Cluster } from '../core/hair/cluster.ts';
 import { downloadText } from './files.ts';
 import { createProjectFiles } from './project-files.ts';
@@ -82,6 +86,52 @@ function showScene(next: Scene): void {
   view.setSurface(next.mesh);
   strands = new StrandCache(next.field);
   fill = new FillCache(next.mesh, next.field);
+  fillPool?.close();
+  fillPool = null;
+  shownFill = new Map();
+}
+
+// A full fill build (fill turned on, a lock implanted or removed, a new head) is shaped on this
+// thread and a worker at once; edits regenerate here. Until a build is in, the fill shown before stays.
+let fillPool: FillPool | null = null;
+let fillPoolFailed = false;
+let fillBuilding: Promise<unknown> | null = null;
+let shownFill: ReadonlyMap<number, FillGroup> = new Map();
+
+function poolOfScene(): FillPool | null {
+  if (fillPool || fillPoolFailed) return fillPool;
+  const grid = (scene.field as { grid?: FieldGrid }).grid;
+  if (!grid) return null;
+  try {
+    fillPool = new FillPool(grid, () =>
+      webWorkerLike(new Worker(new URL('../core/strands/web-worker.ts', import.meta.url), { type: 'module' })),
+    );
+  } catch {
+    fillPoolFailed = true; // no workers here: every build on this thread
+  }
+  return fillPool;
+}
+
+function fillOf(style: Hairstyle): ReadonlyMap<number, FillGroup> {
+  const pool = fill.needsBuild(style) ? poolOfScene() : null;
+  if (!pool) return (shownFill = fill.update(style));
+  if (!fillBuilding) {
+    const cache = fill;
+    fillBuilding = cache
+      .build(style, pool)
+      .catch(() => {
+        fillPoolFailed = true; // the worker failed: build here from now on
+        fillPool?.close();
+        fillPool = null;
+      })
+      .finally(() => {
+        fillBuilding = null;
+        if (cache !== fill) return;
+        shownStyle = null; // draw again with the built fill
+        schedule();
+      });
+  }
+  return shownFill;
 }
 
 function useEngine(next: Engine): void {
@@ -134,15 +184,17 @@ function pinPositions(style: Hairstyle): Vec3[] {
  */
 function hairOf(style: Hairstyle): { style: Hairstyle; strands: ReadonlyMap<number, ClusterStrands> } {
   const byCluster = strands.update(style);
-  const groups = fill.update(style);
+  const groups = fillOf(style);
   if (groups.size === 0) return { style, strands: byCluster };
   const all = new Map<number, ClusterStrands>(byCluster);
   const extra: Cluster[] = [];
   const byId = new Map(style.clusters.map((c) => [c.id, c]));
   for (const [id, g] of groups) {
-    all.set(id, g);
+    // (fill shown while a build runs may have lost its cluster since)
     const src = byId.get(g.sourceId);
-    if (src) extra.push({ ...src, id });
+    if (!src) continue;
+    all.set(id, g);
+    extra.push({ ...src, id });
   }
   return { style: { ...style, clusters: [...style.clusters, ...extra] }, strands: all };
 }
@@ -352,6 +404,8 @@ draw();
     byCluster: shownStrands,
   }),
   frames: () => frames,
+  /** Whether a full fill build is still running on the worker (the fill shown is the one before). */
+  fillPending: () => fillBuilding !== null,
   /** Where a world point shows on screen (CSS px). */
   pixelOf: (p: Vec3) => {
     const q = project(engine.camera, p);
