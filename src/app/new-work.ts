@@ -5,7 +5,13 @@ import { DEFAULT_FILL, emptyHairstyle, type Hairstyle, NEW_HEAD } from '../core/
 
 // Fill starts off in the page for now: on a software renderer (and in the browser tests) tens of
 // thousands of fill strands make every frame take seconds. F or the Fill button turns it on.
-export const NEW_WORK: Pick<EngineOptions, 'followHead' | 'fill'> = { followHead: true, fill: false };
+// The comb moves the tips more than the roots (falloff 0.5), and cuts cut strands (issue 11).
+export const NEW_WORK: Pick<EngineOptions, 'followHead' | 'fill' | 'comb' | 'strandCuts'> = {
+  followHead: true,
+  fill: false,
+  comb: { falloff: 0.5 },
+  strandCuts: true,
+};
 
 /** The hairstyle new work starts from: nothing yet on the mannequin head. */
 export const newWorkStyle = (): Hairstyle => emptyHairstyle(NEW_HEAD);

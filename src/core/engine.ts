@@ -23,7 +23,7 @@ import { TapTracker } from './sketch/double-tap.ts';
 import { PICKING_VERSION, type PickingVersion, Targets } from './sketch/targets.ts';
 import { hiddenWheel, type WheelState } from './sketch/colour-wheel.ts';
 import { TOOLS } from './tools/index.ts';
-import type { CursorKind, Tool, ToolContext, ToolResult } from './tools/tool.ts';
+import type { CombSettings, CursorKind, Tool, ToolContext, ToolResult } from './tools/tool.ts';
 import { History } from './history.ts';
 import type { CommandInput, KeyInput, PointerInput, SessionEvent, SessionLog, SurfaceInput } from './io/session.ts';
 import { SessionLogError } from './io/session.ts';
@@ -57,6 +57,10 @@ export interface EngineOptions {
   readonly recognize?: (stroke: Stroke) => Gesture;
   /** New curves take their depth from the head (issue 10); absent: the paper's depth only. */
   readonly followHead?: boolean;
+  /** The comb moves hair in 3D with this falloff (issue 11); absent: the paper's comb. */
+  readonly comb?: CombSettings;
+  /** Cuts cut each strand where the stroke crosses it (issue 11); absent: the control curve only. */
+  readonly strandCuts?: boolean;
   /** New hairstyles (the start one when no style is given, and 'new') have fill on. */
   readonly fill?: boolean;
   /** Mirror every stroke across this plane from the start. */
@@ -119,6 +123,8 @@ export class Engine {
   private readonly taps: TapTracker;
   private readonly listeners = new Set<() => void>();
   private readonly followHead: boolean;
+  private readonly comb: CombSettings | undefined;
+  private readonly strandCuts: boolean;
   private readonly newFill: boolean;
   private mirrorPlane: MirrorPlane | null;
   private mirrorAt: MirrorPlane;
@@ -157,6 +163,8 @@ export class Engine {
     this.eraserMode = opts.eraser ?? false;
     this.colour = opts.activeColour ?? DEFAULT_COLOUR;
     this.followHead = opts.followHead === true;
+    this.comb = opts.comb ? { falloff: opts.comb.falloff } : undefined;
+    this.strandCuts = opts.strandCuts === true;
     this.newFill = opts.fill === true;
     this.mirrorPlane = opts.mirror ?? null;
     this.mirrorAt = opts.mirror ?? opts.mirrorPlane ?? { axis: 'x', at: 0 };
@@ -170,6 +178,8 @@ export class Engine {
         eraser: this.eraserMode,
         activeColour: [...this.colour] as [number, number, number],
         ...(opts.followHead ? { followHead: true } : {}),
+        ...(opts.comb ? { comb: { falloff: opts.comb.falloff } } : {}),
+        ...(opts.strandCuts ? { strandCuts: true } : {}),
         ...(opts.fill ? { fill: true } : {}),
         ...(opts.mirror ? { mirror: { axis: opts.mirror.axis, at: opts.mirror.at } } : {}),
         ...(opts.mirrorPlane ? { mirrorPlane: { axis: opts.mirrorPlane.axis, at: opts.mirrorPlane.at } } : {}),
@@ -489,8 +499,15 @@ export class Engine {
 
   /** A tool works in the view the stroke was started in. */
   private ctx(targets: Targets): ToolContext {
-    const ctx = { camera: targets.camera, surface: this.surface, field: this.field, activeColour: this.colour };
-    return this.followHead ? { ...ctx, followHead: true } : ctx;
+    return {
+      camera: targets.camera,
+      surface: this.surface,
+      field: this.field,
+      activeColour: this.colour,
+      ...(this.followHead ? { followHead: true } : {}),
+      ...(this.comb ? { comb: this.comb } : {}),
+      ...(this.strandCuts ? { strandCuts: true } : {}),
+    };
   }
 
   private livePreview(d: StrokeDrag): void {
@@ -615,6 +632,8 @@ export function replay(
     eraser: log.settings.eraser,
     activeColour: log.settings.activeColour,
     followHead: log.settings.followHead,
+    comb: log.settings.comb,
+    strandCuts: log.settings.strandCuts,
     fill: log.settings.fill,
     mirror: log.settings.mirror,
     mirrorPlane: log.settings.mirrorPlane,

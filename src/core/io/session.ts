@@ -137,6 +137,10 @@ export const SessionLogSchema = z.object({
     activeColour: z.tuple([unit, unit, unit]),
     /** New curves take their depth from the head (absent: the paper's depth only, as before). */
     followHead: z.boolean().optional(),
+    /** The comb moves hair in 3D with this falloff (absent: the paper's comb in the view plane). */
+    comb: z.object({ falloff: unit }).strict().optional(),
+    /** Cuts cut each strand where the stroke crosses it (absent: the control curve only, as before). */
+    strandCuts: z.boolean().optional(),
     /** New hairstyles (the bald head it starts on, 'new') have fill on (absent: off, as before). */
     fill: z.boolean().optional(),
     /** Strokes are mirrored across this plane (absent: no mirror). */

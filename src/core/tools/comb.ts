@@ -20,6 +20,7 @@ import { unproject } from '../view/camera.ts';
 import { pointsOf, resample2d, type P2 } from '../sketch/gestures/geometry.ts';
 import type { DistanceField } from '../surface/distance-field.ts';
 import { projectPoints, type View, viewOf } from '../sketch/screen.ts';
+import { type CombFlow, combFlow, falloffWeight, headCap, liftCombed } from './comb-flow.ts';
 import { defineTool, unchanged } from './tool.ts';
 
 /** The comb's segments: start, unit direction and length in pixels. */
@@ -57,7 +58,13 @@ export const COMB_RELAX_ITERATIONS = 4;
  * COMB_MARGIN_CM) it is pushed out along the field's gradient and put back on that sphere
  * (relaxation pushes out last, which can stretch segments; this keeps both constraints).
  */
-function settle(points: readonly Vec3[], hold: number, lengthOf: (j: number) => number, field: DistanceField): Vec3[] {
+function settle(
+  points: readonly Vec3[],
+  hold: number,
+  lengthOf: (j: number) => number,
+  field: DistanceField,
+  cap?: readonly number[],
+): Vec3[] {
   const p = points.slice();
   const g = [0, 0, 0];
   for (let j = hold + 1; j < p.length; j++) {
@@ -66,6 +73,13 @@ function settle(points: readonly Vec3[], hold: number, lengthOf: (j: number) => 
     let dir = normalize(sub(p[j]!, a));
     if (dir[0] === 0 && dir[1] === 0 && dir[2] === 0) dir = normalize(sub(a, p[j - 2] ?? addScaled(a, [0, 1, 0], 1)));
     let q = addScaled(a, dir, len);
+    // the 3D comb: hair that lay on the head is drawn back to within its cap of it (on the same sphere)
+    const most = cap?.[j] ?? Infinity;
+    for (let k = 0; k < 4 && most < Infinity; k++) {
+      const d = field.gradient(q[0], q[1], q[2], g);
+      if (!(d > most)) break;
+      q = addScaled(a, normalize(sub(addScaled(q, [g[0]!, g[1]!, g[2]!], most - d), a)), len);
+    }
     for (let k = 0; k < 6; k++) {
       const d = field.gradient(q[0], q[1], q[2], g);
       if (!(d < COMB_MARGIN_CM)) break;
@@ -133,6 +147,7 @@ export function combCluster(
   v: View,
   exact: DistanceField,
   rho = COMB_SEGMENT_PX,
+  flow?: CombFlow,
 ): Cluster {
   const field = boundedField(exact);
   const fixed = lastFixed(c);
@@ -159,8 +174,9 @@ export function combCluster(
         carryY = w * s.length * s.dy;
       }
       if (carryX === 0 && carryY === 0) continue;
-      xs[j] = xs[j]! + carryX;
-      ys[j] = ys[j]! + carryY;
+      const f = flow ? falloffWeight(flow.falloff, j, n) : 1;
+      xs[j] = xs[j]! + carryX * f;
+      ys[j] = ys[j]! + carryY * f;
       moved = true;
     }
   }
@@ -170,7 +186,11 @@ export function combCluster(
   while (first < n && xs[first] === P[first]!.x && ys[first] === P[first]!.y) first++;
   const hold = Math.max(fixed, first - 1);
   const pushed: Vec3[] = c.points.map((p, j) =>
-    j < first || P[j]!.depth <= v.cam.near ? p : unproject(v.cam, xs[j]!, ys[j]!, P[j]!.depth, v.b),
+    j < first || P[j]!.depth <= v.cam.near
+      ? p
+      : flow
+        ? liftCombed(v, flow, p, P[j]!.depth, P[j]!, xs[j]!, ys[j]!)
+        : unproject(v.cam, xs[j]!, ys[j]!, P[j]!.depth, v.b),
   );
   const held = Array.from({ length: hold + 1 }, (_, i) => i);
   const relaxed = relax(pushed, held, field, {
@@ -181,7 +201,8 @@ export function combCluster(
   });
   // A cut tip is shorter than 2 cm and keeps its length; every other free segment is 2 cm.
   const tipLen = Math.min(SEGMENT_CM, distance(c.points[n - 1]!, c.points[n - 2]!));
-  const points = settle(relaxed, hold, (j) => (j === n - 1 ? tipLen : SEGMENT_CM), field);
+  const cap = flow ? c.points.map((p) => headCap(flow, p)) : undefined;
+  const points = settle(relaxed, hold, (j) => (j === n - 1 ? tipLen : SEGMENT_CM), field, cap);
   return withChanges(c, { points });
 }
 
@@ -208,6 +229,12 @@ export const combTool = defineTool({
     if (picked.length === 0) return unchanged(style);
     const ids = new Set(picked.map((c) => c.id));
     const v = viewOf(ctx.camera);
-    return { style: mapClusters(style, (c) => (ids.has(c.id) ? combCluster(c, segs, v, ctx.field) : undefined)) };
+    // the 3D comb (session setting `comb`): depth from the head and the neighbours, and the falloff
+    const flow = ctx.comb ? combFlow(v, style.clusters, ids, ctx.field, ctx.comb.falloff) : undefined;
+    return {
+      style: mapClusters(style, (c) =>
+        ids.has(c.id) ? combCluster(c, segs, v, ctx.field, COMB_SEGMENT_PX, flow) : undefined,
+      ),
+    };
   },
 });

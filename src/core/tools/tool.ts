@@ -22,6 +22,15 @@ export interface ToolContext {
   readonly activeColour: Colour;
   /** New curves take their depth from the head where no neighbours guide them (absent: the paper's view plane). */
   readonly followHead?: boolean;
+  /** The comb moves hair in 3D with this falloff (absent: the paper's comb in the view plane). */
+  readonly comb?: CombSettings;
+  /** A cut cuts each strand where the stroke crosses it (absent: only the control curve). */
+  readonly strandCuts?: boolean;
+}
+
+/** The 3D comb's setting: 0 moves every free point fully, 1 the tips fully and the root end not at all. */
+export interface CombSettings {
+  readonly falloff: number;
 }
 
 /**
