@@ -5,7 +5,7 @@
 // and the code that uses it.
 import { z } from 'zod';
 import { type Cluster, MAX_RADIUS_CM, MAX_TWIST_DEG, MIN_RADIUS_CM, strandCount } from './cluster.ts';
-import { MAX_CLUSTERS, MAX_CONTROL_POINTS, MAX_COORDINATE_CM } from './constants.ts';
+import { MAX_CLUSTERS, MAX_CONTROL_POINTS, MAX_COORDINATE_CM, MAX_STRANDS } from './constants.ts';
 import type { Hairstyle } from './hairstyle.ts';
 
 /** Largest cluster id (ids are positive int32 so they fit a GPU attribute and a pick buffer). */
@@ -29,7 +29,12 @@ const clusterShape = {
   seed: z.number().int().min(0).max(0xffffffff),
   /** Absent means 0 (files from before it); makeCluster writes it only above 0. */
   clump: unit.optional(),
+  /** Absent means every strand full length (files from before strand cuts); see Cluster. */
+  strandLengths: z.array(unit).max(MAX_STRANDS).optional(),
 };
+
+/** The fields whose lists are per strand (up to MAX_STRANDS), not per control point. */
+const PER_STRAND: readonly string[] = ['strandLengths'];
 
 /** The fields of a cluster, in the order files write them. */
 export const CLUSTER_FIELDS = Object.keys(clusterShape) as (keyof typeof clusterShape)[];
@@ -150,8 +155,9 @@ export function oversizedClusters(raw: unknown, where: string, maxClusters: numb
     if (c === null || typeof c !== 'object') continue;
     for (const k of CLUSTER_FIELDS) {
       const v = c[k];
-      if (Array.isArray(v) && v.length > MAX_CONTROL_POINTS)
-        return `${where}[${i}].${k}: Too big: expected array to have <=${MAX_CONTROL_POINTS} items, got ${v.length}`;
+      const most = PER_STRAND.includes(k) ? MAX_STRANDS : MAX_CONTROL_POINTS;
+      if (Array.isArray(v) && v.length > most)
+        return `${where}[${i}].${k}: Too big: expected array to have <=${most} items, got ${v.length}`;
     }
   }
   return null;

@@ -36,6 +36,13 @@ export interface Cluster {
    * means 0: only set when above 0, so clusters, files and logs from before it stay byte for byte.
    */
   readonly clump?: number;
+  /**
+   * Each strand's length after strand cuts (issue 11), in strand order (the order generation
+   * grows them: the first strands stay when density changes), as the fraction of the control
+   * curve it covers, 0..1. Strands past the end of the list, and every strand when it is absent
+   * (clusters, files and logs from before it), are full length. Only set when one is below 1.
+   */
+  readonly strandLengths?: readonly number[];
 }
 
 /** v limited to [lo, hi]; NaN gives lo, infinities give the nearer end. */
@@ -93,7 +100,18 @@ export function makeCluster(input: ClusterInput): Cluster {
     rootNormal: unitOr(input.rootNormal, [0, 1, 0]),
     seed: Number.isFinite(input.seed) ? input.seed! >>> 0 : Math.imul(input.id, 2654435761) >>> 0,
     ...clumpField(input.clump),
+    ...strandLengthsField(input.strandLengths),
   };
+}
+
+/** `{ strandLengths }` when a strand is shorter than full, each clamped to 0..1, else nothing. */
+export function strandLengthsField(lengths: readonly number[] | undefined): { strandLengths?: readonly number[] } {
+  if (!lengths || !lengths.some((f) => f < 1)) return {};
+  const out = lengths.slice(0, MAX_STRANDS).map((f) => (Number.isFinite(f) ? clamp(f, 0, 1) : 1));
+  // trailing full-length strands say nothing: drop them so equal cuts give equal lists
+  let n = out.length;
+  while (n > 0 && out[n - 1] === 1) n--;
+  return { strandLengths: out.slice(0, n) };
 }
 
 /** `{ clump }` when it is above 0, else nothing (absent is 0). */

@@ -4,6 +4,7 @@ import type { Cluster } from '../hair/cluster.ts';
 import { sincos } from '../math/trig.ts';
 import type { DistanceField } from '../surface/distance-field.ts';
 import { FILL_BEND_CM, FILL_LIFT_CM } from './fill.ts';
+import { rimLengths, rootAxes } from './strand-length.ts';
 
 const sc = new Float64Array(2);
 
@@ -15,6 +16,8 @@ export interface Sampled {
   readonly bend: Float64Array;
   /** Sine and cosine of the cumulative twist and the segment axis per sample, when the cluster is twisted. */
   readonly twist: { readonly sin: Float64Array; readonly cos: Float64Array; readonly axis: Float64Array } | null;
+  /** Strand cuts at the cluster's edge per sector round its root, with the root plane's axes; null when uncut. */
+  readonly rim: { readonly lengths: Float64Array; readonly axes: Float64Array } | null;
 }
 
 export function sampleCluster(c: Cluster, n: number, field: DistanceField): Sampled {
@@ -71,5 +74,6 @@ export function sampleCluster(c: Cluster, n: number, field: DistanceField): Samp
     }
     twist = { sin, cos, axis };
   }
-  return { o, bend, twist };
+  const lengths = rimLengths(c);
+  return { o, bend, twist, rim: lengths ? { lengths, axes: rootAxes(c.rootNormal) } : null };
 }

@@ -17,6 +17,7 @@ import type { FillRoots } from './fill-roots.ts';
 import type { Sampled } from './fill-sample.ts';
 import { STRAND_MARGIN_CM, inBox } from './generate.ts';
 import { nearMask } from './near-mask.ts';
+import { sectorOf, trimStrand } from './strand-length.ts';
 
 /** Clusters rooted farther than this from a fill root (cm) do not shape it. */
 export const FILL_REACH_CM = 7;
@@ -256,6 +257,8 @@ export function shapeFill(
       nz = N[3 * root + 2]!;
     acc.fill(0);
     let frizz = 0,
+      keep = 0, // strand cuts: the fraction of its curve the strand keeps, blended
+      cutNear = false,
       cr = 0,
       cg = 0,
       cb = 0;
@@ -289,6 +292,8 @@ export function shapeFill(
       const ddx = rx - r0[0],
         ddy = ry - r0[1],
         ddz = rz - r0[2];
+      if (S.rim) cutNear = true;
+      keep += w * (S.rim ? rimAt(S.rim, ddx, ddy, ddz) : 1);
       const so = S.o,
         sb = S.bend;
       for (let k = 0; k < n; k++) {
@@ -337,6 +342,7 @@ export function shapeFill(
       fy = 0,
       fz = 0;
     let o = (first + q - from) * n * 3;
+    const o0 = o;
     for (let k = 0; k < n; k++) {
       if (k > 0 && step > 0) {
         const bits = hash2(root, k);
@@ -369,9 +375,16 @@ export function shapeFill(
       out[o++] = y;
       out[o++] = z;
     }
+    if (cutNear) trimStrand(out, o0, n, keep);
     const ci = (first + q - from) * 3;
     colours[ci] = cr;
     colours[ci + 1] = cg;
     colours[ci + 2] = cb;
   }
+}
+
+/** The cut length of a cluster's edge strands on the side of it where a fill root lies (offset d from its root). */
+function rimAt(rim: NonNullable<Sampled['rim']>, dx: number, dy: number, dz: number): number {
+  const u = rim.axes;
+  return rim.lengths[sectorOf(dx * u[0]! + dy * u[1]! + dz * u[2]!, dx * u[3]! + dy * u[4]! + dz * u[5]!)]!;
 }

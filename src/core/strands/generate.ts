@@ -14,6 +14,7 @@ import { createRandom, mixSeed } from '../math/random.ts';
 import { unitDirections } from '../math/directions.ts';
 import { sincos } from '../math/trig.ts';
 import type { DistanceField } from '../surface/distance-field.ts';
+import { lengthOf, trimStrand } from './strand-length.ts';
 import type { ClusterStrands } from './types.ts';
 
 /** Strand points closer to the surface than this are pushed out to it (cm). */
@@ -217,7 +218,9 @@ export function generateInto(cluster: ClusterLike, field: DistanceField, out: Fl
   const inner2 = (r - step) * (r - step);
   const DIRS = unitDirections();
   let w = offset;
+  const cuts = cluster.strandLengths; // strand cuts: each strand shortened after it is grown
   for (let s = 0; s < count; s++) {
+    const w0 = w;
     // d_0: uniform in the disc (rejection keeps it uniform and free of trigonometry)
     let a: number, b: number;
     do {
@@ -311,6 +314,7 @@ export function generateInto(cluster: ClusterLike, field: DistanceField, out: Fl
       out[w++] = py;
       out[w++] = pz;
     }
+    if (cuts) trimStrand(out, w0, n, lengthOf(cuts, s));
   }
   return w - offset;
 }

@@ -1,7 +1,8 @@
 // Cutting (paper, 4.3): an eraser stroke that enters a cluster's silhouette on one side and leaves
 // it on the other cuts the control curve where the stroke crosses it in image space; the root side
 // is kept. Level 1 cuts the closest crossed cluster, level 2 every crossed cluster in front of the
-// head, level 3 removes the clusters whose footprint the stroke crosses on the scalp.
+// head, level 3 removes the clusters whose footprint the stroke crosses on the scalp. With the
+// session setting `strandCuts` (new work), levels 1 and 2 cut each strand instead (strand-cut.ts).
 import type { Cluster } from '../hair/hairstyle.ts';
 import { mapClusters } from '../hair/hairstyle.ts';
 import { withChanges } from '../hair/cluster.ts';
@@ -10,6 +11,7 @@ import { addScaled, distance, lerp, normalize, sub } from '../math/vec3.ts';
 import type { DistanceField } from '../surface/distance-field.ts';
 import { pointsOf } from '../sketch/gestures/geometry.ts';
 import type { CutPoint } from '../sketch/targets.ts';
+import { strandCutsOf } from './strand-cut.ts';
 import { defineTool, unchanged } from './tool.ts';
 
 /** A cut never leaves less than this much hair past the root (removing hair is level 3's job). */
@@ -62,6 +64,11 @@ export const cutTool = defineTool({
     if (stroke.level === 3) {
       const gone = new Set(targets.rootsAlong(pts));
       return { style: mapClusters(style, (c) => (gone.has(c) ? null : undefined)) };
+    }
+    if (ctx.strandCuts) {
+      const cut = strandCutsOf(targets.view, style.clusters, pts, ctx.surface, ctx.field, stroke.level);
+      if (cut.size === 0) return unchanged(style, 'cut: draw across the strands to cut them');
+      return { style: mapClusters(style, (c) => cut.get(c.id)) };
     }
     const cuts = targets.crossings(pts, stroke.level);
     if (cuts.size === 0) return unchanged(style);

@@ -50,8 +50,9 @@ const logError = (text: string): string => {
 describe('one definition of a cluster', () => {
   it('lists exactly the fields makeCluster builds, in the order files write them', () => {
     // clump is optional: makeCluster writes it only above 0, so an unclumped cluster has the fields from before it
-    expect(Object.keys(good)).toEqual(CLUSTER_FIELDS.filter((k) => k !== 'clump'));
-    expect(Object.keys(makeCluster({ ...good, clump: 0.5 }))).toEqual(CLUSTER_FIELDS);
+    // so are strand lengths (written only when a strand is cut)
+    expect(Object.keys(good)).toEqual(CLUSTER_FIELDS.filter((k) => k !== 'clump' && k !== 'strandLengths'));
+    expect(Object.keys(makeCluster({ ...good, clump: 0.5, strandLengths: [0.5] }))).toEqual(CLUSTER_FIELDS);
     expect(saveProject({ style: styleOf(good), camera: defaultCamera(), activeColour: [0, 0, 0] })).toContain(
       '{"id":1,"points":[[0,10,0],[0,8,0],[0,6,0]],"twist":[0,0,0],"radius":1,"density":0.5,"frizz":0,' +
         '"colour":[0.16,0.1,0.06],"pins":[],"rootNormal":[0,1,0],"seed":2654435761}',
@@ -65,6 +66,8 @@ describe('one definition of a cluster', () => {
       ['a 100,000-point cluster', { ...good, points: Array(100_000).fill([0, 1, 0]), twist: Array(100_000).fill(0) }],
       ['a density over 1', { ...good, density: 2 }],
       ['an extra field', { ...good, curl: 1 }],
+      ['a strand length over 1', { ...good, strandLengths: [0.5, 1.5] }],
+      ['lengths for 513 strands', { ...good, strandLengths: Array(513).fill(0.5) }],
     ];
     for (const [what, c] of bad) {
       const style = styleOf(c);
@@ -75,6 +78,16 @@ describe('one definition of a cluster', () => {
       expect(logError(logText(style)), what).toBe(`session log is malformed: ${inLog.join('; ')}`);
       expect(validStyle(style), what).toBe(false);
     }
+  });
+
+  it('keeps strand lengths through save and load, to the byte', () => {
+    const cut = makeCluster({ ...good, strandLengths: Array.from({ length: 512 }, (_, i) => (i % 3 ? 0.25 : 1)) });
+    const text = projectText(styleOf(cut));
+    const loaded = loadProject(text);
+    expect(loaded.ok).toBe(true);
+    if (!loaded.ok) return;
+    expect(loaded.project.style.clusters[0]!.strandLengths).toEqual(cut.strandLengths);
+    expect(projectText(loaded.project.style)).toBe(text);
   });
 
   it('refuses more clusters than a project may hold, in a session log too', () => {

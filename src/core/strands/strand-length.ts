@@ -1,0 +1,148 @@
+// Strand cuts (issue 11): a cut strand keeps its own length, stored in its cluster as the
+// fraction of the control curve it covers (Cluster.strandLengths). Generation grows every strand
+// full length and then shortens it: its n points are put evenly (in curve parameter) along the
+// part it keeps, on the same Catmull-Rom curve the renderer draws through the full strand, so a
+// cut strand is the same hair ending at its cut, with as many points as every other strand
+// (renderer and exports keep one point count per cluster). Fill strands take the lengths of the
+// strands at the edge of the clusters they follow, sector by sector round the root (see
+// rimLengths), so an oblique cut carries on into the fill beside it.
+//
+// Only + - * / and sqrt: the same bytes in every engine.
+import { strandCount } from '../hair/cluster.ts';
+import { createRandom } from '../math/random.ts';
+
+/** A strand's fraction below this much of full is a cut strand; at or above, full length. */
+const FULL = 1 - 1e-12;
+
+const scratch = { p: new Float64Array(64 * 3) };
+
+/**
+ * Shortens the strand of n points at out[start..] to curve parameter u (0..n-1): point j moves
+ * to the uniform Catmull-Rom point at j u / (n - 1), ends mirrored as tessellation does.
+ */
+export function trimStrand(out: Float32Array, start: number, n: number, fraction: number): void {
+  if (!(fraction < FULL) || n < 2) return;
+  const f = Number.isNaN(fraction) ? 0 : Math.max(fraction, 0);
+  if (scratch.p.length < n * 3) scratch.p = new Float64Array(n * 3);
+  const P = scratch.p;
+  for (let i = 0; i < n * 3; i++) P[i] = out[start + i]!;
+  const u = f * (n - 1);
+  for (let j = 1; j < n; j++) {
+    const s = (u * j) / (n - 1);
+    let k = Math.floor(s);
+    if (k > n - 2) k = n - 2;
+    const t = s - k,
+      t2 = t * t,
+      t3 = t2 * t;
+    const w0 = 0.5 * (-t + 2 * t2 - t3),
+      w1 = 0.5 * (2 - 5 * t2 + 3 * t3),
+      w2 = 0.5 * (t + 4 * t2 - 3 * t3),
+      w3 = 0.5 * (-t2 + t3);
+    for (let d = 0; d < 3; d++) {
+      const p1 = P[k * 3 + d]!,
+        p2 = P[(k + 1) * 3 + d]!;
+      const p0 = k > 0 ? P[(k - 1) * 3 + d]! : 2 * p1 - p2;
+      const p3 = k + 2 < n ? P[(k + 2) * 3 + d]! : 2 * p2 - p1;
+      out[start + j * 3 + d] = w0 * p0 + w1 * p1 + w2 * p2 + w3 * p3;
+    }
+  }
+}
+
+/** The fraction strand s keeps (1 past the end of the list or with no list). */
+export const lengthOf = (lengths: readonly number[] | undefined, s: number): number =>
+  lengths !== undefined && s < lengths.length ? lengths[s]! : 1;
+
+/** The root plane's axes generation spreads roots in (generate.ts): u any unit vector across n, v = n x u. */
+export function rootAxes(normal: readonly [number, number, number]): Float64Array {
+  let nx = normal[0],
+    ny = normal[1],
+    nz = normal[2];
+  let nl = Math.sqrt(nx * nx + ny * ny + nz * nz);
+  if (!(nl > 1e-12)) {
+    nx = 0;
+    ny = 1;
+    nz = 0;
+    nl = 1;
+  }
+  nx /= nl;
+  ny /= nl;
+  nz /= nl;
+  let ux: number, uy: number, uz: number;
+  if (Math.abs(nx) < 0.9) {
+    ux = 0;
+    uy = nz;
+    uz = -ny;
+  } else {
+    ux = -nz;
+    uy = 0;
+    uz = nx;
+  }
+  const ul = Math.sqrt(ux * ux + uy * uy + uz * uz);
+  ux /= ul;
+  uy /= ul;
+  uz /= ul;
+  return Float64Array.of(ux, uy, uz, ny * uz - nz * uy, nz * ux - nx * uz, nx * uy - ny * ux);
+}
+
+/** Where generation puts the roots of the first `count` strands in the unit disc (a along u, b along v). */
+export function rootDisc(seed: number, count: number): Float64Array {
+  const rng = createRandom(seed >>> 0);
+  const out = new Float64Array(count * 2);
+  for (let s = 0; s < count; s++) {
+    let a: number, b: number;
+    do {
+      a = 2 * rng.next() - 1;
+      b = 2 * rng.next() - 1;
+    } while (a * a + b * b > 1);
+    out[2 * s] = a;
+    out[2 * s + 1] = b;
+  }
+  return out;
+}
+
+/** Sectors round a cluster's root in which its edge lengths are kept for fill strands. */
+export const RIM_SECTORS = 16;
+
+/** A monotone stand-in for the angle of (a, b), 0..4 (no trigonometry: the same in every engine). */
+export function diamondAngle(a: number, b: number): number {
+  const s = Math.abs(a) + Math.abs(b);
+  if (!(s > 0)) return 0;
+  if (b >= 0) return a >= 0 ? b / s : 1 - a / s;
+  return a < 0 ? 2 - b / s : 3 + a / s;
+}
+
+export const sectorOf = (a: number, b: number): number =>
+  Math.min(RIM_SECTORS - 1, Math.floor((diamondAngle(a, b) * RIM_SECTORS) / 4));
+
+/**
+ * The length a fill strand beside the cluster takes, per sector round its root: the mean
+ * fraction of the cluster's strands rooted in the outer half of the disc in that sector (the
+ * whole cluster's mean where a sector has none). Null when the cluster has no cut strands.
+ */
+export function rimLengths(c: {
+  readonly seed: number;
+  readonly strandLengths?: readonly number[];
+  readonly density: number;
+}): Float64Array | null {
+  const L = c.strandLengths;
+  if (!L || L.length === 0) return null;
+  const count = Math.max(1, strandCount(c.density));
+  const disc = rootDisc(c.seed, count);
+  const sum = new Float64Array(RIM_SECTORS),
+    num = new Float64Array(RIM_SECTORS);
+  let all = 0;
+  for (let s = 0; s < count; s++) {
+    const a = disc[2 * s]!,
+      b = disc[2 * s + 1]!;
+    const f = lengthOf(L, s);
+    all += f;
+    if (a * a + b * b < 0.25) continue;
+    const k = sectorOf(a, b);
+    sum[k]! += f;
+    num[k]!++;
+  }
+  const mean = all / count;
+  const out = new Float64Array(RIM_SECTORS);
+  for (let k = 0; k < RIM_SECTORS; k++) out[k] = num[k]! > 0 ? sum[k]! / num[k]! : mean;
+  return out;
+}
