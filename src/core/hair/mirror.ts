@@ -5,6 +5,7 @@
 // radius) is changed the same way on the cluster mirrored to it. Reflection reverses handedness,
 // so twist changes sign. The engine commits the result as one undo step.
 import type { Vec3 } from '../math/vec3.ts';
+import { carriedLengths } from '../strands/strand-length.ts';
 import { type Cluster, makeCluster, withChanges } from './cluster.ts';
 import type { Hairstyle } from './hairstyle.ts';
 
@@ -60,15 +61,21 @@ function partnerOf(c: Cluster, among: readonly Cluster[], plane: MirrorPlane): C
 
 /** The mirror image of c (id and seed given). */
 function mirrored(c: Cluster, id: number, seed: number, plane: MirrorPlane): Cluster {
-  return makeCluster({
+  const image = makeCluster({
     ...c,
     id,
     seed,
     points: c.points.map((p) => reflectPoint(p, plane)),
     twist: c.twist.map(negate),
     rootNormal: reflectDirection(c.rootNormal, plane),
+    strandLengths: undefined,
   });
+  return c.strandLengths ? withChanges(image, { strandLengths: mirroredLengths(c, image, plane) }) : image;
 }
+
+/** The strand lengths of c's mirror image `p`: the cut edge mirrored (see carriedLengths). */
+const mirroredLengths = (c: Cluster, p: Cluster, plane: MirrorPlane): number[] | undefined =>
+  carriedLengths(c, p, (v) => reflectDirection(v as Vec3, plane));
 
 /** -t, but 0 stays 0 (not -0, which a project file would write as "-0"). */
 const negate = (t: number): number => (t === 0 ? 0 : -t);
@@ -90,6 +97,7 @@ function mirrorChange(c0: Cluster, c1: Cluster, p: Cluster, plane: MirrorPlane):
   if (c0.radius !== c1.radius) changes.radius = c1.radius;
   if (c0.colour.some((v, i) => v !== c1.colour[i])) changes.colour = c1.colour;
   if (pointsChanged || !sameList(c0.pins, c1.pins)) changes.pins = c1.pins;
+  if (c0.strandLengths !== c1.strandLengths) changes.strandLengths = mirroredLengths(c1, p, plane);
   return Object.keys(changes).length === 0 ? p : withChanges(p, changes);
 }
 

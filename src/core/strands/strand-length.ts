@@ -9,6 +9,7 @@
 //
 // Only + - * / and sqrt: the same bytes in every engine.
 import { strandCount } from '../hair/cluster.ts';
+import { MAX_STRANDS } from '../hair/constants.ts';
 import { createRandom } from '../math/random.ts';
 
 /** A strand's fraction below this much of full is a cut strand; at or above, full length. */
@@ -144,5 +145,54 @@ export function rimLengths(c: {
   const mean = all / count;
   const out = new Float64Array(RIM_SECTORS);
   for (let k = 0; k < RIM_SECTORS; k++) out[k] = num[k]! > 0 ? sum[k]! / num[k]! : mean;
+  return out;
+}
+
+/**
+ * Strand lengths for a cluster made from `src` with another seed or frame (a copy, a mirror
+ * image): each of dst's strands takes the length of src's strand rooted nearest it once src's
+ * root offsets are carried into dst's frame by `turn` (a direction map), so the cut edge keeps
+ * its shape. Undefined when src has no cut strands.
+ */
+export function carriedLengths(
+  src: {
+    readonly seed: number;
+    readonly rootNormal: readonly [number, number, number];
+    readonly strandLengths?: readonly number[];
+  },
+  dst: { readonly seed: number; readonly rootNormal: readonly [number, number, number] },
+  turn: (v: readonly [number, number, number]) => readonly [number, number, number],
+): number[] | undefined {
+  const L = src.strandLengths;
+  if (!L || L.length === 0) return undefined;
+  const from = rootDisc(src.seed, MAX_STRANDS),
+    to = rootDisc(dst.seed, MAX_STRANDS);
+  const su = rootAxes(src.rootNormal),
+    du = rootAxes(dst.rootNormal);
+  const mapped = new Float64Array(MAX_STRANDS * 2);
+  for (let s = 0; s < MAX_STRANDS; s++) {
+    const a = from[2 * s]!,
+      b = from[2 * s + 1]!;
+    const w = turn([a * su[0]! + b * su[3]!, a * su[1]! + b * su[4]!, a * su[2]! + b * su[5]!]);
+    mapped[2 * s] = w[0] * du[0]! + w[1] * du[1]! + w[2] * du[2]!;
+    mapped[2 * s + 1] = w[0] * du[3]! + w[1] * du[4]! + w[2] * du[5]!;
+  }
+  const out = new Array<number>(MAX_STRANDS);
+  for (let s = 0; s < MAX_STRANDS; s++) {
+    const a = to[2 * s]!,
+      b = to[2 * s + 1]!;
+    let best = 0,
+      bestD = Infinity;
+    for (let t = 0; t < MAX_STRANDS; t++) {
+      const dx = mapped[2 * t]! - a,
+        dy = mapped[2 * t + 1]! - b;
+      const d = dx * dx + dy * dy;
+      if (d < bestD) {
+        bestD = d;
+        best = t;
+      }
+    }
+    out[s] = lengthOf(L, best);
+  }
   return out;
 }

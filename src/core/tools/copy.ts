@@ -7,7 +7,8 @@
 // root's normal to the new root's (the shortest arc), pushed outside the head with exact 2 cm
 // segments; it keeps radius, density, frizz, colour, twist and pins, and takes a new id and seed.
 import type { Cluster, Hairstyle } from '../hair/hairstyle.ts';
-import { makeCluster } from '../hair/cluster.ts';
+import { makeCluster, withChanges } from '../hair/cluster.ts';
+import { carriedLengths } from '../strands/strand-length.ts';
 import { MAX_CONTROL_POINTS, SEGMENT_CM } from '../hair/constants.ts';
 import type { Vec3 } from '../math/vec3.ts';
 import { add, cross, distance, dot, length, perpendicular, rotateAbout, scale, sub } from '../math/vec3.ts';
@@ -84,7 +85,10 @@ export function copyTo(
   const points = finishCurve(moved, field, SEGMENT_CM).slice(0, MAX_CONTROL_POINTS);
   if (points.length < 2) return null;
   // makeCluster gives a new seed from the new id; the rest is the source's
-  return makeCluster({ ...src, id, points, rootNormal: turnBetween(src.rootNormal, from, to), seed: undefined });
+  const copy = makeCluster({ ...src, id, points, rootNormal: turnBetween(src.rootNormal, from, to), seed: undefined });
+  // a cut copy keeps its cut edge: its strands take the lengths of the source's strands rooted where they are
+  if (!src.strandLengths) return copy;
+  return withChanges(copy, { strandLengths: carriedLengths(src, copy, (v) => turnBetween(v as Vec3, from, to)) });
 }
 
 /** The group `sources` copied so that its first cluster roots at `at`; the others keep their places relative to it. */

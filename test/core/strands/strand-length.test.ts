@@ -8,7 +8,7 @@ import { generateFill } from '../../../src/core/strands/fill-cache.ts';
 import { FILL_REACH_CM } from '../../../src/core/strands/fill.ts';
 import { distance } from '../../../src/core/math/vec3.ts';
 import { generateClusterStrands } from '../../../src/core/strands/generate.ts';
-import { rootAxes, rootDisc, trimStrand } from '../../../src/core/strands/strand-length.ts';
+import { carriedLengths, rootAxes, rootDisc, trimStrand } from '../../../src/core/strands/strand-length.ts';
 import { defaultSurface } from '../../../src/core/surface/default.ts';
 import { runs } from '../../support/fc-runs.ts';
 import { scalpLocks } from '../../support/head-views.ts';
@@ -68,6 +68,24 @@ describe('a strand shortened to its length', () => {
         b = d[0]! * ax[3]! + d[1]! * ax[4]! + d[2]! * ax[5]!;
       expect(Math.hypot(a - disc[2 * s]! * c.radius, b - disc[2 * s + 1]! * c.radius)).toBeLessThan(0.1);
     }
+  });
+});
+
+describe('a cut carried to a copy or a mirror image (another seed)', () => {
+  it('each new strand takes the length of the source strand rooted where it is', () => {
+    const src = { seed: 11, rootNormal: [0, 1, 0] as const };
+    const disc = rootDisc(src.seed, 512);
+    const cut = { ...src, strandLengths: Array.from({ length: 512 }, (_, s) => (disc[2 * s]! < 0 ? 0.5 : 1)) };
+    const dst = { seed: 977, rootNormal: [0, 1, 0] as const };
+    const to = rootDisc(dst.seed, 512);
+    const same = carriedLengths(cut, dst, (v) => v)!;
+    const agree = same.filter((f, s) => f === (to[2 * s]! < 0 ? 0.5 : 1)).length;
+    expect(agree).toBeGreaterThan(0.95 * 512);
+    // turned half a turn about the normal, the cut side turns with it
+    const turned = carriedLengths(cut, dst, (v) => [-v[0], v[1], -v[2]])!;
+    const flipped = turned.filter((f, s) => f === (to[2 * s]! > 0 ? 0.5 : 1)).length;
+    expect(flipped).toBeGreaterThan(0.95 * 512);
+    expect(carriedLengths(src, dst, (v) => v)).toBeUndefined();
   });
 });
 
