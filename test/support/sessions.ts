@@ -4,7 +4,7 @@
 // registered tool joins the property test without editing it.
 import { expect } from 'vitest';
 import fc from 'fast-check';
-import { Engine } from '../../src/core/engine.ts';
+import { Engine, type EngineOptions } from '../../src/core/engine.ts';
 import type { PointerInput } from '../../src/core/io/session.ts';
 import { defaultSurface } from '../../src/core/surface/default.ts';
 import { defaultCamera, project, type Camera } from '../../src/core/view/camera.ts';
@@ -50,6 +50,8 @@ export function problems(style: Hairstyle): string[] {
     for (const [k, v] of [
       ['density', c.density],
       ['frizz', c.frizz],
+      ['clump', c.clump ?? 0],
+      ...(c.strandLengths ?? []).map((f, i) => [`strand length ${i}`, f] as const),
       ...c.colour.map((x, i) => [`colour${i}`, x] as const),
     ] as const) {
       if (!(v >= 0 && v <= 1)) out.push(`${tag}: ${k} ${v}`);
@@ -58,6 +60,8 @@ export function problems(style: Hairstyle): string[] {
     if (!c.pins.every((p, i) => Number.isInteger(p) && p > 0 && p < n && (i === 0 || p > c.pins[i - 1]!)))
       out.push(`${tag}: pins ${c.pins}`);
     if (strandCount(c.density) > MAX_STRANDS) out.push(`${tag}: too many strands`);
+    if (c.strandLengths && (c.strandLengths.length > MAX_STRANDS || !c.strandLengths.some((f) => f < 1)))
+      out.push(`${tag}: strand lengths ${c.strandLengths.length} long, none cut`);
     const root = surface.closestPoint(c.points[0]!);
     if (root.distance > ROOT_TOL_CM) out.push(`${tag}: root ${root.distance} cm off the surface`);
     for (let i = 1; i < n; i++) {
@@ -240,8 +244,8 @@ export function step(e: Engine, kind: Step, level: Level, r: Random): number {
 // ---- whole sessions --------------------------------------------------------------------
 
 /** A starting hairstyle: clusters implanted from a few views. */
-function startingStyle(seed: number, tools: readonly Tool[]): Hairstyle {
-  const e = new Engine({ ...scene, camera: defaultCamera(W, H), level: 3, tools });
+function startingStyle(seed: number, tools: readonly Tool[], settings: SessionSettings = {}): Hairstyle {
+  const e = new Engine({ ...scene, camera: defaultCamera(W, H), level: 3, tools, ...settings });
   const r = createRandom(seed);
   for (let k = 0; k < 14; k++) {
     if (k % 4 === 3) dragCamera(e, (r.next() - 0.5) * 300, (r.next() - 0.5) * 100);
@@ -257,7 +261,15 @@ export interface SessionStats {
 }
 
 /** Random sessions with these tools; throws on the first invalid hairstyle or inexact undo. */
-export function randomSessions(tools: readonly Tool[], numRuns: number, planLength: [number, number]): SessionStats {
+/** Engine settings a session runs with (the new work's, or none: a log from before them). */
+export type SessionSettings = Pick<EngineOptions, 'followHead' | 'comb' | 'strandCuts'>;
+
+export function randomSessions(
+  tools: readonly Tool[],
+  numRuns: number,
+  planLength: [number, number],
+  settings: SessionSettings = {},
+): SessionStats {
   const stats: SessionStats = { strokes: 0, byTool: new Map() };
   const steps = stepsFor(tools);
   fc.assert(
@@ -268,9 +280,9 @@ export function randomSessions(tools: readonly Tool[], numRuns: number, planLeng
         maxLength: planLength[1],
       }),
       (seed, plan) => {
-        const start = startingStyle(seed, tools);
+        const start = startingStyle(seed, tools, settings);
         expect(problems(start)).toEqual([]);
-        const e = new Engine({ ...scene, camera: defaultCamera(W, H), style: start, level: 1, tools });
+        const e = new Engine({ ...scene, camera: defaultCamera(W, H), style: start, level: 1, tools, ...settings });
         const r = createRandom(seed ^ 0x5bd1e995);
         let lastSeen = e.lastStroke;
         for (const s of plan) {
@@ -292,7 +304,7 @@ export function randomSessions(tools: readonly Tool[], numRuns: number, planLeng
         }
         while (e.canUndo) e.handle({ type: 'command', name: 'undo', t: tick() });
         expect(e.committed).toBe(start);
-        expect(e.committed).toEqual(startingStyle(seed, tools));
+        expect(e.committed).toEqual(startingStyle(seed, tools, settings));
       },
     ),
     { numRuns, endOnFailure: true },

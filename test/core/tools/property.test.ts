@@ -3,6 +3,7 @@
 // hairstyle must be valid; every tool must have acted in a fair share of its strokes (a tool that
 // silently became a no-op fails); undoing everything must give back the starting hairstyle.
 import { describe, expect, it } from 'vitest';
+import { NEW_WORK } from '../../../src/app/new-work.ts';
 import { TOOLS } from '../../../src/core/tools/index.ts';
 import { fairShares, randomSessions, worst } from '../../support/sessions.ts';
 import { runs } from '../../support/fc-runs.ts';
@@ -14,5 +15,21 @@ describe('styling tools: long random sessions through the engine', () => {
     // every inner segment of every cluster stays 2 cm (each is checked within 0.1 cm on the way)
     expect(worst.segment).toBeLessThan(1e-3);
     expect(fairShares(stats, TOOLS, 0.15)).toEqual([]);
+  });
+
+  it('do the same with the 3D comb (falloff as new work has it) and strand cuts', () => {
+    // (head-following implants cover the scalp so well that random implant strokes mostly land on hair)
+    const stats = randomSessions(TOOLS, runs(4), [150, 200], { comb: NEW_WORK.comb, strandCuts: true });
+    expect(stats.strokes).toBeGreaterThan(500);
+    expect(worst.segment).toBeLessThan(1e-3);
+    // implant, which these settings do not touch, starts on bare scalp: too few such strokes in
+    // these shorter sessions to judge it (the test above does)
+    expect(
+      fairShares(
+        stats,
+        TOOLS.filter((t) => t.name !== 'implant'),
+        0.15,
+      ),
+    ).toEqual([]);
   });
 });
