@@ -2,6 +2,8 @@
 // clusters on the default head, from the stroke to regenerated strands of the clusters it moved
 // (what the engine's StrandCache does after a change). copy_ms: one copy (a straight eraser drag
 // from the front cluster to the forehead, level 1) and the copy's regenerated strands.
+// comb3d_ms: the comb stroke with the 3D comb (issue 11). strand_cut_ms: a level-2 strand cut
+// (issue 11) across the ten clusters, with their regenerated strands.
 import { defaultSurface } from '../src/core/surface/default.ts';
 import { defaultCamera, project } from '../src/core/view/camera.ts';
 import { makeCluster, type Cluster } from '../src/core/hair/cluster.ts';
@@ -9,6 +11,7 @@ import type { Hairstyle } from '../src/core/hair/hairstyle.ts';
 import type { Vec3 } from '../src/core/math/vec3.ts';
 import { combTool, combSegments } from '../src/core/tools/comb.ts';
 import { copyTool } from '../src/core/tools/copy.ts';
+import { cutTool } from '../src/core/tools/cut.ts';
 import { Targets } from '../src/core/sketch/targets.ts';
 import { generateClusterStrands } from '../src/core/strands/generate.ts';
 import type { Stroke } from '../src/core/sketch/sample.ts';
@@ -66,6 +69,50 @@ export async function run(): Promise<Record<string, number>> {
     3,
   );
   if (moved !== 10) throw new Error(`bench: the comb moved ${moved} clusters, not 10`);
+  // the same stroke with the 3D comb (new work's falloff): depth from the head and the neighbours
+  const ctx3d = { ...ctx, comb: { falloff: 0.5 } };
+  const comb3d_ms = await medianMs(
+    () => {
+      const out = combTool.apply(style, stroke, targetsOf(), ctx3d).style;
+      out.clusters.forEach((c, i) => {
+        if (c !== style.clusters[i]) generateClusterStrands(c, field);
+      });
+    },
+    21,
+    3,
+  );
+  // strand cuts: a level-2 eraser stroke across all ten clusters, 6 cm out, with their regenerated strands
+  const c0 = project(camera, clusters[0]!.points[3]!);
+  const cutStroke: Stroke = {
+    samples: Array.from({ length: 31 }, (_, i) => ({
+      x: c0.x + 10 + i,
+      y: c0.y - 60 + 4 * i,
+      pressure: 0.5,
+      pointerType: 'pen',
+      eraser: true,
+      t: i * 8,
+    })),
+    eraser: true,
+    level: 2,
+  };
+  const cutCtx = { ...ctx, strandCuts: true };
+  let cutN = 0;
+  const strand_cut_ms = await medianMs(
+    () => {
+      const t = new Targets(style, camera, surface, cutStroke.samples[0]!.x, cutStroke.samples[0]!.y, 2);
+      const out = cutTool.apply(style, cutStroke, t, cutCtx).style;
+      cutN = 0;
+      out.clusters.forEach((c, i) => {
+        if (c !== style.clusters[i]) {
+          generateClusterStrands(c, field);
+          cutN++;
+        }
+      });
+    },
+    11,
+    2,
+  );
+  if (cutN < 5) throw new Error(`bench: the strand cut cut ${cutN} clusters`);
   const a = project(camera, clusters[9]!.points[3]!),
     b = project(camera, [0, y0 + 4, 0]);
   const copyStroke: Stroke = {
@@ -92,5 +139,5 @@ export async function run(): Promise<Record<string, number>> {
     3,
   );
   if (copies !== 1) throw new Error(`bench: the copy stroke made ${copies} copies, not 1`);
-  return { comb_ms, copy_ms };
+  return { comb_ms, comb3d_ms, copy_ms, strand_cut_ms };
 }

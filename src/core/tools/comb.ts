@@ -20,7 +20,7 @@ import { unproject } from '../view/camera.ts';
 import { pointsOf, resample2d, type P2 } from '../sketch/gestures/geometry.ts';
 import type { DistanceField } from '../surface/distance-field.ts';
 import { projectPoints, type View, viewOf } from '../sketch/screen.ts';
-import { type CombFlow, combFlow, falloffWeight, headCap, liftCombed } from './comb-flow.ts';
+import { type CombFlow, combFlow, falloffWeight, HEAD_RELEASE_CM, headCap, liftCombed } from './comb-flow.ts';
 import { defineTool, unchanged } from './tool.ts';
 
 /** The comb's segments: start, unit direction and length in pixels. */
@@ -110,7 +110,7 @@ function settle(
  * margin that lower bound is returned instead of an exact (slow, BVH) query: relaxation only
  * asks "is it within the margin?" there.
  */
-function boundedField(field: DistanceField): DistanceField {
+export function boundedField(field: DistanceField, beyond = COMB_MARGIN_CM): DistanceField {
   const b = (field as { bounds?: { min: Vec3; max: Vec3 } }).bounds;
   if (!b) return field;
   const box = (x: number, y: number, z: number, out: Float64Array | number[] | null): number => {
@@ -128,11 +128,11 @@ function boundedField(field: DistanceField): DistanceField {
   return {
     distance: (x, y, z) => {
       const d = box(x, y, z, null);
-      return d >= COMB_MARGIN_CM ? d : field.distance(x, y, z);
+      return d >= beyond ? d : field.distance(x, y, z);
     },
     gradient: (x, y, z, out) => {
       const d = box(x, y, z, out);
-      return d >= COMB_MARGIN_CM ? d : field.gradient(x, y, z, out);
+      return d >= beyond ? d : field.gradient(x, y, z, out);
     },
   };
 }
@@ -230,7 +230,9 @@ export const combTool = defineTool({
     const ids = new Set(picked.map((c) => c.id));
     const v = viewOf(ctx.camera);
     // the 3D comb (session setting `comb`): depth from the head and the neighbours, and the falloff
-    const flow = ctx.comb ? combFlow(v, style.clusters, ids, ctx.field, ctx.comb.falloff) : undefined;
+    // (the field as the flow reads it: past HEAD_RELEASE_CM outside its box only "far" matters)
+    const near = ctx.comb ? boundedField(ctx.field, HEAD_RELEASE_CM + 1) : ctx.field;
+    const flow = ctx.comb ? combFlow(v, style.clusters, ids, near, ctx.comb.falloff) : undefined;
     return {
       style: mapClusters(style, (c) =>
         ids.has(c.id) ? combCluster(c, segs, v, ctx.field, COMB_SEGMENT_PX, flow) : undefined,
