@@ -1,11 +1,12 @@
 // hairsketch export project.json --format usd|abc|obj --guides|--strands -o file
-import { exportAbc } from '../core/io/abc.ts';
-import { exportObj, type ObjUnits } from '../core/io/obj.ts';
+import { streamAbc } from '../core/io/abc.ts';
+import { type ObjUnits, streamObj } from '../core/io/obj.ts';
 import { projectScene, surfaceMesh } from '../core/io/project-surface.ts';
+import type { SeekableSink } from '../core/io/sink.ts';
 import { generateAllStrands } from '../core/io/strands-of.ts';
-import { exportUsd } from '../core/io/usd.ts';
+import { streamUsd } from '../core/io/usd.ts';
 import { CliError, readProjectFile } from './info.ts';
-import { oneLine, sameFile, writeFileAtomic } from './output.ts';
+import { ClosedPipe, oneLine, sameFile, stdoutSink, streamFileAtomic, throughTemporaryFile } from './output.ts';
 
 const USAGE =
   'usage: hairsketch export project.hairsketch.json --format usd|abc|obj [--strands|--guides] [--units cm|m (OBJ)] -o FILE (- for stdout)';
@@ -79,19 +80,44 @@ export async function exportCommand(args: string[]): Promise<number> {
     const mesh = scene ? scene.mesh : surfaceMesh(p);
     const strands = scene ? generateAllStrands(p.style, scene.field, scene.mesh) : undefined;
     const input = { style: p.style, mesh, mode: a.mode, strands, units: a.units };
-    const bytes = a.format === 'usd' ? exportUsd(input) : a.format === 'abc' ? exportAbc(input) : exportObj(input);
-    if (a.out === '-') process.stdout.write(bytes);
-    else {
+    // The file is written as it is made, curve by curve: memory holds the strands, never the
+    // whole file's text (docs/safety.md has the figures).
+    let size = 0;
+    const write = (sink: SeekableSink): void => {
+      size =
+        a.format === 'usd'
+          ? streamUsd(input, sink)
+          : a.format === 'abc'
+            ? streamAbc(input, sink)
+            : streamObj(input, sink);
+    };
+    if (a.out === '-') {
       try {
-        writeFileAtomic(a.out, bytes);
+        if (a.format === 'abc') throughTemporaryFile(write, stdoutSink);
+        else
+          write({
+            ...stdoutSink,
+            writeAt: () => {
+              throw new Error('standard output cannot be rewound');
+            },
+          });
       } catch (e) {
-        throw new CliError(`cannot write ${a.out} (${(e as NodeJS.ErrnoException).code ?? (e as Error).message})`);
+        if (e instanceof ClosedPipe) return 0; // the reader went away (| head): end quietly
+        throw e;
+      }
+    } else {
+      try {
+        streamFileAtomic(a.out, write);
+      } catch (e) {
+        const code = (e as NodeJS.ErrnoException).code;
+        if (!code) throw e;
+        throw new CliError(`cannot write ${a.out} (${code})`);
       }
       const what =
         a.mode === 'guides'
           ? `${p.style.clusters.length} guide curves`
           : `${[...strands!.values()].reduce((n, s) => n + s.strandCount, 0)} strands`;
-      process.stderr.write(`wrote ${a.out}: ${what}, ${(bytes.length / 1048576).toFixed(1)} MB\n`);
+      process.stderr.write(`wrote ${a.out}: ${what}, ${(size / 1048576).toFixed(1)} MB\n`);
     }
     return 0;
   } catch (e) {

@@ -8,8 +8,9 @@
 //   compound:      [property groups..., property headers]
 //   array prop:    [digest + bytes, dimensions (empty for 1-D arrays)] per sample
 //   scalar prop:   [digest + bytes] per sample
-import { digest128 } from './digest.ts';
-import { EMPTY_DATA, type OgawaChild, OgawaWriter } from './ogawa.ts';
+import { Digest128, digest128 } from './digest.ts';
+import { type ByteParts, EMPTY_DATA, type OgawaChild, OgawaWriter, partsOf } from './ogawa.ts';
+import type { SeekableSink } from './sink.ts';
 
 /** Alembic's plain-old-data codes. */
 export const POD = { bool: 0, uint8: 1, int8: 2, int16: 4, int32: 6, float32: 10, float64: 11 } as const;
@@ -24,8 +25,8 @@ export interface ValueProperty {
   /** Values per element (3 for a point). */
   readonly extent: number;
   readonly meta?: MetaData;
-  /** The sample's bytes, little-endian, element after element. */
-  readonly bytes: Uint8Array;
+  /** The sample's bytes, little-endian, element after element (whole, or in parts). */
+  readonly bytes: Uint8Array | ByteParts;
 }
 
 export interface CompoundProperty {
@@ -119,11 +120,11 @@ class ArchiveWriter {
   // Samples with the same bytes are stored once and referenced again, as Alembic does.
   private readonly written = new Map<string, OgawaChild>();
 
-  constructor(capacity: number) {
-    this.out = new OgawaWriter(capacity);
+  constructor(capacity: number, sink?: SeekableSink, spillBytes?: number) {
+    this.out = new OgawaWriter(capacity, sink, spillBytes);
   }
 
-  private sample(bytes: Uint8Array, digest: Uint8Array): OgawaChild {
+  private sample(bytes: Uint8Array | ByteParts, digest: Uint8Array): OgawaChild {
     if (bytes.length === 0) return EMPTY_DATA;
     const key = `${bytes.length}:${Array.from(digest).join(',')}`;
     let d = this.written.get(key);
@@ -153,7 +154,9 @@ class ArchiveWriter {
         hashes.push(concatDigest([nameBytes, enc.encode(metaText), sub.hash]));
         headers.uint(info, 4);
       } else {
-        const digest = digest128(p.bytes);
+        const d = new Digest128();
+        for (const part of partsOf(p.bytes)) d.update(part);
+        const digest = d.finish();
         if (p.kind === 'array') {
           children.push(this.out.group([this.sample(p.bytes, digest), EMPTY_DATA]));
         } else {
@@ -206,17 +209,27 @@ function timeSamplings(): Uint8Array {
   return b;
 }
 
-/**
- * The .abc file: `top` holds the archive's objects (its name is unused) and `archiveMeta` the
- * archive's metadata (application, description). `sizeHint` presizes the output in bytes.
- */
-export function writeAlembic(top: AbcObject, archiveMeta: MetaData, sizeHint = 1 << 16): Uint8Array {
-  const w = new ArchiveWriter(sizeHint);
+function writeArchive(w: ArchiveWriter, top: AbcObject, archiveMeta: MetaData): OgawaChild {
   const version = w.out.data(u32(FILE_VERSION));
   const library = w.out.data(u32(LIBRARY_VERSION));
   const topGroup = w.object(top).group;
   const meta = w.out.data(enc.encode(serializeMeta(archiveMeta)));
   const times = w.out.data(timeSamplings());
   const table = w.out.data(w.meta.bytes());
-  return w.out.finish(w.out.group([version, library, topGroup, meta, times, table]));
+  return w.out.group([version, library, topGroup, meta, times, table]);
+}
+
+/**
+ * The .abc file: `top` holds the archive's objects (its name is unused) and `archiveMeta` the
+ * archive's metadata (application, description). `sizeHint` presizes the output in bytes.
+ */
+export function writeAlembic(top: AbcObject, archiveMeta: MetaData, sizeHint = 1 << 16): Uint8Array {
+  const w = new ArchiveWriter(sizeHint);
+  return w.out.finish(writeArchive(w, top, archiveMeta));
+}
+
+/** The same file handed to `sink` as it is written, its header last; returns the file's size. */
+export function streamAlembic(top: AbcObject, archiveMeta: MetaData, sink: SeekableSink, spillBytes?: number): number {
+  const w = new ArchiveWriter(0, sink, spillBytes);
+  return w.out.end(writeArchive(w, top, archiveMeta));
 }

@@ -1,5 +1,11 @@
 // A growable ASCII byte buffer for writing large text exports quickly: numbers go straight in
 // as digits, with no intermediate strings (USD and OBJ files of 100,000 strands are ~50 MB).
+// Given a sink it streams: the exporter calls spill() between curves and the buffer stays
+// about a megabyte whatever the file's size.
+import type { ByteSink } from './sink.ts';
+
+/** What a streaming writer gathers before handing it to its sink. */
+export const SPILL_BYTES = 1 << 20;
 // 0000..9999 as ASCII, four bytes each, and how many digits a 4-digit fraction keeps once its
 // trailing zeros are dropped.
 const DIGITS = new Uint8Array(40000);
@@ -56,13 +62,43 @@ function fastNum(b: Uint8Array, n: number, x: number): number {
 export class ByteWriter {
   private buf: Uint8Array;
   private n = 0;
+  private handed = 0;
+  private readonly sink: ByteSink | undefined;
+  private readonly spillAt: number;
 
-  constructor(capacity = 1 << 16) {
-    this.buf = new Uint8Array(Math.max(16, capacity));
+  /**
+   * Without a sink the whole file stays in the buffer (bytes()); with one it streams (spill,
+   * flush), handing on about `spillBytes` at a time (tests make it small to cut files often).
+   */
+  constructor(capacity = 1 << 16, sink?: ByteSink, spillBytes = SPILL_BYTES) {
+    this.sink = sink;
+    this.spillAt = Math.max(1, spillBytes);
+    this.buf = new Uint8Array(Math.max(16, sink ? this.spillAt + (this.spillAt >> 2) : capacity));
   }
 
+  /** Bytes in the buffer (not yet handed to the sink). */
   get length(): number {
     return this.n;
+  }
+
+  /** Bytes written so far, handed on or not: where the next byte lands in the file. */
+  get position(): number {
+    return this.handed + this.n;
+  }
+
+  /** With a sink, hands the buffer on once it holds spillBytes or more. Call it between writes. */
+  spill(): this {
+    if (this.n >= this.spillAt && this.sink) this.flush();
+    return this;
+  }
+
+  /** With a sink, hands everything in the buffer on. */
+  flush(): this {
+    if (!this.sink || this.n === 0) return this;
+    this.sink.write(this.buf.subarray(0, this.n));
+    this.handed += this.n;
+    this.n = 0;
+    return this;
   }
 
   private ensure(k: number): void {
@@ -197,8 +233,14 @@ export class ByteWriter {
     return this;
   }
 
-  /** Raw bytes (e.g. a row written once and repeated). */
+  /** Raw bytes (e.g. a row written once and repeated); a large run goes straight to the sink. */
   raw(bytes: Uint8Array): this {
+    if (this.sink && bytes.length >= this.spillAt >> 2) {
+      this.flush();
+      this.sink.write(bytes);
+      this.handed += bytes.length;
+      return this;
+    }
     this.ensure(bytes.length);
     const b = this.buf;
     let n = this.n;
@@ -211,7 +253,7 @@ export class ByteWriter {
     return this;
   }
 
-  /** The bytes written so far (a view: the writer is done with once this is taken). */
+  /** The bytes in the buffer: the whole file without a sink (a view: the writer is done with once this is taken). */
   bytes(): Uint8Array {
     return this.buf.subarray(0, this.n);
   }

@@ -13,7 +13,6 @@ export interface CurveSet {
   /** Index (in style.clusters) of the cluster each curve belongs to. */
   readonly clusterIndex: Int32Array;
   readonly colours: readonly Colour[];
-  /** Ids of the clusters, by cluster index. */
 }
 
 /** Hair widths in cm: strands taper from root to tip; guides have one width. */
@@ -21,64 +20,90 @@ export const STRAND_ROOT_WIDTH_CM = 0.008;
 export const STRAND_TIP_WIDTH_CM = 0.003;
 export const GUIDE_WIDTH_CM = 0.05;
 
+/** Curves of one cluster (or fill group) that all have the same number of points. */
+export interface CurveBlock {
+  /** xyz per point, curve after curve, root first (a view into the strands; never written to). */
+  readonly points: Float32Array | Float64Array;
+  readonly curves: number;
+  readonly pointsPerCurve: number;
+  /** Index (in style.clusters) of the cluster the curves belong to. */
+  readonly clusterIndex: number;
+}
+
+/** An export's curves block by block, in the order they are written; blocks without curves are left out. */
+export interface CurveBlocks {
+  readonly blocks: readonly CurveBlock[];
+  readonly colours: readonly Colour[];
+  readonly curveCount: number;
+  readonly pointCount: number;
+}
+
+/**
+ * Every strand (each cluster's, then the fill groups', ids below 0: minus the id of the cluster
+ * they are nearest to, coloured as it), or each cluster's control curve, without copying them.
+ */
+export function curveBlocks(
+  style: Hairstyle,
+  mode: CurveMode,
+  strands?: ReadonlyMap<number, ClusterStrands>,
+): CurveBlocks {
+  const cl = style.clusters;
+  const colours = cl.map((c) => c.colour);
+  const blocks: CurveBlock[] = [];
+  let curveCount = 0,
+    pointCount = 0;
+  const add = (b: CurveBlock): void => {
+    if (b.curves === 0) return;
+    blocks.push(b);
+    curveCount += b.curves;
+    pointCount += b.curves * b.pointsPerCurve;
+  };
+  if (mode === 'guides') {
+    cl.forEach((c, i) => {
+      const points = new Float64Array(c.points.length * 3);
+      for (let k = 0; k < c.points.length; k++) points.set(c.points[k]!, k * 3);
+      add({ points, curves: 1, pointsPerCurve: c.points.length, clusterIndex: i });
+    });
+    return { blocks, colours, curveCount, pointCount };
+  }
+  if (!strands) throw new Error('exporting strands needs the generated strands');
+  const view = (s: ClusterStrands, i: number): CurveBlock => ({
+    points: s.positions.subarray(0, s.strandCount * s.pointsPerStrand * 3),
+    curves: s.strandCount,
+    pointsPerCurve: s.pointsPerStrand,
+    clusterIndex: i,
+  });
+  cl.forEach((c, i) => {
+    const s = strands.get(c.id);
+    if (!s) throw new Error(`no strands were generated for cluster ${c.id}`);
+    add(view(s, i));
+  });
+  const byId = new Map(cl.map((c, i) => [c.id, i]));
+  for (const [id, s] of strands) {
+    const i = id < 0 ? byId.get(-id) : undefined;
+    if (i !== undefined) add(view(s, i));
+  }
+  return { blocks, colours, curveCount, pointCount };
+}
+
+/** The same curves flattened into one list (tests compare a file against it). */
 export function collectCurves(
   style: Hairstyle,
   mode: CurveMode,
   strands?: ReadonlyMap<number, ClusterStrands>,
 ): CurveSet {
-  const cl = style.clusters;
-  const colours = cl.map((c) => c.colour);
-  if (mode === 'guides') {
-    let np = 0;
-    for (const c of cl) np += c.points.length;
-    const counts = new Int32Array(cl.length),
-      clusterIndex = new Int32Array(cl.length),
-      points = new Float64Array(np * 3);
-    let o = 0;
-    cl.forEach((c, i) => {
-      counts[i] = c.points.length;
-      clusterIndex[i] = i;
-      for (const p of c.points) {
-        points[o++] = p[0];
-        points[o++] = p[1];
-        points[o++] = p[2];
-      }
-    });
-    return { counts, points, clusterIndex, colours };
-  }
-  if (!strands) throw new Error('exporting strands needs the generated strands');
-  let nc = 0,
-    nf = 0;
-  const list: ClusterStrands[] = [];
-  for (const c of cl) {
-    const s = strands.get(c.id);
-    if (!s) throw new Error(`no strands were generated for cluster ${c.id}`);
-    list.push(s);
-    nc += s.strandCount;
-    nf += s.strandCount * s.pointsPerStrand * 3;
-  }
-  // fill groups (ids below 0: minus the id of the cluster they are nearest to) follow, coloured as it
-  const byId = new Map(cl.map((c, i) => [c.id, i]));
-  const owner: number[] = list.map((_, i) => i);
-  for (const [id, s] of strands) {
-    const i = id < 0 ? byId.get(-id) : undefined;
-    if (i === undefined) continue;
-    list.push(s);
-    owner.push(i);
-    nc += s.strandCount;
-    nf += s.strandCount * s.pointsPerStrand * 3;
-  }
-  const counts = new Int32Array(nc),
-    clusterIndex = new Int32Array(nc),
-    points = new Float32Array(nf);
+  const b = curveBlocks(style, mode, strands);
+  const counts = new Int32Array(b.curveCount),
+    clusterIndex = new Int32Array(b.curveCount),
+    points = mode === 'guides' ? new Float64Array(b.pointCount * 3) : new Float32Array(b.pointCount * 3);
   let k = 0,
     o = 0;
-  list.forEach((s, i) => {
-    counts.fill(s.pointsPerStrand, k, k + s.strandCount);
-    clusterIndex.fill(owner[i]!, k, k + s.strandCount);
-    k += s.strandCount;
-    points.set(s.positions.subarray(0, s.strandCount * s.pointsPerStrand * 3), o);
-    o += s.strandCount * s.pointsPerStrand * 3;
-  });
-  return { counts, points, clusterIndex, colours };
+  for (const blk of b.blocks) {
+    counts.fill(blk.pointsPerCurve, k, k + blk.curves);
+    clusterIndex.fill(blk.clusterIndex, k, k + blk.curves);
+    k += blk.curves;
+    points.set(blk.points, o);
+    o += blk.points.length;
+  }
+  return { counts, points, clusterIndex, colours: b.colours };
 }

@@ -2,20 +2,38 @@
 // so Blender, Houdini or Maya see a mesh object beside curve-like line objects. +Y up; in cm,
 // or in metres with units 'm' (OBJ has no units: Blender reads every number as metres).
 import { ByteWriter } from './byte-writer.ts';
-import { collectCurves } from './curves.ts';
+import { type CurveBlocks, curveBlocks } from './curves.ts';
+import type { ByteSink } from './sink.ts';
 import type { ExportInput } from './usd.ts';
 
 export type ObjUnits = 'cm' | 'm';
 
-export function exportObj(input: ExportInput & { readonly units?: ObjUnits }): Uint8Array {
+type ObjInput = ExportInput & { readonly units?: ObjUnits };
+
+/** The .obj text as bytes, whole. */
+export function exportObj(input: ObjInput): Uint8Array {
+  const P = input.mesh.positions,
+    I = input.mesh.indices;
+  const curves = curveBlocks(input.style, input.mode, input.strands);
+  const w = new ByteWriter(4096 + P.length * 12 + I.length * 8 + curves.pointCount * 42 + curves.curveCount * 16);
+  writeObj(input, curves, w);
+  return w.bytes();
+}
+
+/** The same bytes handed to `sink` curve by curve, about a megabyte at a time; returns the file's size. */
+export function streamObj(input: ObjInput, sink: ByteSink, spillBytes?: number): number {
+  const w = new ByteWriter(0, sink, spillBytes);
+  writeObj(input, curveBlocks(input.style, input.mode, input.strands), w);
+  return w.flush().position;
+}
+
+function writeObj(input: ObjInput, curves: CurveBlocks, w: ByteWriter): void {
   const { style, mesh, mode } = input;
   const metres = input.units === 'm';
-  const curves = collectCurves(style, mode, input.strands);
   const P = mesh.positions,
     I = mesh.indices;
-  const w = new ByteWriter(4096 + P.length * 12 + I.length * 8 + curves.points.length * 14 + curves.counts.length * 16);
   w.text(
-    `# hairsketch: ${curves.counts.length} ${mode === 'guides' ? 'guide curves' : 'strands'} of ${style.clusters.length} clusters; ${metres ? 'metres' : 'centimetres'}, +Y up\n`,
+    `# hairsketch: ${curves.curveCount} ${mode === 'guides' ? 'guide curves' : 'strands'} of ${style.clusters.length} clusters; ${metres ? 'metres' : 'centimetres'}, +Y up\n`,
   );
   w.text(metres ? '# units: m (1 unit = 1 m)\n' : '# units: cm (1 unit = 1 cm; import at scale 0.01 for metres)\n');
   // metres keep 1 micrometre with 6 decimals; centimetres take the fast 4-decimal path
@@ -24,7 +42,7 @@ export function exportObj(input: ExportInput & { readonly units?: ObjUnits }): U
         w.text(`v ${Math.round(x * 1e4) / 1e6} ${Math.round(y * 1e4) / 1e6} ${Math.round(z * 1e4) / 1e6}\n`)
     : (x: number, y: number, z: number) => w.text('v ').num(x).byte(32).num(y).byte(32).num(z).byte(10);
   w.text('o surface\n');
-  for (let i = 0; i < P.length; i += 3) v(P[i]!, P[i + 1]!, P[i + 2]!);
+  for (let i = 0; i < P.length; i += 3) v(P[i]!, P[i + 1]!, P[i + 2]!).spill();
   for (let t = 0; t < I.length; t += 3)
     w.text('f ')
       .int(I[t]! + 1)
@@ -32,24 +50,30 @@ export function exportObj(input: ExportInput & { readonly units?: ObjUnits }): U
       .int(I[t + 1]! + 1)
       .byte(32)
       .int(I[t + 2]! + 1)
-      .byte(10);
+      .byte(10)
+      .spill();
 
   w.text('o hair\n');
-  const pts = curves.points;
+  const blocks = curves.blocks;
   let base = P.length / 3 + 1; // OBJ indices are 1-based and global
-  let p = 0,
-    c = 0;
+  // One group per cluster, in cluster order, holding the run of blocks that belong to it. A
+  // block that comes after its cluster's turn (a fill group) is not written: the file has
+  // always been so, and an export's bytes do not change with this writer.
+  let k = 0;
   for (let ci = 0; ci < style.clusters.length; ci++) {
-    if (c >= curves.counts.length || curves.clusterIndex[c] !== ci) continue;
+    if (k >= blocks.length || blocks[k]!.clusterIndex !== ci) continue;
     w.text('g cluster_').int(style.clusters[ci]!.id).byte(10);
-    for (; c < curves.counts.length && curves.clusterIndex[c] === ci; c++) {
-      const n = curves.counts[c]!;
-      for (let j = 0; j < n; j++, p += 3) v(pts[p]!, pts[p + 1]!, pts[p + 2]!);
-      w.byte(108); // 'l'
-      for (let j = 0; j < n; j++) w.byte(32).int(base + j);
-      w.byte(10);
-      base += n;
+    for (; k < blocks.length && blocks[k]!.clusterIndex === ci; k++) {
+      const b = blocks[k]!;
+      const n = b.pointsPerCurve,
+        pts = b.points;
+      for (let j = 0, p = 0; j < b.curves; j++) {
+        for (let q = 0; q < n; q++, p += 3) v(pts[p]!, pts[p + 1]!, pts[p + 2]!);
+        w.byte(108); // 'l'
+        for (let q = 0; q < n; q++) w.byte(32).int(base + q);
+        w.byte(10).spill();
+        base += n;
+      }
     }
   }
-  return w.bytes();
 }

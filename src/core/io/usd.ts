@@ -6,7 +6,15 @@ import type { ClusterStrands } from '../strands/types.ts';
 import type { TriMesh } from '../surface/mesh.ts';
 import { faceCross } from '../surface/triangle.ts';
 import { ByteWriter } from './byte-writer.ts';
-import { collectCurves, GUIDE_WIDTH_CM, STRAND_ROOT_WIDTH_CM, STRAND_TIP_WIDTH_CM, type CurveMode } from './curves.ts';
+import {
+  type CurveBlocks,
+  type CurveMode,
+  curveBlocks,
+  GUIDE_WIDTH_CM,
+  STRAND_ROOT_WIDTH_CM,
+  STRAND_TIP_WIDTH_CM,
+} from './curves.ts';
+import type { ByteSink } from './sink.ts';
 
 export interface ExportInput {
   readonly style: Hairstyle;
@@ -26,7 +34,7 @@ function writeVec3s(w: ByteWriter, a: ArrayLike<number>, counts?: Int32Array): v
   for (let c = 0; c < nc; c++) {
     if (c) w.text(',\n            ');
     const end = Math.min(a.length, i + (counts ? counts[c]! : PER_LINE) * 3);
-    w.vec3s(a, i / 3, end / 3);
+    w.vec3s(a, i / 3, end / 3).spill();
     i = end;
   }
   w.text(']');
@@ -36,37 +44,53 @@ function writeInts(w: ByteWriter, a: ArrayLike<number>): void {
   w.text('[');
   for (let i = 0; i < a.length; i++) {
     if (i) w.text(i % (PER_LINE * 4) === 0 ? ',\n            ' : ', ');
-    w.int(a[i]!);
+    w.int(a[i]!).spill();
   }
   w.text(']');
 }
 
-function extent(a: ArrayLike<number>, pad: number): [number, number, number, number, number, number] {
+/** One int per curve (`of` the curve's block), laid out as writeInts lays out an array. */
+function writeCurveInts(w: ByteWriter, curves: CurveBlocks, of: (b: CurveBlocks['blocks'][number]) => number): void {
+  w.text('[');
+  let i = 0;
+  for (const b of curves.blocks) {
+    const v = of(b);
+    for (let j = 0; j < b.curves; j++, i++) {
+      if (i) w.text(i % (PER_LINE * 4) === 0 ? ',\n            ' : ', ');
+      w.int(v);
+    }
+    w.spill();
+  }
+  w.text(']');
+}
+
+function extent(parts: readonly ArrayLike<number>[], pad: number): [number, number, number, number, number, number] {
   let x0 = Infinity,
     y0 = Infinity,
     z0 = Infinity,
     x1 = -Infinity,
     y1 = -Infinity,
     z1 = -Infinity;
-  for (let i = 0; i < a.length; i += 3) {
-    const x = a[i]!,
-      y = a[i + 1]!,
-      z = a[i + 2]!;
-    if (x < x0) x0 = x;
-    if (x > x1) x1 = x;
-    if (y < y0) y0 = y;
-    if (y > y1) y1 = y;
-    if (z < z0) z0 = z;
-    if (z > z1) z1 = z;
-  }
+  for (const a of parts)
+    for (let i = 0; i < a.length; i += 3) {
+      const x = a[i]!,
+        y = a[i + 1]!,
+        z = a[i + 2]!;
+      if (x < x0) x0 = x;
+      if (x > x1) x1 = x;
+      if (y < y0) y0 = y;
+      if (y > y1) y1 = y;
+      if (z < z0) z0 = z;
+      if (z > z1) z1 = z;
+    }
   // Rounded outwards so the written extent still contains every written point.
   const lo = (v: number) => Math.floor((v - pad) * 1e4) / 1e4,
     hi = (v: number) => Math.ceil((v + pad) * 1e4) / 1e4;
   return [lo(x0), lo(y0), lo(z0), hi(x1), hi(y1), hi(z1)];
 }
 
-function writeExtent(w: ByteWriter, a: ArrayLike<number>, pad: number, indent: string): void {
-  const e = extent(a, pad);
+function writeExtent(w: ByteWriter, parts: readonly ArrayLike<number>[], pad: number, indent: string): void {
+  const e = extent(parts, pad);
   w.text(`${indent}float3[] extent = [(`).num(e[0]).text(', ').num(e[1]).text(', ').num(e[2]).text('), (');
   w.num(e[3]).text(', ').num(e[4]).text(', ').num(e[5]).text(')]\n');
 }
@@ -97,25 +121,37 @@ function vertexNormals(mesh: TriMesh): Float32Array {
   return out;
 }
 
-/** The .usda text as bytes (ASCII). */
+/** The .usda text as bytes (ASCII), whole. */
 export function exportUsd(input: ExportInput): Uint8Array {
+  const { mesh } = input;
+  const curves = curveBlocks(input.style, input.mode, input.strands);
+  const w = new ByteWriter(64 * 1024 + mesh.positions.length * 12 + mesh.indices.length * 8 + curves.pointCount * 40);
+  writeUsd(input, curves, w);
+  return w.bytes();
+}
+
+/** The same bytes handed to `sink` curve by curve, about a megabyte at a time; returns the file's size. */
+export function streamUsd(input: ExportInput, sink: ByteSink, spillBytes?: number): number {
+  const w = new ByteWriter(0, sink, spillBytes);
+  writeUsd(input, curveBlocks(input.style, input.mode, input.strands), w);
+  return w.flush().position;
+}
+
+function writeUsd(input: ExportInput, curves: CurveBlocks, w: ByteWriter): void {
   const { style, mesh, mode } = input;
-  const curves = collectCurves(style, mode, input.strands);
-  const nPoints = curves.points.length / 3;
-  const w = new ByteWriter(64 * 1024 + mesh.positions.length * 12 + mesh.indices.length * 8 + nPoints * 40);
   w.text('#usda 1.0\n(\n');
   w.text(
-    `    doc = "hairsketch: ${curves.counts.length} ${mode === 'guides' ? 'guide curves' : 'strands'} of ${style.clusters.length} clusters"\n`,
+    `    doc = "hairsketch: ${curves.curveCount} ${mode === 'guides' ? 'guide curves' : 'strands'} of ${style.clusters.length} clusters"\n`,
   );
   w.text('    defaultPrim = "hairsketch"\n    metersPerUnit = 0.01\n    upAxis = "Y"\n)\n\n');
   // a component model: asset resolvers, Omniverse and Houdini's Solaris treat it as one asset
   w.text('def Xform "hairsketch" (\n    kind = "component"\n)\n{\n');
 
   w.text('    def Mesh "surface"\n    {\n');
-  writeExtent(w, mesh.positions, 0, '        ');
+  writeExtent(w, [mesh.positions], 0, '        ');
   const nt = mesh.indices.length / 3;
   w.text('        int[] faceVertexCounts = [');
-  for (let i = 0; i < nt; i++) w.text(i ? (i % 32 === 0 ? ',\n            3' : ', 3') : '3');
+  for (let i = 0; i < nt; i++) w.text(i ? (i % 32 === 0 ? ',\n            3' : ', 3') : '3').spill();
   w.text(']\n        int[] faceVertexIndices = ');
   writeInts(w, mesh.indices);
   w.text('\n        normal3f[] normals = ');
@@ -125,22 +161,38 @@ export function exportUsd(input: ExportInput): Uint8Array {
   writeVec3s(w, mesh.positions);
   w.text('\n        uniform token subdivisionScheme = "none"\n    }\n');
 
-  if (curves.counts.length > 0) {
+  if (curves.curveCount > 0) {
     const guides = mode === 'guides';
+    const blocks = curves.blocks;
     w.text(`\n    def BasisCurves "${guides ? 'guides' : 'hair'}"\n    {\n`);
     w.text(
       '        uniform token type = "cubic"\n        uniform token basis = "catmullRom"\n        uniform token wrap = "pinned"\n',
     );
-    writeExtent(w, curves.points, guides ? GUIDE_WIDTH_CM / 2 : STRAND_ROOT_WIDTH_CM / 2, '        ');
+    writeExtent(
+      w,
+      blocks.map((b) => b.points),
+      guides ? GUIDE_WIDTH_CM / 2 : STRAND_ROOT_WIDTH_CM / 2,
+      '        ',
+    );
     w.text('        int[] curveVertexCounts = ');
-    writeInts(w, curves.counts);
-    w.text('\n        point3f[] points = ');
-    writeVec3s(w, curves.points, curves.counts);
+    writeCurveInts(w, curves, (b) => b.pointsPerCurve);
+    // one curve per line
+    w.text('\n        point3f[] points = [');
+    let c = 0;
+    for (const b of blocks) {
+      const n = b.pointsPerCurve;
+      for (let j = 0; j < b.curves; j++, c++) {
+        if (c) w.text(',\n            ');
+        w.vec3s(b.points, j * n, (j + 1) * n).spill();
+      }
+    }
+    w.text(']');
     w.text('\n        float[] widths = [');
     // Every curve of n points has the same widths: write each row once, then copy it.
     const rows = new Map<number, Uint8Array>();
-    for (let c = 0; c < curves.counts.length; c++) {
-      const n = curves.counts[c]!;
+    c = 0;
+    for (const b of blocks) {
+      const n = b.pointsPerCurve;
       let row = rows.get(n);
       if (!row) {
         const r = new ByteWriter(n * 8);
@@ -155,22 +207,27 @@ export function exportUsd(input: ExportInput): Uint8Array {
         row = r.bytes().slice();
         rows.set(n, row);
       }
-      if (c) w.text(',\n            ');
-      w.raw(row);
+      for (let j = 0; j < b.curves; j++, c++) {
+        if (c) w.text(',\n            ');
+        w.raw(row).spill();
+      }
     }
     w.text('] (\n            interpolation = "vertex"\n        )\n');
     w.text('        color3f[] primvars:displayColor = [');
-    for (let c = 0; c < curves.counts.length; c++) {
-      if (c) w.text(c % PER_LINE === 0 ? ',\n            ' : ', ');
-      const col = curves.colours[curves.clusterIndex[c]!]!;
-      w.byte(40).num(col[0]).text(', ').num(col[1]).text(', ').num(col[2]).byte(41);
+    c = 0;
+    for (const b of blocks) {
+      const col = curves.colours[b.clusterIndex]!;
+      for (let j = 0; j < b.curves; j++, c++) {
+        if (c) w.text(c % PER_LINE === 0 ? ',\n            ' : ', ');
+        w.byte(40).num(col[0]).text(', ').num(col[1]).text(', ').num(col[2]).byte(41);
+      }
+      w.spill();
     }
     w.text('] (\n            interpolation = "uniform"\n        )\n');
     w.text('        int[] primvars:clusterIndex = ');
-    writeInts(w, curves.clusterIndex);
+    writeCurveInts(w, curves, (b) => b.clusterIndex);
     w.text(' (\n            interpolation = "uniform"\n        )\n');
     w.text('    }\n');
   }
   w.text('}\n');
-  return w.bytes();
 }
