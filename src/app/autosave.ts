@@ -143,6 +143,8 @@ export interface AutosaveHost {
   embedded(): EmbeddedMesh | undefined;
   /** Says a problem (a full disk) once. */
   warn(text: string): void;
+  /** Whether this tab may write (another tab may hold the work, see tab-lock.ts); always when absent. */
+  mayWrite?(): boolean;
 }
 
 export interface Autosave {
@@ -168,6 +170,7 @@ export function startAutosave(host: AutosaveHost): Autosave {
   };
 
   async function write(): Promise<void> {
+    if (host.mayWrite && !host.mayWrite()) return;
     const e = host.engine();
     if (!changed(e).any) return;
     const state = { style: e.committed, camera: e.camera, colour: e.activeColour, engine: e };

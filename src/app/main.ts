@@ -26,6 +26,8 @@ import type { Cluster } from '../core/hair/cluster.ts';
 import { downloadText } from './files.ts';
 import { createProjectFiles } from './project-files.ts';
 import { resumeFromAutosave, startAutosave } from './autosave.ts';
+import { startTabLock } from './tab-lock.ts';
+import { createTabBanner } from './tab-banner.ts';
 import { loadDefaultHead } from './head-cache.ts';
 import type { EmbeddedMesh } from '../core/io/project.ts';
 import type { Scene } from '../core/io/project-surface.ts';
@@ -266,7 +268,28 @@ const toolbar = createToolbar(hud, app, {
   help: () => help.toggle(),
 });
 
-const autosave = startAutosave({ engine: () => engine, embedded: () => embedded, warn: (t) => files.notify(t, true) });
+// One tab writes the autosave; another tab on the same work says so and may take it over.
+const showTabState = createTabBanner(app, () => tabs.takeOver());
+const tabs = await startTabLock({
+  flush: () => autosave.flush(),
+  async resume() {
+    // the other tab stored its last edit: continue from it
+    const r = await resumeFromAutosave(Math.max(1, innerWidth), Math.max(1, innerHeight));
+    if (r && 'engine' in r) {
+      showScene(r.scene);
+      embedded = r.embedded;
+      useEngine(r.engine);
+    }
+    autosave.watch(engine);
+  },
+  changed: (state) => showTabState(state),
+});
+const autosave = startAutosave({
+  engine: () => engine,
+  embedded: () => embedded,
+  warn: (t) => files.notify(t, true),
+  mayWrite: () => tabs.writing,
+});
 const files = createProjectFiles(app, hud, {
   engine: () => engine,
   scene: () => scene,
@@ -364,6 +387,7 @@ draw();
   load: (log: unknown) => showReplay(replaySession(parseSessionLog(log))),
   files,
   autosave,
+  tabs,
   resumed: resumed ? ('error' in resumed ? resumed.error : (resumed.note ?? 'resumed')) : null,
   /** Where the default head came from: 'cache' (IndexedDB) or 'built'. */
   headSource,
