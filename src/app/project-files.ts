@@ -12,6 +12,7 @@ import {
   describeLoadedMesh,
   MESH_EXTENSIONS,
   MESH_LIMITS,
+  type LoadedMesh,
   readMesh,
   type ReadOptions,
 } from '../core/io/mesh-readers.ts';
@@ -31,6 +32,7 @@ import type { ClusterStrands } from '../core/strands/types.ts';
 import { MeshError } from '../core/surface/mesh.ts';
 import { withViewport } from '../core/view/camera.ts';
 import type { HairView } from '../render/types.ts';
+import { createMeshProgress, MESH_PROGRESS_BYTES, readWithProgress } from './mesh-progress.ts';
 
 export type ExportKind = 'usd-strands' | 'usd-guides' | 'abc' | 'obj' | 'obj-m' | 'png' | 'png-sheet';
 
@@ -104,6 +106,7 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
     textContent: 'Drop a project (.hairsketch.json) or a mesh (OBJ, glTF, GLB, PLY, STL)',
   });
   app.append(box, drop);
+  const progress = createMeshProgress(app);
 
   let name = 'hairstyle';
   let last: { text: string; error: boolean } | null = null;
@@ -182,10 +185,25 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
   }
 
   async function openMesh(file: File, opts: ReadOptions, ask: boolean): Promise<boolean> {
-    const bytes = new Uint8Array(await file.arrayBuffer());
-    const m = await readMesh(bytes, file.name, opts);
-    if (ask && !mayReplace(`Start a new hairstyle on ${file.name}`)) return false;
-    const scene = meshScene(m.mesh);
+    const large = file.size >= MESH_PROGRESS_BYTES;
+    const mb = `${(file.size / 1048576).toFixed(1)} MB`;
+    try {
+      if (large) await progress.step('reading', `${file.name} (${mb})`);
+      const bytes = large
+        ? await readWithProgress(file, (f) => progress.reading(f))
+        : new Uint8Array(await file.arrayBuffer());
+      if (large) await progress.step('parsing', `${file.name} (${mb})`);
+      const m = await readMesh(bytes, file.name, opts);
+      progress.done();
+      if (ask && !mayReplace(`Start a new hairstyle on ${file.name}`)) return false;
+      if (large) await progress.step('field', `${(m.mesh.indices.length / 3).toLocaleString('en')} triangles`);
+      return showMesh(file, m, meshScene(m.mesh));
+    } finally {
+      progress.done();
+    }
+  }
+
+  function showMesh(file: File, m: LoadedMesh, scene: Scene): boolean {
     const embedded = { mesh: m.mesh, name: file.name, sourceUnits: m.units, sourceUpAxis: m.upAxis };
     // the same engine, so the session log records the load (and each units or axis change)
     const engine = host.engine();
