@@ -44,7 +44,7 @@ const watchProgress = (page: Page) =>
         step: el.dataset.step ?? null,
         text: el.querySelector('span')!.textContent ?? '',
         value: el.querySelector('progress')!.value,
-        hidden: el.hidden,
+        hidden: el.hidden === true,
       });
     new MutationObserver(note).observe(el, { attributes: true, childList: true, subtree: true, characterData: true });
     (window as any).progressSeen = seen;

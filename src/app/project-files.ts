@@ -6,7 +6,7 @@ import { parseSessionLog } from '../core/io/session.ts';
 import { NEW_WORK } from './new-work.ts';
 import { midPlane } from '../core/hair/mirror.ts';
 import { Engine } from '../core/engine.ts';
-import { exportAbc } from '../core/io/abc.ts';
+import { streamAbc } from '../core/io/abc.ts';
 import type { Hairstyle } from '../core/hair/hairstyle.ts';
 import {
   describeLoadedMesh,
@@ -16,7 +16,8 @@ import {
   readMesh,
   type ReadOptions,
 } from '../core/io/mesh-readers.ts';
-import { exportObj } from '../core/io/obj.ts';
+import { streamObj } from '../core/io/obj.ts';
+import { MemorySink } from '../core/io/sink.ts';
 import {
   loadProject,
   PROJECT_EXTENSION,
@@ -27,7 +28,7 @@ import {
 } from '../core/io/project.ts';
 import { meshScene, projectScene, type Scene } from '../core/io/project-surface.ts';
 import { UNITS, UP_AXES, type Units, type UpAxis } from '../core/io/units.ts';
-import { exportUsd } from '../core/io/usd.ts';
+import { streamUsd } from '../core/io/usd.ts';
 import type { ClusterStrands } from '../core/strands/types.ts';
 import { MeshError } from '../core/surface/mesh.ts';
 import { withViewport } from '../core/view/camera.ts';
@@ -298,19 +299,19 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
         strands: mode === 'strands' ? host.strands(styleNow) : undefined,
       } as const;
       const obj = kind === 'obj' || kind === 'obj-m';
-      const bytes = obj
-        ? exportObj({ ...input, units: kind === 'obj-m' ? 'm' : 'cm' })
-        : kind === 'abc'
-          ? exportAbc(input)
-          : exportUsd(input);
+      // the file in parts of about a megabyte: the Blob is made from them, never one large array
+      const sink = new MemorySink();
+      if (obj) streamObj({ ...input, units: kind === 'obj-m' ? 'm' : 'cm' }, sink);
+      else if (kind === 'abc') streamAbc(input, sink);
+      else streamUsd(input, sink);
       const file = obj
         ? `${name}${kind === 'obj-m' ? '-m' : ''}.obj`
         : kind === 'abc'
           ? `${name}.abc`
           : `${name}${kind === 'usd-guides' ? '-guides' : ''}.usda`;
       const type = obj ? 'model/obj' : kind === 'abc' ? 'application/octet-stream' : 'model/vnd.usda';
-      download(file, new Blob([bytes as Uint8Array<ArrayBuffer>], { type }));
-      say(`Exported ${file} (${(bytes.length / 1048576).toFixed(1)} MB).`);
+      download(file, new Blob(sink.parts as Uint8Array<ArrayBuffer>[], { type }));
+      say(`Exported ${file} (${(sink.length / 1048576).toFixed(1)} MB).`);
     } catch (e) {
       say(`Export failed: ${(e as Error).message}`, true);
     }

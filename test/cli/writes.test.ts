@@ -5,7 +5,7 @@ import { mkdirSync, mkdtempSync, readdirSync, readFileSync, rmSync, writeFileSyn
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { afterAll, describe, expect, it } from 'vitest';
-import { escapeControl, oneLine, writeFileAtomic } from '../../src/cli/output.ts';
+import { escapeControl, oneLine, streamFileAtomic, writeFileAtomic } from '../../src/cli/output.ts';
 import { demoProject } from '../../src/core/io/demo-project.ts';
 import { meshHash } from '../../src/core/io/mesh-hash.ts';
 import { saveProject } from '../../src/core/io/project.ts';
@@ -56,6 +56,38 @@ describe('the command line writes safely', () => {
     expect(readdirSync(dir).filter((f) => f.endsWith('.tmp'))).toEqual([]);
   });
 
+  it('a stream that fails half-way leaves the old file and no temporary file', () => {
+    const out = join(dir, 'half.usda');
+    writeFileSync(out, 'old');
+    expect(() =>
+      streamFileAtomic(out, (f) => {
+        f.write(Buffer.from('#usda 1.0\n'));
+        f.writeAt(0, Buffer.from('#'));
+        throw Object.assign(new Error('no space left on device'), { code: 'ENOSPC' });
+      }),
+    ).toThrow(/no space/);
+    expect(readFileSync(out, 'utf8')).toBe('old');
+    expect(readdirSync(dir).filter((f) => f.endsWith('.tmp'))).toEqual([]);
+  });
+
+  it('streams every strand to stdout as the same bytes it writes to a file (Alembic too)', async () => {
+    const bin = resolve(ROOT, 'bin', 'hairsketch.mjs');
+    const many = join(dir, 'many.hairsketch.json');
+    writeFileSync(many, saveProject(demoProject({ clusters: 6, points: 6, density: 0.5 })));
+    for (const ext of ['usda', 'obj', 'abc']) {
+      const file = join(dir, `many.${ext}`);
+      const w = await cli('export', many, '-o', file);
+      expect(w.code, w.err).toBe(0);
+      const fmt = ext === 'usda' ? 'usd' : ext;
+      const s = spawnSync(process.execPath, [bin, 'export', many, '--format', fmt, '-o', '-'], {
+        maxBuffer: 1 << 28,
+      });
+      expect(s.status, String(s.stderr)).toBe(0);
+      expect(Buffer.compare(s.stdout, readFileSync(file)), ext).toBe(0);
+    }
+    expect(readdirSync(dir).filter((f) => f.endsWith('.tmp'))).toEqual([]);
+  });
+
   it('ends quietly when the reader of stdout goes away', () => {
     const bin = resolve(ROOT, 'bin', 'hairsketch.mjs');
     const r = spawnSync(
@@ -67,6 +99,16 @@ describe('the command line writes safely', () => {
     );
     expect(r.stdout.length).toBe(10);
     expect(r.stderr).toBe('');
+    // and when it goes away while every strand of a file of many megabytes is still streaming
+    const big = join(dir, 'big.hairsketch.json');
+    writeFileSync(big, saveProject(demoProject({ clusters: 12, points: 10, density: 1 })));
+    const s = spawnSync(
+      'sh',
+      ['-c', `"${process.execPath}" "${bin}" export "${big}" --format obj -o - | head -c 10; echo " $?"`],
+      { encoding: 'utf8' },
+    );
+    expect(s.stdout).toBe('# hairsket 0\n');
+    expect(s.stderr).toBe('');
   });
 
   it('escapes control characters from the file and caps a message at 300 characters', async () => {
