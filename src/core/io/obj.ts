@@ -2,7 +2,7 @@
 // so Blender, Houdini or Maya see a mesh object beside curve-like line objects. +Y up; in cm,
 // or in metres with units 'm' (OBJ has no units: Blender reads every number as metres).
 import { ByteWriter } from './byte-writer.ts';
-import { type CurveBlocks, curveBlocks } from './curves.ts';
+import { type CurveBlock, type CurveBlocks, curveBlocks } from './curves.ts';
 import type { ByteSink } from './sink.ts';
 import type { ExportInput } from './usd.ts';
 
@@ -56,15 +56,19 @@ function writeObj(input: ObjInput, curves: CurveBlocks, w: ByteWriter): void {
   w.text('o hair\n');
   const blocks = curves.blocks;
   let base = P.length / 3 + 1; // OBJ indices are 1-based and global
-  // One group per cluster, in cluster order, holding the run of blocks that belong to it. A
-  // block that comes after its cluster's turn (a fill group) is not written: the file has
-  // always been so, and an export's bytes do not change with this writer.
-  let k = 0;
+  // One group per cluster, in cluster order: its own strands, then the fill strands nearest to
+  // it (before 2026-12-18 fill groups that came after their cluster's turn were left out).
+  const byCluster = new Map<number, CurveBlock[]>();
+  for (const b of curves.blocks) {
+    const list = byCluster.get(b.clusterIndex);
+    if (list) list.push(b);
+    else byCluster.set(b.clusterIndex, [b]);
+  }
   for (let ci = 0; ci < style.clusters.length; ci++) {
-    if (k >= blocks.length || blocks[k]!.clusterIndex !== ci) continue;
+    const list = byCluster.get(ci);
+    if (!list) continue;
     w.text('g cluster_').int(style.clusters[ci]!.id).byte(10);
-    for (; k < blocks.length && blocks[k]!.clusterIndex === ci; k++) {
-      const b = blocks[k]!;
+    for (const b of list) {
       const n = b.pointsPerCurve,
         pts = b.points;
       for (let j = 0, p = 0; j < b.curves; j++) {

@@ -31,7 +31,9 @@ function streamed(kind: Kind, input: Parameters<typeof exportUsd>[0], spill?: nu
   return { bytes: sink.bytes(), size, chunks: sink.parts.length };
 }
 
-// sha256 of each file as written before streaming (commit e057621), for handMadeExport(n, seed).
+// sha256 of each file as written before streaming (commit e057621), for handMadeExport(n, seed),
+// except the two 9-cluster OBJ files of strands: those once left out a fill group that came after
+// its cluster's turn, and now carry it (see 'OBJ carries the fill strands' below).
 const BEFORE: Record<string, string> = {
   '0/strands/usd': '3b78a12197a1c54f00194aa8831c866a71c925c3748b5b93056d68da10041b83',
   '0/strands/obj': '43991c480a0de21f6887407fa38f9df70bc5d3c5102bcac3fd91c825f159a8b0',
@@ -50,8 +52,8 @@ const BEFORE: Record<string, string> = {
   '1/guides/obj-m': 'e676688eee2b123b2feddb03e8d0beeee105108ec50b8ac8b4166daf7f9245e9',
   '1/guides/abc': 'c93e2cb04520e533f0c28a99da8dca520e7ebfb321b36f9630b63a628894d69e',
   '9/strands/usd': 'da1a9eccf253718fcd54f5aa25ea7b6aed17c656e7f560e247df5214696449ff',
-  '9/strands/obj': '212325b7092564b1f245f7eb839463a93955e932a9caad9575a6acc93a8d647b',
-  '9/strands/obj-m': 'e4bd88456a6c57dab63ca6692797b7c3e731907652b94bc0f45b37a648a23cfc',
+  '9/strands/obj': 'ef7ca50a96cf35e7a7ddad7bad966be2dad449511ab7f4aa8f9454725ef92ef7',
+  '9/strands/obj-m': 'eedd4256bcf39726f52124d19503aaf99bd1ca7b3cf6da2de88f91a240493d1f',
   '9/strands/abc': 'b6c61e0c62e54e4cf7ddf48f0caab39010b52fb48e568373953f89f39fe3735f',
   '9/guides/usd': 'e78bafb59bd6660826161cc29fea6a41af5deb28b9279ed5e970cee5f6267512',
   '9/guides/obj': '25c531808e5245d53ff2a3472188d40e243818b4892d56cd139b5221e1811e8c',
@@ -122,6 +124,20 @@ describe('streaming export', () => {
       // a chunk is one spill's worth plus the last write, or one cluster's block of values
       expect(largest, kind).toBeLessThan(64 * 1024);
     }
+  });
+
+  it('OBJ carries the fill strands, in the group of the cluster they are nearest to', () => {
+    const { style, strands, mesh } = handMadeExport(9, 3);
+    const text = new TextDecoder().decode(exportObj({ style, mesh, mode: 'strands', strands }));
+    const lines = text.split('\n');
+    const total = [...strands.values()].reduce((n, s) => n + s.strandCount, 0);
+    expect(lines.filter((l) => l.startsWith('l ')).length).toBe(total);
+    // the fill group (id -1, nearest to cluster 1) is the last run of polylines under cluster_1
+    const g1 = lines.indexOf('g cluster_1'),
+      g2 = lines.findIndex((l, i) => i > g1 && l.startsWith('g '));
+    const own = strands.get(1)!.strandCount,
+      fill = strands.get(-1)!.strandCount;
+    expect(lines.slice(g1, g2).filter((l) => l.startsWith('l ')).length).toBe(own + fill);
   });
 
   it('overwrites across chunk borders in memory, and refuses to write past the end', () => {
