@@ -108,8 +108,8 @@ export function isValidCluster(c: Cluster): boolean {
 /**
  * Strands and strand points one hairstyle may generate: what keeps export, the strand cache
  * and the GPU buffers bounded even when every other limit is at its maximum (10,000 clusters
- * of 64 points at density 1 would be 5.1 M strands). At the budget a USD export of every strand
- * peaks at about 650 MB of memory (docs/notes-i12.md).
+ * of 64 points at density 1 would be 5.1 M strands). Exports stream, so at the budget an export
+ * peaks at about 340 MB of memory, most of it the strands and the head (docs/safety.md).
  */
 export const HAIR_BUDGET = { maxStrands: 500_000, maxStrandPoints: 8_000_000 } as const;
 
