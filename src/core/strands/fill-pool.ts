@@ -24,6 +24,9 @@ const sourceOf = (c: FillSource): FillSource => ({
   frizz: c.frizz,
   colour: c.colour,
   rootNormal: c.rootNormal,
+  seed: c.seed,
+  density: c.density,
+  ...(c.strandLengths ? { strandLengths: c.strandLengths } : {}),
 });
 
 export class FillPool {

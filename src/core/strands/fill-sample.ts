@@ -5,6 +5,7 @@ import { sincos } from '../math/trig.ts';
 import type { DistanceField } from '../surface/distance-field.ts';
 import { FILL_BEND_CM, FILL_LIFT_CM } from './fill.ts';
 import { inBox } from './generate.ts';
+import { rimLengths, rootAxes } from './strand-length.ts';
 
 const sc = new Float64Array(2);
 
@@ -16,9 +17,14 @@ export interface Sampled {
   readonly bend: Float64Array;
   /** Sine and cosine of the cumulative twist and the segment axis per sample, when the cluster is twisted. */
   readonly twist: { readonly sin: Float64Array; readonly cos: Float64Array; readonly axis: Float64Array } | null;
+  /** Strand cuts at the cluster's edge per sector round its root, with the root plane's axes; null when uncut. */
+  readonly rim: { readonly lengths: Float64Array; readonly axes: Float64Array } | null;
 }
 
-export function sampleCluster(c: Pick<Cluster, 'points' | 'twist'>, n: number, field: DistanceField): Sampled {
+/** What sampling reads of a cluster (a Cluster, or its plain copy in a worker). */
+export type SampleSource = Pick<Cluster, 'points' | 'twist' | 'rootNormal' | 'seed' | 'density' | 'strandLengths'>;
+
+export function sampleCluster(c: SampleSource, n: number, field: DistanceField): Sampled {
   const m = c.points.length;
   const cum = new Float64Array(m);
   for (let k = 1; k < m; k++) {
@@ -74,5 +80,6 @@ export function sampleCluster(c: Pick<Cluster, 'points' | 'twist'>, n: number, f
     }
     twist = { sin, cos, axis };
   }
-  return { o, bend, twist };
+  const lengths = rimLengths(c);
+  return { o, bend, twist, rim: lengths ? { lengths, axes: rootAxes(c.rootNormal) } : null };
 }

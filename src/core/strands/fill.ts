@@ -18,6 +18,7 @@ import type { FillRoots } from './fill-roots.ts';
 import type { Sampled } from './fill-sample.ts';
 import { STRAND_MARGIN_CM, inBox } from './generate.ts';
 import { nearMask } from './near-mask.ts';
+import { sectorOf, trimStrand } from './strand-length.ts';
 
 /** Clusters rooted farther than this from a fill root (cm) do not shape it. */
 export const FILL_REACH_CM = 7;
@@ -318,7 +319,10 @@ function flatSources(cs: readonly FillSource[]): Float64Array {
 }
 
 /** What shaping reads of a cluster (a Cluster, or its plain copy in a worker). */
-export type FillSource = Pick<Cluster, 'points' | 'twist' | 'radius' | 'frizz' | 'colour' | 'rootNormal'>;
+export type FillSource = Pick<
+  Cluster,
+  'points' | 'twist' | 'radius' | 'frizz' | 'colour' | 'rootNormal' | 'seed' | 'density' | 'strandLengths'
+>;
 
 /**
  * Writes the strands of layout roots [from, to) into out (pointsPerStrand n each, from float
@@ -361,6 +365,8 @@ export function shapeFill(
       nz = N[3 * root + 2]!;
     for (let i = 0; i < acc.length; i++) acc[i] = 0;
     let frizz = 0,
+      keep = 0, // strand cuts: the fraction of its curve the strand keeps, blended
+      cutNear = false,
       cr = 0,
       cg = 0,
       cb = 0;
@@ -395,6 +401,8 @@ export function shapeFill(
       const ddx = rx - flat[fo]!,
         ddy = ry - flat[fo + 1]!,
         ddz = rz - flat[fo + 2]!;
+      if (S.rim) cutNear = true;
+      keep += w * (S.rim ? rimAt(S.rim, ddx, ddy, ddz) : 1);
       const so = S.o,
         sb = S.bend;
       for (let k = 0; k < n; k++) {
@@ -444,6 +452,7 @@ export function shapeFill(
       fy = 0,
       fz = 0;
     let o = outAt + (q - from) * n * 3;
+    const o0 = o;
     for (let k = 0; k < n; k++) {
       if (k > 0 && step > 0) {
         const bits = hash2(root, k);
@@ -488,9 +497,16 @@ export function shapeFill(
       out[o++] = y;
       out[o++] = z;
     }
+    if (cutNear) trimStrand(out, o0, n, keep);
     const ci = (colourAt + q - from) * 3;
     colours[ci] = cr;
     colours[ci + 1] = cg;
     colours[ci + 2] = cb;
   }
+}
+
+/** The cut length of a cluster's edge strands on the side of it where a fill root lies (offset d from its root). */
+function rimAt(rim: NonNullable<Sampled['rim']>, dx: number, dy: number, dz: number): number {
+  const u = rim.axes;
+  return rim.lengths[sectorOf(dx * u[0]! + dy * u[1]! + dz * u[2]!, dx * u[3]! + dy * u[4]! + dz * u[5]!)]!;
 }
