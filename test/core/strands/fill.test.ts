@@ -165,5 +165,15 @@ describe('fill on a head of 24 clusters', () => {
         bytesOf(generateFill(long, mesh, field)),
       );
     });
+
+    it("carries strand cuts to the worker: a cut cluster's fill is trimmed the same on both threads", async () => {
+      const target = full.clusters[6]!;
+      const cut = mapClusters(full, (c) =>
+        c === target ? withChanges(c, { strandLengths: Array.from({ length: 256 }, (_, s) => (s % 2 ? 0.3 : 1)) }) : c,
+      );
+      const one = generateFill(cut, mesh, field);
+      expect(bytesOf(one)).not.toEqual(bytesOf(fill));
+      expect(bytesOf(await new FillCache(mesh, field).build(cut, pool))).toEqual(bytesOf(one));
+    });
   });
 });
