@@ -58,3 +58,23 @@ describe('fill setting', () => {
     for (const k of ['followHead', 'fill', 'mirror', 'mirrorPlane']) expect(k in settings, k).toBe(false);
   });
 });
+
+describe('the 3D comb and strand cuts (issue 11)', () => {
+  it('are recorded in the log when on, absent otherwise, and a log with them replays with them', () => {
+    const e = new Engine({ surface, field, camera: cam, comb: { falloff: 0.5 }, strandCuts: true });
+    const log = parseSessionLog(JSON.stringify(e.sessionLog()));
+    expect(log.settings).toMatchObject({ comb: { falloff: 0.5 }, strandCuts: true });
+    expect(replay(log, { surface, field }).sessionLog().settings).toMatchObject({
+      comb: { falloff: 0.5 },
+      strandCuts: true,
+    });
+    const old = new Engine({ surface, field, camera: cam }).sessionLog().settings;
+    expect('comb' in old || 'strandCuts' in old).toBe(false);
+  });
+
+  it('refuses a falloff outside 0..1 in a log', () => {
+    const log = new Engine({ surface, field, camera: cam, comb: { falloff: 0.5 } }).sessionLog();
+    const bad = { ...log, settings: { ...log.settings, comb: { falloff: 2 } } };
+    expect(() => parseSessionLog(JSON.stringify(bad))).toThrow(/settings\.comb\.falloff/);
+  });
+});

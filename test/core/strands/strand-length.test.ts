@@ -5,6 +5,7 @@ import { describe, expect, it } from 'vitest';
 import { DEFAULT_COLOUR, makeCluster, withChanges } from '../../../src/core/hair/cluster.ts';
 import { emptyHairstyle, type Hairstyle, mapClusters } from '../../../src/core/hair/hairstyle.ts';
 import { generateFill } from '../../../src/core/strands/fill-cache.ts';
+import { generateAllStrands } from '../../../src/core/io/strands-of.ts';
 import { FILL_REACH_CM } from '../../../src/core/strands/fill.ts';
 import { distance } from '../../../src/core/math/vec3.ts';
 import { generateClusterStrands } from '../../../src/core/strands/generate.ts';
@@ -54,6 +55,22 @@ describe('a strand shortened to its length', () => {
       else expect(b / a).toBeCloseTo(0.5, 1);
     }
     expect(makeCluster({ ...c, strandLengths: [1, 1, 1] }).strandLengths).toBeUndefined();
+  });
+
+  it('every export reads the cut strands: the strands exports are written from end at the cut', () => {
+    const lengths = new Array(512).fill(0.25);
+    const style = {
+      surface: { kind: 'default-head' as const },
+      clusters: [withChanges(c, { strandLengths: lengths })],
+      nextId: 2,
+    };
+    const g = generateAllStrands(style, field).get(c.id)!;
+    expect(g.pointsPerStrand).toBe(n);
+    for (let s = 0; s < g.strandCount; s++) {
+      const a = polyLength(full.positions, s * n * 3, n),
+        b = polyLength(g.positions, s * n * 3, n);
+      expect(b / a).toBeLessThan(0.3);
+    }
   });
 
   it('knows where generation roots each strand in the disc', () => {
