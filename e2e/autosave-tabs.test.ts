@@ -184,6 +184,11 @@ describe('a reload in the middle of a stroke', () => {
     expect(await page.evaluate(() => (window as any).hairsketch.resumed)).toBe('resumed');
     expect(await clustersJson(page)).toBe(finished);
     expect(await stored(page)).toBe(finished);
+    // the reloaded page is the writer again: its next edit is stored
+    expect(await tabState(page)).toBe('writer');
+    await implant(page, [5, 60, 2], [60, 120]);
+    await page.evaluate(() => (window as any).hairsketch.autosave.flush());
+    expect(await stored(page)).toBe(await clustersJson(page));
     await ctx.close();
   }, 300_000);
 });

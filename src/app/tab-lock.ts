@@ -9,6 +9,9 @@ const LOCK = 'hairsketch-autosave';
 const CHANNEL = 'hairsketch-tabs';
 /** How long a take-over waits for the writer to let go before taking the lock anyway. */
 const STEAL_AFTER_MS = 5000;
+/** Asking again at start-up: a page being reloaded lets go as it unloads. */
+const RETRIES = 3,
+  RETRY_MS = 250;
 
 export type TabState = 'writer' | 'open-elsewhere' | 'taken-over';
 
@@ -108,6 +111,15 @@ export async function startTabLock(host: TabLockHost): Promise<TabLock> {
     set('writer');
   }
 
-  if (!(await hold({ ifAvailable: true }))) set('open-elsewhere');
+  // A reload's previous page may still hold the lock for a moment while it unloads: ask again a
+  // few times before saying the work is open elsewhere.
+  for (let attempt = 0; ; attempt++) {
+    if (await hold({ ifAvailable: true })) break;
+    if (attempt === RETRIES) {
+      set('open-elsewhere');
+      break;
+    }
+    await new Promise((r) => setTimeout(r, RETRY_MS));
+  }
   return lock;
 }
