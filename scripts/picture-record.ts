@@ -11,7 +11,7 @@ import type { PointerInput as LogPointer } from '../src/core/io/session.ts';
 import { stringifySessionLog } from '../src/core/io/session.ts';
 import { defaultSurface, headVersion } from '../src/core/surface/default.ts';
 import { NEW_HEAD } from '../src/core/hair/hairstyle.ts';
-import { filledWorkStyle, NEW_WORK } from '../src/app/new-work.ts';
+import { NEW_WORK, newWorkStyle } from '../src/app/new-work.ts';
 import { defaultCamera, project } from '../src/core/view/camera.ts';
 
 export const VIEWPORT = { width: 900, height: 700 };
@@ -86,8 +86,7 @@ function record(): Engine {
     ...scene,
     ...NEW_WORK,
     camera: defaultCamera(VIEWPORT.width, VIEWPORT.height),
-    fill: true,
-    style: filledWorkStyle(),
+    style: newWorkStyle(),
   });
   const hand = new Hand((ev) => engine.handle(ev));
   /** Where the scalp point straight below (x, z) shows in the current view. */

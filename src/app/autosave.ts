@@ -2,6 +2,7 @@
 // so a reload, a crash or a closed tab brings the work back, undo included (up to
 // HISTORY_FILE_LIMITS.steps steps each way). Camera moves are saved too, a moment later.
 import { NEW_WORK } from './new-work.ts';
+import { midPlane } from '../core/hair/mirror.ts';
 import { Engine } from '../core/engine.ts';
 import type { Hairstyle } from '../core/hair/hairstyle.ts';
 import { decodeHistory, encodeHistory, type HistorySnapshot } from '../core/io/history-file.ts';
@@ -121,6 +122,7 @@ export async function resumeFromAutosave(
       ...scene,
       ...NEW_WORK,
       camera: withViewport(p.camera, width, height),
+      ...(p.mesh ? { mirrorPlane: midPlane(scene.mesh) } : {}),
       style: p.style,
       activeColour: p.activeColour,
       embedded: p.mesh,

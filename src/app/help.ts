@@ -25,7 +25,11 @@ function keyRows(): [string, string][] {
     if (same) same[0] += ` / ${b.label}`;
     else rows.push([b.label, b.says]);
   }
-  return [...rows, ['?', 'this help']];
+  return [
+    ...rows,
+    ['Shift+M', 'mirror across the next axis (x, y, z), through the middle of the head'],
+    ['?', 'this help'],
+  ];
 }
 
 /** The first things to know, in the order one meets them. */
@@ -34,6 +38,9 @@ const HOW_TO: string[] = [
   'Shape it: a light stroke (level 1) over a lock combs or curls it, a scribble frizzes it, a loop twists it; a stroke from its end lengthens it.',
   'Cut with the eraser end (or E): draw across the hair. Eraser circles thicken it (clockwise) or thin it.',
   'Turn the head with the right button (or the pen barrel), zoom with the wheel, Home for the front view.',
+  'A bob: M on (fill is on), level 3: from the front a fringe to the brows; from the side and the back locks from the crown past the jaw, then in each view an eraser stroke at level 2 across at the jaw.',
+  'A ponytail: M on: locks from the hairline and the nape towards one point at the back; lengthen them downwards; double tap where they meet to pin them; comb the tail.',
+  'A mohawk: M off: locks straight up along the middle from the forehead to the nape; fill grows only within 7 cm of them.',
 ];
 
 const BUTTONS: [string, string][] = [
@@ -44,7 +51,7 @@ const BUTTONS: [string, string][] = [
   ['Undo, Redo', 'as Ctrl+Z and Ctrl+Shift+Z'],
   ['1, 2, 3, Eraser', 'the level and the eraser end for mouse and touch (keys 1, 2, 3 and E)'],
   ['Log', 'download the session log (npx hairsketch replay it)'],
-  ['Fill, Mirror', 'fill between clusters; mirror strokes (F, M)'],
+  ['Fill, Mirror, x', 'fill between clusters; mirror strokes (F, M); the mirror axis (Shift+M)'],
   ['USD, USD guides, Alembic', 'export strands, or control curves'],
   ['OBJ, OBJ (m)', 'strands as polylines, in cm or m'],
   ['PNG, Sheet', 'a clean picture, or four views in one'],

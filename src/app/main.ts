@@ -30,6 +30,7 @@ import { loadDefaultHead } from './head-cache.ts';
 import type { EmbeddedMesh } from '../core/io/project.ts';
 import type { Scene } from '../core/io/project-surface.ts';
 import { replaySession } from '../core/io/session-scene.ts';
+import { nextAxis, planeAlong } from '../core/hair/mirror.ts';
 
 const app = document.getElementById('app')!;
 const canvas = document.getElementById('view') as HTMLCanvasElement;
@@ -192,8 +193,18 @@ function drawOverlays(): void {
     strands: strandTotal(),
     outcome: strokeOutcome(),
     note,
+    mirrorPlane: engine.mirrorChoice,
   });
   if (engine.lastStroke) hint.strokeDone();
+}
+
+/**
+ * Mirror across the next axis, through the middle of the head (x = 0 on the default head): a mirror
+ * command with its plane, so the log replays it without knowing how the page chose it.
+ */
+function mirrorAxis(): void {
+  const plane = planeAlong(nextAxis(engine.mirrorChoice.axis), scene.mesh, engine.committed.surface.kind !== 'mesh');
+  send({ type: 'command', name: 'mirror', on: true, axis: plane.axis, at: plane.at, t: stamp() });
 }
 
 // the Home key's event, recorded like any key (a new style goes back to the front view with it)
@@ -263,6 +274,7 @@ const toolbar = createToolbar(hud, app, {
   eraser: () => send({ type: 'command', name: 'eraser', t: stamp() }),
   fill: () => send({ type: 'command', name: 'fill', t: stamp() }),
   mirror: () => send({ type: 'command', name: 'mirror', t: stamp() }),
+  mirrorAxis: () => mirrorAxis(),
   help: () => help.toggle(),
 });
 
@@ -303,6 +315,10 @@ attachInput({
   onPageKey: (e) => {
     if (e.key === '?') {
       help.toggle();
+      return true;
+    }
+    if (e.key.toLowerCase() === 'm' && e.shiftKey && !e.ctrlKey && !e.metaKey && !e.altKey) {
+      if (!e.repeat) mirrorAxis();
       return true;
     }
     if (e.key === 'Escape' && help.shown) {

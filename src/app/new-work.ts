@@ -3,12 +3,9 @@
 import type { EngineOptions } from '../core/engine.ts';
 import { DEFAULT_FILL, emptyHairstyle, type Hairstyle, NEW_HEAD } from '../core/hair/hairstyle.ts';
 
-// Fill starts off in the page for now: on a software renderer (and in the browser tests) tens of
-// thousands of fill strands make every frame take seconds. F or the Fill button turns it on.
-export const NEW_WORK: Pick<EngineOptions, 'followHead' | 'fill'> = { followHead: true, fill: false };
+// New hairstyles have fill between the clusters (issue 10); F or the Fill button turns it off.
+// Old projects and logs without the setting keep no fill.
+export const NEW_WORK: Pick<EngineOptions, 'followHead' | 'fill'> = { followHead: true, fill: true };
 
-/** The hairstyle new work starts from: nothing yet on the mannequin head. */
-export const newWorkStyle = (): Hairstyle => emptyHairstyle(NEW_HEAD);
-
-/** The same with fill on (the README picture's session). */
-export const filledWorkStyle = (): Hairstyle => ({ ...emptyHairstyle(NEW_HEAD), fill: DEFAULT_FILL });
+/** The hairstyle new work starts from: nothing yet on the mannequin head, fill on. */
+export const newWorkStyle = (): Hairstyle => ({ ...emptyHairstyle(NEW_HEAD), fill: DEFAULT_FILL });

@@ -190,6 +190,16 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
     // the same engine, so the session log records the load (and each units or axis change)
     const engine = host.engine();
     engine.loadMesh(embedded, scene, host.now());
+    // mirror moves to the new mesh's middle along its axis (recorded, so the log replays it)
+    const plane = midPlane(scene.mesh, engine.mirrorChoice.axis);
+    engine.handle({
+      type: 'command',
+      name: 'mirror',
+      on: engine.feedback.mirror !== null,
+      axis: plane.axis,
+      at: plane.at,
+      t: host.now(),
+    });
     host.show(scene, engine, embedded);
     name = baseName(file.name);
     say(`${describeLoadedMesh(m)}.`, false, meshChoices(file, m.units, m.unitsGuessed, m.upAxis));

@@ -1,6 +1,7 @@
 // The buttons along the top and the status line (level, pen end, what the last stroke did, message).
 import type { Feedback } from '../core/engine.ts';
 import type { Level } from '../core/sketch/pressure.ts';
+import type { MirrorPlane } from '../core/hair/mirror.ts';
 
 export interface ToolbarActions {
   load(): void;
@@ -14,15 +15,23 @@ export interface ToolbarActions {
   eraser(): void;
   fill(): void;
   mirror(): void;
+  /** Mirror across the next axis (x, y, z) through the middle of the head (and switch mirror on). */
+  mirrorAxis(): void;
   help(): void;
 }
 
 export interface Toolbar {
   /** `outcome`: what the last stroke did (see outcomeText), shown until the next stroke; `note`: a
-   * remark on it (an implant outside the scalp). */
+   * remark on it (an implant outside the scalp); `mirrorPlane`: where mirror goes when on. */
   update(
     fb: Feedback,
-    info: { clusters: number; strands: number; outcome?: string | null; note?: string | null },
+    info: {
+      clusters: number;
+      strands: number;
+      outcome?: string | null;
+      note?: string | null;
+      mirrorPlane?: MirrorPlane;
+    },
   ): void;
 }
 
@@ -60,6 +69,8 @@ export function createToolbar(hud: HTMLElement, app: HTMLElement, act: ToolbarAc
     act.mirror,
     'btn-mirror',
   );
+  const axis = button('x', '', act.mirrorAxis, 'btn-mirror-axis');
+  axis.className = 'axis';
   hud.append(
     group(
       button(
@@ -77,7 +88,7 @@ export function createToolbar(hud: HTMLElement, app: HTMLElement, act: ToolbarAc
     sep(),
     group(...levels, eraser),
     sep(),
-    group(fill, mirror),
+    group(fill, mirror, axis),
     sep(),
     group(
       button('Log', 'Download the session log', act.downloadLog, 'btn-log'),
@@ -101,6 +112,12 @@ export function createToolbar(hud: HTMLElement, app: HTMLElement, act: ToolbarAc
       eraser.classList.toggle('on', fb.eraser);
       fill.classList.toggle('on', fb.fill);
       mirror.classList.toggle('on', fb.mirror !== null);
+      const plane = fb.mirror ?? info.mirrorPlane;
+      if (plane && axis.textContent !== plane.axis) axis.textContent = plane.axis;
+      const axisTitle = plane
+        ? `Mirror plane: across ${plane.axis} = ${plane.at.toFixed(1)} cm; click or Shift+M for the next axis (x, y, z) through the middle of the head`
+        : '';
+      if (axis.title !== axisTitle) axis.title = axisTitle;
       // written on every engine change (each pointer sample): touch the DOM only when something shown changed
       const modes = `${fb.fill ? ' · fill' : ''}${fb.mirror ? ` · mirror ${fb.mirror.axis} = ${fb.mirror.at.toFixed(1)}` : ''}`;
       const key = [fb.level, fb.eraser, info.clusters, info.strands, info.outcome, info.note, modes].join('|');

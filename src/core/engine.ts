@@ -7,7 +7,7 @@ import { emptyHairstyle } from './hair/hairstyle.ts';
 import { DEFAULT_COLOUR } from './hair/cluster.ts';
 import { validStyle } from './hair/cluster-schema.ts';
 import type { Camera } from './view/camera.ts';
-import { pan, trackball, withViewport, zoom } from './view/camera.ts';
+import { pan, TRACKBALL_VERSION, type TrackballVersion, trackball, withViewport, zoom } from './view/camera.ts';
 import type { Surface } from './surface/surface.ts';
 import type { DistanceField } from './surface/distance-field.ts';
 import type { Sample, Stroke } from './sketch/sample.ts';
@@ -67,6 +67,8 @@ export interface EngineOptions {
   readonly recognizer?: RecognizerVersion;
   /** How strokes find what lies under them (default the newest); a replayed log names its own. */
   readonly picking?: PickingVersion;
+  /** How view turns are computed (default the newest); a replayed log names its own. */
+  readonly trackball?: TrackballVersion;
   /** Undo and redo steps to start with (an autosaved session); its present is the style. */
   readonly history?: { readonly past: readonly Hairstyle[]; readonly future: readonly Hairstyle[] };
   /** The mesh the style grows on when it is not the default head (recorded in the session log). */
@@ -123,6 +125,7 @@ export class Engine {
   private mirrorPlane: MirrorPlane | null;
   private mirrorAt: MirrorPlane;
   private readonly picking: PickingVersion;
+  private readonly turns: TrackballVersion;
 
   private cam: Camera;
   private readonly homeCamera: Camera;
@@ -150,6 +153,7 @@ export class Engine {
     const recognizer = opts.recognizer ?? RECOGNIZER_VERSION;
     this.recognize = opts.recognize ?? ((s) => recognizeGesture(s, recognizer));
     this.picking = opts.picking ?? PICKING_VERSION;
+    this.turns = opts.trackball ?? TRACKBALL_VERSION;
     this.taps = new TapTracker(this.picking >= 2);
     this.cam = opts.camera;
     this.homeCamera = opts.camera;
@@ -175,6 +179,7 @@ export class Engine {
         ...(opts.mirrorPlane ? { mirrorPlane: { axis: opts.mirrorPlane.axis, at: opts.mirrorPlane.at } } : {}),
         recognizer,
         picking: this.picking,
+        ...(this.turns !== 1 ? { trackball: this.turns } : {}),
       },
       style: opts.style,
       history: opts.history,
@@ -223,6 +228,10 @@ export class Engine {
   }
   get activeColour(): Colour {
     return this.colour;
+  }
+  /** The plane strokes are mirrored across while mirror is on (and where M puts it when off). */
+  get mirrorChoice(): MirrorPlane {
+    return this.mirrorAt;
   }
   get feedback(): Feedback {
     return this.fb;
@@ -428,7 +437,9 @@ export class Engine {
     if (d.kind !== 'stroke') {
       if (pos) {
         this.cam =
-          d.kind === 'rotate' ? trackball(this.cam, d.x, d.y, ev.x, ev.y) : pan(this.cam, ev.x - d.x, ev.y - d.y);
+          d.kind === 'rotate'
+            ? trackball(this.cam, d.x, d.y, ev.x, ev.y, this.turns)
+            : pan(this.cam, ev.x - d.x, ev.y - d.y);
         d.x = ev.x;
         d.y = ev.y;
       }
@@ -620,6 +631,7 @@ export function replay(
     mirrorPlane: log.settings.mirrorPlane,
     recognizer: log.settings.recognizer ?? 1,
     picking: log.settings.picking ?? 1,
+    trackball: log.settings.trackball ?? 1,
     tools,
   });
   for (const ev of log.events) engine.handle(ev);

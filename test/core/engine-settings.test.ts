@@ -4,7 +4,7 @@ import { describe, expect, it } from 'vitest';
 import { Engine, replay } from '../../src/core/engine.ts';
 import { parseSessionLog } from '../../src/core/io/session.ts';
 import { defaultSurface } from '../../src/core/surface/default.ts';
-import { defaultCamera, project } from '../../src/core/view/camera.ts';
+import { defaultCamera, project, trackball } from '../../src/core/view/camera.ts';
 
 const { surface, field } = defaultSurface();
 const cam = defaultCamera(800, 600);
@@ -56,5 +56,38 @@ describe('fill setting', () => {
     expect('fill' in e.style).toBe(false);
     const settings = e.sessionLog().settings;
     for (const k of ['followHead', 'fill', 'mirror', 'mirrorPlane']) expect(k in settings, k).toBe(false);
+  });
+});
+
+describe('view turns', () => {
+  /** A right-button drag from (x0, y) to (x1, y) in 8 moves. */
+  const drag = (x0: number, x1: number, y: number, t0: number) =>
+    Array.from({ length: 10 }, (_, i) => ({
+      type: 'pointer' as const,
+      phase: i === 0 ? ('down' as const) : i === 9 ? ('up' as const) : ('move' as const),
+      x: i === 0 ? x0 : x0 + ((x1 - x0) * Math.min(i, 8)) / 8,
+      y,
+      pressure: 0.5,
+      pointerType: 'mouse' as const,
+      eraser: false,
+      barrel: false,
+      buttons: i === 9 ? 0 : 2,
+      t: t0 + i * 16,
+    }));
+  const turned = (version: 1 | 2) => {
+    let c = cam;
+    for (let i = 1; i <= 8; i++) c = trackball(c, 250 + (300 * (i - 1)) / 8, 280, 250 + (300 * i) / 8, 280, version);
+    return c;
+  };
+
+  it('new logs record version 2 (the same bits in every engine); a log without it replays version 1', () => {
+    const e = new Engine({ surface, field, camera: cam });
+    for (const ev of drag(250, 550, 280, 0)) e.handle(ev);
+    expect(e.sessionLog().settings.trackball).toBe(2);
+    expect(e.camera).toEqual(turned(2));
+    const again = replay(parseSessionLog(JSON.parse(JSON.stringify(e.sessionLog()))), { surface, field });
+    expect(again.camera).toEqual(e.camera);
+    const old = { ...e.sessionLog(), settings: { ...e.sessionLog().settings, trackball: undefined } };
+    expect(replay(parseSessionLog(JSON.parse(JSON.stringify(old))), { surface, field }).camera).toEqual(turned(1));
   });
 });

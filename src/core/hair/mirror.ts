@@ -149,3 +149,20 @@ export function midPlane(mesh: { readonly positions: Float32Array }, axis: Mirro
   }
   return { axis, at: Number.isFinite(lo + hi) ? (lo + hi) / 2 : 0 };
 }
+
+const AXES: readonly MirrorAxis[] = ['x', 'y', 'z'];
+
+/** The axis after `a` in the page's cycle x, y, z. */
+export const nextAxis = (a: MirrorAxis): MirrorAxis => AXES[(AXES.indexOf(a) + 1) % AXES.length]!;
+
+/**
+ * The plane the page mirrors across for an axis: on the default head its mid-plane x = 0
+ * exactly (the head is built symmetric), otherwise through the middle of the mesh's bounds.
+ */
+export function planeAlong(
+  axis: MirrorAxis,
+  mesh: { readonly positions: Float32Array },
+  defaultHead: boolean,
+): MirrorPlane {
+  return defaultHead && axis === 'x' ? DEFAULT_MIRROR : midPlane(mesh, axis);
+}

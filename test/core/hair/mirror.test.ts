@@ -2,7 +2,7 @@
 import { describe, expect, it } from 'vitest';
 import { type Cluster, withChanges } from '../../../src/core/hair/cluster.ts';
 import { mapClusters } from '../../../src/core/hair/hairstyle.ts';
-import { mirrorEffect, reflectPoint } from '../../../src/core/hair/mirror.ts';
+import { midPlane, mirrorEffect, nextAxis, planeAlong, reflectPoint } from '../../../src/core/hair/mirror.ts';
 import { Engine, replay } from '../../../src/core/engine.ts';
 import { defaultSurface } from '../../../src/core/surface/default.ts';
 import { defaultCamera, project } from '../../../src/core/view/camera.ts';
@@ -123,5 +123,67 @@ describe('mirror in the engine', () => {
     const e = new Engine({ surface, field, camera: cam, level: 3 });
     implantAt(e, 3);
     expect(e.style.clusters.length).toBe(1);
+  });
+});
+
+describe('choosing the mirror axis (the page: Shift+M or the axis button)', () => {
+  // a box off the origin, as a loaded mesh may be: x 2..10, y -1..5, z 4..7
+  const box = {
+    positions: new Float32Array([2, -1, 4, 10, -1, 4, 2, 5, 4, 2, -1, 7, 10, 5, 7, 6, 2, 5]),
+  };
+
+  it('cycles x, y, z and back to x', () => {
+    expect([nextAxis('x'), nextAxis('y'), nextAxis('z')]).toEqual(['y', 'z', 'x']);
+  });
+
+  it('puts the plane through the middle of a loaded mesh along the chosen axis', () => {
+    expect(planeAlong('x', box, false)).toEqual({ axis: 'x', at: 6 });
+    expect(planeAlong('y', box, false)).toEqual({ axis: 'y', at: 2 });
+    expect(planeAlong('z', box, false)).toEqual({ axis: 'z', at: 5.5 });
+  });
+
+  it("keeps the default head's mid-plane at exactly x = 0, and its other axes through its middle", () => {
+    const { mesh } = defaultSurface();
+    expect(planeAlong('x', mesh, true)).toEqual({ axis: 'x', at: 0 });
+    expect(planeAlong('z', mesh, true)).toEqual(midPlane(mesh, 'z'));
+    expect(Math.abs(planeAlong('z', mesh, true).at)).toBeLessThan(2);
+  });
+
+  it('a mirror command with a z plane twins an implant front to back; the log replays to the same bytes', () => {
+    const { surface, field, mesh } = defaultSurface();
+    const cam = defaultCamera(800, 600);
+    const e = new Engine({ surface, field, camera: cam, level: 3, followHead: true });
+    const plane = planeAlong('z', mesh, true);
+    e.handle({ type: 'command', name: 'mirror', on: true, axis: plane.axis, at: plane.at, t: 0 });
+    expect(e.feedback.mirror).toEqual(plane);
+    expect(e.mirrorChoice).toEqual(plane);
+    const a = project(cam, [3, 14, 5]);
+    for (let i = 0; i < 40; i++)
+      e.handle({
+        type: 'pointer',
+        phase: i === 0 ? 'down' : i === 39 ? 'up' : 'move',
+        x: a.x,
+        y: a.y + i * 6,
+        pressure: 0.9,
+        pointerType: 'pen',
+        eraser: false,
+        barrel: false,
+        buttons: i === 39 ? 0 : 1,
+        t: 10 + i * 8,
+      });
+    expect(e.style.clusters.length).toBe(2);
+    const [made, twin] = e.style.clusters;
+    expect(twin!.points).toEqual(made!.points.map((p) => reflectPoint(p, plane)));
+    expect(twin!.points[0]![0]).toBe(made!.points[0]![0]);
+    expect(twin!.points[0]![2]).toBeCloseTo(2 * plane.at - made!.points[0]![2], 12);
+    // M switches it off and on again at the same plane
+    e.handle({ type: 'key', key: 'm', ctrl: false, shift: false, alt: false, t: 500 });
+    expect(e.feedback.mirror).toBeNull();
+    expect(e.mirrorChoice).toEqual(plane);
+    e.handle({ type: 'key', key: 'm', ctrl: false, shift: false, alt: false, t: 600 });
+    expect(e.feedback.mirror).toEqual(plane);
+    const again = replay(JSON.parse(JSON.stringify(e.sessionLog())), { surface, field });
+    expect(JSON.stringify(again.style)).toBe(JSON.stringify(e.style));
+    expect(again.feedback.mirror).toEqual(plane);
   });
 });

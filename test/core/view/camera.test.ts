@@ -35,4 +35,26 @@ describe('camera', () => {
     // dragging right turns the head to the right: the camera moves to the head's left (-x)
     expect(c2.eye[0]).toBeLessThan(-1);
   });
+
+  it('trackball version 2 turns as version 1 does, to within rounding, using no Math trig', () => {
+    const cam = defaultCamera(800, 600);
+    const px = fc.double({ min: -200, max: 1000, noNaN: true });
+    fc.assert(
+      fc.property(px, px, px, px, (x0, y0, x1, y1) => {
+        const a = trackball(cam, x0, y0, x1, y1, 1),
+          b = trackball(cam, x0, y0, x1, y1, 2);
+        for (const k of ['eye', 'up'] as const)
+          for (let i = 0; i < 3; i++) expect(Math.abs(a[k][i]! - b[k][i]!)).toBeLessThan(1e-12 * 62);
+      }),
+    );
+    // Math.atan2, cos and sin round differently in Chromium and Node; version 2 never calls them
+    const saved = { atan2: Math.atan2, cos: Math.cos, sin: Math.sin };
+    try {
+      Object.assign(Math, { atan2: () => NaN, cos: () => NaN, sin: () => NaN });
+      const t = trackball(cam, 400, 300, 520, 280, 2);
+      expect(t.eye.every(Number.isFinite) && t.up.every(Number.isFinite)).toBe(true);
+    } finally {
+      Object.assign(Math, saved);
+    }
+  });
 });
