@@ -3,6 +3,8 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import type { Harness } from './harness.ts';
 import { openSketchPage, type Pen, settle as settled } from './sketch-pen.ts';
+import { parseSessionLog } from '../src/core/io/session.ts';
+import { replaySession } from '../src/core/io/session-scene.ts';
 
 let h: Harness;
 let page: Page;
@@ -58,4 +60,45 @@ describe('the status line after a stroke', () => {
     expect(await outcome()).toBe('scribble -> frizz, level 2, 1 cluster');
     await page.screenshot({ path: '/tmp/shots/status-frizz.png' });
   });
+
+  it('new work has fill on; Shift+M and the axis button choose the mirror plane, shown and recorded', async () => {
+    const status = () => page.evaluate(() => document.getElementById('status')!.textContent ?? '');
+    const axisButton = page.locator('#btn-mirror-axis');
+    // fill is on for new work: the button, the status line, and strands beyond the cluster's own
+    expect(await page.locator('#btn-fill').getAttribute('class')).toContain('on');
+    expect(await status()).toMatch(/· fill/);
+    const shown = await page.evaluate(() => (window as any).hairsketch.strands());
+    expect(shown.strands).toBeGreaterThan(shown.clusters * 512);
+    expect(await axisButton.textContent()).toBe('x');
+    expect(await status()).not.toMatch(/mirror/);
+    await page.locator('#view').focus();
+    await page.keyboard.press('Shift+M');
+    expect(await status()).toMatch(/mirror y = -?\d+\.\d/);
+    expect(await axisButton.textContent()).toBe('y');
+    await axisButton.click();
+    expect(await axisButton.textContent()).toBe('z');
+    const z = await page.evaluate(() => (window as any).hairsketch.state().feedback.mirror);
+    expect(z.axis).toBe('z');
+    expect(await status()).toContain(`mirror z = ${z.at.toFixed(1)}`);
+    // M switches mirror off and on again across the same plane
+    await page.locator('#view').focus();
+    await page.keyboard.press('m');
+    expect(await status()).not.toMatch(/mirror/);
+    expect(await axisButton.textContent()).toBe('z');
+    await page.keyboard.press('m');
+    expect(await status()).toContain(`mirror z = ${z.at.toFixed(1)}`);
+    await page.keyboard.press('Shift+M');
+    expect(await status()).toContain('mirror x = 0.0');
+    // the log holds each plane as a mirror command, and replays to the same plane
+    const log = parseSessionLog(await page.evaluate(() => JSON.stringify((window as any).hairsketch.sessionLog())));
+    const planes = log.events.filter((e) => e.type === 'command' && e.name === 'mirror' && e.axis);
+    expect(planes.map((e) => (e.type === 'command' ? [e.axis, e.on] : null))).toEqual([
+      ['y', true],
+      ['z', true],
+      ['x', true],
+    ]);
+    expect(planes[1]).toMatchObject({ at: z.at });
+    expect(replaySession(log).feedback.mirror).toEqual({ axis: 'x', at: 0 });
+    await page.screenshot({ path: '/tmp/shots/status-mirror.png' });
+  }, 300_000);
 });

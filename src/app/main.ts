@@ -297,11 +297,8 @@ const files = createProjectFiles(app, hud, {
 
 /** Shows a replayed engine on the surface its log ended on (the current scene if it is that one). */
 function showReplay(next: Engine): void {
-  if (next.surface !== scene.surface) {
-    scene = { surface: next.surface, field: next.field, mesh: next.surface.mesh };
-    view.setSurface(scene.mesh);
-    strands = new StrandCache(scene.field);
-  }
+  // (the fill cache too: a log's fill grows on its own surface)
+  if (next.surface !== scene.surface) showScene({ surface: next.surface, field: next.field, mesh: next.surface.mesh });
   embedded = next.embedded;
   useEngine(next);
   autosave.watch(next);
