@@ -7,7 +7,7 @@ import { GRAMMAR } from '../core/tools/index.ts';
 import { CURSOR_SVG } from './cursor.ts';
 
 const POINTER_CONTROLS: [string, string][] = [
-  ['Pen tip', 'draw; pressure picks the level at the start of the stroke (light 1, medium 2, heavy 3)'],
+  ['Pen tip', 'draw; the pressure at its start picks the level 1, 2, 3'],
   ['Pen eraser end', 'eraser strokes (cut, density)'],
   ['Pen barrel button + drag', 'turn the head (virtual trackball)'],
   ['Shift + barrel drag', 'pan'],
@@ -25,11 +25,7 @@ function keyRows(): [string, string][] {
     if (same) same[0] += ` / ${b.label}`;
     else rows.push([b.label, b.says]);
   }
-  return [
-    ...rows,
-    ['Shift+M', 'mirror across the next axis (x, y, z), through the middle of the head'],
-    ['?', 'this help'],
-  ];
+  return [...rows, ['?', 'this help']];
 }
 
 /** The first things to know, in the order one meets them. */
@@ -38,20 +34,18 @@ const HOW_TO: string[] = [
   'Shape it: a light stroke (level 1) over a lock combs or curls it, a scribble frizzes it, a loop twists it; a stroke from its end lengthens it.',
   'Cut with the eraser end (or E): draw across the hair. Eraser circles thicken it (clockwise) or thin it.',
   'Turn the head with the right button (or the pen barrel), zoom with the wheel, Home for the front view.',
-  'A bob: M on (fill is on), level 3: from the front a fringe to the brows; from the side and the back locks from the crown past the jaw, then in each view an eraser stroke at level 2 across at the jaw.',
-  'A ponytail: M on: locks from the hairline and the nape towards one point at the back; lengthen them downwards; double tap where they meet to pin them; comb the tail.',
-  'A mohawk: M off: locks straight up along the middle from the forehead to the nape; fill grows only within 7 cm of them.',
+  'With M on (fill is on): a bob (from the front a fringe; from the side and the back locks from the crown past the jaw, then an eraser line at level 2 across at the jaw); a ponytail (locks to one point at the back, lengthened, pinned with a double tap); a mohawk (M off: locks up the middle).',
 ];
 
 const BUTTONS: [string, string][] = [
-  ['Load', 'open a project, a mesh (OBJ, glTF, GLB, PLY, STL) or a session log; or drop it'],
+  ['Load', 'a project, a mesh or a session log (or drop one)'],
   ['Save', 'write the project (.hairsketch.json)'],
   ['New', 'start a new hairstyle, back at the front view'],
   ['Front', 'back to the front view (Home)'],
   ['Undo, Redo', 'as Ctrl+Z and Ctrl+Shift+Z'],
   ['1, 2, 3, Eraser', 'the level and the eraser end for mouse and touch (keys 1, 2, 3 and E)'],
   ['Log', 'download the session log (npx hairsketch replay it)'],
-  ['Fill, Mirror, x', 'fill between clusters; mirror strokes (F, M); the mirror axis (Shift+M)'],
+  ['Fill, Mirror, x', 'fill; mirror (F, M); its axis (Shift+M)'],
   ['USD, USD guides, Alembic', 'export strands, or control curves'],
   ['OBJ, OBJ (m)', 'strands as polylines, in cm or m'],
   ['PNG, Sheet', 'a clean picture, or four views in one'],
