@@ -6,16 +6,18 @@ import { parseSessionLog } from '../core/io/session.ts';
 import { NEW_WORK } from './new-work.ts';
 import { midPlane } from '../core/hair/mirror.ts';
 import { Engine } from '../core/engine.ts';
-import { exportAbc } from '../core/io/abc.ts';
+import { streamAbc } from '../core/io/abc.ts';
 import type { Hairstyle } from '../core/hair/hairstyle.ts';
 import {
   describeLoadedMesh,
   MESH_EXTENSIONS,
   MESH_LIMITS,
+  type LoadedMesh,
   readMesh,
   type ReadOptions,
 } from '../core/io/mesh-readers.ts';
-import { exportObj } from '../core/io/obj.ts';
+import { streamObj } from '../core/io/obj.ts';
+import { MemorySink } from '../core/io/sink.ts';
 import {
   loadProject,
   PROJECT_EXTENSION,
@@ -26,11 +28,12 @@ import {
 } from '../core/io/project.ts';
 import { meshScene, projectScene, type Scene } from '../core/io/project-surface.ts';
 import { UNITS, UP_AXES, type Units, type UpAxis } from '../core/io/units.ts';
-import { exportUsd } from '../core/io/usd.ts';
+import { streamUsd } from '../core/io/usd.ts';
 import type { ClusterStrands } from '../core/strands/types.ts';
 import { MeshError } from '../core/surface/mesh.ts';
 import { withViewport } from '../core/view/camera.ts';
 import type { HairView } from '../render/types.ts';
+import { createMeshProgress, MESH_PROGRESS_BYTES, readWithProgress } from './mesh-progress.ts';
 
 export type ExportKind = 'usd-strands' | 'usd-guides' | 'abc' | 'obj' | 'obj-m' | 'png' | 'png-sheet';
 
@@ -104,6 +107,7 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
     textContent: 'Drop a project (.hairsketch.json) or a mesh (OBJ, glTF, GLB, PLY, STL)',
   });
   app.append(box, drop);
+  const progress = createMeshProgress(app);
 
   let name = 'hairstyle';
   let last: { text: string; error: boolean } | null = null;
@@ -182,10 +186,25 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
   }
 
   async function openMesh(file: File, opts: ReadOptions, ask: boolean): Promise<boolean> {
-    const bytes = new Uint8Array(await file.arrayBuffer());
-    const m = await readMesh(bytes, file.name, opts);
-    if (ask && !mayReplace(`Start a new hairstyle on ${file.name}`)) return false;
-    const scene = meshScene(m.mesh);
+    const large = file.size >= MESH_PROGRESS_BYTES;
+    const mb = `${(file.size / 1048576).toFixed(1)} MB`;
+    try {
+      if (large) await progress.step('reading', `${file.name} (${mb})`);
+      const bytes = large
+        ? await readWithProgress(file, (f) => progress.reading(f))
+        : new Uint8Array(await file.arrayBuffer());
+      if (large) await progress.step('parsing', `${file.name} (${mb})`);
+      const m = await readMesh(bytes, file.name, opts);
+      progress.done();
+      if (ask && !mayReplace(`Start a new hairstyle on ${file.name}`)) return false;
+      if (large) await progress.step('field', `${(m.mesh.indices.length / 3).toLocaleString('en')} triangles`);
+      return showMesh(file, m, meshScene(m.mesh));
+    } finally {
+      progress.done();
+    }
+  }
+
+  function showMesh(file: File, m: LoadedMesh, scene: Scene): boolean {
     const embedded = { mesh: m.mesh, name: file.name, sourceUnits: m.units, sourceUpAxis: m.upAxis };
     // the same engine, so the session log records the load (and each units or axis change)
     const engine = host.engine();
@@ -290,19 +309,19 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
         strands: mode === 'strands' ? host.strands(styleNow) : undefined,
       } as const;
       const obj = kind === 'obj' || kind === 'obj-m';
-      const bytes = obj
-        ? exportObj({ ...input, units: kind === 'obj-m' ? 'm' : 'cm' })
-        : kind === 'abc'
-          ? exportAbc(input)
-          : exportUsd(input);
+      // the file in parts of about a megabyte: the Blob is made from them, never one large array
+      const sink = new MemorySink();
+      if (obj) streamObj({ ...input, units: kind === 'obj-m' ? 'm' : 'cm' }, sink);
+      else if (kind === 'abc') streamAbc(input, sink);
+      else streamUsd(input, sink);
       const file = obj
         ? `${name}${kind === 'obj-m' ? '-m' : ''}.obj`
         : kind === 'abc'
           ? `${name}.abc`
           : `${name}${kind === 'usd-guides' ? '-guides' : ''}.usda`;
       const type = obj ? 'model/obj' : kind === 'abc' ? 'application/octet-stream' : 'model/vnd.usda';
-      download(file, new Blob([bytes as Uint8Array<ArrayBuffer>], { type }));
-      say(`Exported ${file} (${(bytes.length / 1048576).toFixed(1)} MB).`);
+      download(file, new Blob(sink.parts as Uint8Array<ArrayBuffer>[], { type }));
+      say(`Exported ${file} (${(sink.length / 1048576).toFixed(1)} MB).`);
     } catch (e) {
       say(`Export failed: ${(e as Error).message}`, true);
     }
