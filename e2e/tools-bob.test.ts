@@ -145,6 +145,9 @@ it('a bob from 17 strokes with mirror and fill: full from every side, cut at the
   // mirror made the other side: every lock off the mid-plane has a twin
   expect(done.clusters.length).toBeGreaterThanOrEqual(26);
 
+  // a full fill build runs on a worker: wait until it is in and drawn
+  await page.waitForFunction(() => !(window as any).hairsketch.fillPending?.(), null, { timeout: 120_000 });
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
   await page.addStyleTag({ content: '#app > :not(#view) { display: none !important; }' });
   for (const [name, cam] of Object.entries(VIEWS) as [keyof typeof VIEWS, Camera][]) {
     const scalp = visibleScalp(cam);
