@@ -67,6 +67,9 @@ describe('the status line after a stroke', () => {
     // fill is on for new work: the button, the status line, and strands beyond the cluster's own
     expect(await page.locator('#btn-fill').getAttribute('class')).toContain('on');
     expect(await status()).toMatch(/· fill/);
+    // (a full fill build runs on a worker: wait until it is in and drawn)
+    await page.waitForFunction(() => !(window as any).hairsketch.fillPending?.(), null, { timeout: 120_000 });
+    await settle();
     const shown = await page.evaluate(() => (window as any).hairsketch.strands());
     expect(shown.strands).toBeGreaterThan(shown.clusters * 512);
     expect(await axisButton.textContent()).toBe('x');
