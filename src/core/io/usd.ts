@@ -97,6 +97,86 @@ function vertexNormals(mesh: TriMesh): Float32Array {
   return out;
 }
 
+/** Shortest text that reads back as the same double (USDA reads exponents; -0 is written 0). */
+const exact = (v: number): string => String(v === 0 ? 0 : v);
+
+/**
+ * Where each curve meets the surface, per curve: its first point (tools root clusters on the
+ * surface, strand generation moves each strand's root onto it). Blender's USD importer turns any
+ * uniform array primvar into a curve-domain attribute, so this arrives as `rootPosition`.
+ */
+function writeRoots(w: ByteWriter, points: ArrayLike<number>, counts: Int32Array): void {
+  w.text('        point3f[] primvars:rootPosition = [');
+  let o = 0;
+  for (let c = 0; c < counts.length; c++) {
+    if (c) w.text(c % PER_LINE === 0 ? ',\n            ' : ', ');
+    w.vec3s(points, o, o + 1);
+    o += counts[c]!;
+  }
+  w.text('] (\n            interpolation = "uniform"\n        )\n');
+}
+
+/**
+ * The clusters' own parameters on the guides, so hairsketch opens the file as the same
+ * clusters (src/core/io/usd-guides.ts); numbers exact. Types Blender maps to attributes.
+ */
+function writeClusterPrimvars(w: ByteWriter, style: Hairstyle): void {
+  const cl = style.clusters;
+  const uniform = (type: string, name: string, values: (string | number)[]): void => {
+    w.text(`        ${type}[] primvars:hairsketch:${name} = [`);
+    values.forEach((v, i) => {
+      if (i) w.text(i % PER_LINE === 0 ? ',\n            ' : ', ');
+      w.text(typeof v === 'number' ? exact(v) : v);
+    });
+    w.text('] (\n            interpolation = "uniform"\n        )\n');
+  };
+  const vertex = (type: string, name: string, values: (c: (typeof cl)[number]) => number[]): void => {
+    w.text(`        ${type}[] primvars:hairsketch:${name} = [`);
+    cl.forEach((c, i) => {
+      if (i) w.text(',\n            ');
+      w.text(values(c).map(exact).join(', '));
+    });
+    w.text('] (\n            interpolation = "vertex"\n        )\n');
+  };
+  uniform(
+    'int',
+    'clusterId',
+    cl.map((c) => c.id),
+  );
+  uniform(
+    'float',
+    'radius',
+    cl.map((c) => c.radius),
+  );
+  uniform(
+    'float',
+    'density',
+    cl.map((c) => c.density),
+  );
+  uniform(
+    'float',
+    'frizz',
+    cl.map((c) => c.frizz),
+  );
+  uniform(
+    'float',
+    'clump',
+    cl.map((c) => c.clump ?? 0),
+  );
+  uniform(
+    'int',
+    'seed',
+    cl.map((c) => c.seed | 0),
+  ); // uint32 as int32: read back with >>> 0
+  uniform(
+    'normal3f',
+    'rootNormal',
+    cl.map((c) => `(${c.rootNormal.map(exact).join(', ')})`),
+  );
+  vertex('float', 'twist', (c) => [...c.twist]);
+  vertex('int', 'pinned', (c) => c.points.map((_, i) => (c.pins.includes(i) ? 1 : 0)));
+}
+
 /** The .usda text as bytes (ASCII). */
 export function exportUsd(input: ExportInput): Uint8Array {
   const { style, mesh, mode } = input;
@@ -163,12 +243,16 @@ export function exportUsd(input: ExportInput): Uint8Array {
     for (let c = 0; c < curves.counts.length; c++) {
       if (c) w.text(c % PER_LINE === 0 ? ',\n            ' : ', ');
       const col = curves.colours[curves.clusterIndex[c]!]!;
-      w.byte(40).num(col[0]).text(', ').num(col[1]).text(', ').num(col[2]).byte(41);
+      // guides carry the exact colour (few curves, and hairsketch reads it back); strands 4 decimals
+      if (guides) w.text(`(${exact(col[0])}, ${exact(col[1])}, ${exact(col[2])})`);
+      else w.byte(40).num(col[0]).text(', ').num(col[1]).text(', ').num(col[2]).byte(41);
     }
     w.text('] (\n            interpolation = "uniform"\n        )\n');
     w.text('        int[] primvars:clusterIndex = ');
     writeInts(w, curves.clusterIndex);
     w.text(' (\n            interpolation = "uniform"\n        )\n');
+    writeRoots(w, curves.points, curves.counts);
+    if (guides) writeClusterPrimvars(w, style);
     w.text('    }\n');
   }
   w.text('}\n');
