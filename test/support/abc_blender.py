@@ -34,6 +34,10 @@ for ob in bpy.context.scene.objects:
         ct = d.attributes.get("curve_type")
         entry["curveTypes"] = sorted({a.value for a in ct.data}) if ct else None
         entry["attributes"] = sorted(a.name for a in d.attributes)
+        roots = d.attributes.get("rootPosition")
+        if roots:
+            entry["rootPosition"] = {"domain": roots.domain, "type": roots.data_type,
+                                     "values": [c for v in roots.data for c in v.vector]}
     elif ob.type == "MESH":
         entry["vertices"] = len(ob.data.vertices)
         entry["faces"] = len(ob.data.polygons)

@@ -270,10 +270,9 @@ export function importUsdGuides(text: string, fileName: string): GuidesImport {
     : '';
   if (found.meshes.length === 0)
     throw new UsdaError(`it holds no Mesh to grow the hair on (export the head with the curves)${unreadText}`);
+  const mesh = readMeshes(found, frame);
   if (found.curves.length === 0) throw new UsdaError(`it holds no BasisCurves (hair curves)${unreadText}`);
   if (unread.length) notes.push(`not read: ${unread.join(', ')}`);
-
-  const mesh = readMeshes(found, frame);
   const head = defaultHeadOf(mesh);
   const surface = head ? head.surface : new Surface(mesh);
   const ours = found.curves.some(({ prim }) => pv(prim, 'hairsketch:clusterId'));

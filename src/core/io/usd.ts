@@ -97,8 +97,8 @@ function vertexNormals(mesh: TriMesh): Float32Array {
   return out;
 }
 
-/** Shortest text that reads back as the same double (USDA reads exponents; -0 is written 0). */
-const exact = (v: number): string => String(v === 0 ? 0 : v);
+/** Shortest text that reads back as the same double (USDA reads exponents), -0 included. */
+const exact = (v: number): string => (Object.is(v, -0) ? '-0' : String(v));
 
 /**
  * Where each curve meets the surface, per curve: its first point (tools root clusters on the

@@ -12,6 +12,7 @@ import { exportUsd } from '../../../src/core/io/usd.ts';
 import { collectCurves } from '../../../src/core/io/curves.ts';
 import { defaultSurface } from '../../../src/core/surface/default.ts';
 import { ROOT } from '../../support/paths.ts';
+import type { Vec3 } from '../../../src/core/math/vec3.ts';
 
 const PY = resolve(ROOT, '.venv', 'bin', 'python');
 const CHECK = resolve(ROOT, 'test', 'support', 'usd_check.py');
@@ -130,5 +131,38 @@ describe.skipIf(!hasBpy)('USD export, opened by Blender 5.0', () => {
     let worst = 0;
     for (let i = 0; i < want.points.length; i++) worst = Math.max(worst, Math.abs(hair.positions[i] - want.points[i]!));
     expect(worst).toBeLessThan(1e-4);
+    // each strand's root on the surface, a curve-domain vector attribute in Blender
+    expect(hair.rootPosition).toMatchObject({ domain: 'CURVE', type: 'FLOAT_VECTOR' });
+    const roots: number[] = hair.rootPosition.values;
+    expect(roots).toHaveLength(want.counts.length * 3);
+    let o = 0,
+      worstRoot = 0,
+      offSurface = 0;
+    for (let c = 0; c < want.counts.length; c++) {
+      const r: Vec3 = [roots[c * 3]!, roots[c * 3 + 1]!, roots[c * 3 + 2]!];
+      for (let k = 0; k < 3; k++) worstRoot = Math.max(worstRoot, Math.abs(r[k]! - want.points[o * 3 + k]!));
+      offSurface = Math.max(offSurface, Math.abs(field.distance(r[0], r[1], r[2])));
+      o += want.counts[c]!;
+    }
+    expect(worstRoot).toBeLessThan(1e-4);
+    expect(offSurface).toBeLessThan(0.05); // on the scalp, as far as the distance field can tell
+  });
+
+  it("guides: the root positions and hairsketch's cluster parameters arrive as attributes", () => {
+    const { mesh: head, field } = defaultSurface();
+    const style = sampleHairstyle(defaultSurface().surface, field, 3, { points: 7, density: 0.1 });
+    const file = join(dir, 'blender-guides.usda');
+    writeFileSync(file, exportUsd({ style, mesh: head, mode: 'guides' }));
+    const r = spawnSync(PY, [BLENDER, file], { encoding: 'utf8', maxBuffer: 1 << 28 });
+    const line = r.stdout.trim().split('\n').pop() ?? '';
+    if (r.status !== 0 || !line.startsWith('{')) throw new Error(`abc_blender.py failed (${r.status}): ${r.stderr}`);
+    const guides = JSON.parse(line).objects.guides;
+    expect(guides.attributes).toEqual(
+      expect.arrayContaining(['rootPosition', 'hairsketch:clusterId', 'hairsketch:twist', 'hairsketch:radius']),
+    );
+    const roots: number[] = guides.rootPosition.values;
+    style.clusters.forEach((c, i) => {
+      for (let k = 0; k < 3; k++) expect(Math.abs(roots[i * 3 + k]! - c.points[0]![k]!)).toBeLessThan(1e-4);
+    });
   });
 });
