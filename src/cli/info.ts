@@ -1,6 +1,9 @@
 // hairsketch info project.json: what a project holds (clusters, strands, points, surface); a
 // session log is replayed first.
 import { readFileSync, statSync } from 'node:fs';
+import { basename } from 'node:path';
+import { type GuidesImport, importUsdGuides } from '../core/io/usd-guides.ts';
+import { USDA_LIMITS } from '../core/io/usda.ts';
 import { loadProject, PROJECT_LIMITS, type Project } from '../core/io/project.ts';
 import { describeSurface, hairCounts, surfaceMesh } from '../core/io/project-surface.ts';
 import { escapeControl, oneLine } from './output.ts';
@@ -16,8 +19,10 @@ export class CliError extends Error {
   }
 }
 
-/** Reads and checks a project file, or throws a CliError that says what is wrong with it. */
-export function readProjectFile(path: string): Project {
+const isUsd = (path: string): boolean => /\.usda?$/i.test(path);
+
+/** A file's text after checking it is a file within the size limit for what it is. */
+export function readCheckedText(path: string): string {
   let size: number;
   try {
     const st = statSync(path);
@@ -27,15 +32,34 @@ export function readProjectFile(path: string): Project {
     if (e instanceof CliError) throw e;
     throw new CliError(`${path}: cannot read it (${(e as NodeJS.ErrnoException).code ?? (e as Error).message})`);
   }
-  if (size > PROJECT_LIMITS.maxFileChars)
+  const limit = isUsd(path) ? USDA_LIMITS.maxChars : PROJECT_LIMITS.maxFileChars;
+  if (size > limit)
     throw new CliError(
-      `${path}: the file is ${(size / 1048576).toFixed(1)} MB; the limit for a project is ${PROJECT_LIMITS.maxFileChars / 1048576} MB`,
+      `${path}: the file is ${(size / 1048576).toFixed(1)} MB; the limit for ${isUsd(path) ? 'USD text' : 'a project'} is ${limit / 1048576} MB`,
     );
-  const text = readFileSync(path, 'utf8');
+  return readFileSync(path, 'utf8');
+}
+
+/**
+ * Reads and checks a project file, or throws a CliError that says what is wrong with it. A
+ * session log is replayed and a .usda guides file opened as clusters first.
+ */
+export function readProjectFile(path: string): Project {
+  const text = readCheckedText(path);
+  if (isUsd(path)) return guidesImport(path, text).project;
   if (/^\s*\{\s*"format"\s*:\s*"hairsketch-session"/.test(text.slice(0, 256))) return replayedProject(path, text);
   const r = loadProject(text);
   if (!r.ok) throw new CliError(`${path}: ${r.error}`);
   return r.project;
+}
+
+/** A .usda guides file as a project: its curves opened as clusters on its mesh. */
+export function guidesImport(path: string, text: string): GuidesImport {
+  try {
+    return importUsdGuides(text, basename(path));
+  } catch (e) {
+    throw new CliError(`${path}: ${(e as Error).message}`);
+  }
 }
 
 /** A session log given where a project is expected: replayed on its own surface first. */
@@ -57,7 +81,7 @@ export async function infoCommand(args: string[]): Promise<number> {
     process.stderr.write(
       bad
         ? `${oneLine(`hairsketch info: unknown option ${bad}`)}\n`
-        : 'usage: hairsketch info project.hairsketch.json|session.json [--json]\n',
+        : 'usage: hairsketch info project.hairsketch.json|session.json|guides.usda [--json]\n',
     );
     return 2;
   }
