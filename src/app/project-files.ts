@@ -1,6 +1,6 @@
 // Project files and meshes in the page: Save downloads `name.hairsketch.json`; Load and
-// drag-and-drop open a project, a session log, or a mesh (OBJ, glTF/GLB, PLY, STL) to grow a
-// new hairstyle on; the Export buttons write USD, OBJ and PNG. A file that cannot be opened
+// drag-and-drop open a project, a session log, USD guides (.usda: clusters on their mesh), or a
+// mesh (OBJ, glTF/GLB, a .gltf with its .bin, PLY, STL) to grow a new hairstyle on; the Export buttons write USD, OBJ and PNG. A file that cannot be opened
 // is said in the page and changes nothing.
 import { parseSessionLog } from '../core/io/session.ts';
 import { NEW_WORK } from './new-work.ts';
@@ -27,6 +27,8 @@ import {
 import { meshScene, projectScene, type Scene } from '../core/io/project-surface.ts';
 import { UNITS, UP_AXES, type Units, type UpAxis } from '../core/io/units.ts';
 import { exportUsd } from '../core/io/usd.ts';
+import { importUsdGuides } from '../core/io/usd-guides.ts';
+import { USDA_LIMITS, UsdaError } from '../core/io/usda.ts';
 import type { ClusterStrands } from '../core/strands/types.ts';
 import { MeshError } from '../core/surface/mesh.ts';
 import { withViewport } from '../core/view/camera.ts';
@@ -57,6 +59,8 @@ export interface ProjectFiles {
   /** Asks for a file and opens it. */
   load(): void;
   open(file: File, opts?: ReadOptions): Promise<boolean>;
+  /** Several files chosen or dropped together: a .gltf with its .bin, or one file. */
+  openFiles(files: readonly File[]): Promise<boolean>;
   exportAs(kind: ExportKind): Promise<void>;
   /** Asks before the hairstyle is replaced (when it has clusters); false: keep the work. */
   mayReplace(what: string): boolean;
@@ -91,6 +95,7 @@ function download(name: string, blob: Blob): void {
 }
 
 const isMeshName = (name: string): boolean => MESH_EXTENSIONS.some((e) => name.toLowerCase().endsWith(e));
+const isUsdName = (name: string): boolean => /\.usda?$/i.test(name);
 
 export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: FilesHost): ProjectFiles {
   // a constructed sheet, not a <style> element: a strict Content-Security-Policy allows it
@@ -101,7 +106,8 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
   const drop = Object.assign(document.createElement('div'), {
     id: 'io-drop',
     hidden: true,
-    textContent: 'Drop a project (.hairsketch.json) or a mesh (OBJ, glTF, GLB, PLY, STL)',
+    textContent:
+      'Drop a project (.hairsketch.json), USD guides (.usda) or a mesh (OBJ, glTF with its .bin, GLB, PLY, STL)',
   });
   app.append(box, drop);
 
@@ -127,7 +133,7 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
   }
 
   /** Units and up-axis choices after a mesh was opened: picking one reads the file again. */
-  function meshChoices(file: File, units: Units, guessed: boolean, up: UpAxis): HTMLElement {
+  function meshChoices(file: File, units: Units, guessed: boolean, up: UpAxis, beside: readonly File[]): HTMLElement {
     const span = document.createElement('span');
     const sel = (label: string, values: readonly string[], current: string, onPick: (v: string) => void): void => {
       const s = document.createElement('select');
@@ -141,14 +147,19 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
       'units',
       ['auto', ...UNITS],
       guessed ? 'auto' : units,
-      (v) => void open(file, { units: v as Units | 'auto', upAxis: up }, false),
+      (v) => void open(file, { units: v as Units | 'auto', upAxis: up }, false, beside),
     );
-    sel('up', UP_AXES, up, (v) => void open(file, { units: guessed ? 'auto' : units, upAxis: v as UpAxis }, false));
+    sel(
+      'up',
+      UP_AXES,
+      up,
+      (v) => void open(file, { units: guessed ? 'auto' : units, upAxis: v as UpAxis }, false, beside),
+    );
     span.id = 'io-mesh-choices';
     return span;
   }
 
-  function openProject(p: Project, fileName: string): void {
+  function openProject(p: Project, fileName: string, notes: readonly string[] = []): void {
     const scene = projectScene(p);
     const cur = host.engine().camera;
     const engine = new Engine({
@@ -163,7 +174,7 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
     host.show(scene, engine, p.mesh);
     name = baseName(fileName);
     say(
-      `Opened ${fileName}: ${p.style.clusters.length} clusters on ${p.mesh ? `"${p.mesh.name}"` : 'the default head'}.`,
+      `Opened ${fileName}: ${p.style.clusters.length} clusters on ${p.mesh ? `"${p.mesh.name}"` : 'the default head'}${notes.length ? ` (${notes.join('; ')})` : ''}.`,
     );
   }
 
@@ -181,9 +192,12 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
     );
   }
 
-  async function openMesh(file: File, opts: ReadOptions, ask: boolean): Promise<boolean> {
+  async function openMesh(file: File, opts: ReadOptions, ask: boolean, beside: readonly File[]): Promise<boolean> {
     const bytes = new Uint8Array(await file.arrayBuffer());
-    const m = await readMesh(bytes, file.name, opts);
+    // a .gltf's .bin (and pictures) chosen with it, by name: the reader uses only what its JSON names
+    const resources = new Map<string, Uint8Array>();
+    for (const f of beside) resources.set(f.name, new Uint8Array(await f.arrayBuffer()));
+    const m = await readMesh(bytes, file.name, opts, resources);
     if (ask && !mayReplace(`Start a new hairstyle on ${file.name}`)) return false;
     const scene = meshScene(m.mesh);
     const embedded = { mesh: m.mesh, name: file.name, sourceUnits: m.units, sourceUpAxis: m.upAxis };
@@ -192,19 +206,30 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
     engine.loadMesh(embedded, scene, host.now());
     host.show(scene, engine, embedded);
     name = baseName(file.name);
-    say(`${describeLoadedMesh(m)}.`, false, meshChoices(file, m.units, m.unitsGuessed, m.upAxis));
+    say(`${describeLoadedMesh(m)}.`, false, meshChoices(file, m.units, m.unitsGuessed, m.upAxis, beside));
     return true;
   }
 
-  async function open(file: File, opts: ReadOptions = {}, ask = true): Promise<boolean> {
+  async function open(file: File, opts: ReadOptions = {}, ask = true, beside: readonly File[] = []): Promise<boolean> {
     const unchanged = ' Your work is unchanged.';
     try {
       if (isMeshName(file.name)) {
-        if (file.size > MESH_LIMITS.maxFileBytes)
+        const size = beside.reduce((n, f) => n + f.size, file.size);
+        if (size > MESH_LIMITS.maxFileBytes)
           throw new MeshError(
-            `${file.name} is ${(file.size / 1048576).toFixed(0)} MB; the limit for a mesh is ${MESH_LIMITS.maxFileBytes / 1048576} MB`,
+            `${file.name}${beside.length ? ' and the files with it' : ''} are ${(size / 1048576).toFixed(0)} MB; the limit for a mesh is ${MESH_LIMITS.maxFileBytes / 1048576} MB`,
           );
-        return await openMesh(file, opts, ask);
+        return await openMesh(file, opts, ask, beside);
+      }
+      if (isUsdName(file.name)) {
+        if (file.size > USDA_LIMITS.maxChars)
+          throw new UsdaError(
+            `it is ${(file.size / 1048576).toFixed(0)} MB; the limit for USD text is ${USDA_LIMITS.maxChars / 1048576} MB`,
+          );
+        const g = importUsdGuides(await file.text(), file.name); // a bad file says why before anything is asked
+        if (ask && !mayReplace(`Open ${file.name}`)) return false;
+        openProject(g.project, file.name, g.notes);
+        return true;
       }
       if (file.size > PROJECT_LIMITS.maxFileChars) {
         say(
@@ -236,14 +261,30 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
     }
   }
 
+  /** Files chosen or dropped together: one file, or a .gltf with the files it names (its .bin). */
+  async function openFiles(files: readonly File[]): Promise<boolean> {
+    if (files.length <= 1) return files[0] ? open(files[0]) : false;
+    const gltf = files.filter((f) => /\.gltf$/i.test(f.name));
+    if (gltf.length === 1)
+      return open(
+        gltf[0]!,
+        {},
+        true,
+        files.filter((f) => f !== gltf[0]),
+      );
+    const names = files.map((f) => f.name).join(', ');
+    say(`Open one file at a time (a .gltf may come with its .bin); got ${names}. Your work is unchanged.`, true);
+    return false;
+  }
+
   function pick(): void {
     const input = Object.assign(document.createElement('input'), {
       type: 'file',
-      accept: [PROJECT_EXTENSION, '.json', ...MESH_EXTENSIONS].join(','),
+      multiple: true,
+      accept: [PROJECT_EXTENSION, '.json', '.usda', '.usd', ...MESH_EXTENSIONS, '.bin'].join(','),
     });
     input.addEventListener('change', () => {
-      const f = input.files?.[0];
-      if (f) void open(f);
+      if (input.files?.length) void openFiles([...input.files]);
     });
     input.click();
   }
@@ -361,14 +402,15 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
     e.preventDefault();
     depth = 0;
     drop.hidden = true;
-    const f = e.dataTransfer?.files?.[0];
-    if (f) void open(f);
+    const files = e.dataTransfer?.files;
+    if (files?.length) void openFiles([...files]);
   });
 
   return {
     save,
     load: pick,
     open,
+    openFiles,
     exportAs,
     notify: (text, error = false, extra) => say(text, error, extra),
     mayReplace,

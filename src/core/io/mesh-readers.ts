@@ -85,23 +85,57 @@ function parseGltf(data: ArrayBuffer | string): Promise<Object3D> {
   });
 }
 
+/** Files given beside a .gltf (its .bin, its pictures), by file name. */
+export type GltfResources = ReadonlyMap<string, Uint8Array>;
+
 /**
- * A .gltf whose buffers are data: URIs, repacked as GLB (one binary chunk): three's FileLoader
- * needs browser-only classes to fetch data URIs, and this path is the same everywhere.
+ * The file a glTF URI names among the files given, or null when it names none. Decided on the
+ * URI text alone: a bare relative file name (percent-decoded; no folders, no scheme, no query),
+ * never a path or a place to fetch.
  */
-function embeddedGltfAsGlb(text: string): ArrayBuffer {
+export function resourceName(uri: string): string | null {
+  let name: string;
+  try {
+    name = decodeURIComponent(uri);
+  } catch {
+    return null;
+  }
+  // biome-ignore lint/suspicious/noControlCharactersInRegex: control characters are what is refused
+  if (!name || name === '.' || name === '..' || /[/\\:?#\u0000-\u001f]/.test(name)) return null;
+  return name;
+}
+
+/**
+ * A .gltf whose buffers are data: URIs or files given beside it, repacked as GLB (one binary
+ * chunk): three's FileLoader needs browser-only classes to fetch data URIs, and this path is the
+ * same everywhere. Pictures in separate files are left out (the surface needs no textures).
+ */
+function embeddedGltfAsGlb(text: string, resources: GltfResources): ArrayBuffer {
   const json = JSON.parse(text) as {
     buffers?: { uri?: string; byteLength: number }[];
     bufferViews?: { buffer: number; byteOffset?: number }[];
+    images?: { uri?: string }[];
+    textures?: unknown;
+    samplers?: unknown;
+    materials?: unknown;
+    meshes?: { primitives?: { material?: number }[] }[];
   };
   const chunks: Uint8Array[] = [];
   const offsets: number[] = [];
   let total = 0;
   for (const b of json.buffers ?? []) {
     const m = /^data:[^,]*;base64,(.*)$/s.exec(b.uri ?? '');
-    if (!m) throw new MeshError('a glTF buffer is neither embedded base64 nor part of a .glb');
-    const bytes = decodeBase64(m[1]!);
-    if (!bytes) throw new MeshError('a glTF buffer holds invalid base64');
+    let bytes: Uint8Array | null | undefined;
+    if (m) {
+      bytes = decodeBase64(m[1]!);
+      if (!bytes) throw new MeshError('a glTF buffer holds invalid base64');
+    } else {
+      const name = b.uri === undefined ? null : resourceName(b.uri);
+      bytes = name === null ? undefined : resources.get(name);
+      if (!bytes) throw new MeshError('a glTF buffer is neither embedded base64 nor a file given with it');
+      if (bytes.length < b.byteLength)
+        throw new MeshError(`${name} has ${bytes.length} bytes, but the glTF says its buffer has ${b.byteLength}`);
+    }
     offsets.push(total);
     chunks.push(bytes);
     total += (bytes.length + 3) & ~3;
@@ -111,6 +145,14 @@ function embeddedGltfAsGlb(text: string): ArrayBuffer {
     v.buffer = 0;
   }
   json.buffers = total ? [{ byteLength: total }] : [];
+  if ((json.images ?? []).some((im) => im?.uri !== undefined && !im.uri.startsWith('data:'))) {
+    // textures in their own files: the geometry is all the surface needs
+    delete json.images;
+    delete json.textures;
+    delete json.samplers;
+    delete json.materials;
+    for (const mesh of json.meshes ?? []) for (const p of mesh?.primitives ?? []) delete p.material;
+  }
   const jsonText = JSON.stringify(json);
   const jsonBytes = new TextEncoder().encode(
     jsonText + ' '.repeat((4 - (new TextEncoder().encode(jsonText).length % 4)) % 4),
@@ -135,7 +177,7 @@ function embeddedGltfAsGlb(text: string): ArrayBuffer {
   return out.buffer;
 }
 
-async function parseToObject(format: MeshFormat, bytes: Uint8Array): Promise<Object3D> {
+async function parseToObject(format: MeshFormat, bytes: Uint8Array, resources: GltfResources): Promise<Object3D> {
   switch (format) {
     case 'obj':
       return new OBJLoader().parse(new TextDecoder().decode(bytes));
@@ -146,7 +188,7 @@ async function parseToObject(format: MeshFormat, bytes: Uint8Array): Promise<Obj
     case 'glb':
       return parseGltf(own(bytes));
     case 'gltf':
-      return parseGltf(embeddedGltfAsGlb(new TextDecoder().decode(bytes)));
+      return parseGltf(embeddedGltfAsGlb(new TextDecoder().decode(bytes), resources));
   }
 }
 
@@ -173,19 +215,28 @@ function gltfJson(format: 'gltf' | 'glb', bytes: Uint8Array): Record<string, unk
 }
 
 /**
- * Refuses a glTF that refers to anything but its own bytes: a buffer or image URI that is not
- * `data:` would make the loader fetch it (from the page's origin, or anywhere).
+ * Refuses a glTF that refers to anything but its own bytes and the files given with it: a
+ * buffer or image URI that is not `data:` or a bare file name would make the loader fetch it
+ * (from the page's origin, or anywhere). A buffer file that was not given is named, so the
+ * person can pick it too; a picture file that was not given is left out.
  */
-function refuseExternalUris(json: Record<string, unknown>): void {
+function refuseExternalUris(json: Record<string, unknown>, resources: GltfResources | null): void {
   for (const list of ['buffers', 'images'] as const) {
     const items = json[list];
     if (items === undefined) continue;
     if (!Array.isArray(items)) throw new MeshError(`its glTF "${list}" is not a list`);
     items.forEach((item, i) => {
       const uri = (item as { uri?: unknown } | null)?.uri;
-      if (uri !== undefined && (typeof uri !== 'string' || !uri.startsWith('data:')))
+      if (uri === undefined || (typeof uri === 'string' && uri.startsWith('data:'))) return;
+      // a .glb carries its own data: it has no files beside it
+      const name = typeof uri === 'string' && resources ? resourceName(uri) : null;
+      if (name === null)
         throw new MeshError(
-          `its glTF ${list}[${i}] refers to a separate file ${typeof uri === 'string' ? quote(uri) : '(not text)'}; load a .glb, or a .gltf with embedded data: buffers and images`,
+          `its glTF ${list}[${i}] refers to a separate file ${typeof uri === 'string' ? quote(uri) : '(not text)'}; load a .glb, a .gltf with embedded data: buffers, or a .gltf together with its .bin`,
+        );
+      if (list === 'buffers' && !resources!.has(name))
+        throw new MeshError(
+          `its glTF keeps its data in a separate file ${quote(name)}: choose or drop that file together with the .gltf`,
         );
     });
   }
@@ -206,12 +257,12 @@ function gltfTriangles(json: Record<string, unknown>): number {
 }
 
 /** Triangles a mesh file claims, counted from its header or its lines without parsing it. */
-export function claimedTriangles(format: MeshFormat, bytes: Uint8Array): number {
+export function claimedTriangles(format: MeshFormat, bytes: Uint8Array, resources: GltfResources = new Map()): number {
   switch (format) {
     case 'gltf':
     case 'glb': {
       const json = gltfJson(format, bytes);
-      refuseExternalUris(json);
+      refuseExternalUris(json, format === 'gltf' ? resources : null);
       return gltfTriangles(json);
     }
     case 'stl': {
@@ -392,6 +443,8 @@ export async function readMesh(
   data: ArrayBuffer | Uint8Array,
   name: string,
   opts: ReadOptions = {},
+  /** For a .gltf: the files chosen with it (its .bin), by name. Nothing else is ever read. */
+  resources: GltfResources = new Map(),
 ): Promise<LoadedMesh> {
   const bytes = data instanceof Uint8Array ? data : new Uint8Array(data);
   if (bytes.length === 0) throw new MeshError(`${name} is empty`);
@@ -404,7 +457,7 @@ export async function readMesh(
 
   let claimed: number;
   try {
-    claimed = claimedTriangles(format, bytes);
+    claimed = claimedTriangles(format, bytes, resources);
   } catch (e) {
     throw new MeshError(`${name}: ${(e as Error).message}`);
   }
@@ -414,7 +467,7 @@ export async function readMesh(
     );
   let root: Object3D;
   try {
-    root = await parseToObject(format, bytes);
+    root = await parseToObject(format, bytes, resources);
   } catch (e) {
     if (e instanceof MeshError) throw e;
     throw new MeshError(`${name}: could not read it as ${format.toUpperCase()} (${(e as Error).message ?? e})`);

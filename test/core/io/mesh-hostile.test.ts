@@ -40,6 +40,45 @@ describe('a mesh file never makes the reader fetch', () => {
     expect((await readMesh(enc(JSON.stringify(json)), 'ok.gltf')).mesh.indices.length).toBe(3);
   });
 
+  it('reads a .gltf with its .bin given beside it, and only a bare name that was given', async () => {
+    const { json, bin } = triangleGltf((j) => {
+      (j.buffers as Record<string, unknown>[])[0]!.uri = 'my%20head.bin';
+      j.images = [{ uri: 'skin.png' }]; // a picture file: the surface needs none, it is left out
+      j.textures = [{ source: 0 }];
+      j.materials = [{ pbrMetallicRoughness: { baseColorTexture: { index: 0 } } }];
+      (j.meshes as { primitives: Record<string, unknown>[] }[])[0]!.primitives[0]!.material = 0;
+    });
+    const text = enc(JSON.stringify(json));
+    const given = new Map([['my head.bin', bin]]);
+    const m = await readMesh(text, 'head.gltf', {}, given);
+    expect([...m.mesh.positions]).toEqual([0, 0, 0, 10, 0, 0, 0, 10, 0]);
+    // not given: it says which file to pick with it
+    expect(await refusal(text, 'head.gltf')).toMatch(
+      /^head\.gltf: its glTF keeps its data in a separate file "my head\.bin": choose or drop that file together with the \.gltf$/,
+    );
+    // a given file named through a path, a scheme or a parent folder is never matched
+    for (const uri of ['../my%20head.bin', 'sub/my head.bin', 'file:my head.bin', 'C:\\my head.bin', 'my head.bin?x']) {
+      (json.buffers as Record<string, unknown>[])[0]!.uri = uri;
+      const r = await readMesh(enc(JSON.stringify(json)), 'head.gltf', {}, given).then(
+        () => 'accepted',
+        (e: Error) => e.message,
+      );
+      expect(r, uri).toMatch(/refers to a separate file/);
+    }
+    // a short .bin is said, not read past its end
+    (json.buffers as Record<string, unknown>[])[0]!.uri = 'my%20head.bin';
+    const short = await readMesh(
+      enc(JSON.stringify(json)),
+      'head.gltf',
+      {},
+      new Map([['my head.bin', bin.slice(0, 20)]]),
+    ).then(
+      () => 'accepted',
+      (e: Error) => e.message,
+    );
+    expect(short).toMatch(/my head\.bin has 20 bytes, but the glTF says its buffer has 36/);
+  });
+
   it('refuses a glTF with a repeated key or a header that disagrees with the file', async () => {
     const { json, bin } = triangleGltf();
     const dup = JSON.stringify(json).replace('"scene":0', '"scene":0,"scene":0');
