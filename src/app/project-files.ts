@@ -199,7 +199,7 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
     for (const f of beside) resources.set(f.name, new Uint8Array(await f.arrayBuffer()));
     const m = await readMesh(bytes, file.name, opts, resources);
     if (ask && !mayReplace(`Start a new hairstyle on ${file.name}`)) return false;
-    const scene = meshScene(m.mesh);
+    const scene = meshScene(m.mesh, host.engine().meshMath === 2); // as a replay of the log builds it
     const embedded = { mesh: m.mesh, name: file.name, sourceUnits: m.units, sourceUpAxis: m.upAxis };
     // the same engine, so the session log records the load (and each units or axis change)
     const engine = host.engine();

@@ -36,6 +36,14 @@ import { keyAction, type EngineAction } from './engine/keys.ts';
 import { liveRow, previewDue } from './engine/live.ts';
 import { SessionRecorder } from './engine/recorder.ts';
 
+/**
+ * How a loaded mesh's distance field is computed: 1 with Math.acos and Math.cbrt (whose last bit
+ * differs between Chromium and Node), 2 with math/exact.ts, so a page log on a loaded mesh replays
+ * in Node byte for byte. Default heads keep their field either way (it is cached, and the same).
+ */
+export type MeshMathVersion = 1 | 2;
+export const MESH_MATH_VERSION: MeshMathVersion = 2;
+
 export type { CursorKind, Feedback };
 export { LEVEL3_HAIR_OPACITY } from './engine/feedback.ts';
 
@@ -67,6 +75,8 @@ export interface EngineOptions {
   readonly recognizer?: RecognizerVersion;
   /** How strokes find what lies under them (default the newest); a replayed log names its own. */
   readonly picking?: PickingVersion;
+  /** How a loaded mesh's distance field is computed (default the newest); a replayed log names its own. */
+  readonly meshMath?: MeshMathVersion;
   /** Undo and redo steps to start with (an autosaved session); its present is the style. */
   readonly history?: { readonly past: readonly Hairstyle[]; readonly future: readonly Hairstyle[] };
   /** The mesh the style grows on when it is not the default head (recorded in the session log). */
@@ -123,6 +133,8 @@ export class Engine {
   private mirrorPlane: MirrorPlane | null;
   private mirrorAt: MirrorPlane;
   private readonly picking: PickingVersion;
+  /** How meshes loaded in this session get their distance field (the page builds it the same way). */
+  readonly meshMath: MeshMathVersion;
 
   private cam: Camera;
   private readonly homeCamera: Camera;
@@ -150,6 +162,7 @@ export class Engine {
     const recognizer = opts.recognizer ?? RECOGNIZER_VERSION;
     this.recognize = opts.recognize ?? ((s) => recognizeGesture(s, recognizer));
     this.picking = opts.picking ?? PICKING_VERSION;
+    this.meshMath = opts.meshMath ?? MESH_MATH_VERSION;
     this.taps = new TapTracker(this.picking >= 2);
     this.cam = opts.camera;
     this.homeCamera = opts.camera;
@@ -175,6 +188,7 @@ export class Engine {
         ...(opts.mirrorPlane ? { mirrorPlane: { axis: opts.mirrorPlane.axis, at: opts.mirrorPlane.at } } : {}),
         recognizer,
         picking: this.picking,
+        ...(this.meshMath === 2 ? { meshMath: 2 as const } : {}),
       },
       style: opts.style,
       history: opts.history,
@@ -307,7 +321,7 @@ export class Engine {
   private onSurface(ev: SurfaceInput): void {
     const m = readMesh(ev.mesh);
     if (typeof m === 'string') throw new SessionLogError(`session log's mesh "${ev.mesh.name}": ${m}`);
-    const scene = this.builtScene ?? meshScene(m.mesh);
+    const scene = this.builtScene ?? meshScene(m.mesh, this.meshMath === 2);
     this.builtScene = null;
     this.cancelDrag();
     this.surface = scene.surface;
@@ -620,6 +634,7 @@ export function replay(
     mirrorPlane: log.settings.mirrorPlane,
     recognizer: log.settings.recognizer ?? 1,
     picking: log.settings.picking ?? 1,
+    meshMath: log.settings.meshMath ?? 1,
     tools,
   });
   for (const ev of log.events) engine.handle(ev);

@@ -53,12 +53,14 @@ export function projectScene(p: Project): Scene {
   const s = p.style.surface;
   if (s.kind === 'default-head' && (!s.params || Object.keys(s.params).length === 0))
     return defaultSurface(headVersion(s));
-  return meshScene(surfaceMesh(p));
+  // a loaded mesh: built with exact arithmetic, as new work in the page builds it (meshMath 2)
+  return meshScene(surfaceMesh(p), s.kind === 'mesh');
 }
 
-export function meshScene(mesh: TriMesh): Scene {
+/** `exactMath`: the field from exact arithmetic, the same bits in every engine (see MeshMathVersion). */
+export function meshScene(mesh: TriMesh, exactMath = false): Scene {
   const surface = new Surface(mesh);
-  return { surface, field: buildDistanceField(surface), mesh: surface.mesh };
+  return { surface, field: buildDistanceField(surface, { exactMath }), mesh: surface.mesh };
 }
 
 /** A camera looking at the whole mesh from its front (+Z), keeping the viewport and field of view. */

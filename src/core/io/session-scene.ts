@@ -16,7 +16,7 @@ export function logScene(log: SessionLog): LogScene {
   if (log.surface) {
     const m = readMesh(log.surface);
     if (typeof m === 'string') throw new SessionLogError(`session log's mesh "${log.surface.name}": ${m}`);
-    return { ...meshScene(m.mesh), embedded: m };
+    return { ...meshScene(m.mesh, log.settings.meshMath === 2), embedded: m };
   }
   const s = log.style?.surface;
   if (s?.kind === 'default-head' && s.params && Object.keys(s.params).length)

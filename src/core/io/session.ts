@@ -147,6 +147,8 @@ export const SessionLogSchema = z.object({
     recognizer: z.union([z.literal(1), z.literal(2)]).optional(),
     /** How the colour wheel's 30 px clearance is measured (see PickingVersion); absent: 1, as logs made before it. */
     picking: z.union([z.literal(1), z.literal(2)]).optional(),
+    /** How a loaded mesh's distance field is computed (see MeshMathVersion); absent: 1, as logs made before it. */
+    meshMath: z.union([z.literal(1), z.literal(2)]).optional(),
   }),
   /** The hairstyle when recording started (a loaded project); absent: a bald head. */
   style: HairstyleSchema.optional(),

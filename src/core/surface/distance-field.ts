@@ -2,6 +2,7 @@ import type { Vec3 } from '../math/vec3.ts';
 import type { Surface } from './surface.ts';
 import { buildPseudoNormals, featureId, sideOf, type PseudoNormals } from './pseudo-normals.ts';
 import { closestOnTriangle } from './triangle.ts';
+import { exactCbrt } from '../math/exact.ts';
 
 /**
  * Signed distance to a surface (paper, Section 3, after [JS01]): negative inside. Used to put
@@ -38,6 +39,11 @@ export interface DistanceFieldOptions {
   readonly maxNodes?: number;
   /** Margin around the mesh bounds, as a fraction of the bounds' diagonal. Default 0.15. */
   readonly pad?: number;
+  /**
+   * Exact arithmetic for the grid size and the pseudo-normals (math/exact.ts): the same field in
+   * every engine. Loaded meshes of logs with meshMath 2; absent: Math.cbrt and Math.acos, as before.
+   */
+  readonly exactMath?: boolean;
 }
 
 /**
@@ -251,7 +257,8 @@ export function buildDistanceField(surface: Surface, opts: DistanceFieldOptions 
   const mesh = surface.mesh;
   const P = mesh.positions,
     I = mesh.indices;
-  const pn = buildPseudoNormals(mesh);
+  const pn = buildPseudoNormals(mesh, opts.exactMath === true);
+  const cbrt = opts.exactMath ? exactCbrt : Math.cbrt;
   let mnx = Infinity,
     mny = Infinity,
     mnz = Infinity,
@@ -275,8 +282,7 @@ export function buildDistanceField(surface: Surface, opts: DistanceFieldOptions 
   const sx = mxx - mnx + 2 * pad,
     sy = mxy - mny + 2 * pad,
     sz = mxz - mnz + 2 * pad;
-  let h =
-    opts.cell !== undefined && opts.cell > 0 ? opts.cell : Math.max(diag / 200, Math.cbrt((sx * sy * sz) / maxNodes));
+  let h = opts.cell !== undefined && opts.cell > 0 ? opts.cell : Math.max(diag / 200, cbrt((sx * sy * sz) / maxNodes));
   // honour the cap also for a requested cell size
   while ((Math.ceil(sx / h) + 1) * (Math.ceil(sy / h) + 1) * (Math.ceil(sz / h) + 1) > maxNodes) h *= 1.05;
   const nx = Math.ceil(sx / h) + 1,

@@ -1,5 +1,6 @@
 import type { TriMesh } from './mesh.ts';
 import { FEATURE_A, FEATURE_AB, FEATURE_B, FEATURE_BC, FEATURE_C, FEATURE_CA } from './triangle.ts';
+import { exactAcos } from '../math/exact.ts';
 
 /**
  * Angle-weighted pseudo-normals of every face, edge and vertex of a mesh, in one table indexed by
@@ -24,7 +25,9 @@ export interface PseudoNormals {
   readonly edgeCount: number;
 }
 
-export function buildPseudoNormals(mesh: TriMesh): PseudoNormals {
+/** `exact`: corner angles from math/exact.ts, the same bits in every engine (session setting meshMath 2). */
+export function buildPseudoNormals(mesh: TriMesh, exact = false): PseudoNormals {
+  const angle = exact ? exactAcos : Math.acos;
   const P = mesh.positions,
     I = mesh.indices;
   const F = I.length / 3,
@@ -118,8 +121,8 @@ export function buildPseudoNormals(mesh: TriMesh): PseudoNormals {
       wy = cy - by,
       wz = cz - bz;
     const lbc = Math.sqrt(wx * wx + wy * wy + wz * wz);
-    const angA = cornerAngle(ux * vx + uy * vy + uz * vz, lab * lac);
-    const angB = cornerAngle(-(ux * wx + uy * wy + uz * wz), lab * lbc);
+    const angA = cornerAngle(ux * vx + uy * vy + uz * vz, lab * lac, angle);
+    const angB = cornerAngle(-(ux * wx + uy * wy + uz * wz), lab * lbc, angle);
     const angC = Math.max(0, Math.PI - angA - angB);
     const ang = [angA, angB, angC];
     for (let k = 0; k < 3; k++) {
@@ -143,8 +146,8 @@ export function buildPseudoNormals(mesh: TriMesh): PseudoNormals {
   return { normals, open, triEdges, triVerts, faceCount: F, edgeCount: E };
 }
 
-function cornerAngle(dot: number, lengths: number): number {
-  return lengths > 0 ? Math.acos(Math.min(1, Math.max(-1, dot / lengths))) : 0;
+function cornerAngle(dot: number, lengths: number, acos: (x: number) => number): number {
+  return lengths > 0 ? acos(Math.min(1, Math.max(-1, dot / lengths))) : 0;
 }
 
 /** Feature id of a triangle feature code (see triangle.ts). */

@@ -1,0 +1,144 @@
+// A session recorded in the page on a loaded mesh (the ICT head) replays in Node to the same
+// hairstyle, byte for byte: every Math function whose last bit differs between Chromium and
+// Node, and whose result reaches the hairstyle, has an exact-arithmetic stand-in (math/exact.ts),
+// switched on by the log's `meshMath: 2` setting. Skips where ../shared is absent.
+import { existsSync, readFileSync } from 'node:fs';
+import { resolve } from 'node:path';
+import type { Page } from 'playwright-core';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { parseSessionLog } from '../src/core/io/session.ts';
+import { replaySession } from '../src/core/io/session-scene.ts';
+import { startHarness, type Harness } from './harness.ts';
+import { pen } from './sketch-pen.ts';
+
+const HEADS = resolve(import.meta.dirname, '..', '..', 'shared', 'fixtures', 'heads');
+if (!existsSync(HEADS)) console.warn(`io-replay-exact: skipped, no ${HEADS}`);
+
+let h: Harness;
+beforeAll(async () => {
+  if (existsSync(HEADS)) h = await startHarness();
+});
+afterAll(async () => {
+  await h?.close();
+});
+
+async function implantAt(page: Page, above: [number, number, number], drag: [number, number]): Promise<void> {
+  const p = await pen(page);
+  const xy = await page.evaluate((o) => {
+    const hs = (window as any).hairsketch;
+    const hit = hs.surfaceHit(o, [0, -1, 0]);
+    return hit ? hs.pixelOf(hit) : null;
+  }, above);
+  if (!xy) throw new Error(`no surface below ${above}`);
+  const [x, y] = xy as [number, number];
+  await p.stroke(
+    [
+      [x, y],
+      [x + drag[0] * 0.3, y + drag[1] * 0.4],
+      [x + drag[0], y + drag[1]],
+    ],
+    0.9,
+  );
+}
+
+/** Math calls made while replaying a log in Node, by function and arguments (the diagnosis). */
+function recordMath(run: () => void): Map<string, { fn: string; args: number[]; out: number; site: string }> {
+  const seen = new Map<string, { fn: string; args: number[]; out: number; site: string }>();
+  const names = [
+    'acos',
+    'asin',
+    'atan',
+    'atan2',
+    'tan',
+    'exp',
+    'log',
+    'log10',
+    'log2',
+    'pow',
+    'cbrt',
+    'sin',
+    'cos',
+    'hypot',
+    'expm1',
+    'log1p',
+  ] as const;
+  const saved = names.map((n) => [n, Math[n]] as const);
+  for (const [n, f] of saved)
+    (Math as any)[n] = (...args: number[]) => {
+      const out = (f as (...a: number[]) => number)(...args);
+      const key = `${n}(${args.join(',')})`;
+      if (!seen.has(key) && seen.size < 2_000_000) {
+        const site = (new Error().stack ?? '').split('\n')[2]?.trim() ?? '';
+        seen.set(key, { fn: n, args, out, site });
+      }
+      return out;
+    };
+  try {
+    run();
+  } finally {
+    for (const [n, f] of saved) (Math as any)[n] = f;
+  }
+  return seen;
+}
+
+describe.skipIf(!existsSync(HEADS))('exact replay on the ICT head', () => {
+  it('the page log replays in Node to the same hairstyle JSON, byte for byte', async () => {
+    const file = 'ict-facekit-head.obj';
+    const page = await h.newPage('/', { width: 960, height: 720 });
+    page.on('dialog', (d) => void d.accept());
+    await page.waitForFunction(() => (window as any).hairsketch?.ready === true, null, { timeout: 120_000 });
+    await page.evaluate(
+      async ({ name, b64 }) => {
+        const bin = Uint8Array.from(atob(b64), (c) => c.charCodeAt(0));
+        const dt = new DataTransfer();
+        dt.items.add(new File([bin], name));
+        dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }));
+      },
+      { name: file, b64: readFileSync(resolve(HEADS, file)).toString('base64') },
+    );
+    await page.waitForFunction((n) => (window as any).hairsketch.files.message?.text.startsWith(n), file, {
+      timeout: 60_000,
+    });
+    const top = await page.evaluate(() => {
+      const cam = (window as any).hairsketch.state().camera;
+      return [cam.target[0], cam.target[1] + 200, cam.target[2]] as [number, number, number];
+    });
+    for (const [dx, dz, drag] of [
+      [0, 0, [0, 140]],
+      [-4, 1, [-70, 120]],
+      [4, 1, [70, 120]],
+      [-2, -3, [-30, 150]],
+      [2, -3, [30, 150]],
+      [-6, -1, [-90, 60]],
+    ] as const)
+      await implantAt(page, [top[0] + dx, top[1], top[2] + dz], drag as unknown as [number, number]);
+    const log = await page.evaluate(() => JSON.stringify((window as any).hairsketch.sessionLog()));
+    const inPage = await page.evaluate(() => JSON.stringify((window as any).hairsketch.state().style));
+    const parsed = parseSessionLog(log);
+    let inNode = '';
+    const calls = recordMath(() => {
+      inNode = JSON.stringify(replaySession(parsed).committed);
+    });
+    if (process.env.HAIRSKETCH_MATH_DIAG) {
+      // which of those calls Chromium answers differently, by call site
+      const list = [...calls.values()];
+      const differ = new Map<string, number>();
+      for (let i = 0; i < list.length; i += 20_000) {
+        const part = list.slice(i, i + 20_000);
+        const outs: number[] = await page.evaluate(
+          (cs) => cs.map(({ fn, args }) => (Math as any)[fn](...args)),
+          part.map(({ fn, args }) => ({ fn, args })),
+        );
+        part.forEach((c, k) => {
+          if (!Object.is(outs[k], c.out))
+            differ.set(`${c.fn} @ ${c.site}`, (differ.get(`${c.fn} @ ${c.site}`) ?? 0) + 1);
+        });
+      }
+      console.log(`math calls: ${list.length}; differing in Chromium:`, [...differ.entries()]);
+    }
+    expect(parsed.settings.meshMath).toBe(2);
+    expect(JSON.parse(inNode).clusters.length).toBeGreaterThanOrEqual(4);
+    expect(inNode).toBe(inPage);
+    await page.close();
+  }, 600_000);
+});
