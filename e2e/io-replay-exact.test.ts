@@ -7,6 +7,7 @@ import { resolve } from 'node:path';
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { parseSessionLog } from '../src/core/io/session.ts';
+import { meshScene } from '../src/core/io/project-surface.ts';
 import { replaySession } from '../src/core/io/session-scene.ts';
 import { startHarness, type Harness } from './harness.ts';
 import { pen } from './sketch-pen.ts';
@@ -41,44 +42,22 @@ async function implantAt(page: Page, above: [number, number, number], drag: [num
   );
 }
 
-/** Math calls made while replaying a log in Node, by function and arguments (the diagnosis). */
-function recordMath(run: () => void): Map<string, { fn: string; args: number[]; out: number; site: string }> {
-  const seen = new Map<string, { fn: string; args: number[]; out: number; site: string }>();
-  const names = [
-    'acos',
-    'asin',
-    'atan',
-    'atan2',
-    'tan',
-    'exp',
-    'log',
-    'log10',
-    'log2',
-    'pow',
-    'cbrt',
-    'sin',
-    'cos',
-    'hypot',
-    'expm1',
-    'log1p',
-  ] as const;
-  const saved = names.map((n) => [n, Math[n]] as const);
-  for (const [n, f] of saved)
-    (Math as any)[n] = (...args: number[]) => {
-      const out = (f as (...a: number[]) => number)(...args);
-      const key = `${n}(${args.join(',')})`;
-      if (!seen.has(key) && seen.size < 2_000_000) {
-        const site = (new Error().stack ?? '').split('\n')[2]?.trim() ?? '';
-        seen.set(key, { fn: n, args, out, site });
-      }
+/** The distinct Math.acos and Math.cbrt calls `run` makes (name, arguments, Node's answer). */
+function recordMath(run: () => void): { fn: 'acos' | 'cbrt'; args: number[]; out: number }[] {
+  const seen = new Map<string, { fn: 'acos' | 'cbrt'; args: number[]; out: number }>();
+  const saved = { acos: Math.acos, cbrt: Math.cbrt };
+  for (const fn of ['acos', 'cbrt'] as const)
+    Math[fn] = (x: number) => {
+      const out = saved[fn](x);
+      seen.set(`${fn}(${x})`, { fn, args: [x], out });
       return out;
     };
   try {
     run();
   } finally {
-    for (const [n, f] of saved) (Math as any)[n] = f;
+    Object.assign(Math, saved);
   }
-  return seen;
+  return [...seen.values()];
 }
 
 describe.skipIf(!existsSync(HEADS))('exact replay on the ICT head', () => {
@@ -115,30 +94,27 @@ describe.skipIf(!existsSync(HEADS))('exact replay on the ICT head', () => {
     const log = await page.evaluate(() => JSON.stringify((window as any).hairsketch.sessionLog()));
     const inPage = await page.evaluate(() => JSON.stringify((window as any).hairsketch.state().style));
     const parsed = parseSessionLog(log);
-    let inNode = '';
-    const calls = recordMath(() => {
-      inNode = JSON.stringify(replaySession(parsed).committed);
-    });
-    if (process.env.HAIRSKETCH_MATH_DIAG) {
-      // which of those calls Chromium answers differently, by call site
-      const list = [...calls.values()];
-      const differ = new Map<string, number>();
-      for (let i = 0; i < list.length; i += 20_000) {
-        const part = list.slice(i, i + 20_000);
-        const outs: number[] = await page.evaluate(
-          (cs) => cs.map(({ fn, args }) => (Math as any)[fn](...args)),
-          part.map(({ fn, args }) => ({ fn, args })),
-        );
-        part.forEach((c, k) => {
-          if (!Object.is(outs[k], c.out))
-            differ.set(`${c.fn} @ ${c.site}`, (differ.get(`${c.fn} @ ${c.site}`) ?? 0) + 1);
-        });
-      }
-      console.log(`math calls: ${list.length}; differing in Chromium:`, [...differ.entries()]);
+    const engine = replaySession(parsed);
+    const inNode = JSON.stringify(engine.committed);
+    // Why the setting is needed: the engines' own acos and cbrt, on this mesh's field, answer
+    // differently in Chromium and Node (so a field built with them differs between the two).
+    const calls = recordMath(() => meshScene(engine.embedded!.mesh, false));
+    let differ = 0;
+    for (let i = 0; i < calls.length; i += 20_000) {
+      const part = calls.slice(i, i + 20_000);
+      const outs: number[] = await page.evaluate(
+        (cs) => cs.map(({ fn, args }) => (Math as any)[fn](...args)),
+        part.map(({ fn, args }) => ({ fn, args })),
+      );
+      part.forEach((c, k) => {
+        if (!Object.is(outs[k], c.out)) differ++;
+      });
     }
+    console.log(`ICT field: ${differ} of ${calls.length} acos/cbrt calls round differently in Chromium`);
+    expect(differ).toBeGreaterThan(0);
     expect(parsed.settings.meshMath).toBe(2);
     expect(JSON.parse(inNode).clusters.length).toBeGreaterThanOrEqual(4);
     expect(inNode).toBe(inPage);
     await page.close();
-  }, 600_000);
+  }, 900_000);
 });
