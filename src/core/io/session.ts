@@ -153,6 +153,8 @@ export const SessionLogSchema = z.object({
     picking: z.union([z.literal(1), z.literal(2), z.literal(3)]).optional(),
     /** How view turns were computed (see TrackballVersion); absent: 1, as logs made before it. */
     trackball: z.union([z.literal(1), z.literal(2)]).optional(),
+    /** How a loaded mesh's distance field is computed (see MeshMathVersion); absent: 1, as logs made before it. */
+    meshMath: z.union([z.literal(1), z.literal(2)]).optional(),
   }),
   /** The hairstyle when recording started (a loaded project); absent: a bald head. */
   style: HairstyleSchema.optional(),
