@@ -32,6 +32,7 @@ import { loadDefaultHead } from './head-cache.ts';
 import type { EmbeddedMesh } from '../core/io/project.ts';
 import type { Scene } from '../core/io/project-surface.ts';
 import { replaySession } from '../core/io/session-scene.ts';
+import { nextAxis, planeAlong } from '../core/hair/mirror.ts';
 
 const app = document.getElementById('app')!;
 const canvas = document.getElementById('view') as HTMLCanvasElement;
@@ -194,8 +195,18 @@ function drawOverlays(): void {
     strands: strandTotal(),
     outcome: strokeOutcome(),
     note,
+    mirrorPlane: engine.mirrorChoice,
   });
   if (engine.lastStroke) hint.strokeDone();
+}
+
+/**
+ * Mirror across the next axis, through the middle of the head (x = 0 on the default head): a mirror
+ * command with its plane, so the log replays it without knowing how the page chose it.
+ */
+function mirrorAxis(): void {
+  const plane = planeAlong(nextAxis(engine.mirrorChoice.axis), scene.mesh, engine.committed.surface.kind !== 'mesh');
+  send({ type: 'command', name: 'mirror', on: true, axis: plane.axis, at: plane.at, t: stamp() });
 }
 
 // the Home key's event, recorded like any key (a new style goes back to the front view with it)
@@ -265,6 +276,7 @@ const toolbar = createToolbar(hud, app, {
   eraser: () => send({ type: 'command', name: 'eraser', t: stamp() }),
   fill: () => send({ type: 'command', name: 'fill', t: stamp() }),
   mirror: () => send({ type: 'command', name: 'mirror', t: stamp() }),
+  mirrorAxis: () => mirrorAxis(),
   help: () => help.toggle(),
 });
 
@@ -308,11 +320,8 @@ const files = createProjectFiles(app, hud, {
 
 /** Shows a replayed engine on the surface its log ended on (the current scene if it is that one). */
 function showReplay(next: Engine): void {
-  if (next.surface !== scene.surface) {
-    scene = { surface: next.surface, field: next.field, mesh: next.surface.mesh };
-    view.setSurface(scene.mesh);
-    strands = new StrandCache(scene.field);
-  }
+  // (the fill cache too: a log's fill grows on its own surface)
+  if (next.surface !== scene.surface) showScene({ surface: next.surface, field: next.field, mesh: next.surface.mesh });
   embedded = next.embedded;
   useEngine(next);
   autosave.watch(next);
@@ -326,6 +335,10 @@ attachInput({
   onPageKey: (e) => {
     if (e.key === '?') {
       help.toggle();
+      return true;
+    }
+    if (e.key.toLowerCase() === 'm' && e.shiftKey && !e.ctrlKey && !e.metaKey && !e.altKey) {
+      if (!e.repeat) mirrorAxis();
       return true;
     }
     if (e.key === 'Escape' && help.shown) {
