@@ -106,7 +106,7 @@ export function makeCluster(input: ClusterInput): Cluster {
 
 /** `{ strandLengths }` when a strand is shorter than full, each clamped to 0..1, else nothing. */
 export function strandLengthsField(lengths: readonly number[] | undefined): { strandLengths?: readonly number[] } {
-  if (!lengths || !lengths.some((f) => f < 1)) return {};
+  if (!lengths?.some((f) => f < 1)) return {};
   const out = lengths.slice(0, MAX_STRANDS).map((f) => (Number.isFinite(f) ? clamp(f, 0, 1) : 1));
   // trailing full-length strands say nothing: drop them so equal cuts give equal lists
   let n = out.length;
