@@ -96,7 +96,8 @@ describe('two tabs on the same work', () => {
     await b.waitForSelector('#tab-banner:not([hidden])');
     expect(await b.textContent('#tab-banner')).toContain('This work is open in another tab');
     expect(await clustersJson(b)).toBe(await clustersJson(a)); // it opened the stored work
-    await b.screenshot({ path: '/tmp/shots/tabs-open-elsewhere.png' });
+    // frames take seconds on a software renderer now that new work has fill on
+    await b.screenshot({ path: '/tmp/shots/tabs-open-elsewhere.png', timeout: 150_000 });
 
     // an edit in the second tab is not stored; the first keeps writing
     await implant(b, [-5, 60, 2], [-60, 120]);
@@ -116,7 +117,7 @@ describe('two tabs on the same work', () => {
     expect(await a.textContent('#tab-banner')).toContain('Another tab took over this work');
     expect(await b.isHidden('#tab-banner')).toBe(true);
     expect(await clustersJson(b)).toBe(aWork);
-    await a.screenshot({ path: '/tmp/shots/tabs-taken-over.png' });
+    await a.screenshot({ path: '/tmp/shots/tabs-taken-over.png', timeout: 150_000 });
 
     // now the first tab's edits are not stored and the second tab's are
     const aWrites = await writes(a);
