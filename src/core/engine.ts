@@ -7,7 +7,7 @@ import { emptyHairstyle } from './hair/hairstyle.ts';
 import { DEFAULT_COLOUR } from './hair/cluster.ts';
 import { validStyle } from './hair/cluster-schema.ts';
 import type { Camera } from './view/camera.ts';
-import { pan, trackball, withViewport, zoom } from './view/camera.ts';
+import { pan, TRACKBALL_VERSION, type TrackballVersion, trackball, withViewport, zoom } from './view/camera.ts';
 import type { Surface } from './surface/surface.ts';
 import type { DistanceField } from './surface/distance-field.ts';
 import type { Sample, Stroke } from './sketch/sample.ts';
@@ -23,7 +23,7 @@ import { TapTracker } from './sketch/double-tap.ts';
 import { PICKING_VERSION, type PickingVersion, Targets } from './sketch/targets.ts';
 import { hiddenWheel, type WheelState } from './sketch/colour-wheel.ts';
 import { TOOLS } from './tools/index.ts';
-import type { CursorKind, Tool, ToolContext, ToolResult } from './tools/tool.ts';
+import type { CombSettings, CursorKind, Tool, ToolContext, ToolResult } from './tools/tool.ts';
 import { History } from './history.ts';
 import type { CommandInput, KeyInput, PointerInput, SessionEvent, SessionLog, SurfaceInput } from './io/session.ts';
 import { SessionLogError } from './io/session.ts';
@@ -65,6 +65,10 @@ export interface EngineOptions {
   readonly recognize?: (stroke: Stroke) => Gesture;
   /** New curves take their depth from the head (issue 10); absent: the paper's depth only. */
   readonly followHead?: boolean;
+  /** The comb moves hair in 3D with this falloff (issue 11); absent: the paper's comb. */
+  readonly comb?: CombSettings;
+  /** Cuts cut each strand where the stroke crosses it (issue 11); absent: the control curve only. */
+  readonly strandCuts?: boolean;
   /** New hairstyles (the start one when no style is given, and 'new') have fill on. */
   readonly fill?: boolean;
   /** Mirror every stroke across this plane from the start. */
@@ -77,6 +81,8 @@ export interface EngineOptions {
   readonly picking?: PickingVersion;
   /** How a loaded mesh's distance field is computed (default the newest); a replayed log names its own. */
   readonly meshMath?: MeshMathVersion;
+  /** How view turns are computed (default the newest); a replayed log names its own. */
+  readonly trackball?: TrackballVersion;
   /** Undo and redo steps to start with (an autosaved session); its present is the style. */
   readonly history?: { readonly past: readonly Hairstyle[]; readonly future: readonly Hairstyle[] };
   /** The mesh the style grows on when it is not the default head (recorded in the session log). */
@@ -129,12 +135,15 @@ export class Engine {
   private readonly taps: TapTracker;
   private readonly listeners = new Set<() => void>();
   private readonly followHead: boolean;
+  private readonly comb: CombSettings | undefined;
+  private readonly strandCuts: boolean;
   private readonly newFill: boolean;
   private mirrorPlane: MirrorPlane | null;
   private mirrorAt: MirrorPlane;
   private readonly picking: PickingVersion;
   /** How meshes loaded in this session get their distance field (the page builds it the same way). */
   readonly meshMath: MeshMathVersion;
+  private readonly turns: TrackballVersion;
 
   private cam: Camera;
   private readonly homeCamera: Camera;
@@ -163,6 +172,7 @@ export class Engine {
     this.recognize = opts.recognize ?? ((s) => recognizeGesture(s, recognizer));
     this.picking = opts.picking ?? PICKING_VERSION;
     this.meshMath = opts.meshMath ?? MESH_MATH_VERSION;
+    this.turns = opts.trackball ?? TRACKBALL_VERSION;
     this.taps = new TapTracker(this.picking >= 2);
     this.cam = opts.camera;
     this.homeCamera = opts.camera;
@@ -170,6 +180,8 @@ export class Engine {
     this.eraserMode = opts.eraser ?? false;
     this.colour = opts.activeColour ?? DEFAULT_COLOUR;
     this.followHead = opts.followHead === true;
+    this.comb = opts.comb ? { falloff: opts.comb.falloff } : undefined;
+    this.strandCuts = opts.strandCuts === true;
     this.newFill = opts.fill === true;
     this.mirrorPlane = opts.mirror ?? null;
     this.mirrorAt = opts.mirror ?? opts.mirrorPlane ?? { axis: 'x', at: 0 };
@@ -183,12 +195,15 @@ export class Engine {
         eraser: this.eraserMode,
         activeColour: [...this.colour] as [number, number, number],
         ...(opts.followHead ? { followHead: true } : {}),
+        ...(opts.comb ? { comb: { falloff: opts.comb.falloff } } : {}),
+        ...(opts.strandCuts ? { strandCuts: true } : {}),
         ...(opts.fill ? { fill: true } : {}),
         ...(opts.mirror ? { mirror: { axis: opts.mirror.axis, at: opts.mirror.at } } : {}),
         ...(opts.mirrorPlane ? { mirrorPlane: { axis: opts.mirrorPlane.axis, at: opts.mirrorPlane.at } } : {}),
         recognizer,
         picking: this.picking,
         ...(this.meshMath === 2 ? { meshMath: 2 as const } : {}),
+        ...(this.turns !== 1 ? { trackball: this.turns } : {}),
       },
       style: opts.style,
       history: opts.history,
@@ -237,6 +252,10 @@ export class Engine {
   }
   get activeColour(): Colour {
     return this.colour;
+  }
+  /** The plane strokes are mirrored across while mirror is on (and where M puts it when off). */
+  get mirrorChoice(): MirrorPlane {
+    return this.mirrorAt;
   }
   get feedback(): Feedback {
     return this.fb;
@@ -442,7 +461,9 @@ export class Engine {
     if (d.kind !== 'stroke') {
       if (pos) {
         this.cam =
-          d.kind === 'rotate' ? trackball(this.cam, d.x, d.y, ev.x, ev.y) : pan(this.cam, ev.x - d.x, ev.y - d.y);
+          d.kind === 'rotate'
+            ? trackball(this.cam, d.x, d.y, ev.x, ev.y, this.turns)
+            : pan(this.cam, ev.x - d.x, ev.y - d.y);
         d.x = ev.x;
         d.y = ev.y;
       }
@@ -503,8 +524,15 @@ export class Engine {
 
   /** A tool works in the view the stroke was started in. */
   private ctx(targets: Targets): ToolContext {
-    const ctx = { camera: targets.camera, surface: this.surface, field: this.field, activeColour: this.colour };
-    return this.followHead ? { ...ctx, followHead: true } : ctx;
+    return {
+      camera: targets.camera,
+      surface: this.surface,
+      field: this.field,
+      activeColour: this.colour,
+      ...(this.followHead ? { followHead: true } : {}),
+      ...(this.comb ? { comb: this.comb } : {}),
+      ...(this.strandCuts ? { strandCuts: true } : {}),
+    };
   }
 
   private livePreview(d: StrokeDrag): void {
@@ -629,12 +657,15 @@ export function replay(
     eraser: log.settings.eraser,
     activeColour: log.settings.activeColour,
     followHead: log.settings.followHead,
+    comb: log.settings.comb,
+    strandCuts: log.settings.strandCuts,
     fill: log.settings.fill,
     mirror: log.settings.mirror,
     mirrorPlane: log.settings.mirrorPlane,
     recognizer: log.settings.recognizer ?? 1,
     picking: log.settings.picking ?? 1,
     meshMath: log.settings.meshMath ?? 1,
+    trackball: log.settings.trackball ?? 1,
     tools,
   });
   for (const ev of log.events) engine.handle(ev);
