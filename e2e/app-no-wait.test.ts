@@ -1,7 +1,7 @@
 // The page does not make input wait for a 3D frame: with about 50,000 strands on SwiftShader (a
-// frame takes seconds), a 2-second pen stroke of 200 samples reaches the engine whole and in
-// order (how long after its last sample is printed), and a key press shows in the status line
-// before the next 3D frame.
+// frame takes seconds, tens of seconds on a busy machine), a 2-second pen stroke of 200 samples
+// reaches the engine whole and in order within 1 s of its last sample, while a 3D frame is
+// being drawn, and a key press shows in the status line before the next 3D frame.
 import { afterAll, beforeAll, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { startHarness, type Harness } from './harness.ts';
@@ -37,14 +37,14 @@ beforeAll(async () => {
     null,
     { timeout: 300_000, polling: 500 },
   );
-  // the frame with all the hair drawn (then nothing changes, so no frame follows)
-  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
-}, 600_000);
+  // the full hair on screen (then nothing changes, so no frame follows until the pen comes down)
+  await page.evaluate(() => (window as any).hairsketch.drawn());
+}, 900_000);
 afterAll(async () => {
   await h?.close();
 });
 
-it('takes a 2 s pen stroke of 200 samples whole and in order, and prints how long they took', async () => {
+it('takes a 2 s pen stroke of 200 samples whole and in order within 1 s of its last sample', async () => {
   const start = (await page.evaluate(() => {
     const hs = (window as any).hairsketch;
     return hs.pixelOf(hs.surfaceHit([3, 60, 1], [0, -1, 0]));
@@ -56,6 +56,7 @@ it('takes a 2 s pen stroke of 200 samples whole and in order, and prints how lon
     w.__moves = 0;
     w.__allAt = 0;
     w.__framesAtDown = -1;
+    w.__whileBusy = 0;
     w.__arrivals = [];
     let base = -1;
     hs.engine.subscribe(() => {
@@ -66,6 +67,7 @@ it('takes a 2 s pen stroke of 200 samples whole and in order, and prints how lon
       }
       if (base < 0) return;
       w.__moves = ev.length - base;
+      if (hs.view.busy) w.__whileBusy++;
       w.__arrivals.push(Math.round(performance.now()));
       if (w.__moves >= 200 && !w.__allAt) w.__allAt = Date.now();
     });
@@ -104,10 +106,14 @@ it('takes a 2 s pen stroke of 200 samples whole and in order, and prints how lon
     return { moves, framesDuring: hs.frames() - (window as any).__framesAtDown };
   });
   // how the samples reached the engine: in how many batches (one per task that fed it)
-  const batches = await page.evaluate(() => new Set((window as any).__arrivals).size);
+  const [batches, whileBusy] = await page.evaluate(() => [
+    new Set((window as any).__arrivals).size,
+    (window as any).__whileBusy,
+  ]);
   console.log(
     `no-wait: 200 samples in ${lastSent - t0} ms; all in the engine ${allAt - lastSent} ms after the last; ` +
-      `${framesDuring} 3D frames since pen down; the samples came in ${batches} batches`,
+      `${framesDuring} 3D frames since pen down; the samples came in ${batches} batches, ` +
+      `${whileBusy} of them while a 3D frame was being drawn`,
   );
   // same samples in as out, in order
   expect(moves.length).toBe(200);
@@ -115,7 +121,11 @@ it('takes a 2 s pen stroke of 200 samples whole and in order, and prints how lon
     expect(moves[i][0]).toBeCloseTo(sent[i]![0], 0);
     expect(moves[i][1]).toBeCloseTo(sent[i]![1], 0);
   }
-  // the delay itself is printed, not asserted (no timed assertions in tests): docs/notes-i14h.md
+  // the issue's target, asserted: the page never makes input wait for the GPU, so the margin is
+  // wide (a few ms a sample on the main thread against seconds a frame on the GPU)
+  expect(allAt - lastSent).toBeLessThan(1000);
+  // and they did not wait for the 3D frames drawn meanwhile
+  expect(whileBusy).toBeGreaterThan(100);
   await page.waitForFunction(() => (window as any).hairsketch.state().lastStroke?.tool === 'implant', null, {
     timeout: 120_000,
   });

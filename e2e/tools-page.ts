@@ -156,6 +156,8 @@ export async function openToolPage(h: Harness, log: SessionLog = startingLog()):
     const hs = (window as any).hairsketch;
     hs.realRender = hs.view.render.bind(hs.view);
     hs.view.render = () => {};
+    // the page's own frames too: shot() draws the one it needs
+    hs.view.renderSoon = () => false;
   });
   await tp.load(log);
   return tp;

@@ -109,7 +109,7 @@ function fit(): void {
 function schedule(): void {
   if (queued) return;
   queued = true;
-  requestAnimationFrame(draw);
+  requestAnimationFrame(() => draw());
 }
 
 function strandTotal(): number {
@@ -153,6 +153,7 @@ let settle: ReturnType<typeof setTimeout> | undefined;
 function settleSoon(): void {
   clearTimeout(settle);
   settle = setTimeout(() => {
+    settle = undefined;
     lastFullStyle = shownStyle;
     redraw = true;
     schedule();
@@ -171,13 +172,16 @@ const overlayKey = (fb: Feedback): string =>
  */
 function changed(): void {
   drawOverlays();
-  if (
+  if (changedSinceShown()) schedule();
+}
+
+function changedSinceShown(): boolean {
+  return (
     redraw ||
     engine.style !== shownStyle ||
     engine.camera !== shownCamera ||
     overlayKey(engine.feedback) !== shownOverlay
-  )
-    schedule();
+  );
 }
 
 function drawOverlays(): void {
@@ -199,9 +203,15 @@ function drawOverlays(): void {
 // the Home key's event, recorded like any key (a new style goes back to the front view with it)
 const home = (): void => send({ type: 'key', key: 'Home', ctrl: false, shift: false, alt: false, t: stamp() });
 
-// at most once per animation frame
-function draw(): void {
+/**
+ * At most once per animation frame, and never while the last frame is still being drawn: the
+ * GPU finishes it in the background (seconds on a software renderer with much hair) and asks
+ * for the next when it is on screen. `now` draws and shows the frame before returning (the
+ * first frame, so that the page is ready with its head drawn).
+ */
+function draw(now = false): void {
   queued = false;
+  if (view.busy) return;
   const style = engine.style;
   if (style !== shownStyle) {
     const hair = hairOf(style);
@@ -226,11 +236,17 @@ function draw(): void {
       pins: pinPositions(style),
       showScalp: fb.hairOpacity < 1,
     });
-    view.render();
+    if (now) {
+      view.render();
+      frames++;
+    } else
+      view.renderSoon(() => {
+        frames++;
+        schedule();
+      });
     shownCamera = engine.camera;
     shownOverlay = key;
     redraw = false;
-    frames++;
   }
   drawOverlays(); // the strand count follows the hair shown
 }
@@ -329,7 +345,7 @@ if (resumed && 'error' in resumed) {
   files.notify(`Autosaved work could not be restored: ${resumed.error}`, true, keep);
 } else if (resumed)
   files.notify(resumed.note ? `Restored your work; ${resumed.note}.` : 'Restored your work from the autosave.');
-draw();
+draw(true);
 
 // for tests and for people poking at a sketch from the console
 (window as unknown as { hairsketch: unknown }).hairsketch = {
@@ -351,7 +367,17 @@ draw();
     strands: strandTotal(),
     byCluster: shownStrands,
   }),
+  /** 3D frames on screen so far. */
   frames: () => frames,
+  /** Resolves once the view shows what the engine holds (no frame queued, drawn or settling). */
+  drawn: () =>
+    new Promise<void>((done) => {
+      const check = (): void => {
+        if (!queued && !view.busy && settle === undefined && !changedSinceShown()) done();
+        else setTimeout(check, 20);
+      };
+      check();
+    }),
   /** Where a world point shows on screen (CSS px). */
   pixelOf: (p: Vec3) => {
     const q = project(engine.camera, p);

@@ -16,6 +16,7 @@ import { StrandLayer } from './strands.ts';
 import { Overlays } from './overlays.ts';
 import { emptyBounds } from './strand-buffer.ts';
 import { OitPass } from './oit.ts';
+import { FramePresenter } from './present.ts';
 import { encodePng, pictureSize, renderTiled, sheetCameras, type TileRenderer } from './picture.ts';
 import type { PictureOptions } from './types.ts';
 
@@ -58,6 +59,13 @@ export interface HairViewDebug extends HairView {
   setKeyLight(dir: readonly [number, number, number] | null): void;
   /** Gains of the Marschner lobes R, TT and TRT (defaults 0.75, 1.2, 1). */
   setLobes(r: number, tt: number, trt: number): void;
+  /**
+   * Draws a frame without making the caller wait for the GPU: it is drawn apart and shown on
+   * the canvas when the GPU has finished it, then `shown` runs. While one is on its way
+   * (`busy`) nothing is drawn and false comes back; ask again from `shown`.
+   */
+  renderSoon(shown: () => void): boolean;
+  readonly busy: boolean;
   /** The transparency mode in use and the fraction of strands drawn. */
   readonly mode: { transparency: 'oit' | 'msaa'; fraction: number };
   readonly renderer: THREE.WebGLRenderer;
@@ -103,6 +111,7 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
   );
   const overlays = new Overlays(overlayScene, head, hair);
   const oit = new OitPass();
+  const presenter = new FramePresenter(renderer, gl, samples);
   const msaaMinPx = samples > 1 ? 0.7 : 1;
   let transparency: 'oit' | 'msaa' = floatBlend ? 'oit' : 'msaa';
   hair.setTransparency(transparency, msaaMinPx);
@@ -164,8 +173,24 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
       renderer.info.reset();
       setFraction(moving ? MOVING_FRACTION : 1);
       draw(null, camera, size.width, size.height, false, false);
+      presenter.supersede();
       drawCalls = renderer.info.render.calls;
       frames++;
+    },
+
+    renderSoon(shown: () => void): boolean {
+      if (presenter.busy) return false;
+      renderer.info.reset();
+      setFraction(moving ? MOVING_FRACTION : 1);
+      draw(presenter.begin(size.width, size.height), camera, size.width, size.height, false, false);
+      drawCalls = renderer.info.render.calls;
+      frames++;
+      presenter.end(shown);
+      return true;
+    },
+
+    get busy() {
+      return presenter.busy;
     },
 
     async picture(options: PictureOptions = {}): Promise<Blob> {
@@ -273,15 +298,17 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
       overlays.dispose();
       lighting.dispose();
       oit.dispose();
+      presenter.dispose();
       renderer.dispose();
     },
   };
 
+  // The shadow maps are not redrawn for a change of detail: while moving they are kept as they
+  // are (see draw), and the thinned hair casts about the shadow the full hair does.
   function setFraction(f: number): void {
     if (f === fraction) return;
     fraction = f;
     hair.setFraction(f);
-    lighting.dirty = true;
   }
 
   /**
@@ -300,7 +327,13 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
     height = fullHeight,
   ): void {
     hair.chooseDetail(lighting.eye, cam.fov, fullHeight);
-    lighting.update(renderer, bounds, depthScene, opacityScene);
+    // While a stroke is drawn or the view turns the last maps serve (they follow once idle);
+    // maps first drawn from thinned hair are drawn again from the full hair.
+    if (!(moving && fraction < 1 && lighting.updates > 0)) {
+      const before = lighting.updates;
+      lighting.update(renderer, bounds, depthScene, opacityScene);
+      if (fraction < 1 && lighting.updates > before) lighting.dirty = true;
+    }
     hair.setViewport(width, height);
     hair.shared.uNearCm.value = nearestHair(cam.position);
     renderer.setRenderTarget(target);

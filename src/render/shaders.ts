@@ -468,3 +468,11 @@ void main() {
   fragColor = vec4(toSrgb(col), 1.0);
 }
 `;
+
+/** Copies a finished frame onto the canvas, pixel for pixel. */
+export const COPY_FRAG = /* glsl */ `
+precision highp float;
+uniform sampler2D uFrame;
+out vec4 fragColour;
+void main() { fragColour = texelFetch(uFrame, ivec2(gl_FragCoord.xy), 0); }
+`;
