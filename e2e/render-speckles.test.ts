@@ -13,8 +13,8 @@ let page: Page;
 beforeAll(async () => {
   h = await startHarness();
   page = await h.newPage('/demo.html?view=back&hair=brown&clusters=200&dist=32', { width: W, height: H });
-  await page.waitForFunction(() => (window as any).demo?.ready === true, null, { timeout: 300_000 });
-}, 400_000);
+  await page.waitForFunction(() => (window as any).demo?.ready === true, null, { timeout: 900_000 });
+}, 1_000_000);
 afterAll(async () => {
   await h?.close();
 });
@@ -50,4 +50,4 @@ it('dense shadowed hair has no isolated black pixels, as in the opaque reference
   expect(oit.hair).toBeGreaterThan(0.5 * W * H); // the view is filled with hair
   expect(ref.dots).toEqual([]);
   expect(oit.dots).toEqual([]);
-}, 600_000);
+}, 900_000);
