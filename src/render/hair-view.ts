@@ -57,8 +57,6 @@ export interface HairViewDebug extends HairView {
   setTransparency(mode: 'oit' | 'msaa'): void;
   /** Key light fixed in the world (towards the light), or null to follow the camera again. */
   setKeyLight(dir: readonly [number, number, number] | null): void;
-  /** Shadow density of the key's deep opacity maps and of the inner-hair darkening (tests). */
-  setShadowKappa(key: number, ao: number): void;
   /** Gains of the Marschner lobes R, TT and TRT (defaults 0.75, 1.2, 1). */
   setLobes(r: number, tt: number, trt: number): void;
   /**
@@ -112,13 +110,7 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
     samples,
   );
   const overlays = new Overlays(overlayScene, head, hair);
-  // 32-bit accumulation where float targets blend: in half floats the faint deep layers' colour
-  // x weight fell below the smallest normal and was flushed to zero, leaving black pixels.
-  const oit = new OitPass(
-    renderer.extensions.has('EXT_color_buffer_float') && renderer.extensions.has('EXT_float_blend')
-      ? THREE.FloatType
-      : THREE.HalfFloatType,
-  );
+  const oit = new OitPass();
   const presenter = new FramePresenter(renderer, gl, samples);
   const msaaMinPx = samples > 1 ? 0.7 : 1;
   let transparency: 'oit' | 'msaa' = floatBlend ? 'oit' : 'msaa';
@@ -292,10 +284,6 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
       lighting.keyOverride = dir ? new THREE.Vector3(dir[0], dir[1], dir[2]) : null;
       lighting.follow(camera);
       lighting.dirty = true;
-    },
-    setShadowKappa(key: number, ao: number): void {
-      lighting.shadows.uniforms.uKappa.value = key;
-      hair.shared.uAoKappa.value = ao;
     },
     setLobes(r: number, tt: number, trt: number): void {
       hair.shared.uLobes.value.set(r, tt, trt);

@@ -12,7 +12,7 @@ export class OitPass {
   private readonly quadCamera = new THREE.OrthographicCamera(-1, 1, 1, -1, 0, 1);
   private readonly saved = new THREE.Color();
 
-  constructor(private readonly type: THREE.TextureDataType = THREE.HalfFloatType) {
+  constructor() {
     this.target = this.make(1, 1);
     const material = new THREE.RawShaderMaterial({
       glslVersion: THREE.GLSL3,
@@ -37,7 +37,7 @@ export class OitPass {
   private make(width: number, height: number): THREE.WebGLRenderTarget {
     const t = new THREE.WebGLRenderTarget(width, height, {
       count: 2,
-      type: this.type,
+      type: THREE.HalfFloatType,
       minFilter: THREE.NearestFilter,
       magFilter: THREE.NearestFilter,
       depthBuffer: true,
