@@ -197,6 +197,11 @@ describe('the page', () => {
   }, 600_000);
 
   it('goes back to the front view with Home, the Front button and New, recorded in the log', async () => {
+    // fill off (F): this test turns the view, and with the fill of the locks drawn above every
+    // software frame takes seconds (New starts its hairstyle with fill on again)
+    await page.locator('#view').focus();
+    await page.keyboard.press('f');
+    expect(await hs('hs.state().feedback.fill')).toBe(false);
     const front = await camera();
     await p.rightDrag([360, 270], [460, 290]);
     expect((await camera()).eye).not.toEqual(front.eye);
