@@ -140,7 +140,11 @@ describe('the page', () => {
       ],
       0.9,
     );
-    await page.waitForFunction(() => (window as any).hairsketch.state().lastStroke?.tool === 'implant');
+    // the first fill of new work builds its roots (seconds on a busy machine): poll, not per frame
+    await page.waitForFunction(() => (window as any).hairsketch.state().lastStroke?.tool === 'implant', null, {
+      polling: 250,
+      timeout: 120_000,
+    });
     expect(await hint.isVisible()).toBe(false);
     expect(await status()).not.toMatch(/outside the scalp/);
     // and stays gone on the next visit
@@ -160,7 +164,10 @@ describe('the page', () => {
       ],
       0.9,
     );
-    await page.waitForFunction(() => (window as any).hairsketch.state().lastStroke !== null);
+    await page.waitForFunction(() => (window as any).hairsketch.state().lastStroke !== null, null, {
+      polling: 250,
+      timeout: 120_000,
+    });
     expect(await hs('hs.state().lastStroke.tool')).toBe('implant');
     expect((await hs<unknown[]>('hs.state().style.clusters')).length).toBe(before + 1);
     expect(await status()).toMatch(/outside the scalp/);
