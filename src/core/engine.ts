@@ -21,6 +21,8 @@ import {
 } from './sketch/gestures/recognize.ts';
 import { TapTracker } from './sketch/double-tap.ts';
 import { PICKING_VERSION, type PickingVersion, Targets } from './sketch/targets.ts';
+import { FillCache } from './strands/fill-cache.ts';
+import type { FillGroup } from './strands/fill.ts';
 import { hiddenWheel, type WheelState } from './sketch/colour-wheel.ts';
 import { TOOLS } from './tools/index.ts';
 import type { CombSettings, CursorKind, Tool, ToolContext, ToolResult } from './tools/tool.ts';
@@ -35,6 +37,14 @@ import { computeFeedback, type Feedback, sameFeedback, wheelAfter } from './engi
 import { keyAction, type EngineAction } from './engine/keys.ts';
 import { liveRow, previewDue } from './engine/live.ts';
 import { SessionRecorder } from './engine/recorder.ts';
+
+/**
+ * How a loaded mesh's distance field is computed: 1 with Math.acos and Math.cbrt (whose last bit
+ * differs between Chromium and Node), 2 with math/exact.ts, so a page log on a loaded mesh replays
+ * in Node byte for byte. Default heads keep their field either way (it is cached, and the same).
+ */
+export type MeshMathVersion = 1 | 2;
+export const MESH_MATH_VERSION: MeshMathVersion = 2;
 
 export type { CursorKind, Feedback };
 export { LEVEL3_HAIR_OPACITY } from './engine/feedback.ts';
@@ -73,6 +83,8 @@ export interface EngineOptions {
   readonly picking?: PickingVersion;
   /** How view turns are computed (default the newest); a replayed log names its own. */
   readonly trackball?: TrackballVersion;
+  /** How a loaded mesh's distance field is computed (default the newest); a replayed log names its own. */
+  readonly meshMath?: MeshMathVersion;
   /** Undo and redo steps to start with (an autosaved session); its present is the style. */
   readonly history?: { readonly past: readonly Hairstyle[]; readonly future: readonly Hairstyle[] };
   /** The mesh the style grows on when it is not the default head (recorded in the session log). */
@@ -131,7 +143,13 @@ export class Engine {
   private mirrorPlane: MirrorPlane | null;
   private mirrorAt: MirrorPlane;
   private readonly picking: PickingVersion;
+  /** Fill strands for picking (made on first use: only strokes far from clusters and head ask). */
+  private fillCache: FillCache | null = null;
+  private readonly fillOf = (style: Hairstyle): ReadonlyMap<number, FillGroup> =>
+    (this.fillCache ??= new FillCache(this.surface.mesh, this.field)).update(style);
   private readonly turns: TrackballVersion;
+  /** How meshes loaded in this session get their distance field (the page builds it the same way). */
+  readonly meshMath: MeshMathVersion;
 
   private cam: Camera;
   private readonly homeCamera: Camera;
@@ -160,6 +178,7 @@ export class Engine {
     this.recognize = opts.recognize ?? ((s) => recognizeGesture(s, recognizer));
     this.picking = opts.picking ?? PICKING_VERSION;
     this.turns = opts.trackball ?? TRACKBALL_VERSION;
+    this.meshMath = opts.meshMath ?? MESH_MATH_VERSION;
     this.taps = new TapTracker(this.picking >= 2);
     this.cam = opts.camera;
     this.homeCamera = opts.camera;
@@ -190,6 +209,7 @@ export class Engine {
         recognizer,
         picking: this.picking,
         ...(this.turns !== 1 ? { trackball: this.turns } : {}),
+        ...(this.meshMath === 2 ? { meshMath: 2 as const } : {}),
       },
       style: opts.style,
       history: opts.history,
@@ -326,7 +346,7 @@ export class Engine {
   private onSurface(ev: SurfaceInput): void {
     const m = readMesh(ev.mesh);
     if (typeof m === 'string') throw new SessionLogError(`session log's mesh "${ev.mesh.name}": ${m}`);
-    const scene = this.builtScene ?? meshScene(m.mesh);
+    const scene = this.builtScene ?? meshScene(m.mesh, this.meshMath === 2);
     this.builtScene = null;
     this.cancelDrag();
     this.surface = scene.surface;
@@ -481,7 +501,7 @@ export class Engine {
       kind: 'stroke',
       samples: [first],
       eraser,
-      targets: new Targets(this.committed, this.cam, this.surface, ev.x, ev.y, level, this.picking),
+      targets: new Targets(this.committed, this.cam, this.surface, ev.x, ev.y, level, this.picking, this.fillOf),
       level,
       levelFixed: false,
       truncated: false,
@@ -583,7 +603,8 @@ export class Engine {
       hover: this.hover,
       level: this.stickyLevel,
       eraser: this.eraserMode,
-      targetsAt: (x, y, level) => new Targets(this.committed, this.cam, this.surface, x, y, level, this.picking),
+      targetsAt: (x, y, level) =>
+        new Targets(this.committed, this.cam, this.surface, x, y, level, this.picking, this.fillOf),
       cursorFor: (targets, eraser) => this.cursorFor(targets, eraser),
       wheel: this.wheel,
       message: this.lastMessage,
@@ -612,7 +633,7 @@ export class Engine {
 
 /** The same targets at another level (the start facts already found are kept). */
 function retarget(t: Targets, level: Level): Targets {
-  return new Targets(t.style, t.camera, t.model, t.x, t.y, level, t.picking);
+  return new Targets(t.style, t.camera, t.model, t.x, t.y, level, t.picking, t.fill);
 }
 
 /** How many clusters differ between two hairstyles (added, changed or removed). */
@@ -651,6 +672,7 @@ export function replay(
     recognizer: log.settings.recognizer ?? 1,
     picking: log.settings.picking ?? 1,
     trackball: log.settings.trackball ?? 1,
+    meshMath: log.settings.meshMath ?? 1,
     tools,
   });
   for (const ev of log.events) engine.handle(ev);

@@ -150,9 +150,11 @@ export const SessionLogSchema = z.object({
     /** Which gesture decision the strokes were read with (see RecognizerVersion); absent: 1, as logs made before it. */
     recognizer: z.union([z.literal(1), z.literal(2)]).optional(),
     /** How the colour wheel's 30 px clearance is measured (see PickingVersion); absent: 1, as logs made before it. */
-    picking: z.union([z.literal(1), z.literal(2)]).optional(),
+    picking: z.union([z.literal(1), z.literal(2), z.literal(3)]).optional(),
     /** How view turns were computed (see TrackballVersion); absent: 1, as logs made before it. */
     trackball: z.union([z.literal(1), z.literal(2)]).optional(),
+    /** How a loaded mesh's distance field is computed (see MeshMathVersion); absent: 1, as logs made before it. */
+    meshMath: z.union([z.literal(1), z.literal(2)]).optional(),
   }),
   /** The hairstyle when recording started (a loaded project); absent: a bald head. */
   style: HairstyleSchema.optional(),
