@@ -140,7 +140,11 @@ describe('the page', () => {
       ],
       0.9,
     );
-    await page.waitForFunction(() => (window as any).hairsketch.state().lastStroke?.tool === 'implant');
+    // the first fill of new work builds its roots (seconds on a busy machine): poll, not per frame
+    await page.waitForFunction(() => (window as any).hairsketch.state().lastStroke?.tool === 'implant', null, {
+      polling: 250,
+      timeout: 120_000,
+    });
     expect(await hint.isVisible()).toBe(false);
     expect(await status()).not.toMatch(/outside the scalp/);
     // and stays gone on the next visit
@@ -160,7 +164,10 @@ describe('the page', () => {
       ],
       0.9,
     );
-    await page.waitForFunction(() => (window as any).hairsketch.state().lastStroke !== null);
+    await page.waitForFunction(() => (window as any).hairsketch.state().lastStroke !== null, null, {
+      polling: 250,
+      timeout: 120_000,
+    });
     expect(await hs('hs.state().lastStroke.tool')).toBe('implant');
     expect((await hs<unknown[]>('hs.state().style.clusters')).length).toBe(before + 1);
     expect(await status()).toMatch(/outside the scalp/);
@@ -197,6 +204,11 @@ describe('the page', () => {
   }, 600_000);
 
   it('goes back to the front view with Home, the Front button and New, recorded in the log', async () => {
+    // fill off (F): this test turns the view, and with the fill of the locks drawn above every
+    // software frame takes seconds (New starts its hairstyle with fill on again)
+    await page.locator('#view').focus();
+    await page.keyboard.press('f');
+    expect(await hs('hs.state().feedback.fill')).toBe(false);
     const front = await camera();
     await p.rightDrag([360, 270], [460, 290]);
     expect((await camera()).eye).not.toEqual(front.eye);
