@@ -207,7 +207,7 @@ describe('the page', () => {
     // fill off (F): this test turns the view, and with the fill of the locks drawn above every
     // software frame takes seconds (New starts its hairstyle with fill on again)
     await page.locator('#view').focus();
-    await page.keyboard.press('f');
+    if (await hs('hs.state().feedback.fill')) await page.keyboard.press('f');
     expect(await hs('hs.state().feedback.fill')).toBe(false);
     const front = await camera();
     await p.rightDrag([360, 270], [460, 290]);

@@ -7,6 +7,7 @@ import { parseSessionLog } from '../src/core/io/session.ts';
 import { logScene, replaySession } from '../src/core/io/session-scene.ts';
 import { generateFill } from '../src/core/strands/fill-cache.ts';
 import { startHarness, type Harness } from './harness.ts';
+import { settle } from './sketch-pen.ts';
 
 interface Hs {
   ready: boolean;
@@ -39,11 +40,8 @@ function hashOf(a: Float32Array): number {
 
 it('builds the fill of a loaded session on the worker and shows the bytes Node makes', async () => {
   await page.evaluate((l) => (window as unknown as { hairsketch: Hs }).hairsketch.load(l), LOG);
-  await page.evaluate(() => new Promise((r) => requestAnimationFrame(r)));
-  await page.waitForFunction(() => !(window as unknown as { hairsketch: Hs }).hairsketch.fillPending(), null, {
-    timeout: 120_000,
-  });
-  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  // until the view shows the loaded hairstyle with its fill (the build starts with the first frame of it)
+  await settle(page);
   const shown = await page.evaluate(`(() => {
     const hash = ${hashOf.toString()};
     const out = {};

@@ -15,6 +15,11 @@ type XY = [number, number];
 
 beforeAll(async () => {
   ({ h, page, p } = await openSketchPage());
+  // fill off (F): these tests count and picture the clusters' own strands; fill has its own
+  // (tools-bob, fill-page), and its strands make every software frame take seconds
+  await page.locator('#view').focus();
+  await page.keyboard.press('f');
+  expect(await page.evaluate(() => (window as any).hairsketch.state().feedback.fill)).toBe(false);
 });
 afterAll(async () => {
   await h?.close();

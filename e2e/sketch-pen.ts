@@ -69,4 +69,15 @@ export async function openSketchPage(): Promise<{ h: Harness; page: Page; p: Pen
 
 /** Waits until the page has drawn what the engine holds. */
 export const settle = (page: Page): Promise<unknown> =>
-  page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  page.evaluate(async () => {
+    await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+    // frames are drawn in the background and a full fill is built on a worker: wait until the
+    // view shows what the engine holds
+    const h = (window as unknown as { hairsketch: { drawn?: () => Promise<void>; fillPending?: () => boolean } })
+      .hairsketch;
+    for (;;) {
+      await h.drawn?.();
+      if (!h.fillPending?.()) break;
+      while (h.fillPending()) await new Promise((r) => setTimeout(r, 50));
+    }
+  });
