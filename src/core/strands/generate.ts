@@ -14,7 +14,7 @@ import { createRandom, mixSeed } from '../math/random.ts';
 import { unitDirections } from '../math/directions.ts';
 import { sincos } from '../math/trig.ts';
 import type { DistanceField } from '../surface/distance-field.ts';
-import { lengthOf, trimStrand } from './strand-length.ts';
+import { lengthOf, rootAxes, trimStrand } from './strand-length.ts';
 import type { ClusterStrands } from './types.ts';
 
 /** Strand points closer to the surface than this are pushed out to it (cm). */
@@ -172,38 +172,14 @@ export function generateInto(cluster: ClusterLike, field: DistanceField, out: Fl
     S[NEAR + k] = inBox(field, x, y, z, 2 * r) && field.distance(x, y, z) < r + STRAND_MARGIN_CM + 0.05 ? 1 : 0;
   }
 
-  // the root plane
-  let nx = cluster.rootNormal[0],
-    ny = cluster.rootNormal[1],
-    nz = cluster.rootNormal[2];
-  let nl = Math.sqrt(nx * nx + ny * ny + nz * nz);
-  if (!(nl > 1e-12)) {
-    nx = 0;
-    ny = 1;
-    nz = 0;
-    nl = 1;
-  }
-  nx /= nl;
-  ny /= nl;
-  nz /= nl;
-  // u: any unit vector perpendicular to n; v = n x u
-  let ux: number, uy: number, uz: number;
-  if (Math.abs(nx) < 0.9) {
-    ux = 0;
-    uy = nz;
-    uz = -ny;
-  } else {
-    ux = -nz;
-    uy = 0;
-    uz = nx;
-  }
-  const ul = Math.sqrt(ux * ux + uy * uy + uz * uz);
-  ux /= ul;
-  uy /= ul;
-  uz /= ul;
-  const vx = ny * uz - nz * uy,
-    vy = nz * ux - nx * uz,
-    vz = nx * uy - ny * ux;
+  // the root plane: u any unit vector across the root normal, v = n x u
+  const ax = rootAxes(cluster.rootNormal);
+  const ux = ax[0]!,
+    uy = ax[1]!,
+    uz = ax[2]!,
+    vx = ax[3]!,
+    vy = ax[4]!,
+    vz = ax[5]!;
 
   // two streams: roots do not move when frizz changes, and the first strands stay when density changes
   const rootRng = createRandom(cluster.seed >>> 0);
