@@ -9,7 +9,7 @@ import { loadProject } from '../src/core/io/project.ts';
 import { parseSessionLog } from '../src/core/io/session.ts';
 import { engineProject, replaySession } from '../src/core/io/session-scene.ts';
 import { startHarness, type Harness } from './harness.ts';
-import { pen } from './sketch-pen.ts';
+import { implantAt } from './sketch-pen.ts';
 
 let h: Harness;
 beforeAll(async () => {
@@ -35,26 +35,6 @@ const clustersJson = (page: Page) =>
   page.evaluate(() => JSON.stringify((window as any).hairsketch.state().style.clusters));
 const clusterCount = (page: Page) =>
   page.evaluate(() => (window as any).hairsketch.state().style.clusters.length as number);
-
-/** Implants a cluster with a level-3 pen stroke starting where a downward ray from `above` meets the surface. */
-async function implantAt(page: Page, above: [number, number, number], drag: [number, number]): Promise<void> {
-  const p = await pen(page);
-  const xy = await page.evaluate((o) => {
-    const hs = (window as any).hairsketch;
-    const hit = hs.surfaceHit(o, [0, -1, 0]);
-    return hit ? hs.pixelOf(hit) : null;
-  }, above);
-  if (!xy) throw new Error(`no surface below ${above}`);
-  const [x, y] = xy as [number, number];
-  await p.stroke(
-    [
-      [x, y],
-      [x + drag[0] * 0.3, y + drag[1] * 0.4],
-      [x + drag[0], y + drag[1]],
-    ],
-    0.9,
-  );
-}
 
 async function openFile(page: Page, name: string, buffer: Buffer): Promise<void> {
   const chooser = page.waitForEvent('filechooser');

@@ -4,13 +4,12 @@
 // switched on by the log's `meshMath: 2` setting. Skips where ../shared is absent.
 import { existsSync, readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
-import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { parseSessionLog } from '../src/core/io/session.ts';
 import { meshScene } from '../src/core/io/project-surface.ts';
 import { replaySession } from '../src/core/io/session-scene.ts';
 import { startHarness, type Harness } from './harness.ts';
-import { pen } from './sketch-pen.ts';
+import { implantAt } from './sketch-pen.ts';
 
 const HEADS = resolve(import.meta.dirname, '..', '..', 'shared', 'fixtures', 'heads');
 if (!existsSync(HEADS)) console.warn(`io-replay-exact: skipped, no ${HEADS}`);
@@ -22,25 +21,6 @@ beforeAll(async () => {
 afterAll(async () => {
   await h?.close();
 });
-
-async function implantAt(page: Page, above: [number, number, number], drag: [number, number]): Promise<void> {
-  const p = await pen(page);
-  const xy = await page.evaluate((o) => {
-    const hs = (window as any).hairsketch;
-    const hit = hs.surfaceHit(o, [0, -1, 0]);
-    return hit ? hs.pixelOf(hit) : null;
-  }, above);
-  if (!xy) throw new Error(`no surface below ${above}`);
-  const [x, y] = xy as [number, number];
-  await p.stroke(
-    [
-      [x, y],
-      [x + drag[0] * 0.3, y + drag[1] * 0.4],
-      [x + drag[0], y + drag[1]],
-    ],
-    0.9,
-  );
-}
 
 /** The distinct Math.acos and Math.cbrt calls `run` makes (name, arguments, Node's answer). */
 function recordMath(run: () => void): { fn: 'acos' | 'cbrt'; args: number[]; out: number }[] {

@@ -81,3 +81,23 @@ export const settle = (page: Page): Promise<unknown> =>
       while (h.fillPending()) await new Promise((r) => setTimeout(r, 50));
     }
   });
+
+/** Implants a cluster with a level-3 pen stroke starting where a downward ray from `above` meets the surface. */
+export async function implantAt(page: Page, above: [number, number, number], drag: [number, number]): Promise<void> {
+  const p = await pen(page);
+  const xy = await page.evaluate((o) => {
+    const hs = (window as any).hairsketch;
+    const hit = hs.surfaceHit(o, [0, -1, 0]);
+    return hit ? hs.pixelOf(hit) : null;
+  }, above);
+  if (!xy) throw new Error(`no surface below ${above}`);
+  const [x, y] = xy as [number, number];
+  await p.stroke(
+    [
+      [x, y],
+      [x + drag[0] * 0.3, y + drag[1] * 0.4],
+      [x + drag[0], y + drag[1]],
+    ],
+    0.9,
+  );
+}
