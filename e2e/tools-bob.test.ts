@@ -9,6 +9,7 @@ import { existsSync, mkdirSync, writeFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { startHarness, type Harness } from './harness.ts';
 import { openToolPage } from './tools-page.ts';
+import { settle } from './sketch-pen.ts';
 import { BOB, BOB_VIEW, bobStartLog, cutStroke, EAR_TOP_Y, JAW_Y } from './tools-bob-plan.ts';
 import type { Hairstyle } from '../src/core/hair/hairstyle.ts';
 import type { Vec3 } from '../src/core/math/vec3.ts';
@@ -73,6 +74,9 @@ it('a bob from 17 strokes with mirror and fill: full from every side, cut at the
     const hs = (window as any).hairsketch;
     hs.bald = {};
     hs.view.render = hs.realRender;
+    // the full hair and fresh shadows: while moving (a new hairstyle just shown) the view keeps
+    // the last shadow maps, cast for the light of another view
+    hs.view.setMoving(false);
     for (const [name, cam] of Object.entries(views)) {
       hs.view.setCamera(cam);
       hs.bald[name] = hs.view.readPixels().data;
@@ -145,9 +149,9 @@ it('a bob from 17 strokes with mirror and fill: full from every side, cut at the
   // mirror made the other side: every lock off the mid-plane has a twin
   expect(done.clusters.length).toBeGreaterThanOrEqual(26);
 
-  // a full fill build runs on a worker: wait until it is in and drawn
-  await page.waitForFunction(() => !(window as any).hairsketch.fillPending?.(), null, { timeout: 120_000 });
-  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  // a full fill build runs on a worker and frames are drawn in the background: wait until the
+  // view holds the finished hair (two animation frames are not enough on a loaded machine)
+  await settle(page);
   await page.addStyleTag({ content: '#app > :not(#view) { display: none !important; }' });
   for (const [name, cam] of Object.entries(VIEWS) as [keyof typeof VIEWS, Camera][]) {
     const scalp = visibleScalp(cam);
