@@ -3,11 +3,26 @@
 // navigation start). Cold: a fresh browser profile each time, so the head and its distance field
 // are built. Warm: a second visit in the same profile, so they come from the IndexedDB cache.
 import { rmSync } from 'node:fs';
-import { chromium } from 'playwright-core';
+import { chromium, type Page } from 'playwright-core';
 import { CHROMIUM, CHROMIUM_ARGS } from '../e2e/harness.ts';
 import { buildSite, openApp, serveStatic, waitForHeadCache } from '../e2e/static-site.ts';
 
 const RUNS = 5;
+
+/** Where a visit's time went: ms after navigation at the end of each start-up stage. */
+async function stages(page: Page): Promise<Record<string, number>> {
+  return page.evaluate(() => {
+    const out: Record<string, number> = {};
+    const nav = performance.getEntriesByType('navigation')[0] as PerformanceNavigationTiming | undefined;
+    if (nav) {
+      out.html = nav.responseEnd;
+      out.parsed = nav.domInteractive;
+    }
+    for (const m of performance.getEntriesByType('mark'))
+      if (m.name.startsWith('hairsketch:')) out[m.name.slice(11)] = m.startTime;
+    return out;
+  });
+}
 
 const median = (xs: number[]): number => {
   const s = [...xs].sort((a, b) => a - b),
@@ -21,11 +36,19 @@ export async function run(): Promise<Record<string, number>> {
   const browser = await chromium.launch({ executablePath: CHROMIUM, args: CHROMIUM_ARGS, headless: true });
   const cold: number[] = [],
     warm: number[] = [];
+  const coldStages: Record<string, number>[] = [];
   try {
     for (let i = 0; i < RUNS; i++) {
       const context = await browser.newContext({ viewport: { width: 960, height: 720 } });
       const first = await context.newPage();
       cold.push(await openApp(first, site.url));
+      coldStages.push(await stages(first));
+      // each visit's stages, to see where a slow one loses its time
+      console.error(
+        `page visit ${i + 1}: ${Object.entries(coldStages[i]!)
+          .map(([k, v]) => `${k} ${v.toFixed(0)}`)
+          .join(', ')}`,
+      );
       await waitForHeadCache(first);
       await first.close();
       const second = await context.newPage();
@@ -48,5 +71,8 @@ export async function run(): Promise<Record<string, number>> {
     await site.close();
     rmSync(dir, { recursive: true, force: true });
   }
-  return { page_ready_ms: median(cold), page_ready_warm_ms: median(warm) };
+  const stageMedians: Record<string, number> = {};
+  for (const k of Object.keys(coldStages[0] ?? {}))
+    stageMedians[`page_ready_at_${k}_ms`] = median(coldStages.map((s) => s[k] ?? Number.NaN));
+  return { page_ready_ms: median(cold), page_ready_warm_ms: median(warm), ...stageMedians };
 }

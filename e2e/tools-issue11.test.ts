@@ -175,6 +175,32 @@ describe('issue 11 in the page', () => {
     await tp.load(newWorkLog(combed, side));
     await tp.shot(`${OUT}/issue11-comb-side.png`);
   });
+
+  it("the comb's falloff from C and the Comb button: shown, recorded, and the combs after it replay exactly", async () => {
+    const locks = [-3, 3].map((x, i) => lying(20 + i, x, 3, [x * 0.1, 0, 1]));
+    const tp = await open(newWorkLog({ surface: { kind: 'default-head' }, clusters: locks, nextId: 22 }));
+    const page = tp.page;
+    const label = () => page.locator('#btn-comb').textContent();
+    const status = () => page.locator('#status').textContent();
+    expect(await label()).toBe('Comb: tips more');
+    await page.keyboard.press('c');
+    await expect.poll(label).toBe('Comb: tips only');
+    expect(await status()).toContain('comb tips only');
+    const comb = async (c: Cluster) => {
+      const [x, y] = px(c.points[2]!);
+      await tp.pen.stroke(line([x, y], [x + 70, y + 40], 12), FORCE[1], 6);
+      expect(await tp.lastStroke()).toMatchObject({ tool: 'comb', changed: true });
+    };
+    await comb(locks[0]!);
+    await page.locator('#btn-comb').click();
+    await expect.poll(label).toBe('Comb: even');
+    expect(await status()).toContain('comb even');
+    await comb(locks[1]!);
+    const log = await tp.log();
+    const choices = log.events.filter((e) => e.type === 'command' && e.name === 'comb');
+    expect(choices.map((e) => (e as { falloff?: number }).falloff)).toEqual([1, 0]);
+    await replaysExactly(tp);
+  });
 });
 
 /**

@@ -37,6 +37,7 @@ import type { EmbeddedMesh } from '../core/io/project.ts';
 import type { Scene } from '../core/io/project-surface.ts';
 import { replaySession } from '../core/io/session-scene.ts';
 import { nextAxis, planeAlong } from '../core/hair/mirror.ts';
+import { nextCombFalloff } from '../core/tools/comb-flow.ts';
 
 const app = document.getElementById('app')!;
 const canvas = document.getElementById('view') as HTMLCanvasElement;
@@ -47,13 +48,18 @@ canvas.tabIndex = 0;
 
 // let the "building" note paint before the head and its distance field are built
 await new Promise((r) => requestAnimationFrame(() => setTimeout(r, 0)));
+// start-up stages as performance marks (the page bench reports where the time goes)
+performance.mark('hairsketch:painted');
 const headSource = await loadDefaultHead(headVersion(NEW_HEAD));
+performance.mark('hairsketch:head');
 // the work autosaved before a reload, a crash or a closed tab, or else the default head
 const resumed = await resumeFromAutosave(Math.max(1, innerWidth), Math.max(1, innerHeight));
 let scene: Scene = resumed && 'scene' in resumed ? resumed.scene : defaultSurface(headVersion(NEW_HEAD));
 let embedded: EmbeddedMesh | undefined = resumed && 'scene' in resumed ? resumed.embedded : undefined;
+performance.mark('hairsketch:resumed');
 const view = createHairView(canvas);
 view.setSurface(scene.mesh);
+performance.mark('hairsketch:view');
 let strands = new StrandCache(scene.field);
 let fill = new FillCache(scene.mesh, scene.field);
 const ink = createInk(inkCanvas);
@@ -260,6 +266,11 @@ function drawOverlays(): void {
  * Mirror across the next axis, through the middle of the head (x = 0 on the default head): a mirror
  * command with its plane, so the log replays it without knowing how the page chose it.
  */
+/** The comb's next falloff, recorded as a command so a log replays with it. */
+function combFalloff(): void {
+  send({ type: 'command', name: 'comb', falloff: nextCombFalloff(engine.feedback.comb ?? undefined), t: stamp() });
+}
+
 function mirrorAxis(): void {
   const plane = planeAlong(nextAxis(engine.mirrorChoice.axis), scene.mesh, engine.committed.surface.kind !== 'mesh');
   send({ type: 'command', name: 'mirror', on: true, axis: plane.axis, at: plane.at, t: stamp() });
@@ -345,11 +356,13 @@ const toolbar = createToolbar(hud, app, {
   fill: () => send({ type: 'command', name: 'fill', t: stamp() }),
   mirror: () => send({ type: 'command', name: 'mirror', t: stamp() }),
   mirrorAxis: () => mirrorAxis(),
+  combFalloff: () => combFalloff(),
   help: () => help.toggle(),
 });
 
 // One tab writes the autosave; another tab on the same work says so and may take it over.
 const showTabState = createTabBanner(app, () => tabs.takeOver());
+performance.mark('hairsketch:ui');
 const tabs = await startTabLock({
   flush: () => autosave.flush(),
   async resume() {
@@ -364,6 +377,7 @@ const tabs = await startTabLock({
   },
   changed: (state) => showTabState(state),
 });
+performance.mark('hairsketch:tabs');
 const autosave = startAutosave({
   engine: () => engine,
   embedded: () => embedded,
@@ -409,6 +423,10 @@ attachInput({
       if (!e.repeat) mirrorAxis();
       return true;
     }
+    if (e.key.toLowerCase() === 'c' && !e.shiftKey && !e.ctrlKey && !e.metaKey && !e.altKey) {
+      if (!e.repeat) combFalloff();
+      return true;
+    }
     if (e.key === 'Escape' && help.shown) {
       help.toggle(false);
       return true;
@@ -433,7 +451,9 @@ if (resumed && 'error' in resumed) {
   files.notify(`Autosaved work could not be restored: ${resumed.error}`, true, keep);
 } else if (resumed)
   files.notify(resumed.note ? `Restored your work; ${resumed.note}.` : 'Restored your work from the autosave.');
+performance.mark('hairsketch:drawing');
 draw(true);
+performance.mark('hairsketch:drawn');
 
 // for tests and for people poking at a sketch from the console
 (window as unknown as { hairsketch: unknown }).hairsketch = {

@@ -2,6 +2,7 @@
 import type { Feedback } from '../core/engine.ts';
 import type { Level } from '../core/sketch/pressure.ts';
 import type { MirrorPlane } from '../core/hair/mirror.ts';
+import { combFalloffName } from '../core/tools/comb-flow.ts';
 
 export interface ToolbarActions {
   load(): void;
@@ -17,6 +18,8 @@ export interface ToolbarActions {
   mirror(): void;
   /** Mirror across the next axis (x, y, z) through the middle of the head (and switch mirror on). */
   mirrorAxis(): void;
+  /** The comb's next falloff (even, tips more, tips only). */
+  combFalloff(): void;
   help(): void;
 }
 
@@ -71,6 +74,7 @@ export function createToolbar(hud: HTMLElement, app: HTMLElement, act: ToolbarAc
   );
   const axis = button('x', '', act.mirrorAxis, 'btn-mirror-axis');
   axis.className = 'axis';
+  const comb = button('Comb', '', act.combFalloff, 'btn-comb');
   hud.append(
     group(
       button(
@@ -88,7 +92,7 @@ export function createToolbar(hud: HTMLElement, app: HTMLElement, act: ToolbarAc
     sep(),
     group(...levels, eraser),
     sep(),
-    group(fill, mirror, axis),
+    group(fill, mirror, axis, comb),
     sep(),
     group(
       button('Log', 'Download the session log', act.downloadLog, 'btn-log'),
@@ -118,8 +122,16 @@ export function createToolbar(hud: HTMLElement, app: HTMLElement, act: ToolbarAc
         ? `Mirror plane: across ${plane.axis} = ${plane.at.toFixed(1)} cm; click or Shift+M for the next axis (x, y, z) through the middle of the head`
         : '';
       if (axis.title !== axisTitle) axis.title = axisTitle;
+      const combLabel = fb.comb === null ? 'Comb: flat' : `Comb: ${combFalloffName(fb.comb)}`;
+      if (comb.textContent !== combLabel) {
+        comb.textContent = combLabel;
+        comb.title =
+          fb.comb === null
+            ? "The comb moves hair in the view's plane, as the paper's (C: the 3D comb)"
+            : `The 3D comb moves ${fb.comb === 0 ? 'every point of the hair alike' : fb.comb === 1 ? 'the tips, and the roots not at all' : 'the tips more than the roots'}; C or click for the next (even, tips more, tips only)`;
+      }
       // written on every engine change (each pointer sample): touch the DOM only when something shown changed
-      const modes = `${fb.fill ? ' · fill' : ''}${fb.mirror ? ` · mirror ${fb.mirror.axis} = ${fb.mirror.at.toFixed(1)}` : ''}`;
+      const modes = `${fb.fill ? ' · fill' : ''}${fb.mirror ? ` · mirror ${fb.mirror.axis} = ${fb.mirror.at.toFixed(1)}` : ''}${fb.comb !== null ? ` · comb ${combFalloffName(fb.comb)}` : ''}`;
       const key = [fb.level, fb.eraser, info.clusters, info.strands, info.outcome, info.note, modes].join('|');
       if (key !== shown) {
         shown = key;

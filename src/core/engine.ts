@@ -137,7 +137,7 @@ export class Engine {
   private readonly taps: TapTracker;
   private readonly listeners = new Set<() => void>();
   private readonly followHead: boolean;
-  private readonly comb: CombSettings | undefined;
+  private comb: CombSettings | undefined;
   private readonly strandCuts: boolean;
   private readonly newFill: boolean;
   private mirrorPlane: MirrorPlane | null;
@@ -420,6 +420,10 @@ export class Engine {
         if (ev.axis && ev.at !== undefined) this.mirrorAt = { axis: ev.axis, at: ev.at };
         this.mirrorPlane = (ev.on ?? !this.mirrorPlane) ? this.mirrorAt : null;
         break;
+      case 'comb':
+        // the 3D comb with this falloff for the strokes that follow (not an undo step: a setting)
+        if (ev.falloff !== undefined) this.comb = { falloff: ev.falloff };
+        break;
     }
   }
 
@@ -612,6 +616,7 @@ export class Engine {
       canRedo: this.history.canRedo,
       fill: this.committed.fill?.on === true,
       mirror: this.mirrorPlane,
+      comb: this.comb?.falloff ?? null,
     });
   }
 

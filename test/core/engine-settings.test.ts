@@ -5,6 +5,12 @@ import { Engine, replay } from '../../src/core/engine.ts';
 import { parseSessionLog } from '../../src/core/io/session.ts';
 import { defaultSurface } from '../../src/core/surface/default.ts';
 import { defaultCamera, project, trackball } from '../../src/core/view/camera.ts';
+import { makeCluster } from '../../src/core/hair/cluster.ts';
+import type { Hairstyle } from '../../src/core/hair/hairstyle.ts';
+import { addScaled, distance, normalize, sub, type Vec3 } from '../../src/core/math/vec3.ts';
+import { COMB_FALLOFFS, combFalloffName, nextCombFalloff } from '../../src/core/tools/comb-flow.ts';
+import { feed } from '../support/sessions.ts';
+import { line, stroke } from '../support/tools-fixtures.ts';
 
 const { surface, field } = defaultSurface();
 const cam = defaultCamera(800, 600);
@@ -109,5 +115,79 @@ describe('view turns', () => {
     expect(again.camera).toEqual(e.camera);
     const old = { ...e.sessionLog(), settings: { ...e.sessionLog().settings, trackball: undefined } };
     expect(replay(parseSessionLog(JSON.parse(JSON.stringify(old))), { surface, field }).camera).toEqual(turned(1));
+  });
+});
+
+describe("the comb's falloff, chosen during a session (issue 11)", () => {
+  // a lock on the crown lying over the head to one side, 0.5 cm above it
+  const hit = surface.raycast([0, 60, 2], [0, -1, 0])!;
+  const pts: Vec3[] = [hit.point];
+  for (let k = 0; k < 7; k++) {
+    let q = addScaled(pts[k]!, [1, 0, 0.3], 2);
+    for (let i = 0; i < 4; i++) {
+      const g = [0, 0, 0];
+      const d = field.gradient(q[0], q[1], q[2], g);
+      q = addScaled(q, [g[0]!, g[1]!, g[2]!], 0.5 - d);
+      q = addScaled(pts[k]!, normalize(sub(q, pts[k]!)), 2);
+    }
+    pts.push(q);
+  }
+  const style: Hairstyle = {
+    surface: { kind: 'default-head' },
+    clusters: [makeCluster({ id: 1, points: pts, rootNormal: hit.normal, density: 0.3 })],
+    nextId: 2,
+  };
+  /** A level-1 stroke from the lock's third point down the view. */
+  const comb = (e: Engine) => {
+    const a = project(cam, pts[2]!);
+    feed(e, stroke(line([a.x, a.y], [a.x + 40, a.y + 120]), 1));
+  };
+  const combedWith = (falloff: number) => {
+    const e = new Engine({ surface, field, camera: cam, style, comb: { falloff: 0.5 } });
+    e.handle({ type: 'command', name: 'comb', falloff, t: 1 });
+    expect(e.feedback.comb).toBe(falloff);
+    comb(e);
+    expect(e.lastStroke).toMatchObject({ tool: 'comb', changed: true });
+    return e;
+  };
+
+  it('steps even -> tips more -> tips only -> even, the paper comb to even first', () => {
+    expect(COMB_FALLOFFS.map((c) => c.name)).toEqual(['even', 'tips more', 'tips only']);
+    expect(nextCombFalloff(undefined)).toBe(0);
+    expect(nextCombFalloff(0)).toBe(0.5);
+    expect(nextCombFalloff(0.5)).toBe(1);
+    expect(nextCombFalloff(1)).toBe(0);
+    expect(nextCombFalloff(0.3)).toBe(1); // nearest is tips more
+    expect(combFalloffName(0.5)).toBe('tips more');
+    expect(combFalloffName(0.25)).toBe('falloff 0.25');
+  });
+
+  it('moves the tip ever more than the rest from even to tips only, and replays from the log', () => {
+    const moved = [0, 0.5, 1].map((f) => {
+      const e = combedWith(f);
+      const log = parseSessionLog(JSON.stringify(e.sessionLog()));
+      expect(log.events[0]).toMatchObject({ type: 'command', name: 'comb', falloff: f });
+      expect(replay(log, { surface, field }).style).toEqual(e.style);
+      const out = e.style.clusters[0]!.points;
+      // how far the tip moves against the first points the comb reached (2 and 3)
+      const near = (distance(out[2]!, pts[2]!) + distance(out[3]!, pts[3]!)) / 2;
+      expect(near).toBeGreaterThan(0.1);
+      return distance(out[7]!, pts[7]!) / near;
+    });
+    // even: the lock moves as a piece; tips more, then tips only: the tip ever more than the rest
+    expect(moved[0]!).toBeLessThan(1.5);
+    expect(moved[1]!).toBeGreaterThan(moved[0]! + 1);
+    expect(moved[2]!).toBeGreaterThan(moved[1]!);
+    // the setting is no undo step: undo takes back the comb, not the choice
+    const e = combedWith(1);
+    e.undo(9_000);
+    expect(e.style).toEqual(style);
+    expect(e.feedback.comb).toBe(1);
+  });
+
+  it('refuses a falloff outside 0..1 in a comb command', () => {
+    const log = new Engine({ surface, field, camera: cam }).sessionLog();
+    const bad = { ...log, events: [{ type: 'command', name: 'comb', falloff: 1.5, t: 0 }] };
+    expect(() => parseSessionLog(JSON.stringify(bad))).toThrow(/events\[0\]\.falloff/);
   });
 });

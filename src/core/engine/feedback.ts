@@ -42,6 +42,8 @@ export interface Feedback {
   readonly fill: boolean;
   /** Strokes are mirrored (the plane), or null. */
   readonly mirror: MirrorPlane | null;
+  /** The 3D comb's falloff, or null for the paper's comb in the view plane. */
+  readonly comb: number | null;
 }
 
 export interface FeedbackState {
@@ -66,6 +68,7 @@ export interface FeedbackState {
   readonly canRedo: boolean;
   readonly fill: boolean;
   readonly mirror: MirrorPlane | null;
+  readonly comb: number | null;
 }
 
 export function computeFeedback(s: FeedbackState): Feedback {
@@ -107,6 +110,7 @@ export function computeFeedback(s: FeedbackState): Feedback {
     canRedo: s.canRedo,
     fill: s.fill,
     mirror: s.mirror,
+    comb: s.comb,
   };
 }
 
@@ -139,6 +143,7 @@ export function sameFeedback(a: Feedback, b: Feedback): boolean {
     a.canUndo === b.canUndo &&
     a.canRedo === b.canRedo &&
     a.fill === b.fill &&
-    a.mirror === b.mirror
+    a.mirror === b.mirror &&
+    a.comb === b.comb
   );
 }

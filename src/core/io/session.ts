@@ -55,16 +55,18 @@ export const ResizeEventSchema = z.object({
 /** The mirror plane: normal along an axis, through `at` on that axis (cm). */
 export const MirrorSchema = z.object({ axis: z.enum(['x', 'y', 'z']), at: num }).strict();
 
-/** Buttons on the page: undo, redo, new hairstyle, level and eraser choice, a chosen colour, fill and mirror toggles. */
+/** Buttons on the page: undo, redo, new hairstyle, level and eraser choice, a chosen colour, fill and mirror toggles, the comb's falloff. */
 export const CommandEventSchema = z.object({
   type: z.literal('command'),
-  name: z.enum(['undo', 'redo', 'new', 'level', 'eraser', 'colour', 'fill', 'mirror']),
+  name: z.enum(['undo', 'redo', 'new', 'level', 'eraser', 'colour', 'fill', 'mirror', 'comb']),
   level: z.union([z.literal(1), z.literal(2), z.literal(3)]).optional(),
   on: z.boolean().optional(),
   colour: z.tuple([unit, unit, unit]).optional(),
   /** For 'mirror': the plane to mirror across from now on. */
   axis: z.enum(['x', 'y', 'z']).optional(),
   at: num.optional(),
+  /** For 'comb': the 3D comb with this falloff from now on (0: all points alike; 1: roots held). */
+  falloff: unit.optional(),
   t: time,
 });
 
