@@ -18,6 +18,7 @@ import { MAX_CONTROL_POINTS, MAX_STRANDS, SEGMENT_CM } from '../../src/core/hair
 import { distance } from '../../src/core/math/vec3.ts';
 import type { Tool } from '../../src/core/tools/tool.ts';
 import type { Level } from '../../src/core/sketch/pressure.ts';
+import { COMB_FALLOFFS } from '../../src/core/tools/comb-flow.ts';
 
 export const scene = defaultSurface();
 const { surface, field, mesh } = scene;
@@ -286,6 +287,11 @@ export function randomSessions(
         const r = createRandom(seed ^ 0x5bd1e995);
         let lastSeen = e.lastStroke;
         for (const s of plan) {
+          // with the 3D comb, the person now and then picks another falloff (key C in the page)
+          if (settings.comb && r.next() < 0.05) {
+            const pick = COMB_FALLOFFS[Math.floor(r.next() * COMB_FALLOFFS.length)]!.falloff;
+            e.handle({ type: 'command', name: 'comb', falloff: pick, t: tick() });
+          }
           const colour = e.activeColour;
           stats.strokes += step(e, s.kind, s.level, r);
           const last = e.lastStroke;

@@ -17,7 +17,7 @@ describe('styling tools: long random sessions through the engine', () => {
     expect(fairShares(stats, TOOLS, 0.15)).toEqual([]);
   });
 
-  it('do the same with the 3D comb (falloff as new work has it) and strand cuts', () => {
+  it('do the same with the 3D comb (starting as new work has it, its falloff picked anew now and then) and strand cuts', () => {
     const stats = randomSessions(TOOLS, runs(4), [150, 200], { comb: NEW_WORK.comb, strandCuts: true });
     expect(stats.strokes).toBeGreaterThan(500);
     expect(worst.segment).toBeLessThan(1e-3);
