@@ -192,9 +192,9 @@ describe('the page', () => {
     expect(text).not.toMatch(/until project files arrive/);
     expect(text).toMatch(/Save.*project/);
     for (const b of ['USD guides', 'OBJ', 'PNG', 'Front', 'Home']) expect(text).toContain(b);
-    // every button on the page is named in the help
+    // every button on the page is named in the help (by its name: "Comb: tips more" is Comb)
     const labels = await page.evaluate(() =>
-      [...document.querySelectorAll('#hud button')].map((b) => (b as HTMLElement).textContent!.trim()),
+      [...document.querySelectorAll('#hud button')].map((b) => (b as HTMLElement).textContent!.split(':')[0]!.trim()),
     );
     for (const l of labels) if (!/^[123?]$/.test(l)) expect(text).toContain(l);
     await page.screenshot({ path: `${SHOTS}/help-1280x800.png` });

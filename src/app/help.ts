@@ -25,12 +25,7 @@ function keyRows(): [string, string][] {
     if (same) same[0] += ` / ${b.label}`;
     else rows.push([b.label, b.says]);
   }
-  return [
-    ...rows,
-    ['Shift+M', 'mirror across the next axis (x, y, z)'],
-    ['C', "the comb's falloff: even, tips more, tips only"],
-    ['?', 'this help'],
-  ];
+  return [...rows, ['?', 'this help']];
 }
 
 /** The first things to know, in the order one meets them. */
@@ -50,8 +45,7 @@ const BUTTONS: [string, string][] = [
   ['Undo, Redo', 'as Ctrl+Z and Ctrl+Shift+Z'],
   ['1, 2, 3, Eraser', 'the level and the eraser end for mouse and touch (keys 1, 2, 3 and E)'],
   ['Log', 'download the session log (npx hairsketch replay it)'],
-  ['Fill, Mirror, x', 'fill; mirror (F, M); its axis (Shift+M)'],
-  ['Comb', 'how the comb moves roots against tips (C)'],
+  ['Fill, Mirror, x, Comb', "fill; mirror (F, M); its axis (Shift+M); the comb's falloff (C)"],
   ['USD, USD guides, Alembic', 'export strands, or control curves'],
   ['OBJ, OBJ (m)', 'strands as polylines, in cm or m'],
   ['PNG, Sheet', 'a clean picture, or four views in one'],
