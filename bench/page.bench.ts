@@ -1,7 +1,9 @@
 // Time to the first stroke: the built site (npm run build) served statically, opened in headless
 // Chromium; from navigation to the head drawn and input accepted (the page's own readyAt, ms after
-// navigation start). Cold: a fresh browser profile each time, so the head and its distance field
-// are built. Warm: a second visit in the same profile, so they come from the IndexedDB cache.
+// navigation start). Cold: a fresh browser each time, as a newcomer opens the page, so the head
+// and its distance field are built (one browser for all visits left the last visit's GPU work
+// queued ahead of the next page's first paint). Warm: a second visit in the same profile, so
+// they come from the IndexedDB cache.
 import { rmSync } from 'node:fs';
 import { chromium, type Page } from 'playwright-core';
 import { CHROMIUM, CHROMIUM_ARGS } from '../e2e/harness.ts';
@@ -33,41 +35,44 @@ const median = (xs: number[]): number => {
 export async function run(): Promise<Record<string, number>> {
   const dir = await buildSite();
   const site = await serveStatic(dir);
-  const browser = await chromium.launch({ executablePath: CHROMIUM, args: CHROMIUM_ARGS, headless: true });
   const cold: number[] = [],
     warm: number[] = [];
   const coldStages: Record<string, number>[] = [];
   try {
     for (let i = 0; i < RUNS; i++) {
-      const context = await browser.newContext({ viewport: { width: 960, height: 720 } });
-      const first = await context.newPage();
-      cold.push(await openApp(first, site.url));
-      coldStages.push(await stages(first));
-      // each visit's stages, to see where a slow one loses its time
-      console.error(
-        `page visit ${i + 1}: ${Object.entries(coldStages[i]!)
-          .map(([k, v]) => `${k} ${v.toFixed(0)}`)
-          .join(', ')}`,
-      );
-      await waitForHeadCache(first);
-      await first.close();
-      const second = await context.newPage();
-      const said: string[] = [];
-      second.on('console', (m) => {
-        if (m.type() === 'warning' || m.type() === 'error') said.push(m.text());
-      });
-      warm.push(await openApp(second, site.url));
-      const source = await second.evaluate(
-        () => (window as unknown as { hairsketch: { headSource: string } }).hairsketch.headSource,
-      );
-      if (source !== 'cache')
-        throw new Error(
-          `page bench: the second visit ${source} the head instead of reading the cache (visit ${i + 1}; it said: ${said.join(' | ') || 'nothing'})`,
+      const browser = await chromium.launch({ executablePath: CHROMIUM, args: CHROMIUM_ARGS, headless: true });
+      try {
+        const context = await browser.newContext({ viewport: { width: 960, height: 720 } });
+        const first = await context.newPage();
+        cold.push(await openApp(first, site.url));
+        coldStages.push(await stages(first));
+        // each visit's stages, to see where a slow one loses its time
+        console.error(
+          `page visit ${i + 1}: ${Object.entries(coldStages[i]!)
+            .map(([k, v]) => `${k} ${v.toFixed(0)}`)
+            .join(', ')}`,
         );
-      await context.close();
+        await waitForHeadCache(first);
+        await first.close();
+        const second = await context.newPage();
+        const said: string[] = [];
+        second.on('console', (m) => {
+          if (m.type() === 'warning' || m.type() === 'error') said.push(m.text());
+        });
+        warm.push(await openApp(second, site.url));
+        const source = await second.evaluate(
+          () => (window as unknown as { hairsketch: { headSource: string } }).hairsketch.headSource,
+        );
+        if (source !== 'cache')
+          throw new Error(
+            `page bench: the second visit ${source} the head instead of reading the cache (visit ${i + 1}; it said: ${said.join(' | ') || 'nothing'})`,
+          );
+        await context.close();
+      } finally {
+        await browser.close();
+      }
     }
   } finally {
-    await browser.close();
     await site.close();
     rmSync(dir, { recursive: true, force: true });
   }

@@ -19,8 +19,12 @@ export type HeadSource = 'cache' | 'built';
 /**
  * Makes defaultSurface() ready: from the cache when it holds this head, else built (and then
  * cached in the background). A cache that cannot be read or holds something else is only a miss.
+ * `beforeBuild` runs only when the head is built (the page lets its "building" note paint).
  */
-export async function loadDefaultHead(version: HeadVersion = 1): Promise<HeadSource> {
+export async function loadDefaultHead(
+  version: HeadVersion = 1,
+  beforeBuild: () => Promise<void> = async () => {},
+): Promise<HeadSource> {
   let db: IDBDatabase | null = null;
   try {
     db = await openDb(DB, STORE);
@@ -35,6 +39,7 @@ export async function loadDefaultHead(version: HeadVersion = 1): Promise<HeadSou
   } catch (e) {
     console.warn(`hairsketch: the cached head was not used (${(e as Error).message}); building it`);
   }
+  await beforeBuild();
   defaultSurface(version);
   // once the page is up, so writing the cache does not hold back the first stroke
   const idle = db;

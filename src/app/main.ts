@@ -46,11 +46,22 @@ const hud = document.getElementById('hud')!;
 const loading = document.getElementById('loading')!;
 canvas.tabIndex = 0;
 
-// let the "building" note paint before the head and its distance field are built
-await new Promise((r) => requestAnimationFrame(() => setTimeout(r, 0)));
-// start-up stages as performance marks (the page bench reports where the time goes)
-performance.mark('hairsketch:painted');
-const headSource = await loadDefaultHead(headVersion(NEW_HEAD));
+// Start-up stages are performance marks (the page bench reports where the time goes).
+// Before the head and its distance field are built (a first visit), the "building" note gets a
+// chance to paint, but for at most PAINT_WAIT_MS: a compositor still busy with other work
+// (another tab's 3D frames on a software renderer) must not hold back the page.
+const PAINT_WAIT_MS = 150;
+const notePainted = (): Promise<void> =>
+  new Promise<void>((done) => {
+    const t = setTimeout(done, PAINT_WAIT_MS);
+    requestAnimationFrame(() =>
+      setTimeout(() => {
+        clearTimeout(t);
+        done();
+      }, 0),
+    );
+  }).then(() => void performance.mark('hairsketch:painted'));
+const headSource = await loadDefaultHead(headVersion(NEW_HEAD), notePainted);
 performance.mark('hairsketch:head');
 // the work autosaved before a reload, a crash or a closed tab, or else the default head
 const resumed = await resumeFromAutosave(Math.max(1, innerWidth), Math.max(1, innerHeight));
