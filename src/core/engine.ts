@@ -32,7 +32,7 @@ import { SessionLogError } from './io/session.ts';
 import { type EmbeddedMesh, embeddedMeshJson, readMesh } from './io/project.ts';
 import { framingCamera, meshScene, type Scene } from './io/project-surface.ts';
 import { DEFAULT_FILL } from './hair/hairstyle.ts';
-import { type MirrorPlane, mirrorEffect } from './hair/mirror.ts';
+import { MIRROR_VERSION, type MirrorPlane, type MirrorVersion, mirrorEffect } from './hair/mirror.ts';
 import { computeFeedback, type Feedback, sameFeedback, wheelAfter } from './engine/feedback.ts';
 import { keyAction, type EngineAction } from './engine/keys.ts';
 import { liveRow, previewDue } from './engine/live.ts';
@@ -83,6 +83,8 @@ export interface EngineOptions {
   readonly picking?: PickingVersion;
   /** How view turns are computed (default the newest); a replayed log names its own. */
   readonly trackball?: TrackballVersion;
+  /** What mirror carries to the other side (default the newest); a replayed log names its own. */
+  readonly mirroring?: MirrorVersion;
   /** How a loaded mesh's distance field is computed (default the newest); a replayed log names its own. */
   readonly meshMath?: MeshMathVersion;
   /** Undo and redo steps to start with (an autosaved session); its present is the style. */
@@ -148,6 +150,7 @@ export class Engine {
   private readonly fillOf = (style: Hairstyle): ReadonlyMap<number, FillGroup> =>
     (this.fillCache ??= new FillCache(this.surface.mesh, this.field)).update(style);
   private readonly turns: TrackballVersion;
+  private readonly mirroring: MirrorVersion;
   /** How meshes loaded in this session get their distance field (the page builds it the same way). */
   readonly meshMath: MeshMathVersion;
 
@@ -178,6 +181,7 @@ export class Engine {
     this.recognize = opts.recognize ?? ((s) => recognizeGesture(s, recognizer));
     this.picking = opts.picking ?? PICKING_VERSION;
     this.turns = opts.trackball ?? TRACKBALL_VERSION;
+    this.mirroring = opts.mirroring ?? MIRROR_VERSION;
     this.meshMath = opts.meshMath ?? MESH_MATH_VERSION;
     this.taps = new TapTracker(this.picking >= 2);
     this.cam = opts.camera;
@@ -209,6 +213,7 @@ export class Engine {
         recognizer,
         picking: this.picking,
         ...(this.turns !== 1 ? { trackball: this.turns } : {}),
+        ...(this.mirroring !== 1 ? { mirroring: this.mirroring } : {}),
         ...(this.meshMath === 2 ? { meshMath: 2 as const } : {}),
       },
       style: opts.style,
@@ -226,7 +231,7 @@ export class Engine {
 
   /** The stroke's result with its effect mirrored too, when mirror is on. */
   private mirrored(pre: Hairstyle, out: Hairstyle): Hairstyle {
-    return this.mirrorPlane && out !== pre ? mirrorEffect(pre, out, this.mirrorPlane) : out;
+    return this.mirrorPlane && out !== pre ? mirrorEffect(pre, out, this.mirrorPlane, this.mirroring) : out;
   }
 
   /** Fill on or off for the committed hairstyle: an undo step of its own. */
@@ -677,6 +682,7 @@ export function replay(
     recognizer: log.settings.recognizer ?? 1,
     picking: log.settings.picking ?? 1,
     trackball: log.settings.trackball ?? 1,
+    mirroring: log.settings.mirroring ?? 1,
     meshMath: log.settings.meshMath ?? 1,
     tools,
   });

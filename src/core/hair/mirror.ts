@@ -1,8 +1,8 @@
 // Mirror (issue 10, part 3): a stroke's effect applied again across the head's mid-plane. A pure
 // step from (style before the stroke, style after it) to the style with both sides: clusters the
 // stroke made get a mirrored twin (unless they cross the plane: no doubles), clusters it removed
-// lose theirs, and what it changed on a cluster (points, twist, density, frizz, colour, pins,
-// radius) is changed the same way on the cluster mirrored to it. Reflection reverses handedness,
+// lose theirs, and what it changed on a cluster (points, twist, density, frizz, clump, colour,
+// pins, radius) is changed the same way on the cluster mirrored to it. Reflection reverses handedness,
 // so twist changes sign. The engine commits the result as one undo step.
 import type { Vec3 } from '../math/vec3.ts';
 import { carriedLengths } from '../strands/strand-length.ts';
@@ -16,6 +16,13 @@ export interface MirrorPlane {
   readonly axis: MirrorAxis;
   readonly at: number;
 }
+
+/**
+ * What a mirrored edit carries to the partner cluster: 1 everything but clump (logs made before
+ * version 2 replay so), 2 clump as well.
+ */
+export type MirrorVersion = 1 | 2;
+export const MIRROR_VERSION: MirrorVersion = 2;
 
 /** The default head's mid-plane. */
 export const DEFAULT_MIRROR: MirrorPlane = { axis: 'x', at: 0 };
@@ -84,7 +91,7 @@ const sameList = (a: readonly number[], b: readonly number[]): boolean =>
   a.length === b.length && a.every((v, i) => v === b[i]);
 
 /** What changed from c0 to c1, mirrored, applied to the partner p. */
-function mirrorChange(c0: Cluster, c1: Cluster, p: Cluster, plane: MirrorPlane): Cluster {
+function mirrorChange(c0: Cluster, c1: Cluster, p: Cluster, plane: MirrorPlane, version: MirrorVersion): Cluster {
   const changes: { -readonly [K in keyof Omit<Cluster, 'id'>]?: Cluster[K] } = {};
   const pointsChanged = c0.points.length !== c1.points.length || c0.points.some((q, i) => q !== c1.points[i]);
   if (pointsChanged) {
@@ -94,6 +101,7 @@ function mirrorChange(c0: Cluster, c1: Cluster, p: Cluster, plane: MirrorPlane):
   if (pointsChanged || !sameList(c0.twist, c1.twist)) changes.twist = c1.twist.map(negate);
   if (c0.density !== c1.density) changes.density = c1.density;
   if (c0.frizz !== c1.frizz) changes.frizz = c1.frizz;
+  if (version >= 2 && c0.clump !== c1.clump) changes.clump = c1.clump;
   if (c0.radius !== c1.radius) changes.radius = c1.radius;
   if (c0.colour.some((v, i) => v !== c1.colour[i])) changes.colour = c1.colour;
   if (pointsChanged || !sameList(c0.pins, c1.pins)) changes.pins = c1.pins;
@@ -105,7 +113,12 @@ function mirrorChange(c0: Cluster, c1: Cluster, p: Cluster, plane: MirrorPlane):
  * The style after a stroke with its effect also applied mirrored across the plane. Returns
  * `after` itself when there is nothing to mirror.
  */
-export function mirrorEffect(before: Hairstyle, after: Hairstyle, plane: MirrorPlane): Hairstyle {
+export function mirrorEffect(
+  before: Hairstyle,
+  after: Hairstyle,
+  plane: MirrorPlane,
+  version: MirrorVersion = MIRROR_VERSION,
+): Hairstyle {
   if (after === before) return after;
   const was = new Map(before.clusters.map((c) => [c.id, c]));
   const now = new Set(after.clusters.map((c) => c.id));
@@ -133,7 +146,7 @@ export function mirrorEffect(before: Hairstyle, after: Hairstyle, plane: MirrorP
     const p = partnerOf(c0, before.clusters, plane);
     // a partner the stroke changed itself (a stroke across both sides) keeps what it did
     if (!p || touchedIds.has(p.id) || !now.has(p.id)) continue;
-    replace.set(p.id, mirrorChange(c0, c, p, plane));
+    replace.set(p.id, mirrorChange(c0, c, p, plane, version));
   }
   if (replace.size === 0 && twins.length === 0) return after;
   const clusters: Cluster[] = [];

@@ -155,6 +155,8 @@ export const SessionLogSchema = z.object({
     picking: z.union([z.literal(1), z.literal(2), z.literal(3)]).optional(),
     /** How view turns were computed (see TrackballVersion); absent: 1, as logs made before it. */
     trackball: z.union([z.literal(1), z.literal(2)]).optional(),
+    /** What mirror carries to the other side (see MirrorVersion); absent: 1, as logs made before it. */
+    mirroring: z.union([z.literal(1), z.literal(2)]).optional(),
     /** How a loaded mesh's distance field is computed (see MeshMathVersion); absent: 1, as logs made before it. */
     meshMath: z.union([z.literal(1), z.literal(2)]).optional(),
   }),

@@ -69,6 +69,21 @@ describe('mirrorEffect', () => {
     }
   });
 
+  it('clump is copied to the partner (mirroring 2); a log from before (mirroring 1) leaves it', () => {
+    const after = afterChange({ clump: 0.6 });
+    expect(byId(mirrorEffect(before, after, X0), 2).clump).toBe(0.6);
+    expect(byId(mirrorEffect(before, after, X0, 2), 2).clump).toBe(0.6);
+    expect(byId(mirrorEffect(before, after, X0, 1), 2)).toEqual(right);
+  });
+
+  it('new logs record mirroring 2; a log without it replays mirroring 1', () => {
+    const { surface, field } = defaultSurface();
+    const log = new Engine({ surface, field, camera: defaultCamera(800, 600) }).sessionLog();
+    expect(log.settings.mirroring).toBe(2);
+    const old = { ...log, settings: { ...log.settings, mirroring: undefined } };
+    expect(replay(old, { surface, field }).sessionLog().settings.mirroring).toBeUndefined();
+  });
+
   it('a stroke that changed both sides keeps what it did; one that changed nothing is kept as it is', () => {
     const both = mapClusters(before, (c) => (c.id !== 3 ? withChanges(c, { density: c.id === 1 ? 0.9 : 0.2 }) : c));
     const out = mirrorEffect(before, both, X0);
