@@ -37,6 +37,7 @@ import { computeFeedback, type Feedback, sameFeedback, wheelAfter } from './engi
 import { keyAction, type EngineAction } from './engine/keys.ts';
 import { liveRow, previewDue } from './engine/live.ts';
 import { SessionRecorder } from './engine/recorder.ts';
+import { exactExp } from './math/exact.ts';
 
 /**
  * How a loaded mesh's distance field is computed: 1 with Math.acos and Math.cbrt (whose last bit
@@ -53,6 +54,11 @@ export { LEVEL3_HAIR_OPACITY } from './engine/feedback.ts';
 export const MAX_STROKE_SAMPLES = 20_000;
 /** Wheel zoom: factor e^(deltaY * this). */
 const WHEEL_ZOOM = 0.0015;
+/** The zoom of one wheel event; from trackball version 3 the same bits in the page and in Node. */
+const wheelFactor = (deltaY: number, version: TrackballVersion): number => {
+  const x = Math.max(-500, Math.min(500, deltaY)) * WHEEL_ZOOM;
+  return version >= 3 ? exactExp(x) : Math.exp(x);
+};
 
 export interface EngineOptions {
   readonly surface: Surface;
@@ -318,8 +324,7 @@ export class Engine {
         this.onKey(ev);
         break;
       case 'wheel':
-        if (finite(ev.deltaY))
-          this.cam = zoom(this.cam, Math.exp(Math.max(-500, Math.min(500, ev.deltaY)) * WHEEL_ZOOM));
+        if (finite(ev.deltaY)) this.cam = zoom(this.cam, wheelFactor(ev.deltaY, this.turns));
         break;
       case 'resize':
         this.cam = withViewport(this.cam, Math.round(ev.width), Math.round(ev.height));

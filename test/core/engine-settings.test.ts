@@ -4,7 +4,8 @@ import { describe, expect, it } from 'vitest';
 import { Engine, replay } from '../../src/core/engine.ts';
 import { parseSessionLog } from '../../src/core/io/session.ts';
 import { defaultSurface } from '../../src/core/surface/default.ts';
-import { defaultCamera, project, trackball } from '../../src/core/view/camera.ts';
+import { defaultCamera, project, trackball, zoom } from '../../src/core/view/camera.ts';
+import { exactExp } from '../../src/core/math/exact.ts';
 import { makeCluster } from '../../src/core/hair/cluster.ts';
 import type { Hairstyle } from '../../src/core/hair/hairstyle.ts';
 import { addScaled, distance, normalize, sub, type Vec3 } from '../../src/core/math/vec3.ts';
@@ -106,11 +107,11 @@ describe('view turns', () => {
     return c;
   };
 
-  it('new logs record version 2 (the same bits in every engine); a log without it replays version 1', () => {
+  it('new logs record version 3 (the same bits in every engine); a log without it replays version 1', () => {
     const e = new Engine({ surface, field, camera: cam });
     for (const ev of drag(250, 550, 280, 0)) e.handle(ev);
-    expect(e.sessionLog().settings.trackball).toBe(2);
-    expect(e.camera).toEqual(turned(2));
+    expect(e.sessionLog().settings.trackball).toBe(3);
+    expect(e.camera).toEqual(turned(2)); // version 3 turns as 2 does
     const again = replay(parseSessionLog(JSON.parse(JSON.stringify(e.sessionLog()))), { surface, field });
     expect(again.camera).toEqual(e.camera);
     const old = { ...e.sessionLog(), settings: { ...e.sessionLog().settings, trackball: undefined } };
@@ -189,5 +190,23 @@ describe("the comb's falloff, chosen during a session (issue 11)", () => {
     const log = new Engine({ surface, field, camera: cam }).sessionLog();
     const bad = { ...log, events: [{ type: 'command', name: 'comb', falloff: 1.5, t: 0 }] };
     expect(() => parseSessionLog(JSON.stringify(bad))).toThrow(/events\[0\]\.falloff/);
+  });
+});
+
+describe('wheel zoom', () => {
+  const wheel = (deltaY: number, t: number) => ({ type: 'wheel' as const, x: 400, y: 300, deltaY, t });
+  const zoomed = (version: 1 | 2 | 3) => {
+    const e = new Engine({ surface, field, camera: cam, trackball: version });
+    for (const [i, d] of [120, -360, 53, 900].entries()) e.handle(wheel(d, i));
+    return e;
+  };
+  it('from version 3 takes its factor from + - * / only; logs with 1 or 2 zoom with Math.exp as before', () => {
+    const expect3 = [120, -360, 53, 500].reduce((c, d) => zoom(c, exactExp(d * 0.0015)), cam);
+    const expect2 = [120, -360, 53, 500].reduce((c, d) => zoom(c, Math.exp(d * 0.0015)), cam);
+    expect(zoomed(3).camera).toEqual(expect3);
+    expect(zoomed(2).camera).toEqual(expect2);
+    expect(zoomed(1).camera).toEqual(expect2);
+    const e = zoomed(3);
+    expect(replay(parseSessionLog(JSON.stringify(e.sessionLog())), { surface, field }).camera).toEqual(e.camera);
   });
 });

@@ -154,7 +154,7 @@ export const SessionLogSchema = z.object({
     /** How the colour wheel's 30 px clearance is measured (see PickingVersion); absent: 1, as logs made before it. */
     picking: z.union([z.literal(1), z.literal(2), z.literal(3)]).optional(),
     /** How view turns were computed (see TrackballVersion); absent: 1, as logs made before it. */
-    trackball: z.union([z.literal(1), z.literal(2)]).optional(),
+    trackball: z.union([z.literal(1), z.literal(2), z.literal(3)]).optional(),
     /** What mirror carries to the other side (see MirrorVersion); absent: 1, as logs made before it. */
     mirroring: z.union([z.literal(1), z.literal(2)]).optional(),
     /** How a loaded mesh's distance field is computed (see MeshMathVersion); absent: 1, as logs made before it. */

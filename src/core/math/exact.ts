@@ -64,3 +64,34 @@ export function exactCbrt(x: number): number {
   const r = y * scale;
   return x < 0 ? -r : r;
 }
+
+const LN2_HI = 6.9314718036912381649e-1; // ln 2 split so that n * LN2_HI is exact
+const LN2_LO = 1.9082149292705877e-10;
+
+/** 2^n for an integer n in [-1074, 1023], by exact products of powers of two. */
+function pow2(n: number): number {
+  let r = 1,
+    b = n < 0 ? 0.5 : 2;
+  for (let k = Math.abs(n); k > 0; k >>= 1) {
+    if (k & 1) r *= b;
+    b *= b;
+  }
+  return r;
+}
+
+/**
+ * e^x from + - * / only, so every engine gives the same bits where Math.exp may differ in the
+ * last one (the wheel's zoom factor): x = n ln 2 + r with |r| <= ln 2 / 2, e^r by its Taylor
+ * series to r^20 (Horner; the next term is below 1e-22), times 2^n.
+ */
+export function exactExp(x: number): number {
+  if (Number.isNaN(x)) return x;
+  if (x > 709.78) return Infinity;
+  if (x < -745.2) return 0;
+  const n = Math.round(x / Math.LN2);
+  const r = x - n * LN2_HI - n * LN2_LO;
+  let s = 1;
+  for (let k = 20; k >= 1; k--) s = 1 + (r / k) * s;
+  // two steps where 2^n alone would leave the double range
+  return n > 1000 ? s * pow2(n - 1000) * pow2(1000) : n < -1000 ? s * pow2(n + 1000) * pow2(-1000) : s * pow2(n);
+}

@@ -97,10 +97,11 @@ function trackballPoint(cam: Camera, x: number, y: number): Vec3 {
  * How a turn is computed. 1: through Math.atan2, Math.cos and Math.sin, which Chromium and Node
  * round differently in the last bit, so a page log with turns replayed in Node drifts by about
  * 1e-15 cm (logs made before version 2 keep it). 2: the rotation's cosine and sine straight from
- * the two trackball points with + - * / and sqrt only, the same bits in every engine.
+ * the two trackball points with + - * / and sqrt only, the same bits in every engine. 3: turns
+ * as 2, and the wheel's zoom factor from exactExp instead of Math.exp (the same bits again).
  */
-export type TrackballVersion = 1 | 2;
-export const TRACKBALL_VERSION: TrackballVersion = 2;
+export type TrackballVersion = 1 | 2 | 3;
+export const TRACKBALL_VERSION: TrackballVersion = 3;
 
 /** Rodrigues rotation of v about the unit axis k, by the angle whose cosine and sine are given. */
 function rotateCS(v: Vec3, k: Vec3, c: number, s: number): Vec3 {

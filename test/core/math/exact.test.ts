@@ -1,8 +1,8 @@
-// math/exact.ts: acos, atan2 and cbrt from correctly rounded operations only, within a few
+// math/exact.ts: acos, atan2, cbrt and exp from correctly rounded operations only, within a few
 // units in the last place of the engine's own, with the same special values.
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { exactAcos, exactAtan2, exactCbrt } from '../../../src/core/math/exact.ts';
+import { exactAcos, exactAtan2, exactCbrt, exactExp } from '../../../src/core/math/exact.ts';
 import { runs } from '../../support/fc-runs.ts';
 
 const ulps = (a: number, b: number): number =>
@@ -45,5 +45,22 @@ describe('exact arithmetic stand-ins', () => {
     );
     for (const x of [0, -0, Infinity, -Infinity, 8, -27, 1e-300, 5e-324]) expect(exactCbrt(x)).toBe(Math.cbrt(x));
     expect(exactCbrt(NaN)).toBeNaN();
+  });
+
+  it('exp within 2 ulps of Math.exp on [-1, 1] (the wheel zoom), within 4 on [-700, 700]', () => {
+    fc.assert(
+      fc.property(fc.double({ min: -1, max: 1, noNaN: true }), (x) => {
+        expect(ulps(exactExp(x), Math.exp(x))).toBeLessThanOrEqual(2);
+      }),
+      { numRuns: runs(5000) },
+    );
+    fc.assert(
+      fc.property(fc.double({ min: -700, max: 700, noNaN: true }), (x) => {
+        expect(ulps(exactExp(x), Math.exp(x))).toBeLessThanOrEqual(4);
+      }),
+      { numRuns: runs(2000) },
+    );
+    expect([exactExp(0), exactExp(-0), exactExp(Infinity), exactExp(-Infinity)]).toEqual([1, 1, Infinity, 0]);
+    expect(exactExp(NaN)).toBeNaN();
   });
 });
