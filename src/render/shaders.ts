@@ -289,9 +289,11 @@ vec3 marschner(vec3 T, vec3 V, vec3 L, vec3 base, float shift) {
   float thH = 0.5 * (thI + thO);
   float cosD = max(cos(0.5 * (thO - thI)), 0.2);
   vec3 Lp = L - sinI * T, Vp = V - sinO * T;
-  float cosPhi = dot(Lp, Vp) * inversesqrt(max(dot(Lp, Lp) * dot(Vp, Vp), 1e-8));
+  // Rounding can take the cosine just past -1 (light and eye on opposite sides, as with the rim
+  // light): the square root below would then be NaN, and one NaN fragment blackens its OIT pixel.
+  float cosPhi = clamp(dot(Lp, Vp) * inversesqrt(max(dot(Lp, Lp) * dot(Vp, Vp), 1e-8)), -1.0, 1.0);
   float a = -0.07 + shift;
-  float r = lobe(thH - a, 0.16) * 0.25 * sqrt(0.5 + 0.5 * cosPhi);
+  float r = lobe(thH - a, 0.16) * 0.25 * sqrt(max(0.0, 0.5 + 0.5 * cosPhi));
   float tt = lobe(thH + 0.5 * a, 0.09) * exp(-3.65 * cosPhi - 3.98);
   float trt = lobe(thH + 1.5 * a, 0.3) * exp(17.0 * cosPhi - 16.78);
   vec3 tint = pow(base, vec3(0.5 / cosD));
