@@ -223,9 +223,11 @@ float hairAlpha(float coverage, float u, float side, float halfPx) {
 
 /**
  * Depth prepass of the hair. For level 3's blended hair: every pixel keeps only the nearest
- * strand. For OIT: pushed uPushCm back and only where the hair is nearly opaque, so the
- * transparent pass blends the front few millimetres of hair (and faint tips over what lies
- * behind them) while the hair deeper inside, hidden anyway, does not muddy the average.
+ * strand. For OIT: pushed uPushCm back and only where a strand is more than faint, so the
+ * transparent pass blends the front layer of hair (and faint tips over what lies behind them)
+ * while the hair deeper inside, hidden anyway, does not muddy the average. The bar is low: a
+ * strand a few tenths of a pixel wide (alpha about 0.3) must write, or pixels between such
+ * strands blend the dark inner hair while their neighbours do not, a salt-and-pepper of dark dots.
  */
 export const HAIR_PREPASS_FRAG = /* glsl */ `
 precision highp float;
@@ -237,7 +239,7 @@ in float vHalfPx;
 out vec4 fragColor;
 void main() {
 #ifdef OIT
-  if (hairAlpha(vCoverage, vU, vSide, vHalfPx) < 0.35) discard;
+  if (hairAlpha(vCoverage, vU, vSide, vHalfPx) < 0.15) discard;
 #endif
   fragColor = vec4(1.0);
 }

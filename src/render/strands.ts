@@ -11,8 +11,11 @@ import { ADDITIVE, mergeBounds, opacityCommon, type Lighting } from './lighting.
 
 /** Most ribbon pieces per 2 cm control segment; fewer when the hair is small on screen. */
 export const MAX_SUB = 4;
-/** Depth of hair the OIT pass blends behind the nearest nearly opaque strand, cm. */
-const OIT_DEPTH_CM = 0.3;
+/**
+ * Depth of hair the OIT pass blends behind the nearest strand of the prepass, cm: deep enough that
+ * a stray strand in front of a lock does not hide the lock (its pixels would show the background).
+ */
+const OIT_DEPTH_CM = 0.8;
 /** Target on-screen length of one ribbon piece, px. */
 const PIECE_PX = 8;
 
