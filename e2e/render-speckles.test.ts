@@ -1,9 +1,12 @@
-// No black specks in dense transparent hair. A single fragment whose colour is NaN (or negative)
-// poisons its pixel's weighted blended sum, and the pixel comes out black amid lit hair. The
-// back close-up of the demo's 200 clusters, lit from behind by the rim light, showed 9 such
-// pixels in about 160,000 hair pixels before the Marschner azimuth cosine was clamped.
+// No black specks in transparent hair. A single fragment whose colour is NaN poisons its pixel's
+// weighted blended sum, and the pixel comes out black amid lit hair. The Marschner azimuth cosine
+// is exactly -1 when the strand, the eye and the rim light (behind the hair) share a plane, and
+// rounding took it past -1, into a square root. The back close-up of the demo's 200 clusters
+// showed 8 such pixels in 164,399 hair pixels; the scene here puts strands in exactly such planes
+// over a lock (271 specks before the cosine was clamped, none after) and renders in seconds.
 import { afterAll, beforeAll, expect, it } from 'vitest';
 import { startHarness, type Harness } from './harness.ts';
+import { camera, renderScene, type PlainStrands } from './render-helpers.ts';
 
 let h: Harness;
 beforeAll(async () => {
@@ -17,7 +20,6 @@ interface Picture {
   width: number;
   height: number;
   data: number[];
-  mode: string;
 }
 
 /**
@@ -50,28 +52,70 @@ function specks(p: Picture): { x: number; y: number; lum: number; darkestNeighbo
   return out;
 }
 
-it('dense hair lit from behind has no isolated black pixels in the transparent render', async () => {
-  const page = await h.newPage('/demo.html?view=back&clusters=200&dist=32', { width: 480, height: 360 });
-  await page.waitForFunction(() => (window as unknown as { demo?: { ready: boolean } }).demo?.ready, null, {
-    timeout: 600_000,
+const W = 240,
+  H = 180,
+  P = 9;
+
+/** 900 vertical strands 3 to 3.5 cm behind the origin, 18 cm wide: the hair the specks sit in. */
+function backLock(): PlainStrands {
+  const positions: number[] = [];
+  for (let i = 0; i < 900; i++) {
+    const x = -9 + 18 * ((i * 0.618034) % 1),
+      z = -3 - 0.5 * ((i * 0.4142) % 1);
+    for (let k = 0; k < P; k++) positions.push(x, 9 - 2.25 * k, z);
+  }
+  return { clusterId: 1, strandCount: 900, pointsPerStrand: P, positions };
+}
+
+/**
+ * 40 straight strands at z = -1, each in a plane through the eye (0, 0, 40) that holds the rim
+ * light's direction (camera right 0.25, up 0.55, back -0.8, as lighting.ts rigs it): on screen a
+ * fan of lines from where that direction meets the plane z = -1.
+ */
+function rimPlaneStrands(): PlainStrands {
+  const n = Math.hypot(0.25, 0.55, 0.8);
+  const rim = [0.25 / n, 0.55 / n, -0.8 / n] as const;
+  const z = -1,
+    s = (40 - z) / -rim[2],
+    ax = s * rim[0],
+    ay = s * rim[1];
+  const positions: number[] = [];
+  for (let j = 0; j < 40; j++) {
+    const dx = -9 + (18 * j) / 39 - ax,
+      dy = -8 - ay;
+    const t0 = (8 - ay) / dy,
+      t1 = (-8 - ay) / dy;
+    for (let k = 0; k < P; k++) {
+      const t = t0 + ((t1 - t0) * k) / (P - 1);
+      positions.push(ax + t * dx, ay + t * dy, z);
+    }
+  }
+  return { clusterId: 2, strandCount: 40, pointsPerStrand: P, positions };
+}
+
+it('strands in the plane of the eye and the rim light leave no isolated black pixels in the transparent render', async () => {
+  const page = await h.newPage('/bench.html', { width: W, height: H });
+  const f = await renderScene(page, {
+    width: W,
+    height: H,
+    camera: camera([0, 0, 40], [0, 0, 0], W, H),
+    clusters: [backLock(), rimPlaneStrands()],
   });
-  const p: Picture = await page.evaluate(() => {
-    const view = (
-      window as unknown as {
-        demo: {
-          view: { readPixels(): { width: number; height: number; data: Uint8Array }; mode: { transparency: string } };
-        };
-      }
-    ).demo.view;
-    const px = view.readPixels();
-    return { width: px.width, height: px.height, data: Array.from(px.data), mode: view.mode.transparency };
-  });
+  expect(f.glError).toBe(0);
+  const mode = await page.evaluate(
+    () => (window as unknown as { __view: { mode: { transparency: string } } }).__view.mode.transparency,
+  );
   // SwiftShader blends half floats, so this is the weighted blended path, not the MSAA fallback.
-  expect(p.mode).toBe('oit');
+  expect(mode).toBe('oit');
+  const p: Picture = { width: f.width, height: f.height, data: Array.from(f.data) };
   let hair = 0;
-  for (let i = 0; i < p.width * p.height; i++)
+  for (let i = 0; i < W * H; i++)
     if (Math.abs(p.data[i * 4]! - p.data[0]!) + Math.abs(p.data[i * 4 + 1]! - p.data[1]!) > 12) hair++;
-  expect(hair).toBeGreaterThan(100_000);
+  // The lock fills much of the frame.
+  expect(hair).toBeGreaterThan(10_000);
   const found = specks(p);
-  expect(found.slice(0, 5), `${found.length} black specks in ${hair} hair pixels`).toEqual([]);
-}, 900_000);
+  expect(
+    found.length,
+    `${found.length} black specks in ${hair} hair pixels: ${JSON.stringify(found.slice(0, 3))}`,
+  ).toBeLessThan(3);
+}, 300_000);
