@@ -16,7 +16,9 @@ import { unitDirections } from '../math/directions.ts';
 import type { DistanceField } from '../surface/distance-field.ts';
 import type { FillRoots } from './fill-roots.ts';
 import type { Sampled } from './fill-sample.ts';
-import { STRAND_MARGIN_CM, inBox } from './generate.ts';
+import { GridDistanceField } from '../surface/distance-field.ts';
+import { STRAND_MARGIN_CM } from './generate.ts';
+import { spatialOrder } from './fill-order.ts';
 import { nearMask } from './near-mask.ts';
 import { sectorOf, trimStrand } from './strand-length.ts';
 
@@ -24,6 +26,12 @@ import { sectorOf, trimStrand } from './strand-length.ts';
 export const FILL_REACH_CM = 7;
 /** At most this many clusters shape one fill strand (the nearest; fillLayout keeps them in three locals). */
 export const FILL_NEIGHBOURS = 3;
+/**
+ * A neighbour's weight less this fraction of the nearest one's (never below zero): the third
+ * nearest often weighs a tenth of the nearest, costs as much to shape and makes every edit reach
+ * farther; with the cutoff it fades out instead.
+ */
+export const FILL_CUTOFF = 0.25;
 /** A curve farther than this from the head (cm) starts leaving the fill root's frame... */
 export const FILL_LIFT_CM = 1.5;
 /** ...and is only shifted, no longer turned, this much farther out (cm). */
@@ -171,16 +179,87 @@ export function fillLayout(style: Hairstyle, pool: FillRoots): FillLayout {
   if (pool.count === 0 || nc === 0)
     return { roots: new Int32Array(0), nb: new Int32Array(0), w: new Float64Array(0), groups: [] };
   const cells = candidateCells(style, pool);
-  const { lx, ly, lz, dx, dy, dz, start, list } = cells;
-  const h = LAYOUT_CELL_CM;
-  const reach2 = FILL_REACH_CM * FILL_REACH_CM;
   const limit = (density * maxDensity) / DEFAULT_DENSITY;
-  const P = pool.positions;
   const keptRoot = new Int32Array(pool.count),
     keptNb = new Int32Array(pool.count * K),
     keptW = new Float64Array(pool.count * K);
+  // roots in space-filling order: each group's strands then lie side by side (fill-order.ts)
+  const kept = assignRoots(
+    pool,
+    spatialOrder(pool),
+    cells,
+    { cx, cy, cz, rad, cd },
+    density,
+    limit,
+    keptRoot,
+    keptNb,
+    keptW,
+  );
+  // counting sort by nearest cluster
+  const n = kept;
+  const counts = new Int32Array(nc + 1);
+  for (let r = 0; r < n; r++) counts[keptNb[r * K]! + 1]!++;
+  const starts = new Int32Array(nc + 1);
+  for (let i = 1; i <= nc; i++) starts[i] = starts[i - 1]! + counts[i - 1]!;
+  const fillAt = starts.slice();
+  const roots = new Int32Array(n),
+    nb = new Int32Array(n * K),
+    ww = new Float64Array(n * K);
+  for (let r = 0; r < n; r++) {
+    const g = keptNb[r * K]!;
+    const o = fillAt[g + 1]!++;
+    roots[o] = keptRoot[r]!;
+    for (let j = 0; j < K; j++) {
+      nb[o * K + j] = keptNb[r * K + j]!;
+      ww[o * K + j] = keptW[r * K + j]!;
+    }
+  }
+  const groups: FillLayout['groups'][number][] = [];
+  const seen = new Int32Array(nc).fill(-1);
+  for (let i = 0; i < nc; i++) {
+    const start = starts[i + 1]!,
+      end = start + counts[i + 1]!;
+    if (end <= start) continue;
+    // the clusters the group's strands depend on, in index order
+    const deps: number[] = [];
+    for (let q = start * K; q < end * K; q++) {
+      const c = nb[q]!;
+      if (c >= 0 && seen[c] !== i) {
+        seen[c] = i;
+        deps.push(c);
+      }
+    }
+    deps.sort((a, b) => a - b);
+    groups.push({ cluster: i, start, end, deps: Int32Array.from(deps) });
+  }
+  return { roots, nb, w: ww, groups };
+}
+
+/**
+ * The hot loop of fillLayout on its own (a function of its own is optimized whole, not entered
+ * mid-loop and dropped at its end on every build): each root in `order` that its rank lets grow
+ * gets its three nearest clusters and weights in keptRoot / keptNb / keptW; returns how many.
+ */
+function assignRoots(
+  pool: FillRoots,
+  order: Int32Array,
+  cells: ReturnType<typeof candidateCells>,
+  cl: { cx: Float64Array; cy: Float64Array; cz: Float64Array; rad: Float64Array; cd: Float64Array },
+  density: number,
+  limit: number,
+  keptRoot: Int32Array,
+  keptNb: Int32Array,
+  keptW: Float64Array,
+): number {
+  const K = FILL_NEIGHBOURS;
+  const { lx, ly, lz, dx, dy, dz, start, list } = cells;
+  const { cx, cy, cz, rad, cd } = cl;
+  const h = LAYOUT_CELL_CM;
+  const reach2 = FILL_REACH_CM * FILL_REACH_CM;
+  const P = pool.positions;
   let kept = 0;
-  for (let r = 0; r < pool.count; r++) {
+  for (let t = 0; t < pool.count; t++) {
+    const r = order[t]!;
     const rank = pool.rank[r]!;
     if (!(rank < limit)) continue; // too sparse to grow even beside the densest cluster
     const x = P[3 * r]!,
@@ -229,9 +308,20 @@ export function fillLayout(style: Hairstyle, pool: FillRoots): FillLayout {
       }
     }
     if (inside || i0 < 0) continue;
-    const w0 = weightOf(d0),
-      w1 = i1 >= 0 ? weightOf(d1) : 0,
-      w2 = i2 >= 0 ? weightOf(d2) : 0;
+    // less the cutoff's share of the nearest's weight: a far neighbour's weight falls smoothly to
+    // zero before it counts, so a cluster shapes (and an edit of it reshapes) only fill near it
+    const raw0 = weightOf(d0);
+    const cut = FILL_CUTOFF * raw0;
+    const w0 = raw0 - cut;
+    let w1 = i1 >= 0 ? weightOf(d1) - cut : 0,
+      w2 = i2 >= 0 ? weightOf(d2) - cut : 0;
+    if (!(w1 > 0)) {
+      i1 = i2 = -1;
+      w1 = w2 = 0;
+    } else if (!(w2 > 0)) {
+      i2 = -1;
+      w2 = 0;
+    }
     const sw = w0 + w1 + w2;
     let rho = (w0 / sw) * cd[i0]!;
     if (i1 >= 0) rho += (w1 / sw) * cd[i1]!;
@@ -248,44 +338,7 @@ export function fillLayout(style: Hairstyle, pool: FillRoots): FillLayout {
     keptW[o + 2] = i2 >= 0 ? w2 / sw : 0;
     kept++;
   }
-  // counting sort by nearest cluster
-  const n = kept;
-  const counts = new Int32Array(nc + 1);
-  for (let r = 0; r < n; r++) counts[keptNb[r * K]! + 1]!++;
-  const starts = new Int32Array(nc + 1);
-  for (let i = 1; i <= nc; i++) starts[i] = starts[i - 1]! + counts[i - 1]!;
-  const fillAt = starts.slice();
-  const roots = new Int32Array(n),
-    nb = new Int32Array(n * K),
-    ww = new Float64Array(n * K);
-  for (let r = 0; r < n; r++) {
-    const g = keptNb[r * K]!;
-    const o = fillAt[g + 1]!++;
-    roots[o] = keptRoot[r]!;
-    for (let j = 0; j < K; j++) {
-      nb[o * K + j] = keptNb[r * K + j]!;
-      ww[o * K + j] = keptW[r * K + j]!;
-    }
-  }
-  const groups: FillLayout['groups'][number][] = [];
-  const seen = new Int32Array(nc).fill(-1);
-  for (let i = 0; i < nc; i++) {
-    const start = starts[i + 1]!,
-      end = start + counts[i + 1]!;
-    if (end <= start) continue;
-    // the clusters the group's strands depend on, in index order
-    const deps: number[] = [];
-    for (let q = start * K; q < end * K; q++) {
-      const c = nb[q]!;
-      if (c >= 0 && seen[c] !== i) {
-        seen[c] = i;
-        deps.push(c);
-      }
-    }
-    deps.sort((a, b) => a - b);
-    groups.push({ cluster: i, start, end, deps: Int32Array.from(deps) });
-  }
-  return { roots, nb, w: ww, groups };
+  return kept;
 }
 
 /** A 32-bit hash of two integers (deterministic per root and point, no generator state to keep). */
@@ -299,6 +352,10 @@ function hash2(a: number, b: number): number {
 }
 
 const grad = new Float64Array(3);
+/** Read once: an imported binding read per point costs a getter call under some loaders. */
+const MARGIN = STRAND_MARGIN_CM;
+/** A push out of the head shorter than this (cm) is not checked again. */
+const SHORT_STEP_CM = 0.05;
 
 const flatOf = new WeakMap<readonly FillSource[], Float64Array>();
 /** Root xyz, root normal xyz, frizz, colour rgb, radius (and a spare) per cluster, made once per cluster list. */
@@ -345,25 +402,43 @@ export function shapeFill(
 ): void {
   const K = FILL_NEIGHBOURS;
   const P = pool.positions,
-    N = pool.normals;
+    N = pool.normals,
+    NB = layout.nb,
+    WW = layout.w,
+    ROOTS = layout.roots;
   const DIRS = unitDirections();
-  const mask = nearMask(field, STRAND_MARGIN_CM).grid;
+  const mask = nearMask(field, MARGIN).grid;
   const bits = mask?.bits;
   const [mox, moy, moz] = mask?.origin ?? [0, 0, 0];
   const minv = mask?.inv ?? 0;
   const [mcx, mcy, mcz] = mask?.cells ?? [0, 0, 0];
-  const acc = new Float64Array(3 * n);
+  // the field's grid read inline (the same arithmetic as GridDistanceField.distance), so a point
+  // the mask cannot clear costs one trilinear lookup and a gradient only when it is too close
+  const G = field instanceof GridDistanceField ? field.grid : null;
+  const gv = G?.values;
+  const [gox, goy, goz] = G?.origin ?? [0, 0, 0];
+  const [gnx, gny, gnz] = G?.dims ?? [0, 0, 0];
+  const ginv = G ? 1 / G.cell : 0;
+  const gsz = gnx * gny;
+  const box = field.bounds;
+  const bx0 = box ? box.min[0] : -Infinity,
+    by0 = box ? box.min[1] : -Infinity,
+    bz0 = box ? box.min[2] : -Infinity,
+    bx1 = box ? box.max[0] : Infinity,
+    by1 = box ? box.max[1] : Infinity,
+    bz1 = box ? box.max[2] : Infinity;
+  const acc = scratchOf(3 * n);
   // per cluster, flat: root, root normal, frizz, colour (read once per strand and neighbour)
   const flat = flatSources(cs);
   for (let q = from; q < to; q++) {
-    const root = layout.roots[q]!;
+    const root = ROOTS[q]!;
     const rx = P[3 * root]!,
       ry = P[3 * root + 1]!,
       rz = P[3 * root + 2]!;
     const nx = N[3 * root]!,
       ny = N[3 * root + 1]!,
       nz = N[3 * root + 2]!;
-    for (let i = 0; i < acc.length; i++) acc[i] = 0;
+    for (let i = 0; i < 3 * n; i++) acc[i] = 0;
     let frizz = 0,
       keep = 0, // strand cuts: the fraction of its curve the strand keeps, blended
       cutNear = false,
@@ -371,9 +446,9 @@ export function shapeFill(
       cg = 0,
       cb = 0;
     for (let j = 0; j < K; j++) {
-      const ci = layout.nb[q * K + j]!;
+      const ci = NB[q * K + j]!;
       if (ci < 0) break;
-      const w = layout.w[q * K + j]!;
+      const w = WW[q * K + j]!;
       const S = sampled[ci] ?? (sampled[ci] = sample(ci));
       const fo = 12 * ci;
       frizz += w * flat[fo + 6]!;
@@ -401,8 +476,9 @@ export function shapeFill(
       const ddx = rx - flat[fo]!,
         ddy = ry - flat[fo + 1]!,
         ddz = rz - flat[fo + 2]!;
-      if (S.rim) cutNear = true;
-      keep += w * (S.rim ? rimAt(S.rim, ddx, ddy, ddz) : 1);
+      const rim = S.rim;
+      if (rim) cutNear = true;
+      keep += w * (rim ? rimAt(rim, ddx, ddy, ddz) : 1);
       const so = S.o,
         sb = S.bend;
       for (let k = 0; k < n; k++) {
@@ -420,7 +496,8 @@ export function shapeFill(
           acc[3 * k + 2] += w * oz;
         }
       }
-      if (S.twist) {
+      const tw = S.twist;
+      if (tw) {
         // twist turns the part of the root's offset within the cluster's radius about the curve
         const dl = Math.sqrt(ddx * ddx + ddy * ddy + ddz * ddz);
         const radius = flat[fo + 10]!;
@@ -428,9 +505,9 @@ export function shapeFill(
         const ex = ddx * clip,
           ey = ddy * clip,
           ez = ddz * clip;
-        const sin = S.twist.sin,
-          cos = S.twist.cos,
-          ax3 = S.twist.axis;
+        const sin = tw.sin,
+          cos = tw.cos,
+          ax3 = tw.axis;
         for (let k = 1; k < n; k++) {
           const sn = sin[k]!,
             co = cos[k]!;
@@ -455,9 +532,9 @@ export function shapeFill(
     const o0 = o;
     for (let k = 0; k < n; k++) {
       if (k > 0 && step > 0) {
-        const bits = hash2(root, k);
-        const di = (bits >>> 16) * 3;
-        const y = ((bits & 0xffff) / 65536) * step;
+        const h = hash2(root, k);
+        const di = (h >>> 16) * 3;
+        const y = ((h & 0xffff) / 65536) * step;
         fx += y * DIRS[di]!;
         fy += y * DIRS[di + 1]!;
         fz += y * DIRS[di + 2]!;
@@ -472,25 +549,81 @@ export function shapeFill(
       let x = rx + acc[3 * k]! + fx,
         y = ry + acc[3 * k + 1]! + fy,
         z = rz + acc[3 * k + 2]! + fz;
-      if (k > 0) {
-        // the mask's byte inline: most points lie in cells that cannot reach the margin
+      // inside the field's box (inBox) and in a cell the mask cannot clear: most points are neither
+      if (k > 0 && x >= bx0 && y >= by0 && z >= bz0 && x <= bx1 && y <= by1 && z <= bz1) {
         let look = true;
         if (bits) {
-          const gx = (x - mox) * minv,
-            gy = (y - moy) * minv,
-            gz = (z - moz) * minv;
-          if (gx >= 0 && gy >= 0 && gz >= 0 && gx < mcx && gy < mcy && gz < mcz)
-            look = bits[Math.floor(gx) + mcx * (Math.floor(gy) + mcy * Math.floor(gz))] === 1;
+          const mx = (x - mox) * minv,
+            my = (y - moy) * minv,
+            mz = (z - moz) * minv;
+          if (mx >= 0 && my >= 0 && mz >= 0 && mx < mcx && my < mcy && mz < mcz)
+            look = bits[Math.floor(mx) + mcx * (Math.floor(my) + mcy * Math.floor(mz))] === 1;
         }
-        // the first gradient's distance is the field's distance (the same interpolation)
-        if (look && inBox(field, x, y, z, 0))
+        if (look)
           for (let it = 0; it < 3; it++) {
-            const d = field.gradient(x, y, z, grad);
-            if (!(d < STRAND_MARGIN_CM)) break;
-            const s = STRAND_MARGIN_CM - d;
+            const ux = (x - gox) * ginv,
+              uy = (y - goy) * ginv,
+              uz = (z - goz) * ginv;
+            let d: number;
+            if (gv && ux >= 0 && uy >= 0 && uz >= 0 && ux <= gnx - 1 && uy <= gny - 1 && uz <= gnz - 1) {
+              // one trilinear lookup gives the distance and, only where the point is too close, the
+              // gradient from the same eight corners (GridDistanceField's arithmetic)
+              const i = Math.min(Math.floor(ux), gnx - 2),
+                jj = Math.min(Math.floor(uy), gny - 2),
+                kk = Math.min(Math.floor(uz), gnz - 2);
+              const tx = ux - i,
+                ty = uy - jj,
+                tz = uz - kk;
+              const c = i + gnx * jj + gsz * kk;
+              const v000 = gv[c]!,
+                v100 = gv[c + 1]!,
+                v010 = gv[c + gnx]!,
+                v110 = gv[c + gnx + 1]!,
+                v001 = gv[c + gsz]!,
+                v101 = gv[c + gsz + 1]!,
+                v011 = gv[c + gsz + gnx]!,
+                v111 = gv[c + gsz + gnx + 1]!;
+              const c00 = v000 + (v100 - v000) * tx,
+                c10 = v010 + (v110 - v010) * tx,
+                c01 = v001 + (v101 - v001) * tx,
+                c11 = v011 + (v111 - v011) * tx;
+              const c0 = c00 + (c10 - c00) * ty,
+                c1 = c01 + (c11 - c01) * ty;
+              d = c0 + (c1 - c0) * tz;
+              if (!(d < MARGIN)) break;
+              const wx = 1 - tx,
+                wy = 1 - ty,
+                wz = 1 - tz;
+              let gx =
+                (v100 - v000) * wy * wz + (v110 - v010) * ty * wz + (v101 - v001) * wy * tz + (v111 - v011) * ty * tz;
+              let gy =
+                (v010 - v000) * wx * wz + (v110 - v100) * tx * wz + (v011 - v001) * wx * tz + (v111 - v101) * tx * tz;
+              let gz =
+                (v001 - v000) * wx * wy + (v101 - v100) * tx * wy + (v011 - v010) * wx * ty + (v111 - v110) * tx * ty;
+              const l = Math.sqrt(gx * gx + gy * gy + gz * gz);
+              if (l > 1e-12) {
+                gx /= l;
+                gy /= l;
+                gz /= l;
+              } else {
+                gx = 0;
+                gy = 1;
+                gz = 0;
+              }
+              grad[0] = gx;
+              grad[1] = gy;
+              grad[2] = gz;
+            } else {
+              d = field.gradient(x, y, z, grad);
+              if (!(d < MARGIN)) break;
+            }
+            const s = MARGIN - d;
             x += grad[0]! * s;
             y += grad[1]! * s;
             z += grad[2]! * s;
+            // a short step lands within a hair of the margin (the field is nearly linear across a
+            // cell): no second look, which cost as much again; deep points are looked at again
+            if (s < SHORT_STEP_CM) break;
           }
       }
       out[o++] = x;
@@ -503,6 +636,13 @@ export function shapeFill(
     colours[ci + 1] = cg;
     colours[ci + 2] = cb;
   }
+}
+
+let scratch = new Float64Array(64);
+/** A zeroed-on-use accumulator of at least len doubles, kept between calls. */
+function scratchOf(len: number): Float64Array {
+  if (scratch.length < len) scratch = new Float64Array(len);
+  return scratch;
 }
 
 /** The cut length of a cluster's edge strands on the side of it where a fill root lies (offset d from its root). */
