@@ -79,7 +79,12 @@ export class FillPool {
     const theirs = layoutPart(layout, pointsOf, 0, split, true);
     const job = this.nextJob++;
     const reply = new Promise<FillResultMessage>((resolve, reject) => this.pending.set(job, { resolve, reject }));
-    this.worker.post({ type: 'fill-job', job, clusters: clusters.map(sourceOf), part: theirs });
+    // the part's root lists were copied for the worker: moved, not copied again (this thread keeps
+    // only the group table, which says where each group lies in the worker's buffer)
+    this.worker.post(
+      { type: 'fill-job', job, clusters: clusters.map(sourceOf), part: { ...theirs, groups: theirs.groups.slice() } },
+      [theirs.roots.buffer as ArrayBuffer, theirs.nb.buffer as ArrayBuffer, theirs.w.buffer as ArrayBuffer],
+    );
     const mine = layoutPart(layout, pointsOf, split, G, false);
     const own = local(mine);
     const r = await reply;

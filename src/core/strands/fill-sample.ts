@@ -15,6 +15,8 @@ export interface Sampled {
   readonly o: Float64Array;
   /** Weight of the turn into the fill root's frame per sample: 1 on the head, fading to 0 as the curve leaves it. */
   readonly bend: Float64Array;
+  /** How many leading samples have bend above 0 (bend never rises again: the rest are only shifted). */
+  readonly turned: number;
   /** Sine and cosine of the cumulative twist and the segment axis per sample, when the cluster is twisted. */
   readonly twist: { readonly sin: Float64Array; readonly cos: Float64Array; readonly axis: Float64Array } | null;
   /** Strand cuts at the cluster's edge per sector round its root, with the root plane's axes; null when uncut. */
@@ -81,5 +83,7 @@ export function sampleCluster(c: SampleSource, n: number, field: DistanceField):
     twist = { sin, cos, axis };
   }
   const lengths = rimLengths(c);
-  return { o, bend, twist, rim: lengths ? { lengths, axes: rootAxes(c.rootNormal) } : null };
+  let turned = 0;
+  while (turned < n && bend[turned]! > 0) turned++;
+  return { o, bend, turned, twist, rim: lengths ? { lengths, axes: rootAxes(c.rootNormal) } : null };
 }

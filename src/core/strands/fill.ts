@@ -29,9 +29,10 @@ export const FILL_NEIGHBOURS = 3;
 /**
  * A neighbour's weight less this fraction of the nearest one's (never below zero): the third
  * nearest often weighs a tenth of the nearest, costs as much to shape and makes every edit reach
- * farther; with the cutoff it fades out instead.
+ * farther; with the cutoff it fades out smoothly instead. (0.25 let the bob's nape fill hang past
+ * its 3 cm bound below the cut.)
  */
-export const FILL_CUTOFF = 0.25;
+export const FILL_CUTOFF = 0.15;
 /** A curve farther than this from the head (cm) starts leaving the fill root's frame... */
 export const FILL_LIFT_CM = 1.5;
 /** ...and is only shifted, no longer turned, this much farther out (cm). */
@@ -480,21 +481,22 @@ export function shapeFill(
       if (rim) cutNear = true;
       keep += w * (rim ? rimAt(rim, ddx, ddy, ddz) : 1);
       const so = S.o,
-        sb = S.bend;
-      for (let k = 0; k < n; k++) {
+        sb = S.bend,
+        turned = S.turned;
+      // turned into the root's frame while on the head, then only carried across (no test per point)
+      for (let k = 0; k < turned; k++) {
         const ox = so[3 * k]!,
           oy = so[3 * k + 1]!,
           oz = so[3 * k + 2]!;
         const b = sb[k]!;
-        if (b > 0) {
-          acc[3 * k] += w * (ox + b * (q00 * ox + q01 * oy + q02 * oz - ox));
-          acc[3 * k + 1] += w * (oy + b * (q10 * ox + q11 * oy + q12 * oz - oy));
-          acc[3 * k + 2] += w * (oz + b * (q20 * ox + q21 * oy + q22 * oz - oz));
-        } else {
-          acc[3 * k] += w * ox;
-          acc[3 * k + 1] += w * oy;
-          acc[3 * k + 2] += w * oz;
-        }
+        acc[3 * k] += w * (ox + b * (q00 * ox + q01 * oy + q02 * oz - ox));
+        acc[3 * k + 1] += w * (oy + b * (q10 * ox + q11 * oy + q12 * oz - oy));
+        acc[3 * k + 2] += w * (oz + b * (q20 * ox + q21 * oy + q22 * oz - oz));
+      }
+      for (let k = turned; k < n; k++) {
+        acc[3 * k] += w * so[3 * k]!;
+        acc[3 * k + 1] += w * so[3 * k + 1]!;
+        acc[3 * k + 2] += w * so[3 * k + 2]!;
       }
       const tw = S.twist;
       if (tw) {
