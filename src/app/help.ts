@@ -45,7 +45,7 @@ const BUTTONS: [string, string][] = [
   ['Undo, Redo', 'as Ctrl+Z and Ctrl+Shift+Z'],
   ['1, 2, 3, Eraser', 'the level and the eraser end for mouse and touch (keys 1, 2, 3 and E)'],
   ['Log', 'download the session log (npx hairsketch replay it)'],
-  ['Fill, Mirror, x', 'fill; mirror (F, M); its axis (Shift+M)'],
+  ['Fill, Mirror, x, Comb', "fill; mirror (F, M); its axis (Shift+M); the comb's falloff (C)"],
   ['USD, USD guides, Alembic', 'export strands, or control curves'],
   ['OBJ, OBJ (m)', 'strands as polylines, in cm or m'],
   ['PNG, Sheet', 'a clean picture, or four views in one'],

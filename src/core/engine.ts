@@ -32,11 +32,12 @@ import { SessionLogError } from './io/session.ts';
 import { type EmbeddedMesh, embeddedMeshJson, readMesh } from './io/project.ts';
 import { framingCamera, meshScene, type Scene } from './io/project-surface.ts';
 import { DEFAULT_FILL } from './hair/hairstyle.ts';
-import { type MirrorPlane, mirrorEffect } from './hair/mirror.ts';
+import { MIRROR_VERSION, type MirrorPlane, type MirrorVersion, mirrorEffect } from './hair/mirror.ts';
 import { computeFeedback, type Feedback, sameFeedback, wheelAfter } from './engine/feedback.ts';
 import { keyAction, type EngineAction } from './engine/keys.ts';
 import { liveRow, previewDue } from './engine/live.ts';
 import { SessionRecorder } from './engine/recorder.ts';
+import { exactExp } from './math/exact.ts';
 
 /**
  * How a loaded mesh's distance field is computed: 1 with Math.acos and Math.cbrt (whose last bit
@@ -53,6 +54,11 @@ export { LEVEL3_HAIR_OPACITY } from './engine/feedback.ts';
 export const MAX_STROKE_SAMPLES = 20_000;
 /** Wheel zoom: factor e^(deltaY * this). */
 const WHEEL_ZOOM = 0.0015;
+/** The zoom of one wheel event; from trackball version 3 the same bits in the page and in Node. */
+const wheelFactor = (deltaY: number, version: TrackballVersion): number => {
+  const x = Math.max(-500, Math.min(500, deltaY)) * WHEEL_ZOOM;
+  return version >= 3 ? exactExp(x) : Math.exp(x);
+};
 
 export interface EngineOptions {
   readonly surface: Surface;
@@ -83,6 +89,8 @@ export interface EngineOptions {
   readonly picking?: PickingVersion;
   /** How view turns are computed (default the newest); a replayed log names its own. */
   readonly trackball?: TrackballVersion;
+  /** What mirror carries to the other side (default the newest); a replayed log names its own. */
+  readonly mirroring?: MirrorVersion;
   /** How a loaded mesh's distance field is computed (default the newest); a replayed log names its own. */
   readonly meshMath?: MeshMathVersion;
   /** Undo and redo steps to start with (an autosaved session); its present is the style. */
@@ -137,7 +145,7 @@ export class Engine {
   private readonly taps: TapTracker;
   private readonly listeners = new Set<() => void>();
   private readonly followHead: boolean;
-  private readonly comb: CombSettings | undefined;
+  private comb: CombSettings | undefined;
   private readonly strandCuts: boolean;
   private readonly newFill: boolean;
   private mirrorPlane: MirrorPlane | null;
@@ -148,6 +156,7 @@ export class Engine {
   private readonly fillOf = (style: Hairstyle): ReadonlyMap<number, FillGroup> =>
     (this.fillCache ??= new FillCache(this.surface.mesh, this.field)).update(style);
   private readonly turns: TrackballVersion;
+  private readonly mirroring: MirrorVersion;
   /** How meshes loaded in this session get their distance field (the page builds it the same way). */
   readonly meshMath: MeshMathVersion;
 
@@ -178,6 +187,7 @@ export class Engine {
     this.recognize = opts.recognize ?? ((s) => recognizeGesture(s, recognizer));
     this.picking = opts.picking ?? PICKING_VERSION;
     this.turns = opts.trackball ?? TRACKBALL_VERSION;
+    this.mirroring = opts.mirroring ?? MIRROR_VERSION;
     this.meshMath = opts.meshMath ?? MESH_MATH_VERSION;
     this.taps = new TapTracker(this.picking >= 2);
     this.cam = opts.camera;
@@ -209,6 +219,7 @@ export class Engine {
         recognizer,
         picking: this.picking,
         ...(this.turns !== 1 ? { trackball: this.turns } : {}),
+        ...(this.mirroring !== 1 ? { mirroring: this.mirroring } : {}),
         ...(this.meshMath === 2 ? { meshMath: 2 as const } : {}),
       },
       style: opts.style,
@@ -226,7 +237,7 @@ export class Engine {
 
   /** The stroke's result with its effect mirrored too, when mirror is on. */
   private mirrored(pre: Hairstyle, out: Hairstyle): Hairstyle {
-    return this.mirrorPlane && out !== pre ? mirrorEffect(pre, out, this.mirrorPlane) : out;
+    return this.mirrorPlane && out !== pre ? mirrorEffect(pre, out, this.mirrorPlane, this.mirroring) : out;
   }
 
   /** Fill on or off for the committed hairstyle: an undo step of its own. */
@@ -313,8 +324,7 @@ export class Engine {
         this.onKey(ev);
         break;
       case 'wheel':
-        if (finite(ev.deltaY))
-          this.cam = zoom(this.cam, Math.exp(Math.max(-500, Math.min(500, ev.deltaY)) * WHEEL_ZOOM));
+        if (finite(ev.deltaY)) this.cam = zoom(this.cam, wheelFactor(ev.deltaY, this.turns));
         break;
       case 'resize':
         this.cam = withViewport(this.cam, Math.round(ev.width), Math.round(ev.height));
@@ -419,6 +429,10 @@ export class Engine {
       case 'mirror':
         if (ev.axis && ev.at !== undefined) this.mirrorAt = { axis: ev.axis, at: ev.at };
         this.mirrorPlane = (ev.on ?? !this.mirrorPlane) ? this.mirrorAt : null;
+        break;
+      case 'comb':
+        // the 3D comb with this falloff for the strokes that follow (not an undo step: a setting)
+        if (ev.falloff !== undefined) this.comb = { falloff: ev.falloff };
         break;
     }
   }
@@ -612,6 +626,7 @@ export class Engine {
       canRedo: this.history.canRedo,
       fill: this.committed.fill?.on === true,
       mirror: this.mirrorPlane,
+      comb: this.comb?.falloff ?? null,
     });
   }
 
@@ -672,6 +687,7 @@ export function replay(
     recognizer: log.settings.recognizer ?? 1,
     picking: log.settings.picking ?? 1,
     trackball: log.settings.trackball ?? 1,
+    mirroring: log.settings.mirroring ?? 1,
     meshMath: log.settings.meshMath ?? 1,
     tools,
   });
