@@ -1,10 +1,14 @@
 // Time to the first stroke: the built site (npm run build) served statically, opened in headless
 // Chromium; from navigation to the head drawn and input accepted (the page's own readyAt, ms after
-// navigation start). Cold: a fresh browser each time, as a newcomer opens the page, so the head
-// and its distance field are built (one browser for all visits left the last visit's GPU work
-// queued ahead of the next page's first paint). Warm: a second visit in the same profile, so
-// they come from the IndexedDB cache.
-import { rmSync } from 'node:fs';
+// navigation start). Cold: a fresh browser on an empty profile, as a newcomer opens the page, so
+// the head and its distance field are built. Warm: that browser closed and started again on the
+// same profile, as a user comes back, so they come from the IndexedDB cache. Each visit has a
+// browser of its own: a page opened in a browser whose last page just closed waited 0.8-1.6 s for
+// its WebGL context while the GPU process was still tearing the old one down, and a shared
+// browser left the last visit's GPU work queued ahead of the next page's first paint.
+import { mkdtempSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
 import { chromium, type Page } from 'playwright-core';
 import { CHROMIUM, CHROMIUM_ARGS } from '../e2e/harness.ts';
 import { buildSite, openApp, serveStatic, waitForHeadCache } from '../e2e/static-site.ts';
@@ -26,6 +30,11 @@ async function stages(page: Page): Promise<Record<string, number>> {
   });
 }
 
+const stageLine = (s: Record<string, number>): string =>
+  Object.entries(s)
+    .map(([k, v]) => `${k} ${v.toFixed(0)}`)
+    .join(', ');
+
 const median = (xs: number[]): number => {
   const s = [...xs].sort((a, b) => a - b),
     m = s.length >> 1;
@@ -40,36 +49,47 @@ export async function run(): Promise<Record<string, number>> {
   const coldStages: Record<string, number>[] = [];
   try {
     for (let i = 0; i < RUNS; i++) {
-      const browser = await chromium.launch({ executablePath: CHROMIUM, args: CHROMIUM_ARGS, headless: true });
-      try {
-        const context = await browser.newContext({ viewport: { width: 960, height: 720 } });
-        const first = await context.newPage();
-        cold.push(await openApp(first, site.url));
-        coldStages.push(await stages(first));
-        // each visit's stages, to see where a slow one loses its time
-        console.error(
-          `page visit ${i + 1}: ${Object.entries(coldStages[i]!)
-            .map(([k, v]) => `${k} ${v.toFixed(0)}`)
-            .join(', ')}`,
-        );
-        await waitForHeadCache(first);
-        await first.close();
-        const second = await context.newPage();
-        const said: string[] = [];
-        second.on('console', (m) => {
-          if (m.type() === 'warning' || m.type() === 'error') said.push(m.text());
+      const profile = mkdtempSync(join(tmpdir(), 'hairsketch-bench-'));
+      const visit = () =>
+        chromium.launchPersistentContext(profile, {
+          executablePath: CHROMIUM,
+          args: CHROMIUM_ARGS,
+          headless: true,
+          viewport: { width: 960, height: 720 },
         });
-        warm.push(await openApp(second, site.url));
-        const source = await second.evaluate(
-          () => (window as unknown as { hairsketch: { headSource: string } }).hairsketch.headSource,
-        );
-        if (source !== 'cache')
-          throw new Error(
-            `page bench: the second visit ${source} the head instead of reading the cache (visit ${i + 1}; it said: ${said.join(' | ') || 'nothing'})`,
+      try {
+        const context = await visit();
+        try {
+          const first = await context.newPage();
+          cold.push(await openApp(first, site.url));
+          coldStages.push(await stages(first));
+          // each visit's stages, to see where a slow one loses its time
+          console.error(`page visit ${i + 1}: ${stageLine(coldStages[i]!)}`);
+          await waitForHeadCache(first);
+        } finally {
+          await context.close();
+        }
+        const again = await visit();
+        try {
+          const second = await again.newPage();
+          const said: string[] = [];
+          second.on('console', (m) => {
+            if (m.type() === 'warning' || m.type() === 'error') said.push(m.text());
+          });
+          warm.push(await openApp(second, site.url));
+          console.error(`page visit ${i + 1}, again: ${stageLine(await stages(second))}`);
+          const source = await second.evaluate(
+            () => (window as unknown as { hairsketch: { headSource: string } }).hairsketch.headSource,
           );
-        await context.close();
+          if (source !== 'cache')
+            throw new Error(
+              `page bench: the second visit ${source} the head instead of reading the cache (visit ${i + 1}; it said: ${said.join(' | ') || 'nothing'})`,
+            );
+        } finally {
+          await again.close();
+        }
       } finally {
-        await browser.close();
+        rmSync(profile, { recursive: true, force: true });
       }
     }
   } finally {
