@@ -65,7 +65,7 @@ export function exactCbrt(x: number): number {
   return x < 0 ? -r : r;
 }
 
-const LN2_HI = 6.9314718036912381649e-1; // ln 2 split so that n * LN2_HI is exact
+const LN2_HI = 0.6931471803691238; // ln 2 split so that n * LN2_HI is exact
 const LN2_LO = 1.9082149292705877e-10;
 
 /** 2^n for an integer n in [-1074, 1023], by exact products of powers of two. */

@@ -1,16 +1,25 @@
-// The fill roots in space-filling (Morton) order, made once per root pool. Shaping walks each
-// group's strands in this order, so consecutive strands lie side by side and read the same few
-// cells of the distance field and its near mask from cache, instead of a random cell of a field
-// several times the cache's size (the pool itself is in dart-throwing order, random over the head).
+// The fill roots in space-filling (Morton) order. Dart throwing leaves the pool in random order over
+// the head; sorted, the layout reads the roots one after another, each group's strands lie side
+// by side and read the same few cells of the distance field and its near mask from cache, instead
+// of a random cell of a field several times the cache's size.
 import type { FillRoots } from './fill-roots.ts';
 
-const orders = new WeakMap<FillRoots, Int32Array>();
-
-/** Pool indices sorted by the Morton code of their position (ties by index). */
-export function spatialOrder(pool: FillRoots): Int32Array {
-  let o = orders.get(pool);
-  if (!o) orders.set(pool, (o = mortonOrder(pool)));
-  return o;
+/** The same roots, positions, normals and ranks, sorted by the Morton code of their position (ties by index). */
+export function inSpatialOrder(pool: FillRoots): FillRoots {
+  const order = mortonOrder(pool);
+  const n = order.length,
+    positions = new Float64Array(3 * n),
+    normals = new Float64Array(3 * n),
+    rank = new Float64Array(n);
+  for (let t = 0; t < n; t++) {
+    const r = order[t]!;
+    for (let j = 0; j < 3; j++) {
+      positions[3 * t + j] = pool.positions[3 * r + j]!;
+      normals[3 * t + j] = pool.normals[3 * r + j]!;
+    }
+    rank[t] = pool.rank[r]!;
+  }
+  return { count: n, positions, normals, rank };
 }
 
 /** Spreads the low 10 bits of v to every third bit. */

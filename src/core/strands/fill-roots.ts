@@ -6,6 +6,7 @@
 // ranks [0, 0.5), the second [0.5, 1), so every density keeps an even spread.
 import { createRandom } from '../math/random.ts';
 import type { TriMesh } from '../surface/mesh.ts';
+import { inSpatialOrder } from './fill-order.ts';
 
 /** Disc radius of the first pass (cm): about 94,000 roots on the default head's scalp. */
 export const FILL_SPACING_CM = 0.048;
@@ -207,7 +208,7 @@ function makeFillRoots(mesh: TriMesh): FillRoots {
   pos = pos.slice(0, 3 * count);
   nrm = nrm.slice(0, 3 * count);
   rank = rank.slice(0, count);
-  return { count, positions: pos, normals: nrm, rank };
+  return inSpatialOrder({ count, positions: pos, normals: nrm, rank });
 }
 
 function faceNormal(P: Float32Array, a: number, b: number, c: number, out: Float64Array, o: number): void {

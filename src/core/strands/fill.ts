@@ -18,7 +18,6 @@ import type { FillRoots } from './fill-roots.ts';
 import type { Sampled } from './fill-sample.ts';
 import { GridDistanceField } from '../surface/distance-field.ts';
 import { STRAND_MARGIN_CM } from './generate.ts';
-import { spatialOrder } from './fill-order.ts';
 import { nearMask } from './near-mask.ts';
 import { sectorOf, trimStrand } from './strand-length.ts';
 
@@ -181,21 +180,9 @@ export function fillLayout(style: Hairstyle, pool: FillRoots): FillLayout {
     return { roots: new Int32Array(0), nb: new Int32Array(0), w: new Float64Array(0), groups: [] };
   const cells = candidateCells(style, pool);
   const limit = (density * maxDensity) / DEFAULT_DENSITY;
-  const keptRoot = new Int32Array(pool.count),
-    keptNb = new Int32Array(pool.count * K),
-    keptW = new Float64Array(pool.count * K);
-  // roots in space-filling order: each group's strands then lie side by side (fill-order.ts)
-  const kept = assignRoots(
-    pool,
-    spatialOrder(pool),
-    cells,
-    { cx, cy, cz, rad, cd },
-    density,
-    limit,
-    keptRoot,
-    keptNb,
-    keptW,
-  );
+  const { keptRoot, keptNb, keptW } = keptScratch(pool.count);
+  // the pool is in space-filling order, so each group's strands lie side by side (fill-order.ts)
+  const kept = assignRoots(pool, cells, { cx, cy, cz, rad, cd }, density, limit, keptRoot, keptNb, keptW);
   // counting sort by nearest cluster
   const n = kept;
   const counts = new Int32Array(nc + 1);
@@ -236,14 +223,26 @@ export function fillLayout(style: Hairstyle, pool: FillRoots): FillLayout {
   return { roots, nb, w: ww, groups };
 }
 
+// The layout's per-root scratch (5 MB for a full head), kept between builds: fresh buffers of that
+// size cost more in page faults and zeroing than the loop that fills them.
+let keptBuffers: { keptRoot: Int32Array; keptNb: Int32Array; keptW: Float64Array } | null = null;
+function keptScratch(n: number) {
+  if (!keptBuffers || keptBuffers.keptRoot.length < n)
+    keptBuffers = {
+      keptRoot: new Int32Array(n),
+      keptNb: new Int32Array(n * FILL_NEIGHBOURS),
+      keptW: new Float64Array(n * FILL_NEIGHBOURS),
+    };
+  return keptBuffers;
+}
+
 /**
  * The hot loop of fillLayout on its own (a function of its own is optimized whole, not entered
- * mid-loop and dropped at its end on every build): each root in `order` that its rank lets grow
+ * mid-loop and dropped at its end on every build): each root of the pool that its rank lets grow
  * gets its three nearest clusters and weights in keptRoot / keptNb / keptW; returns how many.
  */
 function assignRoots(
   pool: FillRoots,
-  order: Int32Array,
   cells: ReturnType<typeof candidateCells>,
   cl: { cx: Float64Array; cy: Float64Array; cz: Float64Array; rad: Float64Array; cd: Float64Array },
   density: number,
@@ -257,15 +256,15 @@ function assignRoots(
   const { cx, cy, cz, rad, cd } = cl;
   const h = LAYOUT_CELL_CM;
   const reach2 = FILL_REACH_CM * FILL_REACH_CM;
-  const P = pool.positions;
+  const P = pool.positions,
+    ranks = pool.rank;
   let kept = 0;
   for (let t = 0; t < pool.count; t++) {
-    const r = order[t]!;
-    const rank = pool.rank[r]!;
+    const rank = ranks[t]!;
     if (!(rank < limit)) continue; // too sparse to grow even beside the densest cluster
-    const x = P[3 * r]!,
-      y = P[3 * r + 1]!,
-      z = P[3 * r + 2]!;
+    const x = P[3 * t]!,
+      y = P[3 * t + 1]!,
+      z = P[3 * t + 2]!;
     const cell =
       Math.min(dx - 1, Math.floor((x - lx) / h)) +
       dx * (Math.min(dy - 1, Math.floor((y - ly) / h)) + dy * Math.min(dz - 1, Math.floor((z - lz) / h)));
@@ -329,7 +328,7 @@ function assignRoots(
     if (i2 >= 0) rho += (w2 / sw) * cd[i2]!;
     // the fill is as dense as its clusters: twice the default cluster density reaches every root
     if (!(rank < (density * rho) / DEFAULT_DENSITY)) continue;
-    keptRoot[kept] = r;
+    keptRoot[kept] = t;
     const o = kept * K;
     keptNb[o] = i0;
     keptNb[o + 1] = i1;
