@@ -1,10 +1,14 @@
 // The page builds a full fill on two threads (this one and a Web Worker) and shows the same
-// strands the command line makes in Node: the README picture's session, fill on.
+// strands the command line makes in Node from the same hairstyle: the README picture's session,
+// fill on. The hairstyle is taken from the page (as a project) rather than replayed in Node: the
+// picture's log predates the exact camera math, so the page and Node replay it to clusters that
+// agree only within 1e-13 cm, and a fill coordinate near zero can then round to another float.
 import { readFileSync } from 'node:fs';
 import { afterAll, beforeAll, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { parseSessionLog } from '../src/core/io/session.ts';
-import { logScene, replaySession } from '../src/core/io/session-scene.ts';
+import { logScene } from '../src/core/io/session-scene.ts';
+import { loadProject } from '../src/core/io/project.ts';
 import { generateFill } from '../src/core/strands/fill-cache.ts';
 import { startHarness, type Harness } from './harness.ts';
 import { settle } from './sketch-pen.ts';
@@ -48,10 +52,18 @@ it('builds the fill of a loaded session on the worker and shows the bytes Node m
     for (const [id, g] of window.hairsketch.strands().byCluster) if (id < 0) out[id] = [g.strandCount, hash(g.positions)];
     return out;
   })()`);
-  const log = parseSessionLog(LOG);
-  const scene = logScene(log);
-  const engine = replaySession(log);
-  const fill = generateFill(engine.committed, scene.mesh, scene.field);
+  // the page's hairstyle, saved as a project in the page
+  const text: string = await page.evaluate(`(async () => {
+    const { saveProject } = await import('/src/core/io/project.ts');
+    const s = window.hairsketch.state();
+    return saveProject({ style: s.style, camera: s.camera, activeColour: s.activeColour });
+  })()`);
+  const loaded = loadProject(text);
+  if (!loaded.ok) throw new Error(loaded.error);
+  const style = loaded.project.style;
+  expect(style.fill?.on).toBe(true);
+  const scene = logScene(parseSessionLog(LOG));
+  const fill = generateFill(style, scene.mesh, scene.field);
   expect(fill.size).toBeGreaterThan(5);
   const want: Record<string, [number, number]> = {};
   for (const [id, g] of fill) want[id] = [g.strandCount, hashOf(g.positions)];
