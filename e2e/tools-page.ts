@@ -141,6 +141,11 @@ export async function openToolPage(h: Harness, log: SessionLog = startingLog()):
       );
     },
     async shot(path) {
+      // an animation frame first: the page hands a loaded log's camera to the view in its frame
+      // callback, and a render before it showed the previous view
+      await page.evaluate(
+        () => new Promise<void>((ok) => requestAnimationFrame(() => requestAnimationFrame(() => ok()))),
+      );
       await page.evaluate(() => {
         const hs = (window as any).hairsketch;
         hs.view.render = hs.realRender;
