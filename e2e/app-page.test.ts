@@ -5,7 +5,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { mkdirSync } from 'node:fs';
 import type { Page } from 'playwright-core';
 import { startHarness, type Harness } from './harness.ts';
-import { pen, type Pen } from './sketch-pen.ts';
+import { pen, type Pen, settle } from './sketch-pen.ts';
 import { replay } from '../src/core/engine.ts';
 import { parseSessionLog } from '../src/core/io/session.ts';
 import { defaultSurface, headVersion } from '../src/core/surface/default.ts';
@@ -202,6 +202,23 @@ describe('the page', () => {
     expect(await card.isVisible()).toBe(false);
     await page.setViewportSize({ width: 720, height: 540 });
   }, 600_000);
+
+  it("shows its frames on the view's grey, not on black", async () => {
+    // a loaded log's frames go through the page's own target (drawn apart, shown when done):
+    // its clear colour must come out as the same grey as a frame drawn on the canvas itself
+    await page.evaluate(() => (window as any).hairsketch.load(JSON.stringify((window as any).hairsketch.sessionLog())));
+    await settle(page);
+    const png = await page.screenshot();
+    const px = await page.evaluate(async (b64) => {
+      const img = await createImageBitmap(await (await fetch(`data:image/png;base64,${b64}`)).blob());
+      const c = new OffscreenCanvas(img.width, img.height);
+      const g = c.getContext('2d')!;
+      g.drawImage(img, 0, 0);
+      return Array.from(g.getImageData(img.width - 12, Math.round(img.height / 2), 1, 1).data);
+    }, png.toString('base64'));
+    // sRGB (0.2, 0.21, 0.23): 51, 54, 59
+    expect(Math.abs(px[0]! - 51) + Math.abs(px[1]! - 54) + Math.abs(px[2]! - 59)).toBeLessThanOrEqual(6);
+  }, 300_000);
 
   it('goes back to the front view with Home, the Front button and New, recorded in the log', async () => {
     // fill off (F): this test turns the view, and with the fill of the locks drawn above every

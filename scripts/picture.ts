@@ -7,6 +7,7 @@ import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import type { Page } from 'playwright-core';
 import { startHarness } from '../e2e/harness.ts';
+import { settle } from '../e2e/sketch-pen.ts';
 import { Hand, PICTURE_YAW } from './picture-record.ts';
 
 const DIR = resolve(import.meta.dirname, '..', 'docs', 'picture');
@@ -21,17 +22,6 @@ interface Hs {
   strands(): { strands: number };
   state(): { style: { clusters: unknown[] }; camera: Record<string, unknown> };
 }
-
-/** Waits for the page to draw what the engine holds (the fill built, then two quiet animation frames). */
-const settle = async (page: Page): Promise<void> => {
-  await page.evaluate(() => new Promise<void>((ok) => requestAnimationFrame(() => ok())));
-  await page.waitForFunction(() => !(window as unknown as { hairsketch: Hs }).hairsketch.fillPending?.(), null, {
-    timeout: 120_000,
-  });
-  await page.evaluate(
-    () => new Promise<void>((ok) => requestAnimationFrame(() => requestAnimationFrame(() => setTimeout(ok, 50)))),
-  );
-};
 
 /** The view canvas as WebP bytes (Chromium encodes it; screenshots come only as PNG or JPEG). */
 async function webp(page: Page, png: Buffer): Promise<Buffer> {

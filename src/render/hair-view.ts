@@ -23,6 +23,10 @@ import type { PictureOptions } from './types.ts';
 /** Share of the strands drawn while a stroke is drawn or the view turns. */
 export const MOVING_FRACTION = 0.25;
 const BACKGROUND = new THREE.Color().setRGB(0.2, 0.21, 0.23, THREE.SRGBColorSpace);
+// The same grey for a target of our own (the frame shown later, a picture's tile): three.js
+// encodes the clear colour for the canvas only, while a target's pixels are copied or saved as
+// they are, so the encoded values go in as they stand (else the background comes out near black).
+const BACKGROUND_ENCODED = new THREE.Color().setRGB(0.2, 0.21, 0.23, THREE.LinearSRGBColorSpace);
 
 export interface RenderStats {
   /** Buffer and texture uploads (calls that carry data) since the view was made. */
@@ -337,7 +341,7 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
     hair.setViewport(width, height);
     hair.shared.uNearCm.value = nearestHair(cam.position);
     renderer.setRenderTarget(target);
-    renderer.setClearColor(BACKGROUND, transparent ? 0 : 1);
+    renderer.setClearColor(target ? BACKGROUND_ENCODED : BACKGROUND, transparent ? 0 : 1);
     renderer.clear(true, true, false);
     renderer.render(headScene, cam);
     if (hair.oit) oit.render(renderer, target, width, height, occluderScene, hairScene, cam);
