@@ -6,7 +6,7 @@
 // over a lock (271 specks before the cosine was clamped, none after) and renders in seconds.
 import { afterAll, beforeAll, expect, it } from 'vitest';
 import { startHarness, type Harness } from './harness.ts';
-import { camera, renderScene, type PlainStrands } from './render-helpers.ts';
+import { camera, type Frame, renderScene, type PlainStrands } from './render-helpers.ts';
 
 let h: Harness;
 beforeAll(async () => {
@@ -16,11 +16,7 @@ afterAll(async () => {
   await h?.close();
 });
 
-interface Picture {
-  width: number;
-  height: number;
-  data: number[];
-}
+type Picture = Pick<Frame, 'width' | 'height' | 'data'>;
 
 /**
  * Pixels inside the hair (it and all 8 neighbours differ from the background) that are nearly
@@ -107,7 +103,7 @@ it('strands in the plane of the eye and the rim light leave no isolated black pi
   );
   // SwiftShader blends half floats, so this is the weighted blended path, not the MSAA fallback.
   expect(mode).toBe('oit');
-  const p: Picture = { width: f.width, height: f.height, data: Array.from(f.data) };
+  const p: Picture = f;
   let hair = 0;
   for (let i = 0; i < W * H; i++)
     if (Math.abs(p.data[i * 4]! - p.data[0]!) + Math.abs(p.data[i * 4 + 1]! - p.data[1]!) > 12) hair++;
