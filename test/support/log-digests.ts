@@ -1,0 +1,43 @@
+// What a session log replays to, as digests: the project it leaves (hairstyle, camera, colour),
+// its undo history, and every strand the hairstyle grows (clusters and fill), so a change in any
+// of them shows. The profile-log test compares them with the digests pinned when each log was made.
+import { createHash } from 'node:crypto';
+import { parseSessionLog } from '../../src/core/io/session.ts';
+import { engineProject, replaySession } from '../../src/core/io/session-scene.ts';
+import { saveProject } from '../../src/core/io/project.ts';
+import { encodeHistory } from '../../src/core/io/history-file.ts';
+import { generateAllStrands } from '../../src/core/io/strands-of.ts';
+
+export interface LogDigests {
+  readonly project: string;
+  readonly history: string;
+  readonly strands: string;
+  /** Strands grown (clusters and fill), to read a difference at a glance. */
+  readonly strandCount: number;
+}
+
+const sha = (h: ReturnType<typeof createHash>): string => h.digest('hex').slice(0, 32);
+
+export function logDigests(text: string): LogDigests {
+  const log = parseSessionLog(text);
+  const engine = replaySession(log);
+  const project = saveProject(engineProject(engine));
+  const history = encodeHistory(engine.historySnapshot());
+  const strands = generateAllStrands(engine.committed, engine.field, engine.surface.mesh);
+  const h = createHash('sha256');
+  let strandCount = 0;
+  for (const id of [...strands.keys()].sort((a, b) => a - b)) {
+    const s = strands.get(id)!;
+    strandCount += s.strandCount;
+    h.update(`${id}:${s.strandCount}:${s.pointsPerStrand};`);
+    h.update(new Uint8Array(s.positions.buffer, s.positions.byteOffset, s.positions.byteLength));
+    const colours = (s as { colours?: Float32Array }).colours;
+    if (colours) h.update(new Uint8Array(colours.buffer, colours.byteOffset, colours.byteLength));
+  }
+  return {
+    project: sha(createHash('sha256').update(project)),
+    history: sha(createHash('sha256').update(history)),
+    strands: sha(h),
+    strandCount,
+  };
+}
