@@ -7,8 +7,8 @@ import { FillCache } from '../src/core/strands/fill-cache.ts';
 import { fillRoots } from '../src/core/strands/fill-roots.ts';
 import { FillPool } from '../src/core/strands/fill-pool.ts';
 import { spawnNodeWorker } from '../src/core/strands/parallel.ts';
-import { createDefaultHead } from '../src/core/surface/default-head.ts';
-import { defaultSurface } from '../src/core/surface/default.ts';
+import { createDefaultHead } from '../src/core/surface/first-head.ts';
+import { defaultSurface } from '../src/core/surface/default-heads.ts';
 import { scalpLocks } from '../test/support/head-views.ts';
 import { medianMs } from './util.ts';
 

@@ -7,7 +7,7 @@ import type { Vec3 } from '../src/core/math/vec3.ts';
 import { StrandCache } from '../src/core/strands/cache.ts';
 import { generateClusterStrands } from '../src/core/strands/generate.ts';
 import { createNodeStrandPool } from '../src/core/strands/parallel.ts';
-import { defaultSurface } from '../src/core/surface/default.ts';
+import { defaultSurface } from '../src/core/surface/default-heads.ts';
 import { buildDistanceField } from '../src/core/surface/distance-field.ts';
 import { medianMs } from './util.ts';
 

@@ -1,6 +1,6 @@
 // Default heads: meshing the first head and the mannequin (target: under a second each), and the
 // mannequin's whole scene as the page builds it (mesh, BVH and distance field).
-import { createDefaultHead } from '../src/core/surface/default-head.ts';
+import { createDefaultHead } from '../src/core/surface/first-head.ts';
 import { buildDistanceField } from '../src/core/surface/distance-field.ts';
 import { createMannequinHead } from '../src/core/surface/mannequin-head.ts';
 import { Surface } from '../src/core/surface/surface.ts';

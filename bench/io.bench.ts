@@ -4,11 +4,11 @@
 // this thread alone).
 import { sampleHairstyle } from '../src/core/hair/sample-style.ts';
 import { createNodeStrandPool } from '../src/core/strands/parallel.ts';
-import { generateAllStrands } from '../src/core/io/strands-of.ts';
-import { loadProject, saveProject, type Project } from '../src/core/io/project.ts';
-import { exportUsd } from '../src/core/io/usd.ts';
-import { exportAbc } from '../src/core/io/abc.ts';
-import { defaultSurface } from '../src/core/surface/default.ts';
+import { generateAllStrands } from '../src/core/scene/all-strands.ts';
+import { loadProject, saveProject, type Project } from '../src/core/formats/project.ts';
+import { exportUsd } from '../src/core/export/usd.ts';
+import { exportAbc } from '../src/core/export/alembic.ts';
+import { defaultSurface } from '../src/core/surface/default-heads.ts';
 import { defaultCamera } from '../src/core/view/camera.ts';
 import { medianMs } from './util.ts';
 

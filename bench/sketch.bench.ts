@@ -1,11 +1,11 @@
 // Sketch benchmark. implant_ms: from the pen leaving the tablet (the stroke's last event) to
 // the new cluster's strands regenerated, with 30 clusters already on the head: recognition,
 // grammar, implant with depth estimation from the neighbours, history, StrandCache update.
-import { Engine } from '../src/core/engine.ts';
-import { defaultSurface } from '../src/core/surface/default.ts';
+import { Engine } from '../src/core/engine/engine.ts';
+import { defaultSurface } from '../src/core/surface/default-heads.ts';
 import { defaultCamera, project } from '../src/core/view/camera.ts';
 import { StrandCache } from '../src/core/strands/cache.ts';
-import type { PointerInput } from '../src/core/io/session.ts';
+import type { PointerInput } from '../src/core/formats/session-log.ts';
 import type { Vec3 } from '../src/core/math/vec3.ts';
 
 let t = 0;

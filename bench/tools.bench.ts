@@ -4,7 +4,7 @@
 // from the front cluster to the forehead, level 1) and the copy's regenerated strands.
 // comb3d_ms: the comb stroke with the 3D comb (issue 11). strand_cut_ms: a level-2 strand cut
 // (issue 11) across the ten clusters, with their regenerated strands.
-import { defaultSurface } from '../src/core/surface/default.ts';
+import { defaultSurface } from '../src/core/surface/default-heads.ts';
 import { defaultCamera, project } from '../src/core/view/camera.ts';
 import { makeCluster, type Cluster } from '../src/core/hair/cluster.ts';
 import type { Hairstyle } from '../src/core/hair/hairstyle.ts';

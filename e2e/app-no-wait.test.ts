@@ -6,11 +6,11 @@ import { afterAll, beforeAll, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { startHarness, type Harness } from './harness.ts';
 import { pen, type Pen } from './sketch-pen.ts';
-import { Engine } from '../src/core/engine.ts';
+import { Engine } from '../src/core/engine/engine.ts';
 import { NEW_HEAD } from '../src/core/hair/hairstyle.ts';
 import { sampleHairstyle } from '../src/core/hair/sample-style.ts';
-import { stringifySessionLog } from '../src/core/io/session.ts';
-import { defaultSurface } from '../src/core/surface/default.ts';
+import { stringifySessionLog } from '../src/core/formats/session-log.ts';
+import { defaultSurface } from '../src/core/surface/default-heads.ts';
 import { defaultCamera } from '../src/core/view/camera.ts';
 
 const VIEW = { width: 800, height: 600 };

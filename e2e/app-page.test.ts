@@ -6,9 +6,9 @@ import { mkdirSync } from 'node:fs';
 import type { Page } from 'playwright-core';
 import { startHarness, type Harness } from './harness.ts';
 import { pen, type Pen, settle } from './sketch-pen.ts';
-import { replay } from '../src/core/engine.ts';
-import { parseSessionLog } from '../src/core/io/session.ts';
-import { defaultSurface, headVersion } from '../src/core/surface/default.ts';
+import { replay } from '../src/core/engine/engine.ts';
+import { parseSessionLog } from '../src/core/formats/session-log.ts';
+import { defaultSurface, headVersion } from '../src/core/surface/default-heads.ts';
 
 const SHOTS = '/tmp/shots/i14h';
 let h: Harness;

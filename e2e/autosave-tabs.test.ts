@@ -4,7 +4,7 @@
 // pagehide write never runs.
 import type { BrowserContext, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { loadProject } from '../src/core/io/project.ts';
+import { loadProject } from '../src/core/formats/project.ts';
 import { startHarness, type Harness } from './harness.ts';
 import { pen } from './sketch-pen.ts';
 

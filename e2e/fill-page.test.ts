@@ -6,9 +6,9 @@
 import { readFileSync } from 'node:fs';
 import { afterAll, beforeAll, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
-import { parseSessionLog } from '../src/core/io/session.ts';
-import { logScene } from '../src/core/io/session-scene.ts';
-import { loadProject } from '../src/core/io/project.ts';
+import { parseSessionLog } from '../src/core/formats/session-log.ts';
+import { logScene } from '../src/core/open/replay.ts';
+import { loadProject } from '../src/core/formats/project.ts';
 import { generateFill } from '../src/core/strands/fill-cache.ts';
 import { startHarness, type Harness } from './harness.ts';
 import { settle } from './sketch-pen.ts';
@@ -54,7 +54,7 @@ it('builds the fill of a loaded session on the worker and shows the bytes Node m
   })()`);
   // the page's hairstyle, saved as a project in the page
   const text: string = await page.evaluate(`(async () => {
-    const { saveProject } = await import('/src/core/io/project.ts');
+    const { saveProject } = await import('/src/core/formats/project.ts');
     const s = window.hairsketch.state();
     return saveProject({ style: s.style, camera: s.camera, activeColour: s.activeColour });
   })()`);

@@ -3,7 +3,7 @@
 import { afterAll, beforeAll, expect, it } from 'vitest';
 import { makeCluster } from '../src/core/hair/cluster.ts';
 import { generateClusterStrands } from '../src/core/strands/generate.ts';
-import { createDefaultHead } from '../src/core/surface/default-head.ts';
+import { createDefaultHead } from '../src/core/surface/first-head.ts';
 import { startHarness, type Harness } from './harness.ts';
 
 let h: Harness;
@@ -51,7 +51,7 @@ it('generates bit-identical strands and the same default head in Chromium and No
   const browser = (await page.evaluate(`(async (clusters) => {
     const cl = await import('/src/core/hair/cluster.ts');
     const gen = await import('/src/core/strands/generate.ts');
-    const dh = await import('/src/core/surface/default-head.ts');
+    const dh = await import('/src/core/surface/first-head.ts');
     const fnvIn = (a) => {
       const b = new Uint8Array(a.buffer, a.byteOffset, a.byteLength);
       let x = 0x811c9dc5;
@@ -79,7 +79,7 @@ it('runs the strand pool on Web Workers with the same bytes as the page itself',
   const result = (await page.evaluate(`(async () => {
     const { Surface } = await import('/src/core/surface/surface.ts');
     const { buildDistanceField } = await import('/src/core/surface/distance-field.ts');
-    const { createDefaultHead } = await import('/src/core/surface/default-head.ts');
+    const { createDefaultHead } = await import('/src/core/surface/first-head.ts');
     const { sampleHairstyle } = await import('/src/core/hair/sample-style.ts');
     const { generateClusterStrands } = await import('/src/core/strands/generate.ts');
     const { StrandPool, webWorkerLike } = await import('/src/core/strands/pool.ts');

@@ -5,9 +5,9 @@ import { existsSync, mkdirSync, readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { loadProject } from '../src/core/io/project.ts';
-import { parseSessionLog } from '../src/core/io/session.ts';
-import { engineProject, replaySession } from '../src/core/io/session-scene.ts';
+import { loadProject } from '../src/core/formats/project.ts';
+import { parseSessionLog } from '../src/core/formats/session-log.ts';
+import { engineProject, replaySession } from '../src/core/open/replay.ts';
 import { startHarness, type Harness } from './harness.ts';
 import { implantAt } from './sketch-pen.ts';
 

@@ -2,11 +2,11 @@
 // question first when there is work, and saying no keeps the work.
 import { readFileSync } from 'node:fs';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { demoProject } from '../src/core/io/demo-project.ts';
-import { saveProject } from '../src/core/io/project.ts';
-import { stringifySessionLog } from '../src/core/io/session.ts';
-import { Engine } from '../src/core/engine.ts';
-import { defaultSurface } from '../src/core/surface/default.ts';
+import { demoProject } from '../test/support/demo-project.ts';
+import { saveProject } from '../src/core/formats/project.ts';
+import { stringifySessionLog } from '../src/core/formats/session-log.ts';
+import { Engine } from '../src/core/engine/engine.ts';
+import { defaultSurface } from '../src/core/surface/default-heads.ts';
 import { defaultCamera } from '../src/core/view/camera.ts';
 import { startHarness, type Harness } from './harness.ts';
 

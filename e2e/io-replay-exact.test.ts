@@ -5,9 +5,9 @@
 import { existsSync, readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { parseSessionLog } from '../src/core/io/session.ts';
-import { meshScene } from '../src/core/io/project-surface.ts';
-import { replaySession } from '../src/core/io/session-scene.ts';
+import { parseSessionLog } from '../src/core/formats/session-log.ts';
+import { meshScene } from '../src/core/open/project-scene.ts';
+import { replaySession } from '../src/core/open/replay.ts';
 import { startHarness, type Harness } from './harness.ts';
 import { implantAt } from './sketch-pen.ts';
 

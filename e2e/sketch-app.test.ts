@@ -4,9 +4,9 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import type { Harness } from './harness.ts';
 import { openSketchPage, settle as settled, type Pen } from './sketch-pen.ts';
-import { parseSessionLog } from '../src/core/io/session.ts';
-import { replay } from '../src/core/engine.ts';
-import { defaultSurface, headVersion } from '../src/core/surface/default.ts';
+import { parseSessionLog } from '../src/core/formats/session-log.ts';
+import { replay } from '../src/core/engine/engine.ts';
+import { defaultSurface, headVersion } from '../src/core/surface/default-heads.ts';
 
 let h: Harness;
 let page: Page;

@@ -3,8 +3,8 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import type { Harness } from './harness.ts';
 import { openSketchPage, type Pen, settle as settled } from './sketch-pen.ts';
-import { parseSessionLog } from '../src/core/io/session.ts';
-import { replaySession } from '../src/core/io/session-scene.ts';
+import { parseSessionLog } from '../src/core/formats/session-log.ts';
+import { replaySession } from '../src/core/open/replay.ts';
 
 let h: Harness;
 let page: Page;

@@ -4,7 +4,7 @@
 // first point from the view it is drawn in and draws through the others' pixels, so the plan does
 // not depend on the exact turn. Mirror (x = 0) draws the other side; fill grows between the locks.
 import type { Vec3 } from '../src/core/math/vec3.ts';
-import { SESSION_FORMAT, SESSION_VERSION, type SessionLog } from '../src/core/io/session.ts';
+import { SESSION_FORMAT, SESSION_VERSION, type SessionLog } from '../src/core/formats/session-log.ts';
 import { defaultCamera } from '../src/core/view/camera.ts';
 import { NEW_HEAD } from '../src/core/hair/hairstyle.ts';
 import { DEFAULT_COLOUR } from '../src/core/hair/cluster.ts';

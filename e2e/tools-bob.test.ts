@@ -14,9 +14,9 @@ import { BOB, BOB_VIEW, bobStartLog, cutStroke, EAR_TOP_Y, JAW_Y } from './tools
 import type { Hairstyle } from '../src/core/hair/hairstyle.ts';
 import type { Vec3 } from '../src/core/math/vec3.ts';
 import { type Camera, defaultCamera, project } from '../src/core/view/camera.ts';
-import { parseSessionLog, stringifySessionLog } from '../src/core/io/session.ts';
-import { replaySession } from '../src/core/io/session-scene.ts';
-import { defaultSurface } from '../src/core/surface/default.ts';
+import { parseSessionLog, stringifySessionLog } from '../src/core/formats/session-log.ts';
+import { replaySession } from '../src/core/open/replay.ts';
+import { defaultSurface } from '../src/core/surface/default-heads.ts';
 
 const FIXTURE = resolve(import.meta.dirname, '../test/fixtures/bob.session.json');
 const SHOTS = '/tmp/shots';

@@ -8,13 +8,13 @@ import { resolve } from 'node:path';
 import { startHarness, type Harness } from './harness.ts';
 import { FORCE, openToolPage, type ToolPage } from './tools-page.ts';
 import { camera, startingLog, startingStyle } from './tools-scene.ts';
-import { replay } from '../src/core/engine.ts';
+import { replay } from '../src/core/engine/engine.ts';
 import { makeCluster, type Cluster } from '../src/core/hair/cluster.ts';
 import type { Hairstyle } from '../src/core/hair/hairstyle.ts';
-import { parseSessionLog, type SessionLog } from '../src/core/io/session.ts';
+import { parseSessionLog, type SessionLog } from '../src/core/formats/session-log.ts';
 import { addScaled, normalize, sub, type Vec3 } from '../src/core/math/vec3.ts';
 import { generateClusterStrands } from '../src/core/strands/generate.ts';
-import { defaultSurface } from '../src/core/surface/default.ts';
+import { defaultSurface } from '../src/core/surface/default-heads.ts';
 import { project, type Camera } from '../src/core/view/camera.ts';
 import { line, zigzag } from '../test/support/tools-fixtures.ts';
 

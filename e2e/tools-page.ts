@@ -5,7 +5,7 @@ import type { Page } from 'playwright-core';
 import type { Harness } from './harness.ts';
 import { pen, type Pen } from './sketch-pen.ts';
 import type { Hairstyle } from '../src/core/hair/hairstyle.ts';
-import type { SessionLog } from '../src/core/io/session.ts';
+import type { SessionLog } from '../src/core/formats/session-log.ts';
 import { startingLog, VIEW } from './tools-scene.ts';
 
 export const FORCE = { 1: 0.2, 2: 0.5, 3: 0.85 } as const;

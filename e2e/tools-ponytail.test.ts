@@ -11,9 +11,9 @@ import { camera, startingLog } from './tools-scene.ts';
 import { GATHERING, IMPLANTS, TAILS, TAIL_END, pinTaps, type Pt } from './tools-ponytail-plan.ts';
 import { emptyHairstyle, type Hairstyle } from '../src/core/hair/hairstyle.ts';
 import { project } from '../src/core/view/camera.ts';
-import { replay } from '../src/core/engine.ts';
-import { parseSessionLog, stringifySessionLog } from '../src/core/io/session.ts';
-import { defaultSurface } from '../src/core/surface/default.ts';
+import { replay } from '../src/core/engine/engine.ts';
+import { parseSessionLog, stringifySessionLog } from '../src/core/formats/session-log.ts';
+import { defaultSurface } from '../src/core/surface/default-heads.ts';
 import { tipSpread } from '../test/support/ponytail-check.ts';
 
 const FIXTURE = resolve(import.meta.dirname, '../test/fixtures/ponytail.session.json');

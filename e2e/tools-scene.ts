@@ -6,9 +6,9 @@ import { makeCluster } from '../src/core/hair/cluster.ts';
 import type { Hairstyle } from '../src/core/hair/hairstyle.ts';
 import type { Vec3 } from '../src/core/math/vec3.ts';
 import { addScaled, normalize } from '../src/core/math/vec3.ts';
-import { defaultSurface } from '../src/core/surface/default.ts';
+import { defaultSurface } from '../src/core/surface/default-heads.ts';
 import { defaultCamera, type Camera } from '../src/core/view/camera.ts';
-import { SESSION_FORMAT, SESSION_VERSION, type SessionLog } from '../src/core/io/session.ts';
+import { SESSION_FORMAT, SESSION_VERSION, type SessionLog } from '../src/core/formats/session-log.ts';
 
 export const VIEW = { width: 640, height: 480 };
 export const camera: Camera = defaultCamera(VIEW.width, VIEW.height);

@@ -2,9 +2,9 @@
 // same camera to the last bit (settings.trackball 3: turns and the wheel's zoom factor from
 // + - * / and sqrt only), so hair drawn after a zoom lands on the same bytes too.
 import { afterAll, beforeAll, expect, it } from 'vitest';
-import { replay } from '../src/core/engine.ts';
-import { parseSessionLog } from '../src/core/io/session.ts';
-import { defaultSurface } from '../src/core/surface/default.ts';
+import { replay } from '../src/core/engine/engine.ts';
+import { parseSessionLog } from '../src/core/formats/session-log.ts';
+import { defaultSurface } from '../src/core/surface/default-heads.ts';
 import { startHarness, type Harness } from './harness.ts';
 import { pen } from './sketch-pen.ts';
 

@@ -6,10 +6,10 @@
 // change the hairstyle itself (npx tsx scripts/picture-record.ts); `npm run picture` renders it.
 import { writeFileSync } from 'node:fs';
 import { resolve } from 'node:path';
-import { Engine } from '../src/core/engine.ts';
-import type { PointerInput as LogPointer } from '../src/core/io/session.ts';
-import { stringifySessionLog } from '../src/core/io/session.ts';
-import { defaultSurface, headVersion } from '../src/core/surface/default.ts';
+import { Engine } from '../src/core/engine/engine.ts';
+import type { PointerInput as LogPointer } from '../src/core/formats/session-log.ts';
+import { stringifySessionLog } from '../src/core/formats/session-log.ts';
+import { defaultSurface, headVersion } from '../src/core/surface/default-heads.ts';
 import { NEW_HEAD } from '../src/core/hair/hairstyle.ts';
 import { NEW_WORK, newWorkStyle } from '../src/app/new-work.ts';
 import { defaultCamera, project } from '../src/core/view/camera.ts';

@@ -6,14 +6,14 @@
 // scripts/record-profile-logs.ts --write); rewriting the digests of an existing log defeats them.
 import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { resolve } from 'node:path';
-import { Engine, type EngineOptions } from '../src/core/engine.ts';
-import { stringifySessionLog, type SessionLog } from '../src/core/io/session.ts';
+import { Engine, type EngineOptions } from '../src/core/engine/engine.ts';
+import { stringifySessionLog, type SessionLog } from '../src/core/formats/session-log.ts';
 import { DEFAULT_FILL, emptyHairstyle, NEW_HEAD } from '../src/core/hair/hairstyle.ts';
-import { defaultSurface } from '../src/core/surface/default.ts';
-import { createDefaultHead } from '../src/core/surface/default-head.ts';
+import { defaultSurface } from '../src/core/surface/default-heads.ts';
+import { createDefaultHead } from '../src/core/surface/first-head.ts';
 import { defaultCamera } from '../src/core/view/camera.ts';
 import { createRandom } from '../src/core/math/random.ts';
-import { meshScene } from '../src/core/io/project-surface.ts';
+import { meshScene } from '../src/core/open/project-scene.ts';
 import { TOOLS } from '../src/core/tools/index.ts';
 import { dragCamera, feed, H, step, stepsFor, tick, W } from '../test/support/sessions.ts';
 import { synthStroke } from '../test/support/synth.ts';
@@ -23,8 +23,8 @@ import { logDigests } from '../test/support/log-digests.ts';
 import type { Level } from '../src/core/sketch/pressure.ts';
 import type { Stroke } from '../src/core/sketch/sample.ts';
 import { recognize } from '../src/core/sketch/gestures/recognize.ts';
-import { saveProject } from '../src/core/io/project.ts';
-import { engineProject, replaySession } from '../src/core/io/session-scene.ts';
+import { saveProject } from '../src/core/formats/project.ts';
+import { engineProject, replaySession } from '../src/core/open/replay.ts';
 
 const DIR = resolve(import.meta.dirname, '..', 'test', 'fixtures', 'logs');
 

@@ -3,11 +3,11 @@
 // HISTORY_FILE_LIMITS.steps steps each way). Camera moves are saved too, a moment later.
 import { NEW_WORK } from './new-work.ts';
 import { midPlane } from '../core/hair/mirror.ts';
-import { Engine } from '../core/engine.ts';
+import { Engine } from '../core/engine/engine.ts';
 import type { Hairstyle } from '../core/hair/hairstyle.ts';
-import { decodeHistory, encodeHistory, type HistorySnapshot } from '../core/io/history-file.ts';
-import { clusterJson, loadProject, saveProject, type EmbeddedMesh, type Project } from '../core/io/project.ts';
-import { projectScene, type Scene } from '../core/io/project-surface.ts';
+import { decodeHistory, encodeHistory, type HistorySnapshot } from '../core/formats/history-file.ts';
+import { clusterJson, loadProject, saveProject, type EmbeddedMesh, type Project } from '../core/formats/project.ts';
+import { projectScene, type Scene } from '../core/open/project-scene.ts';
 import { withViewport } from '../core/view/camera.ts';
 import { openDb as openIdb, transactionDone } from './idb.ts';
 

@@ -1,6 +1,6 @@
 // The cursor shows what the next stroke will do (paper, Figure 7): default, implanting,
 // cutting/density, styling, colour selection. Small SVGs as CSS cursors.
-import type { CursorKind } from '../core/engine.ts';
+import type { CursorKind } from '../core/engine/engine.ts';
 
 const svg = (body: string): string =>
   `<svg xmlns="http://www.w3.org/2000/svg" width="32" height="32" viewBox="0 0 32 32" fill="none" stroke-linecap="round">${body}</svg>`;

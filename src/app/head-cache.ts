@@ -7,7 +7,7 @@ import {
   type HeadVersion,
   restoreDefaultSurface,
   surfaceKey,
-} from '../core/surface/default.ts';
+} from '../core/surface/default-heads.ts';
 import { openDb, transactionDone } from './idb.ts';
 
 const DB = 'hairsketch-head';

@@ -1,6 +1,6 @@
 // The help overlay ('?'): a short how-to first, then every control, the buttons, the stroke
 // grammar (from the tool list) and the cursors, in two columns that fit an 800 px tall window.
-import type { CursorKind } from '../core/engine.ts';
+import type { CursorKind } from '../core/engine/engine.ts';
 import { KEY_BINDINGS } from '../core/engine/keys.ts';
 import type { GrammarRow } from '../core/sketch/grammar.ts';
 import { GRAMMAR } from '../core/tools/index.ts';

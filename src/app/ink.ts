@@ -1,5 +1,5 @@
 // The 2D overlay: the ink of the stroke being drawn.
-import type { Feedback } from '../core/engine.ts';
+import type { Feedback } from '../core/engine/engine.ts';
 
 export function createInk(canvas: HTMLCanvasElement): {
   draw(fb: Feedback): void;

@@ -1,11 +1,16 @@
 // The page: one perspective view of the head, the buttons, the help, and the engine fed by the
 // pointer. Small on purpose: each part lives in its own module and is wired here.
 import './no-eval.ts';
-import { Engine, type Feedback } from '../core/engine.ts';
+import { Engine, type Feedback } from '../core/engine/engine.ts';
 import { NEW_HEAD, type Hairstyle } from '../core/hair/hairstyle.ts';
 import { NEW_WORK, newWorkStyle } from './new-work.ts';
-import { parseSessionLog, stringifySessionLog, type SessionEvent, type SessionLog } from '../core/io/session.ts';
-import { defaultSurface, headVersion } from '../core/surface/default.ts';
+import {
+  parseSessionLog,
+  stringifySessionLog,
+  type SessionEvent,
+  type SessionLog,
+} from '../core/formats/session-log.ts';
+import { defaultSurface, headVersion } from '../core/surface/default-heads.ts';
 import { defaultCamera, project } from '../core/view/camera.ts';
 import type { Vec3 } from '../core/math/vec3.ts';
 import type { ClusterStrands } from '../core/strands/types.ts';
@@ -33,9 +38,9 @@ import { resumeFromAutosave, startAutosave } from './autosave.ts';
 import { startTabLock } from './tab-lock.ts';
 import { createTabBanner } from './tab-banner.ts';
 import { loadDefaultHead } from './head-cache.ts';
-import type { EmbeddedMesh } from '../core/io/project.ts';
-import type { Scene } from '../core/io/project-surface.ts';
-import { replaySession } from '../core/io/session-scene.ts';
+import type { EmbeddedMesh } from '../core/formats/project.ts';
+import type { Scene } from '../core/open/project-scene.ts';
+import { replaySession } from '../core/open/replay.ts';
 import { nextAxis, planeAlong } from '../core/hair/mirror.ts';
 import { nextCombFalloff } from '../core/tools/comb-flow.ts';
 

@@ -1,6 +1,6 @@
 // Settings the page gives every engine it makes: work drawn now uses the newer behaviour, while a
 // replayed log or a loaded project without them keeps the old one (their absence means off).
-import type { EngineOptions } from '../core/engine.ts';
+import type { EngineOptions } from '../core/engine/engine.ts';
 import { DEFAULT_FILL, emptyHairstyle, type Hairstyle, NEW_HEAD } from '../core/hair/hairstyle.ts';
 
 // New hairstyles have fill between the clusters (issue 10); F or the Fill button turns it off.

@@ -2,11 +2,11 @@
 // drag-and-drop open a project, a session log, USD guides (.usda: clusters on their mesh), or a
 // mesh (OBJ, glTF/GLB, a .gltf with its .bin, PLY, STL) to grow a new hairstyle on; the Export buttons write USD, OBJ and PNG. A file that cannot be opened
 // is said in the page and changes nothing.
-import { parseSessionLog } from '../core/io/session.ts';
+import { parseSessionLog } from '../core/formats/session-log.ts';
 import { NEW_WORK } from './new-work.ts';
 import { midPlane } from '../core/hair/mirror.ts';
-import { Engine } from '../core/engine.ts';
-import { streamAbc } from '../core/io/abc.ts';
+import { Engine } from '../core/engine/engine.ts';
+import { streamAbc } from '../core/export/alembic.ts';
 import type { Hairstyle } from '../core/hair/hairstyle.ts';
 import {
   describeLoadedMesh,
@@ -15,9 +15,9 @@ import {
   type LoadedMesh,
   readMesh,
   type ReadOptions,
-} from '../core/io/mesh-readers.ts';
-import { streamObj } from '../core/io/obj.ts';
-import { MemorySink } from '../core/io/sink.ts';
+} from '../core/import/meshes.ts';
+import { streamObj } from '../core/export/obj.ts';
+import { MemorySink } from '../core/export/sink.ts';
 import {
   loadProject,
   PROJECT_EXTENSION,
@@ -25,12 +25,12 @@ import {
   saveProject,
   type EmbeddedMesh,
   type Project,
-} from '../core/io/project.ts';
-import { meshScene, projectScene, type Scene } from '../core/io/project-surface.ts';
-import { UNITS, UP_AXES, type Units, type UpAxis } from '../core/io/units.ts';
-import { streamUsd } from '../core/io/usd.ts';
-import { importUsdGuides } from '../core/io/usd-guides.ts';
-import { USDA_LIMITS, UsdaError } from '../core/io/usda.ts';
+} from '../core/formats/project.ts';
+import { meshScene, projectScene, type Scene } from '../core/open/project-scene.ts';
+import { UNITS, UP_AXES, type Units, type UpAxis } from '../core/formats/units.ts';
+import { streamUsd } from '../core/export/usd.ts';
+import { importUsdGuides } from '../core/import/usd-guides.ts';
+import { USDA_LIMITS, UsdaError } from '../core/import/usda-reader.ts';
 import type { ClusterStrands } from '../core/strands/types.ts';
 import { MeshError } from '../core/surface/mesh.ts';
 import { withViewport } from '../core/view/camera.ts';

@@ -1,6 +1,6 @@
 // After an implant: was its root outside the scalp region (below the hairline, on the face or the
 // ears)? That is allowed (fur, beards), but the status line says so.
-import type { StrokeOutcome } from '../core/engine.ts';
+import type { StrokeOutcome } from '../core/engine/engine.ts';
 import type { Hairstyle } from '../core/hair/hairstyle.ts';
 import { scalpWeightOnFace } from '../core/surface/scalp.ts';
 import type { Surface } from '../core/surface/surface.ts';

@@ -1,5 +1,5 @@
 // The buttons along the top and the status line (level, pen end, what the last stroke did, message).
-import type { Feedback } from '../core/engine.ts';
+import type { Feedback } from '../core/engine/engine.ts';
 import type { Level } from '../core/sketch/pressure.ts';
 import type { MirrorPlane } from '../core/hair/mirror.ts';
 import { combFalloffName } from '../core/tools/comb-flow.ts';

@@ -1,10 +1,10 @@
 // hairsketch export project.json --format usd|abc|obj --guides|--strands -o file
-import { streamAbc } from '../core/io/abc.ts';
-import { type ObjUnits, streamObj } from '../core/io/obj.ts';
-import { projectScene, surfaceMesh } from '../core/io/project-surface.ts';
-import type { SeekableSink } from '../core/io/sink.ts';
-import { generateAllStrands } from '../core/io/strands-of.ts';
-import { streamUsd } from '../core/io/usd.ts';
+import { streamAbc } from '../core/export/alembic.ts';
+import { type ObjUnits, streamObj } from '../core/export/obj.ts';
+import { projectScene, surfaceMesh } from '../core/open/project-scene.ts';
+import type { SeekableSink } from '../core/export/sink.ts';
+import { generateAllStrands } from '../core/scene/all-strands.ts';
+import { streamUsd } from '../core/export/usd.ts';
 import { CliError, readProjectFile } from './info.ts';
 import { ClosedPipe, oneLine, sameFile, stdoutSink, streamFileAtomic, throughTemporaryFile } from './output.ts';
 

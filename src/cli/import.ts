@@ -1,6 +1,6 @@
 // hairsketch import guides.usda -o x.hairsketch.json: a USD guides file (hairsketch's own
 // `USD guides` export, or hair curves from Blender) opened as clusters on its mesh, written as a project.
-import { PROJECT_EXTENSION, saveProject } from '../core/io/project.ts';
+import { PROJECT_EXTENSION, saveProject } from '../core/formats/project.ts';
 import { CliError, guidesImport, readCheckedText } from './info.ts';
 import { oneLine, sameFile, writeFileAtomic } from './output.ts';
 

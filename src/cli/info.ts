@@ -2,13 +2,13 @@
 // session log is replayed first.
 import { readFileSync, statSync } from 'node:fs';
 import { basename } from 'node:path';
-import { type GuidesImport, importUsdGuides } from '../core/io/usd-guides.ts';
-import { USDA_LIMITS } from '../core/io/usda.ts';
-import { loadProject, PROJECT_LIMITS, type Project } from '../core/io/project.ts';
-import { describeSurface, hairCounts, surfaceMesh } from '../core/io/project-surface.ts';
+import { type GuidesImport, importUsdGuides } from '../core/import/usd-guides.ts';
+import { USDA_LIMITS } from '../core/import/usda-reader.ts';
+import { loadProject, PROJECT_LIMITS, type Project } from '../core/formats/project.ts';
+import { describeSurface, hairCounts, surfaceMesh } from '../core/open/project-scene.ts';
 import { escapeControl, oneLine } from './output.ts';
-import { parseSessionLog, SessionLogError } from '../core/io/session.ts';
-import { engineProject, replaySession } from '../core/io/session-scene.ts';
+import { parseSessionLog, SessionLogError } from '../core/formats/session-log.ts';
+import { engineProject, replaySession } from '../core/open/replay.ts';
 
 export class CliError extends Error {
   constructor(

@@ -14,7 +14,7 @@ import {
 } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { basename, dirname, join, resolve } from 'node:path';
-import type { ByteSink, SeekableSink } from '../core/io/sink.ts';
+import type { ByteSink, SeekableSink } from '../core/export/sink.ts';
 
 /** Longest message the command line prints (a file's text is quoted, never poured out). */
 export const MAX_MESSAGE_CHARS = 300;

@@ -2,9 +2,9 @@
 // as the page, in Node, on the surface the log holds, and writes the resulting project or hairstyle.
 import { readFileSync } from 'node:fs';
 import type { Hairstyle } from '../core/hair/hairstyle.ts';
-import { parseSessionLog, SessionLogError } from '../core/io/session.ts';
-import { PROJECT_EXTENSION, saveProject } from '../core/io/project.ts';
-import { engineProject, replaySession } from '../core/io/session-scene.ts';
+import { parseSessionLog, SessionLogError } from '../core/formats/session-log.ts';
+import { PROJECT_EXTENSION, saveProject } from '../core/formats/project.ts';
+import { engineProject, replaySession } from '../core/open/replay.ts';
 import { oneLine, sameFile, writeFileAtomic } from './output.ts';
 
 const USAGE =

@@ -2,7 +2,7 @@
 // ?view=front|side|back|three  ?hair=dark|blond|brown|red  ?clusters=60  ?scalp=1  ?opacity=0.25
 // ?dist=62 (camera distance, cm; 30 is a close-up)  ?transparency=oit|msaa
 import { createHairView } from './hair-view.ts';
-import { defaultSurface } from '../core/surface/default.ts';
+import { defaultSurface } from '../core/surface/default-heads.ts';
 import { sampleHairstyle } from '../core/hair/sample-style.ts';
 import { withChanges, type Colour } from '../core/hair/cluster.ts';
 import { mapClusters } from '../core/hair/hairstyle.ts';

@@ -4,8 +4,8 @@ import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { afterAll, describe, expect, it } from 'vitest';
-import { demoProject } from '../../src/core/io/demo-project.ts';
-import { saveProject } from '../../src/core/io/project.ts';
+import { demoProject } from '../support/demo-project.ts';
+import { saveProject } from '../../src/core/formats/project.ts';
 import { prop, readAbc, values } from '../support/abc-read.ts';
 import { FIXTURES, ROOT } from '../support/paths.ts';
 

@@ -4,11 +4,11 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { afterAll, describe, expect, it } from 'vitest';
 import { sampleHairstyle } from '../../src/core/hair/sample-style.ts';
-import { defaultSurface } from '../../src/core/surface/default.ts';
+import { defaultSurface } from '../../src/core/surface/default-heads.ts';
 import { defaultCamera } from '../../src/core/view/camera.ts';
-import { loadProject } from '../../src/core/io/project.ts';
-import { surfaceMesh } from '../../src/core/io/project-surface.ts';
-import { exportUsd } from '../../src/core/io/usd.ts';
+import { loadProject } from '../../src/core/formats/project.ts';
+import { surfaceMesh } from '../../src/core/open/project-scene.ts';
+import { exportUsd } from '../../src/core/export/usd.ts';
 import { runCli } from '../support/run-cli.ts';
 
 const dir = mkdtempSync(join(tmpdir(), 'hairsketch-import-'));

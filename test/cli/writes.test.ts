@@ -6,9 +6,9 @@ import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { afterAll, describe, expect, it } from 'vitest';
 import { escapeControl, oneLine, streamFileAtomic, writeFileAtomic } from '../../src/cli/output.ts';
-import { demoProject } from '../../src/core/io/demo-project.ts';
-import { meshHash } from '../../src/core/io/mesh-hash.ts';
-import { saveProject } from '../../src/core/io/project.ts';
+import { demoProject } from '../support/demo-project.ts';
+import { meshHash } from '../../src/core/formats/mesh-hash.ts';
+import { saveProject } from '../../src/core/formats/project.ts';
 import { ROOT } from '../support/paths.ts';
 import { runCli } from '../support/run-cli.ts';
 

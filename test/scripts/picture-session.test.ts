@@ -3,9 +3,9 @@
 import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { expect, it } from 'vitest';
-import { replay } from '../../src/core/engine.ts';
-import { parseSessionLog } from '../../src/core/io/session.ts';
-import { defaultSurface } from '../../src/core/surface/default.ts';
+import { replay } from '../../src/core/engine/engine.ts';
+import { parseSessionLog } from '../../src/core/formats/session-log.ts';
+import { defaultSurface } from '../../src/core/surface/default-heads.ts';
 
 it('the picture session replays to hair all round the head', () => {
   const text = readFileSync(resolve(import.meta.dirname, '../../docs/picture/session.json'), 'utf8');

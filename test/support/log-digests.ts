@@ -2,11 +2,11 @@
 // its undo history, and every strand the hairstyle grows (clusters and fill), so a change in any
 // of them shows. The profile-log test compares them with the digests pinned when each log was made.
 import { createHash } from 'node:crypto';
-import { parseSessionLog } from '../../src/core/io/session.ts';
-import { engineProject, replaySession } from '../../src/core/io/session-scene.ts';
-import { saveProject } from '../../src/core/io/project.ts';
-import { encodeHistory } from '../../src/core/io/history-file.ts';
-import { generateAllStrands } from '../../src/core/io/strands-of.ts';
+import { parseSessionLog } from '../../src/core/formats/session-log.ts';
+import { engineProject, replaySession } from '../../src/core/open/replay.ts';
+import { saveProject } from '../../src/core/formats/project.ts';
+import { encodeHistory } from '../../src/core/formats/history-file.ts';
+import { generateAllStrands } from '../../src/core/scene/all-strands.ts';
 
 export interface LogDigests {
   readonly project: string;

@@ -1,5 +1,5 @@
 // Pen pointer events for feeding an engine directly, on a clock that ticks 7 ms per event.
-import type { PointerInput } from '../../src/core/io/session.ts';
+import type { PointerInput } from '../../src/core/formats/session-log.ts';
 
 export function penClock(): {
   ptr: (phase: PointerInput['phase'], x: number, y: number, pressure: number) => PointerInput;

@@ -4,9 +4,9 @@
 // registered tool joins the property test without editing it.
 import { expect } from 'vitest';
 import fc from 'fast-check';
-import { Engine, type EngineOptions } from '../../src/core/engine.ts';
-import type { PointerInput } from '../../src/core/io/session.ts';
-import { defaultSurface } from '../../src/core/surface/default.ts';
+import { Engine, type EngineOptions } from '../../src/core/engine/engine.ts';
+import type { PointerInput } from '../../src/core/formats/session-log.ts';
+import { defaultSurface } from '../../src/core/surface/default-heads.ts';
 import { defaultCamera, project, type Camera } from '../../src/core/view/camera.ts';
 import { synthStroke } from './synth.ts';
 import type { Gesture } from '../../src/core/sketch/gestures/recognize.ts';

@@ -3,7 +3,7 @@
 // new cluster, the ink, the colour wheel and the last message.
 import { CLUSTER_RADIUS_CM } from '../hair/constants.ts';
 import type { Vec3 } from '../math/vec3.ts';
-import type { PointerInput } from '../io/session.ts';
+import type { PointerInput } from '../formats/session-log.ts';
 import { hiddenWheel, nextWheel, type WheelState } from '../sketch/colour-wheel.ts';
 import type { Level } from '../sketch/pressure.ts';
 import type { Sample } from '../sketch/sample.ts';

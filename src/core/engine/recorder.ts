@@ -1,9 +1,9 @@
 // Session recording: everything fed to the engine, in order, with what it started from, so a
 // log replays through a fresh engine to the same hairstyle (in the page or in `hairsketch replay`).
 import type { Hairstyle } from '../hair/hairstyle.ts';
-import type { MeshSurfaceJson } from '../io/project.ts';
-import type { SessionEvent, SessionLog } from '../io/session.ts';
-import { SESSION_FORMAT, SESSION_VERSION } from '../io/session.ts';
+import type { MeshSurfaceJson } from '../formats/project.ts';
+import type { SessionEvent, SessionLog } from '../formats/session-log.ts';
+import { SESSION_FORMAT, SESSION_VERSION } from '../formats/session-log.ts';
 import type { Camera } from '../view/camera.ts';
 
 export interface RecordingStart {

@@ -1,4 +1,4 @@
-import { EAR_MARGIN_CM, hairlineWeight } from './default-head.ts';
+import { EAR_MARGIN_CM, hairlineWeight } from './first-head.ts';
 import type { TriMesh } from './mesh.ts';
 import { ellipsoid, smin, taperedCapsule } from './sdf.ts';
 import { meshImplicit } from './surface-nets.ts';

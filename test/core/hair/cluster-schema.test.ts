@@ -2,8 +2,8 @@ import { describe, expect, it } from 'vitest';
 import { makeCluster } from '../../../src/core/hair/cluster.ts';
 import { CLUSTER_FIELDS, isValidCluster, validStyle } from '../../../src/core/hair/cluster-schema.ts';
 import type { Hairstyle } from '../../../src/core/hair/hairstyle.ts';
-import { loadProject, saveProject } from '../../../src/core/io/project.ts';
-import { parseSessionLog, SESSION_FORMAT, SESSION_VERSION } from '../../../src/core/io/session.ts';
+import { loadProject, saveProject } from '../../../src/core/formats/project.ts';
+import { parseSessionLog, SESSION_FORMAT, SESSION_VERSION } from '../../../src/core/formats/session-log.ts';
 import { defaultCamera } from '../../../src/core/view/camera.ts';
 
 const good = makeCluster({

@@ -3,8 +3,8 @@ import { describe, expect, it } from 'vitest';
 import { type Cluster, withChanges } from '../../../src/core/hair/cluster.ts';
 import { mapClusters } from '../../../src/core/hair/hairstyle.ts';
 import { midPlane, mirrorEffect, nextAxis, planeAlong, reflectPoint } from '../../../src/core/hair/mirror.ts';
-import { Engine, replay } from '../../../src/core/engine.ts';
-import { defaultSurface } from '../../../src/core/surface/default.ts';
+import { Engine, replay } from '../../../src/core/engine/engine.ts';
+import { defaultSurface } from '../../../src/core/surface/default-heads.ts';
 import { defaultCamera, project } from '../../../src/core/view/camera.ts';
 import { hanging, styleOf } from '../../support/tools-fixtures.ts';
 

@@ -2,14 +2,14 @@
 // far from every cluster and from the head, is on hair (an eraser stroke there is a cut, not the
 // colour wheel); logs made before (picking 1 and 2) replay as they were read.
 import { describe, expect, it } from 'vitest';
-import { Engine, replay } from '../../../src/core/engine.ts';
+import { Engine, replay } from '../../../src/core/engine/engine.ts';
 import { DEFAULT_COLOUR } from '../../../src/core/hair/cluster.ts';
 import { emptyHairstyle, type Hairstyle } from '../../../src/core/hair/hairstyle.ts';
-import type { PointerInput } from '../../../src/core/io/session.ts';
+import type { PointerInput } from '../../../src/core/formats/session-log.ts';
 import { CELL_PX, fillNear } from '../../../src/core/sketch/fill-screen.ts';
 import { Targets } from '../../../src/core/sketch/targets.ts';
 import { FillCache } from '../../../src/core/strands/fill-cache.ts';
-import { defaultSurface } from '../../../src/core/surface/default.ts';
+import { defaultSurface } from '../../../src/core/surface/default-heads.ts';
 import { basis, project } from '../../../src/core/view/camera.ts';
 import { around, scalpLocks } from '../../support/head-views.ts';
 

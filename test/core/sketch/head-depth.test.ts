@@ -3,7 +3,7 @@
 import { describe, expect, it } from 'vitest';
 import { existsSync, readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
-import { defaultSurface } from '../../../src/core/surface/default.ts';
+import { defaultSurface } from '../../../src/core/surface/default-heads.ts';
 import { emptyHairstyle } from '../../../src/core/hair/hairstyle.ts';
 import { DEFAULT_COLOUR } from '../../../src/core/hair/cluster.ts';
 import { SEGMENT_CM } from '../../../src/core/hair/constants.ts';
@@ -13,7 +13,7 @@ import { implantTool } from '../../../src/core/tools/implant.ts';
 import type { ToolContext } from '../../../src/core/tools/tool.ts';
 import { Surface } from '../../../src/core/surface/surface.ts';
 import { buildDistanceField, type DistanceField } from '../../../src/core/surface/distance-field.ts';
-import { readMesh } from '../../../src/core/io/mesh-readers.ts';
+import { readMesh } from '../../../src/core/import/meshes.ts';
 import { HEADS } from '../../support/paths.ts';
 import { run, stroke } from '../../support/tools-fixtures.ts';
 import { VIEWS, drawLocks, viewFrom } from '../../support/head-views.ts';

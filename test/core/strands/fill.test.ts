@@ -7,7 +7,7 @@ import { FillCache, generateFill } from '../../../src/core/strands/fill-cache.ts
 import type { FillGroup } from '../../../src/core/strands/fill.ts';
 import { FillPool } from '../../../src/core/strands/fill-pool.ts';
 import { spawnNodeWorker } from '../../../src/core/strands/parallel.ts';
-import { defaultSurface } from '../../../src/core/surface/default.ts';
+import { defaultSurface } from '../../../src/core/surface/default-heads.ts';
 import { allRoots, scalpCoverage } from '../../support/fill-coverage.ts';
 import { scalpLocks } from '../../support/head-views.ts';
 

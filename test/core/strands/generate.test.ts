@@ -10,7 +10,7 @@ import { generateClusterStrands } from '../../../src/core/strands/generate.ts';
 import { createNodeStrandPool } from '../../../src/core/strands/parallel.ts';
 import { tessellateStrands, tessellatedCount } from '../../../src/core/strands/tessellate.ts';
 import type { ClusterStrands } from '../../../src/core/strands/types.ts';
-import { defaultSurface } from '../../../src/core/surface/default.ts';
+import { defaultSurface } from '../../../src/core/surface/default-heads.ts';
 import { exactSignedDistance, type DistanceField } from '../../../src/core/surface/distance-field.ts';
 import { buildPseudoNormals } from '../../../src/core/surface/pseudo-normals.ts';
 import { runs } from '../../support/fc-runs.ts';

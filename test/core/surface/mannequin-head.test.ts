@@ -1,7 +1,7 @@
 // The mannequin (default head version 2): its size and scalp region are the first head's, it is
 // closed, and its eyes, ears and neck have the forms an artist expects.
 import { describe, expect, it } from 'vitest';
-import { createDefaultHead } from '../../../src/core/surface/default-head.ts';
+import { createDefaultHead } from '../../../src/core/surface/first-head.ts';
 import { createMannequinHead, mannequinShape } from '../../../src/core/surface/mannequin-head.ts';
 import { validateMesh, type TriMesh } from '../../../src/core/surface/mesh.ts';
 import { scalpWeightOnFace } from '../../../src/core/surface/scalp.ts';

@@ -4,11 +4,15 @@ import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { replay } from '../../../src/core/engine.ts';
-import { saveProject } from '../../../src/core/io/project.ts';
-import { parseSessionLog } from '../../../src/core/io/session.ts';
+import { replay } from '../../../src/core/engine/engine.ts';
+import { saveProject } from '../../../src/core/formats/project.ts';
+import { parseSessionLog } from '../../../src/core/formats/session-log.ts';
 import { StrandCache } from '../../../src/core/strands/cache.ts';
-import { DEFAULT_SURFACE_KEY, defaultSurface, defaultSurfaceSnapshot } from '../../../src/core/surface/default.ts';
+import {
+  DEFAULT_SURFACE_KEY,
+  defaultSurface,
+  defaultSurfaceSnapshot,
+} from '../../../src/core/surface/default-heads.ts';
 import { restoreSnapshot, SnapshotError, type SurfaceSnapshot } from '../../../src/core/surface/snapshot.ts';
 import { FIXTURES } from '../../support/paths.ts';
 

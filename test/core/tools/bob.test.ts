@@ -5,11 +5,11 @@ import { describe, expect, it } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { DEFAULT_FILL } from '../../../src/core/hair/hairstyle.ts';
-import { parseSessionLog } from '../../../src/core/io/session.ts';
-import { replaySession } from '../../../src/core/io/session-scene.ts';
+import { parseSessionLog } from '../../../src/core/formats/session-log.ts';
+import { replaySession } from '../../../src/core/open/replay.ts';
 import { generateFill } from '../../../src/core/strands/fill-cache.ts';
 import type { FillGroup } from '../../../src/core/strands/fill.ts';
-import { defaultSurface } from '../../../src/core/surface/default.ts';
+import { defaultSurface } from '../../../src/core/surface/default-heads.ts';
 import { allRoots, scalpCoverage } from '../../support/fill-coverage.ts';
 import { FIXTURES } from '../../support/paths.ts';
 

@@ -9,7 +9,7 @@ import { generateClusterStrands, lockProfile } from '../../../src/core/strands/g
 import { scribbleAmplitude } from '../../../src/core/sketch/gestures/analysis.ts';
 import { pointsOf } from '../../../src/core/sketch/gestures/geometry.ts';
 import { viewOf } from '../../../src/core/sketch/screen.ts';
-import { loadProject, saveProject } from '../../../src/core/io/project.ts';
+import { loadProject, saveProject } from '../../../src/core/formats/project.ts';
 import { defaultCamera } from '../../../src/core/view/camera.ts';
 import { context, hanging, onSphere, px, run, stroke, styleOf, zigzag } from '../../support/tools-fixtures.ts';
 import { runs } from '../../support/fc-runs.ts';

@@ -3,7 +3,7 @@ import { makeCluster, type Cluster } from '../../../src/core/hair/cluster.ts';
 import type { Hairstyle } from '../../../src/core/hair/hairstyle.ts';
 import { addScaled, distance, normalize, sub, type Vec3 } from '../../../src/core/math/vec3.ts';
 import { Targets } from '../../../src/core/sketch/targets.ts';
-import { defaultSurface } from '../../../src/core/surface/default.ts';
+import { defaultSurface } from '../../../src/core/surface/default-heads.ts';
 import { COMB_MARGIN_CM, combTool } from '../../../src/core/tools/comb.ts';
 import type { ToolContext } from '../../../src/core/tools/tool.ts';
 import { defaultCamera, project } from '../../../src/core/view/camera.ts';

@@ -3,9 +3,9 @@
 import { describe, expect, it } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
-import { Engine } from '../../../src/core/engine.ts';
-import { parseSessionLog } from '../../../src/core/io/session.ts';
-import { defaultSurface } from '../../../src/core/surface/default.ts';
+import { Engine } from '../../../src/core/engine/engine.ts';
+import { parseSessionLog } from '../../../src/core/formats/session-log.ts';
+import { defaultSurface } from '../../../src/core/surface/default-heads.ts';
 import { withViewport } from '../../../src/core/view/camera.ts';
 import type { Hairstyle } from '../../../src/core/hair/hairstyle.ts';
 import { tipSpread } from '../../support/ponytail-check.ts';

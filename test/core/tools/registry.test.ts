@@ -1,7 +1,7 @@
 // Adding a tool is one new module and one entry in the list: the grammar, the help overlay, the
 // engine and the random-session property test all pick it up from the list alone.
 import { describe, expect, it } from 'vitest';
-import { Engine } from '../../../src/core/engine.ts';
+import { Engine } from '../../../src/core/engine/engine.ts';
 import { chooseRow, grammarOf } from '../../../src/core/sketch/grammar.ts';
 import { TOOLS } from '../../../src/core/tools/index.ts';
 import { defaultCamera, project } from '../../../src/core/view/camera.ts';
