@@ -13,7 +13,7 @@ import { scalpLocks } from '../test/support/head-views.ts';
 import { medianMs } from './util.ts';
 
 export async function run(): Promise<Record<string, number>> {
-  const { surface, field, mesh } = defaultSurface();
+  const { surface, field, mesh } = defaultSurface('first');
   const style = scalpLocks(
     { ...emptyHairstyle(), fill: { on: true, density: 0.5 } },
     { surface, field, activeColour: DEFAULT_COLOUR, followHead: true },

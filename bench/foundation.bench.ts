@@ -12,7 +12,7 @@ import { buildDistanceField } from '../src/core/surface/distance-field.ts';
 import { medianMs } from './util.ts';
 
 export async function run(): Promise<Record<string, number>> {
-  const { surface, field } = defaultSurface();
+  const { surface, field } = defaultSurface('first');
   // 196 full clusters of 15 control points over the scalp: 100,352 strands
   const style = sampleHairstyle(surface, field, 196, { frizz: 0.3, twist: 10 });
   const one = style.clusters[98]!;

@@ -53,6 +53,8 @@ function combStrokes(): Stroke[] {
 export async function run(): Promise<Record<string, number>> {
   const set = strokes();
   const comb = combStrokes();
+  // as new work reads strokes
+  const read = (s: Stroke) => recognize(s, 'hooks-off');
   const long = longStrokes(1000);
   const per = async (fn: (s: Stroke) => unknown, strokes = set): Promise<number> => {
     const times: number[] = [];
@@ -61,9 +63,9 @@ export async function run(): Promise<Record<string, number>> {
     return times[times.length >> 1] * 1000;
   };
   return {
-    recognize_us: await per(recognize),
-    recognize_long_us: await per(recognize, long),
-    recognize_comb_us: await per(recognize, comb),
+    recognize_us: await per(read),
+    recognize_long_us: await per(read, long),
+    recognize_comb_us: await per(read, comb),
     self_intersections_us: await per((s) => selfIntersections(pointsOf(s))),
     circles_us: await per((s) => circles(pointsOf(s))),
   };

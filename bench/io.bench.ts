@@ -4,7 +4,7 @@
 // this thread alone).
 import { sampleHairstyle } from '../src/core/hair/sample-style.ts';
 import { createNodeStrandPool } from '../src/core/strands/parallel.ts';
-import { generateAllStrands } from '../src/core/scene/all-strands.ts';
+import { hairStrands } from '../src/core/scene/hair-scene.ts';
 import { loadProject, saveProject, type Project } from '../src/core/formats/project.ts';
 import { exportUsd } from '../src/core/export/usd.ts';
 import { exportAbc } from '../src/core/export/alembic.ts';
@@ -13,13 +13,13 @@ import { defaultCamera } from '../src/core/view/camera.ts';
 import { medianMs } from './util.ts';
 
 export async function run(): Promise<Record<string, number>> {
-  const { surface, field, mesh } = defaultSurface();
+  const { surface, field, mesh } = defaultSurface('first');
   const style = sampleHairstyle(surface, field, 196, { points: 15 });
   const project: Project = { style, camera: defaultCamera(), activeColour: [0.3, 0.2, 0.1] };
   const text = saveProject(project);
-  const strands = generateAllStrands(style, field);
+  const strands = hairStrands(style, field);
   let n = 0;
-  for (const s of strands.values()) n += s.strandCount;
+  for (const s of strands.clusters.values()) n += s.strandCount;
   if (n < 100_000) throw new Error(`the bench project has ${n} strands, expected 100,000 or more`);
 
   const save_ms = await medianMs(() => saveProject(project), 15, 3);
@@ -38,7 +38,7 @@ export async function run(): Promise<Record<string, number>> {
     () => {
       const r = loadProject(text);
       if (!r.ok) throw new Error(r.error);
-      return generateAllStrands(r.project.style, field);
+      return hairStrands(r.project.style, field);
     },
     7,
     2,

@@ -1,12 +1,13 @@
 // Sketch benchmark. implant_ms: from the pen leaving the tablet (the stroke's last event) to
 // the new cluster's strands regenerated, with 30 clusters already on the head: recognition,
 // grammar, implant with depth estimation from the neighbours, history, StrandCache update.
-import { Engine } from '../src/core/engine/engine.ts';
+import type { Engine } from '../src/core/engine/engine.ts';
 import { defaultSurface } from '../src/core/surface/default-heads.ts';
 import { defaultCamera, project } from '../src/core/view/camera.ts';
 import { StrandCache } from '../src/core/strands/cache.ts';
 import type { PointerInput } from '../src/core/formats/session-log.ts';
 import type { Vec3 } from '../src/core/math/vec3.ts';
+import { testEngine } from '../test/support/engine.ts';
 
 let t = 0;
 const ptr = (phase: PointerInput['phase'], x: number, y: number): PointerInput => ({
@@ -39,9 +40,9 @@ function median(xs: number[]): number {
 }
 
 export async function run(): Promise<Record<string, number>> {
-  const scene = defaultSurface();
+  const scene = defaultSurface('first');
   // looking down at the crown from the front, so the whole top of the head is in sight
-  const e = new Engine({ ...scene, camera: { ...defaultCamera(960, 720), eye: [0, 50, 42], target: [0, 8, 0] } });
+  const e = testEngine({ ...scene, camera: { ...defaultCamera(960, 720), eye: [0, 50, 42], target: [0, 8, 0] } });
   const cache = new StrandCache(scene.field);
   // 30 clusters over the top of the head, 2 cm apart
   for (let i = 0; i < 30; i++) {

@@ -17,9 +17,11 @@ import { generateClusterStrands } from '../src/core/strands/generate.ts';
 import type { Stroke } from '../src/core/sketch/sample.ts';
 import { keepOutside } from '../src/core/hair/curve.ts';
 import { medianMs } from './util.ts';
+import { NEWEST_PROFILE } from '../src/core/profile/profile.ts';
+import { recognize } from '../src/core/sketch/gestures/recognize.ts';
 
 export async function run(): Promise<Record<string, number>> {
-  const { surface, field } = defaultSurface();
+  const { surface, field } = defaultSurface('first');
   // Ten clusters out of the head's right side at one height, one behind the other as seen from
   // the front, so the ray through one pixel crosses all of them (level 2).
   const y0 = 8;
@@ -34,7 +36,7 @@ export async function run(): Promise<Record<string, number>> {
   }
   const style: Hairstyle = { surface: { kind: 'default-head' }, clusters, nextId: 11 };
   const camera = { ...defaultCamera(1024, 768), eye: [0, y0, 62] as Vec3, target: [0, y0, 0] as Vec3 };
-  const ctx = { camera, surface, field, activeColour: [0.2, 0.1, 0.05] as const };
+  const ctx = { camera, surface, field, activeColour: [0.2, 0.1, 0.05] as const, gesture: 'smooth' as const };
   // The stroke starts on the clusters 8 cm out and winds down and back: 40 segments of 30 px.
   const s0 = project(camera, [clusters[9]!.points[4]![0], y0, 0]);
   const path: [number, number][] = [];
@@ -49,7 +51,7 @@ export async function run(): Promise<Record<string, number>> {
   };
   const segs = combSegments(path.map((p) => p as readonly [number, number]));
   // the targets stage is part of what a stroke costs: made afresh on every run, as the engine does
-  const targetsOf = () => new Targets(style, camera, surface, path[0]![0], path[0]![1], 2);
+  const targetsOf = () => new Targets(style, camera, surface, path[0]![0], path[0]![1], 2, NEWEST_PROFILE);
   const reached = targetsOf().onRay.length;
   if (reached !== 10) throw new Error(`bench: the comb should reach 10 clusters, reaches ${reached}`);
   if (segs.length < 40) throw new Error(`bench: ${segs.length} comb segments`);
@@ -99,7 +101,15 @@ export async function run(): Promise<Record<string, number>> {
   let cutN = 0;
   const strand_cut_ms = await medianMs(
     () => {
-      const t = new Targets(style, camera, surface, cutStroke.samples[0]!.x, cutStroke.samples[0]!.y, 2);
+      const t = new Targets(
+        style,
+        camera,
+        surface,
+        cutStroke.samples[0]!.x,
+        cutStroke.samples[0]!.y,
+        2,
+        NEWEST_PROFILE,
+      );
       const out = cutTool.apply(style, cutStroke, t, cutCtx).style;
       cutN = 0;
       out.clusters.forEach((c, i) => {
@@ -130,8 +140,8 @@ export async function run(): Promise<Record<string, number>> {
   let copies = 0;
   const copy_ms = await medianMs(
     () => {
-      const t = new Targets(style, camera, surface, a.x, a.y, 1);
-      const out = copyTool.apply(style, copyStroke, t, ctx).style;
+      const t = new Targets(style, camera, surface, a.x, a.y, 1, NEWEST_PROFILE);
+      const out = copyTool.apply(style, copyStroke, t, { ...ctx, gesture: recognize(copyStroke, 'hooks-off') }).style;
       copies = out.clusters.length - style.clusters.length;
       generateClusterStrands(out.clusters[out.clusters.length - 1]!, field);
     },

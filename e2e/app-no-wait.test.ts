@@ -6,12 +6,12 @@ import { afterAll, beforeAll, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { startHarness, type Harness } from './harness.ts';
 import { pen, type Pen } from './sketch-pen.ts';
-import { Engine } from '../src/core/engine/engine.ts';
 import { NEW_HEAD } from '../src/core/hair/hairstyle.ts';
 import { sampleHairstyle } from '../src/core/hair/sample-style.ts';
 import { stringifySessionLog } from '../src/core/formats/session-log.ts';
 import { defaultSurface } from '../src/core/surface/default-heads.ts';
 import { defaultCamera } from '../src/core/view/camera.ts';
+import { testEngine } from '../test/support/engine.ts';
 
 const VIEW = { width: 800, height: 600 };
 let h: Harness;
@@ -24,9 +24,9 @@ beforeAll(async () => {
   await page.waitForFunction(() => (window as any).hairsketch?.ready === true, null, { timeout: 150_000 });
   p = await pen(page);
   // 98 full clusters of 10 control points: 50,176 strands on the mannequin
-  const scene = defaultSurface(2);
+  const scene = defaultSurface('mannequin');
   const style = { ...sampleHairstyle(scene.surface, scene.field, 98, { points: 10 }), surface: NEW_HEAD };
-  const log = new Engine({ ...scene, camera: defaultCamera(VIEW.width, VIEW.height), style }).sessionLog();
+  const log = testEngine({ ...scene, camera: defaultCamera(VIEW.width, VIEW.height), style }).sessionLog();
   await page.evaluate((text) => (window as any).hairsketch.load(text), stringifySessionLog(log));
   // wait for the hair's first full frame
   await page.waitForFunction(
@@ -60,7 +60,7 @@ it('takes a 2 s pen stroke of 200 samples whole and in order within 1 s of its l
     w.__arrivals = [];
     let base = -1;
     hs.engine.subscribe(() => {
-      const ev = hs.engine.events;
+      const ev = hs.engine.sessionLog().events;
       if (base < 0 && ev[ev.length - 1]?.phase === 'down') {
         base = ev.length;
         w.__framesAtDown = hs.frames();

@@ -6,9 +6,10 @@ import { mkdirSync } from 'node:fs';
 import type { Page } from 'playwright-core';
 import { startHarness, type Harness } from './harness.ts';
 import { pen, type Pen, settle } from './sketch-pen.ts';
-import { replay } from '../src/core/engine/engine.ts';
 import { parseSessionLog } from '../src/core/formats/session-log.ts';
-import { defaultSurface, headVersion } from '../src/core/surface/default-heads.ts';
+import { defaultSurface } from '../src/core/surface/default-heads.ts';
+import { headOf } from '../src/core/profile/profile.ts';
+import { replay } from '../src/core/open/replay.ts';
 
 const SHOTS = '/tmp/shots/i14h';
 let h: Harness;
@@ -244,7 +245,7 @@ describe('the page', () => {
     // the log holds the Home keys and replays to the same camera and hairstyle
     const log = parseSessionLog(await page.evaluate(() => JSON.stringify((window as any).hairsketch.sessionLog())));
     expect(log.events.filter((e) => e.type === 'key' && e.key === 'Home').length).toBe(3);
-    const e = replay(log, defaultSurface(headVersion(log.style?.surface)));
+    const e = replay(log, defaultSurface(headOf(log.style?.surface)));
     expect(e.camera.eye).toEqual(front.eye);
     expect(JSON.stringify(e.committed)).toBe(JSON.stringify(await hs('hs.state().style')));
   }, 600_000);

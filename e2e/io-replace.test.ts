@@ -5,10 +5,10 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { demoProject } from '../test/support/demo-project.ts';
 import { saveProject } from '../src/core/formats/project.ts';
 import { stringifySessionLog } from '../src/core/formats/session-log.ts';
-import { Engine } from '../src/core/engine/engine.ts';
 import { defaultSurface } from '../src/core/surface/default-heads.ts';
 import { defaultCamera } from '../src/core/view/camera.ts';
 import { startHarness, type Harness } from './harness.ts';
+import { testEngine } from '../test/support/engine.ts';
 
 let h: Harness;
 beforeAll(async () => {
@@ -39,7 +39,9 @@ describe('replacing the work', () => {
     await page.waitForFunction(() => (window as any).hairsketch.state().style.clusters.length === 4);
     expect(asked).toEqual([]); // nothing to lose yet
 
-    const log = stringifySessionLog(new Engine({ ...defaultSurface(), camera: defaultCamera(640, 480) }).sessionLog());
+    const log = stringifySessionLog(
+      testEngine({ ...defaultSurface('first'), camera: defaultCamera(640, 480) }).sessionLog(),
+    );
     const tetra = 'v 0 0 0\nv 10 0 0\nv 0 10 0\nv 0 0 10\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n';
     const steps: [string, () => Promise<void>][] = [
       ['Open other.hairsketch.json', () => open('other.hairsketch.json', project)],

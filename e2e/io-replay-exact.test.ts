@@ -6,7 +6,7 @@ import { existsSync, readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { parseSessionLog } from '../src/core/formats/session-log.ts';
-import { meshScene } from '../src/core/open/project-scene.ts';
+import { buildSurface } from '../src/core/surface/built-surface.ts';
 import { replaySession } from '../src/core/open/replay.ts';
 import { startHarness, type Harness } from './harness.ts';
 import { implantAt } from './sketch-pen.ts';
@@ -78,7 +78,7 @@ describe.skipIf(!existsSync(HEADS))('exact replay on the ICT head', () => {
     const inNode = JSON.stringify(engine.committed);
     // Why the setting is needed: the engines' own acos and cbrt, on this mesh's field, answer
     // differently in Chromium and Node (so a field built with them differs between the two).
-    const calls = recordMath(() => meshScene(engine.embedded!.mesh, false));
+    const calls = recordMath(() => buildSurface(engine.embedded!.mesh, false));
     let differ = 0;
     for (let i = 0; i < calls.length; i += 20_000) {
       const part = calls.slice(i, i + 20_000);

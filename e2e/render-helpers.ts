@@ -66,7 +66,10 @@ export async function renderScene(page: Page, spec: SceneSpec): Promise<Frame> {
       colour: s.colours?.[c.clusterId] ?? [0.3, 0.2, 0.1],
       seed: c.clusterId,
     }));
-    view.setHair({ ...R.emptyHairstyle(), clusters } as unknown as Parameters<typeof view.setHair>[0], map);
+    view.setHair({ ...R.emptyHairstyle(), clusters } as unknown as Parameters<typeof view.setHair>[0], {
+      clusters: map,
+      fill: new Map(),
+    });
     view.setShadows(s.shadows ?? true);
     if (s.overlay) view.setOverlay(s.overlay);
     return null;

@@ -52,8 +52,8 @@ it('zero strands: the head alone renders', async () => {
   expect(f.stats.strands).toBe(0);
   // And with no clusters at all.
   await page.evaluate(() => {
-    const v = (window as unknown as { __view: { setHair(s: unknown, m: Map<number, unknown>): void } }).__view;
-    v.setHair(window.hairRender!.emptyHairstyle(), new Map());
+    const v = (window as unknown as { __view: { setHair(s: unknown, m: unknown): void } }).__view;
+    v.setHair(window.hairRender!.emptyHairstyle(), { clusters: new Map(), fill: new Map() });
   });
   const g = await frame(page);
   expect(g.stats.clusters).toBe(0);

@@ -30,27 +30,27 @@ it('an edit near 100,000 strands uploads only the edited cluster', async () => {
     // buffer. Later steps need no (slow, software) frame until the last.
     const gl = view.renderer.getContext();
     const finish = (): void => gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
-    view.setHair(style, map);
+    view.setHair(style, { clusters: map, fill: new Map() });
     view.render();
     finish();
     const full = view.stats();
     // Same map again: nothing to upload.
-    view.setHair(style, new Map(map));
+    view.setHair(style, { clusters: new Map(map), fill: new Map() });
     const same = view.stats();
     // One cluster edited (a new object of the same size), as the strand cache hands it over.
     const old = map.get(100)!;
     const moved = old.positions.map((v, i) => (i % 3 === 1 ? v - 0.5 : v));
     map.set(100, { ...old, positions: moved });
-    view.setHair(style, new Map(map));
+    view.setHair(style, { clusters: new Map(map), fill: new Map() });
     const edit = view.stats();
     // One cluster thinned (fewer strands: a new, smaller texture for that cluster only).
     const thin = map.get(50)!;
     map.set(50, { ...thin, strandCount: 256, positions: thin.positions.slice(0, 256 * thin.pointsPerStrand * 3) });
-    view.setHair(style, new Map(map));
+    view.setHair(style, { clusters: new Map(map), fill: new Map() });
     const thinned = view.stats();
     // One cluster removed: nothing uploaded.
     map.delete(7);
-    view.setHair(style, new Map(map));
+    view.setHair(style, { clusters: new Map(map), fill: new Map() });
     view.render();
     finish();
     const removed = view.stats();
@@ -91,7 +91,7 @@ it('shadow maps are re-rendered only when the hair or the light changes', async 
     const style = R.emptyHairstyle();
     const clusters = R.syntheticStrands(1024);
     const map = new Map(clusters.map((c) => [c.clusterId, c]));
-    view.setHair(style, map);
+    view.setHair(style, { clusters: map, fill: new Map() });
     view.render();
     const counts: number[] = [view.stats().shadowUpdates];
     // What the app does on every pointer move: same camera, new overlay, same hair.
@@ -101,7 +101,7 @@ it('shadow maps are re-rendered only when the hair or the light changes', async 
         highlightIds: [i + 1],
         footprint: { centre: [0, 17, 0], normal: [0, 1, 0], radius: 1 + i * 0.1 },
       });
-      view.setHair(style, new Map(map));
+      view.setHair(style, { clusters: new Map(map), fill: new Map() });
       view.render();
     }
     counts.push(view.stats().shadowUpdates);
@@ -113,7 +113,7 @@ it('shadow maps are re-rendered only when the hair or the light changes', async 
     counts.push(view.stats().shadowUpdates);
     const c1 = map.get(1)!;
     map.set(1, { ...c1, positions: c1.positions.map((v) => v + 0.1) }); // an edit
-    view.setHair(style, new Map(map));
+    view.setHair(style, { clusters: new Map(map), fill: new Map() });
     view.render();
     counts.push(view.stats().shadowUpdates);
     view.dispose();

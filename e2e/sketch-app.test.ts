@@ -5,8 +5,9 @@ import type { Page } from 'playwright-core';
 import type { Harness } from './harness.ts';
 import { openSketchPage, settle as settled, type Pen } from './sketch-pen.ts';
 import { parseSessionLog } from '../src/core/formats/session-log.ts';
-import { replay } from '../src/core/engine/engine.ts';
-import { defaultSurface, headVersion } from '../src/core/surface/default-heads.ts';
+import { defaultSurface } from '../src/core/surface/default-heads.ts';
+import { headOf } from '../src/core/profile/profile.ts';
+import { replay } from '../src/core/open/replay.ts';
 
 let h: Harness;
 let page: Page;
@@ -302,7 +303,7 @@ describe('the sketching page', () => {
     });
     const parsed = parseSessionLog(log);
     expect(parsed.events.some((e) => e.type === 'pointer' && e.pointerType === 'pen')).toBe(true);
-    const engine = replay(parsed, defaultSurface(headVersion(parsed.style?.surface)));
+    const engine = replay(parsed, defaultSurface(headOf(parsed.style?.surface)));
     expect(JSON.stringify(engine.committed)).toBe(style);
   });
 });

@@ -42,7 +42,7 @@ const BESIDE: Record<keyof typeof VIEWS, Vec3> = { front: [8, JAW_Y, 3], side: [
 
 /** Scalp points above the ears (weight >= 0.5) that a view sees, as pixels (one per pixel). */
 function visibleScalp(cam: Camera): P2[] {
-  const { surface, mesh } = defaultSurface(2);
+  const { surface, mesh } = defaultSurface('mannequin');
   const P = mesh.positions,
     W = mesh.scalp!;
   const seen = new Set<string>();

@@ -8,7 +8,6 @@ import { resolve } from 'node:path';
 import { startHarness, type Harness } from './harness.ts';
 import { FORCE, openToolPage, type ToolPage } from './tools-page.ts';
 import { camera, startingLog, startingStyle } from './tools-scene.ts';
-import { replay } from '../src/core/engine/engine.ts';
 import { makeCluster, type Cluster } from '../src/core/hair/cluster.ts';
 import type { Hairstyle } from '../src/core/hair/hairstyle.ts';
 import { parseSessionLog, type SessionLog } from '../src/core/formats/session-log.ts';
@@ -17,9 +16,10 @@ import { generateClusterStrands } from '../src/core/strands/generate.ts';
 import { defaultSurface } from '../src/core/surface/default-heads.ts';
 import { project, type Camera } from '../src/core/view/camera.ts';
 import { line, zigzag } from '../test/support/tools-fixtures.ts';
+import { replay } from '../src/core/open/replay.ts';
 
 const OUT = resolve(import.meta.dirname, '../out');
-const { surface, field } = defaultSurface();
+const { surface, field } = defaultSurface('first');
 let h: Harness;
 beforeAll(async () => {
   h = await startHarness();
@@ -59,7 +59,7 @@ async function open(log: SessionLog): Promise<ToolPage> {
 }
 
 async function replaysExactly(tp: ToolPage): Promise<void> {
-  const node = replay(parseSessionLog(await tp.log()), defaultSurface());
+  const node = replay(parseSessionLog(await tp.log()), defaultSurface('first'));
   expect(JSON.parse(JSON.stringify(node.committed))).toEqual(await tp.style());
 }
 
@@ -84,7 +84,7 @@ describe('issue 11 in the page', () => {
     }
     await tp.shot(`${OUT}/issue11-hairline.png`);
     // a copy turns its curve with sin, cos and atan2, whose last bit Chromium and Node may differ in
-    const node = replay(parseSessionLog(await tp.log()), defaultSurface()).committed;
+    const node = replay(parseSessionLog(await tp.log()), defaultSurface('first')).committed;
     expect(node.clusters.map((c) => c.id)).toEqual(after.clusters.map((c) => c.id));
     node.clusters.forEach((c, i) => {
       const d = after.clusters[i]!;

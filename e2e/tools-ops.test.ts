@@ -6,7 +6,6 @@ import { mkdirSync } from 'node:fs';
 import { startHarness, type Harness } from './harness.ts';
 import { FORCE, openToolPage, type ToolPage } from './tools-page.ts';
 import { camera, startingStyle } from './tools-scene.ts';
-import { replay } from '../src/core/engine/engine.ts';
 import { parseSessionLog } from '../src/core/formats/session-log.ts';
 import { defaultSurface } from '../src/core/surface/default-heads.ts';
 import { project } from '../src/core/view/camera.ts';
@@ -20,6 +19,7 @@ import { pointsOf } from '../src/core/sketch/gestures/geometry.ts';
 import { frizzFor, projectedDiameter } from '../src/core/tools/frizz.ts';
 import { viewOf } from '../src/core/sketch/screen.ts';
 import type { Stroke } from '../src/core/sketch/sample.ts';
+import { replay } from '../src/core/open/replay.ts';
 
 let h: Harness;
 let tp: ToolPage;
@@ -44,7 +44,7 @@ const lengths = (c: Cluster) => c.points.slice(1).map((p, i) => distance(p, c.po
 /** The page's log replayed in Node gives exactly the page's hairstyle. */
 async function replaysExactly(): Promise<void> {
   const log = parseSessionLog(await tp.log());
-  const node = replay(log, defaultSurface());
+  const node = replay(log, defaultSurface('first'));
   expect(JSON.parse(JSON.stringify(node.committed))).toEqual(await tp.style());
   expect(node.activeColour).toEqual(await tp.activeColour());
 }
@@ -260,7 +260,7 @@ describe('styling tools in the page', () => {
     )!;
     expect(await tp.activeColour()).toEqual([...third]);
     // implant on the crown: the new cluster has the chosen colour
-    const [x, y] = px(defaultSurface().surface.raycast([3, 60, 2], [0, -1, 0])!.point);
+    const [x, y] = px(defaultSurface('first').surface.raycast([3, 60, 2], [0, -1, 0])!.point);
     await tp.pen.stroke(
       [
         [x, y],

@@ -11,10 +11,10 @@ import { camera, startingLog } from './tools-scene.ts';
 import { GATHERING, IMPLANTS, TAILS, TAIL_END, pinTaps, type Pt } from './tools-ponytail-plan.ts';
 import { emptyHairstyle, type Hairstyle } from '../src/core/hair/hairstyle.ts';
 import { project } from '../src/core/view/camera.ts';
-import { replay } from '../src/core/engine/engine.ts';
 import { parseSessionLog, stringifySessionLog } from '../src/core/formats/session-log.ts';
 import { defaultSurface } from '../src/core/surface/default-heads.ts';
 import { tipSpread } from '../test/support/ponytail-check.ts';
+import { replay } from '../src/core/open/replay.ts';
 
 const FIXTURE = resolve(import.meta.dirname, '../test/fixtures/ponytail.session.json');
 let h: Harness;
@@ -64,7 +64,7 @@ it('a ponytail: combed together, pinned, tails combed; the pinned parts hold and
   expect(tipSpread(done)).toBeLessThan(0.5 * tipSpread(implanted));
 
   const log = parseSessionLog(await tp.log());
-  const node = replay(log, defaultSurface());
+  const node = replay(log, defaultSurface('first'));
   expect(JSON.parse(JSON.stringify(node.committed))).toEqual(done);
   if (process.env.UPDATE_FIXTURES === '1' || !existsSync(FIXTURE)) writeFileSync(FIXTURE, stringifySessionLog(log));
 });

@@ -15,7 +15,7 @@ export const camera: Camera = defaultCamera(VIEW.width, VIEW.height);
 
 /** A cluster from the head point hit by the ray, out 2 cm along the normal, then hanging down (exact 2 cm steps, kept 0.6 cm off the head). */
 function hanging(id: number, origin: Vec3, dir: Vec3, segments: number, extra: Partial<Cluster> = {}): Cluster {
-  const { surface, field } = defaultSurface();
+  const { surface, field } = defaultSurface('first');
   const hit = surface.raycast(origin, dir);
   if (!hit) throw new Error(`scene: no head along the ray from ${origin}`);
   const pts: Vec3[] = [hit.point, addScaled(hit.point, hit.normal, 2)];

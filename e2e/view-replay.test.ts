@@ -2,11 +2,11 @@
 // same camera to the last bit (settings.trackball 3: turns and the wheel's zoom factor from
 // + - * / and sqrt only), so hair drawn after a zoom lands on the same bytes too.
 import { afterAll, beforeAll, expect, it } from 'vitest';
-import { replay } from '../src/core/engine/engine.ts';
 import { parseSessionLog } from '../src/core/formats/session-log.ts';
 import { defaultSurface } from '../src/core/surface/default-heads.ts';
 import { startHarness, type Harness } from './harness.ts';
 import { pen } from './sketch-pen.ts';
+import { replay } from '../src/core/open/replay.ts';
 
 let h: Harness;
 beforeAll(async () => {
@@ -33,7 +33,7 @@ it('wheel zooms and view turns in the page replay in Node to the same camera, bi
   const wheels = log.events.filter((e) => e.type === 'wheel');
   expect(wheels.length).toBeGreaterThanOrEqual(7);
   const inPage = await page.evaluate(() => JSON.stringify((window as any).hairsketch.state().camera));
-  const inNode = JSON.stringify(replay(log, defaultSurface()).camera);
+  const inNode = JSON.stringify(replay(log, defaultSurface('first')).camera);
   expect(inNode).toBe(inPage);
   // and the wheel's zoom factors themselves: the page's exactExp gives Node's bits
   const xs = wheels.map((w) => Math.max(-500, Math.min(500, w.deltaY)) * 0.0015);

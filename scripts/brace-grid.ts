@@ -17,7 +17,7 @@ for (const width of [0.15, 0.25, 0.35])
             const stroke = sampled(bracePath(h, size, 0.3 * n), step, 0.7, n + 1);
             n++;
             for (const v of [1, 2] as const) {
-              const g = recognize(stroke, v);
+              const g = recognize(stroke, v === 1 ? 'hooks-counted' : 'hooks-off');
               counts[v][g] = (counts[v][g] ?? 0) + 1;
               if (v === 2 && g === 'scribble') {
                 const key = `bulge ${bulge}`;

@@ -9,10 +9,12 @@ import { resolve } from 'node:path';
 import { Engine } from '../src/core/engine/engine.ts';
 import type { PointerInput as LogPointer } from '../src/core/formats/session-log.ts';
 import { stringifySessionLog } from '../src/core/formats/session-log.ts';
-import { defaultSurface, headVersion } from '../src/core/surface/default-heads.ts';
+import { defaultSurface } from '../src/core/surface/default-heads.ts';
 import { NEW_HEAD } from '../src/core/hair/hairstyle.ts';
-import { NEW_WORK, newWorkStyle } from '../src/app/new-work.ts';
+import { newWorkStyle } from '../src/app/new-work.ts';
+import { newWorkSettings } from '../src/core/engine/new-work.ts';
 import { defaultCamera, project } from '../src/core/view/camera.ts';
+import { headOf } from '../src/core/profile/profile.ts';
 
 export const VIEWPORT = { width: 900, height: 700 };
 /** The picture's view: turned this many degrees from the front. */
@@ -81,10 +83,10 @@ export class Hand {
 
 function record(): Engine {
   // as the page starts new work: the mannequin head, locks that follow it, fill between them
-  const scene = defaultSurface(headVersion(NEW_HEAD));
+  const scene = defaultSurface(headOf(NEW_HEAD));
   const engine = new Engine({
     ...scene,
-    ...NEW_WORK,
+    settings: newWorkSettings(),
     camera: defaultCamera(VIEWPORT.width, VIEWPORT.height),
     style: newWorkStyle(),
   });

@@ -3,7 +3,12 @@
 // were set on: run it to report, never to tune.
 //   npx tsx scripts/real-strokes.ts [out/lasa-strokes.json]
 import { readFileSync } from 'node:fs';
-import { type Gesture, type RecognizerVersion, recognize } from '../src/core/sketch/gestures/recognize.ts';
+import { type Gesture, recognize } from '../src/core/sketch/gestures/recognize.ts';
+import { profileOf } from '../src/core/profile/profile.ts';
+
+type RecognizerVersion = 1 | 2;
+const rulesOf = (recognizer: RecognizerVersion) =>
+  profileOf({ level: 1, eraser: false, activeColour: [0, 0, 0], recognizer }).recognizer;
 import type { Stroke } from '../src/core/sketch/sample.ts';
 import { GESTURES } from '../test/support/confusion.ts';
 
@@ -28,7 +33,7 @@ const table = (version: RecognizerVersion): string[] => {
     const row = Object.fromEntries(GESTURES.map((g) => [g, 0])) as Record<Gesture, number>;
     const of = recorded.filter((r) => r.shape === shape);
     for (const r of of) {
-      const g = recognize(toStroke(r), version);
+      const g = recognize(toStroke(r), rulesOf(version));
       row[g]++;
       total[g]++;
     }

@@ -6,14 +6,14 @@
 // scripts/record-profile-logs.ts --write); rewriting the digests of an existing log defeats them.
 import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { resolve } from 'node:path';
-import { Engine, type EngineOptions } from '../src/core/engine/engine.ts';
+import type { Engine } from '../src/core/engine/engine.ts';
 import { stringifySessionLog, type SessionLog } from '../src/core/formats/session-log.ts';
 import { DEFAULT_FILL, emptyHairstyle, NEW_HEAD } from '../src/core/hair/hairstyle.ts';
 import { defaultSurface } from '../src/core/surface/default-heads.ts';
 import { createDefaultHead } from '../src/core/surface/first-head.ts';
 import { defaultCamera } from '../src/core/view/camera.ts';
 import { createRandom } from '../src/core/math/random.ts';
-import { meshScene } from '../src/core/open/project-scene.ts';
+import { buildSurface } from '../src/core/surface/built-surface.ts';
 import { TOOLS } from '../src/core/tools/index.ts';
 import { dragCamera, feed, H, step, stepsFor, tick, W } from '../test/support/sessions.ts';
 import { synthStroke } from '../test/support/synth.ts';
@@ -25,13 +25,14 @@ import type { Stroke } from '../src/core/sketch/sample.ts';
 import { recognize } from '../src/core/sketch/gestures/recognize.ts';
 import { saveProject } from '../src/core/formats/project.ts';
 import { engineProject, replaySession } from '../src/core/open/replay.ts';
+import { type TestEngineOptions, testEngine } from '../test/support/engine.ts';
 
 const DIR = resolve(import.meta.dirname, '..', 'test', 'fixtures', 'logs');
 
 interface Profile {
   readonly name: string;
   /** Engine settings the session ran with. */
-  readonly opts: Partial<EngineOptions>;
+  readonly opts: Partial<TestEngineOptions>;
   /** Settings the log leaves out (as logs made before them do). */
   readonly drop: readonly string[];
   readonly seed: number;
@@ -186,11 +187,13 @@ function implant(e: Engine, r: Random): void {
 function record(p: Profile): SessionLog {
   const style = p.opts.style;
   const scene =
-    style?.surface.kind === 'default-head' && style.surface.version === 2 ? defaultSurface(2) : defaultSurface();
-  const e = new Engine({ ...scene, camera: defaultCamera(W, H), level: 3, ...p.opts });
+    style?.surface.kind === 'default-head' && style.surface.version === 2
+      ? defaultSurface('mannequin')
+      : defaultSurface('first');
+  const e = testEngine({ ...scene, camera: defaultCamera(W, H), level: 3, ...p.opts });
   if (p.mesh) {
     const mesh = smallHead();
-    const built = meshScene(mesh, p.opts.meshMath === 2);
+    const built = buildSurface(mesh, p.opts.meshMath === 2);
     e.loadMesh({ mesh, name: 'small-head.obj', sourceUnits: 'cm', sourceUpAxis: '+Y' }, built, tick());
   }
   if (p.mirror) e.handle({ type: 'key', key: 'm', ctrl: false, shift: false, alt: false, t: tick() });
@@ -226,7 +229,7 @@ function record(p: Profile): SessionLog {
       probe(e, d.key, r);
     }
   }
-  console.log(`${p.name}: ${e.committed.clusters.length} clusters, ${e.events.length} events`);
+  console.log(`${p.name}: ${e.committed.clusters.length} clusters, ${e.sessionLog().events.length} events`);
   return logOf();
 }
 
@@ -265,7 +268,7 @@ function probe(e: Engine, key: 'recognizer' | 'picking' | 'mirroring', r: Random
     () => {
       for (let k = 0; k < 200; k++) {
         const s = synthStroke('comb', r, { comb: 'brace', origin: [0, 0], size: 200 });
-        if (recognize(s, 1) === 'scribble' && recognize(s, 2) === 'smooth') return s;
+        if (recognize(s, 'hooks-counted') === 'scribble' && recognize(s, 'hooks-off') === 'smooth') return s;
       }
       return null;
     },

@@ -1,13 +1,14 @@
 // Autosave: after every finished edit the whole project and its undo history go into IndexedDB,
 // so a reload, a crash or a closed tab brings the work back, undo included (up to
 // HISTORY_FILE_LIMITS.steps steps each way). Camera moves are saved too, a moment later.
-import { NEW_WORK } from './new-work.ts';
+import { newWorkEngine } from './new-work.ts';
 import { midPlane } from '../core/hair/mirror.ts';
-import { Engine } from '../core/engine/engine.ts';
+import type { Engine } from '../core/engine/engine.ts';
 import type { Hairstyle } from '../core/hair/hairstyle.ts';
 import { decodeHistory, encodeHistory, type HistorySnapshot } from '../core/formats/history-file.ts';
 import { clusterJson, loadProject, saveProject, type EmbeddedMesh, type Project } from '../core/formats/project.ts';
-import { projectScene, type Scene } from '../core/open/project-scene.ts';
+import { projectScene } from '../core/open/project-scene.ts';
+import type { BuiltSurface } from '../core/surface/built-surface.ts';
 import { withViewport } from '../core/view/camera.ts';
 import { openDb as openIdb, transactionDone } from './idb.ts';
 
@@ -111,20 +112,20 @@ export async function resumeFromAutosave(
   width: number,
   height: number,
 ): Promise<
-  { scene: Scene; engine: Engine; embedded: EmbeddedMesh | undefined; note: string | null } | AutosaveProblem | null
+  | { scene: BuiltSurface; engine: Engine; embedded: EmbeddedMesh | undefined; note: string | null }
+  | AutosaveProblem
+  | null
 > {
   const r = await readAutosave();
   if (!r || 'error' in r) return r;
   try {
     const p = r.project;
     const scene = projectScene(p);
-    const engine = new Engine({
+    const engine = newWorkEngine({
       ...scene,
-      ...NEW_WORK,
       camera: withViewport(p.camera, width, height),
-      ...(p.mesh ? { mirrorPlane: midPlane(scene.mesh) } : {}),
+      start: { activeColour: [...p.activeColour], ...(p.mesh ? { mirrorPlane: midPlane(scene.mesh) } : {}) },
       style: p.style,
-      activeColour: p.activeColour,
       embedded: p.mesh,
       ...(r.history ? { history: r.history } : {}),
     });

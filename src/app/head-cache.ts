@@ -4,7 +4,7 @@
 import {
   defaultSurface,
   defaultSurfaceSnapshot,
-  type HeadVersion,
+  type HeadName,
   restoreDefaultSurface,
   surfaceKey,
 } from '../core/surface/default-heads.ts';
@@ -17,22 +17,22 @@ const STORE = 'surfaces';
 export type HeadSource = 'cache' | 'built';
 
 /**
- * Makes defaultSurface() ready: from the cache when it holds this head, else built (and then
+ * Makes defaultSurface(head) ready: from the cache when it holds this head, else built (and then
  * cached in the background). A cache that cannot be read or holds something else is only a miss.
  * `beforeBuild` runs only when the head is built (the page lets its "building" note paint).
  */
 export async function loadDefaultHead(
-  version: HeadVersion = 1,
+  head: HeadName,
   beforeBuild: () => Promise<void> = async () => {},
 ): Promise<HeadSource> {
   let db: IDBDatabase | null = null;
   try {
     db = await openDb(DB, STORE);
     const tx = db.transaction(STORE, 'readonly');
-    const req = tx.objectStore(STORE).get(surfaceKey(version));
+    const req = tx.objectStore(STORE).get(surfaceKey(head));
     await transactionDone(tx);
     if (req.result !== undefined) {
-      restoreDefaultSurface(req.result, version);
+      restoreDefaultSurface(req.result, head);
       db.close();
       return 'cache';
     }
@@ -40,21 +40,20 @@ export async function loadDefaultHead(
     console.warn(`hairsketch: the cached head was not used (${(e as Error).message}); building it`);
   }
   await beforeBuild();
-  defaultSurface(version);
+  defaultSurface(head);
   // once the page is up, so writing the cache does not hold back the first stroke
   const idle = db;
-  if (idle)
-    (globalThis.requestIdleCallback ?? ((f: () => void) => setTimeout(f, 1000)))(() => void store(idle, version));
+  if (idle) (globalThis.requestIdleCallback ?? ((f: () => void) => setTimeout(f, 1000)))(() => void store(idle, head));
   return 'built';
 }
 
 /** Writes this head under its key and drops records of other heads. */
-async function store(db: IDBDatabase, version: HeadVersion): Promise<void> {
+async function store(db: IDBDatabase, head: HeadName): Promise<void> {
   try {
     const tx = db.transaction(STORE, 'readwrite');
     const s = tx.objectStore(STORE);
     s.clear();
-    s.put(defaultSurfaceSnapshot(version), surfaceKey(version));
+    s.put(defaultSurfaceSnapshot(head), surfaceKey(head));
     await transactionDone(tx);
   } catch (e) {
     // no space or private browsing: the head is simply built again next time

@@ -1,7 +1,7 @@
 // The help overlay ('?'): a short how-to first, then every control, the buttons, the stroke
 // grammar (from the tool list) and the cursors, in two columns that fit an 800 px tall window.
 import type { CursorKind } from '../core/engine/engine.ts';
-import { KEY_BINDINGS } from '../core/engine/keys.ts';
+import { COMMANDS } from '../core/engine/commands.ts';
 import type { GrammarRow } from '../core/sketch/grammar.ts';
 import { GRAMMAR } from '../core/tools/index.ts';
 import { CURSOR_SVG } from './cursor.ts';
@@ -17,15 +17,9 @@ const POINTER_CONTROLS: [string, string][] = [
   ['Wheel', 'zoom'],
 ];
 
-/** The engine's keys, one row per meaning ("1 / 2 / 3"), then the page's own. */
+/** Every command's keys, one row per command ("1 / 2 / 3"), from the command table alone. */
 function keyRows(): [string, string][] {
-  const rows: [string, string][] = [];
-  for (const b of KEY_BINDINGS) {
-    const same = rows.find((r) => r[1] === b.says);
-    if (same) same[0] += ` / ${b.label}`;
-    else rows.push([b.label, b.says]);
-  }
-  return [...rows, ['?', 'this help']];
+  return COMMANDS.filter((c) => c.keys.length > 0).map((c) => [c.keys.map((k) => k.label).join(' / '), c.says]);
 }
 
 /** The first things to know, in the order one meets them. */

@@ -1,6 +1,6 @@
 // Browser input -> engine events. Every event the engine sees passes through `send`, which the
 // page also records into the session log, so what is recorded is exactly what was fed.
-import { isEngineKey } from '../core/engine/keys.ts';
+import { isEngineKey } from '../core/engine/commands.ts';
 import type { PointerInput, SessionEvent } from '../core/formats/session-log.ts';
 import { sessionTime as now } from './clock.ts';
 

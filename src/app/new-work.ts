@@ -1,17 +1,27 @@
-// Settings the page gives every engine it makes: work drawn now uses the newer behaviour, while a
-// replayed log or a loaded project without them keeps the old one (their absence means off).
-import type { EngineOptions } from '../core/engine/engine.ts';
+// Every engine the page makes is new work (a fresh page, an opened project, the autosave brought
+// back): the newest settings, and fill builds on a worker beside the page's thread.
+import { Engine, type EngineOptions } from '../core/engine/engine.ts';
+import { newWorkSettings } from '../core/engine/new-work.ts';
 import { DEFAULT_FILL, emptyHairstyle, type Hairstyle, NEW_HEAD } from '../core/hair/hairstyle.ts';
-
-// New hairstyles have fill between the clusters (issue 10); F or the Fill button turns it off.
-// Old projects and logs without the setting keep no fill. The comb moves the tips more than the
-// roots (falloff 0.5), and cuts cut strands (issue 11).
-export const NEW_WORK: Pick<EngineOptions, 'followHead' | 'fill' | 'comb' | 'strandCuts'> = {
-  followHead: true,
-  fill: true,
-  comb: { falloff: 0.5 },
-  strandCuts: true,
-};
+import type { SessionSettings } from '../core/profile/profile.ts';
+import { FillPool } from '../core/strands/fill-pool.ts';
+import { webWorkerLike } from '../core/strands/pool.ts';
+import type { FieldGrid } from '../core/surface/distance-field.ts';
 
 /** The hairstyle new work starts from: nothing yet on the mannequin head, fill on. */
 export const newWorkStyle = (): Hairstyle => ({ ...emptyHairstyle(NEW_HEAD), fill: DEFAULT_FILL });
+
+/** A worker for full fill builds (the page's thread shapes the other half). */
+export const pageFillPool = (grid: FieldGrid): FillPool =>
+  new FillPool(grid, () =>
+    webWorkerLike(new Worker(new URL('../core/strands/web-worker.ts', import.meta.url), { type: 'module' })),
+  );
+
+export function newWorkEngine(
+  opts: Omit<EngineOptions, 'settings' | 'fillPool'> & {
+    readonly start?: Partial<Pick<SessionSettings, 'level' | 'eraser' | 'activeColour' | 'mirrorPlane'>>;
+  },
+): Engine {
+  const { start, ...rest } = opts;
+  return new Engine({ ...rest, settings: newWorkSettings(start), fillPool: pageFillPool });
+}

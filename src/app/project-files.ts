@@ -3,9 +3,9 @@
 // mesh (OBJ, glTF/GLB, a .gltf with its .bin, PLY, STL) to grow a new hairstyle on; the Export buttons write USD, OBJ and PNG. A file that cannot be opened
 // is said in the page and changes nothing.
 import { parseSessionLog } from '../core/formats/session-log.ts';
-import { NEW_WORK } from './new-work.ts';
+import { newWorkEngine } from './new-work.ts';
 import { midPlane } from '../core/hair/mirror.ts';
-import { Engine } from '../core/engine/engine.ts';
+import type { Engine } from '../core/engine/engine.ts';
 import { streamAbc } from '../core/export/alembic.ts';
 import type { Hairstyle } from '../core/hair/hairstyle.ts';
 import {
@@ -26,12 +26,13 @@ import {
   type EmbeddedMesh,
   type Project,
 } from '../core/formats/project.ts';
-import { meshScene, projectScene, type Scene } from '../core/open/project-scene.ts';
+import { projectScene } from '../core/open/project-scene.ts';
+import { buildSurface, type BuiltSurface } from '../core/surface/built-surface.ts';
 import { UNITS, UP_AXES, type Units, type UpAxis } from '../core/formats/units.ts';
 import { streamUsd } from '../core/export/usd.ts';
 import { importUsdGuides } from '../core/import/usd-guides.ts';
 import { USDA_LIMITS, UsdaError } from '../core/import/usda-reader.ts';
-import type { ClusterStrands } from '../core/strands/types.ts';
+import type { HairStrands } from '../core/strands/types.ts';
 import { MeshError } from '../core/surface/mesh.ts';
 import { withViewport } from '../core/view/camera.ts';
 import type { HairView } from '../render/types.ts';
@@ -41,15 +42,15 @@ export type ExportKind = 'usd-strands' | 'usd-guides' | 'abc' | 'obj' | 'obj-m' 
 
 export interface FilesHost {
   engine(): Engine;
-  scene(): Scene;
+  scene(): BuiltSurface;
   embedded(): EmbeddedMesh | undefined;
   /**
    * Shows a new engine on a scene; `embedded` is the mesh saved with it (none for the default
    * head), kept as read: the scene's copy has its triangles in BVH order, which hashes differently.
    */
-  show(scene: Scene, engine: Engine, embedded: EmbeddedMesh | undefined): void;
+  show(scene: BuiltSurface, engine: Engine, embedded: EmbeddedMesh | undefined): void;
   /** Strands of a hairstyle as the page draws them. */
-  strands(style: Hairstyle): ReadonlyMap<number, ClusterStrands>;
+  strands(style: Hairstyle): HairStrands;
   /** Opens a session log (hairsketch-session JSON); throws with a message when it is bad. */
   replayLog(text: string): void;
   /** The time stamp the page gives its events (ms). */
@@ -166,13 +167,11 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
   function openProject(p: Project, fileName: string, notes: readonly string[] = []): void {
     const scene = projectScene(p);
     const cur = host.engine().camera;
-    const engine = new Engine({
+    const engine = newWorkEngine({
       ...scene,
-      ...NEW_WORK,
       camera: withViewport(p.camera, cur.width, cur.height),
-      ...(p.mesh ? { mirrorPlane: midPlane(scene.mesh) } : {}),
+      start: { activeColour: [...p.activeColour], ...(p.mesh ? { mirrorPlane: midPlane(scene.mesh) } : {}) },
       style: p.style,
-      activeColour: p.activeColour,
       embedded: p.mesh,
     });
     host.show(scene, engine, p.mesh);
@@ -213,19 +212,19 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
       if (ask && !mayReplace(`Start a new hairstyle on ${file.name}`)) return false;
       if (large) await progress.step('field', `${(m.mesh.indices.length / 3).toLocaleString('en')} triangles`);
       // as a replay of the log builds it
-      return showMesh(file, m, meshScene(m.mesh, host.engine().meshMath === 2), beside);
+      return showMesh(file, m, buildSurface(m.mesh, host.engine().profile.exactMeshMath), beside);
     } finally {
       progress.done();
     }
   }
 
-  function showMesh(file: File, m: LoadedMesh, scene: Scene, beside: readonly File[]): boolean {
+  function showMesh(file: File, m: LoadedMesh, scene: BuiltSurface, beside: readonly File[]): boolean {
     const embedded = { mesh: m.mesh, name: file.name, sourceUnits: m.units, sourceUpAxis: m.upAxis };
     // the same engine, so the session log records the load (and each units or axis change)
     const engine = host.engine();
     engine.loadMesh(embedded, scene, host.now());
     // mirror moves to the new mesh's middle along its axis (recorded, so the log replays it)
-    const plane = midPlane(scene.mesh, engine.mirrorChoice.axis);
+    const plane = midPlane(scene.mesh, engine.state.mirrorChoice.axis);
     engine.handle({
       type: 'command',
       name: 'mirror',

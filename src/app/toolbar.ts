@@ -2,7 +2,7 @@
 import type { Feedback } from '../core/engine/engine.ts';
 import type { Level } from '../core/sketch/pressure.ts';
 import type { MirrorPlane } from '../core/hair/mirror.ts';
-import { combFalloffName } from '../core/tools/comb-flow.ts';
+import { combFalloffName } from '../core/engine/commands.ts';
 
 export interface ToolbarActions {
   load(): void;

@@ -3,7 +3,7 @@ import { streamAbc } from '../core/export/alembic.ts';
 import { type ObjUnits, streamObj } from '../core/export/obj.ts';
 import { projectScene, surfaceMesh } from '../core/open/project-scene.ts';
 import type { SeekableSink } from '../core/export/sink.ts';
-import { generateAllStrands } from '../core/scene/all-strands.ts';
+import { hairStrands } from '../core/scene/hair-scene.ts';
 import { streamUsd } from '../core/export/usd.ts';
 import { CliError, readProjectFile } from './info.ts';
 import { ClosedPipe, oneLine, sameFile, stdoutSink, streamFileAtomic, throughTemporaryFile } from './output.ts';
@@ -78,7 +78,7 @@ export async function exportCommand(args: string[]): Promise<number> {
     // strands need the distance field (a second or so to build); guides only the mesh
     const scene = a.mode === 'strands' ? projectScene(p) : null;
     const mesh = scene ? scene.mesh : surfaceMesh(p);
-    const strands = scene ? generateAllStrands(p.style, scene.field, scene.mesh) : undefined;
+    const strands = scene ? hairStrands(p.style, scene.field, scene.mesh) : undefined;
     const input = { style: p.style, mesh, mode: a.mode, strands, units: a.units };
     // The file is written as it is made, curve by curve: memory holds the strands, never the
     // whole file's text (docs/safety.md has the figures).
@@ -116,7 +116,7 @@ export async function exportCommand(args: string[]): Promise<number> {
       const what =
         a.mode === 'guides'
           ? `${p.style.clusters.length} guide curves`
-          : `${[...strands!.values()].reduce((n, s) => n + s.strandCount, 0)} strands`;
+          : `${[...strands!.clusters.values(), ...strands!.fill.values()].reduce((n, s) => n + s.strandCount, 0)} strands`;
       process.stderr.write(`wrote ${a.out}: ${what}, ${(size / 1048576).toFixed(1)} MB\n`);
     }
     return 0;

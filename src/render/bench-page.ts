@@ -60,7 +60,7 @@ async function bench(
   view.resize(w, h, 1);
   view.setSurface(ellipsoidHead());
   const clusters = syntheticStrands(n);
-  view.setHair(emptyHairstyle(), new Map(clusters.map((c) => [c.clusterId, c])));
+  view.setHair(emptyHairstyle(), { clusters: new Map(clusters.map((c) => [c.clusterId, c])), fill: new Map() });
   view.setCamera({ ...defaultCamera(w, h), eye: [22, 14, 52] });
   const gl = view.renderer.getContext();
   const px = new Uint8Array(4);

@@ -28,12 +28,12 @@ const colours: Record<string, Colour> = {
   red: [0.42, 0.09, 0.035],
 };
 const colour = colours[q.get('hair') ?? 'brown'] ?? colours.brown!;
-const { surface, field, mesh } = defaultSurface();
+const { surface, field, mesh } = defaultSurface('first');
 const count = Math.max(0, Math.min(400, Number(q.get('clusters') ?? 60)));
 const style = mapClusters(sampleHairstyle(surface, field, count, { density: 0.8 }), (c) => withChanges(c, { colour }));
 const cache = new StrandCache(field);
 view.setSurface(mesh);
-view.setHair(style, cache.update(style));
+view.setHair(style, { clusters: cache.update(style), fill: new Map() });
 view.setOverlay({ showScalp: q.get('scalp') === '1', hairOpacity: Number(q.get('opacity') ?? 1) });
 
 function fit(): void {
@@ -55,7 +55,7 @@ canvas.addEventListener('pointerup', () => {
 });
 canvas.addEventListener('pointermove', (e) => {
   if (!last) return;
-  cam = trackball(cam, last[0], last[1], e.clientX, e.clientY);
+  cam = trackball(cam, last[0], last[1], e.clientX, e.clientY, true);
   last = [e.clientX, e.clientY];
   view.setCamera(cam);
   requestAnimationFrame(() => view.render());

@@ -7,7 +7,7 @@ import type { HairView, Overlay } from './types.ts';
 import type { Camera } from '../core/view/camera.ts';
 import type { TriMesh } from '../core/surface/mesh.ts';
 import type { Hairstyle } from '../core/hair/hairstyle.ts';
-import type { ClusterStrands } from '../core/strands/types.ts';
+import type { HairStrands } from '../core/strands/types.ts';
 import { countUploads, type UploadCounter } from './upload-counter.ts';
 import { clampDrawingBuffer } from './drawing-buffer.ts';
 import { Lighting, mergeBounds } from './lighting.ts';
@@ -154,7 +154,7 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
       lighting.follow(camera);
     },
 
-    setHair(style: Hairstyle, strands: ReadonlyMap<number, ClusterStrands>): void {
+    setHair(style: Hairstyle, strands: HairStrands): void {
       if (!hair.set(style, strands)) return;
       recomputeBounds();
       lighting.dirty = true;

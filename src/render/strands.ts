@@ -1,9 +1,10 @@
-// The hair: one three.js mesh per cluster in each pass (colour, depth prepass, light depth,
-// light opacity), all sharing the cluster's own strand texture, so an edit re-uploads only the
-// clusters whose strands changed.
+// The hair: one three.js mesh per cluster (and per fill group) in each pass (colour, depth
+// prepass, light depth, light opacity), all sharing the item's own strand texture, so an edit
+// re-uploads only the items whose strands changed. A fill group larger than the GPU's largest
+// texture is drawn in pieces: every strand the files hold is drawn.
 import * as THREE from 'three';
 import type { Hairstyle } from '../core/hair/hairstyle.ts';
-import type { ClusterStrands } from '../core/strands/types.ts';
+import type { ClusterStrands, HairStrands } from '../core/strands/types.ts';
 import { DEFAULT_COLOUR } from '../core/hair/cluster.ts';
 import { DEPTH_FRAG, HAIR_FRAG, HAIR_PREPASS_FRAG, HAIR_VERT, OPACITY_FRAG } from './shaders.ts';
 import { emptyBounds, packStrands, usableStrands, type Bounds } from './strand-buffer.ts';
@@ -65,7 +66,10 @@ export class StrandLayer {
   readonly shared;
   readonly bounds = emptyBounds();
   strandTotal = 0;
-  private readonly clusters = new Map<number, ClusterGpu>();
+  /** Drawn items: `c<id>` a cluster's strands, `f<group>:<piece>` a piece of a fill group's. */
+  private readonly clusters = new Map<string, ClusterGpu>();
+  /** The pieces of each fill group (the same objects while the group is, so they are not re-uploaded). */
+  private readonly pieces = new WeakMap<ClusterStrands, readonly ClusterStrands[]>();
   private readonly lightUniforms;
   private readonly opacityUniforms;
   private opacity = 1;
@@ -118,8 +122,41 @@ export class StrandLayer {
     };
   }
 
-  /** Shows these strands: only clusters whose ClusterStrands object changed are re-uploaded. */
-  set(style: Hairstyle, strands: ReadonlyMap<number, ClusterStrands>): boolean {
+  /** A fill group in pieces of at most the texture's height in strands. */
+  private piecesOf(g: ClusterStrands): readonly ClusterStrands[] {
+    let out = this.pieces.get(g);
+    if (out) return out;
+    const rows = this.maxTexture;
+    const list: ClusterStrands[] = [];
+    const P = g.pointsPerStrand;
+    for (let at = 0; at < g.strandCount; at += rows) {
+      const n = Math.min(rows, g.strandCount - at);
+      list.push({ ...g, strandCount: n, positions: g.positions.subarray(at * P * 3, (at + n) * P * 3) });
+    }
+    out = list;
+    this.pieces.set(g, out);
+    return out;
+  }
+
+  /**
+   * Shows these strands: only items whose strands object changed are re-uploaded. Fill groups take
+   * the colour and seed of the cluster they are nearest to.
+   */
+  set(style: Hairstyle, hair: HairStrands): boolean {
+    const strands = new Map<string, ClusterStrands>();
+    const look = new Map<string, { colour: readonly number[]; seed: number }>();
+    const byId = new Map(style.clusters.map((c) => [c.id, c]));
+    for (const [id, cs] of hair.clusters) strands.set(`c${id}`, cs);
+    for (const c of style.clusters) look.set(`c${c.id}`, c);
+    for (const [gid, g] of hair.fill) {
+      // (fill shown while a build runs may have lost its cluster since)
+      const src = byId.get(g.sourceId);
+      if (!src) continue;
+      this.piecesOf(g).forEach((piece, k) => {
+        strands.set(`f${gid}:${k}`, piece);
+        look.set(`f${gid}:${k}`, src);
+      });
+    }
     let changed = false;
     for (const [id, c] of this.clusters) {
       if (!strands.has(id)) {
@@ -140,11 +177,11 @@ export class StrandLayer {
       c.colourMaterial.uniforms.uColour!.value.set(DEFAULT_COLOUR[0], DEFAULT_COLOUR[1], DEFAULT_COLOUR[2]);
       this.strandTotal += c.rows;
     }
-    for (const cl of style.clusters) {
-      const c = this.clusters.get(cl.id);
+    for (const [key, cl] of look) {
+      const c = this.clusters.get(key);
       if (!c) continue;
       const col = cl.colour;
-      c.colourMaterial.uniforms.uColour!.value.set(col[0], col[1], col[2]);
+      c.colourMaterial.uniforms.uColour!.value.set(col[0]!, col[1]!, col[2]!);
       c.colourMaterial.uniforms.uSeed!.value = cl.seed % 65536;
     }
     this.applyHighlight();
@@ -261,7 +298,8 @@ export class StrandLayer {
   }
 
   private applyHighlight(): void {
-    for (const [id, c] of this.clusters) c.colourMaterial.uniforms.uHighlight!.value = this.highlight.has(id) ? 1 : 0;
+    for (const [key, c] of this.clusters)
+      c.colourMaterial.uniforms.uHighlight!.value = key[0] === 'c' && this.highlight.has(Number(key.slice(1))) ? 1 : 0;
   }
 
   private applyBlend(m: THREE.RawShaderMaterial, prepass = false): void {

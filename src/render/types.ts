@@ -1,7 +1,7 @@
 import type { Camera } from '../core/view/camera.ts';
 import type { TriMesh } from '../core/surface/mesh.ts';
 import type { Hairstyle } from '../core/hair/hairstyle.ts';
-import type { ClusterStrands } from '../core/strands/types.ts';
+import type { HairStrands } from '../core/strands/types.ts';
 import type { Vec3 } from '../core/math/vec3.ts';
 
 /** Editing feedback drawn over the hair (paper, Section 4). */
@@ -36,7 +36,7 @@ export interface HairView {
    * Shows these clusters. Clusters are immutable values: only clusters whose ClusterStrands
    * object changed since the last call are re-uploaded; ids no longer present are dropped.
    */
-  setHair(style: Hairstyle, strands: ReadonlyMap<number, ClusterStrands>): void;
+  setHair(style: Hairstyle, strands: HairStrands): void;
   setOverlay(overlay: Partial<Overlay>): void;
   resize(width: number, height: number, pixelRatio?: number): void;
   render(): void;

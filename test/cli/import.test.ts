@@ -14,7 +14,7 @@ import { runCli } from '../support/run-cli.ts';
 const dir = mkdtempSync(join(tmpdir(), 'hairsketch-import-'));
 afterAll(() => rmSync(dir, { recursive: true, force: true }));
 // clusters rooted on the default head itself (a demo project's stand-in sphere would be snapped)
-const head = defaultSurface();
+const head = defaultSurface('first');
 const project = {
   style: sampleHairstyle(head.surface, head.field, 3, { points: 6, density: 0.05 }),
   camera: defaultCamera(),

@@ -3,13 +3,13 @@
 import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { expect, it } from 'vitest';
-import { replay } from '../../src/core/engine/engine.ts';
 import { parseSessionLog } from '../../src/core/formats/session-log.ts';
 import { defaultSurface } from '../../src/core/surface/default-heads.ts';
+import { replay } from '../../src/core/open/replay.ts';
 
 it('the picture session replays to hair all round the head', () => {
   const text = readFileSync(resolve(import.meta.dirname, '../../docs/picture/session.json'), 'utf8');
-  const engine = replay(parseSessionLog(text), defaultSurface());
+  const engine = replay(parseSessionLog(text), defaultSurface('first'));
   const roots = engine.committed.clusters.map((c) => c.points[0]!);
   expect(roots.length).toBeGreaterThanOrEqual(40);
   const count = (f: (p: readonly number[]) => boolean): number => roots.filter(f).length;

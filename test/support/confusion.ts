@@ -1,6 +1,7 @@
 // The confusion table of the recognizer on synthetic, realistically noised strokes
 // (printed by scripts/confusion.ts).
-import { type Gesture, type RecognizerVersion, recognize } from '../../src/core/sketch/gestures/recognize.ts';
+import { type Gesture, recognize } from '../../src/core/sketch/gestures/recognize.ts';
+import { NEWEST_PROFILE, type RecognizerRules } from '../../src/core/profile/profile.ts';
 import { COMB_SHAPES, type CombShape, SPEEDS, type Speed, type SynthKind, synthStrokes } from './synth.ts';
 
 export const GESTURES: readonly Gesture[] = ['tap', 'straight', 'smooth', 'circle', 'twirl', 'scribble'];
@@ -31,14 +32,14 @@ export function confusion(
   perKind: number,
   seed: number,
   noise = 1,
-  version?: RecognizerVersion,
+  rules: RecognizerRules = NEWEST_PROFILE.recognizer,
   drawn: readonly SynthKind[] = DRAWN,
 ): Confusion {
   const counts = {} as Record<SynthKind, Record<Gesture, number>>;
   const accuracy = {} as Record<SynthKind, number>;
   drawn.forEach((kind, k) => {
     const row = emptyRow();
-    for (const s of synthStrokes(kind, perKind, seed + k, { noise })) row[recognize(s, version)]++;
+    for (const s of synthStrokes(kind, perKind, seed + k, { noise })) row[recognize(s, rules)]++;
     counts[kind] = row;
     accuracy[kind] = row[EXPECTED[kind]] / perKind;
   });
@@ -52,13 +53,18 @@ export interface CombCell {
 }
 
 /** The combing family by shape and speed: perCell strokes in each, all sizes. */
-export function combConfusion(perCell: number, seed: number, noise = 1, version?: RecognizerVersion): CombCell[] {
+export function combConfusion(
+  perCell: number,
+  seed: number,
+  noise = 1,
+  rules: RecognizerRules = NEWEST_PROFILE.recognizer,
+): CombCell[] {
   const cells: CombCell[] = [];
   for (const [i, shape] of COMB_SHAPES.entries())
     for (const [j, speed] of SPEEDS.entries()) {
       const row = emptyRow();
       for (const s of synthStrokes('comb', perCell, seed + 10 * i + j, { noise, comb: shape, speed }))
-        row[recognize(s, version)]++;
+        row[recognize(s, rules)]++;
       cells.push({ shape, speed, row });
     }
   return cells;

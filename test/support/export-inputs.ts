@@ -5,7 +5,8 @@ import { createHash } from 'node:crypto';
 import { makeCluster } from '../../src/core/hair/cluster.ts';
 import type { Hairstyle } from '../../src/core/hair/hairstyle.ts';
 import type { Vec3 } from '../../src/core/math/vec3.ts';
-import type { ClusterStrands } from '../../src/core/strands/types.ts';
+import type { ClusterStrands, HairStrands } from '../../src/core/strands/types.ts';
+import type { FillGroup } from '../../src/core/strands/fill.ts';
 import type { TriMesh } from '../../src/core/surface/mesh.ts';
 
 /** A closed five-vertex solid. */
@@ -28,10 +29,7 @@ export const SMALL_MESH: TriMesh = {
  * with none, one fill group with a negative id) drawn from `seed`. Coordinates span tiny to
  * large values so every number path of the text writers is taken.
  */
-export function handMadeExport(
-  n: number,
-  seed: number,
-): { style: Hairstyle; strands: Map<number, ClusterStrands>; mesh: TriMesh } {
+export function handMadeExport(n: number, seed: number): { style: Hairstyle; strands: HairStrands; mesh: TriMesh } {
   const rnd = lcg(seed);
   const clusters = [];
   const strands = new Map<number, ClusterStrands>();
@@ -47,12 +45,18 @@ export function handMadeExport(
     for (let j = 0; j < positions.length; j++) positions[j] = (rnd() - 0.5) * (j % 7 === 0 ? 4e5 : 60);
     strands.set(id, { clusterId: id, strandCount: count, pointsPerStrand: np, positions });
   }
+  const fill = new Map<number, FillGroup>();
   if (n > 0) {
     const np = clusters[0]!.points.length;
     const positions = new Float32Array(3 * np * 3).map(() => rnd() * 30);
-    strands.set(-1, { clusterId: -1, strandCount: 3, pointsPerStrand: np, positions });
+    const colours = new Float32Array(9).fill(0.5);
+    fill.set(-1, { clusterId: -1, sourceId: 1, strandCount: 3, pointsPerStrand: np, positions, colours });
   }
-  return { style: { surface: { kind: 'default-head' }, clusters, nextId: n + 1 }, strands, mesh: SMALL_MESH };
+  return {
+    style: { surface: { kind: 'default-head' }, clusters, nextId: n + 1 },
+    strands: { clusters: strands, fill },
+    mesh: SMALL_MESH,
+  };
 }
 
 export const sha256 = (bytes: Uint8Array): string => createHash('sha256').update(bytes).digest('hex');

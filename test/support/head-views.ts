@@ -4,7 +4,7 @@ import { basis, defaultCamera, type Camera } from '../../src/core/view/camera.ts
 import type { Vec3 } from '../../src/core/math/vec3.ts';
 import type { Hairstyle } from '../../src/core/hair/hairstyle.ts';
 import { implantTool } from '../../src/core/tools/implant.ts';
-import type { ToolContext } from '../../src/core/tools/tool.ts';
+import type { TestContext } from './tools-fixtures.ts';
 import { run, stroke } from './tools-fixtures.ts';
 
 export const W = 1024,
@@ -20,7 +20,7 @@ export const VIEWS: readonly { cam: Camera; columns: readonly number[] }[] = [
 ];
 
 /** The first pixel row down column x whose ray meets the head, or null. */
-export function topOfHead(ctx: ToolContext, x: number): number | null {
+export function topOfHead(ctx: TestContext, x: number): number | null {
   for (let y = 0; y < H; y += 2) {
     const b = basis(ctx.camera);
     const dir = [
@@ -34,7 +34,7 @@ export function topOfHead(ctx: ToolContext, x: number): number | null {
 }
 
 /** Locks drawn from the crown straight down the screen, `drop` px long, at the given columns. */
-export function drawLocks(style: Hairstyle, ctx: ToolContext, columns: readonly number[], drop = 440, below = 24) {
+export function drawLocks(style: Hairstyle, ctx: TestContext, columns: readonly number[], drop = 440, below = 24) {
   const locks: { id: number; view: Camera }[] = [];
   for (const x of columns) {
     const top = topOfHead(ctx, x);
@@ -59,7 +59,7 @@ export const around = (deg: number): Camera => {
  * 24 locks over the whole scalp, drawn from the crown down from eight views round the head: two
  * near the top of each view and one lower down (the back and sides: above the nape and the ears).
  */
-export function scalpLocks(style: Hairstyle, ctx: Omit<ToolContext, 'camera'>): Hairstyle {
+export function scalpLocks(style: Hairstyle, ctx: Omit<TestContext, 'camera'>): Hairstyle {
   for (let v = 0; v < 8; v++) {
     const ctxV = { ...ctx, camera: around(v * 45) };
     const shift = v % 2 ? 40 : 0; // the diagonal views' locks would meet the front and back ones

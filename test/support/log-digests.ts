@@ -6,7 +6,7 @@ import { parseSessionLog } from '../../src/core/formats/session-log.ts';
 import { engineProject, replaySession } from '../../src/core/open/replay.ts';
 import { saveProject } from '../../src/core/formats/project.ts';
 import { encodeHistory } from '../../src/core/formats/history-file.ts';
-import { generateAllStrands } from '../../src/core/scene/all-strands.ts';
+import { hairStrands } from '../../src/core/scene/hair-scene.ts';
 
 export interface LogDigests {
   readonly project: string;
@@ -23,11 +23,16 @@ export function logDigests(text: string): LogDigests {
   const engine = replaySession(log);
   const project = saveProject(engineProject(engine));
   const history = encodeHistory(engine.historySnapshot());
-  const strands = generateAllStrands(engine.committed, engine.field, engine.surface.mesh);
+  const strands = hairStrands(engine.committed, engine.field, engine.surface.mesh);
   const h = createHash('sha256');
   let strandCount = 0;
-  for (const id of [...strands.keys()].sort((a, b) => a - b)) {
-    const s = strands.get(id)!;
+  // clusters by id and fill groups by their group number (minus their nearest cluster's id), in one order
+  const all = new Map<number, { strandCount: number; pointsPerStrand: number; positions: Float32Array }>(
+    strands.clusters,
+  );
+  for (const g of strands.fill.values()) all.set(-g.sourceId, g);
+  for (const id of [...all.keys()].sort((a, b) => a - b)) {
+    const s = all.get(id)!;
     strandCount += s.strandCount;
     h.update(`${id}:${s.strandCount}:${s.pointsPerStrand};`);
     h.update(new Uint8Array(s.positions.buffer, s.positions.byteOffset, s.positions.byteLength));

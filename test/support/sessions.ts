@@ -4,7 +4,7 @@
 // registered tool joins the property test without editing it.
 import { expect } from 'vitest';
 import fc from 'fast-check';
-import { Engine, type EngineOptions } from '../../src/core/engine/engine.ts';
+import type { Engine } from '../../src/core/engine/engine.ts';
 import type { PointerInput } from '../../src/core/formats/session-log.ts';
 import { defaultSurface } from '../../src/core/surface/default-heads.ts';
 import { defaultCamera, project, type Camera } from '../../src/core/view/camera.ts';
@@ -18,9 +18,10 @@ import { MAX_CONTROL_POINTS, MAX_STRANDS, SEGMENT_CM } from '../../src/core/hair
 import { distance } from '../../src/core/math/vec3.ts';
 import type { Tool } from '../../src/core/tools/tool.ts';
 import type { Level } from '../../src/core/sketch/pressure.ts';
-import { COMB_FALLOFFS } from '../../src/core/tools/comb-flow.ts';
+import { COMB_FALLOFFS } from '../../src/core/engine/commands.ts';
+import { type TestEngineOptions, testEngine } from './engine.ts';
 
-export const scene = defaultSurface();
+export const scene = defaultSurface('first');
 const { surface, field, mesh } = scene;
 export const W = 800,
   H = 600;
@@ -227,26 +228,26 @@ export function step(e: Engine, kind: Step, level: Level, r: Random): number {
   if (!at) return 0;
   if (gesture === 'tap') {
     feed(e, placed('tap', r, at[0], at[1], { level: lv, eraser, size: 4 }));
-    if (!trigger.doubleTap) return 1;
+    if (trigger.after !== 'tap') return 1;
     clock -= 250; // the second tap follows closely
     feed(e, placed('tap', r, at[0], at[1], { level: lv, eraser, size: 4 }));
     return 2;
   }
   const [a, b] = SIZES[`${gesture}@${trigger.startsOn}`] ?? SIZES[gesture] ?? [30, 150];
-  if (trigger.doubleTap) {
+  if (trigger.after === 'tap') {
     // a tap, then the drag begins there at once
     feed(e, placed('tap', r, at[0], at[1], { level: lv, eraser, size: 4 }));
     clock -= 250;
   }
   feed(e, placed(gesture, r, at[0], at[1], { level: lv, eraser, size: size(a, b) }));
-  return trigger.doubleTap ? 2 : 1;
+  return trigger.after === 'tap' ? 2 : 1;
 }
 
 // ---- whole sessions --------------------------------------------------------------------
 
 /** A starting hairstyle: clusters implanted from a few views. */
 function startingStyle(seed: number, tools: readonly Tool[], settings: SessionSettings = {}): Hairstyle {
-  const e = new Engine({ ...scene, camera: defaultCamera(W, H), level: 3, tools, ...settings });
+  const e = testEngine({ ...scene, camera: defaultCamera(W, H), level: 3, tools, ...settings });
   const r = createRandom(seed);
   for (let k = 0; k < 14; k++) {
     if (k % 4 === 3) dragCamera(e, (r.next() - 0.5) * 300, (r.next() - 0.5) * 100);
@@ -263,7 +264,7 @@ export interface SessionStats {
 
 /** Random sessions with these tools; throws on the first invalid hairstyle or inexact undo. */
 /** Engine settings a session runs with (the new work's, or none: a log from before them). */
-export type SessionSettings = Pick<EngineOptions, 'followHead' | 'comb' | 'strandCuts'>;
+export type SessionSettings = Pick<TestEngineOptions, 'followHead' | 'comb' | 'strandCuts'>;
 
 export function randomSessions(
   tools: readonly Tool[],
@@ -283,7 +284,7 @@ export function randomSessions(
       (seed, plan) => {
         const start = startingStyle(seed, tools, settings);
         expect(problems(start)).toEqual([]);
-        const e = new Engine({ ...scene, camera: defaultCamera(W, H), style: start, level: 1, tools, ...settings });
+        const e = testEngine({ ...scene, camera: defaultCamera(W, H), style: start, level: 1, tools, ...settings });
         const r = createRandom(seed ^ 0x5bd1e995);
         let lastSeen = e.lastStroke;
         for (const s of plan) {
@@ -308,7 +309,7 @@ export function randomSessions(
               `after ${s.kind} at level ${s.level} (${JSON.stringify(last)}): ${bad.slice(0, 4).join('; ')}`,
             );
         }
-        while (e.canUndo) e.handle({ type: 'command', name: 'undo', t: tick() });
+        while (e.state.history.canUndo) e.handle({ type: 'command', name: 'undo', t: tick() });
         expect(e.committed).toBe(start);
         expect(e.committed).toEqual(startingStyle(seed, tools, settings));
       },

@@ -117,7 +117,7 @@ describe('fixture strokes (test/fixtures/strokes)', () => {
   it('are each recognized as the kind they were drawn as', () => {
     for (const kind of KINDS) {
       for (const [k, f] of load(kind).entries())
-        expect(recognize(toStroke(f)), `${kind} #${k} ${JSON.stringify(f.params)}`).toBe(kind);
+        expect(recognize(toStroke(f), 'hooks-off'), `${kind} #${k} ${JSON.stringify(f.params)}`).toBe(kind);
     }
   });
 

@@ -6,7 +6,6 @@ import { defineTool, unchanged } from '../../src/core/tools/tool.ts';
 
 export const thinTool = defineTool({
   name: 'thin',
-  precedence: 55,
   when: [
     {
       gestures: ['scribble'],

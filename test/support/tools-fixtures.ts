@@ -11,6 +11,8 @@ import { sphereField as sketchSphereField, sphereMesh as sketchSphereMesh } from
 import type { DistanceField } from '../../src/core/surface/distance-field.ts';
 import type { Stroke, Sample } from '../../src/core/sketch/sample.ts';
 import type { Tool, ToolContext, ToolResult } from '../../src/core/tools/tool.ts';
+import { NEWEST_PROFILE } from '../../src/core/profile/profile.ts';
+import { recognize } from '../../src/core/sketch/gestures/recognize.ts';
 import { Targets } from '../../src/core/sketch/targets.ts';
 import { pointsOf } from '../../src/core/sketch/gestures/geometry.ts';
 import type { Camera } from '../../src/core/view/camera.ts';
@@ -26,7 +28,10 @@ export const sphereField = (c: Vec3 = CENTRE, r = RADIUS): DistanceField => sket
 let cachedSurface: Surface | null = null;
 export const sphereSurface = (): Surface => (cachedSurface ??= new Surface(sphereMesh()));
 
-export function context(camera: Camera = defaultCamera(1024, 768)): ToolContext {
+/** What a tool reads, but the gesture: applyTool reads it from the stroke, as the engine does. */
+export type TestContext = Omit<ToolContext, 'gesture'> & { readonly gesture?: ToolContext['gesture'] };
+
+export function context(camera: Camera = defaultCamera(1024, 768)): TestContext {
   return { camera, surface: sphereSurface(), field: sphereField(), activeColour: DEFAULT_COLOUR };
 }
 
@@ -71,7 +76,7 @@ export function stroke(pts: readonly (readonly [number, number])[], level: 1 | 2
 }
 
 /** Pixel position of a world point under the context's camera. */
-export const px = (ctx: ToolContext, p: Vec3): { x: number; y: number; depth: number } => project(ctx.camera, p);
+export const px = (ctx: TestContext, p: Vec3): { x: number; y: number; depth: number } => project(ctx.camera, p);
 
 /** Straight pixel line from a to b in n steps (n + 1 samples). */
 export function line(a: readonly [number, number], b: readonly [number, number], n = 40): [number, number][] {
@@ -131,18 +136,22 @@ export function zigzag(cx: number, cy: number, a: number, legs = 8, step = 6): [
   return out;
 }
 
-/** A tool applied as the engine applies it: targets from the stroke's first finite sample. */
-export function applyTool(tool: Tool, style: Hairstyle, s: Stroke, ctx: ToolContext): ToolResult {
+/**
+ * A tool applied as the engine applies it, with the newest profile: targets from the stroke's
+ * first finite sample, the gesture the recognizer reads (unless the context names one).
+ */
+export function applyTool(tool: Tool, style: Hairstyle, s: Stroke, ctx: TestContext): ToolResult {
   const p = pointsOf(s)[0] ?? [Number.NaN, Number.NaN];
-  return tool.apply(style, s, new Targets(style, ctx.camera, ctx.surface, p[0], p[1], s.level), ctx);
+  const targets = new Targets(style, ctx.camera, ctx.surface, p[0], p[1], s.level, NEWEST_PROFILE);
+  return tool.apply(style, s, targets, { ...ctx, gesture: ctx.gesture ?? recognize(s, NEWEST_PROFILE.recognizer) });
 }
 
 /** The hairstyle after a tool's stroke. */
-export const run = (tool: Tool, style: Hairstyle, s: Stroke, ctx: ToolContext): Hairstyle =>
+export const run = (tool: Tool, style: Hairstyle, s: Stroke, ctx: TestContext): Hairstyle =>
   applyTool(tool, style, s, ctx).style;
 
 /** The message of a stroke the tool refuses; fails when the tool changed the hairstyle or said nothing. */
-export function refusal(tool: Tool, style: Hairstyle, s: Stroke, ctx: ToolContext): string {
+export function refusal(tool: Tool, style: Hairstyle, s: Stroke, ctx: TestContext): string {
   const out = applyTool(tool, style, s, ctx);
   if (out.style !== style) throw new Error(`${tool.name} changed the hairstyle instead of refusing`);
   if (!out.message) throw new Error(`${tool.name} refused without a message`);

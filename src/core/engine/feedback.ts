@@ -8,7 +8,8 @@ import { hiddenWheel, nextWheel, type WheelState } from '../sketch/colour-wheel.
 import type { Level } from '../sketch/pressure.ts';
 import type { Sample } from '../sketch/sample.ts';
 import type { Targets } from '../sketch/targets.ts';
-import type { CursorKind } from '../tools/tool.ts';
+import type { CursorKind, Tool } from '../tools/tool.ts';
+import { chooseRow, type GrammarRow } from '../sketch/grammar.ts';
 import type { MirrorPlane } from '../hair/mirror.ts';
 
 export type { CursorKind };
@@ -69,6 +70,20 @@ export interface FeedbackState {
   readonly fill: boolean;
   readonly mirror: MirrorPlane | null;
   readonly comb: number | null;
+}
+
+/** The cursor of the tool a drawn (smooth) stroke starting on these targets would choose. */
+export function cursorOf(
+  grammar: readonly GrammarRow[],
+  tools: readonly Tool[],
+  targets: Targets,
+  eraser: boolean,
+): CursorKind {
+  const facts = { gesture: 'smooth', level: targets.level, under: targets.under, afterTap: false } as const;
+  const row = chooseRow({ ...facts, end: eraser ? 'eraser' : 'tip' }, grammar);
+  const tool = row ? tools.find((t) => t.name === row.tool) : undefined;
+  if (!tool) return 'default';
+  return typeof tool.cursor === 'function' ? tool.cursor(targets) : tool.cursor;
 }
 
 export function computeFeedback(s: FeedbackState): Feedback {

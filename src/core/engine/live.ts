@@ -35,5 +35,5 @@ export function liveRow<N extends string>(
   const row = rows[0]!;
   // the colour row takes every stroke starting in empty space: then nothing is live
   const gesture = (row.gestures as readonly Gesture[])[0]!;
-  return chooseRow({ gesture, end, level, under, doubleTap: false }, grammar) === row ? row : null;
+  return chooseRow({ gesture, end, level, under, afterTap: false }, grammar) === row ? row : null;
 }

@@ -1,7 +1,7 @@
 // Session recording: everything fed to the engine, in order, with what it started from, so a
 // log replays through a fresh engine to the same hairstyle (in the page or in `hairsketch replay`).
 import type { Hairstyle } from '../hair/hairstyle.ts';
-import type { MeshSurfaceJson } from '../formats/project.ts';
+import { type EmbeddedMesh, embeddedMeshJson, type MeshSurfaceJson } from '../formats/project.ts';
 import type { SessionEvent, SessionLog } from '../formats/session-log.ts';
 import { SESSION_FORMAT, SESSION_VERSION } from '../formats/session-log.ts';
 import type { Camera } from '../view/camera.ts';
@@ -11,14 +11,19 @@ export interface RecordingStart {
   readonly settings: SessionLog['settings'];
   readonly style?: Hairstyle;
   readonly history?: { readonly past: readonly Hairstyle[]; readonly future: readonly Hairstyle[] };
-  /** The mesh the starting style grows on, embedded (absent on the default head). */
-  readonly mesh?: MeshSurfaceJson;
+  /** The mesh the starting style grows on (absent on a built-in head). */
+  readonly embedded?: EmbeddedMesh;
 }
 
 export class SessionRecorder {
   private readonly recorded: SessionEvent[] = [];
+  private readonly mesh: MeshSurfaceJson | undefined;
 
-  constructor(private readonly start: RecordingStart) {}
+  constructor(private readonly start: RecordingStart) {
+    const s = start.style?.surface;
+    // the log embeds the mesh its starting hairstyle grows on, under the name the hairstyle gives it
+    this.mesh = start.embedded && s?.kind === 'mesh' ? embeddedMeshJson(start.embedded, s.name) : undefined;
+  }
 
   record(ev: SessionEvent): void {
     this.recorded.push(ev);
@@ -30,7 +35,8 @@ export class SessionRecorder {
 
   /** The log of everything recorded so far. */
   log(): SessionLog {
-    const { camera, settings, style, history, mesh } = this.start;
+    const { camera, settings, style, history } = this.start;
+    const mesh = this.mesh;
     return {
       format: SESSION_FORMAT,
       version: SESSION_VERSION,

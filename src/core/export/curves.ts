@@ -1,7 +1,7 @@
 // The curves an export writes: every strand, or each cluster's control curve (its guide),
 // flattened into one list with the cluster each came from.
 import type { Colour, Hairstyle } from '../hair/hairstyle.ts';
-import type { ClusterStrands } from '../strands/types.ts';
+import type { ClusterStrands, HairStrands } from '../strands/types.ts';
 
 export type CurveMode = 'strands' | 'guides';
 
@@ -39,14 +39,10 @@ export interface CurveBlocks {
 }
 
 /**
- * Every strand (each cluster's, then the fill groups', ids below 0: minus the id of the cluster
- * they are nearest to, coloured as it), or each cluster's control curve, without copying them.
+ * Every strand (each cluster's, then the fill groups', each with the cluster it is nearest to,
+ * coloured as it), or each cluster's control curve, without copying them.
  */
-export function curveBlocks(
-  style: Hairstyle,
-  mode: CurveMode,
-  strands?: ReadonlyMap<number, ClusterStrands>,
-): CurveBlocks {
+export function curveBlocks(style: Hairstyle, mode: CurveMode, strands?: HairStrands): CurveBlocks {
   const cl = style.clusters;
   const colours = cl.map((c) => c.colour);
   const blocks: CurveBlock[] = [];
@@ -74,24 +70,20 @@ export function curveBlocks(
     clusterIndex: i,
   });
   cl.forEach((c, i) => {
-    const s = strands.get(c.id);
+    const s = strands.clusters.get(c.id);
     if (!s) throw new Error(`no strands were generated for cluster ${c.id}`);
     add(view(s, i));
   });
   const byId = new Map(cl.map((c, i) => [c.id, i]));
-  for (const [id, s] of strands) {
-    const i = id < 0 ? byId.get(-id) : undefined;
-    if (i !== undefined) add(view(s, i));
+  for (const g of strands.fill.values()) {
+    const i = byId.get(g.sourceId);
+    if (i !== undefined) add(view(g, i));
   }
   return { blocks, colours, curveCount, pointCount };
 }
 
 /** The same curves flattened into one list (tests compare a file against it). */
-export function collectCurves(
-  style: Hairstyle,
-  mode: CurveMode,
-  strands?: ReadonlyMap<number, ClusterStrands>,
-): CurveSet {
+export function collectCurves(style: Hairstyle, mode: CurveMode, strands?: HairStrands): CurveSet {
   const b = curveBlocks(style, mode, strands);
   const counts = new Int32Array(b.curveCount),
     clusterIndex = new Int32Array(b.curveCount),

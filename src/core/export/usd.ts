@@ -2,7 +2,7 @@
 // (cubic Catmull-Rom, pinned so each curve runs from its root to its tip), in centimetres
 // (metersPerUnit 0.01) with +Y up, as hairsketch itself works.
 import type { Hairstyle } from '../hair/hairstyle.ts';
-import type { ClusterStrands } from '../strands/types.ts';
+import type { HairStrands } from '../strands/types.ts';
 import type { TriMesh } from '../surface/mesh.ts';
 import { faceCross } from '../surface/triangle.ts';
 import { ByteWriter } from './byte-writer.ts';
@@ -20,8 +20,8 @@ export interface ExportInput {
   readonly style: Hairstyle;
   readonly mesh: TriMesh;
   readonly mode: CurveMode;
-  /** Needed for mode 'strands': the generated strands by cluster id. */
-  readonly strands?: ReadonlyMap<number, ClusterStrands>;
+  /** Needed for mode 'strands': every generated strand, the clusters' and the fill's. */
+  readonly strands?: HairStrands;
 }
 
 const PER_LINE = 8; // values per line in long arrays: readable, and diffs stay small

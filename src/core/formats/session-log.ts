@@ -9,6 +9,7 @@ import type { Camera } from '../view/camera.ts';
 import { HISTORY_FILE_LIMITS } from './history-file.ts';
 import { parseJsonText } from './json-text.ts';
 import { issuesText, meshSurfaceSchema, PROJECT_LIMITS } from './project.ts';
+import { SettingsSchema } from '../profile/profile.ts';
 
 export const SESSION_FORMAT = 'hairsketch-session';
 export const SESSION_VERSION = 1;
@@ -51,9 +52,6 @@ export const ResizeEventSchema = z.object({
   height: z.number().int().min(1).max(16384),
   t: time,
 });
-
-/** The mirror plane: normal along an axis, through `at` on that axis (cm). */
-export const MirrorSchema = z.object({ axis: z.enum(['x', 'y', 'z']), at: num }).strict();
 
 /** Buttons on the page: undo, redo, new hairstyle, level and eraser choice, a chosen colour, fill and mirror toggles, the comb's falloff. */
 export const CommandEventSchema = z.object({
@@ -132,34 +130,8 @@ export const SessionLogSchema = z.object({
   viewport: z.object({ width: z.number().int().min(1), height: z.number().int().min(1) }),
   /** The camera when recording started. */
   camera: CameraSchema,
-  /** Engine settings when recording started. */
-  settings: z.object({
-    level: z.union([z.literal(1), z.literal(2), z.literal(3)]),
-    eraser: z.boolean(),
-    activeColour: z.tuple([unit, unit, unit]),
-    /** New curves take their depth from the head (absent: the paper's depth only, as before). */
-    followHead: z.boolean().optional(),
-    /** The comb moves hair in 3D with this falloff (absent: the paper's comb in the view plane). */
-    comb: z.object({ falloff: unit }).strict().optional(),
-    /** Cuts cut each strand where the stroke crosses it (absent: the control curve only, as before). */
-    strandCuts: z.boolean().optional(),
-    /** New hairstyles (the bald head it starts on, 'new') have fill on (absent: off, as before). */
-    fill: z.boolean().optional(),
-    /** Strokes are mirrored across this plane (absent: no mirror). */
-    mirror: MirrorSchema.optional(),
-    /** Where mirror goes when switched on (absent: x = 0, the default head's mid-plane). */
-    mirrorPlane: MirrorSchema.optional(),
-    /** Which gesture decision the strokes were read with (see RecognizerVersion); absent: 1, as logs made before it. */
-    recognizer: z.union([z.literal(1), z.literal(2)]).optional(),
-    /** How the colour wheel's 30 px clearance is measured (see PickingVersion); absent: 1, as logs made before it. */
-    picking: z.union([z.literal(1), z.literal(2), z.literal(3)]).optional(),
-    /** How view turns were computed (see TrackballVersion); absent: 1, as logs made before it. */
-    trackball: z.union([z.literal(1), z.literal(2), z.literal(3)]).optional(),
-    /** What mirror carries to the other side (see MirrorVersion); absent: 1, as logs made before it. */
-    mirroring: z.union([z.literal(1), z.literal(2)]).optional(),
-    /** How a loaded mesh's distance field is computed (see MeshMathVersion); absent: 1, as logs made before it. */
-    meshMath: z.union([z.literal(1), z.literal(2)]).optional(),
-  }),
+  /** The session's settings when recording started (profile/profile.ts): how it began and what it was made with. */
+  settings: SettingsSchema,
   /** The hairstyle when recording started (a loaded project); absent: a bald head. */
   style: HairstyleSchema.optional(),
   /** The mesh that hairstyle grows on, embedded; absent: the default head. */

@@ -45,6 +45,36 @@ export interface Cluster {
   readonly strandLengths?: readonly number[];
 }
 
+/**
+ * How each field of a cluster goes across the mirror (hair/mirror.ts): `twin` for the mirror image
+ * of a new cluster, `change` for a change to a cluster carried to its partner. 'reflect' (points
+ * across the plane), 'reflect-direction', 'negate' (twist: a reflection reverses handedness),
+ * 'copy', 'lengths' (strand cuts, their edge mirrored), 'new' (a twin's own seed) or 'keep' (the
+ * partner keeps its own). `withPoints`: carried whenever the points change too (their indices
+ * follow the points); `onlyWith`: carried only with that behaviour of the session's profile.
+ * Every field is listed, so a new field cannot be added without saying how it mirrors.
+ */
+export const CLUSTER_FIELDS: {
+  readonly [K in Exclude<keyof Cluster, 'id'>]-?: {
+    readonly twin: 'reflect' | 'reflect-direction' | 'negate' | 'copy' | 'lengths' | 'new';
+    readonly change: 'reflect' | 'negate' | 'copy' | 'lengths' | 'keep';
+    readonly withPoints?: true;
+    readonly onlyWith?: 'mirrorClump';
+  };
+} = {
+  points: { twin: 'reflect', change: 'reflect' },
+  twist: { twin: 'negate', change: 'negate', withPoints: true },
+  radius: { twin: 'copy', change: 'copy' },
+  density: { twin: 'copy', change: 'copy' },
+  frizz: { twin: 'copy', change: 'copy' },
+  colour: { twin: 'copy', change: 'copy' },
+  pins: { twin: 'copy', change: 'copy', withPoints: true },
+  rootNormal: { twin: 'reflect-direction', change: 'keep' },
+  seed: { twin: 'new', change: 'keep' },
+  clump: { twin: 'copy', change: 'copy', onlyWith: 'mirrorClump' },
+  strandLengths: { twin: 'lengths', change: 'lengths' },
+};
+
 /** v limited to [lo, hi]; NaN gives lo, infinities give the nearer end. */
 export const clamp = (v: number, lo: number, hi: number): number =>
   Number.isNaN(v) ? lo : Math.min(hi, Math.max(lo, v));

@@ -1,12 +1,11 @@
 // Mirror (issue 10, part 3): a stroke's effect applied again across the head's mid-plane. A pure
 // step from (style before the stroke, style after it) to the style with both sides: clusters the
 // stroke made get a mirrored twin (unless they cross the plane: no doubles), clusters it removed
-// lose theirs, and what it changed on a cluster (points, twist, density, frizz, clump, colour,
-// pins, radius) is changed the same way on the cluster mirrored to it. Reflection reverses handedness,
-// so twist changes sign. The engine commits the result as one undo step.
+// lose theirs, and what it changed on a cluster is changed the same way on the cluster mirrored
+// to it, field by field as CLUSTER_FIELDS says. The engine commits the result as one undo step.
 import type { Vec3 } from '../math/vec3.ts';
 import { carriedLengths } from '../strands/strand-length.ts';
-import { type Cluster, makeCluster, withChanges } from './cluster.ts';
+import { CLUSTER_FIELDS, type Cluster, makeCluster, withChanges } from './cluster.ts';
 import type { Hairstyle } from './hairstyle.ts';
 
 export type MirrorAxis = 'x' | 'y' | 'z';
@@ -17,12 +16,11 @@ export interface MirrorPlane {
   readonly at: number;
 }
 
-/**
- * What a mirrored edit carries to the partner cluster: 1 everything but clump (logs made before
- * version 2 replay so), 2 clump as well.
- */
-export type MirrorVersion = 1 | 2;
-export const MIRROR_VERSION: MirrorVersion = 2;
+/** The session profile's behaviours that decide what a mirrored edit carries (CLUSTER_FIELDS' onlyWith). */
+export interface MirrorRules {
+  /** A clump change goes to the partner (logs made before it leave the partner's clump). */
+  readonly mirrorClump: boolean;
+}
 
 /** The default head's mid-plane. */
 export const DEFAULT_MIRROR: MirrorPlane = { axis: 'x', at: 0 };
@@ -66,18 +64,24 @@ function partnerOf(c: Cluster, among: readonly Cluster[], plane: MirrorPlane): C
   return best;
 }
 
-/** The mirror image of c (id and seed given). */
+/** The mirror image of c (id and seed given), field by field. */
 function mirrored(c: Cluster, id: number, seed: number, plane: MirrorPlane): Cluster {
-  const image = makeCluster({
-    ...c,
-    id,
-    seed,
-    points: c.points.map((p) => reflectPoint(p, plane)),
-    twist: c.twist.map(negate),
-    rootNormal: reflectDirection(c.rootNormal, plane),
-    strandLengths: undefined,
-  });
-  return c.strandLengths ? withChanges(image, { strandLengths: mirroredLengths(c, image, plane) }) : image;
+  const fields: Record<string, unknown> = { id };
+  let lengths = false;
+  for (const [key, rule] of Object.entries(CLUSTER_FIELDS) as [
+    keyof typeof CLUSTER_FIELDS,
+    (typeof CLUSTER_FIELDS)[keyof typeof CLUSTER_FIELDS],
+  ][]) {
+    const v = c[key];
+    if (rule.twin === 'reflect') fields[key] = c.points.map((p) => reflectPoint(p, plane));
+    else if (rule.twin === 'reflect-direction') fields[key] = reflectDirection(c.rootNormal, plane);
+    else if (rule.twin === 'negate') fields[key] = c.twist.map(negate);
+    else if (rule.twin === 'new') fields[key] = seed;
+    else if (rule.twin === 'lengths') lengths = c.strandLengths !== undefined;
+    else fields[key] = v;
+  }
+  const image = makeCluster(fields as Parameters<typeof makeCluster>[0]);
+  return lengths ? withChanges(image, { strandLengths: mirroredLengths(c, image, plane) }) : image;
 }
 
 /** The strand lengths of c's mirror image `p`: the cut edge mirrored (see carriedLengths). */
@@ -90,22 +94,33 @@ const negate = (t: number): number => (t === 0 ? 0 : -t);
 const sameList = (a: readonly number[], b: readonly number[]): boolean =>
   a.length === b.length && a.every((v, i) => v === b[i]);
 
-/** What changed from c0 to c1, mirrored, applied to the partner p. */
-function mirrorChange(c0: Cluster, c1: Cluster, p: Cluster, plane: MirrorPlane, version: MirrorVersion): Cluster {
-  const changes: { -readonly [K in keyof Omit<Cluster, 'id'>]?: Cluster[K] } = {};
-  const pointsChanged = c0.points.length !== c1.points.length || c0.points.some((q, i) => q !== c1.points[i]);
-  if (pointsChanged) {
+/** Whether a field differs between two versions of a cluster (strand cuts: a new list is a change). */
+function differs(key: keyof typeof CLUSTER_FIELDS, a: Cluster, b: Cluster): boolean {
+  if (key === 'points') return a.points.length !== b.points.length || a.points.some((q, i) => q !== b.points[i]);
+  if (key === 'strandLengths') return a.strandLengths !== b.strandLengths;
+  const x = a[key],
+    y = b[key];
+  if (Array.isArray(x) && Array.isArray(y)) return !sameList(x as readonly number[], y as readonly number[]);
+  return x !== y;
+}
+
+/** What changed from c0 to c1, mirrored, applied to the partner p, field by field (CLUSTER_FIELDS). */
+function mirrorChange(c0: Cluster, c1: Cluster, p: Cluster, plane: MirrorPlane, rules: MirrorRules): Cluster {
+  const changes: Record<string, unknown> = {};
+  const pointsChanged = differs('points', c0, c1);
+  for (const [key, rule] of Object.entries(CLUSTER_FIELDS) as [
+    keyof typeof CLUSTER_FIELDS,
+    (typeof CLUSTER_FIELDS)[keyof typeof CLUSTER_FIELDS],
+  ][]) {
+    if (rule.change === 'keep' || (rule.onlyWith && !rules[rule.onlyWith])) continue;
+    if (!(differs(key, c0, c1) || (rule.withPoints && pointsChanged))) continue;
     // the partner's root stays exactly where it is (its reflection can differ in the last bit)
-    changes.points = c1.points.map((q, i) => (i === 0 ? p.points[0]! : reflectPoint(q, plane)));
+    if (rule.change === 'reflect')
+      changes[key] = c1.points.map((q, i) => (i === 0 ? p.points[0]! : reflectPoint(q, plane)));
+    else if (rule.change === 'negate') changes[key] = c1.twist.map(negate);
+    else if (rule.change === 'lengths') changes[key] = mirroredLengths(c1, p, plane);
+    else changes[key] = c1[key];
   }
-  if (pointsChanged || !sameList(c0.twist, c1.twist)) changes.twist = c1.twist.map(negate);
-  if (c0.density !== c1.density) changes.density = c1.density;
-  if (c0.frizz !== c1.frizz) changes.frizz = c1.frizz;
-  if (version >= 2 && c0.clump !== c1.clump) changes.clump = c1.clump;
-  if (c0.radius !== c1.radius) changes.radius = c1.radius;
-  if (c0.colour.some((v, i) => v !== c1.colour[i])) changes.colour = c1.colour;
-  if (pointsChanged || !sameList(c0.pins, c1.pins)) changes.pins = c1.pins;
-  if (c0.strandLengths !== c1.strandLengths) changes.strandLengths = mirroredLengths(c1, p, plane);
   return Object.keys(changes).length === 0 ? p : withChanges(p, changes);
 }
 
@@ -113,12 +128,7 @@ function mirrorChange(c0: Cluster, c1: Cluster, p: Cluster, plane: MirrorPlane, 
  * The style after a stroke with its effect also applied mirrored across the plane. Returns
  * `after` itself when there is nothing to mirror.
  */
-export function mirrorEffect(
-  before: Hairstyle,
-  after: Hairstyle,
-  plane: MirrorPlane,
-  version: MirrorVersion = MIRROR_VERSION,
-): Hairstyle {
+export function mirrorEffect(before: Hairstyle, after: Hairstyle, plane: MirrorPlane, rules: MirrorRules): Hairstyle {
   if (after === before) return after;
   const was = new Map(before.clusters.map((c) => [c.id, c]));
   const now = new Set(after.clusters.map((c) => c.id));
@@ -146,7 +156,7 @@ export function mirrorEffect(
     const p = partnerOf(c0, before.clusters, plane);
     // a partner the stroke changed itself (a stroke across both sides) keeps what it did
     if (!p || touchedIds.has(p.id) || !now.has(p.id)) continue;
-    replace.set(p.id, mirrorChange(c0, c, p, plane, version));
+    replace.set(p.id, mirrorChange(c0, c, p, plane, rules));
   }
   if (replace.size === 0 && twins.length === 0) return after;
   const clusters: Cluster[] = [];

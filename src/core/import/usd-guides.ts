@@ -10,12 +10,13 @@ import type { Hairstyle, SurfaceRef } from '../hair/hairstyle.ts';
 import { sincos } from '../math/trig.ts';
 import type { Vec3 } from '../math/vec3.ts';
 import { defaultSurface } from '../surface/default-heads.ts';
+import { headRef } from '../profile/profile.ts';
 import { type MeshError, type TriMesh, validateMesh } from '../surface/mesh.ts';
 import { Surface } from '../surface/surface.ts';
 import { defaultCamera } from '../view/camera.ts';
 import { meshHash } from '../formats/mesh-hash.ts';
 import type { EmbeddedMesh, Project } from '../formats/project.ts';
-import { framingCamera } from '../open/project-scene.ts';
+import { framingCamera } from '../surface/built-surface.ts';
 import type { Units, UpAxis } from '../formats/units.ts';
 import { numbersOf, readUsda, textOf, tokensOf, type UsdaAttribute, UsdaError, type UsdaPrim } from './usda-reader.ts';
 
@@ -206,7 +207,7 @@ function readMeshes(found: Found, frame: Affine): TriMesh {
 }
 
 /** Vertex and triangle counts of the default heads (a test holds them to the generators). */
-export const DEFAULT_HEAD_COUNTS = { 1: [24436, 48732], 2: [26712, 53420] } as const;
+export const DEFAULT_HEAD_COUNTS = { first: [24436, 48732], mannequin: [26712, 53420] } as const;
 
 /**
  * The default head this mesh is (same vertices within 1e-4 cm), if it is one: then the project
@@ -214,18 +215,14 @@ export const DEFAULT_HEAD_COUNTS = { 1: [24436, 48732], 2: [26712, 53420] } as c
  */
 function defaultHeadOf(mesh: TriMesh): { ref: SurfaceRef; surface: Surface } | null {
   const n = mesh.positions.length;
-  for (const version of [1, 2] as const) {
-    const [nv, nt] = DEFAULT_HEAD_COUNTS[version];
+  for (const head of ['first', 'mannequin'] as const) {
+    const [nv, nt] = DEFAULT_HEAD_COUNTS[head];
     if (n !== nv * 3 || mesh.indices.length !== nt * 3) continue; // only build a head that may match
-    const built = defaultSurface(version);
-    const head = built.mesh.positions;
+    const built = defaultSurface(head);
+    const at = built.mesh.positions;
     let same = true;
-    for (let i = 0; i < n && same; i++) same = Math.abs(head[i]! - mesh.positions[i]!) <= 1e-4;
-    if (same)
-      return {
-        ref: version === 2 ? { kind: 'default-head', version: 2 } : { kind: 'default-head' },
-        surface: built.surface,
-      };
+    for (let i = 0; i < n && same; i++) same = Math.abs(at[i]! - mesh.positions[i]!) <= 1e-4;
+    if (same) return { ref: headRef(head), surface: built.surface };
   }
   return null;
 }

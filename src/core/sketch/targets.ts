@@ -3,6 +3,7 @@
 // chosen tool reads the rest. Both read the same object, so they cannot disagree about what
 // lies under the pen. Start facts are computed once, on first use; facts that depend on the
 // whole stroke (a circle's inside, where a cut crosses) are computed when a tool asks.
+import type { Profile } from '../profile/profile.ts';
 import type { Cluster, Hairstyle } from '../hair/hairstyle.ts';
 import { fillOn, findCluster } from '../hair/hairstyle.ts';
 import type { FillGroup } from '../strands/fill.ts';
@@ -32,17 +33,15 @@ import {
 /** A lengthening stroke must start within this many pixels of a cluster's projected end. */
 export const LENGTHEN_RADIUS_PX = 16;
 /**
- * How "no hair or head within 30 px" (the colour wheel's clearance, paper 4.7) is measured:
- * 1 from a cluster's control curve (logs made before version 2), 2 from the hair as drawn, its
- * silhouette, so a stroke that starts on the edge of a lock acts on the lock. Version 2 also
- * reads an eraser drag begun right where an eraser tap ended as one stroke (copying). Version 3
- * counts the fill strands as hair too (with fill on): a stroke that starts on fill far from any
- * cluster is on hair, not on nothing.
+ * How "no hair or head within 30 px" (the colour wheel's clearance, paper 4.7) is measured, as
+ * the session profile says: from a cluster's control curve, or from the hair as drawn, its
+ * silhouette (`silhouettePicking`), so a stroke that starts on the edge of a lock acts on the
+ * lock; and whether fill strands count as hair (`fillIsHair`, with fill on): a stroke that starts
+ * on fill far from any cluster is then on hair, not on nothing.
  */
-export type PickingVersion = 1 | 2 | 3;
-export const PICKING_VERSION: PickingVersion = 3;
+export type PickingRules = Pick<Profile, 'silhouettePicking' | 'fillIsHair'>;
 
-/** The fill strands of a hairstyle (the engine's fill cache), for picking version 3. */
+/** The fill strands of a hairstyle (the hair scene's), for fillIsHair. */
 export type FillOf = (style: Hairstyle) => ReadonlyMap<number, FillGroup>;
 
 /** A tap this close to a pin (or within the cluster's projected radius, if larger) hits the pin. */
@@ -148,8 +147,8 @@ export class Targets {
     readonly x: number,
     readonly y: number,
     readonly level: Level,
-    readonly picking: PickingVersion = PICKING_VERSION,
-    /** The fill strands, where they count as hair (picking 3); absent: clusters only. */
+    readonly picking: PickingRules,
+    /** The fill strands, where they count as hair (fillIsHair); absent: clusters only. */
     readonly fill?: FillOf,
   ) {
     this.view = viewOf(camera);
@@ -214,12 +213,12 @@ export class Targets {
   get under(): ReadonlySet<Under> {
     if (this.memo.under === undefined) {
       const under = new Set<Under>();
-      const silhouette = this.picking >= 2;
+      const silhouette = this.picking.silhouettePicking;
       const r = COLOUR_WHEEL_RADIUS_PX;
       if (
         !geometryNear(this.style, this.camera, this.model, this.x, this.y, r, silhouette) &&
         !(
-          this.picking >= 3 &&
+          this.picking.fillIsHair &&
           this.fill &&
           fillOn(this.style) &&
           fillNear(this.style, this.fill, this.camera, this.x, this.y, r)

@@ -1,4 +1,6 @@
-import type { SurfaceRef } from '../hair/hairstyle.ts';
+// The built-in heads, built once per process (about a second each) with their BVH and distance
+// field: the first head, which old projects and logs were made on, and the mannequin new work
+// grows on. A surface reference names one (profile/profile.ts `headOf` reads which).
 import { createDefaultHead, DEFAULT_HEAD_VERSION } from './first-head.ts';
 import { buildDistanceField, DISTANCE_FIELD_VERSION } from './distance-field.ts';
 import { createMannequinHead, MANNEQUIN_GENERATOR_VERSION } from './mannequin-head.ts';
@@ -13,48 +15,39 @@ import { Surface } from './surface.ts';
 
 export type DefaultSurface = BuiltSurface;
 
-/** Default head versions: 1 is the first head (refs without a version), 2 the mannequin. */
-export type HeadVersion = 1 | 2;
+/** The built-in heads: the first one (old work) and the mannequin (new work). */
+export type HeadName = 'first' | 'mannequin';
 
-/** What a cached default head must have been built by: a new generator or field invalidates it. */
-export const surfaceKey = (version: HeadVersion = 1): string =>
-  `${version === 2 ? `mannequin-head-${MANNEQUIN_GENERATOR_VERSION}` : `default-head-${DEFAULT_HEAD_VERSION}`}/field-${DISTANCE_FIELD_VERSION}/snapshot-${SNAPSHOT_VERSION}`;
-/** The first head's cache key. */
-export const DEFAULT_SURFACE_KEY = surfaceKey(1);
+/** What a cached built head must have been built by: a new generator or field invalidates it. */
+export const surfaceKey = (head: HeadName): string =>
+  `${head === 'mannequin' ? `mannequin-head-${MANNEQUIN_GENERATOR_VERSION}` : `default-head-${DEFAULT_HEAD_VERSION}`}/field-${DISTANCE_FIELD_VERSION}/snapshot-${SNAPSHOT_VERSION}`;
 
-const cached = new Map<HeadVersion, DefaultSurface>();
+const cached = new Map<HeadName, DefaultSurface>();
 
-/**
- * A default head with its BVH and distance field, built once per process and version (about a
- * second). Without a version, the first head: what old projects and session logs were made on.
- */
-export function defaultSurface(version: HeadVersion = 1): DefaultSurface {
-  let s = cached.get(version);
+/** A built-in head with its BVH and distance field, built on first use. */
+export function defaultSurface(head: HeadName): DefaultSurface {
+  let s = cached.get(head);
   if (!s) {
-    const surface = new Surface(version === 2 ? createMannequinHead() : createDefaultHead());
+    const surface = new Surface(head === 'mannequin' ? createMannequinHead() : createDefaultHead());
     s = { surface, field: buildDistanceField(surface), mesh: surface.mesh };
-    cached.set(version, s);
+    cached.set(head, s);
   }
   return s;
 }
 
-/** The head version a surface ref names (only meaningful for the default head). */
-export const headVersion = (ref: SurfaceRef | undefined): HeadVersion =>
-  ref?.kind === 'default-head' && ref.version === 2 ? 2 : 1;
-
-/** Whether this default head is built (or restored) in this process yet. */
-export const hasDefaultSurface = (version: HeadVersion = 1): boolean => cached.has(version);
+/** Whether this head is built (or restored) in this process yet. */
+export const hasDefaultSurface = (head: HeadName): boolean => cached.has(head);
 
 /**
- * Takes a default head from a snapshot (a cache) instead of building it, so later calls of
- * defaultSurface(version) return it. Throws SnapshotError and keeps what it had when the data does not fit.
+ * Takes a built-in head from a snapshot (a cache) instead of building it, so later calls of
+ * defaultSurface(head) return it. Throws SnapshotError and keeps what it had when the data does not fit.
  */
-export function restoreDefaultSurface(snapshot: unknown, version: HeadVersion = 1): DefaultSurface {
-  const s = restoreSnapshot(snapshot, surfaceKey(version));
-  cached.set(version, s);
+export function restoreDefaultSurface(snapshot: unknown, head: HeadName): DefaultSurface {
+  const s = restoreSnapshot(snapshot, surfaceKey(head));
+  cached.set(head, s);
   return s;
 }
 
-/** A default head as a snapshot for a cache (builds it first if need be). */
-export const defaultSurfaceSnapshot = (version: HeadVersion = 1): SurfaceSnapshot =>
-  takeSnapshot(surfaceKey(version), defaultSurface(version));
+/** A built-in head as a snapshot for a cache (builds it first if need be). */
+export const defaultSurfaceSnapshot = (head: HeadName): SurfaceSnapshot =>
+  takeSnapshot(surfaceKey(head), defaultSurface(head));

@@ -12,7 +12,6 @@ import { defineTool, unchanged } from './tool.ts';
 
 export const clumpTool = defineTool({
   name: 'clump',
-  precedence: 52,
   when: [
     {
       gestures: ['scribble'],

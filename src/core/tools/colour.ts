@@ -22,7 +22,6 @@ export function pickColour(stroke: Stroke): Colour | null {
 export const colourTool = defineTool({
   name: 'colour',
   // nothing near the start: no other tool has anything to act on
-  precedence: 0,
   when: [
     {
       gestures: 'any',

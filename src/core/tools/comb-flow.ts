@@ -40,30 +40,6 @@ export function combFlow(
   return { field, neighbours, falloff: Number.isFinite(falloff) ? Math.min(1, Math.max(0, falloff)) : 0 };
 }
 
-/**
- * The falloffs a person picks between in the page (key C, the Comb button), in the order C steps
- * through them: every point alike, tips more than roots (new work's), and the roots held.
- */
-export const COMB_FALLOFFS: readonly { readonly falloff: number; readonly name: string }[] = [
-  { falloff: 0, name: 'even' },
-  { falloff: 0.5, name: 'tips more' },
-  { falloff: 1, name: 'tips only' },
-];
-
-/** The falloff after `current` in COMB_FALLOFFS (the paper's comb, undefined, steps to the first). */
-export function nextCombFalloff(current: number | undefined): number {
-  if (current === undefined) return COMB_FALLOFFS[0]!.falloff;
-  let at = 0;
-  for (let i = 1; i < COMB_FALLOFFS.length; i++)
-    if (Math.abs(COMB_FALLOFFS[i]!.falloff - current) < Math.abs(COMB_FALLOFFS[at]!.falloff - current)) at = i;
-  return COMB_FALLOFFS[(at + 1) % COMB_FALLOFFS.length]!.falloff;
-}
-
-/** A falloff as the status line says it: its name, or the number where it is none of the choices. */
-export function combFalloffName(falloff: number): string {
-  return COMB_FALLOFFS.find((c) => c.falloff === falloff)?.name ?? `falloff ${falloff}`;
-}
-
 /** How much of the comb's push control point j of n gets: 1 - falloff at the root end, 1 at the tip. */
 export const falloffWeight = (falloff: number, j: number, n: number): number =>
   n > 1 ? 1 - falloff + (falloff * j) / (n - 1) : 1;

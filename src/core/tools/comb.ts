@@ -208,7 +208,6 @@ export function combCluster(
 
 export const combTool = defineTool({
   name: 'comb',
-  precedence: 70,
   when: [
     {
       gestures: ['smooth', 'straight'],

@@ -13,7 +13,6 @@ import { MAX_CONTROL_POINTS, SEGMENT_CM } from '../hair/constants.ts';
 import type { Vec3 } from '../math/vec3.ts';
 import { add, cross, distance, dot, length, perpendicular, rotateAbout, scale, sub } from '../math/vec3.ts';
 import { finishCurve } from '../sketch/depth.ts';
-import { recognize } from '../sketch/gestures/recognize.ts';
 import { pickSurface } from '../sketch/picking.ts';
 import type { Stroke } from '../sketch/sample.ts';
 import type { Surface } from '../surface/surface.ts';
@@ -120,13 +119,12 @@ function copyGroup(
 
 export const copyTool = defineTool({
   name: 'copy',
-  precedence: 15, // before cutting: an eraser drag that follows an eraser tap is a copy
   when: [
     {
       gestures: ['smooth', 'straight'],
       end: 'eraser',
       levels: [1, 2],
-      doubleTap: true,
+      after: 'tap',
       startsOn: 'hair',
       says: 'eraser, tap on hair and drag from it at once: copy (1 closest, 2 on the ray); a curve stamps a hairline',
     },
@@ -135,7 +133,7 @@ export const copyTool = defineTool({
   apply(style, stroke, targets, ctx) {
     const sources = targets.clusters;
     if (sources.length === 0) return unchanged(style, 'copy: tap on a cluster, then drag to where the copies go');
-    const straight = recognize(stroke) === 'straight';
+    const straight = ctx.gesture === 'straight';
     const path = headPath(stroke, ctx.camera, ctx.surface, straight);
     if (path.length === 0) return unchanged(style, 'copy: drag onto the head');
     const width = 2 * sources[0]!.radius;

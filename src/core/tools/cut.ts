@@ -45,7 +45,6 @@ export function cutAt(c: Cluster, at: CutPoint, field?: DistanceField): Cluster 
 
 export const cutTool = defineTool({
   name: 'cut',
-  precedence: 20,
   // an eraser stroke that bends a little still reads as a cut; the cut itself requires that it
   // crosses a cluster
   when: [

@@ -16,7 +16,6 @@ export const MIN_CIRCLE_PX = 3;
 
 export const densityTool = defineTool({
   name: 'density',
-  precedence: 30,
   live: true,
   // a drifting circle can read as a twirl: with the eraser only circles mean something
   when: [

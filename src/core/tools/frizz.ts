@@ -24,7 +24,6 @@ export function projectedDiameter(v: View, c: Cluster, x: number, y: number): nu
 
 export const frizzTool = defineTool({
   name: 'frizz',
-  precedence: 50,
   when: [
     {
       gestures: ['scribble'],

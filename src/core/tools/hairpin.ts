@@ -10,13 +10,12 @@ import { defineTool, unchanged } from './tool.ts';
 
 export const hairpinTool = defineTool({
   name: 'hairpin',
-  precedence: 10,
   when: [
     {
       gestures: ['tap'],
       end: 'tip',
       levels: [1, 2, 3],
-      doubleTap: true,
+      after: 'tap',
       startsOn: 'hair',
       says: 'double tap with the tip on a cluster: pin its closest control point (on a pin: remove it)',
     },

@@ -36,7 +36,6 @@ export function neighbourDensity(clusters: readonly Cluster[], root: Vec3): numb
 
 export const implantTool = defineTool({
   name: 'implant',
-  precedence: 80,
   // not limited to strokes starting on the surface: the tool itself says where to start instead
   when: [
     {

@@ -17,7 +17,6 @@ export const SHORT_TIP_TOL_CM = 1e-3;
 
 export const lengthenTool = defineTool({
   name: 'lengthen',
-  precedence: 60,
   when: [
     {
       gestures: ['smooth', 'straight'],

@@ -1,7 +1,12 @@
 // A tool says everything about itself in its own file: its name, the strokes that choose it
-// (its triggers in the stroke grammar), its precedence where triggers overlap, whether it acts
-// while the stroke is drawn, its cursor, and what it does to what the targets stage found.
-// tools/index.ts lists the tools; the grammar, the help overlay and the README's table come from it.
+// (its triggers in the stroke grammar, sequences included), whether it acts while the stroke is
+// drawn, its cursor, and what it does to what the targets stage found. tools/index.ts lists the
+// tools (its order is the grammar's); the grammar, the help overlay and the README's table come
+// from it.
+//
+// Coordinate spaces in tools and gestures are named by a suffix, once for all: `Px` CSS pixels
+// on the screen (the stroke's samples, the view), `Cm` centimetres in the world (+Y up), `Deg`
+// degrees, `Ms` milliseconds. A screen point is [x, y] in Px; a Vec3 is in Cm.
 import type { Colour, Hairstyle } from '../hair/hairstyle.ts';
 import type { Stroke } from '../sketch/sample.ts';
 import type { Trigger, Triggered } from '../sketch/grammar.ts';
@@ -9,6 +14,7 @@ import type { Targets } from '../sketch/targets.ts';
 import type { Camera } from '../view/camera.ts';
 import type { Surface } from '../surface/surface.ts';
 import type { DistanceField } from '../surface/distance-field.ts';
+import type { Gesture } from '../sketch/gestures/recognize.ts';
 
 /** The cursor shapes of the paper's Figure 7. */
 export type CursorKind = 'default' | 'implant' | 'cut' | 'style' | 'colour';
@@ -16,6 +22,8 @@ export type CursorKind = 'default' | 'implant' | 'cut' | 'style' | 'colour';
 /** What a tool may read besides the hairstyle, the stroke and its targets. Never mutated by a tool. */
 export interface ToolContext {
   readonly camera: Camera;
+  /** The stroke's gesture as the grammar read it (with the session's recognizer). */
+  readonly gesture: Gesture;
   readonly surface: Surface;
   readonly field: DistanceField;
   /** The colour new clusters take (paper, 4.7). */

@@ -12,7 +12,6 @@ import { defineTool, unchanged } from './tool.ts';
 
 export const twistTool = defineTool({
   name: 'twist',
-  precedence: 40,
   // with the tip only twirls mean something: a twirl that hardly advances reads as a circle
   when: [
     {

@@ -93,16 +93,6 @@ function trackballPoint(cam: Camera, x: number, y: number): Vec3 {
   return normalize([px, py, pz]);
 }
 
-/**
- * How a turn is computed. 1: through Math.atan2, Math.cos and Math.sin, which Chromium and Node
- * round differently in the last bit, so a page log with turns replayed in Node drifts by about
- * 1e-15 cm (logs made before version 2 keep it). 2: the rotation's cosine and sine straight from
- * the two trackball points with + - * / and sqrt only, the same bits in every engine. 3: turns
- * as 2, and the wheel's zoom factor from exactExp instead of Math.exp (the same bits again).
- */
-export type TrackballVersion = 1 | 2 | 3;
-export const TRACKBALL_VERSION: TrackballVersion = 3;
-
 /** Rodrigues rotation of v about the unit axis k, by the angle whose cosine and sine are given. */
 function rotateCS(v: Vec3, k: Vec3, c: number, s: number): Vec3 {
   const kv = cross(k, v),
@@ -110,29 +100,27 @@ function rotateCS(v: Vec3, k: Vec3, c: number, s: number): Vec3 {
   return [v[0] * c + kv[0] * s + k[0] * kd, v[1] * c + kv[1] * s + k[1] * kd, v[2] * c + kv[2] * s + k[2] * kd];
 }
 
-/** Rotates the camera about its target as the pointer drags from (x0, y0) to (x1, y1). */
-export function trackball(
-  cam: Camera,
-  x0: number,
-  y0: number,
-  x1: number,
-  y1: number,
-  version: TrackballVersion = 1,
-): Camera {
+/**
+ * Rotates the camera about its target as the pointer drags from (x0, y0) to (x1, y1). `exact`
+ * (the session profile's exactTurns): the rotation's cosine and sine straight from the two
+ * trackball points with + - * / and sqrt only, the same bits in every engine; otherwise through
+ * Math.atan2, Math.cos and Math.sin, which Chromium and Node round differently in the last bit
+ * (a page log with turns replayed in Node drifts by about 1e-15 cm), as logs made before kept.
+ */
+export function trackball(cam: Camera, x0: number, y0: number, x1: number, y1: number, exact: boolean): Camera {
   const a = trackballPoint(cam, x0, y0);
   const c = trackballPoint(cam, x1, y1);
   const axisView = cross(a, c);
-  const s =
-    version === 1
-      ? Math.hypot(axisView[0], axisView[1], axisView[2])
-      : Math.sqrt(axisView[0] * axisView[0] + axisView[1] * axisView[1] + axisView[2] * axisView[2]);
+  const s = exact
+    ? Math.sqrt(axisView[0] * axisView[0] + axisView[1] * axisView[1] + axisView[2] * axisView[2])
+    : Math.hypot(axisView[0], axisView[1], axisView[2]);
   if (s < 1e-9) return cam;
   const b = basis(cam);
   // The view-space axis in world space; the scene turns with the pointer, so the camera turns back.
   const back = scale(b.forward, -1);
   const axis = normalize(add(add(scale(b.right, axisView[0]), scale(b.up, axisView[1])), scale(back, axisView[2])));
   const from = sub(cam.eye, cam.target);
-  if (version === 1) {
+  if (!exact) {
     const angle = Math.atan2(s, dot(a, c));
     return {
       ...cam,

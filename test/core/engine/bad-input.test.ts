@@ -2,7 +2,7 @@
 // hairstyle stays valid.
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { Engine, replay, MAX_STROKE_SAMPLES } from '../../../src/core/engine/engine.ts';
+import type { Engine } from '../../../src/core/engine/engine.ts';
 import { validStyle } from '../../../src/core/hair/cluster-schema.ts';
 import { defaultCamera, project } from '../../../src/core/view/camera.ts';
 import {
@@ -15,9 +15,12 @@ import type { Hairstyle } from '../../../src/core/hair/hairstyle.ts';
 import type { Vec3 } from '../../../src/core/math/vec3.ts';
 import { sphereScene } from '../../support/sketch-fixtures.ts';
 import { runs } from '../../support/fc-runs.ts';
+import { replay } from '../../../src/core/open/replay.ts';
+import { MAX_STROKE_SAMPLES } from '../../../src/core/engine/stroke-controller.ts';
+import { testEngine } from '../../support/engine.ts';
 
 const scene = sphereScene();
-const newEngine = (level: 1 | 2 | 3 = 3) => new Engine({ ...scene, camera: defaultCamera(1024, 768), level });
+const newEngine = (level: 1 | 2 | 3 = 3) => testEngine({ ...scene, camera: defaultCamera(1024, 768), level });
 let clock = 0;
 const ptr = (
   phase: PointerInput['phase'],
@@ -76,7 +79,7 @@ describe('bad input', () => {
         const top = at(e, [0, 13, 6]);
         e.handle(ptr('down', top[0], top[1], pressure, { eraser }));
         e.handle(ptr('up', top[0], top[1], pressure, { eraser }));
-        expect(e.canUndo).toBe(false);
+        expect(e.state.history.canUndo).toBe(false);
         expect(e.style.clusters).toHaveLength(0);
       }
   });

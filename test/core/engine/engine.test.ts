@@ -1,13 +1,15 @@
 import { describe, expect, it } from 'vitest';
-import { Engine, replay } from '../../../src/core/engine/engine.ts';
+import type { Engine } from '../../../src/core/engine/engine.ts';
 import { defaultCamera, project } from '../../../src/core/view/camera.ts';
 import type { PointerInput } from '../../../src/core/formats/session-log.ts';
 import { parseSessionLog, stringifySessionLog } from '../../../src/core/formats/session-log.ts';
 import type { Vec3 } from '../../../src/core/math/vec3.ts';
 import { sphereScene } from '../../support/sketch-fixtures.ts';
+import { replay } from '../../../src/core/open/replay.ts';
+import { testEngine } from '../../support/engine.ts';
 
 const scene = sphereScene();
-const newEngine = () => new Engine({ ...scene, camera: defaultCamera(1024, 768), level: 1 });
+const newEngine = () => testEngine({ ...scene, camera: defaultCamera(1024, 768), level: 1 });
 let clock = 0;
 const ptr = (
   phase: PointerInput['phase'],
@@ -124,7 +126,7 @@ describe('engine', () => {
     e.handle(ptr('up', 600, 400, 0.2, { buttons: 0, barrel: true }));
     expect(e.camera.eye[0]).toBeLessThan(cam0.eye[0] - 1);
     expect(e.style.clusters).toHaveLength(0);
-    expect(e.canUndo).toBe(false);
+    expect(e.state.history.canUndo).toBe(false);
     const cam1 = e.camera;
     e.handle(ptr('down', 500, 400, 0.5, { buttons: 4, pointerType: 'mouse' }));
     e.handle(ptr('move', 540, 400, 0.5, { buttons: 4, pointerType: 'mouse' }));
@@ -180,7 +182,7 @@ describe('engine', () => {
     const side = at(a, [-5, 11, 6]);
     penStroke(a, [side, [side[0] - 10, side[1] + 120]], 0.9);
     const snap = a.historySnapshot();
-    const b = new Engine({
+    const b = testEngine({
       ...scene,
       camera: a.camera,
       style: snap.present,

@@ -1,7 +1,6 @@
 // What the page shows besides the hair: the colour wheel appears only where the pointer rests in
 // empty space at level 1 (or a hovering pen), and "empty" is measured from the hair as drawn.
 import { describe, expect, it } from 'vitest';
-import { Engine, replay } from '../../../src/core/engine/engine.ts';
 import { makeCluster } from '../../../src/core/hair/cluster.ts';
 import type { Hairstyle } from '../../../src/core/hair/hairstyle.ts';
 import type { PointerInput } from '../../../src/core/formats/session-log.ts';
@@ -9,6 +8,8 @@ import type { Vec3 } from '../../../src/core/math/vec3.ts';
 import { Targets } from '../../../src/core/sketch/targets.ts';
 import { defaultCamera, project, zoom } from '../../../src/core/view/camera.ts';
 import { sphereScene } from '../../support/sketch-fixtures.ts';
+import { replay } from '../../../src/core/open/replay.ts';
+import { testEngine } from '../../support/engine.ts';
 
 const scene = sphereScene();
 const W = 1024,
@@ -30,7 +31,7 @@ const ev = (phase: PointerInput['phase'], x: number, y: number, extra: Partial<P
 
 describe('the colour wheel', () => {
   it('shows while a mouse rests in empty space at level 1, not at level 3, and goes with the stroke', () => {
-    const e = new Engine({ ...scene, camera: defaultCamera(W, H), level: 3 });
+    const e = testEngine({ ...scene, camera: defaultCamera(W, H), level: 3 });
     e.handle(ev('move', 20, 20));
     expect(e.feedback.cursor).toBe('colour');
     expect(e.feedback.wheel.visible).toBe(false);
@@ -48,7 +49,7 @@ describe('the colour wheel', () => {
   });
 
   it('shows for a hovering pen whatever the chosen level; pressed hard it holds still', () => {
-    const e = new Engine({ ...scene, camera: defaultCamera(W, H), level: 3 });
+    const e = testEngine({ ...scene, camera: defaultCamera(W, H), level: 3 });
     e.handle(ev('move', 20, 20, { pointerType: 'pen', pressure: 0 }));
     expect(e.feedback.wheel.visible).toBe(true);
     e.handle(ev('down', 20, 20, { pointerType: 'pen', pressure: 0.9 }));
@@ -72,16 +73,21 @@ describe('empty space is measured from the hair as drawn', () => {
     expect(half).toBeGreaterThan(20);
     // beside the curve by 30 px plus most of the lock's half width: on the hair as drawn
     const x = mid.x + 30 + 0.8 * half;
-    const now = new Targets(style, cam, scene.surface, x, mid.y, 1, 2);
-    const before = new Targets(style, cam, scene.surface, x, mid.y, 1, 1);
+    const now = new Targets(style, cam, scene.surface, x, mid.y, 1, { silhouettePicking: true, fillIsHair: false });
+    const before = new Targets(style, cam, scene.surface, x, mid.y, 1, { silhouettePicking: false, fillIsHair: false });
     expect(before.under.has('nothing')).toBe(true);
     expect(now.under.has('nothing')).toBe(false);
     // far beyond the silhouette it is empty either way
-    expect(new Targets(style, cam, scene.surface, mid.x + 40 + 2 * half, mid.y, 1, 2).under.has('nothing')).toBe(true);
+    expect(
+      new Targets(style, cam, scene.surface, mid.x + 40 + 2 * half, mid.y, 1, {
+        silhouettePicking: true,
+        fillIsHair: false,
+      }).under.has('nothing'),
+    ).toBe(true);
   });
 
   it('logs without the setting replay with the old measure; new logs record the new one', () => {
-    const e = new Engine({ ...scene, camera: cam, style, level: 1, eraser: true });
+    const e = testEngine({ ...scene, camera: cam, style, level: 1, eraser: true });
     expect(e.sessionLog().settings.picking).toBe(3);
     const x = mid.x + 30 + 0.8 * half;
     e.handle(ev('down', x, mid.y, { buttons: 1 }));

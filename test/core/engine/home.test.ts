@@ -2,7 +2,6 @@
 // camera before; recorded like any key, so a replayed log ends at the same camera.
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { Engine, replay } from '../../../src/core/engine/engine.ts';
 import {
   parseSessionLog,
   stringifySessionLog,
@@ -11,6 +10,8 @@ import {
 } from '../../../src/core/formats/session-log.ts';
 import { defaultCamera } from '../../../src/core/view/camera.ts';
 import { sphereScene } from '../../support/sketch-fixtures.ts';
+import { replay } from '../../../src/core/open/replay.ts';
+import { testEngine } from '../../support/engine.ts';
 
 const scene = sphereScene();
 let t = 0;
@@ -32,7 +33,7 @@ const home: SessionEvent = { type: 'key', key: 'Home', ctrl: false, shift: false
 describe('the Home key', () => {
   it('returns the camera to the start view at the current viewport size', () => {
     const start = defaultCamera(1024, 768);
-    const e = new Engine({ ...scene, camera: start });
+    const e = testEngine({ ...scene, camera: start });
     for (const ev of drag(2, 500, 400, 640, 420)) e.handle(ev);
     e.handle({ type: 'wheel', x: 500, y: 400, deltaY: -300, t: (t += 5) });
     e.handle({ type: 'resize', width: 800, height: 600, t: (t += 5) });
@@ -58,7 +59,7 @@ describe('the Home key', () => {
     fc.assert(
       fc.property(fc.array(move, { minLength: 1, maxLength: 8 }), (moves) => {
         const start = defaultCamera(1024, 768);
-        const e = new Engine({ ...scene, camera: start });
+        const e = testEngine({ ...scene, camera: start });
         for (const m of moves) {
           for (const ev of drag(m.buttons, m.x0, m.y0, m.x1, m.y1)) e.handle(ev);
           e.handle({ type: 'wheel', x: m.x0, y: m.y0, deltaY: m.wheel, t: (t += 5) });
@@ -73,7 +74,7 @@ describe('the Home key', () => {
   });
 
   it('leaves a stroke being drawn alone', () => {
-    const e = new Engine({ ...scene, camera: defaultCamera(1024, 768), level: 3 });
+    const e = testEngine({ ...scene, camera: defaultCamera(1024, 768), level: 3 });
     e.handle({ ...drag(1, 512, 300, 512, 300)[0]!, pressure: 0.9, pointerType: 'pen' });
     e.handle({ ...home, t: (t += 5) });
     expect(e.feedback.ink.length).toBe(1);

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { Engine, replay } from '../../../src/core/engine/engine.ts';
+import type { Engine } from '../../../src/core/engine/engine.ts';
 import { parseSessionLog, stringifySessionLog } from '../../../src/core/formats/session-log.ts';
 import { createRandom } from '../../../src/core/math/random.ts';
 import { recognize } from '../../../src/core/sketch/gestures/recognize.ts';
@@ -7,6 +7,8 @@ import type { Stroke } from '../../../src/core/sketch/sample.ts';
 import { defaultCamera } from '../../../src/core/view/camera.ts';
 import { sphereScene } from '../../support/sketch-fixtures.ts';
 import { synthStroke } from '../../support/synth.ts';
+import { replay } from '../../../src/core/open/replay.ts';
+import { testEngine } from '../../support/engine.ts';
 
 const scene = sphereScene();
 
@@ -15,7 +17,7 @@ function misreadBrace(): Stroke {
   const r = createRandom(16);
   for (;;) {
     const s = synthStroke('comb', r, { comb: 'brace', origin: [500, 380], size: 200 });
-    if (recognize(s, 1) === 'scribble' && recognize(s, 2) === 'smooth') return s;
+    if (recognize(s, 'hooks-counted') === 'scribble' && recognize(s, 'hooks-off') === 'smooth') return s;
   }
 }
 
@@ -39,7 +41,7 @@ function draw(e: Engine, s: Stroke): void {
 
 describe('which recognizer a session log was made with', () => {
   it('a new log names version 2, and replays reading the brace as smooth', () => {
-    const e = new Engine({ ...scene, camera: defaultCamera(1024, 768), level: 2 });
+    const e = testEngine({ ...scene, camera: defaultCamera(1024, 768), level: 2 });
     draw(e, misreadBrace());
     expect(e.lastStroke?.gesture).toBe('smooth');
     const log = parseSessionLog(stringifySessionLog(e.sessionLog()));
@@ -50,7 +52,7 @@ describe('which recognizer a session log was made with', () => {
   });
 
   it('a log from before (no version named) replays with version 1, as it was recorded', () => {
-    const e = new Engine({ ...scene, camera: defaultCamera(1024, 768), level: 2 });
+    const e = testEngine({ ...scene, camera: defaultCamera(1024, 768), level: 2 });
     draw(e, misreadBrace());
     const { recognizer: _, ...old } = e.sessionLog().settings;
     const log = parseSessionLog(stringifySessionLog({ ...e.sessionLog(), settings: old }));
@@ -59,7 +61,7 @@ describe('which recognizer a session log was made with', () => {
   });
 
   it('an unknown version is refused with a clear message', () => {
-    const e = new Engine({ ...scene, camera: defaultCamera(1024, 768) });
+    const e = testEngine({ ...scene, camera: defaultCamera(1024, 768) });
     const text = stringifySessionLog({
       ...e.sessionLog(),
       settings: { ...e.sessionLog().settings, recognizer: 3 as 2 },

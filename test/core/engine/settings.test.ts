@@ -1,7 +1,7 @@
 // The engine's issue-10 settings: level-3 see-through only over the head, the fill toggle, and
 // what a session log records of them (an old log, without them, replays as before).
 import { describe, expect, it } from 'vitest';
-import { Engine, replay } from '../../../src/core/engine/engine.ts';
+import type { Engine } from '../../../src/core/engine/engine.ts';
 import { parseSessionLog } from '../../../src/core/formats/session-log.ts';
 import { defaultSurface } from '../../../src/core/surface/default-heads.ts';
 import { defaultCamera, project, trackball, zoom } from '../../../src/core/view/camera.ts';
@@ -9,11 +9,13 @@ import { exactExp } from '../../../src/core/math/exact.ts';
 import { makeCluster } from '../../../src/core/hair/cluster.ts';
 import type { Hairstyle } from '../../../src/core/hair/hairstyle.ts';
 import { addScaled, distance, normalize, sub, type Vec3 } from '../../../src/core/math/vec3.ts';
-import { COMB_FALLOFFS, combFalloffName, nextCombFalloff } from '../../../src/core/tools/comb-flow.ts';
+import { COMB_FALLOFFS, combFalloffName, nextCombFalloff } from '../../../src/core/engine/commands.ts';
 import { feed } from '../../support/sessions.ts';
 import { line, stroke } from '../../support/tools-fixtures.ts';
+import { replay } from '../../../src/core/open/replay.ts';
+import { testEngine } from '../../support/engine.ts';
 
-const { surface, field } = defaultSurface();
+const { surface, field } = defaultSurface('first');
 const cam = defaultCamera(800, 600);
 const key = (k: string, t = 0) => ({ type: 'key' as const, key: k, ctrl: false, shift: false, alt: false, t });
 const hover = (x: number, y: number, t = 0) => ({
@@ -31,7 +33,7 @@ const hover = (x: number, y: number, t = 0) => ({
 
 describe('level-3 see-through hair', () => {
   it('shows only while the mouse is over the head at level 3, not after a reload or off the head', () => {
-    const e = new Engine({ surface, field, camera: cam, level: 3 });
+    const e = testEngine({ surface, field, camera: cam, level: 3 });
     expect(e.feedback.hairOpacity).toBe(1); // nothing hovered yet (a reload)
     const top = project(cam, [0, 13, 6]);
     e.handle(hover(top.x, top.y));
@@ -46,7 +48,7 @@ describe('level-3 see-through hair', () => {
 
 describe('fill setting', () => {
   it('is on for new hairstyles when asked, toggled by F as one undo step, and recorded in the log', () => {
-    const e = new Engine({ surface, field, camera: cam, fill: true, followHead: true });
+    const e = testEngine({ surface, field, camera: cam, fill: true, followHead: true });
     expect(e.style.fill).toEqual({ on: true, density: 0.5 });
     expect(e.feedback.fill).toBe(true);
     e.handle(key('f'));
@@ -59,7 +61,7 @@ describe('fill setting', () => {
   });
 
   it('is absent from an engine without it (an old log): the hairstyle has no fill field', () => {
-    const e = new Engine({ surface, field, camera: cam });
+    const e = testEngine({ surface, field, camera: cam });
     expect('fill' in e.style).toBe(false);
     const settings = e.sessionLog().settings;
     for (const k of ['followHead', 'fill', 'mirror', 'mirrorPlane']) expect(k in settings, k).toBe(false);
@@ -68,19 +70,19 @@ describe('fill setting', () => {
 
 describe('the 3D comb and strand cuts (issue 11)', () => {
   it('are recorded in the log when on, absent otherwise, and a log with them replays with them', () => {
-    const e = new Engine({ surface, field, camera: cam, comb: { falloff: 0.5 }, strandCuts: true });
+    const e = testEngine({ surface, field, camera: cam, comb: { falloff: 0.5 }, strandCuts: true });
     const log = parseSessionLog(JSON.stringify(e.sessionLog()));
     expect(log.settings).toMatchObject({ comb: { falloff: 0.5 }, strandCuts: true });
     expect(replay(log, { surface, field }).sessionLog().settings).toMatchObject({
       comb: { falloff: 0.5 },
       strandCuts: true,
     });
-    const old = new Engine({ surface, field, camera: cam }).sessionLog().settings;
+    const old = testEngine({ surface, field, camera: cam }).sessionLog().settings;
     expect('comb' in old || 'strandCuts' in old).toBe(false);
   });
 
   it('refuses a falloff outside 0..1 in a log', () => {
-    const log = new Engine({ surface, field, camera: cam, comb: { falloff: 0.5 } }).sessionLog();
+    const log = testEngine({ surface, field, camera: cam, comb: { falloff: 0.5 } }).sessionLog();
     const bad = { ...log, settings: { ...log.settings, comb: { falloff: 2 } } };
     expect(() => parseSessionLog(JSON.stringify(bad))).toThrow(/settings\.comb\.falloff/);
   });
@@ -103,12 +105,13 @@ describe('view turns', () => {
     }));
   const turned = (version: 1 | 2) => {
     let c = cam;
-    for (let i = 1; i <= 8; i++) c = trackball(c, 250 + (300 * (i - 1)) / 8, 280, 250 + (300 * i) / 8, 280, version);
+    for (let i = 1; i <= 8; i++)
+      c = trackball(c, 250 + (300 * (i - 1)) / 8, 280, 250 + (300 * i) / 8, 280, version !== 1);
     return c;
   };
 
   it('new logs record version 3 (the same bits in every engine); a log without it replays version 1', () => {
-    const e = new Engine({ surface, field, camera: cam });
+    const e = testEngine({ surface, field, camera: cam });
     for (const ev of drag(250, 550, 280, 0)) e.handle(ev);
     expect(e.sessionLog().settings.trackball).toBe(3);
     expect(e.camera).toEqual(turned(2)); // version 3 turns as 2 does
@@ -144,7 +147,7 @@ describe("the comb's falloff, chosen during a session (issue 11)", () => {
     feed(e, stroke(line([a.x, a.y], [a.x + 40, a.y + 120]), 1));
   };
   const combedWith = (falloff: number) => {
-    const e = new Engine({ surface, field, camera: cam, style, comb: { falloff: 0.5 } });
+    const e = testEngine({ surface, field, camera: cam, style, comb: { falloff: 0.5 } });
     e.handle({ type: 'command', name: 'comb', falloff, t: 1 });
     expect(e.feedback.comb).toBe(falloff);
     comb(e);
@@ -181,13 +184,13 @@ describe("the comb's falloff, chosen during a session (issue 11)", () => {
     expect(moved[2]!).toBeGreaterThan(moved[1]!);
     // the setting is no undo step: undo takes back the comb, not the choice
     const e = combedWith(1);
-    e.undo(9_000);
+    e.handle({ type: 'command', name: 'undo', t: 9_000 });
     expect(e.style).toEqual(style);
     expect(e.feedback.comb).toBe(1);
   });
 
   it('refuses a falloff outside 0..1 in a comb command', () => {
-    const log = new Engine({ surface, field, camera: cam }).sessionLog();
+    const log = testEngine({ surface, field, camera: cam }).sessionLog();
     const bad = { ...log, events: [{ type: 'command', name: 'comb', falloff: 1.5, t: 0 }] };
     expect(() => parseSessionLog(JSON.stringify(bad))).toThrow(/events\[0\]\.falloff/);
   });
@@ -196,7 +199,7 @@ describe("the comb's falloff, chosen during a session (issue 11)", () => {
 describe('wheel zoom', () => {
   const wheel = (deltaY: number, t: number) => ({ type: 'wheel' as const, x: 400, y: 300, deltaY, t });
   const zoomed = (version: 1 | 2 | 3) => {
-    const e = new Engine({ surface, field, camera: cam, trackball: version });
+    const e = testEngine({ surface, field, camera: cam, trackball: version });
     for (const [i, d] of [120, -360, 53, 900].entries()) e.handle(wheel(d, i));
     return e;
   };

@@ -16,7 +16,7 @@ import {
   STRAND_ROOT_WIDTH_CM,
   STRAND_TIP_WIDTH_CM,
 } from '../../../src/core/export/curves.ts';
-import { generateAllStrands } from '../../../src/core/scene/all-strands.ts';
+import { hairStrands } from '../../../src/core/scene/hair-scene.ts';
 import { defaultSurface } from '../../../src/core/surface/default-heads.ts';
 import { prop, type ReadObject, readAbc, values } from '../../support/abc-read.ts';
 import { ROOT } from '../../support/paths.ts';
@@ -28,7 +28,7 @@ if (!hasBpy && process.env.CI === 'true') throw new Error(`CI needs the bpy modu
 if (!hasBpy)
   console.warn(`io-abc: Blender checks skipped, no bpy in ${PY} (.venv/bin/pip install bpy==5.0.1, Python 3.11)`);
 
-const { surface, field, mesh } = defaultSurface();
+const { surface, field, mesh } = defaultSurface('first');
 const dir = mkdtempSync(join(tmpdir(), 'hairsketch-abc-'));
 afterAll(() => rmSync(dir, { recursive: true, force: true }));
 
@@ -63,7 +63,7 @@ function guideFlag(o: ReadObject): number | null {
 }
 
 const style12 = sampleHairstyle(surface, field, 12, { points: 7, density: 0.1 });
-const strands12 = generateAllStrands(style12, field);
+const strands12 = hairStrands(style12, field);
 
 describe('Alembic export, read back byte by byte', () => {
   it('strands and guides as two Catmull-Rom curves objects whose points are the strands and control points', () => {
@@ -106,13 +106,15 @@ describe('Alembic export, read back byte by byte', () => {
     const a = readAbc(exportAbc({ style: style12, mesh, mode: 'guides' }));
     expect(a.top.children.map((c) => c.name)).toEqual(['guides']);
     const bald: Hairstyle = { ...style12, clusters: [] };
-    const e = readAbc(exportAbc({ style: bald, mesh, mode: 'strands', strands: new Map() }));
+    const e = readAbc(
+      exportAbc({ style: bald, mesh, mode: 'strands', strands: { clusters: new Map(), fill: new Map() } }),
+    );
     expect(e.top.children).toEqual([]);
   });
 
   it('the same hairstyle gives the same bytes', () => {
     const a = exportAbc({ style: style12, mesh, mode: 'strands', strands: strands12 });
-    const b = exportAbc({ style: style12, mesh, mode: 'strands', strands: generateAllStrands(style12, field) });
+    const b = exportAbc({ style: style12, mesh, mode: 'strands', strands: hairStrands(style12, field) });
     expect(Buffer.from(a).equals(Buffer.from(b))).toBe(true);
   });
 

@@ -132,13 +132,13 @@ describe('streaming export', () => {
     const { style, strands, mesh } = handMadeExport(9, 3);
     const text = new TextDecoder().decode(exportObj({ style, mesh, mode: 'strands', strands }));
     const lines = text.split('\n');
-    const total = [...strands.values()].reduce((n, s) => n + s.strandCount, 0);
+    const total = [...strands.clusters.values(), ...strands.fill.values()].reduce((n, s) => n + s.strandCount, 0);
     expect(lines.filter((l) => l.startsWith('l ')).length).toBe(total);
     // the fill group (id -1, nearest to cluster 1) is the last run of polylines under cluster_1
     const g1 = lines.indexOf('g cluster_1'),
       g2 = lines.findIndex((l, i) => i > g1 && l.startsWith('g '));
-    const own = strands.get(1)!.strandCount,
-      fill = strands.get(-1)!.strandCount;
+    const own = strands.clusters.get(1)!.strandCount,
+      fill = strands.fill.get(-1)!.strandCount;
     expect(lines.slice(g1, g2).filter((l) => l.startsWith('l ')).length).toBe(own + fill);
   });
 

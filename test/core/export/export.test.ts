@@ -75,7 +75,11 @@ describe('OBJ export', () => {
   }
 
   it('writes the mesh as faces and every strand as a polyline in its cluster group', () => {
-    const o = parse(new TextDecoder().decode(exportObj({ style: p.style, mesh, mode: 'strands', strands })));
+    const o = parse(
+      new TextDecoder().decode(
+        exportObj({ style: p.style, mesh, mode: 'strands', strands: { clusters: strands, fill: new Map() } }),
+      ),
+    );
     const n = p.style.clusters.reduce((a, c) => a + strandCount(c.density), 0);
     expect(o.f.length).toBe(4);
     expect(o.l.length).toBe(n);
@@ -115,8 +119,8 @@ describe('OBJ export', () => {
   });
 
   it('refuses strands that were not generated', () => {
-    expect(() => exportObj({ style: p.style, mesh, mode: 'strands', strands: new Map() })).toThrow(
-      /no strands were generated for cluster 1/,
-    );
+    expect(() =>
+      exportObj({ style: p.style, mesh, mode: 'strands', strands: { clusters: new Map(), fill: new Map() } }),
+    ).toThrow(/no strands were generated for cluster 1/);
   });
 });

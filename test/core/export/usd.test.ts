@@ -7,7 +7,7 @@ import { join, resolve } from 'node:path';
 import { afterAll, describe, expect, it } from 'vitest';
 import { strandCount } from '../../../src/core/hair/cluster.ts';
 import { sampleHairstyle } from '../../../src/core/hair/sample-style.ts';
-import { generateAllStrands } from '../../../src/core/scene/all-strands.ts';
+import { hairStrands } from '../../../src/core/scene/hair-scene.ts';
 import { exportUsd } from '../../../src/core/export/usd.ts';
 import { collectCurves } from '../../../src/core/export/curves.ts';
 import { defaultSurface } from '../../../src/core/surface/default-heads.ts';
@@ -38,13 +38,16 @@ function check(bytes: Uint8Array, expected: object): { status: number; found: Re
 
 describe.skipIf(!hasUsd)('USD export, checked by usd-core', () => {
   const p = {
-    style: sampleHairstyle(defaultSurface().surface, defaultSurface().field, 12, { points: 7, density: 0.1 }),
+    style: sampleHairstyle(defaultSurface('first').surface, defaultSurface('first').field, 12, {
+      points: 7,
+      density: 0.1,
+    }),
   };
   const nStrands = p.style.clusters.reduce((a, c) => a + strandCount(c.density), 0);
 
   it('every strand on the default head: validators pass, one curve per strand, one point per control point', () => {
-    const head = defaultSurface().mesh;
-    const strands = generateAllStrands(p.style, defaultSurface().field);
+    const head = defaultSurface('first').mesh;
+    const strands = hairStrands(p.style, defaultSurface('first').field);
     const r = check(exportUsd({ style: p.style, mesh: head, mode: 'strands', strands }), {
       meshPoints: head.positions.length / 3,
       meshFaces: head.indices.length / 3,
@@ -71,11 +74,19 @@ describe.skipIf(!hasUsd)('USD export, checked by usd-core', () => {
   });
 
   it('a bald hairstyle is the mesh alone', () => {
-    const r = check(exportUsd({ style: { ...p.style, clusters: [] }, mesh, mode: 'strands', strands: new Map() }), {
-      meshPoints: 5,
-      meshFaces: 6,
-      curvesPrim: null,
-    });
+    const r = check(
+      exportUsd({
+        style: { ...p.style, clusters: [] },
+        mesh,
+        mode: 'strands',
+        strands: { clusters: new Map(), fill: new Map() },
+      }),
+      {
+        meshPoints: 5,
+        meshFaces: 6,
+        curvesPrim: null,
+      },
+    );
     expect(r.found.problems).toEqual([]);
   });
 
@@ -112,9 +123,9 @@ if (!hasBpy) console.warn(`io-usd: Blender check skipped, no bpy in ${PY} (.venv
 
 describe.skipIf(!hasBpy)('USD export, opened by Blender 5.0', () => {
   it('the mesh and one curve per strand, points within 1e-4 cm, cluster index and colour read as attributes', () => {
-    const { mesh: head, field } = defaultSurface();
-    const style = sampleHairstyle(defaultSurface().surface, field, 3, { points: 7, density: 0.1 });
-    const strands = generateAllStrands(style, field);
+    const { mesh: head, field } = defaultSurface('first');
+    const style = sampleHairstyle(defaultSurface('first').surface, field, 3, { points: 7, density: 0.1 });
+    const strands = hairStrands(style, field);
     const file = join(dir, 'blender.usda');
     writeFileSync(file, exportUsd({ style, mesh: head, mode: 'strands', strands }));
     const r = spawnSync(PY, [BLENDER, file], { encoding: 'utf8', maxBuffer: 1 << 28 });
@@ -149,8 +160,8 @@ describe.skipIf(!hasBpy)('USD export, opened by Blender 5.0', () => {
   });
 
   it("guides: the root positions and hairsketch's cluster parameters arrive as attributes", () => {
-    const { mesh: head, field } = defaultSurface();
-    const style = sampleHairstyle(defaultSurface().surface, field, 3, { points: 7, density: 0.1 });
+    const { mesh: head, field } = defaultSurface('first');
+    const style = sampleHairstyle(defaultSurface('first').surface, field, 3, { points: 7, density: 0.1 });
     const file = join(dir, 'blender-guides.usda');
     writeFileSync(file, exportUsd({ style, mesh: head, mode: 'guides' }));
     const r = spawnSync(PY, [BLENDER, file], { encoding: 'utf8', maxBuffer: 1 << 28 });

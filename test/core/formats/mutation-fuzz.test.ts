@@ -7,13 +7,13 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import fc from 'fast-check';
 import { afterAll, describe, expect, it } from 'vitest';
-import { Engine } from '../../../src/core/engine/engine.ts';
 import { demoProject } from '../../support/demo-project.ts';
 import { saveProject } from '../../../src/core/formats/project.ts';
 import { stringifySessionLog } from '../../../src/core/formats/session-log.ts';
 import { defaultSurface } from '../../../src/core/surface/default-heads.ts';
 import { defaultCamera } from '../../../src/core/view/camera.ts';
 import { runCli } from '../../support/run-cli.ts';
+import { testEngine } from '../../support/engine.ts';
 
 const RUNS = Number(process.env.HAIRSKETCH_FUZZ_RUNS ?? 300);
 const dir = mkdtempSync(join(tmpdir(), 'hairsketch-fuzz-'));
@@ -22,7 +22,7 @@ afterAll(() => rmSync(dir, { recursive: true, force: true }));
 const demo = demoProject({ clusters: 3, points: 6, density: 0.02 });
 const PROJECT = saveProject(demo);
 const LOG = (() => {
-  const e = new Engine({ ...defaultSurface(), camera: defaultCamera(640, 480), style: demo.style });
+  const e = testEngine({ ...defaultSurface('first'), camera: defaultCamera(640, 480), style: demo.style });
   let t = 0;
   const ptr = (phase: 'down' | 'move' | 'up', x: number, y: number) =>
     e.handle({

@@ -2,13 +2,14 @@ import { afterAll, describe, expect, it } from 'vitest';
 import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { tmpdir } from 'node:os';
-import { Engine } from '../../../src/core/engine/engine.ts';
+import type { Engine } from '../../../src/core/engine/engine.ts';
 import { defaultSurface } from '../../../src/core/surface/default-heads.ts';
 import { defaultCamera, project } from '../../../src/core/view/camera.ts';
 import { parseSessionLog, SessionLogError, stringifySessionLog } from '../../../src/core/formats/session-log.ts';
 import { main } from '../../../src/cli/main.ts';
 import type { Vec3 } from '../../../src/core/math/vec3.ts';
 import { penClock } from '../../support/pen-events.ts';
+import { testEngine } from '../../support/engine.ts';
 
 const dir = mkdtempSync(join(tmpdir(), 'hairsketch-replay-'));
 afterAll(() => rmSync(dir, { recursive: true, force: true }));
@@ -24,8 +25,8 @@ function scalpPixel(e: Engine, forward: number, side: number): [number, number] 
 
 describe('hairsketch replay', () => {
   it('writes the same hairstyle the engine built', async () => {
-    const scene = defaultSurface();
-    const e = new Engine({ ...scene, camera: defaultCamera(960, 720) });
+    const scene = defaultSurface('first');
+    const e = testEngine({ ...scene, camera: defaultCamera(960, 720) });
     for (const [fw, sd] of [
       [6, 0],
       [5, -4],
@@ -56,7 +57,7 @@ describe('hairsketch replay', () => {
       ],
     ];
     const good = JSON.parse(
-      stringifySessionLog(new Engine({ ...defaultSurface(), camera: defaultCamera() }).sessionLog()),
+      stringifySessionLog(testEngine({ ...defaultSurface('first'), camera: defaultCamera() }).sessionLog()),
     );
     cases.push([JSON.stringify({ ...good, events: [{ type: 'pointer', phase: 'down', x: 'left' }] }), /events\[0\]/]);
     cases.push([JSON.stringify({ ...good, events: [{ type: 'teleport', t: 0 }] }), /events\[0\]/]);

@@ -3,10 +3,12 @@ import { describe, expect, it } from 'vitest';
 import { type Cluster, withChanges } from '../../../src/core/hair/cluster.ts';
 import { mapClusters } from '../../../src/core/hair/hairstyle.ts';
 import { midPlane, mirrorEffect, nextAxis, planeAlong, reflectPoint } from '../../../src/core/hair/mirror.ts';
-import { Engine, replay } from '../../../src/core/engine/engine.ts';
+import type { Engine } from '../../../src/core/engine/engine.ts';
 import { defaultSurface } from '../../../src/core/surface/default-heads.ts';
 import { defaultCamera, project } from '../../../src/core/view/camera.ts';
 import { hanging, styleOf } from '../../support/tools-fixtures.ts';
+import { replay } from '../../../src/core/open/replay.ts';
+import { testEngine } from '../../support/engine.ts';
 
 const X0 = { axis: 'x', at: 0 } as const;
 const left = hanging(1, [0.4, 0.6, 0.7]);
@@ -24,7 +26,7 @@ describe('mirrorEffect', () => {
   it('implant: a new cluster at x = 3 gets a twin at x = -3, twist reversed', () => {
     const made = hanging(4, [3 / 8, 0.5, Math.sqrt(1 - (3 / 8) ** 2 - 0.25)], 6, { twist: [0, 0, 20, 20, 0, 0, 0] });
     const after = { ...before, clusters: [...before.clusters, made], nextId: 5 };
-    const out = mirrorEffect(before, after, X0);
+    const out = mirrorEffect(before, after, X0, { mirrorClump: true });
     expect(out.clusters.length).toBe(5);
     const twin = out.clusters[4]!;
     expect(twin.id).toBe(5);
@@ -38,7 +40,7 @@ describe('mirrorEffect', () => {
   it('implant across the mid-plane: no double', () => {
     const made = hanging(4, [0.05, 0.7, 0.7]);
     const after = { ...before, clusters: [...before.clusters, made], nextId: 5 };
-    expect(mirrorEffect(before, after, X0)).toBe(after);
+    expect(mirrorEffect(before, after, X0, { mirrorClump: true })).toBe(after);
   });
 
   it('cut and comb: the partner takes the mirrored points, its root unmoved', () => {
@@ -46,7 +48,7 @@ describe('mirrorEffect', () => {
       left.points.slice(0, 4),
       left.points.map((p, i) => (i ? ([p[0] + 1, p[1], p[2]] as const) : p)),
     ]) {
-      const out = mirrorEffect(before, afterChange({ points }), X0);
+      const out = mirrorEffect(before, afterChange({ points }), X0, { mirrorClump: true });
       const r = byId(out, 2);
       expect(r.points.length).toBe(points.length);
       expect(r.points[0]).toEqual(right.points[0]);
@@ -64,21 +66,21 @@ describe('mirrorEffect', () => {
       [{ twist: [0, 15, 15, 0, 0, 0, 0, 0, 0] }, (c) => c.twist, [0, -15, -15, 0, 0, 0, 0, 0, 0]],
     ];
     for (const [changes, read, want] of cases) {
-      const out = mirrorEffect(before, afterChange(changes), X0);
+      const out = mirrorEffect(before, afterChange(changes), X0, { mirrorClump: true });
       expect(read(byId(out, 2))).toEqual(want);
     }
   });
 
   it('clump is copied to the partner (mirroring 2); a log from before (mirroring 1) leaves it', () => {
     const after = afterChange({ clump: 0.6 });
-    expect(byId(mirrorEffect(before, after, X0), 2).clump).toBe(0.6);
-    expect(byId(mirrorEffect(before, after, X0, 2), 2).clump).toBe(0.6);
-    expect(byId(mirrorEffect(before, after, X0, 1), 2)).toEqual(right);
+    expect(byId(mirrorEffect(before, after, X0, { mirrorClump: true }), 2).clump).toBe(0.6);
+    expect(byId(mirrorEffect(before, after, X0, { mirrorClump: true }), 2).clump).toBe(0.6);
+    expect(byId(mirrorEffect(before, after, X0, { mirrorClump: false }), 2)).toEqual(right);
   });
 
   it('new logs record mirroring 2; a log without it replays mirroring 1', () => {
-    const { surface, field } = defaultSurface();
-    const log = new Engine({ surface, field, camera: defaultCamera(800, 600) }).sessionLog();
+    const { surface, field } = defaultSurface('first');
+    const log = testEngine({ surface, field, camera: defaultCamera(800, 600) }).sessionLog();
     expect(log.settings.mirroring).toBe(2);
     const old = { ...log, settings: { ...log.settings, mirroring: undefined } };
     expect(replay(old, { surface, field }).sessionLog().settings.mirroring).toBeUndefined();
@@ -86,20 +88,20 @@ describe('mirrorEffect', () => {
 
   it('a stroke that changed both sides keeps what it did; one that changed nothing is kept as it is', () => {
     const both = mapClusters(before, (c) => (c.id !== 3 ? withChanges(c, { density: c.id === 1 ? 0.9 : 0.2 }) : c));
-    const out = mirrorEffect(before, both, X0);
+    const out = mirrorEffect(before, both, X0, { mirrorClump: true });
     expect(byId(out, 1).density).toBe(0.9);
     expect(byId(out, 2).density).toBe(0.2);
-    expect(mirrorEffect(before, before, X0)).toBe(before);
+    expect(mirrorEffect(before, before, X0, { mirrorClump: true })).toBe(before);
   });
 
   it('a removed cluster takes its partner with it', () => {
     const after = { ...before, clusters: [right, other] };
-    expect(mirrorEffect(before, after, X0).clusters.map((c) => c.id)).toEqual([3]);
+    expect(mirrorEffect(before, after, X0, { mirrorClump: true }).clusters.map((c) => c.id)).toEqual([3]);
   });
 });
 
 describe('mirror in the engine', () => {
-  const { surface, field } = defaultSurface();
+  const { surface, field } = defaultSurface('first');
   const cam = defaultCamera(800, 600);
   function implantAt(e: Engine, x: number): void {
     const a = project(cam, [x, 14, 5]);
@@ -121,7 +123,7 @@ describe('mirror in the engine', () => {
   }
 
   it('an implant at x = 3 with mirror on makes twins in one undo step, and the log replays to the same bytes', () => {
-    const e = new Engine({ surface, field, camera: cam, level: 3, followHead: true });
+    const e = testEngine({ surface, field, camera: cam, level: 3, followHead: true });
     e.handle({ type: 'key', key: 'm', ctrl: false, shift: false, alt: false, t: 0 });
     expect(e.feedback.mirror).toEqual({ axis: 'x', at: 0 });
     implantAt(e, 3);
@@ -135,7 +137,7 @@ describe('mirror in the engine', () => {
   });
 
   it('with mirror off (an older log) an implant makes one cluster', () => {
-    const e = new Engine({ surface, field, camera: cam, level: 3 });
+    const e = testEngine({ surface, field, camera: cam, level: 3 });
     implantAt(e, 3);
     expect(e.style.clusters.length).toBe(1);
   });
@@ -158,20 +160,20 @@ describe('choosing the mirror axis (the page: Shift+M or the axis button)', () =
   });
 
   it("keeps the default head's mid-plane at exactly x = 0, and its other axes through its middle", () => {
-    const { mesh } = defaultSurface();
+    const { mesh } = defaultSurface('first');
     expect(planeAlong('x', mesh, true)).toEqual({ axis: 'x', at: 0 });
     expect(planeAlong('z', mesh, true)).toEqual(midPlane(mesh, 'z'));
     expect(Math.abs(planeAlong('z', mesh, true).at)).toBeLessThan(2);
   });
 
   it('a mirror command with a z plane twins an implant front to back; the log replays to the same bytes', () => {
-    const { surface, field, mesh } = defaultSurface();
+    const { surface, field, mesh } = defaultSurface('first');
     const cam = defaultCamera(800, 600);
-    const e = new Engine({ surface, field, camera: cam, level: 3, followHead: true });
+    const e = testEngine({ surface, field, camera: cam, level: 3, followHead: true });
     const plane = planeAlong('z', mesh, true);
     e.handle({ type: 'command', name: 'mirror', on: true, axis: plane.axis, at: plane.at, t: 0 });
     expect(e.feedback.mirror).toEqual(plane);
-    expect(e.mirrorChoice).toEqual(plane);
+    expect(e.state.mirrorChoice).toEqual(plane);
     const a = project(cam, [3, 14, 5]);
     for (let i = 0; i < 40; i++)
       e.handle({
@@ -194,7 +196,7 @@ describe('choosing the mirror axis (the page: Shift+M or the axis button)', () =
     // M switches it off and on again at the same plane
     e.handle({ type: 'key', key: 'm', ctrl: false, shift: false, alt: false, t: 500 });
     expect(e.feedback.mirror).toBeNull();
-    expect(e.mirrorChoice).toEqual(plane);
+    expect(e.state.mirrorChoice).toEqual(plane);
     e.handle({ type: 'key', key: 'm', ctrl: false, shift: false, alt: false, t: 600 });
     expect(e.feedback.mirror).toEqual(plane);
     const again = replay(JSON.parse(JSON.stringify(e.sessionLog())), { surface, field });

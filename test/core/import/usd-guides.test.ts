@@ -42,7 +42,7 @@ function expectSameClusters(got: readonly Cluster[], want: readonly Cluster[]): 
 
 describe('hairsketch guides -> .usda -> hairsketch', () => {
   it('the same clusters on the same default head, within 1e-4 cm', () => {
-    const d = defaultSurface();
+    const d = defaultSurface('first');
     const base = sampleHairstyle(d.surface, d.field, 10, { points: 7, density: 0.1 });
     // every parameter away from its default, so each one has to come back
     const style: Hairstyle = {
@@ -132,8 +132,8 @@ describe('hairsketch guides -> .usda -> hairsketch', () => {
 
   it("the default heads are recognised by their counts, which are the generators'", () => {
     for (const [v, make] of [
-      [1, createDefaultHead],
-      [2, createMannequinHead],
+      ['first', createDefaultHead],
+      ['mannequin', createMannequinHead],
     ] as const) {
       const m = make();
       expect([m.positions.length / 3, m.indices.length / 3]).toEqual([...DEFAULT_HEAD_COUNTS[v]]);

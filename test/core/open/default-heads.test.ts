@@ -6,14 +6,15 @@ import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { join, resolve } from 'node:path';
 import { tmpdir } from 'node:os';
 import { main } from '../../../src/cli/main.ts';
-import { Engine } from '../../../src/core/engine/engine.ts';
 import { emptyHairstyle, NEW_HEAD } from '../../../src/core/hair/hairstyle.ts';
 import { loadProject, saveProject } from '../../../src/core/formats/project.ts';
 import { describeSurface, projectScene } from '../../../src/core/open/project-scene.ts';
 import { parseSessionLog, stringifySessionLog, type PointerInput } from '../../../src/core/formats/session-log.ts';
-import { defaultSurface, headVersion } from '../../../src/core/surface/default-heads.ts';
+import { defaultSurface } from '../../../src/core/surface/default-heads.ts';
 import { defaultCamera, project } from '../../../src/core/view/camera.ts';
 import { FIXTURES } from '../../support/paths.ts';
+import { headOf } from '../../../src/core/profile/profile.ts';
+import { testEngine } from '../../support/engine.ts';
 
 const dir = mkdtempSync(join(tmpdir(), 'hairsketch-heads-'));
 afterAll(() => rmSync(dir, { recursive: true, force: true }));
@@ -36,7 +37,7 @@ describe('default head versions', () => {
     if (!loaded.ok) throw new Error(loaded.error);
     expect(loaded.project.style.surface).toEqual({ kind: 'default-head' });
     expect(saveProject(loaded.project)).toBe(text);
-    expect(projectScene(loaded.project)).toBe(defaultSurface());
+    expect(projectScene(loaded.project)).toBe(defaultSurface('first'));
     expect(describeSurface(loaded.project)).toBe('default head');
   });
 
@@ -47,14 +48,14 @@ describe('default head versions', () => {
     if (!loaded.ok) throw new Error(loaded.error);
     expect(loaded.project.style.surface).toEqual(NEW_HEAD);
     expect(saveProject(loaded.project)).toBe(text);
-    expect(projectScene(loaded.project)).toBe(defaultSurface(2));
-    expect(defaultSurface(2).mesh).not.toBe(defaultSurface(1).mesh);
+    expect(projectScene(loaded.project)).toBe(defaultSurface('mannequin'));
+    expect(defaultSurface('mannequin').mesh).not.toBe(defaultSurface('first').mesh);
     expect(describeSurface(loaded.project)).toBe('mannequin head');
-    const e = new Engine({ ...defaultSurface(2), camera: defaultCamera(), style: emptyHairstyle(NEW_HEAD) });
+    const e = testEngine({ ...defaultSurface('mannequin'), camera: defaultCamera(), style: emptyHairstyle(NEW_HEAD) });
     const log = parseSessionLog(stringifySessionLog(e.sessionLog()));
     expect(log.style?.surface).toEqual(NEW_HEAD);
-    expect(headVersion(log.style?.surface)).toBe(2);
-    expect(headVersion(undefined)).toBe(1);
+    expect(headOf(log.style?.surface)).toBe('mannequin');
+    expect(headOf(undefined)).toBe('first');
   });
 
   it('refuses a head version it does not know, with a message', () => {
@@ -80,8 +81,8 @@ describe('default head versions', () => {
       buttons: phase === 'up' ? 0 : 1,
       t: (t += 7),
     });
-    const scene = defaultSurface(2);
-    const e = new Engine({ ...scene, camera: defaultCamera(960, 720), style: emptyHairstyle(NEW_HEAD) });
+    const scene = defaultSurface('mannequin');
+    const e = testEngine({ ...scene, camera: defaultCamera(960, 720), style: emptyHairstyle(NEW_HEAD) });
     const hit = scene.surface.raycast([5, 60, 3], [0, -1, 0])!;
     const p = project(e.camera, hit.point);
     e.handle(ptr('down', p.x, p.y));
@@ -90,7 +91,7 @@ describe('default head versions', () => {
     expect(e.committed.clusters.length).toBe(1);
     // on the first head the same stroke roots somewhere else
     const root = e.committed.clusters[0]!.points[0]!;
-    expect(Math.abs(defaultSurface(1).field.distance(root[0], root[1], root[2]))).toBeGreaterThan(0.01);
+    expect(Math.abs(defaultSurface('first').field.distance(root[0], root[1], root[2]))).toBeGreaterThan(0.01);
     const file = join(dir, 'v2.session.json');
     writeFileSync(file, stringifySessionLog(e.sessionLog()));
     const out = join(dir, 'v2.json');

@@ -6,10 +6,10 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { afterAll, describe, expect, it } from 'vitest';
 import { main } from '../../../src/cli/main.ts';
-import { Engine } from '../../../src/core/engine/engine.ts';
+import type { Engine } from '../../../src/core/engine/engine.ts';
 import { readMesh } from '../../../src/core/import/meshes.ts';
 import { type EmbeddedMesh, loadProject, saveProject } from '../../../src/core/formats/project.ts';
-import { meshScene } from '../../../src/core/open/project-scene.ts';
+import { buildSurface } from '../../../src/core/surface/built-surface.ts';
 import { parseSessionLog, SessionLogError, stringifySessionLog } from '../../../src/core/formats/session-log.ts';
 import { engineProject, replaySession } from '../../../src/core/open/replay.ts';
 import type { Vec3 } from '../../../src/core/math/vec3.ts';
@@ -18,6 +18,7 @@ import { defaultSurface } from '../../../src/core/surface/default-heads.ts';
 import { defaultCamera, project } from '../../../src/core/view/camera.ts';
 import { HEADS } from '../../support/paths.ts';
 import { penClock } from '../../support/pen-events.ts';
+import { testEngine } from '../../support/engine.ts';
 
 const dir = mkdtempSync(join(tmpdir(), 'hairsketch-session-mesh-'));
 afterAll(() => rmSync(dir, { recursive: true, force: true }));
@@ -69,9 +70,9 @@ const otherHead: EmbeddedMesh = {
 
 describe('session logs on a loaded mesh', () => {
   it('a mesh opened during the session is recorded with its units and axis, and replays to the same bytes', () => {
-    const e = new Engine({ ...defaultSurface(), camera: defaultCamera(960, 720) });
+    const e = testEngine({ ...defaultSurface('first'), camera: defaultCamera(960, 720) });
     implantThree(e);
-    e.loadMesh(otherHead, meshScene(otherHead.mesh), tick());
+    e.loadMesh(otherHead, buildSurface(otherHead.mesh, false), tick());
     expect(e.committed.clusters).toEqual([]);
     expect(e.committed.surface).toMatchObject({ kind: 'mesh', name: 'long-head.obj' });
     implantThree(e);
@@ -84,9 +85,9 @@ describe('session logs on a loaded mesh', () => {
   });
 
   it('undo after a mesh load never brings back hair of the previous surface; New is recorded', () => {
-    const e = new Engine({ ...defaultSurface(), camera: defaultCamera(960, 720) });
+    const e = testEngine({ ...defaultSurface('first'), camera: defaultCamera(960, 720) });
     implantThree(e);
-    e.loadMesh(otherHead, meshScene(otherHead.mesh), tick());
+    e.loadMesh(otherHead, buildSurface(otherHead.mesh, false), tick());
     e.handle({ type: 'command', name: 'undo', t: tick() });
     expect(e.committed.clusters).toEqual([]);
     implantThree(e);
@@ -98,11 +99,11 @@ describe('session logs on a loaded mesh', () => {
 
   it('a log that starts on a mesh (an opened project) holds that mesh', () => {
     const style = { surface: { kind: 'mesh' as const, name: 'long-head.obj', hash: '' }, clusters: [], nextId: 1 };
-    const scene = meshScene(otherHead.mesh);
-    const e0 = new Engine({ ...scene, camera: defaultCamera(800, 600), embedded: otherHead });
+    const scene = buildSurface(otherHead.mesh, false);
+    const e0 = testEngine({ ...scene, camera: defaultCamera(800, 600), embedded: otherHead });
     e0.loadMesh(otherHead, scene, 1);
     const surface = e0.committed.surface;
-    const e = new Engine({
+    const e = testEngine({
       ...scene,
       camera: defaultCamera(800, 600),
       style: { ...style, surface },
@@ -133,8 +134,8 @@ for (const [file, units] of [
     it('replays to the same hairstyle, bytes and all; replay -o writes a project that info and export read', async () => {
       const m = await readMesh(readFileSync(path), file, { units });
       const embedded: EmbeddedMesh = { mesh: m.mesh, name: file, sourceUnits: m.units, sourceUpAxis: m.upAxis };
-      const e = new Engine({ ...defaultSurface(), camera: defaultCamera(960, 720) });
-      e.loadMesh(embedded, meshScene(m.mesh), tick());
+      const e = testEngine({ ...defaultSurface('first'), camera: defaultCamera(960, 720) });
+      e.loadMesh(embedded, buildSurface(m.mesh, false), tick());
       implantThree(e);
       expect(e.committed.clusters.length).toBeGreaterThan(0);
       sameReplay(e);

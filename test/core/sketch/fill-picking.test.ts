@@ -2,7 +2,6 @@
 // far from every cluster and from the head, is on hair (an eraser stroke there is a cut, not the
 // colour wheel); logs made before (picking 1 and 2) replay as they were read.
 import { describe, expect, it } from 'vitest';
-import { Engine, replay } from '../../../src/core/engine/engine.ts';
 import { DEFAULT_COLOUR } from '../../../src/core/hair/cluster.ts';
 import { emptyHairstyle, type Hairstyle } from '../../../src/core/hair/hairstyle.ts';
 import type { PointerInput } from '../../../src/core/formats/session-log.ts';
@@ -12,8 +11,11 @@ import { FillCache } from '../../../src/core/strands/fill-cache.ts';
 import { defaultSurface } from '../../../src/core/surface/default-heads.ts';
 import { basis, project } from '../../../src/core/view/camera.ts';
 import { around, scalpLocks } from '../../support/head-views.ts';
+import { replay } from '../../../src/core/open/replay.ts';
+import { testEngine } from '../../support/engine.ts';
+import { NEWEST_PROFILE } from '../../../src/core/profile/profile.ts';
 
-const scene = defaultSurface();
+const scene = defaultSurface('first');
 const { surface, field, mesh } = scene;
 const full = scalpLocks(
   { ...emptyHairstyle(), fill: { on: true, density: 0.5 } },
@@ -28,8 +30,11 @@ function fillOnlyStarts(): [number, number][] {
   const out: [number, number][] = [];
   for (let y = 300; y < 700; y += 20)
     for (let x = 100; x < 924; x += 20) {
-      if (!new Targets(full, cam, surface, x, y, 1, 2).under.has('nothing')) continue;
-      if (!new Targets(full, cam, surface, x, y, 1, 3, fillOf).under.has('nothing')) out.push([x, y]);
+      if (
+        !new Targets(full, cam, surface, x, y, 1, { silhouettePicking: true, fillIsHair: false }).under.has('nothing')
+      )
+        continue;
+      if (!new Targets(full, cam, surface, x, y, 1, NEWEST_PROFILE, fillOf).under.has('nothing')) out.push([x, y]);
     }
   return out;
 }
@@ -77,19 +82,19 @@ describe('fill is hair for picking (version 3)', () => {
     for (const [x, y] of far) {
       expect(nearestFillPx(x, y)).toBeGreaterThan(30);
       expect(fillNear(full, fillOf, cam, x, y, 30)).toBe(false);
-      expect(new Targets(full, cam, surface, x, y, 1, 3, fillOf).under.has('nothing')).toBe(true);
+      expect(new Targets(full, cam, surface, x, y, 1, NEWEST_PROFILE, fillOf).under.has('nothing')).toBe(true);
     }
   });
 
   it('with fill off, fill does not count (picking 3 reads as 2)', () => {
     const off = { ...full, fill: { on: false, density: 0.5 } };
     const [x, y] = starts[0]!;
-    expect(new Targets(off, cam, surface, x, y, 1, 3, fillOf).under.has('nothing')).toBe(true);
+    expect(new Targets(off, cam, surface, x, y, 1, NEWEST_PROFILE, fillOf).under.has('nothing')).toBe(true);
   });
 
   it('an eraser stroke starting on fill is a cut in new logs, and the colour wheel in logs made before', () => {
     const [x, y] = starts[0]!;
-    const e = new Engine({ ...scene, camera: cam, style: full, level: 1, eraser: true });
+    const e = testEngine({ ...scene, camera: cam, style: full, level: 1, eraser: true });
     expect(e.sessionLog().settings.picking).toBe(3);
     e.handle(ev('down', x, y));
     for (let k = 1; k <= 30; k++) e.handle(ev('move', x + 10 * k, y + 1));

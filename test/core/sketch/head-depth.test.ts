@@ -22,11 +22,11 @@ import { VIEWS, drawLocks, viewFrom } from '../../support/head-views.ts';
 const JAW_Y = -6;
 
 function sceneCtx(surface: Surface, field: DistanceField, camera: Camera, followHead: boolean): ToolContext {
-  return { camera, surface, field, activeColour: DEFAULT_COLOUR, followHead };
+  return { camera, surface, field, activeColour: DEFAULT_COLOUR, followHead, gesture: 'smooth' };
 }
 
 function drawAllViews(followHead: boolean) {
-  const { surface, field } = defaultSurface();
+  const { surface, field } = defaultSurface('first');
   let style = emptyHairstyle();
   const locks: { id: number; view: Camera }[] = [];
   for (const { cam, columns } of VIEWS) {

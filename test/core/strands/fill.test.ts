@@ -11,7 +11,7 @@ import { defaultSurface } from '../../../src/core/surface/default-heads.ts';
 import { allRoots, scalpCoverage } from '../../support/fill-coverage.ts';
 import { scalpLocks } from '../../support/head-views.ts';
 
-const { surface, field, mesh } = defaultSurface();
+const { surface, field, mesh } = defaultSurface('first');
 const bald: Hairstyle = { ...emptyHairstyle(), fill: { on: true, density: 0.5 } };
 const full = scalpLocks(bald, { surface, field, activeColour: DEFAULT_COLOUR, followHead: true });
 const fill = generateFill(full, mesh, field);

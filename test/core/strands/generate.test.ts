@@ -237,7 +237,7 @@ describe('strand generation (paper, Section 3)', () => {
 });
 
 describe('strands on the default head', () => {
-  const { surface, field } = defaultSurface();
+  const { surface, field } = defaultSurface('first');
   const pn = buildPseudoNormals(surface.mesh);
   const style = sampleHairstyle(surface, field, 24, { frizz: 0.5, twist: 20 });
   const exact = (p: Vec3): number => exactSignedDistance(surface, pn, p[0], p[1], p[2], null);
@@ -291,7 +291,7 @@ describe('strands on the default head', () => {
 });
 
 describe('strand cache', () => {
-  const { surface, field } = defaultSurface();
+  const { surface, field } = defaultSurface('first');
   const style: Hairstyle = sampleHairstyle(surface, field, 6, { density: 0.2 });
 
   it('regenerates only the clusters that are new objects and drops removed ones', () => {
@@ -348,7 +348,7 @@ describe('tessellation', () => {
 });
 
 describe('parallel generation', () => {
-  const { surface, field } = defaultSurface();
+  const { surface, field } = defaultSurface('first');
   const pool = createNodeStrandPool(field.grid, 2);
   const shared = createNodeStrandPool(field.grid, 1, field); // one worker plus this thread
   afterAll(() => {

@@ -5,7 +5,7 @@ import { describe, expect, it } from 'vitest';
 import { DEFAULT_COLOUR, makeCluster, withChanges } from '../../../src/core/hair/cluster.ts';
 import { emptyHairstyle, type Hairstyle, mapClusters } from '../../../src/core/hair/hairstyle.ts';
 import { generateFill } from '../../../src/core/strands/fill-cache.ts';
-import { generateAllStrands } from '../../../src/core/scene/all-strands.ts';
+import { hairStrands } from '../../../src/core/scene/hair-scene.ts';
 import { FILL_REACH_CM } from '../../../src/core/strands/fill.ts';
 import { distance } from '../../../src/core/math/vec3.ts';
 import { generateClusterStrands } from '../../../src/core/strands/generate.ts';
@@ -64,7 +64,7 @@ describe('a strand shortened to its length', () => {
       clusters: [withChanges(c, { strandLengths: lengths })],
       nextId: 2,
     };
-    const g = generateAllStrands(style, field).get(c.id)!;
+    const g = hairStrands(style, field).clusters.get(c.id)!;
     expect(g.pointsPerStrand).toBe(n);
     for (let s = 0; s < g.strandCount; s++) {
       const a = polyLength(full.positions, s * n * 3, n),
@@ -107,7 +107,7 @@ describe('a cut carried to a copy or a mirror image (another seed)', () => {
 });
 
 describe('fill strands beside a cut cluster', () => {
-  const { surface, field, mesh } = defaultSurface();
+  const { surface, field, mesh } = defaultSurface('first');
   const bald: Hairstyle = { ...emptyHairstyle(), fill: { on: true, density: 0.1 } };
   const style = scalpLocks(bald, { surface, field, activeColour: DEFAULT_COLOUR, followHead: true });
   const target = style.clusters[5]!;

@@ -110,7 +110,7 @@ function checkAgainstExact(c: Case, count = 150): void {
 }
 
 describe('distance field', () => {
-  const head = defaultSurface();
+  const head = defaultSurface('first');
   const headCase: Case = { name: 'default head', surface: head.surface, field: head.field };
 
   it('matches exact signed distances on the default head (open at the neck)', () => {

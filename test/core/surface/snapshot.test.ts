@@ -4,22 +4,18 @@ import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { replay } from '../../../src/core/engine/engine.ts';
 import { saveProject } from '../../../src/core/formats/project.ts';
 import { parseSessionLog } from '../../../src/core/formats/session-log.ts';
 import { StrandCache } from '../../../src/core/strands/cache.ts';
-import {
-  DEFAULT_SURFACE_KEY,
-  defaultSurface,
-  defaultSurfaceSnapshot,
-} from '../../../src/core/surface/default-heads.ts';
+import { surfaceKey, defaultSurface, defaultSurfaceSnapshot } from '../../../src/core/surface/default-heads.ts';
 import { restoreSnapshot, SnapshotError, type SurfaceSnapshot } from '../../../src/core/surface/snapshot.ts';
 import { FIXTURES } from '../../support/paths.ts';
+import { replay } from '../../../src/core/open/replay.ts';
 
-const built = defaultSurface();
+const built = defaultSurface('first');
 // what IndexedDB stores and gives back is a structured clone
-const snap: SurfaceSnapshot = structuredClone(defaultSurfaceSnapshot());
-const restored = restoreSnapshot(snap, DEFAULT_SURFACE_KEY);
+const snap: SurfaceSnapshot = structuredClone(defaultSurfaceSnapshot('first'));
+const restored = restoreSnapshot(snap, surfaceKey('first'));
 const coord = fc.double({ min: -30, max: 30, noNaN: true });
 const point = fc.tuple(coord, coord, coord);
 
@@ -65,11 +61,11 @@ describe('surface snapshot', () => {
 
   it('refuses a snapshot of another head, format or a damaged one, saying why', () => {
     const bad =
-      (patch: Partial<Record<keyof SurfaceSnapshot, unknown>>, key = DEFAULT_SURFACE_KEY) =>
+      (patch: Partial<Record<keyof SurfaceSnapshot, unknown>>, key = surfaceKey('first')) =>
       () =>
         restoreSnapshot({ ...snap, ...patch }, key);
     expect(() => restoreSnapshot(snap, 'default-head-999/field-1/snapshot-1')).toThrow(/not of "default-head-999/);
-    expect(() => restoreSnapshot(null, DEFAULT_SURFACE_KEY)).toThrow(SnapshotError);
+    expect(() => restoreSnapshot(null, surfaceKey('first'))).toThrow(SnapshotError);
     expect(bad({ version: 2 })).toThrow(/version 2/);
     expect(bad({ positions: [1, 2, 3] })).toThrow(/mesh arrays/);
     expect(bad({ scalp: new Float32Array(3) })).toThrow(/scalp/);

@@ -18,7 +18,7 @@ const EAR_Y = 4; // the middle of its ears
 
 const text = readFileSync(resolve(FIXTURES, 'bob.session.json'), 'utf8');
 const log = parseSessionLog(text);
-const { mesh, field } = defaultSurface(2);
+const { mesh, field } = defaultSurface('mannequin');
 
 /** The lowest point of every strand. */
 function lowest(groups: ReadonlyMap<number, FillGroup>): number[] {

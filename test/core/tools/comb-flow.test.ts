@@ -8,8 +8,9 @@ import { COMB_MARGIN_CM, combTool } from '../../../src/core/tools/comb.ts';
 import type { ToolContext } from '../../../src/core/tools/tool.ts';
 import { defaultCamera, project } from '../../../src/core/view/camera.ts';
 import { context, line, px, straight, stroke, styleOf } from '../../support/tools-fixtures.ts';
+import { NEWEST_PROFILE } from '../../../src/core/profile/profile.ts';
 
-const { surface, field } = defaultSurface();
+const { surface, field } = defaultSurface('first');
 const camera = defaultCamera(1024, 768);
 
 /** A cluster rooted on the crown at (x, z) lying over the head towards `dir`, 0.5 cm above it. */
@@ -31,8 +32,8 @@ function lying(id: number, x: number, z: number, dir: Vec3, segments = 7): Clust
 }
 
 function combed(style: Hairstyle, pts: [number, number][], level: 1 | 2, extra: Partial<ToolContext>) {
-  const ctx: ToolContext = { camera, surface, field, activeColour: [0.2, 0.1, 0.05], ...extra };
-  const t = new Targets(style, camera, surface, pts[0]![0], pts[0]![1], level);
+  const ctx: ToolContext = { camera, surface, field, activeColour: [0.2, 0.1, 0.05], gesture: 'smooth', ...extra };
+  const t = new Targets(style, camera, surface, pts[0]![0], pts[0]![1], level, NEWEST_PROFILE);
   return combTool.apply(style, stroke(pts, level), t, ctx).style;
 }
 
@@ -99,12 +100,12 @@ describe('the 3D comb (issue 11)', () => {
 describe('the 3D comb away from the head', () => {
   // a sphere scene: a cluster standing straight out of the side of the head, its far points >= 6 cm out
   const out = straight(1, [1, 0, 0], [1, 0, 0], 8);
-  const ctx = context();
+  const ctx = { ...context(), gesture: 'smooth' as const };
 
   it('with no neighbours, hair far from the head keeps its depth: the paper comb exactly', () => {
     const a = px(ctx, out.points[5]!);
     const s = line([a.x, a.y], [a.x + 10, a.y + 150], 40);
-    const t = () => new Targets(styleOf([out]), ctx.camera, ctx.surface, a.x, a.y, 1);
+    const t = () => new Targets(styleOf([out]), ctx.camera, ctx.surface, a.x, a.y, 1, NEWEST_PROFILE);
     const paper = combTool.apply(styleOf([out]), stroke(s, 1), t(), ctx).style.clusters[0]!;
     const flow = combTool.apply(styleOf([out]), stroke(s, 1), t(), { ...ctx, comb: { falloff: 0 } }).style.clusters[0]!;
     expect(paper).not.toBe(out);
@@ -118,7 +119,7 @@ describe('the 3D comb away from the head', () => {
     const a = px(ctx, out.points[7]!);
     const s = line([a.x, a.y], [a.x, a.y + 150], 40);
     const style2 = styleOf([out, shifted]);
-    const t = () => new Targets(style2, ctx.camera, ctx.surface, a.x, a.y, 1);
+    const t = () => new Targets(style2, ctx.camera, ctx.surface, a.x, a.y, 1, NEWEST_PROFILE);
     const paper = combTool.apply(style2, stroke(s, 1), t(), ctx).style.clusters[0]!;
     const flow = combTool.apply(style2, stroke(s, 1), t(), { ...ctx, comb: { falloff: 0 } }).style.clusters[0]!;
     // the combed tip came towards the viewer (smaller view depth) where the paper's stays put

@@ -4,7 +4,7 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { copyTool, copyTo, stampsAlong, turnBetween } from '../../../src/core/tools/copy.ts';
 import { distance, dot, length, normalize, sub, type Vec3 } from '../../../src/core/math/vec3.ts';
-import { TapTracker } from '../../../src/core/sketch/double-tap.ts';
+import { SequenceTracker } from '../../../src/core/sketch/sequences.ts';
 import { chooseRow } from '../../../src/core/sketch/grammar.ts';
 import { GRAMMAR } from '../../../src/core/tools/index.ts';
 import {
@@ -103,7 +103,7 @@ describe('copy', () => {
   });
 
   it('is chosen for an eraser drag begun at once where an eraser tap ended; a plain eraser drag still cuts', () => {
-    const taps = new TapTracker();
+    const taps = new SequenceTracker(new Set(['eraser']));
     const tap = { ...stroke([[100, 100]], 1, true) };
     const drag = stroke(line([101, 101], [200, 150]), 1, true);
     const later = { ...drag, samples: drag.samples.map((s) => ({ ...s, t: s.t + 100 })) };
@@ -111,15 +111,15 @@ describe('copy', () => {
     const follows = taps.next('smooth', later);
     expect(follows).toBe(true);
     const under = new Set(['cluster', 'surface'] as const);
-    const facts = { gesture: 'smooth', end: 'eraser', level: 1, under, doubleTap: follows } as const;
+    const facts = { gesture: 'smooth', end: 'eraser', level: 1, under, afterTap: follows } as const;
     expect(chooseRow(facts, GRAMMAR)?.tool).toBe('copy');
-    expect(chooseRow({ ...facts, doubleTap: false }, GRAMMAR)?.tool).toBe('cut');
+    expect(chooseRow({ ...facts, afterTap: false }, GRAMMAR)?.tool).toBe('cut');
     // a tip drag after a tip tap stays a comb
-    const tipTaps = new TapTracker();
+    const tipTaps = new SequenceTracker(new Set(['eraser']));
     tipTaps.next('tap', stroke([[100, 100]]));
     expect(tipTaps.next('smooth', { ...later, eraser: false })).toBe(false);
     // logs made before copying (picking version 1) read that pair as a tap and a cut, as they did
-    const old = new TapTracker(false);
+    const old = new SequenceTracker(new Set());
     expect(old.next('tap', tap)).toBe(false);
     expect(old.next('smooth', later)).toBe(false);
   });

@@ -17,7 +17,13 @@ import { runs } from '../../support/fc-runs.ts';
 const { surface, field } = sphereScene();
 const front = defaultCamera(1024, 768);
 const side: Camera = { ...front, eye: [62, 8, 0] };
-const ctxFor = (camera: Camera): ToolContext => ({ camera, surface, field, activeColour: [0.8, 0.2, 0.1] });
+const ctxFor = (camera: Camera): ToolContext => ({
+  camera,
+  surface,
+  field,
+  activeColour: [0.8, 0.2, 0.1],
+  gesture: 'smooth',
+});
 const stroke = (pts: [number, number][], level: 1 | 2 | 3 = 3): Stroke => ({
   samples: penPath(pts, 0.9),
   eraser: false,

@@ -3,20 +3,20 @@
 import { describe, expect, it } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
-import { Engine } from '../../../src/core/engine/engine.ts';
 import { parseSessionLog } from '../../../src/core/formats/session-log.ts';
 import { defaultSurface } from '../../../src/core/surface/default-heads.ts';
 import { withViewport } from '../../../src/core/view/camera.ts';
 import type { Hairstyle } from '../../../src/core/hair/hairstyle.ts';
 import { tipSpread } from '../../support/ponytail-check.ts';
 import { FIXTURES } from '../../support/paths.ts';
+import { testEngine } from '../../support/engine.ts';
 
 const log = parseSessionLog(readFileSync(resolve(FIXTURES, 'ponytail.session.json'), 'utf8'));
 
 describe('ponytail session log', () => {
   it('replays to a ponytail whose pins held while the tails were combed', () => {
-    const scene = defaultSurface();
-    const e = new Engine({
+    const scene = defaultSurface('first');
+    const e = testEngine({
       ...scene,
       camera: withViewport(log.camera, log.viewport.width, log.viewport.height),
       style: log.style,
@@ -54,7 +54,7 @@ describe('ponytail session log', () => {
     );
     expect(tipSpread(done)).toBeLessThan(0.5 * tipSpread(implanted!));
     // undoing every step gives the bald head back
-    while (e.canUndo) e.handle({ type: 'command', name: 'undo', t: 1e9 });
+    while (e.state.history.canUndo) e.handle({ type: 'command', name: 'undo', t: 1e9 });
     expect(e.committed.clusters).toEqual([]);
   });
 });

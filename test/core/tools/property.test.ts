@@ -3,7 +3,7 @@
 // hairstyle must be valid; every tool must have acted in a fair share of its strokes (a tool that
 // silently became a no-op fails); undoing everything must give back the starting hairstyle.
 import { describe, expect, it } from 'vitest';
-import { NEW_WORK } from '../../../src/app/new-work.ts';
+import { newWorkSettings } from '../../../src/core/engine/new-work.ts';
 import { TOOLS } from '../../../src/core/tools/index.ts';
 import { fairShares, randomSessions, worst } from '../../support/sessions.ts';
 import { runs } from '../../support/fc-runs.ts';
@@ -18,7 +18,7 @@ describe('styling tools: long random sessions through the engine', () => {
   });
 
   it('do the same with the 3D comb (starting as new work has it, its falloff picked anew now and then) and strand cuts', () => {
-    const stats = randomSessions(TOOLS, runs(4), [150, 200], { comb: NEW_WORK.comb, strandCuts: true });
+    const stats = randomSessions(TOOLS, runs(4), [150, 200], { comb: newWorkSettings().comb, strandCuts: true });
     expect(stats.strokes).toBeGreaterThan(500);
     expect(worst.segment).toBeLessThan(1e-3);
     // implant, which these settings do not touch, starts on bare scalp: too few such strokes in

@@ -1,7 +1,6 @@
 // Adding a tool is one new module and one entry in the list: the grammar, the help overlay, the
 // engine and the random-session property test all pick it up from the list alone.
 import { describe, expect, it } from 'vitest';
-import { Engine } from '../../../src/core/engine/engine.ts';
 import { chooseRow, grammarOf } from '../../../src/core/sketch/grammar.ts';
 import { TOOLS } from '../../../src/core/tools/index.ts';
 import { defaultCamera, project } from '../../../src/core/view/camera.ts';
@@ -12,6 +11,7 @@ import { createRandom } from '../../../src/core/math/random.ts';
 import { synthStroke } from '../../support/synth.ts';
 import { makeCluster } from '../../../src/core/hair/cluster.ts';
 import type { Vec3 } from '../../../src/core/math/vec3.ts';
+import { testEngine } from '../../support/engine.ts';
 
 // the thin tool takes the eraser scribble, which the built-in clump tool holds: leave clump out
 const builtIn = TOOLS.filter((t) => t.name !== 'clump');
@@ -22,7 +22,7 @@ describe('registering a tool', () => {
     const grammar = grammarOf(tools);
     const row = grammar.find((r) => r.tool === 'thin');
     expect(row?.says).toMatch(/halve the density/);
-    const f = { gesture: 'scribble' as const, end: 'eraser' as const, level: 2 as const, doubleTap: false };
+    const f = { gesture: 'scribble' as const, end: 'eraser' as const, level: 2 as const, afterTap: false };
     expect(chooseRow({ ...f, under: new Set(['cluster', 'surface'] as const) }, grammar)?.tool).toBe('thin');
     // empty space still belongs to the colour wheel
     expect(chooseRow({ ...f, under: new Set(['nothing'] as const) }, grammar)?.tool).toBe('colour');
@@ -37,7 +37,7 @@ describe('registering a tool', () => {
     const points: Vec3[] = [];
     for (let i = 0; i < 8; i++) points.push([0, 10 - 2 * i, 11]);
     const lock = makeCluster({ id: 1, points, density: 0.8 });
-    const e = new Engine({
+    const e = testEngine({
       ...scene,
       camera: cam,
       level: 1,

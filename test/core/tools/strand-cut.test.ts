@@ -4,6 +4,7 @@ import { generateClusterStrands } from '../../../src/core/strands/generate.ts';
 import { Targets } from '../../../src/core/sketch/targets.ts';
 import { cutTool } from '../../../src/core/tools/cut.ts';
 import { context, hanging, line, px, run, stroke, styleOf } from '../../support/tools-fixtures.ts';
+import { NEWEST_PROFILE } from '../../../src/core/profile/profile.ts';
 
 const ctx = { ...context(), strandCuts: true };
 const tips = (c: Cluster) => {
@@ -107,8 +108,8 @@ describe('strand cuts (issue 11)', () => {
     const miss = cutTool.apply(
       styleOf([a]),
       stroke(line([m.x + 200, m.y], [m.x + 300, m.y], 20), 1, true),
-      new Targets(styleOf([a]), ctx.camera, ctx.surface, m.x + 200, m.y, 1),
-      ctx,
+      new Targets(styleOf([a]), ctx.camera, ctx.surface, m.x + 200, m.y, 1, NEWEST_PROFILE),
+      { ...ctx, gesture: 'straight' },
     );
     expect(miss.style.clusters[0]).toBe(a);
     expect(miss.message).toMatch(/across the strands/);

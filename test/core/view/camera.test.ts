@@ -28,7 +28,7 @@ describe('camera', () => {
   });
   it('trackball keeps the distance to the target and turns the view', () => {
     const cam = defaultCamera(800, 600);
-    const c2 = trackball(cam, 400, 300, 500, 300);
+    const c2 = trackball(cam, 400, 300, 500, 300, false);
     const d0 = Math.hypot(...(cam.eye.map((v, i) => v - cam.target[i]!) as [number, number, number]));
     const d1 = Math.hypot(...(c2.eye.map((v, i) => v - c2.target[i]!) as [number, number, number]));
     expect(d1).toBeCloseTo(d0, 9);
@@ -41,8 +41,8 @@ describe('camera', () => {
     const px = fc.double({ min: -200, max: 1000, noNaN: true });
     fc.assert(
       fc.property(px, px, px, px, (x0, y0, x1, y1) => {
-        const a = trackball(cam, x0, y0, x1, y1, 1),
-          b = trackball(cam, x0, y0, x1, y1, 2);
+        const a = trackball(cam, x0, y0, x1, y1, false),
+          b = trackball(cam, x0, y0, x1, y1, true);
         for (const k of ['eye', 'up'] as const)
           for (let i = 0; i < 3; i++) expect(Math.abs(a[k][i]! - b[k][i]!)).toBeLessThan(1e-12 * 62);
       }),
@@ -51,7 +51,7 @@ describe('camera', () => {
     const saved = { atan2: Math.atan2, cos: Math.cos, sin: Math.sin };
     try {
       Object.assign(Math, { atan2: () => NaN, cos: () => NaN, sin: () => NaN });
-      const t = trackball(cam, 400, 300, 520, 280, 2);
+      const t = trackball(cam, 400, 300, 520, 280, true);
       expect(t.eye.every(Number.isFinite) && t.up.every(Number.isFinite)).toBe(true);
     } finally {
       Object.assign(Math, saved);

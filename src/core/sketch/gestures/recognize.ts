@@ -1,5 +1,6 @@
 // Which kind of stroke was drawn. Pure 2D: the grammar (grammar.ts) adds pen end, level and
 // what lies under the start to choose a tool.
+import type { RecognizerRules } from '../../profile/profile.ts';
 import type { Stroke } from '../sample.ts';
 import {
   type P2,
@@ -268,16 +269,15 @@ export const THRESHOLDS = {
 } as const;
 
 /**
- * Versions of the decision. 1: reversals counted with the hooks at the ends, so a curly brace or
- * a hooked S could read as a scribble. 2: a scribble needs several alike legs once the hooks are
- * off, so a stroke with at most two reversals (however sharp) is never one, and a brace, whose
- * serifs sweep wider than its middle, is not one either. Session logs recorded before version 2
- * name no version and replay with 1.
+ * The rules of the decision (the session profile says which). 'hooks-counted', the first:
+ * reversals counted with the hooks at the ends, so a curly brace or a hooked S could read as a
+ * scribble. 'hooks-off': a scribble needs several alike legs once the hooks are off, so a stroke
+ * with at most two reversals (however sharp) is never one, and a brace, whose serifs sweep wider
+ * than its middle, is not one either.
  */
-export type RecognizerVersion = 1 | 2;
-export const RECOGNIZER_VERSION: RecognizerVersion = 2;
+export type { RecognizerRules };
 
-/** What version 2 adds to THRESHOLDS. */
+/** What 'hooks-off' adds to THRESHOLDS. */
 export const THRESHOLDS_V2 = {
   /** A back-and-forth whose wider end leg sweeps this many times its median inner leg ... */
   braceSweep: 1.5,
@@ -285,11 +285,12 @@ export const THRESHOLDS_V2 = {
   braceReversals: 6,
 } as const;
 
-export function classify(f: Features | null, version: RecognizerVersion = RECOGNIZER_VERSION): Gesture {
+export function classify(f: Features | null, rules: RecognizerRules): Gesture {
   const T = THRESHOLDS;
   if (!f || f.length === 0) return 'tap';
-  const reversals = version === 1 ? f.reversals : f.bodyReversals;
-  const brace = version > 1 && f.endSweep >= THRESHOLDS_V2.braceSweep && reversals <= THRESHOLDS_V2.braceReversals;
+  const hooksOff = rules === 'hooks-off';
+  const reversals = hooksOff ? f.bodyReversals : f.reversals;
+  const brace = hooksOff && f.endSweep >= THRESHOLDS_V2.braceSweep && reversals <= THRESHOLDS_V2.braceReversals;
   const backAndForth = reversals >= T.scribbleReversals && f.backAndForth >= T.scribbleBackAndForth && !brace;
   // A stroke that keeps turning one way (about a full turn per two reversals) is looping,
   // however narrow its loops: it is decided below, with the loops.
@@ -319,12 +320,12 @@ export function classify(f: Features | null, version: RecognizerVersion = RECOGN
   return 'smooth';
 }
 
-export function recognizeWithScores(stroke: Stroke, version: RecognizerVersion = RECOGNIZER_VERSION): Recognition {
+export function recognizeWithScores(stroke: Stroke, rules: RecognizerRules): Recognition {
   const f = features(stroke);
-  return { gesture: classify(f, version), features: f };
+  return { gesture: classify(f, rules), features: f };
 }
 
 /** The gesture of a finished stroke; 'tap' for a stroke with no usable geometry (empty, NaN, one point). */
-export function recognize(stroke: Stroke, version: RecognizerVersion = RECOGNIZER_VERSION): Gesture {
-  return classify(features(stroke, false), version);
+export function recognize(stroke: Stroke, rules: RecognizerRules): Gesture {
+  return classify(features(stroke, false), rules);
 }

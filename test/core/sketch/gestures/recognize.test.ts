@@ -32,7 +32,7 @@ describe('recognize on clean shapes', () => {
   it('names each kind of clean stroke, at sizes across the range', () => {
     for (const kind of KINDS) {
       const r = createRandom(100 + KINDS.indexOf(kind));
-      for (let k = 0; k < 40; k++) expect(recognize(synthStroke(kind, r, { noise: 0 })), kind).toBe(kind);
+      for (let k = 0; k < 40; k++) expect(recognize(synthStroke(kind, r, { noise: 0 }), 'hooks-off'), kind).toBe(kind);
     }
   });
 
@@ -40,10 +40,12 @@ describe('recognize on clean shapes', () => {
     const r = createRandom(7);
     for (const direction of [1, -1] as const) {
       for (let loops = 1; loops <= 4; loops++) {
-        expect(recognize(synthStroke('circle', r, { noise: 0, direction, loops, size: 120 }))).toBe('circle');
+        expect(recognize(synthStroke('circle', r, { noise: 0, direction, loops, size: 120 }), 'hooks-off')).toBe(
+          'circle',
+        );
       }
       for (let loops = 2; loops <= 5; loops++) {
-        expect(recognize(synthStroke('twirl', r, { noise: 0, direction, loops, size: 60 }))).toBe('twirl');
+        expect(recognize(synthStroke('twirl', r, { noise: 0, direction, loops, size: 60 }), 'hooks-off')).toBe('twirl');
       }
     }
   });
@@ -61,8 +63,8 @@ describe('recognize on clean shapes', () => {
           // Sizes in the middle of the range, so that scaling keeps them inside it.
           const size = kind === 'twirl' ? 50 : kind === 'scribble' ? 60 : 200;
           const st = synthStroke(kind, createRandom(seed), { noise: 0, size, origin: [0, 0] });
-          expect(recognize(st)).toBe(kind);
-          expect(recognize(transform(st, a, s, dx, dy))).toBe(kind);
+          expect(recognize(st, 'hooks-off')).toBe(kind);
+          expect(recognize(transform(st, a, s, dx, dy), 'hooks-off')).toBe(kind);
         },
       ),
       { numRuns: runs(150) },
@@ -92,7 +94,8 @@ describe('recognize on hand-built strokes with hooks, drift and jitter', () => {
       const a = (k + 1) * 0.35;
       return [336 + 2 * Math.cos(a) * 6, 329.5 + 2 * Math.sin(a) * 4] as [number, number];
     });
-    for (let seed = 1; seed <= 5; seed++) expect(recognize(drawn([...line, ...hook], 1, seed))).toBe('straight');
+    for (let seed = 1; seed <= 5; seed++)
+      expect(recognize(drawn([...line, ...hook], 1, seed), 'hooks-off')).toBe('straight');
   });
 
   it('arcs, an S and a U are smooth', () => {
@@ -104,7 +107,7 @@ describe('recognize on hand-built strokes with hooks, drift and jitter', () => {
       (k) => [300 + 150 * Math.cos(1.4 * (k / 49)), 300 + 150 * Math.sin(1.4 * (k / 49))] as [number, number],
     );
     for (const shape of [u, sCurve, arc])
-      for (let seed = 1; seed <= 3; seed++) expect(recognize(drawn(shape, 1, seed))).toBe('smooth');
+      for (let seed = 1; seed <= 3; seed++) expect(recognize(drawn(shape, 1, seed), 'hooks-off')).toBe('smooth');
   });
 
   it('two drifting loops round one centre are a circle; loops that travel are a twirl', () => {
@@ -117,8 +120,8 @@ describe('recognize on hand-built strokes with hooks, drift and jitter', () => {
       return [200 + k * 1.2 + 35 * Math.cos(a), 300 + 35 * Math.sin(a)] as [number, number];
     });
     for (let seed = 1; seed <= 5; seed++) {
-      expect(recognize(drawn(circle, 1.5, seed))).toBe('circle');
-      expect(recognize(drawn(twirl, 1.5, seed))).toBe('twirl');
+      expect(recognize(drawn(circle, 1.5, seed), 'hooks-off')).toBe('circle');
+      expect(recognize(drawn(twirl, 1.5, seed), 'hooks-off')).toBe('twirl');
     }
   });
 
@@ -127,24 +130,24 @@ describe('recognize on hand-built strokes with hooks, drift and jitter', () => {
     for (let leg = 0; leg < 9; leg++) {
       for (let k = 0; k < 6; k++) zig.push([300 + leg * 8 + (k * 8) / 6, 300 + (leg % 2 ? 30 - k * 10 : -30 + k * 10)]);
     }
-    for (let seed = 1; seed <= 5; seed++) expect(recognize(drawn(zig, 1, seed))).toBe('scribble');
+    for (let seed = 1; seed <= 5; seed++) expect(recognize(drawn(zig, 1, seed), 'hooks-off')).toBe('scribble');
   });
 });
 
 describe('recognize on bad input', () => {
   it('empty, one-point, NaN and still strokes are taps', () => {
-    expect(recognize(strokeOf([]))).toBe('tap');
-    expect(recognize(strokeOf([sample(10, 10)]))).toBe('tap');
-    expect(recognize(strokeOf([sample(NaN, 10), sample(Infinity, 0), sample(5, -Infinity)]))).toBe('tap');
-    expect(recognize(strokeOf(Array.from({ length: 50 }, (_, k) => sample(300, 300, k * 8))))).toBe('tap');
-    expect(recognize({ samples: undefined as unknown as Sample[], eraser: false, level: 1 })).toBe('tap');
+    expect(recognize(strokeOf([]), 'hooks-off')).toBe('tap');
+    expect(recognize(strokeOf([sample(10, 10)]), 'hooks-off')).toBe('tap');
+    expect(recognize(strokeOf([sample(NaN, 10), sample(Infinity, 0), sample(5, -Infinity)]), 'hooks-off')).toBe('tap');
+    expect(recognize(strokeOf(Array.from({ length: 50 }, (_, k) => sample(300, 300, k * 8))), 'hooks-off')).toBe('tap');
+    expect(recognize({ samples: undefined as unknown as Sample[], eraser: false, level: 1 }, 'hooks-off')).toBe('tap');
   });
 
   it('NaN samples inside a real stroke are skipped', () => {
     const line = Array.from({ length: 40 }, (_, k) => sample(k * 5, 100, k * 8));
     line.splice(10, 0, sample(NaN, NaN, 80));
     line.splice(20, 0, sample(Infinity, 3, 160));
-    expect(recognize(strokeOf(line))).toBe('straight');
+    expect(recognize(strokeOf(line), 'hooks-off')).toBe('straight');
   });
 
   it('a huge stroke of scattered off-canvas samples still gives a gesture (paths are capped in points)', () => {
@@ -152,11 +155,11 @@ describe('recognize on bad input', () => {
     const wild = strokeOf(
       Array.from({ length: 2000 }, (_, k) => sample((r.next() - 0.5) * 2e6, (r.next() - 0.5) * 2e6, k)),
     );
-    expect(KINDS).toContain(recognize(wild));
+    expect(KINDS).toContain(recognize(wild, 'hooks-off'));
   });
 
   it('two far-apart samples are a straight stroke', () => {
-    expect(recognize(strokeOf([sample(0, 0), sample(200, 50, 30)]))).toBe('straight');
+    expect(recognize(strokeOf([sample(0, 0), sample(200, 50, 30)]), 'hooks-off')).toBe('straight');
   });
 
   it('arbitrary samples never throw and give a gesture (property)', () => {
@@ -164,9 +167,9 @@ describe('recognize on bad input', () => {
     fc.assert(
       fc.property(fc.array(fc.tuple(num, num, num), { maxLength: 120 }), (raw) => {
         const st = strokeOf(raw.map(([x, y, t]) => sample(x, y, t)));
-        const g = recognize(st);
+        const g = recognize(st, 'hooks-off');
         expect(KINDS).toContain(g);
-        const r = recognizeWithScores(st);
+        const r = recognizeWithScores(st, 'hooks-off');
         expect(r.gesture).toBe(g);
         if (r.features)
           for (const [k, v] of Object.entries(r.features)) if (k !== 'retrace') expect(Number.isNaN(v), k).toBe(false);
@@ -179,14 +182,17 @@ describe('recognize on bad input', () => {
 describe('recognizeWithScores', () => {
   it('reports the features it decided on', () => {
     const r = createRandom(3);
-    const circle = recognizeWithScores(synthStroke('circle', r, { noise: 0, loops: 2, size: 200, direction: 1 }));
+    const circle = recognizeWithScores(
+      synthStroke('circle', r, { noise: 0, loops: 2, size: 200, direction: 1 }),
+      'hooks-off',
+    );
     expect(circle.gesture).toBe('circle');
     expect(circle.features!.turns).toBeGreaterThan(1.5);
     expect(circle.features!.retrace).toBeLessThan(0.1);
-    const line = recognizeWithScores(synthStroke('straight', r, { noise: 0, size: 300 }));
+    const line = recognizeWithScores(synthStroke('straight', r, { noise: 0, size: 300 }), 'hooks-off');
     expect(line.features!.straightness).toBeGreaterThan(0.99);
     expect(line.features!.crossings).toBe(0);
-    expect(recognizeWithScores(strokeOf([])).features).toBeNull();
+    expect(recognizeWithScores(strokeOf([]), 'hooks-off').features).toBeNull();
   });
 });
 
@@ -201,7 +207,7 @@ describe('recognize skips what the decision does not use', () => {
         expect(Number.isFinite(full.crossings)).toBe(true);
         expect(lean.crossings).toBeNaN();
         expect({ ...lean, crossings: full.crossings }).toEqual(full);
-        expect(recognize(s)).toBe(classify(full));
+        expect(recognize(s, 'hooks-off')).toBe(classify(full, 'hooks-off'));
       }
     }
   });

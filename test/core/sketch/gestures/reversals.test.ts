@@ -33,7 +33,7 @@ describe('direction reversals and scribbles', () => {
   it('a stroke with at most two direction reversals is never a scribble, however sharp its corners (property)', () => {
     fc.assert(
       fc.property(fewLegs(3), (s) => {
-        expect(recognize(legStroke(s))).not.toBe('scribble');
+        expect(recognize(legStroke(s), 'hooks-off')).not.toBe('scribble');
       }),
       { numRuns: runs(300) },
     );
@@ -45,7 +45,10 @@ describe('direction reversals and scribbles', () => {
     for (const size of [20, 60, 200])
       for (const rotation of [0, 1, 2.5])
         expect(
-          recognize(legStroke({ legs, size, rotation, round: 1, hooks: [0, 0, 0, 0], step: 2, jitter: 0.5, seed: 1 })),
+          recognize(
+            legStroke({ legs, size, rotation, round: 1, hooks: [0, 0, 0, 0], step: 2, jitter: 0.5, seed: 1 }),
+            'hooks-off',
+          ),
         ).toBe('scribble');
   });
 });
