@@ -32,7 +32,7 @@ import { UNITS, UP_AXES, type Units, type UpAxis } from '../core/formats/units.t
 import { streamUsd } from '../core/export/usd.ts';
 import { importUsdGuides } from '../core/import/usd-guides.ts';
 import { USDA_LIMITS, UsdaError } from '../core/import/usda-reader.ts';
-import type { HairStrands } from '../core/strands/types.ts';
+import type { HairStrands } from '../core/strands/hair-strands.ts';
 import { MeshError } from '../core/surface/mesh.ts';
 import { withViewport } from '../core/view/camera.ts';
 import type { HairView } from '../render/types.ts';

@@ -7,7 +7,7 @@ import type { Engine, Feedback } from '../core/engine/engine.ts';
 import type { Hairstyle } from '../core/hair/hairstyle.ts';
 import type { Vec3 } from '../core/math/vec3.ts';
 import { outcomeText } from '../core/sketch/outcome.ts';
-import type { HairStrands } from '../core/strands/types.ts';
+import type { HairStrands } from '../core/strands/hair-strands.ts';
 import type { HairViewDebug as HairView } from '../render/hair-view.ts';
 import type { Toolbar } from './toolbar.ts';
 

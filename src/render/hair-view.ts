@@ -7,7 +7,7 @@ import type { HairView, Overlay } from './types.ts';
 import type { Camera } from '../core/view/camera.ts';
 import type { TriMesh } from '../core/surface/mesh.ts';
 import type { Hairstyle } from '../core/hair/hairstyle.ts';
-import type { HairStrands } from '../core/strands/types.ts';
+import type { HairStrands } from '../core/strands/hair-strands.ts';
 import { countUploads, type UploadCounter } from './upload-counter.ts';
 import { clampDrawingBuffer } from './drawing-buffer.ts';
 import { Lighting, mergeBounds } from './lighting.ts';

@@ -4,7 +4,8 @@
 // texture is drawn in pieces: every strand the files hold is drawn.
 import * as THREE from 'three';
 import type { Hairstyle } from '../core/hair/hairstyle.ts';
-import type { ClusterStrands, HairStrands } from '../core/strands/types.ts';
+import type { ClusterStrands } from '../core/strands/types.ts';
+import type { HairStrands } from '../core/strands/hair-strands.ts';
 import { DEFAULT_COLOUR } from '../core/hair/cluster.ts';
 import { DEPTH_FRAG, HAIR_FRAG, HAIR_PREPASS_FRAG, HAIR_VERT, OPACITY_FRAG } from './shaders.ts';
 import { emptyBounds, packStrands, usableStrands, type Bounds } from './strand-buffer.ts';

@@ -1,7 +1,7 @@
 import type { Camera } from '../core/view/camera.ts';
 import type { TriMesh } from '../core/surface/mesh.ts';
 import type { Hairstyle } from '../core/hair/hairstyle.ts';
-import type { HairStrands } from '../core/strands/types.ts';
+import type { HairStrands } from '../core/strands/hair-strands.ts';
 import type { Vec3 } from '../core/math/vec3.ts';
 
 /** Editing feedback drawn over the hair (paper, Section 4). */

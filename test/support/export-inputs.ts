@@ -5,7 +5,8 @@ import { createHash } from 'node:crypto';
 import { makeCluster } from '../../src/core/hair/cluster.ts';
 import type { Hairstyle } from '../../src/core/hair/hairstyle.ts';
 import type { Vec3 } from '../../src/core/math/vec3.ts';
-import type { ClusterStrands, HairStrands } from '../../src/core/strands/types.ts';
+import type { ClusterStrands } from '../../src/core/strands/types.ts';
+import type { HairStrands } from '../../src/core/strands/hair-strands.ts';
 import type { FillGroup } from '../../src/core/strands/fill.ts';
 import type { TriMesh } from '../../src/core/surface/mesh.ts';
 

@@ -1,7 +1,8 @@
 // The curves an export writes: every strand, or each cluster's control curve (its guide),
 // flattened into one list with the cluster each came from.
 import type { Colour, Hairstyle } from '../hair/hairstyle.ts';
-import type { ClusterStrands, HairStrands } from '../strands/types.ts';
+import type { ClusterStrands } from '../strands/types.ts';
+import type { HairStrands } from '../strands/hair-strands.ts';
 
 export type CurveMode = 'strands' | 'guides';
 

@@ -2,7 +2,7 @@
 // (cubic Catmull-Rom, pinned so each curve runs from its root to its tip), in centimetres
 // (metersPerUnit 0.01) with +Y up, as hairsketch itself works.
 import type { Hairstyle } from '../hair/hairstyle.ts';
-import type { HairStrands } from '../strands/types.ts';
+import type { HairStrands } from '../strands/hair-strands.ts';
 import type { TriMesh } from '../surface/mesh.ts';
 import { faceCross } from '../surface/triangle.ts';
 import { ByteWriter } from './byte-writer.ts';

@@ -11,7 +11,7 @@ import { StrandCache } from '../strands/cache.ts';
 import { FillCache } from '../strands/fill-cache.ts';
 import type { FillPool } from '../strands/fill-pool.ts';
 import { generateClusterStrands } from '../strands/generate.ts';
-import type { HairStrands } from '../strands/types.ts';
+import type { HairStrands } from '../strands/hair-strands.ts';
 
 /** Starts the worker pool for full fill builds on a field's grid (the page's; none in Node). */
 export type FillPoolMaker = (grid: FieldGrid) => FillPool;

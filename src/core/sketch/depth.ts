@@ -39,8 +39,8 @@ export const MAX_DEPTH_SLOPE = 3;
  * Walks the pixel path and returns points `step` px apart along it (by arc length), starting at
  * path[0]; the remainder shorter than a step is dropped. At most maxSegments segments.
  */
-export function equalSegments2D(path: readonly P2[], step: number, maxSegments = Infinity): P2[] {
-  if (path.length === 0 || !(step > 0)) return [];
+export function equalSegments2D(path: readonly P2[], stepPx: number, maxSegments = Infinity): P2[] {
+  if (path.length === 0 || !(stepPx > 0)) return [];
   const out: P2[] = [path[0]!];
   let carried = 0; // arc length walked since the last emitted point
   for (let i = 1; i < path.length && out.length - 1 < maxSegments; i++) {
@@ -49,8 +49,8 @@ export function equalSegments2D(path: readonly P2[], step: number, maxSegments =
     const len = Math.hypot(b[0] - a[0], b[1] - a[1]);
     if (!(len > 0)) continue;
     let used = 0;
-    while (carried + (len - used) >= step && out.length - 1 < maxSegments) {
-      used += step - carried;
+    while (carried + (len - used) >= stepPx && out.length - 1 < maxSegments) {
+      used += stepPx - carried;
       carried = 0;
       const s = used / len;
       out.push([a[0] + (b[0] - a[0]) * s, a[1] + (b[1] - a[1]) * s]);

@@ -106,13 +106,15 @@ function sequencesStartedBy(f: StrokeFacts, table: readonly GrammarRow[]): Gramm
 
 /**
  * The first row that matches the stroke, or null (the stroke does nothing). A tap that may begin
- * a sequence is held back: no row below that sequence's takes it (the next stroke completes it).
+ * a sequence is held back: no plain row below that sequence's takes it (the next stroke may
+ * complete it); a row that completes a sequence still does.
  */
 export function chooseRow<N extends string>(f: StrokeFacts, table: readonly GrammarRow<N>[]): GrammarRow<N> | null {
   const held = sequencesStartedBy(f, table);
+  let heldAbove = false;
   for (const row of table) {
-    if (held.includes(row) && !rowMatches(row, f)) return null;
-    if (rowMatches(row, f)) return row;
+    if (rowMatches(row, f)) return heldAbove && row.after !== 'tap' ? null : row;
+    if (held.includes(row)) heldAbove = true;
   }
   return null;
 }

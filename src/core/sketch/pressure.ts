@@ -1,9 +1,9 @@
 // Pressure levels (paper, Section 4): the pressure range is split into three equal levels, and
 // a stroke's level is the mean pressure of its samples near the start, fixed from then on.
 import { LEVEL_START_RADIUS_PX } from '../hair/constants.ts';
-import type { Sample } from './sample.ts';
+import type { Level, Sample } from './sample.ts';
 
-export type Level = 1 | 2 | 3;
+export type { Level };
 
 /** The level of one pressure in [0, 1]: [0, 1/3) -> 1, [1/3, 2/3) -> 2, [2/3, 1] -> 3; NaN -> null. */
 export function levelOfPressure(p: number): Level | null {

@@ -1,4 +1,5 @@
-import type { Level } from './pressure.ts';
+/** Pressure level (paper, Section 4): 1 light, 2 medium, 3 heavy. */
+export type Level = 1 | 2 | 3;
 
 /** One pointer sample as the app records it (and as a session log stores it). */
 export interface Sample {

@@ -262,12 +262,12 @@ export class Targets {
    * The cluster a circle centred at (cx, cy) acts on at level 1: the closest on the ray through
    * the centre, else the one whose projected curve comes nearest, inside the circle.
    */
-  nearestToCentre(cx: number, cy: number, radius: number): Cluster | null {
+  nearestToCentre(cx: number, cy: number, radiusPx: number): Cluster | null {
     const atCentre = new Targets(this.style, this.camera, this.model, cx, cy, 1, this.picking, this.fill).closest;
     if (atCentre) return atCentre;
     const v = this.view;
     let best: Cluster | null = null,
-      bestD = radius;
+      bestD = radiusPx;
     for (const c of this.style.clusters) {
       const P = projectPoints(v, c.points);
       for (let i = 0; i + 1 < P.length; i++) {
@@ -290,20 +290,20 @@ export class Targets {
    * Inside a circle: level 2 every cluster with a control point inside it in front of the head,
    * level 3 the clusters rooted in the visible scalp inside it.
    */
-  insideCircle(cx: number, cy: number, radius: number, level: 2 | 3): Cluster[] {
+  insideCircle(cx: number, cy: number, radiusPx: number, level: 2 | 3): Cluster[] {
     const v = this.view;
     const out: Cluster[] = [];
     for (const c of this.style.clusters) {
       const P = projectPoints(v, c.points);
       if (level === 3) {
         const r = P[0]!;
-        if (Math.hypot(r.x - cx, r.y - cy) <= radius && rootVisible(v, this.model, c, r)) out.push(c);
+        if (Math.hypot(r.x - cx, r.y - cy) <= radiusPx && rootVisible(v, this.model, c, r)) out.push(c);
         continue;
       }
       const inside = P.some(
         (p) =>
           p.depth > v.cam.near &&
-          Math.hypot(p.x - cx, p.y - cy) <= radius &&
+          Math.hypot(p.x - cx, p.y - cy) <= radiusPx &&
           inFront(p.depth, headDepth(v, this.model, p.x, p.y), c.radius),
       );
       if (inside) out.push(c);

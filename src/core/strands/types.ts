@@ -1,4 +1,3 @@
-import type { FillGroup } from './fill.ts';
 /**
  * The strands of one cluster, in flat typed arrays ready for the GPU. Every strand has one
  * point per cluster control point (paper, Section 3); display tessellation is a separate step.
@@ -12,10 +11,4 @@ export interface ClusterStrands {
    * into a larger buffer (strands from a worker pool): mind byteOffset when uploading.
    */
   readonly positions: Float32Array;
-}
-
-/** Every strand of a hairstyle: each cluster's by cluster id, and the fill groups by group id. */
-export interface HairStrands {
-  readonly clusters: ReadonlyMap<number, ClusterStrands>;
-  readonly fill: ReadonlyMap<number, FillGroup>;
 }

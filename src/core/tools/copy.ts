@@ -49,17 +49,17 @@ function headPath(stroke: Stroke, cam: Camera, surface: Surface, lastOnly: boole
 }
 
 /** Points `step` apart along the polyline (by 3D arc length), from `step` past its start. */
-export function stampsAlong(path: readonly Vec3[], step: number, max = MAX_COPIES_PER_STROKE): Vec3[] {
+export function stampsAlong(path: readonly Vec3[], stepCm: number, max = MAX_COPIES_PER_STROKE): Vec3[] {
   const out: Vec3[] = [];
   let travelled = 0,
-    next = step;
+    next = stepCm;
   for (let i = 1; i < path.length && out.length < max; i++) {
     const a = path[i - 1]!,
       d = distance(a, path[i]!);
     while (travelled + d >= next && out.length < max) {
       const t = (next - travelled) / d;
       out.push(add(a, scale(sub(path[i]!, a), t)));
-      next += step;
+      next += stepCm;
     }
     travelled += d;
   }

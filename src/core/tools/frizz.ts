@@ -9,10 +9,10 @@ import { scribbleAmplitude } from '../sketch/gestures/analysis.ts';
 import { closestControlPoint, hitCurve, pixelRadius, projectPoints, viewOf, type View } from '../sketch/screen.ts';
 import { defineTool, unchanged } from './tool.ts';
 
-/** The frizziness for mean scribble amplitude `amp` over a cluster `diameter` px wide. */
-export function frizzFor(amp: number, diameter: number): number {
-  if (!Number.isFinite(amp) || !(diameter > 0)) return NaN;
-  return clamp((amp - diameter / 4) / (diameter * 0.75), 0, 1);
+/** The frizziness for mean scribble amplitude `ampPx` over a cluster `diameterPx` wide. */
+export function frizzFor(ampPx: number, diameterPx: number): number {
+  if (!Number.isFinite(ampPx) || !(diameterPx > 0)) return NaN;
+  return clamp((ampPx - diameterPx / 4) / (diameterPx * 0.75), 0, 1);
 }
 
 /** Projected diameter (px) of c where the stroke starts on it (else at its closest control point). */

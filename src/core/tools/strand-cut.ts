@@ -14,7 +14,7 @@ import { lengthOf } from '../strands/strand-length.ts';
 import type { Surface } from '../surface/surface.ts';
 import type { DistanceField } from '../surface/distance-field.ts';
 import { project } from '../view/camera.ts';
-import { cutAt } from './cut.ts';
+import { trimAt } from '../hair/trim.ts';
 
 /** Stored fractions are rounded to this (files stay short; 1/10000 of a curve is under 0.1 mm of 1 m hair). */
 const STEP = 1e-4;
@@ -164,7 +164,7 @@ export function cutStrands(x: StrandCrossings, field: DistanceField): Cluster {
       k--;
       t = 1;
     }
-    curve = cutAt(c, { k, t, depth: 0, x: 0, y: 0 }, field);
+    curve = trimAt(c, { k, t }, field);
   }
   // each strand's end on the new curve: unchanged up to point k, stretched over the shorter tip segment
   const m = curve.points.length;

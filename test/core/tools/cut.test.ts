@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { cutTool, MIN_CUT_LENGTH_CM } from '../../../src/core/tools/cut.ts';
+import { cutTool } from '../../../src/core/tools/cut.ts';
+import { MIN_CUT_LENGTH_CM } from '../../../src/core/hair/trim.ts';
 import { distance } from '../../../src/core/math/vec3.ts';
 import {
   allFinite,

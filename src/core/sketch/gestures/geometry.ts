@@ -139,12 +139,12 @@ export function boundedSpacing(pts: readonly P2[], spacing: number): number {
  * Keeps a point only once it is at least `step` px from the last one kept (and always the
  * last point), so a pen resting in place does not leave a knot of jittered samples.
  */
-export function decimate(pts: readonly P2[], step: number): P2[] {
+export function decimate(pts: readonly P2[], stepPx: number): P2[] {
   if (pts.length < 3) return pts.slice();
   const out: P2[] = [pts[0]];
-  for (let k = 1; k < pts.length - 1; k++) if (dist(pts[k], out[out.length - 1]) >= step) out.push(pts[k]);
+  for (let k = 1; k < pts.length - 1; k++) if (dist(pts[k], out[out.length - 1]) >= stepPx) out.push(pts[k]);
   const last = pts[pts.length - 1];
-  if (out.length > 1 && dist(last, out[out.length - 1]) < step) out[out.length - 1] = last;
+  if (out.length > 1 && dist(last, out[out.length - 1]) < stepPx) out[out.length - 1] = last;
   else out.push(last);
   return out;
 }
