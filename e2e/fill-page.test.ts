@@ -17,7 +17,7 @@ interface Hs {
   ready: boolean;
   load(log: unknown): void;
   fillPending(): boolean;
-  strands(): { byCluster: Map<number, { strandCount: number; positions: Float32Array }> };
+  strands(): { fill: Map<number, { strandCount: number; positions: Float32Array }> };
 }
 
 const LOG = JSON.parse(readFileSync('docs/picture/session.json', 'utf8'));
@@ -49,7 +49,7 @@ it('builds the fill of a loaded session on the worker and shows the bytes Node m
   const shown = await page.evaluate(`(() => {
     const hash = ${hashOf.toString()};
     const out = {};
-    for (const [id, g] of window.hairsketch.strands().byCluster) if (id < 0) out[id] = [g.strandCount, hash(g.positions)];
+    for (const [id, g] of window.hairsketch.strands().fill) out[id] = [g.strandCount, hash(g.positions)];
     return out;
   })()`);
   // the page's hairstyle, saved as a project in the page

@@ -17,9 +17,17 @@ const POINTER_CONTROLS: [string, string][] = [
   ['Wheel', 'zoom'],
 ];
 
-/** Every command's keys, one row per command ("1 / 2 / 3"), from the command table alone. */
-function keyRows(): [string, string][] {
-  return COMMANDS.filter((c) => c.keys.length > 0).map((c) => [c.keys.map((k) => k.label).join(' / '), c.says]);
+/**
+ * Every command with its keys ("1 / 2 / 3") and its button, one row each, from the command table
+ * alone: what a key does and what its button does are the same command.
+ */
+function commandRows(): [string, string][] {
+  return COMMANDS.filter((c) => c.keys.length > 0 || c.button).map((c) => {
+    const keys = c.keys.map((k) => k.label).join(' / ');
+    const button = c.button && c.button.label.length > 1 ? c.button.label : null;
+    if (!keys) return [button ?? c.name, c.says];
+    return [keys, button ? `${c.says} (${button})` : c.says];
+  });
 }
 
 /** The first things to know, in the order one meets them. */
@@ -31,15 +39,11 @@ const HOW_TO: string[] = [
   'With M on (fill is on): a bob (from the front a fringe; from the side and the back locks from the crown past the jaw, then an eraser line at level 2 across at the jaw); a ponytail (locks to one point at the back, lengthened, pinned with a double tap); a mohawk (M off: locks up the middle).',
 ];
 
+/** The buttons that are not commands (those are in the keys' rows): files and pictures. */
 const BUTTONS: [string, string][] = [
   ['Load', 'a project, a mesh or a session log (or drop one)'],
   ['Save', 'write the project (.hairsketch.json)'],
-  ['New', 'start a new hairstyle, back at the front view'],
-  ['Front', 'back to the front view (Home)'],
-  ['Undo, Redo', 'as Ctrl+Z and Ctrl+Shift+Z'],
-  ['1, 2, 3, Eraser', 'the level and the eraser end for mouse and touch (keys 1, 2, 3 and E)'],
   ['Log', 'download the session log (npx hairsketch replay it)'],
-  ['Fill, Mirror, x, Comb', "fill; mirror (F, M); its axis (Shift+M); the comb's falloff (C)"],
   ['USD, USD guides, Alembic', 'export strands, or control curves'],
   ['OBJ, OBJ (m)', 'strands as polylines, in cm or m'],
   ['PNG, Sheet', 'a clean picture, or four views in one'],
@@ -66,7 +70,7 @@ export function helpHtml(grammar: readonly GrammarRow[] = GRAMMAR): string {
     <div class="columns">
       <div>
         <h3>Controls</h3>
-        <table>${rows([...POINTER_CONTROLS, ...keyRows()])}</table>
+        <table>${rows([...POINTER_CONTROLS, ...commandRows()])}</table>
         <h3>Buttons</h3>
         <table>${rows(BUTTONS)}</table>
       </div>

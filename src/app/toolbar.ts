@@ -2,7 +2,7 @@
 import type { Feedback } from '../core/engine/engine.ts';
 import type { Level } from '../core/sketch/pressure.ts';
 import type { MirrorPlane } from '../core/hair/mirror.ts';
-import { combFalloffName } from '../core/engine/commands.ts';
+import { combFalloffName, commandNamed } from '../core/engine/commands.ts';
 
 export interface ToolbarActions {
   load(): void;
@@ -59,22 +59,22 @@ export function createToolbar(hud: HTMLElement, app: HTMLElement, act: ToolbarAc
   };
   const sep = (): HTMLElement => Object.assign(document.createElement('div'), { className: 'sep' });
 
-  const undo = button('Undo', 'Undo (Ctrl+Z)', act.undo, 'btn-undo');
-  const redo = button('Redo', 'Redo (Ctrl+Shift+Z or Ctrl+Y)', act.redo, 'btn-redo');
+  // a command's button: its label and tooltip from the command table (engine/commands.ts)
+  const command = (name: string, fn: () => void, id: string): HTMLButtonElement => {
+    const b = commandNamed(name)?.button;
+    return button(b?.label ?? name, b?.title ?? '', fn, id);
+  };
+  const undo = command('undo', act.undo, 'btn-undo');
+  const redo = command('redo', act.redo, 'btn-redo');
   const levels = ([1, 2, 3] as Level[]).map((l) =>
     button(String(l), `Level ${l} for mouse and touch (key ${l})`, () => act.level(l), `btn-level-${l}`),
   );
-  const eraser = button('Eraser', 'Eraser end for mouse and touch (E, or hold Alt)', act.eraser, 'btn-eraser');
-  const fill = button('Fill', 'Fill between the clusters on/off (F)', act.fill, 'btn-fill');
-  const mirror = button(
-    'Mirror',
-    "Mirror every stroke across the head's mid-plane on/off (M)",
-    act.mirror,
-    'btn-mirror',
-  );
-  const axis = button('x', '', act.mirrorAxis, 'btn-mirror-axis');
+  const eraser = command('eraser', act.eraser, 'btn-eraser');
+  const fill = command('fill', act.fill, 'btn-fill');
+  const mirror = command('mirror', act.mirror, 'btn-mirror');
+  const axis = command('mirror axis', act.mirrorAxis, 'btn-mirror-axis');
   axis.className = 'axis';
-  const comb = button('Comb', '', act.combFalloff, 'btn-comb');
+  const comb = command('comb', act.combFalloff, 'btn-comb');
   hud.append(
     group(
       button(
@@ -84,8 +84,8 @@ export function createToolbar(hud: HTMLElement, app: HTMLElement, act: ToolbarAc
         'btn-load',
       ),
       button('Save', 'Save the project (.hairsketch.json)', act.save, 'btn-save'),
-      button('New', 'Start a new hairstyle (and go back to the front view)', act.newStyle, 'btn-new'),
-      button('Front', 'Back to the front view (Home)', act.home, 'btn-home'),
+      command('new', act.newStyle, 'btn-new'),
+      command('home', act.home, 'btn-home'),
     ),
     sep(),
     group(undo, redo),

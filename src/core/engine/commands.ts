@@ -99,6 +99,7 @@ export const COMMANDS: readonly Command[] = [
   {
     name: 'level',
     says: LEVEL_SAYS,
+    button: { label: '1', title: 'Level for mouse and touch' },
     via: 'engine',
     keys: ([1, 2, 3] as const).map((level) => ({ key: `${level}`, ctrl: false, label: `${level}`, args: { level } })),
     perform: (e, ev) => {
@@ -107,7 +108,7 @@ export const COMMANDS: readonly Command[] = [
   },
   {
     name: 'eraser',
-    says: 'eraser on/off for mouse and touch (or hold Alt while drawing)',
+    says: 'the eraser end for mouse and touch on/off (or hold Alt)',
     button: { label: 'Eraser', title: 'Eraser end for mouse and touch (E, or hold Alt)' },
     via: 'engine',
     keys: [{ key: 'e', ctrl: false, label: 'E' }],
@@ -116,22 +117,23 @@ export const COMMANDS: readonly Command[] = [
   {
     name: 'fill',
     says: 'fill between the clusters on/off',
-    button: { label: 'Fill', title: 'Grow hair between the clusters on the whole scalp (F)' },
+    button: { label: 'Fill', title: 'Fill between the clusters on/off (F)' },
     via: 'engine',
     keys: [{ key: 'f', ctrl: false, label: 'F' }],
     perform: (e, ev) => e.setFill(ev.on),
   },
   {
     name: 'mirror',
-    says: "mirror every stroke across the head's mid-plane on/off",
-    button: { label: 'Mirror', title: "Mirror every stroke across the head's middle (M)" },
+    says: "mirror strokes across the head's middle on/off",
+    button: { label: 'Mirror', title: "Mirror every stroke across the head's mid-plane on/off (M)" },
     via: 'engine',
     keys: [{ key: 'm', ctrl: false, label: 'M' }],
     perform: (e, ev) => e.setMirror(ev.on, ev.axis && ev.at !== undefined ? { axis: ev.axis, at: ev.at } : undefined),
   },
   {
     name: 'mirror axis',
-    says: 'mirror across the next axis (x, y, z) through the middle of the head',
+    says: 'mirror across the next axis (x, y, z)',
+    button: { label: 'x', title: 'Mirror across the next axis (Shift+M)' },
     via: 'page',
     keys: [{ key: 'm', ctrl: false, shift: true, label: 'Shift+M' }],
     // through the middle of the head (x = 0 on a built-in head), switching mirror on
@@ -143,6 +145,7 @@ export const COMMANDS: readonly Command[] = [
   {
     name: 'comb',
     says: "the comb's falloff: even, tips more, tips only",
+    button: { label: 'Comb', title: "The comb's falloff: even, tips more, tips only (C)" },
     via: 'page',
     keys: [{ key: 'c', ctrl: false, shift: false, label: 'C' }],
     event: (e) => ({ type: 'command', name: 'comb', falloff: nextCombFalloff(e.combFalloff ?? undefined) }),
@@ -179,7 +182,7 @@ export const COMMANDS: readonly Command[] = [
   },
   {
     name: 'home',
-    says: 'back to the front view (the view the session started with)',
+    says: 'back to the front view (as the session began)',
     button: { label: 'Front', title: 'Back to the front view (Home)' },
     via: 'engine',
     keys: [{ key: 'Home', ctrl: false, label: 'Home' }],
@@ -188,7 +191,7 @@ export const COMMANDS: readonly Command[] = [
   {
     name: 'new',
     says: 'start a new hairstyle, back at the front view',
-    button: { label: 'New', title: 'Start a new hairstyle on the same head' },
+    button: { label: 'New', title: 'Start a new hairstyle (and go back to the front view)' },
     via: 'engine',
     keys: [],
     perform: (e) => e.newStyle(),
