@@ -1,11 +1,10 @@
 // hairsketch export project.json --format usd|abc|obj --guides|--strands -o file
 import { streamAbc } from '../core/export/alembic.ts';
 import { type ObjUnits, streamObj } from '../core/export/obj.ts';
-import { projectScene, surfaceMesh } from '../core/open/project-scene.ts';
 import type { SeekableSink } from '../core/export/sink.ts';
 import { hairStrands } from '../core/scene/hair-scene.ts';
 import { streamUsd } from '../core/export/usd.ts';
-import { CliError, readProjectFile } from './info.ts';
+import { CliError, openProjectFile, writeNotes } from './info.ts';
 import { ClosedPipe, oneLine, sameFile, stdoutSink, streamFileAtomic, throughTemporaryFile } from './output.ts';
 
 const USAGE =
@@ -74,12 +73,11 @@ export function parseExportArgs(args: readonly string[]): ExportArgs {
 export async function exportCommand(args: string[]): Promise<number> {
   try {
     const a = parseExportArgs(args);
-    const p = readProjectFile(a.project);
     // strands need the distance field (a second or so to build); guides only the mesh
-    const scene = a.mode === 'strands' ? projectScene(p) : null;
-    const mesh = scene ? scene.mesh : surfaceMesh(p);
-    const strands = scene ? hairStrands(p.style, scene.field, scene.mesh) : undefined;
-    const input = { style: p.style, mesh, mode: a.mode, strands, units: a.units };
+    const { project: p, notes, built, mesh } = openProjectFile(a.project, a.mode === 'strands');
+    writeNotes('export', a.project, notes);
+    const strands = built ? hairStrands(p.style, built.field, built.mesh) : undefined;
+    const input = { style: p.style, mesh, mode: a.mode, strands, units: a.units, activeColour: p.activeColour };
     // The file is written as it is made, curve by curve: memory holds the strands, never the
     // whole file's text (docs/safety.md has the figures).
     let size = 0;

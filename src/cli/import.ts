@@ -1,7 +1,9 @@
 // hairsketch import guides.usda -o x.hairsketch.json: a USD guides file (hairsketch's own
-// `USD guides` export, or hair curves from Blender) opened as clusters on its mesh, written as a project.
+// `USD guides` export or strands file, or hair curves from Blender) opened as clusters on its mesh,
+// checked as a project load checks it, written as a project; what was assumed or left out on the
+// way is said on standard error, a line each.
 import { PROJECT_EXTENSION, saveProject } from '../core/formats/project.ts';
-import { CliError, guidesImport, readCheckedText } from './info.ts';
+import { CliError, guidesImport, readCheckedText, writeNotes } from './info.ts';
 import { oneLine, sameFile, writeFileAtomic } from './output.ts';
 
 const USAGE = 'usage: hairsketch import guides.usda -o out.hairsketch.json';
@@ -31,9 +33,8 @@ export async function importCommand(args: string[]): Promise<number> {
       throw new CliError(`cannot write ${out} (${(e as NodeJS.ErrnoException).code ?? (e as Error).message})`);
     }
     const where = project.mesh ? `the mesh from ${input}` : 'the default head';
-    process.stderr.write(
-      `${oneLine(`wrote ${out}: ${project.style.clusters.length} clusters on ${where}; ${notes.join('; ')}`)}\n`,
-    );
+    process.stderr.write(`${oneLine(`wrote ${out}: ${project.style.clusters.length} clusters on ${where}`)}\n`);
+    writeNotes('import', input, notes);
     return 0;
   } catch (e) {
     const code = e instanceof CliError ? e.code : 1;

@@ -4,7 +4,7 @@ import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { afterAll, describe, expect, it } from 'vitest';
-import { demoProject } from '../support/demo-project.ts';
+import { demoProject, onFirstHead } from '../support/demo-project.ts';
 import { saveProject } from '../../src/core/formats/project.ts';
 import { prop, readAbc, values } from '../support/abc-read.ts';
 import { FIXTURES, ROOT } from '../support/paths.ts';
@@ -17,7 +17,7 @@ const run = (...args: string[]) => {
   return { code: r.status, out: r.stdout, err: r.stderr };
 };
 
-const project = demoProject({ clusters: 3, points: 6, density: 0.05 }); // 26 strands per cluster
+const project = demoProject({ clusters: 3, points: 6, density: 0.05, root: onFirstHead }); // 26 strands per cluster
 const file = join(dir, 'p.hairsketch.json');
 writeFileSync(file, saveProject(project));
 
@@ -30,8 +30,11 @@ describe('hairsketch info', () => {
     expect(info).toMatchObject({
       clusters: 3,
       strands: 78,
+      clusterStrands: 78,
+      fillStrands: 0,
       points: 78 * 6,
       controlPoints: 18,
+      fill: null,
       surface: 'default head',
     });
     expect(info.surfaceTriangles).toBeGreaterThan(1000);

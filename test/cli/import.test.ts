@@ -29,7 +29,7 @@ describe('hairsketch import', () => {
     const r = await runCli('import', guides, '-o', out);
     expect(r.code).toBe(0);
     expect(r.err).toMatch(
-      /^wrote .*back\.hairsketch\.json: 3 clusters on the default head; read as centimetres, \+Y up\n$/,
+      /^wrote .*back\.hairsketch\.json: 3 clusters on the default head\nhairsketch import: .*guides\.usda: read as centimetres, \+Y up\n$/,
     );
     const p = loadProject(readFileSync(out, 'utf8'));
     if (!p.ok) throw new Error(p.error);

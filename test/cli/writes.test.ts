@@ -6,7 +6,7 @@ import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { afterAll, describe, expect, it } from 'vitest';
 import { escapeControl, oneLine, streamFileAtomic, writeFileAtomic } from '../../src/cli/output.ts';
-import { demoProject } from '../support/demo-project.ts';
+import { demoProject, onFirstHead } from '../support/demo-project.ts';
 import { meshHash } from '../../src/core/formats/mesh-hash.ts';
 import { saveProject } from '../../src/core/formats/project.ts';
 import { ROOT } from '../support/paths.ts';
@@ -15,7 +15,7 @@ import { runCli } from '../support/run-cli.ts';
 const dir = mkdtempSync(join(tmpdir(), 'hairsketch-writes-'));
 afterAll(() => rmSync(dir, { recursive: true, force: true }));
 const file = join(dir, 'p.hairsketch.json');
-const text = saveProject(demoProject({ clusters: 2, points: 4, density: 0.02 }));
+const text = saveProject(demoProject({ clusters: 2, points: 4, density: 0.02, root: onFirstHead }));
 writeFileSync(file, text);
 
 const cli = runCli;
@@ -73,7 +73,7 @@ describe('the command line writes safely', () => {
   it('streams every strand to stdout as the same bytes it writes to a file (Alembic too)', async () => {
     const bin = resolve(ROOT, 'bin', 'hairsketch.mjs');
     const many = join(dir, 'many.hairsketch.json');
-    writeFileSync(many, saveProject(demoProject({ clusters: 6, points: 6, density: 0.5 })));
+    writeFileSync(many, saveProject(demoProject({ clusters: 6, points: 6, density: 0.5, root: onFirstHead })));
     for (const ext of ['usda', 'obj', 'abc']) {
       const file = join(dir, `many.${ext}`);
       const w = await cli('export', many, '-o', file);
@@ -101,7 +101,7 @@ describe('the command line writes safely', () => {
     expect(r.stderr).toBe('');
     // and when it goes away while every strand of a file of many megabytes is still streaming
     const big = join(dir, 'big.hairsketch.json');
-    writeFileSync(big, saveProject(demoProject({ clusters: 12, points: 10, density: 1 })));
+    writeFileSync(big, saveProject(demoProject({ clusters: 12, points: 10, density: 1, root: onFirstHead })));
     const s = spawnSync(
       'sh',
       ['-c', `"${process.execPath}" "${bin}" export "${big}" --format obj -o - | head -c 10; echo " $?"`],
@@ -116,7 +116,7 @@ describe('the command line writes safely', () => {
     const indices = new Uint32Array([0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3]);
     const name = '\u001b[2Jevil\nname\u0085';
     const mesh = { positions, indices };
-    const p = demoProject({ clusters: 0, points: 2, density: 0 });
+    const p = demoProject({ clusters: 0, points: 2, density: 0, root: onFirstHead });
     const meshFile = join(dir, 'mesh.hairsketch.json');
     writeFileSync(
       meshFile,

@@ -8,6 +8,8 @@ import type { Hairstyle } from '../../src/core/hair/hairstyle.ts';
 import { createRandom } from '../../src/core/math/random.ts';
 import type { Vec3 } from '../../src/core/math/vec3.ts';
 import { addScaled, normalize } from '../../src/core/math/vec3.ts';
+import { createDefaultHead } from '../../src/core/surface/first-head.ts';
+import { Surface } from '../../src/core/surface/surface.ts';
 import { defaultCamera } from '../../src/core/view/camera.ts';
 import type { Project } from '../../src/core/formats/project.ts';
 
@@ -21,6 +23,17 @@ export interface DemoOptions {
 }
 
 const sphereRoot = (d: Vec3) => ({ point: addScaled([0, 6, 0], d, 9) as Vec3, normal: d });
+
+let firstHead: Surface | undefined;
+/**
+ * Roots on the first default head itself (the closest point to the sphere's), for work that is
+ * opened on its surface: the sphere's roots lie up to 2.3 cm off the head, and opening moves them.
+ */
+export const onFirstHead = (d: Vec3): { point: Vec3; normal: Vec3 } => {
+  firstHead ??= new Surface(createDefaultHead());
+  const hit = firstHead.closestPoint(sphereRoot(d).point);
+  return { point: hit.point, normal: hit.normal };
+};
 
 export function demoClusters(o: DemoOptions): Cluster[] {
   const rnd = createRandom(o.seed ?? 7);

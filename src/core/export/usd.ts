@@ -1,7 +1,21 @@
 // USD export (.usda text): the surface as a Mesh and the hair as one BasisCurves prim
 // (cubic Catmull-Rom, pinned so each curve runs from its root to its tip), in centimetres
-// (metersPerUnit 0.01) with +Y up, as hairsketch itself works.
-import type { Hairstyle } from '../hair/hairstyle.ts';
+// (metersPerUnit 0.01) with +Y up, as hairsketch itself works. What hairsketch needs to open the
+// file as the same hairstyle rides along (formats/usd-hair.ts): the cluster parameters as
+// primvars on guides, and on both kinds an exact record of the clusters and the hairstyle's settings.
+import type { Colour, Hairstyle } from '../hair/hairstyle.ts';
+import { clusterJson } from '../formats/project.ts';
+import {
+  ACTIVE_COLOUR_PROPERTY,
+  CLUSTER_PRIMVARS,
+  type ClusterPrimvar,
+  FILL_PREFIX,
+  NEXT_ID_PROPERTY,
+  PRIMVAR_FIELDS,
+  primvarNames,
+  propertyNames,
+  RECORD_PROPERTY,
+} from '../formats/usd-hair.ts';
 import type { HairStrands } from '../strands/hair-strands.ts';
 import type { TriMesh } from '../surface/mesh.ts';
 import { faceCross } from '../surface/triangle.ts';
@@ -22,6 +36,8 @@ export interface ExportInput {
   readonly mode: CurveMode;
   /** Needed for mode 'strands': every generated strand, the clusters' and the fill's. */
   readonly strands?: HairStrands;
+  /** The colour new clusters take (a project's), kept in the file for opening it again. */
+  readonly activeColour?: Colour;
 }
 
 const PER_LINE = 8; // values per line in long arrays: readable, and diffs stay small
@@ -144,64 +160,58 @@ function writeRoots(w: ByteWriter, curves: CurveBlocks): void {
 }
 
 /**
- * The clusters' own parameters on the guides, so hairsketch opens the file as the same
- * clusters (src/core/io/usd-guides.ts); numbers exact. Types Blender maps to attributes.
+ * The clusters' own parameters on the guides, one primvar per field of CLUSTER_PRIMVARS (numbers
+ * exact), so hairsketch opens the file as the same clusters (import/usd-guides.ts), and of types
+ * Blender maps to attributes of its hair curves.
  */
 function writeClusterPrimvars(w: ByteWriter, style: Hairstyle): void {
   const cl = style.clusters;
-  const uniform = (type: string, name: string, values: (string | number)[]): void => {
-    w.text(`        ${type}[] primvars:hairsketch:${name} = [`);
-    values.forEach((v, i) => {
-      if (i) w.text(i % PER_LINE === 0 ? ',\n            ' : ', ');
-      w.text(typeof v === 'number' ? exact(v) : v);
-    });
-    w.text('] (\n            interpolation = "uniform"\n        )\n');
-  };
-  const vertex = (type: string, name: string, values: (c: (typeof cl)[number]) => number[]): void => {
-    w.text(`        ${type}[] primvars:hairsketch:${name} = [`);
+  for (const k of PRIMVAR_FIELDS) {
+    const f = CLUSTER_PRIMVARS[k] as ClusterPrimvar<typeof k>;
+    if (f.plain) continue; // displayColor: written with the curves
+    w.text(`        ${f.type}[] ${primvarNames(f.name)[0]} = [`);
     cl.forEach((c, i) => {
-      if (i) w.text(',\n            ');
-      w.text(values(c).map(exact).join(', '));
+      const v = f.write(c);
+      if (f.per === 'vertex') {
+        if (i) w.text(',\n            ');
+        w.text(v.map(exact).join(', '));
+      } else {
+        if (i) w.text(i % PER_LINE === 0 ? ',\n            ' : ', ');
+        w.text(f.tuple === 1 ? exact(v[0]!) : `(${v.map(exact).join(', ')})`);
+      }
+      w.spill();
     });
-    w.text('] (\n            interpolation = "vertex"\n        )\n');
-  };
-  uniform(
-    'int',
-    'clusterId',
-    cl.map((c) => c.id),
-  );
-  uniform(
-    'float',
-    'radius',
-    cl.map((c) => c.radius),
-  );
-  uniform(
-    'float',
-    'density',
-    cl.map((c) => c.density),
-  );
-  uniform(
-    'float',
-    'frizz',
-    cl.map((c) => c.frizz),
-  );
-  uniform(
-    'float',
-    'clump',
-    cl.map((c) => c.clump ?? 0),
-  );
-  uniform(
-    'int',
-    'seed',
-    cl.map((c) => c.seed | 0),
-  ); // uint32 as int32: read back with >>> 0
-  uniform(
-    'normal3f',
-    'rootNormal',
-    cl.map((c) => `(${c.rootNormal.map(exact).join(', ')})`),
-  );
-  vertex('float', 'twist', (c) => [...c.twist]);
-  vertex('int', 'pinned', (c) => c.points.map((_, i) => (c.pins.includes(i) ? 1 : 0)));
+    w.text(`] (\n            interpolation = "${f.per === 'vertex' ? 'vertex' : 'uniform'}"\n        )\n`);
+  }
+}
+
+/**
+ * What no primvar holds exactly, as custom properties of the curves (Blender keeps them, as
+ * custom properties of its hair curves, and writes them back): every cluster's every field in
+ * one JSON string, the next cluster id, the active colour, and each key of the fill setting.
+ */
+function writeHairProperties(w: ByteWriter, style: Hairstyle, activeColour: Colour | undefined): void {
+  const name = (n: string) => propertyNames(n)[0]!;
+  if (style.clusters.length) {
+    // one cluster per line, as a project file writes it (formats/project.ts)
+    w.text(`        custom string ${name(RECORD_PROPERTY)} = '''[`);
+    style.clusters.forEach((c, i) => {
+      w.text(i ? ',\n' : '\n')
+        .text(clusterJson(c))
+        .spill();
+    });
+    w.text("\n]'''\n");
+  }
+  w.text(`        custom double ${name(NEXT_ID_PROPERTY)} = ${exact(style.nextId)}\n`);
+  if (activeColour)
+    w.text(`        custom double3 ${name(ACTIVE_COLOUR_PROPERTY)} = (${activeColour.map(exact).join(', ')})\n`);
+  // every key of the fill setting, as it is: a setting added later round-trips without more code
+  for (const [k, v] of Object.entries(style.fill ?? {})) {
+    if (!/^[A-Za-z_][A-Za-z0-9_]*$/.test(k)) continue;
+    if (typeof v === 'boolean') w.text(`        custom bool ${name(FILL_PREFIX + k)} = ${v ? 1 : 0}\n`);
+    else if (typeof v === 'number' && Number.isFinite(v))
+      w.text(`        custom double ${name(FILL_PREFIX + k)} = ${exact(v)}\n`);
+  }
 }
 
 /** The .usda text as bytes (ASCII), whole. */
@@ -314,6 +324,7 @@ function writeUsd(input: ExportInput, curves: CurveBlocks, w: ByteWriter): void 
     w.text(' (\n            interpolation = "uniform"\n        )\n');
     writeRoots(w, curves);
     if (guides) writeClusterPrimvars(w, style);
+    writeHairProperties(w, style, input.activeColour);
     w.text('    }\n');
   }
   w.text('}\n');

@@ -3,10 +3,19 @@
 // (the stage's metersPerUnit and upAxis, every prim's transform), each curve's root snaps to
 // the surface, control points are resampled to 2 cm (a curve already in 2 cm segments is kept
 // as it is), and colours and cluster parameters come from hairsketch's primvars when present.
-import { type Cluster, type Colour, DEFAULT_COLOUR, makeCluster } from '../hair/cluster.ts';
-import { MAX_CLUSTERS, MAX_CONTROL_POINTS, SEGMENT_CM } from '../hair/constants.ts';
+import { type Cluster, type ClusterInput, type Colour, DEFAULT_COLOUR, makeCluster } from '../hair/cluster.ts';
+import {
+  clusterFromData,
+  clusterSchema,
+  HAIR_BUDGET,
+  MAX_CLUSTER_ID,
+  overBudget,
+  strandTotals,
+} from '../hair/cluster-schema.ts';
+import { MAX_CLUSTERS, MAX_CONTROL_POINTS, MAX_STRANDS, SEGMENT_CM } from '../hair/constants.ts';
 import { resample } from '../hair/curve.ts';
-import type { Hairstyle, SurfaceRef } from '../hair/hairstyle.ts';
+import { DEFAULT_FILL, type FillSetting, type Hairstyle, type SurfaceRef } from '../hair/hairstyle.ts';
+import { MAX_ROOT_OFFSET_CM, movedRoot, ROOT_SLACK_CM, rootsNote } from '../hair/roots.ts';
 import { sincos } from '../math/trig.ts';
 import type { Vec3 } from '../math/vec3.ts';
 import { defaultSurface } from '../surface/default-heads.ts';
@@ -15,7 +24,27 @@ import { type MeshError, type TriMesh, validateMesh } from '../surface/mesh.ts';
 import { Surface } from '../surface/surface.ts';
 import { defaultCamera } from '../view/camera.ts';
 import { meshHash } from '../formats/mesh-hash.ts';
-import type { EmbeddedMesh, Project } from '../formats/project.ts';
+import {
+  type EmbeddedMesh,
+  issuesText,
+  loadProject,
+  PROJECT_LIMITS,
+  type Project,
+  saveProject,
+} from '../formats/project.ts';
+import {
+  ACTIVE_COLOUR_PROPERTY,
+  CLUSTER_PRIMVARS,
+  type ClusterPrimvar,
+  FILL_PREFIX,
+  NEXT_ID_PROPERTY,
+  PRIMVAR_FIELDS,
+  primvarNames,
+  propertyNames,
+  RECORD_PROPERTY,
+  readClusterRecord,
+  sameAtFloat,
+} from '../formats/usd-hair.ts';
 import { framingCamera } from '../surface/built-surface.ts';
 import type { Units, UpAxis } from '../formats/units.ts';
 import { numbersOf, readUsda, textOf, tokensOf, type UsdaAttribute, UsdaError, type UsdaPrim } from './usda-reader.ts';
@@ -197,10 +226,20 @@ function readMeshes(found: Found, frame: Affine): TriMesh {
         }
       o += n;
     }
-    if (idx.length / 3 > 1_000_000) throw new UsdaError('the meshes have more than 1,000,000 triangles (the limit)');
+    if (idx.length / 3 > PROJECT_LIMITS.maxTriangles)
+      throw new UsdaError(
+        `the meshes have more than ${PROJECT_LIMITS.maxTriangles.toLocaleString('en')} triangles (the limit)`,
+      );
+    if (pos.length / 3 > PROJECT_LIMITS.maxVertices)
+      throw new UsdaError(
+        `the meshes have more than ${PROJECT_LIMITS.maxVertices.toLocaleString('en')} vertices (the limit)`,
+      );
   }
   try {
-    return validateMesh({ positions: new Float32Array(pos), indices: new Uint32Array(idx) }, 1_000_000);
+    return validateMesh(
+      { positions: new Float32Array(pos), indices: new Uint32Array(idx) },
+      PROJECT_LIMITS.maxTriangles,
+    );
   } catch (e) {
     throw new UsdaError(`its mesh: ${(e as MeshError).message}`);
   }
@@ -240,7 +279,20 @@ function perCurve(a: UsdaAttribute | undefined, curves: number, tuple: number): 
   return v.length === curves * tuple ? v : null;
 }
 
-const pv = (p: UsdaPrim, name: string): UsdaAttribute | undefined => p.attributes.get(`primvars:${name}`);
+/** The first of these attributes the prim has, and its name. */
+function firstOf(p: UsdaPrim, names: readonly string[]): { name: string; attr: UsdaAttribute } | undefined {
+  for (const name of names) {
+    const attr = p.attributes.get(name);
+    if (attr) return { name, attr };
+  }
+  return undefined;
+}
+
+const primvarOf = (p: UsdaPrim, f: ClusterPrimvar<keyof Cluster>) =>
+  firstOf(p, f.plain ? [`primvars:${f.name}`] : primvarNames(f.name));
+const propertyOf = (p: UsdaPrim, name: string) => firstOf(p, propertyNames(name))?.attr;
+const hasIds = (p: UsdaPrim): boolean => primvarOf(p, CLUSTER_PRIMVARS.id) !== undefined;
+const hasRecord = (p: UsdaPrim): boolean => propertyOf(p, RECORD_PROPERTY) !== undefined;
 
 function isTwoCm(pts: readonly Vec3[]): boolean {
   for (let i = 1; i < pts.length; i++) {
@@ -254,7 +306,352 @@ function isTwoCm(pts: readonly Vec3[]): boolean {
   return true;
 }
 
-/** Opens a .usda text as a project: its mesh (or the default head it is) and one cluster per curve. */
+/** A curves prim's curves in cm and +Y up: each curve's points, and the file's indices of them. */
+interface CurvesRead {
+  readonly prim: UsdaPrim;
+  /** The world transform's linear part (directions turn by it). */
+  readonly lin: Affine;
+  /** Number of points in the file (per-vertex primvars have one value each). */
+  readonly filePoints: number;
+  readonly curves: readonly { readonly points: Vec3[]; readonly at: readonly number[] }[];
+}
+
+function readCurves(prim: UsdaPrim, world: Affine, frame: Affine, before: number): CurvesRead {
+  const m = mul(frame, world);
+  const counts = numbersOf(prim.attributes.get('curveVertexCounts'), 1);
+  const pts = numbersOf(prim.attributes.get('points'), 3);
+  if (!counts || !pts) throw new UsdaError(`${prim.path}: BasisCurves need curveVertexCounts and points`);
+  const total = counts.reduce((a, b) => a + b, 0);
+  if (!counts.every((n) => Number.isInteger(n) && n >= 0) || total * 3 !== pts.length)
+    throw new UsdaError(`${prim.path}: curveVertexCounts add up to ${total} points, but it has ${pts.length / 3}`);
+  if (before + counts.length > MAX_CLUSTERS && (hasIds(prim) || !prim.attributes.has('primvars:clusterIndex')))
+    throw new UsdaError(
+      `it holds more than ${MAX_CLUSTERS.toLocaleString('en')} curves, the most clusters a hairstyle has; export guides, not every strand`,
+    );
+  const type = textOf(prim.attributes.get('type')) ?? 'cubic';
+  const basis = textOf(prim.attributes.get('basis')) ?? 'bezier';
+  const wrap = textOf(prim.attributes.get('wrap')) ?? 'nonperiodic';
+  if (wrap === 'periodic') throw new UsdaError(`${prim.path}: closed (periodic) curves are not hair`);
+  const curves: { points: Vec3[]; at: number[] }[] = [];
+  let o = 0;
+  for (const n of counts) {
+    const start = o;
+    o += n;
+    let at = Array.from({ length: n }, (_, k) => start + k);
+    if (type === 'cubic' && basis === 'bezier') at = at.filter((_, k) => k % 3 === 0);
+    else if (type === 'cubic' && wrap === 'nonperiodic' && basis === 'catmullRom' && n >= 4) at = at.slice(1, -1);
+    curves.push({ points: at.map((i) => apply(m, pts[i * 3]!, pts[i * 3 + 1]!, pts[i * 3 + 2]!)), at });
+  }
+  return {
+    prim,
+    lin: [m[0]!, m[1]!, m[2]!, 0, m[4]!, m[5]!, m[6]!, 0, m[8]!, m[9]!, m[10]!, 0],
+    filePoints: total,
+    curves,
+  };
+}
+
+const finite = (pts: readonly Vec3[]): boolean => pts.every((p) => p.every(Number.isFinite));
+
+function unit(v: Vec3): Vec3 {
+  const l = Math.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  return l > 1e-12 && Number.isFinite(l) ? [v[0] / l, v[1] / l, v[2] / l] : v;
+}
+
+/** Each curve's points within this of the record's (cm): the record's exact points are taken. */
+const RECORD_POINT_SLACK_CM = 1e-3;
+
+function samePoints(exact: unknown, read: readonly Vec3[]): exact is Vec3[] {
+  return (
+    Array.isArray(exact) &&
+    exact.length === read.length &&
+    exact.every(
+      (p, i) =>
+        Array.isArray(p) &&
+        p.length === 3 &&
+        p.every((v, k) => typeof v === 'number' && Math.abs(v - read[i]![k]!) <= RECORD_POINT_SLACK_CM),
+    )
+  );
+}
+
+/** A cluster from fields that may be exact (the record's, a file of ours): taken as they are when
+ * they obey every rule a project file enforces, otherwise repaired by makeCluster. */
+function clusterOf(fields: Record<string, unknown>): Cluster {
+  const f = { ...fields };
+  if (f.clump === 0) delete f.clump; // absent is 0, as makeCluster writes it
+  if (Array.isArray(f.strandLengths) && !f.strandLengths.some((x) => x < 1)) delete f.strandLengths;
+  const r = clusterSchema.safeParse(f);
+  return r.success ? clusterFromData(r.data) : makeCluster(f as unknown as ClusterInput);
+}
+
+/** How far the roots were moved, and where the first refused one is. */
+class RootRule {
+  moved = 0;
+  nearest = Infinity;
+  farthest = 0;
+  constructor(private readonly surface: Surface) {}
+
+  /**
+   * The curve with its root on the surface: within ROOT_SLACK_CM the root point alone is put on
+   * it (a file's rounding; `exact` curves are kept as they are), further off the whole curve is
+   * moved (its segments, twist and pins stay), beyond MAX_ROOT_OFFSET_CM it is refused.
+   */
+  onto(curve: Vec3[], where: string, exact: boolean): { points: Vec3[]; normal: Vec3 } {
+    const hit = this.surface.closestPoint(curve[0]!);
+    const p: Vec3 = [hit.point[0], hit.point[1], hit.point[2]];
+    if (hit.distance <= ROOT_SLACK_CM) {
+      if (!exact) curve[0] = p;
+      return { points: curve, normal: [...hit.normal] as Vec3 };
+    }
+    if (!(hit.distance <= MAX_ROOT_OFFSET_CM))
+      throw new UsdaError(
+        `${where}: its root is ${hit.distance.toFixed(2)} cm from the surface (more than ${MAX_ROOT_OFFSET_CM} cm): this hair was not made on this mesh`,
+      );
+    this.moved++;
+    this.nearest = Math.min(this.nearest, hit.distance);
+    this.farthest = Math.max(this.farthest, hit.distance);
+    const cl = movedRoot({ points: curve }, p);
+    return { points: cl.points as Vec3[], normal: [...hit.normal] as Vec3 };
+  }
+
+  note(): string | null {
+    return rootsNote({ clusters: [], moved: this.moved, nearest: this.nearest, farthest: this.farthest });
+  }
+}
+
+/** What the reading of one file found, beside its clusters. */
+interface Findings {
+  readonly notes: string[];
+  /** Cluster fields of ours no curve had (defaults used). */
+  readonly missing: Set<string>;
+  /** Fields a curve had that differ from the record (changed in another program: the file's value used). */
+  readonly changed: Set<string>;
+  resampled: number;
+  dropped: number;
+  blenderSpelling: boolean;
+}
+
+/** The record of a prim, by cluster id; null (with a note) when there is none or it cannot be read. */
+function recordOf(prim: UsdaPrim, f: Findings): Map<number, Record<string, unknown>> | null {
+  const all = recordClusters(prim, f);
+  if (!all) return null;
+  const byId = new Map<number, Record<string, unknown>>();
+  for (const c of all) if (typeof c.id === 'number' && !byId.has(c.id)) byId.set(c.id, c);
+  return byId;
+}
+
+function recordClusters(prim: UsdaPrim, f: Findings): Record<string, unknown>[] | null {
+  const a = propertyOf(prim, RECORD_PROPERTY);
+  if (!a) return null;
+  const text = textOf(a);
+  const r = text === undefined ? 'it is not a string' : readClusterRecord(text);
+  if (typeof r === 'string') {
+    f.notes.push(`the cluster record of ${prim.path} (hairsketch:clusters) is not read: ${r}`);
+    return null;
+  }
+  if (r.unknown.length)
+    f.notes.push(`the cluster record holds fields this hairsketch does not know (${r.unknown.join(', ')}): left out`);
+  return r.clusters;
+}
+
+/** Clusters from a curves prim with one curve per cluster: our guides (exact, or through Blender), or anyone's hair curves. */
+function guideClusters(c: CurvesRead, ours: boolean, rule: RootRule, f: Findings, out: Cluster[]): void {
+  const { prim } = c;
+  const nc = c.curves.length;
+  // every primvar of ours the prim has, checked for size
+  const values = new Map<string, number[]>();
+  for (const k of PRIMVAR_FIELDS) {
+    const spec = CLUSTER_PRIMVARS[k] as ClusterPrimvar<keyof Cluster>;
+    const found = primvarOf(prim, spec);
+    if (!found) continue;
+    if (found.name.startsWith('primvars:hairsketch_')) f.blenderSpelling = true;
+    const v =
+      spec.per === 'vertex'
+        ? ((n) => (n && n.length === c.filePoints * spec.tuple ? n : null))(numbersOf(found.attr, spec.tuple))
+        : perCurve(found.attr, nc, spec.tuple);
+    if (v) values.set(k, v);
+    else {
+      const n = numbersOf(found.attr)?.length;
+      f.notes.push(
+        `${found.name.slice(9)} is not read: ${n === undefined ? 'not numbers' : `${n} values`} for ${spec.per === 'vertex' ? `${c.filePoints} points` : `${nc} curves`}${spec.tuple > 1 ? ` (${spec.tuple} each)` : ''}`,
+      );
+    }
+  }
+  const record = recordOf(prim, f);
+  if (ours && !record && f.blenderSpelling)
+    f.notes.push(
+      'no exact record of the clusters in the file (hairsketch:clusters): parameters read at float precision',
+    );
+  const colour = perCurve(prim.attributes.get('primvars:displayColor'), nc, 3);
+
+  for (let ci = 0; ci < nc; ci++) {
+    const { points: read, at } = c.curves[ci]!;
+    if (read.length < 2 || !finite(read)) {
+      f.dropped++;
+      continue;
+    }
+    // what the file says for each field of ours
+    const file: Partial<Record<keyof Cluster, unknown>> = {};
+    for (const [k, v] of values) {
+      const spec = CLUSTER_PRIMVARS[k as keyof typeof CLUSTER_PRIMVARS] as ClusterPrimvar<keyof Cluster>;
+      const raw = spec.per === 'vertex' ? at.map((i) => v[i]!) : v.slice(ci * spec.tuple, (ci + 1) * spec.tuple);
+      let value = spec.read(raw);
+      if (spec.direction) {
+        const d = value as Vec3;
+        value = unit(apply(c.lin, d[0], d[1], d[2]));
+      }
+      file[k as keyof Cluster] = value;
+    }
+    if (!file.colour && colour) file.colour = [colour[ci * 3]!, colour[ci * 3 + 1]!, colour[ci * 3 + 2]!];
+    const fileId = file.id as number | undefined;
+    const rec = fileId !== undefined ? record?.get(fileId) : undefined;
+    const where = `${prim.path} curve ${ci}`;
+    // points: the record's exact ones while the curve still says them
+    const exact = rec !== undefined && samePoints(rec.points, read);
+    const placed = rule.onto(
+      exact ? (rec!.points as Vec3[]).map((p) => [p[0], p[1], p[2]] as Vec3) : read,
+      where,
+      exact,
+    );
+    let points = placed.points;
+    let perPoint = true; // twist and pins still belong to these points
+    if (!exact && !isTwoCm(points)) {
+      points = resample(points);
+      f.resampled++;
+      perPoint = false;
+    }
+    if (points.length < 2) {
+      f.dropped++;
+      continue;
+    }
+    if (points.length > MAX_CONTROL_POINTS)
+      f.notes.push(`a curve of ${prim.path} was cut at ${MAX_CONTROL_POINTS} points`);
+    const fields: Record<string, unknown> = { points: points.slice(0, MAX_CONTROL_POINTS) };
+    for (const k of PRIMVAR_FIELDS) {
+      if (k === 'id' || (!perPoint && (k === 'twist' || k === 'pins'))) continue;
+      const fv = file[k];
+      const rv = rec ? (rec[k] ?? (k === 'clump' ? 0 : undefined)) : undefined;
+      if (rv !== undefined && (fv === undefined || sameAtFloat(rv, fv))) fields[k] = rv;
+      else if (fv !== undefined) {
+        fields[k] = fv;
+        if (rv !== undefined) f.changed.add(CLUSTER_PRIMVARS[k].name);
+      } else if (ours) f.missing.add(CLUSTER_PRIMVARS[k].name);
+    }
+    if (rec?.strandLengths !== undefined) fields.strandLengths = rec.strandLengths;
+    fields.rootNormal ??= placed.normal;
+    fields.colour ??= DEFAULT_COLOUR;
+    let cid = fileId ?? 0;
+    if (!Number.isInteger(cid) || cid < 1 || cid > MAX_CLUSTER_ID || out.some((o) => o.id === cid)) cid = 0;
+    fields.id = cid || -1 - out.length; // numbered below once every file id is known
+    out.push(clusterOf(fields));
+  }
+}
+
+/**
+ * Clusters from a strands file of ours (one curve per strand, `clusterIndex` per curve) without a
+ * cluster record: each cluster's strands are the run of curves with its index (clusters first, in
+ * order; the fill's strands follow), its curve their mean, its radius how far their roots spread,
+ * its density their number. Returns how many fill strands there were.
+ */
+function strandClusters(c: CurvesRead, rule: RootRule, f: Findings, out: Cluster[]): number {
+  const nc = c.curves.length;
+  const index = perCurve(c.prim.attributes.get('primvars:clusterIndex'), nc, 1)!;
+  const colour = perCurve(c.prim.attributes.get('primvars:displayColor'), nc, 3);
+  const runs: { index: number; curves: number[] }[] = [];
+  let fill = 0;
+  for (let k = 0; k < nc; k++) {
+    const i = index[k]!;
+    const last = runs[runs.length - 1];
+    if (fill === 0 && last && i === last.index) last.curves.push(k);
+    else if (fill === 0 && (!last || i > last.index) && Number.isInteger(i) && i >= 0)
+      runs.push({ index: i, curves: [k] });
+    else fill++;
+  }
+  if (runs.length > MAX_CLUSTERS)
+    throw new UsdaError(
+      `its strands belong to ${runs.length} clusters; the limit is ${MAX_CLUSTERS.toLocaleString('en')}`,
+    );
+  for (const run of runs) {
+    const n = c.curves[run.curves[0]!]!.points.length;
+    const strands = run.curves.map((k) => c.curves[k]!.points).filter((p) => p.length === n && finite(p));
+    if (n < 2 || strands.length === 0) {
+      f.dropped++;
+      continue;
+    }
+    const mean: Vec3[] = [];
+    for (let j = 0; j < n; j++) {
+      let x = 0,
+        y = 0,
+        z = 0;
+      for (const s of strands) {
+        x += s[j]![0];
+        y += s[j]![1];
+        z += s[j]![2];
+      }
+      mean.push([x / strands.length, y / strands.length, z / strands.length]);
+    }
+    const placed = rule.onto(mean, `${c.prim.path} cluster ${run.index}`, false);
+    const root = placed.points[0]!;
+    const spread = Math.max(
+      ...strands.map((s) => Math.hypot(s[0]![0] - root[0], s[0]![1] - root[1], s[0]![2] - root[2])),
+    );
+    const points = resample(placed.points);
+    if (points.length < 2) {
+      f.dropped++;
+      continue;
+    }
+    const k0 = run.curves[0]!;
+    out.push(
+      makeCluster({
+        id: run.index + 1,
+        points,
+        radius: spread,
+        density: Math.min(1, strands.length / MAX_STRANDS),
+        rootNormal: placed.normal,
+        colour: colour ? [colour[k0 * 3]!, colour[k0 * 3 + 1]!, colour[k0 * 3 + 2]!] : DEFAULT_COLOUR,
+      }),
+    );
+  }
+  f.notes.push(
+    `${out.length} clusters rebuilt from the ${nc - fill} strands of ${c.prim.path} (no guides or cluster record in it): curves from the strands' mean, radius and density estimated; no twist, frizz, clump, pins, seeds or strand cuts`,
+  );
+  return fill;
+}
+
+/** The hairstyle's settings a file of ours carries (next id, active colour, fill), each checked. */
+function settingsOf(prim: UsdaPrim | undefined, ours: boolean, f: Findings) {
+  const num = (name: string): number | undefined => {
+    const v = prim ? propertyOf(prim, name)?.value : undefined;
+    return typeof v === 'number' ? v : undefined;
+  };
+  const nextId = num(NEXT_ID_PROPERTY);
+  const colourAttr = prim ? propertyOf(prim, ACTIVE_COLOUR_PROPERTY) : undefined;
+  const col = numbersOf(colourAttr, 3);
+  let activeColour: Colour | undefined;
+  if (col && col.length === 3 && col.every((v) => v >= 0 && v <= 1)) activeColour = [col[0]!, col[1]!, col[2]!];
+  else if (colourAttr) f.notes.push('hairsketch:activeColour is not read (expected 3 numbers from 0 to 1)');
+  // every key under fill:, booleans and numbers
+  const fill: Record<string, boolean | number> = {};
+  for (const [name, a] of prim?.attributes ?? []) {
+    const key = propertyNames(FILL_PREFIX)
+      .map((p) => (name.startsWith(p) ? name.slice(p.length) : null))
+      .find((k) => k);
+    if (!key || key in fill) continue;
+    if (a.type === 'bool' && (typeof a.value === 'boolean' || typeof a.value === 'number'))
+      fill[key] = a.value === true || a.value === 1;
+    else if (typeof a.value === 'number' && Number.isFinite(a.value)) fill[key] = a.value;
+    else f.notes.push(`hairsketch:fill:${key} is not read (expected a number or a bool)`);
+  }
+  let setting: FillSetting | undefined;
+  if (Object.keys(fill).length) {
+    if (typeof fill.on !== 'boolean' || typeof fill.density !== 'number' || !(fill.density >= 0 && fill.density <= 1))
+      f.notes.push('the fill setting is not read (it needs fill:on, a bool, and fill:density, 0 to 1): fill off');
+    else setting = fill as unknown as FillSetting;
+  } else if (ours && prim && nextId === undefined)
+    f.notes.push('the file holds no fill setting (an older hairsketch wrote it): fill off');
+  return { nextId, activeColour, fill: setting };
+}
+
+/** Opens a .usda text as a project: its mesh (or the default head it is) and its hair as clusters. */
 export function importUsdGuides(text: string, fileName: string): GuidesImport {
   const layer = readUsda(text);
   const found: Found = { meshes: [], curves: [], skipped: [] };
@@ -272,106 +669,113 @@ export function importUsdGuides(text: string, fileName: string): GuidesImport {
   if (unread.length) notes.push(`not read: ${unread.join(', ')}`);
   const head = defaultHeadOf(mesh);
   const surface = head ? head.surface : new Surface(mesh);
-  const ours = found.curves.some(({ prim }) => pv(prim, 'hairsketch:clusterId'));
+  const rule = new RootRule(surface);
+  const f: Findings = {
+    notes,
+    missing: new Set(),
+    changed: new Set(),
+    resampled: 0,
+    dropped: 0,
+    blenderSpelling: false,
+  };
 
+  // What the file is: guides of ours (a curve per cluster with its id), a strands file of ours
+  // (its cluster record, or one curve per strand with its cluster's index), or anyone's hair curves.
+  const guides = found.curves.filter(({ prim }) => hasIds(prim));
+  const recorded = found.curves.find(({ prim }) => hasRecord(prim));
+  const indexed = found.curves.filter(({ prim }) => prim.attributes.has('primvars:clusterIndex'));
+  const kind = guides.length ? 'guides' : recorded ? 'recorded' : indexed.length ? 'strands' : 'curves';
   const clusters: Cluster[] = [];
-  const usedIds = new Set<number>();
-  let resampled = 0,
-    dropped = 0;
-  for (const { prim, world } of found.curves) {
-    // hairsketch's own file: its guides hold the clusters; its strands prim is not more clusters
-    if (ours && !pv(prim, 'hairsketch:clusterId')) continue;
-    const m = mul(frame, world);
-    const counts = numbersOf(prim.attributes.get('curveVertexCounts'), 1);
-    const pts = numbersOf(prim.attributes.get('points'), 3);
-    if (!counts || !pts) throw new UsdaError(`${prim.path}: BasisCurves need curveVertexCounts and points`);
-    if (counts.reduce((a, b) => a + b, 0) * 3 !== pts.length)
+  let fillStrands = 0;
+  let settingsPrim: UsdaPrim | undefined;
+  if (kind === 'recorded') {
+    // a strands file of ours: the clusters are in its record, exactly (the strands are made from them)
+    const { prim } = recorded!;
+    settingsPrim = prim;
+    const all = recordClusters(prim, f);
+    if (!all)
+      throw new UsdaError(`${prim.path}: its cluster record cannot be read, and a strands file holds no guides`);
+    if (all.length > MAX_CLUSTERS)
       throw new UsdaError(
-        `${prim.path}: curveVertexCounts add up to ${counts.reduce((a, b) => a + b, 0)} points, but it has ${pts.length / 3}`,
+        `its cluster record holds ${all.length} clusters; the limit is ${MAX_CLUSTERS.toLocaleString('en')}`,
       );
-    if (clusters.length + counts.length > MAX_CLUSTERS)
-      throw new UsdaError(
-        `it holds more than ${MAX_CLUSTERS.toLocaleString('en')} curves, the most clusters a hairstyle has; export guides, not every strand`,
+    all.forEach((raw, i) => {
+      const r = clusterSchema.safeParse(raw);
+      if (!r.success)
+        throw new UsdaError(
+          `${prim.path}: its cluster record's ${issuesText(raw, r.error.issues).replace(/^/, `cluster ${i}: `)}`,
+        );
+      const c = clusterFromData(r.data);
+      const placed = rule.onto(
+        c.points.map((p) => [p[0], p[1], p[2]] as Vec3),
+        `${prim.path} cluster ${i}`,
+        true,
       );
-    const type = textOf(prim.attributes.get('type')) ?? 'cubic';
-    const basis = textOf(prim.attributes.get('basis')) ?? 'bezier';
-    const wrap = textOf(prim.attributes.get('wrap')) ?? 'nonperiodic';
-    if (wrap === 'periodic') throw new UsdaError(`${prim.path}: closed (periodic) curves are not hair`);
-    const nc = counts.length;
-    const id = perCurve(pv(prim, 'hairsketch:clusterId'), nc, 1);
-    const colour = perCurve(pv(prim, 'displayColor'), nc, 3);
-    const normal = perCurve(pv(prim, 'hairsketch:rootNormal'), nc, 3);
-    const num = (name: string) => perCurve(pv(prim, `hairsketch:${name}`), nc, 1);
-    const [radius, density, frizz, clump, seed] = ['radius', 'density', 'frizz', 'clump', 'seed'].map(num);
-    const twist = numbersOf(pv(prim, 'hairsketch:twist'), 1);
-    const pinned = numbersOf(pv(prim, 'hairsketch:pinned'), 1);
-    const perVertex = (v: number[] | null) => (v && v.length === pts.length / 3 ? v : null);
-    const tw = perVertex(twist),
-      pin = perVertex(pinned);
-    const lin = [m[0]!, m[1]!, m[2]!, 0, m[4]!, m[5]!, m[6]!, 0, m[8]!, m[9]!, m[10]!, 0];
-    let o = 0;
-    for (let c = 0; c < nc; c++) {
-      const n = counts[c]!;
-      const start = o;
-      o += n;
-      let idxs = Array.from({ length: n }, (_, k) => start + k);
-      if (type === 'cubic' && basis === 'bezier') idxs = idxs.filter((_, k) => k % 3 === 0);
-      else if (type === 'cubic' && wrap === 'nonperiodic' && basis === 'catmullRom' && n >= 4) idxs = idxs.slice(1, -1);
-      let curve = idxs.map((i) => apply(m, pts[i * 3]!, pts[i * 3 + 1]!, pts[i * 3 + 2]!));
-      if (curve.length < 2 || !curve.every((p) => p.every(Number.isFinite))) {
-        dropped++;
-        continue;
-      }
-      const hit = surface.closestPoint(curve[0]!);
-      curve[0] = [hit.point[0], hit.point[1], hit.point[2]];
-      let twists = tw ? idxs.map((i) => tw[i]!) : undefined;
-      let pins = pin ? idxs.flatMap((i, k) => (pin[i] ? [k] : [])) : undefined;
-      if (!isTwoCm(curve)) {
-        curve = resample(curve);
-        resampled++;
-        twists = undefined; // they were per old point
-        pins = undefined;
-      }
-      if (curve.length < 2) {
-        dropped++;
-        continue;
-      }
-      if (curve.length > MAX_CONTROL_POINTS)
-        notes.push(`a curve of ${prim.path} was cut at ${MAX_CONTROL_POINTS} points`);
-      let cid = id ? id[c]! : 0;
-      if (!Number.isInteger(cid) || cid < 1 || cid > 2 ** 31 || usedIds.has(cid)) cid = 0;
-      const rn = normal
-        ? apply(lin, normal[c * 3]!, normal[c * 3 + 1]!, normal[c * 3 + 2]!)
-        : ([...hit.normal] as Vec3);
-      const col: Colour = colour ? [colour[c * 3]!, colour[c * 3 + 1]!, colour[c * 3 + 2]!] : DEFAULT_COLOUR;
-      clusters.push(
-        makeCluster({
-          id: cid || -1 - clusters.length, // numbered below once every file id is known
-          points: curve,
-          ...(twists ? { twist: twists } : {}),
-          ...(pins ? { pins } : {}),
-          ...(radius ? { radius: radius[c]! } : {}),
-          ...(density ? { density: density[c]! } : {}),
-          ...(frizz ? { frizz: frizz[c]! } : {}),
-          ...(clump ? { clump: clump[c]! } : {}),
-          ...(seed ? { seed: seed[c]! >>> 0 } : {}),
-          colour: col,
-          rootNormal: rn,
-        }),
-      );
-      if (cid) usedIds.add(cid);
+      clusters.push(placed.points[0] === c.points[0] ? c : { ...c, points: placed.points });
+    });
+    const strands = readCurves(prim, recorded!.world, frame, 0).curves.length;
+    notes.push(
+      `${clusters.length} clusters from the record hairsketch wrote with these ${strands} strands (the strands themselves are made again from them)`,
+    );
+  } else {
+    const prims = kind === 'guides' ? guides : kind === 'strands' ? indexed.slice(0, 1) : found.curves;
+    settingsPrim = prims[0]?.prim;
+    for (const { prim, world } of prims) {
+      const c = readCurves(prim, world, frame, clusters.length);
+      if (kind === 'strands') fillStrands += strandClusters(c, rule, f, clusters);
+      else guideClusters(c, kind === 'guides', rule, f, clusters);
     }
+    if (kind === 'strands' && indexed.length > 1) notes.push(`only the strands of ${indexed[0]!.prim.path} are read`);
   }
   if (clusters.length === 0) throw new UsdaError('none of its curves has two points 1 cm apart or more');
-  let next = Math.max(0, ...usedIds) + 1;
-  const numbered = clusters.map((c) => (c.id > 0 ? c : { ...c, id: next++, seed: ours ? c.seed : seedOf(next - 1) }));
-  if (resampled) notes.push(`${resampled} curve${resampled > 1 ? 's' : ''} resampled to 2 cm segments`);
-  if (dropped) notes.push(`${dropped} curve${dropped > 1 ? 's' : ''} shorter than 1 cm left out`);
+  if (kind === 'curves')
+    notes.push('hair curves from another program: each curve is a cluster with the default parameters');
+
+  // cluster ids: the file's where it has them, the rest numbered after them
+  let next = Math.max(0, ...clusters.map((c) => c.id)) + 1;
+  const numbered = clusters.map((c) =>
+    c.id > 0 ? c : { ...c, id: next++, seed: kind === 'guides' ? c.seed : seedOf(next - 1) },
+  );
+  const settings = settingsOf(settingsPrim, kind === 'guides' || kind === 'recorded', f);
+  if (settings.nextId !== undefined) {
+    if (Number.isInteger(settings.nextId) && settings.nextId >= next && settings.nextId <= MAX_CLUSTER_ID + 1)
+      next = settings.nextId;
+    else notes.push(`hairsketch:nextId ${settings.nextId} is not read (it must be an integer above every cluster id)`);
+  }
+  let fill = settings.fill;
+  if (!fill && fillStrands > 0) {
+    fill = DEFAULT_FILL;
+    notes.push(`its ${fillStrands} fill strands are not read: fill turned on at density ${DEFAULT_FILL.density}`);
+  }
+  if (f.missing.size) notes.push(`not in the file, so the defaults are used: ${[...f.missing].join(', ')}`);
+  if (f.changed.size)
+    notes.push(
+      `changed since hairsketch wrote the file (the file's values used, at its precision): ${[...f.changed].join(', ')}`,
+    );
+  const moved = rule.note();
+  if (moved) notes.push(moved);
+  if (f.resampled)
+    notes.push(
+      `${f.resampled} curve${f.resampled > 1 ? 's' : ''} resampled to 2 cm segments${kind === 'guides' ? ' (their twist and pins dropped)' : ''}`,
+    );
+  if (f.dropped) notes.push(`${f.dropped} curve${f.dropped > 1 ? 's' : ''} shorter than 1 cm left out`);
+
+  // the limits a project load checks, said for what this file is
+  const budget = overBudget(numbered);
+  if (budget) {
+    const t = strandTotals(numbered);
+    throw new UsdaError(
+      kind === 'curves'
+        ? `its ${numbered.length} curves, as clusters of ${Math.round(t.strands / numbered.length)} strands each, make ${t.strands} strands; a hairstyle holds at most ${HAIR_BUDGET.maxStrands} (and ${HAIR_BUDGET.maxStrandPoints} strand points): open guide curves (one per lock), not every strand`
+        : budget.replace(/^clusters: /, ''),
+    );
+  }
 
   const style: Hairstyle = {
     surface: head ? head.ref : { kind: 'mesh', name: fileName, hash: meshHash(mesh) },
     clusters: numbered,
     nextId: next,
+    ...(fill ? { fill } : {}),
   };
   const embedded: EmbeddedMesh | undefined = head
     ? undefined
@@ -380,9 +784,14 @@ export function importUsdGuides(text: string, fileName: string): GuidesImport {
   const project: Project = {
     style,
     camera,
-    activeColour: numbered[0]!.colour,
+    activeColour: settings.activeColour ?? numbered[0]!.colour,
     ...(embedded ? { mesh: embedded } : {}),
   };
+  // never a project that Load would refuse: it must save and load again
+  const again = loadProject(saveProject(project));
+  if (!again.ok) throw new UsdaError(`the hairstyle it holds is not one hairsketch can open: ${again.error}`);
+  const lost = Object.keys(fill ?? {}).filter((k) => !(k in (again.project.style.fill ?? {})));
+  if (lost.length) notes.push(`fill ${lost.join(', ')}: not kept in project files by this hairsketch`);
   return { project, notes };
 }
 
