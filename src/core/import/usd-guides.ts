@@ -12,7 +12,7 @@ import {
   overBudget,
   strandTotals,
 } from '../hair/cluster-schema.ts';
-import { MAX_CLUSTERS, MAX_CONTROL_POINTS, MAX_STRANDS, SEGMENT_CM } from '../hair/constants.ts';
+import { MAX_CLUSTERS, MAX_CONTROL_POINTS, MAX_COORDINATE_CM, MAX_STRANDS, SEGMENT_CM } from '../hair/constants.ts';
 import { resample } from '../hair/curve.ts';
 import { DEFAULT_FILL, type FillSetting, type Hairstyle, type SurfaceRef } from '../hair/hairstyle.ts';
 import { MAX_ROOT_OFFSET_CM, movedRoot, ROOT_SLACK_CM, rootsNote } from '../hair/roots.ts';
@@ -22,7 +22,7 @@ import { defaultSurface } from '../surface/default-heads.ts';
 import { headRef } from '../profile/profile.ts';
 import { type MeshError, type TriMesh, validateMesh } from '../surface/mesh.ts';
 import { Surface } from '../surface/surface.ts';
-import { defaultCamera } from '../view/camera.ts';
+import { type Camera, defaultCamera } from '../view/camera.ts';
 import { meshHash } from '../formats/mesh-hash.ts';
 import {
   type EmbeddedMesh,
@@ -213,7 +213,14 @@ function readMeshes(found: Found, frame: Affine): TriMesh {
       throw new UsdaError(`${prim.path}: a Mesh needs points, faceVertexCounts and faceVertexIndices`);
     const nv = pts.length / 3;
     const base = pos.length / 3;
-    for (let i = 0; i < pts.length; i += 3) pos.push(...apply(m, pts[i]!, pts[i + 1]!, pts[i + 2]!));
+    for (let i = 0; i < pts.length; i += 3) {
+      const p = apply(m, pts[i]!, pts[i + 1]!, pts[i + 2]!);
+      if (!within(p))
+        throw new UsdaError(
+          `${prim.path}: vertex ${i / 3} is at (${p.map((v) => +v.toPrecision(6)).join(', ')}) cm; coordinates are within ±${MAX_COORDINATE_CM} cm`,
+        );
+      pos.push(...p);
+    }
     let o = 0;
     for (const n of counts) {
       if (!Number.isInteger(n) || n < 0 || o + n > fvi.length)
@@ -271,7 +278,9 @@ function perCurve(a: UsdaAttribute | undefined, curves: number, tuple: number): 
   const v = numbersOf(a, tuple);
   if (!v) return null;
   const interp = a!.meta.interpolation;
-  if (interp === 'constant' || v.length === tuple) {
+  // a primvar without interpolation is constant (USD's default): one value for every curve
+  if (interp === 'constant' || interp === undefined) {
+    if (v.length < tuple) return null;
     const out: number[] = [];
     for (let c = 0; c < curves; c++) out.push(...v.slice(0, tuple));
     return out;
@@ -351,6 +360,17 @@ function readCurves(prim: UsdaPrim, world: Affine, frame: Affine, before: number
 }
 
 const finite = (pts: readonly Vec3[]): boolean => pts.every((p) => p.every(Number.isFinite));
+/** Within the coordinates a project holds (finite). */
+const within = (p: Vec3): boolean => p.every((v) => Math.abs(v) <= MAX_COORDINATE_CM);
+
+/** Refuses a curve with a point outside the coordinates a project holds (before anything is made of it). */
+function checkWithin(pts: readonly Vec3[], where: string): void {
+  const bad = pts.findIndex((p) => !within(p));
+  if (bad >= 0)
+    throw new UsdaError(
+      `${where}: point ${bad} is at (${pts[bad]!.map((v) => +v.toPrecision(6)).join(', ')}) cm; coordinates are within ±${MAX_COORDINATE_CM} cm`,
+    );
+}
 
 function unit(v: Vec3): Vec3 {
   const l = Math.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
@@ -425,17 +445,32 @@ interface Findings {
   readonly missing: Set<string>;
   /** Fields a curve had that differ from the record (changed in another program: the file's value used). */
   readonly changed: Set<string>;
+  /** Cluster ids the file gave, so far. */
+  readonly ids: Set<number>;
+  /** Clusters whose seed the file did not give (a renumbered one gets its new id's). */
+  readonly unseeded: WeakSet<Cluster>;
   resampled: number;
   dropped: number;
+  /** Curves cut at MAX_CONTROL_POINTS. */
+  cut: number;
   blenderSpelling: boolean;
 }
 
 /** The record of a prim, by cluster id; null (with a note) when there is none or it cannot be read. */
-function recordOf(prim: UsdaPrim, f: Findings): Map<number, Record<string, unknown>> | null {
+function recordOf(prim: UsdaPrim, f: Findings): Map<number, Cluster> | null {
   const all = recordClusters(prim, f);
   if (!all) return null;
-  const byId = new Map<number, Record<string, unknown>>();
-  for (const c of all) if (typeof c.id === 'number' && !byId.has(c.id)) byId.set(c.id, c);
+  const byId = new Map<number, Cluster>();
+  const bad: string[] = [];
+  all.forEach((raw, i) => {
+    const r = clusterSchema.safeParse(raw);
+    if (!r.success) bad.push(`cluster ${i}: ${issuesText(raw, r.error.issues)}`);
+    else if (!byId.has(r.data.id)) byId.set(r.data.id, clusterFromData(r.data));
+  });
+  if (bad.length)
+    f.notes.push(
+      `${bad.length} of the clusters in its record are not read (${bad[0]}${bad.length > 1 ? '; ...' : ''}): their curves' own values used`,
+    );
   return byId;
 }
 
@@ -481,7 +516,6 @@ function guideClusters(c: CurvesRead, ours: boolean, rule: RootRule, f: Findings
     f.notes.push(
       'no exact record of the clusters in the file (hairsketch:clusters): parameters read at float precision',
     );
-  const colour = perCurve(prim.attributes.get('primvars:displayColor'), nc, 3);
 
   for (let ci = 0; ci < nc; ci++) {
     const { points: read, at } = c.curves[ci]!;
@@ -489,6 +523,7 @@ function guideClusters(c: CurvesRead, ours: boolean, rule: RootRule, f: Findings
       f.dropped++;
       continue;
     }
+    checkWithin(read, `${prim.path} curve ${ci}`);
     // what the file says for each field of ours
     const file: Partial<Record<keyof Cluster, unknown>> = {};
     for (const [k, v] of values) {
@@ -501,17 +536,12 @@ function guideClusters(c: CurvesRead, ours: boolean, rule: RootRule, f: Findings
       }
       file[k as keyof Cluster] = value;
     }
-    if (!file.colour && colour) file.colour = [colour[ci * 3]!, colour[ci * 3 + 1]!, colour[ci * 3 + 2]!];
     const fileId = file.id as number | undefined;
     const rec = fileId !== undefined ? record?.get(fileId) : undefined;
     const where = `${prim.path} curve ${ci}`;
     // points: the record's exact ones while the curve still says them
     const exact = rec !== undefined && samePoints(rec.points, read);
-    const placed = rule.onto(
-      exact ? (rec!.points as Vec3[]).map((p) => [p[0], p[1], p[2]] as Vec3) : read,
-      where,
-      exact,
-    );
+    const placed = rule.onto(exact ? rec.points.map((p) => [p[0], p[1], p[2]] as Vec3) : read, where, exact);
     let points = placed.points;
     let perPoint = true; // twist and pins still belong to these points
     if (!exact && !isTwoCm(points)) {
@@ -523,13 +553,12 @@ function guideClusters(c: CurvesRead, ours: boolean, rule: RootRule, f: Findings
       f.dropped++;
       continue;
     }
-    if (points.length > MAX_CONTROL_POINTS)
-      f.notes.push(`a curve of ${prim.path} was cut at ${MAX_CONTROL_POINTS} points`);
+    if (points.length > MAX_CONTROL_POINTS) f.cut++;
     const fields: Record<string, unknown> = { points: points.slice(0, MAX_CONTROL_POINTS) };
     for (const k of PRIMVAR_FIELDS) {
       if (k === 'id' || (!perPoint && (k === 'twist' || k === 'pins'))) continue;
       const fv = file[k];
-      const rv = rec ? (rec[k] ?? (k === 'clump' ? 0 : undefined)) : undefined;
+      const rv: unknown = rec ? (rec[k] ?? (k === 'clump' ? 0 : undefined)) : undefined;
       if (rv !== undefined && (fv === undefined || sameAtFloat(rv, fv))) fields[k] = rv;
       else if (fv !== undefined) {
         fields[k] = fv;
@@ -540,9 +569,11 @@ function guideClusters(c: CurvesRead, ours: boolean, rule: RootRule, f: Findings
     fields.rootNormal ??= placed.normal;
     fields.colour ??= DEFAULT_COLOUR;
     let cid = fileId ?? 0;
-    if (!Number.isInteger(cid) || cid < 1 || cid > MAX_CLUSTER_ID || out.some((o) => o.id === cid)) cid = 0;
-    fields.id = cid || -1 - out.length; // numbered below once every file id is known
-    out.push(clusterOf(fields));
+    if (!Number.isInteger(cid) || cid < 1 || cid > MAX_CLUSTER_ID || f.ids.has(cid)) cid = 0;
+    const cluster = clusterOf({ ...fields, id: cid || 1 });
+    if (fields.seed === undefined) f.unseeded.add(cluster);
+    if (cid) f.ids.add(cid);
+    out.push(cid ? cluster : { ...cluster, id: -1 - out.length }); // numbered once every file id is known
   }
 }
 
@@ -573,6 +604,7 @@ function strandClusters(c: CurvesRead, rule: RootRule, f: Findings, out: Cluster
   for (const run of runs) {
     const n = c.curves[run.curves[0]!]!.points.length;
     const strands = run.curves.map((k) => c.curves[k]!.points).filter((p) => p.length === n && finite(p));
+    for (const s of strands) checkWithin(s, `${c.prim.path} cluster ${run.index}`);
     if (n < 2 || strands.length === 0) {
       f.dropped++;
       continue;
@@ -591,9 +623,10 @@ function strandClusters(c: CurvesRead, rule: RootRule, f: Findings, out: Cluster
     }
     const placed = rule.onto(mean, `${c.prim.path} cluster ${run.index}`, false);
     const root = placed.points[0]!;
-    const spread = Math.max(
-      ...strands.map((s) => Math.hypot(s[0]![0] - root[0], s[0]![1] - root[1], s[0]![2] - root[2])),
-    );
+    // roots lie uniformly in the disc of the radius: their mean squared distance is r^2 / 2
+    let d2 = 0;
+    for (const s of strands) d2 += (s[0]![0] - root[0]) ** 2 + (s[0]![1] - root[1]) ** 2 + (s[0]![2] - root[2]) ** 2;
+    const spread = Math.sqrt((2 * d2) / strands.length);
     const points = resample(placed.points);
     if (points.length < 2) {
       f.dropped++;
@@ -674,8 +707,11 @@ export function importUsdGuides(text: string, fileName: string): GuidesImport {
     notes,
     missing: new Set(),
     changed: new Set(),
+    ids: new Set(),
+    unseeded: new WeakSet(),
     resampled: 0,
     dropped: 0,
+    cut: 0,
     blenderSpelling: false,
   };
 
@@ -713,7 +749,7 @@ export function importUsdGuides(text: string, fileName: string): GuidesImport {
       );
       clusters.push(placed.points[0] === c.points[0] ? c : { ...c, points: placed.points });
     });
-    const strands = readCurves(prim, recorded!.world, frame, 0).curves.length;
+    const strands = numbersOf(prim.attributes.get('curveVertexCounts'), 1)?.length ?? 0;
     notes.push(
       `${clusters.length} clusters from the record hairsketch wrote with these ${strands} strands (the strands themselves are made again from them)`,
     );
@@ -733,9 +769,11 @@ export function importUsdGuides(text: string, fileName: string): GuidesImport {
 
   // cluster ids: the file's where it has them, the rest numbered after them
   let next = Math.max(0, ...clusters.map((c) => c.id)) + 1;
-  const numbered = clusters.map((c) =>
-    c.id > 0 ? c : { ...c, id: next++, seed: kind === 'guides' ? c.seed : seedOf(next - 1) },
-  );
+  const numbered = clusters.map((c) => {
+    if (c.id > 0) return c;
+    const id = next++;
+    return { ...c, id, seed: f.unseeded.has(c) ? seedOf(id) : c.seed };
+  });
   const settings = settingsOf(settingsPrim, kind === 'guides' || kind === 'recorded', f);
   if (settings.nextId !== undefined) {
     if (Number.isInteger(settings.nextId) && settings.nextId >= next && settings.nextId <= MAX_CLUSTER_ID + 1)
@@ -757,6 +795,10 @@ export function importUsdGuides(text: string, fileName: string): GuidesImport {
   if (f.resampled)
     notes.push(
       `${f.resampled} curve${f.resampled > 1 ? 's' : ''} resampled to 2 cm segments${kind === 'guides' ? ' (their twist and pins dropped)' : ''}`,
+    );
+  if (f.cut)
+    notes.push(
+      `${f.cut} curve${f.cut > 1 ? 's' : ''} cut at ${MAX_CONTROL_POINTS} control points (the most a cluster has)`,
     );
   if (f.dropped) notes.push(`${f.dropped} curve${f.dropped > 1 ? 's' : ''} shorter than 1 cm left out`);
 
@@ -780,7 +822,7 @@ export function importUsdGuides(text: string, fileName: string): GuidesImport {
   const embedded: EmbeddedMesh | undefined = head
     ? undefined
     : { mesh, name: fileName, sourceUnits: units, sourceUpAxis: upAxis };
-  const camera = framingCamera(surface.mesh, defaultCamera());
+  const camera = nearEnough(framingCamera(surface.mesh, defaultCamera()));
   const project: Project = {
     style,
     camera,
@@ -793,6 +835,18 @@ export function importUsdGuides(text: string, fileName: string): GuidesImport {
   const lost = Object.keys(fill ?? {}).filter((k) => !(k in (again.project.style.fill ?? {})));
   if (lost.length) notes.push(`fill ${lost.join(', ')}: not kept in project files by this hairsketch`);
   return { project, notes };
+}
+
+/** The camera, its eye moved towards the target until within the coordinates a project holds (a huge mesh). */
+function nearEnough(c: Camera): Camera {
+  const d = c.eye.map((v, i) => v - c.target[i]!) as unknown as Vec3;
+  let s = 1;
+  for (let i = 0; i < 3; i++)
+    if (Math.abs(c.eye[i]!) > MAX_COORDINATE_CM && d[i] !== 0)
+      s = Math.min(s, (Math.sign(d[i]) * MAX_COORDINATE_CM - c.target[i]!) / d[i]!);
+  if (s === 1) return c;
+  const eye: Vec3 = [c.target[0] + d[0] * s, c.target[1] + d[1] * s, c.target[2] + d[2] * s];
+  return { ...c, eye };
 }
 
 /** The seed makeCluster gives a cluster of this id (curves from other tools carry none). */
