@@ -59,27 +59,13 @@ type PrimvarFields = Exclude<keyof Cluster, 'points' | 'strandLengths'>;
  */
 export const CLUSTER_PRIMVARS: { readonly [K in PrimvarFields]-?: ClusterPrimvar<K> } = {
   id: { name: 'clusterId', type: 'int', per: 'curve', tuple: 1, write: (c) => [c.id], read: (v) => v[0]! },
-  twist: { name: 'twist', type: 'float', per: 'vertex', tuple: 1, write: (c) => c.twist, read: (v) => [...v] },
   radius: { name: 'radius', type: 'float', per: 'curve', tuple: 1, write: (c) => [c.radius], read: (v) => v[0]! },
   density: { name: 'density', type: 'float', per: 'curve', tuple: 1, write: (c) => [c.density], read: (v) => v[0]! },
   frizz: { name: 'frizz', type: 'float', per: 'curve', tuple: 1, write: (c) => [c.frizz], read: (v) => v[0]! },
-  colour: {
-    name: 'displayColor',
-    plain: true,
-    type: 'color3f',
-    per: 'curve',
-    tuple: 3,
-    write: (c) => c.colour,
-    read: (v) => [v[0]!, v[1]!, v[2]!] as Colour,
-  },
-  pins: {
-    name: 'pinned',
-    type: 'int',
-    per: 'vertex',
-    tuple: 1,
-    write: (c) => c.points.map((_, i) => (c.pins.includes(i) ? 1 : 0)),
-    read: (v) => v.flatMap((x, i) => (x ? [i] : [])),
-  },
+  // absent is 0
+  clump: { name: 'clump', type: 'float', per: 'curve', tuple: 1, write: (c) => [c.clump ?? 0], read: (v) => v[0]! },
+  // uint32 written as int32 (USD's int, Blender's INT): read back with >>> 0
+  seed: { name: 'seed', type: 'int', per: 'curve', tuple: 1, write: (c) => [c.seed | 0], read: (v) => v[0]! >>> 0 },
   rootNormal: {
     name: 'rootNormal',
     type: 'normal3f',
@@ -89,14 +75,28 @@ export const CLUSTER_PRIMVARS: { readonly [K in PrimvarFields]-?: ClusterPrimvar
     write: (c) => c.rootNormal,
     read: (v) => [v[0]!, v[1]!, v[2]!],
   },
-  // uint32 written as int32 (USD's int, Blender's INT): read back with >>> 0
-  seed: { name: 'seed', type: 'int', per: 'curve', tuple: 1, write: (c) => [c.seed | 0], read: (v) => v[0]! >>> 0 },
-  // absent is 0
-  clump: { name: 'clump', type: 'float', per: 'curve', tuple: 1, write: (c) => [c.clump ?? 0], read: (v) => v[0]! },
+  twist: { name: 'twist', type: 'float', per: 'vertex', tuple: 1, write: (c) => c.twist, read: (v) => [...v] },
+  pins: {
+    name: 'pinned',
+    type: 'int',
+    per: 'vertex',
+    tuple: 1,
+    write: (c) => c.points.map((_, i) => (c.pins.includes(i) ? 1 : 0)),
+    read: (v) => v.flatMap((x, i) => (x ? [i] : [])),
+  },
+  colour: {
+    name: 'displayColor',
+    plain: true,
+    type: 'color3f',
+    per: 'curve',
+    tuple: 3,
+    write: (c) => c.colour,
+    read: (v) => [v[0]!, v[1]!, v[2]!] as Colour,
+  },
 };
 
-/** The primvar fields in file order. */
-export const PRIMVAR_FIELDS = CLUSTER_FIELDS.filter((k): k is PrimvarFields => k in CLUSTER_PRIMVARS);
+/** The primvar fields in the order the guides write them (the order they always had). */
+export const PRIMVAR_FIELDS = Object.keys(CLUSTER_PRIMVARS) as PrimvarFields[];
 
 /** The record's clusters as plain objects of known fields, and the names of fields this version does not know. */
 export function readClusterRecord(text: string): { clusters: Record<string, unknown>[]; unknown: string[] } | string {

@@ -35,7 +35,9 @@ function streamed(kind: Kind, input: Parameters<typeof exportUsd>[0], spill?: nu
 // except the two 9-cluster OBJ files of strands: those once left out a fill group that came after
 // its cluster's turn, and now carry it (see 'OBJ carries the fill strands' below); and the USD
 // files with curves, which gained each curve's rootPosition and, on guides, the clusters' parameters
-// (taken from the whole-file writer that added them).
+// (taken from the whole-file writer that added them). USD files since carry our custom properties
+// (the cluster record and the hairstyle's settings, issue 21): they are the bytes below with those
+// lines added, and nothing else changed.
 const BEFORE: Record<string, string> = {
   '0/strands/usd': '3b78a12197a1c54f00194aa8831c866a71c925c3748b5b93056d68da10041b83',
   '0/strands/obj': '43991c480a0de21f6887407fa38f9df70bc5d3c5102bcac3fd91c825f159a8b0',
@@ -63,6 +65,14 @@ const BEFORE: Record<string, string> = {
   '9/guides/abc': '97e91b941d15b5df0cc3fb7433e97f2aec4149a8636239b45756f53a125bb3e3',
 };
 
+/** A USD file without the custom properties hairsketch writes on its curves (see formats/usd-hair.ts). */
+function withoutOurProperties(bytes: Uint8Array): Uint8Array {
+  const text = new TextDecoder().decode(bytes);
+  const out = text.replace(/^ {8}custom \w+ userProperties:hairsketch:\S+ = (?:'''[\s\S]*?'''|[^\n]*)\n/gm, '');
+  if (/hairsketch:clusters/.test(text)) expect(out).not.toBe(text);
+  return new TextEncoder().encode(out);
+}
+
 describe('streaming export', () => {
   it('writes the bytes exports had before they streamed, whole and streamed', () => {
     for (const [n, seed] of [
@@ -75,8 +85,9 @@ describe('streaming export', () => {
         for (const kind of KINDS) {
           const key = `${n}/${mode}/${kind}`;
           const input = { style, mesh, mode, strands };
-          expect(sha256(whole(kind, input)), key).toBe(BEFORE[key]);
-          expect(sha256(streamed(kind, input, 64).bytes), key).toBe(BEFORE[key]);
+          const bytes = whole(kind, input);
+          expect(sha256(kind === 'usd' ? withoutOurProperties(bytes) : bytes), key).toBe(BEFORE[key]);
+          expect(sha256(streamed(kind, input, 64).bytes), key).toBe(sha256(bytes));
         }
     }
   });
