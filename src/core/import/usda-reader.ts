@@ -14,7 +14,8 @@ export const USDA_LIMITS = {
   maxPrims: 100_000,
   /** Numbers in all arrays together. */
   maxNumbers: 40_000_000,
-  maxStringChars: 1 << 20,
+  /** One string (hairsketch's cluster record of a large hairstyle is tens of megabytes). */
+  maxStringChars: 128 * 1024 * 1024,
 } as const;
 
 export class UsdaError extends Error {}
@@ -137,35 +138,53 @@ class Reader {
     const q = s[this.i];
     if (q !== '"' && q !== "'") return null;
     const triple = s.startsWith(q.repeat(3), this.i);
+    const close = triple ? q.repeat(3) : q;
     const start = this.i;
-    this.i += triple ? 3 : 1;
-    let out = '';
+    this.i += close.length;
+    const parts: string[] = [];
+    let length = 0;
     for (;;) {
+      // the run of plain characters up to the next quote, escape or line end, taken whole
+      let j = this.i;
+      while (j < s.length) {
+        const c = s.charCodeAt(j);
+        if (c === 92 /* \ */ || c === 10 || s[j] === q) break;
+        j++;
+      }
+      if (j > this.i) {
+        parts.push(s.slice(this.i, j));
+        length += j - this.i;
+        this.i = j;
+      }
+      if (length > USDA_LIMITS.maxStringChars)
+        this.fail(`a string is longer than ${USDA_LIMITS.maxStringChars} characters`);
       if (this.i >= s.length) {
         this.i = start;
         this.fail('a string is not closed');
       }
       const c = s[this.i]!;
-      if (triple ? s.startsWith(q.repeat(3), this.i) : c === q) {
-        this.i += triple ? 3 : 1;
+      if (s.startsWith(close, this.i)) {
+        this.i += close.length;
         break;
       }
       if (c === '\n') {
         if (!triple) this.fail('a string runs past the end of its line');
         this.line++;
-      }
-      if (c === '\\') {
+        parts.push(c);
+        length++;
+        this.i++;
+      } else if (c === '\\') {
         const e = s[this.i + 1] ?? '';
-        out += e === 'n' ? '\n' : e === 't' ? '\t' : e;
+        parts.push(e === 'n' ? '\n' : e === 't' ? '\t' : e);
+        length++;
         this.i += 2;
       } else {
-        out += c;
+        parts.push(c); // a lone quote inside a triple-quoted string
+        length++;
         this.i++;
       }
-      if (out.length > USDA_LIMITS.maxStringChars)
-        this.fail(`a string is longer than ${USDA_LIMITS.maxStringChars} characters`);
     }
-    return out;
+    return parts.join('');
   }
 
   number(): number | null {

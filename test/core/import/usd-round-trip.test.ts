@@ -15,6 +15,7 @@ import { UsdaError } from '../../../src/core/import/usda-reader.ts';
 import { clusterJson, loadProject, saveProject } from '../../../src/core/formats/project.ts';
 import { hairStrands } from '../../../src/core/scene/hair-scene.ts';
 import { Surface } from '../../../src/core/surface/surface.ts';
+import { demoClusters } from '../../support/demo-project.ts';
 import { runs } from '../../support/fc-runs.ts';
 import { CENTRE, RADIUS, sphereField, sphereMesh, sphereSurface } from '../../support/tools-fixtures.ts';
 
@@ -338,6 +339,25 @@ describe('strands files', () => {
     expect(old.project.style.clusters.map(clusterJson)).toEqual(back.project.style.clusters.map(clusterJson));
     expect(old.project.style.fill).toEqual({ on: true, density: 0.5 });
     expect(old.notes.join('; ')).toMatch(/its \d+ fill strands are not read: fill turned on at density 0\.5/);
+  });
+});
+
+describe('a large hairstyle', () => {
+  it('2,000 clusters of 20 points: a record of megabytes, read back exactly', () => {
+    const clusters = demoClusters({
+      clusters: 2000,
+      points: 20,
+      density: 0.1,
+      root: (d) => {
+        const h = surface.closestPoint(addScaled(CENTRE, d, RADIUS));
+        return { point: h.point, normal: h.normal };
+      },
+    });
+    const style: Hairstyle = { surface: SPHERE, clusters, nextId: clusters.length + 1 };
+    const text = guidesOf(style);
+    expect(/hairsketch:clusters = '''([^']*)'''/.exec(text)![1]!.length).toBeGreaterThan(1 << 21);
+    const back = importUsdGuides(likeBlender(text), 'sphere.usda');
+    expect(back.project.style.clusters.map(clusterJson)).toEqual(clusters.map(clusterJson));
   });
 });
 
