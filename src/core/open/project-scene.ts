@@ -1,7 +1,6 @@
 // The mesh a loaded project's hair grows on: the default head rebuilt from its parameters,
 // or the mesh embedded in the file; the project opened on it with its roots on it; and what
 // its strands are, counted as an export writes them.
-import { strandTotals } from '../hair/cluster-schema.ts';
 import type { Hairstyle } from '../hair/hairstyle.ts';
 import { rootsNote, rootsOnSurface } from '../hair/roots.ts';
 import type { HairStrands } from '../strands/hair-strands.ts';
@@ -31,18 +30,6 @@ export function describeSurface(p: Project): string {
     return `mesh "${s.name}" (read as ${p.mesh?.sourceUnits ?? '?'}, ${p.mesh?.sourceUpAxis ?? '?'} up)`;
   const params = s.params && Object.keys(s.params).length ? ` ${JSON.stringify(s.params)}` : '';
   return `${headOf(s) === 'mannequin' ? 'mannequin head' : 'default head'}${params}`;
-}
-
-/** Strands and points a hairstyle has (one point per control point per strand). */
-export function hairCounts(style: Hairstyle): {
-  clusters: number;
-  strands: number;
-  points: number;
-  controlPoints: number;
-} {
-  let controlPoints = 0;
-  for (const c of style.clusters) controlPoints += c.points.length;
-  return { clusters: style.clusters.length, ...strandTotals(style.clusters), controlPoints };
 }
 
 /** Surface, BVH and distance field for a project (the plain default head comes from the cache). */

@@ -190,6 +190,31 @@ describe('guides through Blender and back', () => {
     );
   });
 
+  it('a guides file from before the record (no custom properties): parameters exact from its primvars, points within 1e-4 cm, fill off with a note', () => {
+    fc.assert(
+      fc.property(styleArb, ({ style }) => {
+        const old = guidesOf(style).replace(
+          /^ {8}custom \w+ userProperties:hairsketch:\S+ = (?:'''[\s\S]*?'''|[^\n]*)\n/gm,
+          '',
+        );
+        expect(old).not.toContain('userProperties');
+        const back = importUsdGuides(old, 'sphere.usda');
+        // every field exact but the points (4 decimals) and the strand lengths (not in such a file)
+        const rest = (c: Cluster) => clusterJson({ ...c, points: [], strandLengths: undefined });
+        const got = back.project.style.clusters;
+        expect(got.map(rest)).toEqual(style.clusters.map(rest));
+        got.forEach((g, i) => {
+          expect(worst(g.points, style.clusters[i]!.points)).toBeLessThanOrEqual(1e-4);
+        });
+        expect(back.project.style.fill).toBeUndefined();
+        expect(back.notes.join('; ')).toMatch(
+          /the file holds no fill setting \(an older hairsketch wrote it\): fill off/,
+        );
+      }),
+      { numRuns: runs(10) },
+    );
+  });
+
   it('a value changed in Blender is taken from the file, and the note names the parameter', () => {
     const style: Hairstyle = {
       surface: SPHERE,
