@@ -7,7 +7,7 @@ import type { Engine } from '../core/engine/engine.ts';
 import type { Hairstyle } from '../core/hair/hairstyle.ts';
 import { decodeHistory, encodeHistory, type HistorySnapshot } from '../core/formats/history-file.ts';
 import { clusterJson, loadProject, saveProject, type EmbeddedMesh, type Project } from '../core/formats/project.ts';
-import { projectScene } from '../core/open/project-scene.ts';
+import { openProject } from '../core/open/project-scene.ts';
 import type { BuiltSurface } from '../core/surface/built-surface.ts';
 import { withViewport } from '../core/view/camera.ts';
 import { openDb as openIdb, transactionDone } from './idb.ts';
@@ -119,8 +119,8 @@ export async function resumeFromAutosave(
   const r = await readAutosave();
   if (!r || 'error' in r) return r;
   try {
-    const p = r.project;
-    const scene = projectScene(p);
+    // (roots off the surface, from an older release: moved onto it, and said)
+    const { project: p, scene, notes } = openProject(r.project);
     const engine = newWorkEngine({
       ...scene,
       camera: withViewport(p.camera, width, height),
@@ -129,7 +129,8 @@ export async function resumeFromAutosave(
       embedded: p.mesh,
       ...(r.history ? { history: r.history } : {}),
     });
-    return { scene, engine, embedded: p.mesh, note: r.note };
+    const note = [r.note, ...notes].filter((n) => n).join('; ');
+    return { scene, engine, embedded: p.mesh, note: note || null };
   } catch (e) {
     return { error: `the autosaved work could not be rebuilt: ${(e as Error).message}` };
   }

@@ -26,7 +26,7 @@ import {
   type EmbeddedMesh,
   type Project,
 } from '../core/formats/project.ts';
-import { projectScene } from '../core/open/project-scene.ts';
+import { openProject as openOnSurface } from '../core/open/project-scene.ts';
 import { buildSurface, type BuiltSurface } from '../core/surface/built-surface.ts';
 import { UNITS, UP_AXES, type Units, type UpAxis } from '../core/formats/units.ts';
 import { streamUsd } from '../core/export/usd.ts';
@@ -164,8 +164,10 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
     return span;
   }
 
-  function openProject(p: Project, fileName: string, notes: readonly string[] = []): void {
-    const scene = projectScene(p);
+  function openProject(file: Project, fileName: string, readNotes: readonly string[] = []): void {
+    // roots off the surface are moved onto it, and said (or the file is refused: the caller says why)
+    const { project: p, scene, notes: rootNotes } = openOnSurface(file);
+    const notes = [...readNotes, ...rootNotes];
     const cur = host.engine().camera;
     const engine = newWorkEngine({
       ...scene,
@@ -348,6 +350,7 @@ export function createProjectFiles(app: HTMLElement, hud: HTMLElement, host: Fil
         mesh: host.scene().mesh,
         mode,
         strands: mode === 'strands' ? host.strands(styleNow) : undefined,
+        activeColour: host.engine().activeColour,
       } as const;
       const obj = kind === 'obj' || kind === 'obj-m';
       // the file in parts of about a megabyte: the Blob is made from them, never one large array
