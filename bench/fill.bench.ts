@@ -1,8 +1,10 @@
 // Fill figures (issue 10): every fill strand of a full head (24 clusters over the scalp, about
 // 100,000 strands with the clusters' own) built as the page builds it, on this thread and one
-// worker (both cores), and one combed cluster's fill regenerated.
+// worker (both cores), and one combed cluster's fill regenerated. The same for fill version 2
+// (issue 21), as `fill2_*`.
 import { DEFAULT_COLOUR, withChanges } from '../src/core/hair/cluster.ts';
-import { emptyHairstyle, mapClusters } from '../src/core/hair/hairstyle.ts';
+import { emptyHairstyle, type FillSetting, mapClusters } from '../src/core/hair/hairstyle.ts';
+import { DEFAULT_FILL2 } from '../src/core/strands/fill2.ts';
 import { FillCache } from '../src/core/strands/fill-cache.ts';
 import { fillRoots } from '../src/core/strands/fill-roots.ts';
 import { FillPool } from '../src/core/strands/fill-pool.ts';
@@ -12,16 +14,13 @@ import { defaultSurface } from '../src/core/surface/default.ts';
 import { scalpLocks } from '../test/support/head-views.ts';
 import { medianMs } from './util.ts';
 
-export async function run(): Promise<Record<string, number>> {
+/** The figures of one fill setting, named `${name}100k_ms` and so on, and `${edit}`. */
+async function figures(fill: FillSetting, name: string, editName: string): Promise<Record<string, number>> {
   const { surface, field, mesh } = defaultSurface();
   const style = scalpLocks(
-    { ...emptyHairstyle(), fill: { on: true, density: 0.5 } },
+    { ...emptyHairstyle(), fill },
     { surface, field, activeColour: DEFAULT_COLOUR, followHead: true },
   );
-  // the roots are made once per surface (a fresh mesh object, so the cache does not answer)
-  const head = createDefaultHead();
-  const roots = await medianMs(() => fillRoots({ ...head }), 3, 0);
-  fillRoots(mesh);
   // both cores, as the page does it: layout here, then this thread and the worker shape half each
   const pool = new FillPool(field.grid, spawnNodeWorker);
   const full = await medianMs(() => new FillCache(mesh, field).build(style, pool), 15, 4); // warm-up starts the worker
@@ -56,10 +55,23 @@ export async function run(): Promise<Record<string, number>> {
     3,
   );
   return {
+    [`${name}100k_ms`]: full,
+    [`${name}100k_cpu_ms`]: cpu[4]!,
+    [`${name}100k_one_thread_ms`]: single,
+    [editName]: edit,
+  };
+}
+
+export async function run(): Promise<Record<string, number>> {
+  const { mesh } = defaultSurface();
+  // the roots are made once per surface (a fresh mesh object, so the cache does not answer)
+  const head = createDefaultHead();
+  const roots = await medianMs(() => fillRoots({ ...head }), 3, 0);
+  fillRoots(mesh);
+  const only = process.env.FILL_BENCH; // '1' or '2': one shaping only
+  return {
     fill_roots_ms: roots,
-    fill100k_ms: full,
-    fill100k_cpu_ms: cpu[4]!,
-    fill100k_one_thread_ms: single,
-    fill_edit_ms: edit,
+    ...(only === '2' ? {} : await figures({ on: true, density: 0.5 }, 'fill', 'fill_edit_ms')),
+    ...(only === '1' ? {} : await figures(DEFAULT_FILL2, 'fill2_', 'fill2_edit_ms')),
   };
 }

@@ -18,6 +18,16 @@ export interface FillSetting {
   readonly on: boolean;
   /** 0.5 (the default) with clusters of the default density: about 100,000 strands on the default head. */
   readonly density: number;
+  /**
+   * How fill strands are shaped: absent, the first shaping (every hairstyle made before 2 existed,
+   * byte for byte); 2 rebuilds neighbour curves in the fill root's frame, keeps partings, follows
+   * cut lines and pins and fades beyond the outermost clusters (src/core/strands/fill2.ts).
+   */
+  readonly version?: 2;
+  /** Version 2: clusters rooted farther than this from a fill root do not shape it (cm; absent: 7). */
+  readonly reach?: number;
+  /** Version 2: fill beyond the outermost clusters around it shortens to nothing over this (cm; absent: 3, 0: no fade). */
+  readonly fade?: number;
 }
 export const DEFAULT_FILL: FillSetting = { on: true, density: 0.5 };
 

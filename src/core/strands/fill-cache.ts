@@ -13,9 +13,14 @@ import { type FillPart, layoutPart, partOffsets, shapePart } from './fill-part.t
 import type { FillPool } from './fill-pool.ts';
 import { type FillRoots, fillRoots } from './fill-roots.ts';
 import { sampleCluster, type Sampled } from './fill-sample.ts';
+import { clusterLengths, fill2Of, fillLayout2, groupPoints2, layoutKey2 } from './fill2.ts';
+import { endsFill2, groupPointsOf, shapeFill2 } from './fill2-shape.ts';
+import { sampleCluster2, type Sampled2 } from './fill2-sample.ts';
 
 interface GroupEntry {
   readonly group: FillGroup;
+  /** Fill version 2: each strand's length (endsFill2), which sets the group's point count. */
+  readonly lens?: Float64Array;
   /** The cluster objects the group's strands were shaped from, matching the layout group's deps. */
   readonly deps: readonly Cluster[];
   readonly start: number;
@@ -28,8 +33,24 @@ const sameKey = (a: Float64Array, b: Float64Array): boolean => {
   return true;
 };
 
+type Group = FillLayout['groups'][number];
+
+/** The shaping a style's fill asks for: its layout key, layout and points per strand of a group. */
+function shapingOf(style: Hairstyle) {
+  const v2 = fill2Of(style);
+  const key = (): Float64Array => (v2 ? layoutKey2(style, v2) : layoutKey(style));
+  const layout = (pool: FillRoots): FillLayout => (v2 ? fillLayout2(style, pool, v2) : fillLayout(style, pool));
+  let pointsOf: (g: Group) => number;
+  if (v2) {
+    const lengths = clusterLengths(style.clusters);
+    pointsOf = (g) => groupPoints2(lengths, g.deps);
+  } else pointsOf = (g) => style.clusters[g.cluster]!.points.length;
+  return { v2, key, layout, pointsOf };
+}
+
 export class FillCache {
   private readonly sampledOf = new WeakMap<Cluster, Map<number, Sampled>>();
+  private readonly sampled2Of = new WeakMap<Cluster, Sampled2>();
   private key: Float64Array | null = null;
   private layout: FillLayout | null = null;
   private entries = new Map<number, GroupEntry>();
@@ -51,7 +72,7 @@ export class FillCache {
    */
   needsBuild(style: Hairstyle): boolean {
     if (!fillOn(style) || style.clusters.length === 0) return false;
-    return this.key === null || this.entries.size === 0 || !sameKey(layoutKey(style), this.key);
+    return this.key === null || this.entries.size === 0 || !sameKey(shapingOf(style).key(), this.key);
   }
 
   /** The fill groups of the style, by group id; empty with fill off. */
@@ -64,15 +85,16 @@ export class FillCache {
       return out;
     }
     const pool = fillRoots(this.mesh);
-    const key = layoutKey(style);
+    const shaping = shapingOf(style);
+    const key = shaping.key();
     const keep = this.key !== null && this.layout !== null && sameKey(key, this.key);
     if (!keep) {
-      this.layout = fillLayout(style, pool);
+      this.layout = shaping.layout(pool);
       this.key = key;
     }
     const layout = this.layout!;
     if (!keep || this.entries.size === 0) {
-      const part = layoutPart(layout, (i) => style.clusters[i]!.points.length, 0, layout.groups.length, false);
+      const part = layoutPart(layout, shaping.pointsOf, 0, layout.groups.length, false);
       return this.install(style, layout, [
         { from: 0, to: layout.groups.length, part, ...this.shapeLocal(style, part) },
       ]);
@@ -97,10 +119,11 @@ export class FillCache {
           }
         }
         if (!any) entry = old;
+        else if (shaping.v2) entry = this.reshapeSome2(style, pool, layout, g, old);
         else if (old.group.pointsPerStrand === src.points.length) entry = this.reshapeSome(style, pool, layout, g, old);
         else entry = this.shapeGroup(style, pool, layout, g);
         for (let j = 0; j < g.deps.length; j++) stale[g.deps[j]!] = 0;
-      } else entry = this.shapeGroup(style, pool, layout, g);
+      } else entry = shaping.v2 ? this.shapeGroup2(style, pool, layout, g) : this.shapeGroup(style, pool, layout, g);
       if (entry !== old) changed.push(id);
       next.set(id, entry);
       out.set(id, entry.group);
@@ -119,14 +142,11 @@ export class FillCache {
     this.changed = [];
     this.reshaped = 0;
     const roots = fillRoots(this.mesh);
-    const key = layoutKey(style);
-    const layout = fillLayout(style, roots);
-    const shares = await pool.shape(
-      style.clusters,
-      roots,
-      layout,
-      (i) => style.clusters[i]!.points.length,
-      (part) => this.shapeLocal(style, part),
+    const shaping = shapingOf(style);
+    const key = shaping.key();
+    const layout = shaping.layout(roots);
+    const shares = await pool.shape(style.clusters, roots, layout, shaping.pointsOf, (part) =>
+      this.shapeLocal(style, part),
     );
     this.key = key;
     this.layout = layout;
@@ -142,18 +162,32 @@ export class FillCache {
   /** A part shaped on this thread, through this cache's sampled curves. */
   private shapeLocal(style: Hairstyle, part: FillPart): { positions: Float32Array; colours: Float32Array } {
     const samplers = new Map<number, (i: number) => Sampled>();
-    return shapePart(style.clusters, fillRoots(this.mesh), part, this.field, (i, n) => {
-      let f = samplers.get(n);
-      if (!f) samplers.set(n, (f = this.sampler(style, n)));
-      return f(i);
-    });
+    return shapePart(
+      style.clusters,
+      fillRoots(this.mesh),
+      part,
+      this.field,
+      (i, n) => {
+        let f = samplers.get(n);
+        if (!f) samplers.set(n, (f = this.sampler(style, n)));
+        return f(i);
+      },
+      this.sampler2(style),
+    );
   }
 
   /** Every group of freshly shaped shares becomes an entry (views into the shares' buffers). */
   private install(
     style: Hairstyle,
     layout: FillLayout,
-    shares: readonly { from: number; to: number; part: FillPart; positions: Float32Array; colours: Float32Array }[],
+    shares: readonly {
+      from: number;
+      to: number;
+      part: FillPart;
+      positions: Float32Array;
+      colours: Float32Array;
+      lens?: Float64Array;
+    }[],
   ): ReadonlyMap<number, FillGroup> {
     const out = new Map<number, FillGroup>();
     const next = new Map<number, GroupEntry>();
@@ -164,7 +198,7 @@ export class FillCache {
       for (let k = sh.from; k < sh.to; k++) {
         const g = layout.groups[k]!;
         const src = style.clusters[g.cluster]!;
-        const n = src.points.length;
+        const n = sh.part.groups[4 * (k - sh.from) + 3]!;
         const count = g.end - g.start;
         const off = offsets[k - sh.from]!;
         const group: FillGroup = {
@@ -175,10 +209,15 @@ export class FillCache {
           positions: sh.positions.subarray(off, off + count * n * 3),
           colours: sh.colours.subarray(3 * s, 3 * (s + count)),
         };
+        const lens = sh.lens?.subarray(s, s + count);
         s += count;
         this.reshaped += count;
         changed.push(group.clusterId);
-        next.set(group.clusterId, { group, deps: depObjects(style, g.deps), start: g.start, end: g.end });
+        const deps = depObjects(style, g.deps);
+        next.set(
+          group.clusterId,
+          lens ? { group, lens, deps, start: g.start, end: g.end } : { group, deps, start: g.start, end: g.end },
+        );
         out.set(group.clusterId, group);
       }
     }
@@ -194,6 +233,16 @@ export class FillCache {
       if (!m) this.sampledOf.set(c, (m = new Map()));
       let s = m.get(n);
       if (!s) m.set(n, (s = sampleCluster(c, n, this.field)));
+      return s;
+    };
+  }
+
+  /** Version 2: a cluster sampled once per cluster object, for every point count. */
+  private sampler2(style: Hairstyle): (i: number) => Sampled2 {
+    return (i) => {
+      const c = style.clusters[i]!;
+      let s = this.sampled2Of.get(c);
+      if (!s) this.sampled2Of.set(c, (s = sampleCluster2(c, this.field)));
       return s;
     };
   }
@@ -249,16 +298,7 @@ export class FillCache {
     const colours = old.group.colours.slice();
     const sample = this.sampler(style, n);
     const table: (Sampled | undefined)[] = [];
-    const K = FILL_NEIGHBOURS;
-    const stale = this.stale,
-      nb = layout.nb;
-    const hit = (q: number): boolean => {
-      for (let j = 0; j < K; j++) {
-        const i = nb[q * K + j]!;
-        if (i >= 0 && stale[i] === 1) return true;
-      }
-      return false;
-    };
+    const hit = this.hitOf(layout);
     // runs of consecutive stale roots are shaped in one call
     let q = g.start;
     while (q < g.end) {
@@ -274,6 +314,143 @@ export class FillCache {
       q = e;
     }
     return { group: { ...old.group, positions, colours }, deps: depObjects(style, g.deps), start: g.start, end: g.end };
+  }
+
+  /** Whether layout root q has a stale neighbour (marked in this.stale). */
+  private hitOf(layout: FillLayout): (q: number) => boolean {
+    const K = FILL_NEIGHBOURS;
+    const stale = this.stale,
+      nb = layout.nb;
+    return (q) => {
+      for (let j = 0; j < K; j++) {
+        const i = nb[q * K + j]!;
+        if (i >= 0 && stale[i] === 1) return true;
+      }
+      return false;
+    };
+  }
+
+  /** Version 2: a group shaped whole, its point count from its strands' lengths. */
+  private shapeGroup2(
+    style: Hairstyle,
+    pool: FillRoots,
+    layout: FillLayout,
+    g: FillLayout['groups'][number],
+  ): GroupEntry {
+    const count = g.end - g.start;
+    const lens = new Float64Array(count);
+    const table: (Sampled2 | undefined)[] = [];
+    const sample = this.sampler2(style);
+    endsFill2(style.clusters, pool, layout, g.start, g.end, table, sample, lens, 0);
+    return this.shapeAll2(style, pool, layout, g, lens, table);
+  }
+
+  /** Version 2: every strand of the group shaped, with these lengths. */
+  private shapeAll2(
+    style: Hairstyle,
+    pool: FillRoots,
+    layout: FillLayout,
+    g: FillLayout['groups'][number],
+    lens: Float64Array,
+    table: (Sampled2 | undefined)[],
+  ): GroupEntry {
+    const src = style.clusters[g.cluster]!;
+    const count = g.end - g.start;
+    const n = groupPointsOf(lens, 0, count);
+    const positions = new Float32Array(count * n * 3);
+    const colours = new Float32Array(count * 3);
+    const sample = this.sampler2(style);
+    shapeFill2(
+      style.clusters,
+      pool,
+      layout,
+      g.start,
+      g.end,
+      n,
+      table,
+      sample,
+      lens,
+      0,
+      this.field,
+      positions,
+      colours,
+      0,
+      0,
+    );
+    this.reshaped += count;
+    const group: FillGroup = {
+      clusterId: -src.id,
+      sourceId: src.id,
+      strandCount: count,
+      pointsPerStrand: n,
+      positions,
+      colours,
+    };
+    return { group, lens, deps: depObjects(style, g.deps), start: g.start, end: g.end };
+  }
+
+  /**
+   * Version 2: the strands with a stale neighbour shaped again, into a copy of the group; when
+   * their new lengths change the group's point count (its longest strand), the whole group.
+   */
+  private reshapeSome2(
+    style: Hairstyle,
+    pool: FillRoots,
+    layout: FillLayout,
+    g: FillLayout['groups'][number],
+    old: GroupEntry,
+  ): GroupEntry {
+    const count = g.end - g.start;
+    const lens = old.lens!.slice();
+    const table: (Sampled2 | undefined)[] = [];
+    const sample = this.sampler2(style);
+    const hit = this.hitOf(layout);
+    const runs: number[] = [];
+    for (let q = g.start; q < g.end; ) {
+      if (!hit(q)) {
+        q++;
+        continue;
+      }
+      let e = q + 1;
+      while (e < g.end && hit(e)) e++;
+      endsFill2(style.clusters, pool, layout, q, e, table, sample, lens, q - g.start);
+      runs.push(q, e);
+      q = e;
+    }
+    const n = old.group.pointsPerStrand;
+    if (groupPointsOf(lens, 0, count) !== n) return this.shapeAll2(style, pool, layout, g, lens, table);
+    const positions = old.group.positions.slice();
+    const colours = old.group.colours.slice();
+    for (let r = 0; r < runs.length; r += 2) {
+      const q = runs[r]!,
+        e = runs[r + 1]!;
+      const at = q - g.start;
+      shapeFill2(
+        style.clusters,
+        pool,
+        layout,
+        q,
+        e,
+        n,
+        table,
+        sample,
+        lens,
+        at,
+        this.field,
+        positions,
+        colours,
+        at * n * 3,
+        at,
+      );
+      this.reshaped += e - q;
+    }
+    return {
+      group: { ...old.group, positions, colours },
+      lens,
+      deps: depObjects(style, g.deps),
+      start: g.start,
+      end: g.end,
+    };
   }
 }
 

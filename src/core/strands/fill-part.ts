@@ -5,6 +5,8 @@ import type { DistanceField } from '../surface/distance-field.ts';
 import { FILL_NEIGHBOURS, type FillLayout, type FillSource, shapeFill } from './fill.ts';
 import type { FillRoots } from './fill-roots.ts';
 import { sampleCluster, type Sampled } from './fill-sample.ts';
+import { endsFill2, groupPointsOf, shapeFill2 } from './fill2-shape.ts';
+import { sampleCluster2, type Sampled2 } from './fill2-sample.ts';
 
 /** Groups of a layout to shape: per group its cluster index, root range [start, end) and points per strand. */
 export interface FillPart {
@@ -13,6 +15,8 @@ export interface FillPart {
   readonly w: Float64Array;
   /** cluster, start, end, n per group (start and end index roots). */
   readonly groups: Int32Array;
+  /** Fill version 2: each root's fade (FillLayout.fade); absent, the first shaping. */
+  readonly fade?: Float64Array;
 }
 
 /** Float offsets of each group's strands in a part's buffer, and the buffer's length. */
@@ -33,7 +37,7 @@ export function partOffsets(part: FillPart): { offsets: Int32Array; floats: numb
  */
 export function layoutPart(
   layout: FillLayout,
-  pointsOf: (cluster: number) => number,
+  pointsOf: (group: FillLayout['groups'][number]) => number,
   from: number,
   to: number,
   copy: boolean,
@@ -43,29 +47,35 @@ export function layoutPart(
   const groups = new Int32Array(gs.length * 4);
   if (!copy) {
     gs.forEach((g, i) => {
-      groups.set([g.cluster, g.start, g.end, pointsOf(g.cluster)], 4 * i);
+      groups.set([g.cluster, g.start, g.end, pointsOf(g)], 4 * i);
     });
-    return { roots: layout.roots, nb: layout.nb, w: layout.w, groups };
+    return layout.fade
+      ? { roots: layout.roots, nb: layout.nb, w: layout.w, groups, fade: layout.fade }
+      : { roots: layout.roots, nb: layout.nb, w: layout.w, groups };
   }
   let count = 0;
   for (const g of gs) count += g.end - g.start;
   const roots = new Int32Array(count),
     nb = new Int32Array(count * K),
     w = new Float64Array(count * K);
+  const fade = layout.fade ? new Float64Array(count) : null;
   let at = 0;
   gs.forEach((g, i) => {
     roots.set(layout.roots.subarray(g.start, g.end), at);
     nb.set(layout.nb.subarray(g.start * K, g.end * K), at * K);
     w.set(layout.w.subarray(g.start * K, g.end * K), at * K);
-    groups.set([g.cluster, at, at + g.end - g.start, pointsOf(g.cluster)], 4 * i);
+    fade?.set(layout.fade!.subarray(g.start, g.end), at);
+    groups.set([g.cluster, at, at + g.end - g.start, pointsOf(g)], 4 * i);
     at += g.end - g.start;
   });
-  return { roots, nb, w, groups };
+  return fade ? { roots, nb, w, groups, fade } : { roots, nb, w, groups };
 }
 
 /**
  * Shapes every group of a part into one buffer (group after group) and its colours (per strand).
- * `sample` gives cluster i sampled at n points (a cache may stand behind it).
+ * `sample` gives cluster i sampled at n points, `sample2` sampled for version 2 (a cache may
+ * stand behind either). A part with fades is shaped by version 2: each group's point count is
+ * then set from its strands' lengths (written into part.groups), and the lengths come back too.
  */
 export function shapePart(
   clusters: readonly FillSource[],
@@ -73,11 +83,13 @@ export function shapePart(
   part: FillPart,
   field: DistanceField,
   sample: (cluster: number, n: number) => Sampled = (i, n) => sampleCluster(clusters[i]!, n, field),
-): { positions: Float32Array; colours: Float32Array } {
-  const { offsets, floats } = partOffsets(part);
+  sample2: (cluster: number) => Sampled2 = (i) => sampleCluster2(clusters[i]!, field),
+): { positions: Float32Array; colours: Float32Array; lens?: Float64Array } {
   const G = part.groups.length / 4;
   let strands = 0;
   for (let g = 0; g < G; g++) strands += part.groups[4 * g + 2]! - part.groups[4 * g + 1]!;
+  if (part.fade) return shapePart2(clusters, pool, part, field, sample2, strands);
+  const { offsets, floats } = partOffsets(part);
   const positions = new Float32Array(floats),
     colours = new Float32Array(strands * 3);
   let s = 0;
@@ -104,4 +116,39 @@ export function shapePart(
     s += end - start;
   }
   return { positions, colours };
+}
+
+/** Version 2's shapePart: the strands' lengths, each group's point count from them, then the points. */
+function shapePart2(
+  clusters: readonly FillSource[],
+  pool: Pick<FillRoots, 'positions' | 'normals'>,
+  part: FillPart,
+  field: DistanceField,
+  sample2: (cluster: number) => Sampled2,
+  strands: number,
+): { positions: Float32Array; colours: Float32Array; lens: Float64Array } {
+  const G = part.groups.length / 4;
+  // one table for every group: a cluster's samples do not depend on the point count
+  const table: (Sampled2 | undefined)[] = [];
+  const lens = new Float64Array(strands);
+  let s = 0;
+  for (let g = 0; g < G; g++) {
+    const start = part.groups[4 * g + 1]!,
+      end = part.groups[4 * g + 2]!;
+    endsFill2(clusters, pool, part, start, end, table, sample2, lens, s);
+    part.groups[4 * g + 3] = groupPointsOf(lens, s, s + end - start);
+    s += end - start;
+  }
+  const { offsets, floats } = partOffsets(part);
+  const positions = new Float32Array(floats),
+    colours = new Float32Array(strands * 3);
+  s = 0;
+  for (let g = 0; g < G; g++) {
+    const start = part.groups[4 * g + 1]!,
+      end = part.groups[4 * g + 2]!,
+      n = part.groups[4 * g + 3]!;
+    shapeFill2(clusters, pool, part, start, end, n, table, sample2, lens, s, field, positions, colours, offsets[g]!, s);
+    s += end - start;
+  }
+  return { positions, colours, lens };
 }

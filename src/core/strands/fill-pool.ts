@@ -15,6 +15,8 @@ export interface FillShare {
   readonly part: FillPart;
   readonly positions: Float32Array;
   readonly colours: Float32Array;
+  /** Fill version 2: each strand's length (the part's groups then hold the point counts set from them). */
+  readonly lens?: Float64Array;
 }
 
 const sourceOf = (c: FillSource): FillSource => ({
@@ -26,6 +28,7 @@ const sourceOf = (c: FillSource): FillSource => ({
   rootNormal: c.rootNormal,
   seed: c.seed,
   density: c.density,
+  pins: c.pins,
   ...(c.strandLengths ? { strandLengths: c.strandLengths } : {}),
 });
 
@@ -59,8 +62,8 @@ export class FillPool {
     clusters: readonly FillSource[],
     roots: FillRoots,
     layout: FillLayout,
-    pointsOf: (cluster: number) => number,
-    local: (part: FillPart) => { positions: Float32Array; colours: Float32Array },
+    pointsOf: (group: FillLayout['groups'][number]) => number,
+    local: (part: FillPart) => { positions: Float32Array; colours: Float32Array; lens?: Float64Array },
   ): Promise<FillShare[]> {
     if (this.sentRoots !== roots) {
       // copies: the caller keeps its roots
@@ -69,27 +72,38 @@ export class FillPool {
     }
     const G = layout.groups.length;
     let total = 0;
-    for (const g of layout.groups) total += (g.end - g.start) * pointsOf(g.cluster);
+    for (const g of layout.groups) total += (g.end - g.start) * pointsOf(g);
     let split = 0,
       acc = 0;
     while (split < G && acc < total / 2) {
       const g = layout.groups[split++]!;
-      acc += (g.end - g.start) * pointsOf(g.cluster);
+      acc += (g.end - g.start) * pointsOf(g);
     }
     const theirs = layoutPart(layout, pointsOf, 0, split, true);
     const job = this.nextJob++;
     const reply = new Promise<FillResultMessage>((resolve, reject) => this.pending.set(job, { resolve, reject }));
     // the part's root lists were copied for the worker: moved, not copied again (this thread keeps
     // only the group table, which says where each group lies in the worker's buffer)
+    const moved = [theirs.roots.buffer as ArrayBuffer, theirs.nb.buffer as ArrayBuffer, theirs.w.buffer as ArrayBuffer];
+    if (theirs.fade) moved.push(theirs.fade.buffer as ArrayBuffer);
     this.worker.post(
       { type: 'fill-job', job, clusters: clusters.map(sourceOf), part: { ...theirs, groups: theirs.groups.slice() } },
-      [theirs.roots.buffer as ArrayBuffer, theirs.nb.buffer as ArrayBuffer, theirs.w.buffer as ArrayBuffer],
+      moved,
     );
     const mine = layoutPart(layout, pointsOf, split, G, false);
     const own = local(mine);
     const r = await reply;
+    // version 2: the worker set its groups' point counts from its strands' lengths
+    if (r.points) for (let g = 0; g < r.points.length; g++) theirs.groups[4 * g + 3] = r.points[g]!;
     return [
-      { from: 0, to: split, part: theirs, positions: r.positions, colours: r.colours },
+      {
+        from: 0,
+        to: split,
+        part: theirs,
+        positions: r.positions,
+        colours: r.colours,
+        ...(r.lens ? { lens: r.lens } : {}),
+      },
       { from: split, to: G, part: mine, ...own },
     ];
   }

@@ -59,6 +59,8 @@ export interface FillLayout {
   readonly nb: Int32Array;
   /** Normalized weights matching nb. */
   readonly w: Float64Array;
+  /** Fill version 2: per root, the share of its length a strand keeps beyond the outermost clusters (fill2.ts). */
+  readonly fade?: Float64Array;
   /** Per group: index of the nearest cluster, its range in roots and the clusters its strands depend on. */
   readonly groups: readonly {
     readonly cluster: number;
@@ -93,7 +95,7 @@ const LAYOUT_CELL_CM = 1.5;
  * cell, in index order (CSR: list[start[c] .. start[c + 1])). A root then tests only those, about a
  * quarter of a full head's clusters, instead of every cluster in 2 x 2 x 2 cells of twice the reach.
  */
-function candidateCells(style: Hairstyle, pool: FillRoots) {
+export function candidateCells(style: Hairstyle, pool: FillRoots, reach: number = FILL_REACH_CM) {
   const cs = style.clusters;
   const P = pool.positions;
   let lx = Infinity,
@@ -119,16 +121,16 @@ function candidateCells(style: Hairstyle, pool: FillRoots) {
     dz = Math.max(1, Math.floor((hz - lz) / h) + 1);
   const cells = dx * dy * dz;
   const count = new Int32Array(cells + 1);
-  const reach2 = FILL_REACH_CM * FILL_REACH_CM;
+  const reach2 = reach * reach;
   // each cluster visits the cells of its reach box; a cell takes it when its box is within reach
   const visit = (i: number, add: (cell: number) => void): void => {
     const p = cs[i]!.points[0]!;
-    const x0 = Math.max(0, Math.floor((p[0] - FILL_REACH_CM - lx) / h)),
-      x1 = Math.min(dx - 1, Math.floor((p[0] + FILL_REACH_CM - lx) / h));
-    const y0 = Math.max(0, Math.floor((p[1] - FILL_REACH_CM - ly) / h)),
-      y1 = Math.min(dy - 1, Math.floor((p[1] + FILL_REACH_CM - ly) / h));
-    const z0 = Math.max(0, Math.floor((p[2] - FILL_REACH_CM - lz) / h)),
-      z1 = Math.min(dz - 1, Math.floor((p[2] + FILL_REACH_CM - lz) / h));
+    const x0 = Math.max(0, Math.floor((p[0] - reach - lx) / h)),
+      x1 = Math.min(dx - 1, Math.floor((p[0] + reach - lx) / h));
+    const y0 = Math.max(0, Math.floor((p[1] - reach - ly) / h)),
+      y1 = Math.min(dy - 1, Math.floor((p[1] + reach - ly) / h));
+    const z0 = Math.max(0, Math.floor((p[2] - reach - lz) / h)),
+      z1 = Math.min(dz - 1, Math.floor((p[2] + reach - lz) / h));
     for (let ez = z0; ez <= z1; ez++) {
       const bz = lz + ez * h;
       const qz = p[2] < bz ? bz - p[2] : p[2] > bz + h ? p[2] - bz - h : 0;
@@ -342,7 +344,7 @@ function assignRoots(
 }
 
 /** A 32-bit hash of two integers (deterministic per root and point, no generator state to keep). */
-function hash2(a: number, b: number): number {
+export function hash2(a: number, b: number): number {
   let h = Math.imul(a ^ 0x27d4eb2d, 0x85ebca6b) ^ Math.imul(b + 0x165667b1, 0xc2b2ae35);
   h ^= h >>> 15;
   h = Math.imul(h, 0x2c1b3c6d);
@@ -359,7 +361,7 @@ const SHORT_STEP_CM = 0.05;
 
 const flatOf = new WeakMap<readonly FillSource[], Float64Array>();
 /** Root xyz, root normal xyz, frizz, colour rgb, radius (and a spare) per cluster, made once per cluster list. */
-function flatSources(cs: readonly FillSource[]): Float64Array {
+export function flatSources(cs: readonly FillSource[]): Float64Array {
   let f = flatOf.get(cs);
   if (f) return f;
   f = new Float64Array(12 * cs.length);
@@ -378,7 +380,7 @@ function flatSources(cs: readonly FillSource[]): Float64Array {
 /** What shaping reads of a cluster (a Cluster, or its plain copy in a worker). */
 export type FillSource = Pick<
   Cluster,
-  'points' | 'twist' | 'radius' | 'frizz' | 'colour' | 'rootNormal' | 'seed' | 'density' | 'strandLengths'
+  'points' | 'twist' | 'radius' | 'frizz' | 'colour' | 'rootNormal' | 'seed' | 'density' | 'strandLengths' | 'pins'
 >;
 
 /**
@@ -647,7 +649,7 @@ function scratchOf(len: number): Float64Array {
 }
 
 /** The cut length of a cluster's edge strands on the side of it where a fill root lies (offset d from its root). */
-function rimAt(rim: NonNullable<Sampled['rim']>, dx: number, dy: number, dz: number): number {
+export function rimAt(rim: NonNullable<Sampled['rim']>, dx: number, dy: number, dz: number): number {
   const u = rim.axes;
   return rim.lengths[sectorOf(dx * u[0]! + dy * u[1]! + dz * u[2]!, dx * u[3]! + dy * u[4]! + dz * u[5]!)]!;
 }

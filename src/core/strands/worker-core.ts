@@ -56,6 +56,9 @@ export interface FillResultMessage {
   readonly job: number;
   readonly positions: Float32Array;
   readonly colours: Float32Array;
+  /** Fill version 2: each strand's length and each group's points per strand (set from them). */
+  readonly lens?: Float64Array;
+  readonly points?: Int32Array;
 }
 
 /** Everything main sends a worker, and everything it answers. */
@@ -108,10 +111,22 @@ export function createWorkerHandler(): (msg: WorkerIn) => WorkerReply | null {
           transfer: [],
         };
       try {
-        const { positions, colours } = shapePart(msg.clusters, roots, msg.part, field);
+        const { positions, colours, lens } = shapePart(msg.clusters, roots, msg.part, field);
+        if (!lens)
+          return {
+            message: { type: 'fill-result', job: msg.job, positions, colours },
+            transfer: [positions.buffer as ArrayBuffer, colours.buffer as ArrayBuffer],
+          };
+        const G = msg.part.groups.length / 4;
+        const points = Int32Array.from({ length: G }, (_, g) => msg.part.groups[4 * g + 3]!);
         return {
-          message: { type: 'fill-result', job: msg.job, positions, colours },
-          transfer: [positions.buffer as ArrayBuffer, colours.buffer as ArrayBuffer],
+          message: { type: 'fill-result', job: msg.job, positions, colours, lens, points },
+          transfer: [
+            positions.buffer as ArrayBuffer,
+            colours.buffer as ArrayBuffer,
+            lens.buffer as ArrayBuffer,
+            points.buffer as ArrayBuffer,
+          ],
         };
       } catch (e) {
         return { message: { type: 'error', job: msg.job, message: String(e) }, transfer: [] };

@@ -1,0 +1,763 @@
+// Fill version 2's strands (what each one is: see fill2.ts), in two passes over a run of layout
+// roots: endsFill2 finds where each strand ends (its length), shapeFill2 writes its points. A
+// group's point count comes between them, from its longest strand (pointsFor), so a group of
+// short hair is not sampled as finely as its longest neighbour.
+//
+// Only + - * / sqrt on data paths: the same bytes in every engine and on every thread.
+import { unitDirections } from '../math/directions.ts';
+import type { DistanceField } from '../surface/distance-field.ts';
+import { GridDistanceField } from '../surface/distance-field.ts';
+import { FILL_NEIGHBOURS, type FillLayout, type FillSource, flatSources, hash2, rimAt } from './fill.ts';
+import type { FillRoots } from './fill-roots.ts';
+import { extensionOf, SAMPLE_CM, type Sampled2, STRIDE } from './fill2-sample.ts';
+import { STRAND_MARGIN_CM } from './generate.ts';
+import { nearMask } from './near-mask.ts';
+
+/** Strand points are at most this far apart along the curve they follow (cm), as a cluster's control points. */
+export const FILL2_SPACING_CM = 2;
+/**
+ * Parting: a neighbour whose curve leaves in a direction with a cosine below AGREE_LO to the
+ * nearest one's (about 73 degrees) does not shape the strand, at AGREE_HI (53) and above it fully does.
+ */
+export const AGREE_LO = 0.3;
+export const AGREE_HI = 0.6;
+/** Past its pin, a gathered strand lies within this share of the pinned cluster's radius of its curve. */
+export const PIN_GATHER = 0.7;
+/** A strand is fully gathered into a tail once pinned neighbours have this share of its weight. */
+export const PIN_SHARE = 0.5;
+/** Blended tip tangents shorter than this do not make an end plane (tips that point apart): the mean length is kept. */
+const MIN_END_PLANE = 0.3;
+/** The end plane is looked for in steps of this along the curve (cm). */
+const END_STEP_CM = 1;
+const FRIZZ_RADIUS_CM = 1;
+const SHORT_STEP_CM = 0.05;
+const MARGIN = STRAND_MARGIN_CM;
+const SAMPLE_INV = 1 / SAMPLE_CM;
+const K = FILL_NEIGHBOURS;
+
+/** Points per strand for strands up to `longest` cm: one every FILL2_SPACING_CM or closer. */
+export const pointsFor = (longest: number): number => Math.max(2, Math.ceil(longest / FILL2_SPACING_CM - 1e-9) + 1);
+
+/**
+ * Points per strand for the strands of lens[from, to) (endsFill2's lengths: a gathered strand's
+ * is minus what it needs, see endsFill2).
+ */
+export function groupPointsOf(lens: Float64Array, from: number, to: number): number {
+  let m = 0;
+  for (let i = from; i < to; i++) {
+    const l = lens[i]!;
+    const a = l < 0 ? -l : l;
+    if (a > m) m = a;
+  }
+  return pointsFor(m);
+}
+
+/**
+ * How much longer than its length a strand gathered past its pin is drawn out (cm): the way across
+ * to its anchor's curve (at most the distance between their roots) and one point on the pin.
+ */
+function gatherExtra(flat: Float64Array): number {
+  const afo = ST[AFO]!;
+  const dx = ST[RX]! - flat[afo]!,
+    dy = ST[RY]! - flat[afo + 1]!,
+    dz = ST[RZ]! - flat[afo + 2]!;
+  return Math.sqrt(dx * dx + dy * dy + dz * dz) + FILL2_SPACING_CM;
+}
+
+// ---- one strand's neighbours, weights and end plane (both passes) --------------------------
+
+/** Per neighbour (at most K): turn matrix, weight, sampled curve, cluster index, T turned back. */
+const QM = new Float64Array(9 * K);
+const WN = new Float64Array(K);
+const SAMP: (Sampled2 | null)[] = [null, null, null];
+const CI = new Int32Array(K);
+const TAU = new Float64Array(3 * K);
+/** The strand's end plane: T (xyz), T . root - c, c. */
+const END = new Float64Array(5);
+
+// What setup found for the current strand, one strand at a time on every thread: in typed arrays,
+// as module-level number variables would box every value written to them.
+const ST = new Float64Array(13);
+const RX = 0,
+  RY = 1,
+  RZ = 2,
+  LBAR = 3,
+  PLANE = 4,
+  FRIZZ = 5,
+  CR = 6,
+  CG = 7,
+  CB = 8,
+  GATHER = 9,
+  PIN_S = 10,
+  PIN_R = 11,
+  AFO = 12;
+/** Neighbour count, anchor (the pinned neighbour a gathered strand goes with, or -1). */
+const SI = new Int32Array(2);
+
+interface Inputs {
+  readonly P: Float64Array;
+  readonly N: Float64Array;
+  readonly NB: Int32Array;
+  readonly WW: Float64Array;
+  readonly ROOTS: Int32Array;
+  readonly flat: Float64Array;
+  readonly sampled: (Sampled2 | undefined)[];
+  readonly sample: (cluster: number) => Sampled2;
+}
+
+/**
+ * The neighbours of layout root q that shape its strand: each one's turn into the root's frame
+ * (the minimal rotation from its root normal to the fill root's, as version 1), its weight once
+ * neighbours leaving the other way than the nearest one are dropped, and the blended end plane.
+ */
+function setup(inp: Inputs, q: number): void {
+  const { P, N, NB, WW, ROOTS, flat, sampled, sample } = inp;
+  const root = ROOTS[q]!;
+  const rx = P[3 * root]!,
+    ry = P[3 * root + 1]!,
+    rz = P[3 * root + 2]!;
+  const nx = N[3 * root]!,
+    ny = N[3 * root + 1]!,
+    nz = N[3 * root + 2]!;
+  let cnt = 0;
+  let d0x = 0,
+    d0y = 0,
+    d0z = 0,
+    wsum = 0;
+  for (let j = 0; j < K; j++) {
+    const ci = NB[q * K + j]!;
+    if (ci < 0) break;
+    const S = sampled[ci] ?? (sampled[ci] = sample(ci));
+    const fo = 12 * ci;
+    const m0 = flat[fo + 3]!,
+      m1 = flat[fo + 4]!,
+      m2 = flat[fo + 5]!;
+    const vx = m1 * nz - m2 * ny,
+      vy = m2 * nx - m0 * nz,
+      vz = m0 * ny - m1 * nx;
+    const cosA = m0 * nx + m1 * ny + m2 * nz;
+    const f = cosA > -0.99 ? 1 / (1 + cosA) : 0; // opposite normals: no turn at all
+    const o9 = 9 * j;
+    const q00 = 1 - f * (vy * vy + vz * vz),
+      q01 = -vz + f * vx * vy,
+      q02 = vy + f * vx * vz,
+      q10 = vz + f * vx * vy,
+      q11 = 1 - f * (vx * vx + vz * vz),
+      q12 = -vx + f * vy * vz,
+      q20 = -vy + f * vx * vz,
+      q21 = vx + f * vy * vz,
+      q22 = 1 - f * (vx * vx + vy * vy);
+    QM[o9] = q00;
+    QM[o9 + 1] = q01;
+    QM[o9 + 2] = q02;
+    QM[o9 + 3] = q10;
+    QM[o9 + 4] = q11;
+    QM[o9 + 5] = q12;
+    QM[o9 + 6] = q20;
+    QM[o9 + 7] = q21;
+    QM[o9 + 8] = q22;
+    // parting: where this neighbour's hair goes, turned into the root's frame, against the nearest's
+    const sd = S.dir;
+    const ex = q00 * sd[0]! + q01 * sd[1]! + q02 * sd[2]!,
+      ey = q10 * sd[0]! + q11 * sd[1]! + q12 * sd[2]!,
+      ez = q20 * sd[0]! + q21 * sd[1]! + q22 * sd[2]!;
+    let a = 1;
+    if (j === 0) {
+      d0x = ex;
+      d0y = ey;
+      d0z = ez;
+    } else {
+      const c = ex * d0x + ey * d0y + ez * d0z;
+      a = c >= AGREE_HI ? 1 : c <= AGREE_LO ? 0 : (c - AGREE_LO) / (AGREE_HI - AGREE_LO);
+    }
+    const w = WW[q * K + j]! * a;
+    WN[j] = w;
+    wsum += w;
+    SAMP[j] = S;
+    CI[j] = ci;
+    cnt++;
+  }
+  let pinW = 0,
+    anchorW = 0;
+  let frizz = 0,
+    cr = 0,
+    cg = 0,
+    cb = 0,
+    anchor = -1;
+  for (let j = 0; j < cnt; j++) {
+    const w = (WN[j] = WN[j]! / wsum);
+    const S = SAMP[j]!;
+    if (S.pinS > 0) {
+      // the gather uses the layout's weights (pinned neighbours also keep the strand from fading)
+      const lw = WW[q * K + j]!;
+      pinW += lw;
+      if (lw > anchorW) {
+        anchorW = lw;
+        anchor = j;
+      }
+    }
+    if (w === 0) continue;
+    const fo = 12 * CI[j]!;
+    frizz += w * flat[fo + 6]!;
+    cr += w * flat[fo + 7]!;
+    cg += w * flat[fo + 8]!;
+    cb += w * flat[fo + 9]!;
+  }
+  const afo = anchor >= 0 ? 12 * CI[anchor]! : 0;
+  ST[RX] = rx;
+  ST[RY] = ry;
+  ST[RZ] = rz;
+  ST[FRIZZ] = frizz;
+  ST[CR] = cr;
+  ST[CG] = cg;
+  ST[CB] = cb;
+  ST[GATHER] = anchor >= 0 ? Math.min(1, pinW / PIN_SHARE) : 0;
+  ST[PIN_S] = anchor >= 0 ? SAMP[anchor]!.pinS : 1;
+  ST[PIN_R] = anchor >= 0 ? PIN_GATHER * flat[afo + 10]! : 0;
+  ST[AFO] = afo;
+  SI[0] = cnt;
+  SI[1] = anchor;
+}
+
+/**
+ * The current strand's end (after setup): each neighbour's end (its tip, or the cut edge on this
+ * root's side) as a plane across its tip tangent, blended (T . p = c), and the neighbours' mean
+ * length; and for psi, T turned back into each neighbour's frame.
+ */
+function setupEnds(flat: Float64Array): void {
+  const cnt = SI[0]!,
+    rx = ST[RX]!,
+    ry = ST[RY]!,
+    rz = ST[RZ]!;
+  let Tx = 0,
+    Ty = 0,
+    Tz = 0,
+    Tc = 0,
+    lbar = 0;
+  for (let j = 0; j < cnt; j++) {
+    const w = WN[j]!;
+    if (w === 0) continue;
+    const S = SAMP[j]!;
+    const fo = 12 * CI[j]!;
+    const tip = S.tip;
+    let L = S.length,
+      Ex = tip[0]!,
+      Ey = tip[1]!,
+      Ez = tip[2]!,
+      tx = tip[3]!,
+      ty = tip[4]!,
+      tz = tip[5]!;
+    if (S.rim) {
+      // strand cuts: the cut edge on the side of the cluster where this root lies
+      const keep = rimAt(S.rim, rx - flat[fo]!, ry - flat[fo + 1]!, rz - flat[fo + 2]!);
+      if (keep < 1) {
+        L *= keep;
+        const u = L * SAMPLE_INV;
+        const i = Math.min(Math.floor(u), S.count - 2);
+        const t = u - i;
+        const UV = S.UV,
+          o = STRIDE * i,
+          p = o + STRIDE;
+        const ax = UV[o]! + UV[o + 3]!,
+          ay = UV[o + 1]! + UV[o + 4]!,
+          az = UV[o + 2]! + UV[o + 5]!;
+        const bx = UV[p]! + UV[p + 3]!,
+          by = UV[p + 1]! + UV[p + 4]!,
+          bz = UV[p + 2]! + UV[p + 5]!;
+        Ex = flat[fo]! + ax + (bx - ax) * t;
+        Ey = flat[fo + 1]! + ay + (by - ay) * t;
+        Ez = flat[fo + 2]! + az + (bz - az) * t;
+        const l = Math.sqrt((bx - ax) * (bx - ax) + (by - ay) * (by - ay) + (bz - az) * (bz - az));
+        if (l > 1e-9) {
+          tx = (bx - ax) / l;
+          ty = (by - ay) / l;
+          tz = (bz - az) / l;
+        }
+      }
+    }
+    Tx += w * tx;
+    Ty += w * ty;
+    Tz += w * tz;
+    Tc += w * (Ex * tx + Ey * ty + Ez * tz);
+    lbar += w * L;
+  }
+  ST[LBAR] = lbar;
+  ST[PLANE] = Math.sqrt(Tx * Tx + Ty * Ty + Tz * Tz);
+  END[0] = Tx;
+  END[1] = Ty;
+  END[2] = Tz;
+  END[3] = Tx * rx + Ty * ry + Tz * rz - Tc;
+  END[4] = Tc;
+  // psi's turn of T back into each neighbour's frame: T . (Q U) = (Q^T T) . U
+  for (let j = 0; j < cnt; j++) {
+    const w = WN[j]!,
+      o9 = 9 * j;
+    TAU[3 * j] = w * (QM[o9]! * Tx + QM[o9 + 3]! * Ty + QM[o9 + 6]! * Tz);
+    TAU[3 * j + 1] = w * (QM[o9 + 1]! * Tx + QM[o9 + 4]! * Ty + QM[o9 + 7]! * Tz);
+    TAU[3 * j + 2] = w * (QM[o9 + 2]! * Tx + QM[o9 + 5]! * Ty + QM[o9 + 8]! * Tz);
+  }
+}
+
+/**
+ * psi(s) = T . p(s) - c along the strand's unpushed curve at s (p(s) blended from the neighbours,
+ * mixed towards the anchor's curve as a gathered strand is): where it turns positive the strand
+ * has reached its end plane.
+ */
+function psiAt(s: number, flat: Float64Array): number {
+  const cnt = SI[0]!,
+    gather = ST[GATHER]!;
+  const u = s * SAMPLE_INV + 0.5;
+  const Tx = END[0]!,
+    Ty = END[1]!,
+    Tz = END[2]!;
+  let v = END[3]!;
+  for (let j = 0; j < cnt; j++) {
+    const w = WN[j]!;
+    if (w === 0) continue;
+    const S = SAMP[j]!;
+    const UV = S.UV,
+      o = STRIDE * Math.min(u | 0, S.count - 1);
+    v +=
+      TAU[3 * j]! * UV[o]! +
+      TAU[3 * j + 1]! * UV[o + 1]! +
+      TAU[3 * j + 2]! * UV[o + 2]! +
+      w * (Tx * UV[o + 3]! + Ty * UV[o + 4]! + Tz * UV[o + 5]!);
+  }
+  if (gather > 0) {
+    const g = gather * Math.min(1, s / ST[PIN_S]!);
+    if (g > 0) {
+      const A = SAMP[SI[1]!]!,
+        afo = ST[AFO]!;
+      const UV = A.UV,
+        o = STRIDE * Math.min(u | 0, A.count - 1);
+      const va =
+        Tx * (flat[afo]! + UV[o]! + UV[o + 3]!) +
+        Ty * (flat[afo + 1]! + UV[o + 1]! + UV[o + 4]!) +
+        Tz * (flat[afo + 2]! + UV[o + 2]! + UV[o + 5]!) -
+        END[4]!;
+      v += g * (va - v);
+    }
+  }
+  return v;
+}
+
+/**
+ * Where the current strand ends (cm along its curve): from the neighbours' mean length forward to
+ * the blended end plane (reaching on along their tips at most extensionOf), or back towards the
+ * root to it when the mean length is already past it.
+ */
+function endLength(flat: Float64Array): number {
+  const lbar = ST[LBAR]!;
+  if (ST[PLANE]! < MIN_END_PLANE) return lbar;
+  const smax = lbar + extensionOf(lbar);
+  let sa = lbar,
+    fa = psiAt(sa, flat);
+  if (fa < 0) {
+    while (sa < smax) {
+      const sb = Math.min(smax, sa + END_STEP_CM);
+      const fb = psiAt(sb, flat);
+      if (fb >= 0) return sa + ((sb - sa) * -fa) / (fb - fa);
+      sa = sb;
+      fa = fb;
+    }
+    return smax;
+  }
+  while (sa > 0) {
+    const s0 = Math.max(0, sa - END_STEP_CM);
+    const f0 = psiAt(s0, flat);
+    if (f0 < 0) return s0 + ((sa - s0) * -f0) / (fa - f0);
+    sa = s0;
+    fa = f0;
+  }
+  return 0;
+}
+
+const inputsOf = (
+  cs: readonly FillSource[],
+  pool: Pick<FillRoots, 'positions' | 'normals'>,
+  layout: Pick<FillLayout, 'roots' | 'nb' | 'w'>,
+  sampled: (Sampled2 | undefined)[],
+  sample: (cluster: number) => Sampled2,
+): Inputs => ({
+  P: pool.positions,
+  N: pool.normals,
+  NB: layout.nb,
+  WW: layout.w,
+  ROOTS: layout.roots,
+  flat: flatSources(cs),
+  sampled,
+  sample,
+});
+
+/**
+ * The length of the strands of layout roots [from, to) (their end, less their fade) into lens
+ * from lensAt on. A strand gathered past its pin gets minus the length it is drawn out to
+ * (gatherExtra): the group's point count must leave it room; its own length is found again when
+ * it is shaped.
+ */
+export function endsFill2(
+  cs: readonly FillSource[],
+  pool: Pick<FillRoots, 'positions' | 'normals'>,
+  layout: Pick<FillLayout, 'roots' | 'nb' | 'w' | 'fade'>,
+  from: number,
+  to: number,
+  sampled: (Sampled2 | undefined)[],
+  sample: (cluster: number) => Sampled2,
+  lens: Float64Array,
+  lensAt: number,
+): void {
+  const inp = inputsOf(cs, pool, layout, sampled, sample);
+  const FADE = layout.fade!;
+  for (let q = from; q < to; q++) {
+    setup(inp, q);
+    setupEnds(inp.flat);
+    const l = endLength(inp.flat) * FADE[q]!;
+    lens[lensAt + q - from] = ST[GATHER]! > 0 && l > ST[PIN_S]! ? -(l + gatherExtra(inp.flat)) : l;
+  }
+}
+
+// ---- the points -----------------------------------------------------------------------------
+
+const grad = new Float64Array(3);
+let accBuf = new Float64Array(192);
+/** The blended curve's scratch (3 per point), kept between calls. */
+function accOf(len: number): Float64Array {
+  if (accBuf.length < len) accBuf = new Float64Array(len);
+  return accBuf;
+}
+let arcBuf = new Float64Array(64);
+let sBuf = new Float64Array(64);
+let iBuf = new Int32Array(64);
+
+/**
+ * Where along its curve each of the n points of the current strand lies (cm), into sk: evenly
+ * over its length; a gathered strand (negative length) has a point on its pin, evenly before and
+ * after it. Returns the pin's point, or 0.
+ */
+function spacing(sk: Float64Array, n: number, len: number, fade: number, flat: Float64Array): number {
+  // a gathered strand's length found again (endsFill2 gave what it needs)
+  if (len < 0) setupEnds(flat);
+  const L = len < 0 ? endLength(flat) * fade : len;
+  const pinS = ST[PIN_S]!;
+  if (len < 0 && n > 2) {
+    // its way across to the anchor: k points up to the pin (at most FILL2_SPACING_CM apart along
+    // the way across), the rest after it
+    const across = gatherExtra(flat) - FILL2_SPACING_CM;
+    const after = Math.ceil((L - pinS) / FILL2_SPACING_CM - 1e-9);
+    const k = Math.max(1, Math.min(n - 1 - Math.max(1, after), Math.ceil((pinS + across) / FILL2_SPACING_CM - 1e-9)));
+    for (let j = 0; j <= k; j++) sk[j] = (pinS * j) / k;
+    for (let j = k + 1; j < n; j++) sk[j] = pinS + ((L - pinS) * (j - k)) / (n - 1 - k);
+    return k;
+  }
+  for (let j = 0; j < n; j++) sk[j] = n > 1 ? (L * j) / (n - 1) : 0;
+  return 0;
+}
+
+/**
+ * Writes the strands of layout roots [from, to), lengths lens[lensAt..] (endsFill2), into out
+ * (n points each, from float `outAt` on) and their colours (from strand `colourAt` on).
+ */
+export function shapeFill2(
+  cs: readonly FillSource[],
+  pool: Pick<FillRoots, 'positions' | 'normals'>,
+  layout: Pick<FillLayout, 'roots' | 'nb' | 'w' | 'fade'>,
+  from: number,
+  to: number,
+  n: number,
+  sampled: (Sampled2 | undefined)[],
+  sample: (cluster: number) => Sampled2,
+  lens: Float64Array,
+  lensAt: number,
+  field: DistanceField,
+  out: Float32Array,
+  colours: Float32Array,
+  outAt: number,
+  colourAt: number,
+): void {
+  const inp = inputsOf(cs, pool, layout, sampled, sample);
+  const flat = inp.flat;
+  const FADE = layout.fade!;
+  const DIRS = unitDirections();
+  const mask = nearMask(field, MARGIN).grid;
+  const bits = mask?.bits;
+  const [mox, moy, moz] = mask?.origin ?? [0, 0, 0];
+  const minv = mask?.inv ?? 0;
+  const [mcx, mcy, mcz] = mask?.cells ?? [0, 0, 0];
+  // the field's grid read inline (GridDistanceField's arithmetic), as version 1 does
+  const G = field instanceof GridDistanceField ? field.grid : null;
+  const gv = G?.values;
+  const [gox, goy, goz] = G?.origin ?? [0, 0, 0];
+  const [gnx, gny, gnz] = G?.dims ?? [0, 0, 0];
+  const ginv = G ? 1 / G.cell : 0;
+  const gsz = gnx * gny;
+  const box = field.bounds;
+  const bx0 = box ? box.min[0] : -Infinity,
+    by0 = box ? box.min[1] : -Infinity,
+    bz0 = box ? box.min[2] : -Infinity,
+    bx1 = box ? box.max[0] : Infinity,
+    by1 = box ? box.max[1] : Infinity,
+    bz1 = box ? box.max[2] : Infinity;
+  const acc = accOf(3 * n);
+  if (sBuf.length < n) {
+    sBuf = new Float64Array(n);
+    iBuf = new Int32Array(n);
+  }
+  const sk = sBuf,
+    idx = iBuf;
+  const ROOT_IDS = inp.ROOTS;
+  for (let q = from; q < to; q++) {
+    setup(inp, q);
+    const cnt = SI[0]!,
+      rx = ST[RX]!,
+      ry = ST[RY]!,
+      rz = ST[RZ]!,
+      frizz = ST[FRIZZ]!;
+    const root = ROOT_IDS[q]!;
+    const len = lens[lensAt + q - from]!;
+    const kPin = spacing(sk, n, len, FADE[q]!, flat);
+    const ds = n > 1 ? sk[n - 1]! / (n - 1) : 0;
+    // each point's nearest sample (a quarter centimetre apart), before a neighbour's own end
+    for (let k = 0; k < n; k++) idx[k] = (sk[k]! * SAMPLE_INV + 0.5) | 0;
+    // the blended curve, neighbour by neighbour (each one's turn in locals for its run of points);
+    // each point takes the neighbour's nearest sample, a quarter centimetre apart
+    for (let k = 0; k < n; k++) {
+      acc[3 * k] = rx;
+      acc[3 * k + 1] = ry;
+      acc[3 * k + 2] = rz;
+    }
+    for (let j = 0; j < cnt; j++) {
+      const w = WN[j]!;
+      if (w === 0) continue;
+      const S = SAMP[j]!;
+      const o9 = 9 * j;
+      const q00 = w * QM[o9]!,
+        q01 = w * QM[o9 + 1]!,
+        q02 = w * QM[o9 + 2]!,
+        q10 = w * QM[o9 + 3]!,
+        q11 = w * QM[o9 + 4]!,
+        q12 = w * QM[o9 + 5]!,
+        q20 = w * QM[o9 + 6]!,
+        q21 = w * QM[o9 + 7]!,
+        q22 = w * QM[o9 + 8]!;
+      const UV = S.UV,
+        last = S.count - 1;
+      for (let k = 1; k < n; k++) {
+        const i = idx[k]!;
+        const o = STRIDE * (i < last ? i : last);
+        const Ux = UV[o]!,
+          Uy = UV[o + 1]!,
+          Uz = UV[o + 2]!;
+        acc[3 * k] += q00 * Ux + q01 * Uy + q02 * Uz + w * UV[o + 3]!;
+        acc[3 * k + 1] += q10 * Ux + q11 * Uy + q12 * Uz + w * UV[o + 4]!;
+        acc[3 * k + 2] += q20 * Ux + q21 * Uy + q22 * Uz + w * UV[o + 5]!;
+      }
+      const tw = S.twist;
+      if (tw) {
+        // twist turns the part of the root's offset within the cluster's radius about the curve
+        const fo = 12 * CI[j]!;
+        const ddx = rx - flat[fo]!,
+          ddy = ry - flat[fo + 1]!,
+          ddz = rz - flat[fo + 2]!;
+        const dl = Math.sqrt(ddx * ddx + ddy * ddy + ddz * ddz);
+        const radius = flat[fo + 10]!;
+        const clip = dl > radius ? radius / dl : 1;
+        const ex = ddx * clip,
+          ey = ddy * clip,
+          ez = ddz * clip;
+        for (let k = 1; k < n; k++) {
+          const i = Math.min(idx[k]!, last);
+          const sn = tw.sin[i]!,
+            co = tw.cos[i]!;
+          const ax = tw.axis[3 * i]!,
+            ay = tw.axis[3 * i + 1]!,
+            az = tw.axis[3 * i + 2]!;
+          const ad = ax * ex + ay * ey + az * ez;
+          acc[3 * k] += w * (ex * (co - 1) + (ay * ez - az * ey) * sn + ax * ad * (1 - co));
+          acc[3 * k + 1] += w * (ey * (co - 1) + (az * ex - ax * ez) * sn + ay * ad * (1 - co));
+          acc[3 * k + 2] += w * (ez * (co - 1) + (ax * ey - ay * ex) * sn + az * ad * (1 - co));
+        }
+      }
+    }
+    if (ST[GATHER]! > 0) gatherInto(acc, sk, n, kPin, flat);
+    // frizz: the paper's random walk within a radius, its steps scaled to the spacing (a cluster's is 2 cm)
+    const step = frizz * FRIZZ_RADIUS_CM * (ds / FILL2_SPACING_CM);
+    let fx = 0,
+      fy = 0,
+      fz = 0,
+      Dx = 0,
+      Dy = 0,
+      Dz = 0;
+    let o = outAt + (q - from) * n * 3;
+    for (let k = 0; k < n; k++) {
+      if (k > 0 && step > 0) {
+        const hh = hash2(root, k);
+        const di = (hh >>> 16) * 3;
+        const yy = ((hh & 0xffff) / 65536) * step;
+        fx += yy * DIRS[di]!;
+        fy += yy * DIRS[di + 1]!;
+        fz += yy * DIRS[di + 2]!;
+        const f2 = fx * fx + fy * fy + fz * fz;
+        if (f2 > FRIZZ_RADIUS_CM * FRIZZ_RADIUS_CM) {
+          const sc = FRIZZ_RADIUS_CM / Math.sqrt(f2);
+          fx *= sc;
+          fy *= sc;
+          fz *= sc;
+        }
+      }
+      // a push out of the head carries the rest of the strand with it: it slides over the head
+      const x0 = acc[3 * k]! + fx + Dx,
+        y0 = acc[3 * k + 1]! + fy + Dy,
+        z0 = acc[3 * k + 2]! + fz + Dz;
+      let x = x0,
+        y = y0,
+        z = z0;
+      if (k > 0 && x >= bx0 && y >= by0 && z >= bz0 && x <= bx1 && y <= by1 && z <= bz1) {
+        let look = true;
+        if (bits) {
+          const mx = (x - mox) * minv,
+            my = (y - moy) * minv,
+            mz = (z - moz) * minv;
+          if (mx >= 0 && my >= 0 && mz >= 0 && mx < mcx && my < mcy && mz < mcz)
+            look = bits[Math.floor(mx) + mcx * (Math.floor(my) + mcy * Math.floor(mz))] === 1;
+        }
+        if (look) {
+          for (let it = 0; it < 6; it++) {
+            const ux = (x - gox) * ginv,
+              uy = (y - goy) * ginv,
+              uz = (z - goz) * ginv;
+            let d: number;
+            if (gv && ux >= 0 && uy >= 0 && uz >= 0 && ux <= gnx - 1 && uy <= gny - 1 && uz <= gnz - 1) {
+              const i = Math.min(Math.floor(ux), gnx - 2),
+                jj = Math.min(Math.floor(uy), gny - 2),
+                kk = Math.min(Math.floor(uz), gnz - 2);
+              const tx = ux - i,
+                ty = uy - jj,
+                tz = uz - kk;
+              const c = i + gnx * jj + gsz * kk;
+              const v000 = gv[c]!,
+                v100 = gv[c + 1]!,
+                v010 = gv[c + gnx]!,
+                v110 = gv[c + gnx + 1]!,
+                v001 = gv[c + gsz]!,
+                v101 = gv[c + gsz + 1]!,
+                v011 = gv[c + gsz + gnx]!,
+                v111 = gv[c + gsz + gnx + 1]!;
+              const c00 = v000 + (v100 - v000) * tx,
+                c10 = v010 + (v110 - v010) * tx,
+                c01 = v001 + (v101 - v001) * tx,
+                c11 = v011 + (v111 - v011) * tx;
+              const c0 = c00 + (c10 - c00) * ty,
+                c1 = c01 + (c11 - c01) * ty;
+              d = c0 + (c1 - c0) * tz;
+              if (!(d < MARGIN)) break;
+              const wx = 1 - tx,
+                wy = 1 - ty,
+                wz = 1 - tz;
+              let gx =
+                (v100 - v000) * wy * wz + (v110 - v010) * ty * wz + (v101 - v001) * wy * tz + (v111 - v011) * ty * tz;
+              let gy =
+                (v010 - v000) * wx * wz + (v110 - v100) * tx * wz + (v011 - v001) * wx * tz + (v111 - v101) * tx * tz;
+              let gz =
+                (v001 - v000) * wx * wy + (v101 - v100) * tx * wy + (v011 - v010) * wx * ty + (v111 - v110) * tx * ty;
+              const l = Math.sqrt(gx * gx + gy * gy + gz * gz);
+              if (l > 1e-12) {
+                gx /= l;
+                gy /= l;
+                gz /= l;
+              } else {
+                gx = 0;
+                gy = 1;
+                gz = 0;
+              }
+              grad[0] = gx;
+              grad[1] = gy;
+              grad[2] = gz;
+            } else {
+              d = field.gradient(x, y, z, grad);
+              if (!(d < MARGIN)) break;
+            }
+            const sp = MARGIN - d;
+            x += grad[0]! * sp;
+            y += grad[1]! * sp;
+            z += grad[2]! * sp;
+            // a short first step lands within a hair of the margin; a deeper point is looked at again
+            if (sp < SHORT_STEP_CM && it === 0) break;
+          }
+          Dx += x - x0;
+          Dy += y - y0;
+          Dz += z - z0;
+        }
+      }
+      out[o++] = x;
+      out[o++] = y;
+      out[o++] = z;
+    }
+    const ci3 = (colourAt + q - from) * 3;
+    colours[ci3] = ST[CR]!;
+    colours[ci3 + 1] = ST[CG]!;
+    colours[ci3 + 2] = ST[CB]!;
+  }
+}
+
+/**
+ * A gathered strand's offset from its anchor's curve shrinks linearly from the root to the pin,
+ * to within the anchor's radius, and stays there past it (the strand goes into the tail). Pulling
+ * the strand across stretches its steps up to the pin: those points are spread evenly again
+ * along it, from the root to the point on the pin (kPin), which stays where it is.
+ */
+function gatherInto(acc: Float64Array, sk: Float64Array, n: number, kPin: number, flat: Float64Array): void {
+  const A = SAMP[SI[1]!]!,
+    afo = ST[AFO]!,
+    gather = ST[GATHER]!,
+    pinS = ST[PIN_S]!,
+    pinR = ST[PIN_R]!;
+  const UV = A.UV,
+    last = A.count - 1;
+  const ax0 = flat[afo]!,
+    ay0 = flat[afo + 1]!,
+    az0 = flat[afo + 2]!;
+  for (let k = 1; k < n; k++) {
+    const s = sk[k]!;
+    const o = STRIDE * Math.min((s * SAMPLE_INV + 0.5) | 0, last);
+    const ex = acc[3 * k]! - (ax0 + UV[o]! + UV[o + 3]!),
+      ey = acc[3 * k + 1]! - (ay0 + UV[o + 1]! + UV[o + 4]!),
+      ez = acc[3 * k + 2]! - (az0 + UV[o + 2]! + UV[o + 5]!);
+    const el = Math.sqrt(ex * ex + ey * ey + ez * ez);
+    const kappa = el > pinR ? pinR / el : 1;
+    const g = gather * Math.min(1, s / pinS) * (1 - kappa);
+    acc[3 * k] -= g * ex;
+    acc[3 * k + 1] -= g * ey;
+    acc[3 * k + 2] -= g * ez;
+  }
+  const m = kPin > 1 ? kPin : 0;
+  if (m === 0) return;
+  if (arcBuf.length < m + 1) arcBuf = new Float64Array(m + 1);
+  const arc = arcBuf;
+  arc[0] = 0;
+  for (let k = 1; k <= m; k++) {
+    const dx = acc[3 * k]! - acc[3 * k - 3]!,
+      dy = acc[3 * k + 1]! - acc[3 * k - 2]!,
+      dz = acc[3 * k + 2]! - acc[3 * k - 1]!;
+    arc[k] = arc[k - 1]! + Math.sqrt(dx * dx + dy * dy + dz * dz);
+  }
+  const total = arc[m]!;
+  if (!(total > 0)) return;
+  const src = accOf2(3 * (m + 1));
+  for (let i = 0; i < 3 * (m + 1); i++) src[i] = acc[i]!;
+  let seg = 1;
+  for (let k = 1; k < m; k++) {
+    const s = (total * k) / m;
+    while (seg < m && arc[seg]! < s) seg++;
+    const a = arc[seg - 1]!,
+      b = arc[seg]!;
+    const t = b > a ? (s - a) / (b - a) : 0;
+    for (let c = 0; c < 3; c++)
+      acc[3 * k + c] = src[3 * seg - 3 + c]! + (src[3 * seg + c]! - src[3 * seg - 3 + c]!) * t;
+  }
+}
+
+let acc2Buf = new Float64Array(192);
+function accOf2(len: number): Float64Array {
+  if (acc2Buf.length < len) acc2Buf = new Float64Array(len);
+  return acc2Buf;
+}
