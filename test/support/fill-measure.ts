@@ -150,5 +150,9 @@ export function summary(
 /** Mohawk: strands rising `rise` cm or more, and the farthest of their roots from x = 0. */
 export function crest(fill: ReadonlyMap<number, FillGroup>, field: DistanceField, rise = 8) {
   const tall = strandStats(fill, field).filter((s) => s.rise >= rise);
-  return { tall: tall.length, offMid3: tall.filter((s) => Math.abs(s.root[0]) > 3).length, maxX: Math.max(0, ...tall.map((s) => Math.abs(s.root[0]))) };
+  return {
+    tall: tall.length,
+    offMid3: tall.filter((s) => Math.abs(s.root[0]) > 3).length,
+    maxX: Math.max(0, ...tall.map((s) => Math.abs(s.root[0]))),
+  };
 }

@@ -251,8 +251,18 @@ export function ponytailScene(fill: FillSetting): Scene {
     const mid: Vec3 = [(at[0] + band[0]) / 2, (at[1] + band[1]) / 2, (at[2] + band[2]) / 2];
     const g = [0, 0, 0];
     const d = field.gradient(mid[0], mid[1], mid[2], g);
-    const out: Vec3 = [mid[0] + g[0]! * (SHELL_CM - d), mid[1] + g[1]! * (SHELL_CM - d), mid[2] + g[2]! * (SHELL_CM - d)];
-    let c = lockThrough(surface, field, i + 1, [hit.point, out, band, [band[0], band[1] - 4, band[2] - 1.2], [0, -14, -11]]);
+    const out: Vec3 = [
+      mid[0] + g[0]! * (SHELL_CM - d),
+      mid[1] + g[1]! * (SHELL_CM - d),
+      mid[2] + g[2]! * (SHELL_CM - d),
+    ];
+    let c = lockThrough(surface, field, i + 1, [
+      hit.point,
+      out,
+      band,
+      [band[0], band[1] - 4, band[2] - 1.2],
+      [0, -14, -11],
+    ]);
     // pinned at the control point nearest the band
     let best = 1,
       bestD = Infinity;

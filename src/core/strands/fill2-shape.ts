@@ -543,7 +543,7 @@ export function shapeFill2(
         last = S.count - 1;
       for (let k = 1; k < n; k++) {
         const i = idx[k]!;
-        const o = STRIDE * (i < last ? i : last);
+        const o = STRIDE * Math.min(i, last);
         const Ux = UV[o]!,
           Uy = UV[o + 1]!,
           Uz = UV[o + 2]!;
