@@ -43,7 +43,8 @@ function shapingOf(style: Hairstyle) {
   let pointsOf: (g: Group) => number;
   if (v2) {
     const lengths = clusterLengths(style.clusters);
-    pointsOf = (g) => groupPoints2(lengths, g.deps);
+    const pinned = Uint8Array.from(style.clusters, (c) => (c.pins.length > 0 ? 1 : 0));
+    pointsOf = (g) => groupPoints2(lengths, pinned, g.deps, v2.reach);
   } else pointsOf = (g) => style.clusters[g.cluster]!.points.length;
   return { v2, key, layout, pointsOf };
 }

@@ -118,7 +118,12 @@ export function shapePart(
   return { positions, colours };
 }
 
-/** Version 2's shapePart: the strands' lengths, each group's point count from them, then the points. */
+/**
+ * Version 2's shapePart, group by group: its strands' lengths, its point count from them, then
+ * its points (while the group's roots are still in cache). The buffer is sized by the point
+ * counts the part was planned with (each group's most, layoutPart); the groups are packed at its
+ * start as partOffsets reads them once their counts are set.
+ */
 function shapePart2(
   clusters: readonly FillSource[],
   pool: Pick<FillRoots, 'positions' | 'normals'>,
@@ -131,24 +136,25 @@ function shapePart2(
   // one table for every group: a cluster's samples do not depend on the point count
   const table: (Sampled2 | undefined)[] = [];
   const lens = new Float64Array(strands);
-  let s = 0;
+  let positions = new Float32Array(partOffsets(part).floats);
+  const colours = new Float32Array(strands * 3);
+  let s = 0,
+    at = 0;
   for (let g = 0; g < G; g++) {
     const start = part.groups[4 * g + 1]!,
       end = part.groups[4 * g + 2]!;
     endsFill2(clusters, pool, part, start, end, table, sample2, lens, s);
-    part.groups[4 * g + 3] = groupPointsOf(lens, s, s + end - start);
+    const n = groupPointsOf(lens, s, s + end - start);
+    part.groups[4 * g + 3] = n;
+    if (at + (end - start) * n * 3 > positions.length) {
+      // more than planned (the plan is an upper bound, so only a safeguard): a bigger buffer
+      const more = new Float32Array(2 * (at + (end - start) * n * 3));
+      more.set(positions.subarray(0, at));
+      positions = more;
+    }
+    shapeFill2(clusters, pool, part, start, end, n, table, sample2, lens, s, field, positions, colours, at, s);
     s += end - start;
+    at += (end - start) * n * 3;
   }
-  const { offsets, floats } = partOffsets(part);
-  const positions = new Float32Array(floats),
-    colours = new Float32Array(strands * 3);
-  s = 0;
-  for (let g = 0; g < G; g++) {
-    const start = part.groups[4 * g + 1]!,
-      end = part.groups[4 * g + 2]!,
-      n = part.groups[4 * g + 3]!;
-    shapeFill2(clusters, pool, part, start, end, n, table, sample2, lens, s, field, positions, colours, offsets[g]!, s);
-    s += end - start;
-  }
-  return { positions, colours, lens };
+  return { positions: positions.subarray(0, at), colours, lens };
 }

@@ -14,12 +14,16 @@ import { rimLengths, rootAxes } from './strand-length.ts';
 
 /** Distance between samples along the curve (cm). */
 export const SAMPLE_CM = 0.25;
-/** Numbers per sample in Sampled2.UV. */
-export const STRIDE = 6;
+/** Numbers per sample in Sampled2.UV: U xyz, V xyz, bend, height. */
+export const STRIDE = 8;
 /** A fill strand that ends short of its neighbours' end reaches on along their tips at most this far (cm)... */
 export const EXTEND_CM = 4;
 /** ...and at most this share of its length (a short lock's fill is not drawn out to twice its length). */
 export const EXTEND_SHARE = 0.3;
+/** Heights over the head are kept up to this (cm): a fill strand is only fitted to the head near it. */
+export const HEIGHT_MAX_CM = 10;
+/** The end plane lies across the curve's direction over this much of its end (cm). */
+export const END_SPAN_CM = 4;
 /** Where along the curve its direction is read for parting (cm): past the lift off the root. */
 export const DIRECTION_CM = 3;
 
@@ -32,15 +36,17 @@ export interface Sampled2 {
   /** Samples at s = 0, SAMPLE_CM, 2 SAMPLE_CM, ... (the last ones past the tip, on the tip's line). */
   readonly count: number;
   /**
-   * U and V per sample (6 numbers: U xyz, V xyz), their sum the offset from the root: U sums the
+   * Per sample (STRIDE numbers): U xyz and V xyz, their sum the offset from the root: U sums the
    * curve's steps while it lies on the head (a fill root turns them into its frame), V the steps
    * after it has left (hair that hangs keeps hanging the same way), the bend between fading over
-   * FILL_BEND_CM as in version 1. One array: a lookup reads one run of memory.
+   * FILL_BEND_CM as in version 1; then the bend (1 on the head, fading to 0 as it leaves, never
+   * rising) and the height over the head (the field's distance, 0 inside, at most HEIGHT_MAX_CM).
+   * One array: a lookup reads one run of memory.
    */
   readonly UV: Float64Array;
   /** The control curve's length (cm). */
   readonly length: number;
-  /** World tip and its unit tangent (the last segment's direction). */
+  /** World tip and its end plane's unit normal (the curve's direction over its last END_SPAN_CM). */
   readonly tip: Float64Array;
   /** Unit direction from the root to the curve DIRECTION_CM along (world): where the hair goes. */
   readonly dir: Float64Array;
@@ -104,15 +110,40 @@ export function sampleCluster2(c: Sample2Source, field: DistanceField): Sampled2
       break;
     }
   }
+  // the end plane's normal: the curve's direction over its last END_SPAN_CM (a lock cut where it
+  // curves under would tilt a plane across its last segment, and the cut line with it)
+  let nx = tx,
+    ny = ty,
+    nz = tz;
+  {
+    const s0 = Math.max(0, L - END_SPAN_CM);
+    let k = 1;
+    while (k < m - 1 && cum[k]! < s0) k++;
+    const a = P[k - 1]!,
+      b = P[k]!;
+    const len = cum[k]! - cum[k - 1]!;
+    const t = len > 1e-12 ? Math.min(1, Math.max(0, (s0 - cum[k - 1]!) / len)) : 0;
+    const dx = tipP[0] - (a[0] + (b[0] - a[0]) * t),
+      dy = tipP[1] - (a[1] + (b[1] - a[1]) * t),
+      dz = tipP[2] - (a[2] + (b[2] - a[2]) * t);
+    const l = Math.sqrt(dx * dx + dy * dy + dz * dz);
+    if (l > 1e-9) {
+      nx = dx / l;
+      ny = dy / l;
+      nz = dz / l;
+    }
+  }
   const count = Math.floor((L + extensionOf(L)) / SAMPLE_CM) + 3;
   // one buffer for the samples and what every strand reads first (its direction and tip): one run of memory
   const buf = new Float64Array(9 + STRIDE * count);
   const UV = buf.subarray(9);
+  UV[6] = 1; // the root lies on the head
   const twisted = c.twist.some((t) => t !== 0);
   const tw = new Float64Array(m);
   for (let k = 1; k < m; k++) tw[k] = tw[k - 1]! + ((c.twist[k] ?? 0) * Math.PI) / 180;
   const angle = twisted ? new Float64Array(count) : null,
     axis = twisted ? new Float64Array(3 * count) : null;
+
   let seg = 1,
     bend = 1,
     px = 0,
@@ -159,6 +190,7 @@ export function sampleCluster2(c: Sample2Source, field: DistanceField): Sampled2
       const far = inBox(field, x, y, z, 0) ? field.distance(x, y, z) : Infinity;
       const off = Math.min(1, Math.max(0, (far - FILL_LIFT_CM) / FILL_BEND_CM));
       if (1 - off < bend) bend = 1 - off;
+
       const dx = ox - px,
         dy = oy - py,
         dz = oz - pz;
@@ -170,6 +202,8 @@ export function sampleCluster2(c: Sample2Source, field: DistanceField): Sampled2
       UV[o + 3] = UV[p + 3]! + (1 - bend) * dx;
       UV[o + 4] = UV[p + 4]! + (1 - bend) * dy;
       UV[o + 5] = UV[p + 5]! + (1 - bend) * dz;
+      UV[o + 6] = bend;
+      UV[o + 7] = Math.min(HEIGHT_MAX_CM, Math.max(0, far));
     }
     px = ox;
     py = oy;
@@ -205,7 +239,7 @@ export function sampleCluster2(c: Sample2Source, field: DistanceField): Sampled2
     count,
     UV,
     length: L,
-    tip: fill(buf.subarray(3, 9), [tipP[0], tipP[1], tipP[2], tx, ty, tz]),
+    tip: fill(buf.subarray(3, 9), [tipP[0], tipP[1], tipP[2], nx, ny, nz]),
     dir: fill(buf.subarray(0, 3), [dx, dy, dz]),
     pinS: pin > 0 && pin < m ? cum[pin]! : -1,
     twist,

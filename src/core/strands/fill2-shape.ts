@@ -7,9 +7,10 @@
 import { unitDirections } from '../math/directions.ts';
 import type { DistanceField } from '../surface/distance-field.ts';
 import { GridDistanceField } from '../surface/distance-field.ts';
+import { type CoarseField, coarseField } from './coarse-field.ts';
 import { FILL_NEIGHBOURS, type FillLayout, type FillSource, flatSources, hash2, rimAt } from './fill.ts';
 import type { FillRoots } from './fill-roots.ts';
-import { extensionOf, SAMPLE_CM, type Sampled2, STRIDE } from './fill2-sample.ts';
+import { extensionOf, HEIGHT_MAX_CM, SAMPLE_CM, type Sampled2, STRIDE } from './fill2-sample.ts';
 import { STRAND_MARGIN_CM } from './generate.ts';
 import { nearMask } from './near-mask.ts';
 
@@ -27,6 +28,14 @@ export const PIN_GATHER = 0.7;
 export const PIN_SHARE = 0.5;
 /** Blended tip tangents shorter than this do not make an end plane (tips that point apart): the mean length is kept. */
 const MIN_END_PLANE = 0.3;
+/** Every this many points along the part of a strand on the head is fitted to its neighbours' height... */
+const FIT_EVERY = 3;
+/** ...pulled down to it when it is up to this much above it since the last fitted point (cm)... */
+const FIT_PULL_CM = 2;
+/** ...less when higher, and not at all from this on (cm). */
+const FIT_FREE_CM = 4;
+/** A fitted point moves at most this much more than the last one per cm along the strand. */
+const FIT_RATE = 0.35;
 /** The end plane is looked for in steps of this along the curve (cm). */
 const END_STEP_CM = 1;
 const FRIZZ_RADIUS_CM = 1;
@@ -428,6 +437,7 @@ function accOf(len: number): Float64Array {
 let arcBuf = new Float64Array(64);
 let sBuf = new Float64Array(64);
 let iBuf = new Int32Array(64);
+let fitX = new Float64Array(64 * 3);
 
 /**
  * Where along its curve each of the n points of the current strand lies (cm), into sk: evenly
@@ -445,11 +455,14 @@ function spacing(sk: Float64Array, n: number, len: number, fade: number, flat: F
     const across = gatherExtra(flat) - FILL2_SPACING_CM;
     const after = Math.ceil((L - pinS) / FILL2_SPACING_CM - 1e-9);
     const k = Math.max(1, Math.min(n - 1 - Math.max(1, after), Math.ceil((pinS + across) / FILL2_SPACING_CM - 1e-9)));
-    for (let j = 0; j <= k; j++) sk[j] = (pinS * j) / k;
-    for (let j = k + 1; j < n; j++) sk[j] = pinS + ((L - pinS) * (j - k)) / (n - 1 - k);
+    const a = pinS / k,
+      b = (L - pinS) / (n - 1 - k);
+    for (let j = 0; j <= k; j++) sk[j] = a * j;
+    for (let j = k + 1; j < n; j++) sk[j] = pinS + b * (j - k);
     return k;
   }
-  for (let j = 0; j < n; j++) sk[j] = n > 1 ? (L * j) / (n - 1) : 0;
+  const ds = n > 1 ? L / (n - 1) : 0;
+  for (let j = 0; j < n; j++) sk[j] = ds * j;
   return 0;
 }
 
@@ -490,6 +503,8 @@ export function shapeFill2(
   const [gnx, gny, gnz] = G?.dims ?? [0, 0, 0];
   const ginv = G ? 1 / G.cell : 0;
   const gsz = gnx * gny;
+  // the coarse field the points on the head are fitted with (none without a grid: no fitting)
+  const C = G ? coarseField(G) : null;
   const box = field.bounds;
   const bx0 = box ? box.min[0] : -Infinity,
     by0 = box ? box.min[1] : -Infinity,
@@ -501,6 +516,7 @@ export function shapeFill2(
   if (sBuf.length < n) {
     sBuf = new Float64Array(n);
     iBuf = new Int32Array(n);
+    fitX = new Float64Array(3 * n);
   }
   const sk = sBuf,
     idx = iBuf;
@@ -520,11 +536,9 @@ export function shapeFill2(
     for (let k = 0; k < n; k++) idx[k] = (sk[k]! * SAMPLE_INV + 0.5) | 0;
     // the blended curve, neighbour by neighbour (each one's turn in locals for its run of points);
     // each point takes the neighbour's nearest sample, a quarter centimetre apart
-    for (let k = 0; k < n; k++) {
-      acc[3 * k] = rx;
-      acc[3 * k + 1] = ry;
-      acc[3 * k + 2] = rz;
-    }
+    acc[0] = rx;
+    acc[1] = ry;
+    acc[2] = rz;
     for (let j = 0; j < cnt; j++) {
       const w = WN[j]!;
       if (w === 0) continue;
@@ -541,15 +555,26 @@ export function shapeFill2(
         q22 = w * QM[o9 + 8]!;
       const UV = S.UV,
         last = S.count - 1;
+      // the nearest neighbour (always weighed) starts the sum at the root
+      const first = j === 0;
       for (let k = 1; k < n; k++) {
-        const i = idx[k]!;
-        const o = STRIDE * Math.min(i, last);
+        const i = Math.min(idx[k]!, last);
+        const o = STRIDE * i;
         const Ux = UV[o]!,
           Uy = UV[o + 1]!,
           Uz = UV[o + 2]!;
-        acc[3 * k] += q00 * Ux + q01 * Uy + q02 * Uz + w * UV[o + 3]!;
-        acc[3 * k + 1] += q10 * Ux + q11 * Uy + q12 * Uz + w * UV[o + 4]!;
-        acc[3 * k + 2] += q20 * Ux + q21 * Uy + q22 * Uz + w * UV[o + 5]!;
+        const ax = q00 * Ux + q01 * Uy + q02 * Uz + w * UV[o + 3]!,
+          ay = q10 * Ux + q11 * Uy + q12 * Uz + w * UV[o + 4]!,
+          az = q20 * Ux + q21 * Uy + q22 * Uz + w * UV[o + 5]!;
+        if (first) {
+          acc[3 * k] = rx + ax;
+          acc[3 * k + 1] = ry + ay;
+          acc[3 * k + 2] = rz + az;
+        } else {
+          acc[3 * k] += ax;
+          acc[3 * k + 1] += ay;
+          acc[3 * k + 2] += az;
+        }
       }
       const tw = S.twist;
       if (tw) {
@@ -578,6 +603,7 @@ export function shapeFill2(
         }
       }
     }
+    if (C) fitToHead(acc, idx, n, ds, C);
     if (ST[GATHER]! > 0) gatherInto(acc, sk, n, kPin, flat);
     // frizz: the paper's random walk within a radius, its steps scaled to the spacing (a cluster's is 2 cm)
     const step = frizz * FRIZZ_RADIUS_CM * (ds / FILL2_SPACING_CM);
@@ -611,6 +637,7 @@ export function shapeFill2(
       let x = x0,
         y = y0,
         z = z0;
+      // kept out of the head (version 1's push, the fine field read inline)
       if (k > 0 && x >= bx0 && y >= by0 && z >= bz0 && x <= bx1 && y <= by1 && z <= bz1) {
         let look = true;
         if (bits) {
@@ -683,11 +710,11 @@ export function shapeFill2(
             // a short first step lands within a hair of the margin; a deeper point is looked at again
             if (sp < SHORT_STEP_CM && it === 0) break;
           }
-          Dx += x - x0;
-          Dy += y - y0;
-          Dz += z - z0;
         }
       }
+      Dx += x - x0;
+      Dy += y - y0;
+      Dz += z - z0;
       out[o++] = x;
       out[o++] = y;
       out[o++] = z;
@@ -696,6 +723,133 @@ export function shapeFill2(
     colours[ci3] = ST[CR]!;
     colours[ci3 + 1] = ST[CG]!;
     colours[ci3 + 2] = ST[CB]!;
+  }
+}
+
+/**
+ * The turned curves are exact on a sphere; on a head they drift off it or into it (a fill root on
+ * the crown following a lock down the flatter side ends centimetres out). Every FIT_EVERY-th point
+ * where its neighbours lie on the head (beta of them, their bend) goes that far towards their
+ * height over the head there, along the head's normal, read from the coarse field; the moves are
+ * shared out linearly between those points, from nothing at the root, and the last one is carried
+ * on past where they leave the head (the hanging part hangs from where the strand left it).
+ */
+function fitToHead(acc: Float64Array, idx: Int32Array, n: number, ds: number, C: CoarseField): void {
+  const cnt = SI[0]!;
+  const cv = C.values,
+    O = C.origin,
+    Dm = C.dims;
+  const cox = O[0],
+    coy = O[1],
+    coz = O[2],
+    cnx = Dm[0],
+    cny = Dm[1],
+    cnz = Dm[2];
+  const cinv = 1 / C.cell,
+    csz = cnx * cny;
+  let prev = 0,
+    px = 0,
+    py = 0,
+    pz = 0;
+  for (let k = FIT_EVERY; ; k += FIT_EVERY) {
+    if (k > n - 1) k = n - 1;
+    let beta = 0,
+      h = 0;
+    for (let j = 0; j < cnt; j++) {
+      const w = WN[j]!;
+      if (w === 0) continue;
+      const S = SAMP[j]!;
+      const o = STRIDE * Math.min(idx[k]!, S.count - 1);
+      beta += w * S.UV[o + 6]!;
+      h += w * S.UV[o + 7]!;
+    }
+    let mx = px,
+      my = py,
+      mz = pz;
+    if (beta > 0) {
+      // where the point is with the moves so far carried on
+      const x = acc[3 * k]! + px,
+        y = acc[3 * k + 1]! + py,
+        z = acc[3 * k + 2]! + pz;
+      const ux = (x - cox) * cinv,
+        uy = (y - coy) * cinv,
+        uz = (z - coz) * cinv;
+      if (ux >= 0 && uy >= 0 && uz >= 0 && ux <= cnx - 1 && uy <= cny - 1 && uz <= cnz - 1) {
+        const i = Math.min(Math.floor(ux), cnx - 2),
+          jj = Math.min(Math.floor(uy), cny - 2),
+          kk = Math.min(Math.floor(uz), cnz - 2);
+        const tx = ux - i,
+          ty = uy - jj,
+          tz = uz - kk;
+        const c = i + cnx * jj + csz * kk;
+        const v000 = cv[c]!,
+          v100 = cv[c + 1]!,
+          v010 = cv[c + cnx]!,
+          v110 = cv[c + cnx + 1]!,
+          v001 = cv[c + csz]!,
+          v101 = cv[c + csz + 1]!,
+          v011 = cv[c + csz + cnx]!,
+          v111 = cv[c + csz + cnx + 1]!;
+        const c00 = v000 + (v100 - v000) * tx,
+          c10 = v010 + (v110 - v010) * tx,
+          c01 = v001 + (v101 - v001) * tx,
+          c11 = v011 + (v111 - v011) * tx;
+        const c0 = c00 + (c10 - c00) * ty,
+          c1 = c01 + (c11 - c01) * ty;
+        const d = c0 + (c1 - c0) * tz;
+        if (d < HEIGHT_MAX_CM) {
+          let t = d + beta * (h - d);
+          if (t < MARGIN) t = MARGIN;
+          // far above since the last fitted point: the head has fallen away under the strand
+          // (past a jaw, an ear, the nape): it is left there, the hair leaves the head
+          const e = d - t;
+          if (e > FIT_PULL_CM)
+            t = e >= FIT_FREE_CM ? d : d - (FIT_PULL_CM * (FIT_FREE_CM - e)) / (FIT_FREE_CM - FIT_PULL_CM);
+          const wx = 1 - tx,
+            wy = 1 - ty,
+            wz = 1 - tz;
+          const gx =
+            (v100 - v000) * wy * wz + (v110 - v010) * ty * wz + (v101 - v001) * wy * tz + (v111 - v011) * ty * tz;
+          const gy =
+            (v010 - v000) * wx * wz + (v110 - v100) * tx * wz + (v011 - v001) * wx * tz + (v111 - v101) * tx * tz;
+          const gz =
+            (v001 - v000) * wx * wy + (v101 - v100) * tx * wy + (v011 - v010) * wx * ty + (v111 - v110) * tx * ty;
+          const l = Math.sqrt(gx * gx + gy * gy + gz * gz);
+          if (l > 1e-12) {
+            // at most FIT_RATE cm of move per cm along the strand: its steps stretch little
+            let f = (t - d) / l;
+            const most = FIT_RATE * (k - prev) * ds;
+            if (f > most) f = most;
+            else if (f < -most) f = -most;
+            mx += gx * f;
+            my += gy * f;
+            mz += gz * f;
+          }
+        }
+      }
+    }
+    // the moves of points prev+1 .. k, shared out linearly from the last fitted point's; past
+    // where the neighbours leave the head the last move is carried on to the tip
+    const last = !(beta > 0) || k === n - 1;
+    const span = k - prev;
+    for (let q = prev + 1; q <= k; q++) {
+      const f = (q - prev) / span;
+      acc[3 * q] += px + (mx - px) * f;
+      acc[3 * q + 1] += py + (my - py) * f;
+      acc[3 * q + 2] += pz + (mz - pz) * f;
+    }
+    if (last) {
+      for (let q = k + 1; q < n; q++) {
+        acc[3 * q] += mx;
+        acc[3 * q + 1] += my;
+        acc[3 * q + 2] += mz;
+      }
+      return;
+    }
+    prev = k;
+    px = mx;
+    py = my;
+    pz = mz;
   }
 }
 

@@ -23,9 +23,9 @@
 // Only + - * / sqrt on data paths: the same bytes in every engine and on every thread.
 import { DEFAULT_DENSITY } from '../hair/constants.ts';
 import type { FillSetting, Hairstyle } from '../hair/hairstyle.ts';
-import { candidateCells, FILL_CUTOFF, FILL_NEIGHBOURS, type FillLayout, type FillSource } from './fill.ts';
+import { candidateCells, FILL_NEIGHBOURS, type FillLayout, type FillSource } from './fill.ts';
 import type { FillRoots } from './fill-roots.ts';
-import { PIN_SHARE, pointsFor } from './fill2-shape.ts';
+import { FILL2_SPACING_CM, PIN_SHARE, pointsFor } from './fill2-shape.ts';
 import { curveLength, extensionOf } from './fill2-sample.ts';
 
 /** Defaults of the version 2 settings (cm). */
@@ -40,6 +40,13 @@ export const DEFAULT_FILL2: FillSetting = {
   fade: FILL2_FADE_CM,
 };
 
+/**
+ * A neighbour's weight less this share of the nearest one's (version 1's cutoff, higher): a third
+ * neighbour weighed 5% of a strand on average and cost a third of its shaping; the weights still
+ * fall smoothly to nothing. Lengths come from end planes, so a far neighbour no longer holds a
+ * strand up.
+ */
+export const FILL2_CUTOFF = 0.25;
 /** Within this share of the reach a cluster counts fully in the hull; beyond, it fades out to the reach. */
 const HULL_FULL = 0.7;
 /** Most clusters within reach a root's hull looks at. */
@@ -76,14 +83,24 @@ export function layoutKey2(style: Hairstyle, opt: Fill2Options): Float64Array {
 }
 
 /**
- * At most how many points per strand a group needs (its strands are no longer than its longest
- * cluster and that one's extension): what a build's share is planned by, before the strands' own
- * lengths set the count (fill2-shape.ts pointsFor).
+ * At most how many points per strand a group needs: its strands are no longer than its longest
+ * cluster and that one's extension, and one gathered into a tail is drawn out by at most the
+ * reach and a point on the pin (fill2-shape.ts endsFill2). What a build's share is planned by,
+ * before the strands' own lengths set the count (groupPointsOf).
  */
-export function groupPoints2(lengths: ArrayLike<number>, deps: Int32Array): number {
-  let L = 0;
-  for (let j = 0; j < deps.length; j++) L = Math.max(L, lengths[deps[j]!]!);
-  return pointsFor(L + extensionOf(L));
+export function groupPoints2(
+  lengths: ArrayLike<number>,
+  pinned: ArrayLike<number>,
+  deps: Int32Array,
+  reach: number,
+): number {
+  let L = 0,
+    pins = false;
+  for (let j = 0; j < deps.length; j++) {
+    L = Math.max(L, lengths[deps[j]!]!);
+    if (pinned[deps[j]!]) pins = true;
+  }
+  return pointsFor(L + extensionOf(L) + (pins ? reach + FILL2_SPACING_CM : 0));
 }
 
 /** Every cluster's control-curve length, in style order. */
@@ -312,7 +329,7 @@ function assignRoots2(
     }
     if (inside || i0 < 0) continue;
     const raw0 = weightOf(d0);
-    const cut = FILL_CUTOFF * raw0;
+    const cut = FILL2_CUTOFF * raw0;
     const w0 = raw0 - cut;
     let w1 = i1 >= 0 ? weightOf(d1) - cut : 0,
       w2 = i2 >= 0 ? weightOf(d2) - cut : 0;
