@@ -437,7 +437,6 @@ function accOf(len: number): Float64Array {
 let arcBuf = new Float64Array(64);
 let sBuf = new Float64Array(64);
 let iBuf = new Int32Array(64);
-let fitX = new Float64Array(64 * 3);
 
 /**
  * Where along its curve each of the n points of the current strand lies (cm), into sk: evenly
@@ -516,7 +515,6 @@ export function shapeFill2(
   if (sBuf.length < n) {
     sBuf = new Float64Array(n);
     iBuf = new Int32Array(n);
-    fitX = new Float64Array(3 * n);
   }
   const sk = sBuf,
     idx = iBuf;
