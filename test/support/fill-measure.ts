@@ -1,8 +1,12 @@
 // Per-strand measures of a fill (issue 21): every strand's longest segment, how deep it goes
 // into the head by the distance field, where it ends, how far it rises, and which pins it passes.
+import { createHash } from 'node:crypto';
 import type { Hairstyle } from '../../src/core/hair/hairstyle.ts';
+import { createRandom } from '../../src/core/math/random.ts';
 import type { FillGroup } from '../../src/core/strands/fill.ts';
+import { generateClusterStrands } from '../../src/core/strands/generate.ts';
 import type { DistanceField } from '../../src/core/surface/distance-field.ts';
+import type { TriMesh } from '../../src/core/surface/mesh.ts';
 
 export interface StrandStats {
   readonly root: readonly [number, number, number];
@@ -155,4 +159,109 @@ export function crest(fill: ReadonlyMap<number, FillGroup>, field: DistanceField
     offMid3: tall.filter((s) => Math.abs(s.root[0]) > 3).length,
     maxX: Math.max(0, ...tall.map((s) => Math.abs(s.root[0]))),
   };
+}
+
+/** A digest of a fill's bytes: every group in id order, its point count, positions and colours. */
+export function fillDigest(fill: ReadonlyMap<number, FillGroup>): string {
+  const h = createHash('sha256');
+  for (const [id, g] of [...fill.entries()].sort((a, b) => a[0] - b[0])) {
+    h.update(`${id}:${g.strandCount}:${g.pointsPerStrand};`);
+    h.update(new Uint8Array(g.positions.buffer, g.positions.byteOffset, g.positions.byteLength));
+    h.update(new Uint8Array(g.colours.buffer, g.colours.byteOffset, g.colours.byteLength));
+  }
+  return h.digest('hex');
+}
+
+/**
+ * Share of `samples` scalp points (weight >= 0.5, spread by area) at or above `minY` with the root
+ * of a cluster strand or of a fill strand at least `minLength` cm long within `within` cm: the
+ * scalp that shows no hair, not just no root.
+ */
+export function visibleCoverage(
+  mesh: TriMesh,
+  style: Hairstyle,
+  fill: ReadonlyMap<number, FillGroup>,
+  field: DistanceField,
+  minY: number,
+  minLength = 1,
+  samples = 2000,
+  within = 0.3,
+): number {
+  const roots: number[] = [];
+  for (const s of strandStats(fill, field)) if (s.length >= minLength) roots.push(...s.root);
+  for (const c of style.clusters) {
+    const cs = generateClusterStrands(c, field);
+    for (let s = 0; s < cs.strandCount; s++) {
+      const o = s * cs.pointsPerStrand * 3;
+      roots.push(cs.positions[o]!, cs.positions[o + 1]!, cs.positions[o + 2]!);
+    }
+  }
+  const cell = within;
+  const grid = new Map<string, number[]>();
+  const key = (x: number, y: number, z: number) =>
+    `${Math.floor(x / cell)},${Math.floor(y / cell)},${Math.floor(z / cell)}`;
+  for (let i = 0; i < roots.length; i += 3) {
+    const k = key(roots[i]!, roots[i + 1]!, roots[i + 2]!);
+    const b = grid.get(k);
+    if (b) b.push(i);
+    else grid.set(k, [i]);
+  }
+  const P = mesh.positions,
+    I = mesh.indices,
+    W = mesh.scalp!;
+  const nt = I.length / 3;
+  const cdf = new Float64Array(nt);
+  let total = 0;
+  for (let t = 0; t < nt; t++) {
+    const a = I[3 * t]! * 3,
+      b = I[3 * t + 1]! * 3,
+      c = I[3 * t + 2]! * 3;
+    const ux = P[b]! - P[a]!,
+      uy = P[b + 1]! - P[a + 1]!,
+      uz = P[b + 2]! - P[a + 2]!;
+    const vx = P[c]! - P[a]!,
+      vy = P[c + 1]! - P[a + 1]!,
+      vz = P[c + 2]! - P[a + 2]!;
+    total += Math.hypot(uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx) / 2;
+    cdf[t] = total;
+  }
+  const rng = createRandom(11);
+  let hit = 0,
+    n = 0,
+    tries = 0;
+  while (n < samples && tries++ < samples * 200) {
+    const target = rng.next() * total;
+    let lo = 0,
+      hi = nt - 1;
+    while (lo < hi) {
+      const mid = (lo + hi) >> 1;
+      if (cdf[mid]! < target) lo = mid + 1;
+      else hi = mid;
+    }
+    let s = rng.next(),
+      u = rng.next();
+    if (s + u > 1) {
+      s = 1 - s;
+      u = 1 - u;
+    }
+    const a = I[3 * lo]!,
+      b = I[3 * lo + 1]!,
+      c = I[3 * lo + 2]!;
+    if (W[a]! * (1 - s - u) + W[b]! * s + W[c]! * u < 0.5) continue;
+    const p = [0, 1, 2].map((k) => P[3 * a + k]! * (1 - s - u) + P[3 * b + k]! * s + P[3 * c + k]! * u);
+    if (p[1]! < minY) continue;
+    n++;
+    const [cx, cy, cz] = p.map((v) => Math.floor(v / cell));
+    let found = false;
+    for (let dx = -1; dx <= 1 && !found; dx++)
+      for (let dy = -1; dy <= 1 && !found; dy++)
+        for (let dz = -1; dz <= 1 && !found; dz++)
+          for (const i of grid.get(`${cx! + dx},${cy! + dy},${cz! + dz}`) ?? [])
+            if (Math.hypot(roots[i]! - p[0]!, roots[i + 1]! - p[1]!, roots[i + 2]! - p[2]!) < within) {
+              found = true;
+              break;
+            }
+    if (found) hit++;
+  }
+  return n > 0 ? hit / n : 0;
 }

@@ -34,6 +34,8 @@ const FIT_EVERY = 3;
 const FIT_PULL_CM = 2;
 /** ...less when higher, and not at all from this on (cm). */
 const FIT_FREE_CM = 4;
+/** A fitted strand reaching this far past its end plane is cut back to it (cm). */
+const END_SLACK_CM = 0.2;
 /** A fitted point moves at most this much more than the last one per cm along the strand. */
 const FIT_RATE = 0.35;
 /** The end plane is looked for in steps of this along the curve (cm). */
@@ -400,9 +402,8 @@ const inputsOf = (
 
 /**
  * The length of the strands of layout roots [from, to) (their end, less their fade) into lens
- * from lensAt on. A strand gathered past its pin gets minus the length it is drawn out to
- * (gatherExtra): the group's point count must leave it room; its own length is found again when
- * it is shaped.
+ * from lensAt on. A gathered strand gets minus the length it may be drawn out to (gatherExtra):
+ * the group's point count must leave it room; its own length is found again when it is shaped.
  */
 export function endsFill2(
   cs: readonly FillSource[],
@@ -421,7 +422,7 @@ export function endsFill2(
     setup(inp, q);
     setupEnds(inp.flat);
     const l = endLength(inp.flat) * FADE[q]!;
-    lens[lensAt + q - from] = ST[GATHER]! > 0 && l > ST[PIN_S]! ? -(l + gatherExtra(inp.flat)) : l;
+    lens[lensAt + q - from] = ST[GATHER]! > 0 && l > 0 ? -(l + gatherExtra(inp.flat)) : l;
   }
 }
 
@@ -448,7 +449,7 @@ function spacing(sk: Float64Array, n: number, len: number, fade: number, flat: F
   if (len < 0) setupEnds(flat);
   const L = len < 0 ? endLength(flat) * fade : len;
   const pinS = ST[PIN_S]!;
-  if (len < 0 && n > 2) {
+  if (len < 0 && L > pinS && n > 2) {
     // its way across to the anchor: k points up to the pin (at most FILL2_SPACING_CM apart along
     // the way across), the rest after it
     const across = gatherExtra(flat) - FILL2_SPACING_CM;
@@ -462,7 +463,8 @@ function spacing(sk: Float64Array, n: number, len: number, fade: number, flat: F
   }
   const ds = n > 1 ? L / (n - 1) : 0;
   for (let j = 0; j < n; j++) sk[j] = ds * j;
-  return 0;
+  // a gathered strand ending short of its pin is spread evenly along its way across whole
+  return len < 0 ? n - 1 : 0;
 }
 
 /**
@@ -601,7 +603,11 @@ export function shapeFill2(
         }
       }
     }
-    if (C) fitToHead(acc, idx, n, ds, C);
+    if (C) {
+      if (len >= 0) setupEnds(flat); // the end plane (a gathered strand's spacing found it already)
+      fitToHead(acc, idx, n, ds, C);
+      if (len >= 0) endOnPlane(acc, sk, n);
+    }
     if (ST[GATHER]! > 0) gatherInto(acc, sk, n, kPin, flat);
     // frizz: the paper's random walk within a radius, its steps scaled to the spacing (a cluster's is 2 cm)
     const step = frizz * FRIZZ_RADIUS_CM * (ds / FILL2_SPACING_CM);
@@ -837,10 +843,18 @@ function fitToHead(acc: Float64Array, idx: Int32Array, n: number, ds: number, C:
       acc[3 * q + 2] += pz + (mz - pz) * f;
     }
     if (last) {
+      // carried on along the strand, less its part across the end plane over the next points:
+      // the strand still ends on the plane its length was found on
+      const T0 = END[0]!,
+        T1 = END[1]!,
+        T2 = END[2]!;
+      const tl = ST[PLANE]!;
+      const across = tl >= MIN_END_PLANE ? (mx * T0 + my * T1 + mz * T2) / (tl * tl) : 0;
       for (let q = k + 1; q < n; q++) {
-        acc[3 * q] += mx;
-        acc[3 * q + 1] += my;
-        acc[3 * q + 2] += mz;
+        const f = across * Math.min(1, (q - k) / FIT_EVERY);
+        acc[3 * q] += mx - f * T0;
+        acc[3 * q + 1] += my - f * T1;
+        acc[3 * q + 2] += mz - f * T2;
       }
       return;
     }
@@ -848,6 +862,42 @@ function fitToHead(acc: Float64Array, idx: Int32Array, n: number, ds: number, C:
     px = mx;
     py = my;
     pz = mz;
+  }
+}
+
+let endBuf = new Float64Array(192);
+
+/** T . p - c at point k of acc: how far past the end plane it lies (times |T|). */
+const pastPlane = (acc: Float64Array, k: number): number =>
+  END[0]! * acc[3 * k]! + END[1]! * acc[3 * k + 1]! + END[2]! * acc[3 * k + 2]! - END[4]!;
+
+/**
+ * Fitting a strand to the head moves it along the head's normal, which below the head's widest
+ * part has a share downwards: a strand whose end was on its end plane can reach past it. Its
+ * points are then spread evenly again up to where it crosses the plane (along the same polyline).
+ */
+function endOnPlane(acc: Float64Array, sk: Float64Array, n: number): void {
+  if (ST[PLANE]! < MIN_END_PLANE || n < 3) return;
+  if (!(pastPlane(acc, n - 1) > END_SLACK_CM * ST[PLANE]!)) return;
+  // the last point short of the plane, and where the polyline crosses it after that
+  let k = n - 2;
+  while (k > 0 && !(pastPlane(acc, k) < 0)) k--;
+  if (k === 0) return;
+  const a = pastPlane(acc, k),
+    b = pastPlane(acc, k + 1);
+  const end = sk[k]! + ((sk[k + 1]! - sk[k]!) * -a) / (b - a);
+  if (endBuf.length < 3 * n) endBuf = new Float64Array(3 * n);
+  const src = endBuf;
+  for (let i = 0; i < 3 * n; i++) src[i] = acc[i]!;
+  let seg = 1;
+  for (let j = 1; j < n; j++) {
+    const s = (end * j) / (n - 1);
+    while (seg < n - 1 && sk[seg]! < s) seg++;
+    const s0 = sk[seg - 1]!,
+      s1 = sk[seg]!;
+    const t = s1 > s0 ? Math.min(1, (s - s0) / (s1 - s0)) : 0;
+    for (let d = 0; d < 3; d++)
+      acc[3 * j + d] = src[3 * seg - 3 + d]! + (src[3 * seg + d]! - src[3 * seg - 3 + d]!) * t;
   }
 }
 
