@@ -246,7 +246,8 @@ export class Engine {
     const s = this.committed;
     const want = on ?? !(s.fill?.on === true);
     if ((s.fill?.on === true) === want) return;
-    this.history.push({ ...s, fill: { on: want, density: s.fill?.density ?? DEFAULT_FILL.density } });
+    // the rest of the setting (fill version 2's) stays as it was
+    this.history.push({ ...s, fill: { ...s.fill, on: want, density: s.fill?.density ?? DEFAULT_FILL.density } });
   }
 
   // ---- reading -------------------------------------------------------------------------------

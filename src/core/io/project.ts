@@ -15,7 +15,7 @@ import {
   vec3Schema,
 } from '../hair/cluster-schema.ts';
 import { MAX_CLUSTERS, MAX_CONTROL_POINTS, MAX_COORDINATE_CM } from '../hair/constants.ts';
-import type { Hairstyle, SurfaceRef } from '../hair/hairstyle.ts';
+import type { FillSetting, Hairstyle, SurfaceRef } from '../hair/hairstyle.ts';
 import { type TriMesh, validateMesh } from '../surface/mesh.ts';
 import type { Camera } from '../view/camera.ts';
 import { decodeFloat32, decodeUint32, encodeFloat32, encodeUint32 } from './base64.ts';
@@ -130,13 +130,28 @@ const projectSchema = z
       .min(1)
       .max(2 ** 31 + 1),
     clusters: z.array(clusterSchema).max(L.maxClusters),
-    /** Fill between the clusters (absent in older projects: off). */
+    /** Fill between the clusters (absent in older projects: off); version, reach and fade: fill version 2. */
     fill: z
-      .object({ on: z.boolean(), density: z.number().min(0).max(1) })
+      .object({
+        on: z.boolean(),
+        density: z.number().min(0).max(1),
+        version: z.literal(2).optional(),
+        reach: z.number().min(1).max(20).optional(),
+        fade: z.number().min(0).max(50).optional(),
+      })
       .strict()
       .optional(),
   })
   .strict();
+
+/** A fill setting as saved: on and density, then version 2's fields where set (older fills: as before). */
+const fillJson = (f: FillSetting): FillSetting => ({
+  on: f.on,
+  density: f.density,
+  ...(f.version === 2 ? { version: 2 as const } : {}),
+  ...(f.reach !== undefined ? { reach: f.reach } : {}),
+  ...(f.fade !== undefined ? { fade: f.fade } : {}),
+});
 
 // ---- save ---------------------------------------------------------------------------------
 
@@ -213,7 +228,7 @@ export function saveProject(p: Project): string {
     `"camera":${exactJson(camera)},\n` +
     `"activeColour":${exactJson(p.activeColour)},\n` +
     `"nextId":${JSON.stringify(p.style.nextId)},\n` +
-    (p.style.fill ? `"fill":${exactJson({ on: p.style.fill.on, density: p.style.fill.density })},\n` : '') +
+    (p.style.fill ? `"fill":${exactJson(fillJson(p.style.fill))},\n` : '') +
     `"clusters":[`;
   const body = p.style.clusters.map(clusterJson).join(',\n');
   return head + (body ? '\n' + body + '\n' : '') + ']}\n';
@@ -383,7 +398,7 @@ export function loadProject(text: string): LoadResult {
     surface = headRef(j.surface.version, j.surface.params);
   }
   const style: Hairstyle = j.fill
-    ? { surface, clusters, nextId: j.nextId, fill: { on: j.fill.on, density: j.fill.density } }
+    ? { surface, clusters, nextId: j.nextId, fill: fillJson(j.fill) }
     : { surface, clusters, nextId: j.nextId };
   const camera: Camera = { ...j.camera };
   const activeColour = [...j.activeColour] as unknown as Colour;

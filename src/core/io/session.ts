@@ -123,7 +123,15 @@ const HairstyleSchema = z.object({
     .int()
     .min(1)
     .max(MAX_CLUSTER_ID + 1),
-  fill: z.object({ on: z.boolean(), density: unit }).optional(),
+  fill: z
+    .object({
+      on: z.boolean(),
+      density: unit,
+      version: z.literal(2).optional(),
+      reach: z.number().min(1).max(20).optional(),
+      fade: z.number().min(0).max(50).optional(),
+    })
+    .optional(),
 });
 
 export const SessionLogSchema = z.object({

@@ -12,6 +12,9 @@ import type { FillGroup } from '../../../src/core/strands/fill.ts';
 import { FillCache, generateFill } from '../../../src/core/strands/fill-cache.ts';
 import { FillPool } from '../../../src/core/strands/fill-pool.ts';
 import { spawnNodeWorker } from '../../../src/core/strands/parallel.ts';
+import { Engine } from '../../../src/core/engine.ts';
+import { loadProject, saveProject } from '../../../src/core/io/project.ts';
+import { defaultCamera } from '../../../src/core/view/camera.ts';
 import { runs } from '../../support/fc-runs.ts';
 import { crest, fillDigest, pinCheck, strandStats, visibleCoverage } from '../../support/fill-measure.ts';
 import {
@@ -205,6 +208,28 @@ describe('fill version 2 on the mannequin', () => {
       reach: 7,
       fade: 0,
     });
+  });
+
+  it('is saved with the hairstyle, and turning fill off and on keeps it', () => {
+    const style = cutLockScene({ on: true, density: 0.4, version: 2, reach: 6, fade: 2.5 }).style;
+    const text = saveProject({ style, camera: defaultCamera(), activeColour: [0.2, 0.1, 0.05] });
+    expect(text).toContain('"fill":{"on":true,"density":0.4,"version":2,"reach":6,"fade":2.5}');
+    const loaded = loadProject(text);
+    if (!loaded.ok) throw new Error(loaded.error);
+    expect(loaded.project.style.fill).toEqual(style.fill);
+    expect(saveProject(loaded.project)).toBe(text);
+    // a fill of before keeps its line as it was
+    const old = saveProject({
+      style: { ...style, fill: { on: true, density: 0.5 } },
+      camera: defaultCamera(),
+      activeColour: [0, 0, 0],
+    });
+    expect(old).toContain('"fill":{"on":true,"density":0.5},');
+    const e = new Engine({ ...head(), camera: defaultCamera(640, 480), style, level: 1 });
+    e.handle({ type: 'command', name: 'fill', t: 1 });
+    expect(e.committed.fill).toEqual({ ...style.fill, on: false });
+    e.handle({ type: 'command', name: 'fill', t: 2 });
+    expect(e.committed.fill).toEqual(style.fill);
   });
 
   it('holds for random locks: steps of 2.5 cm or less and nothing inside the head, on every strand', () => {
