@@ -13,14 +13,14 @@ import { type FillPart, layoutPart, partOffsets, shapePart } from './fill-part.t
 import type { FillPool } from './fill-pool.ts';
 import { type FillRoots, fillRoots } from './fill-roots.ts';
 import { sampleCluster, type Sampled } from './fill-sample.ts';
-import { clusterLengths, fill2Of, fillLayout2, groupPoints2, layoutKey2 } from './fill2.ts';
-import { endsFill2, groupPointsOf, shapeFill2 } from './fill2-shape.ts';
+import { clusterLengths, fill2Of, fillLayout2, groupPoints2, layoutInput2, layoutKey2 } from './fill2.ts';
+import { mostPoints, packStrands2, runScratch, shapeStrands2 } from './fill2-shape.ts';
 import { sampleCluster2, type Sampled2 } from './fill2-sample.ts';
 
 interface GroupEntry {
   readonly group: FillGroup;
-  /** Fill version 2: each strand's length (endsFill2), which sets the group's point count. */
-  readonly lens?: Float64Array;
+  /** Fill version 2: each strand's own point count (the group's is their most). */
+  readonly reals?: Int32Array;
   /** The cluster objects the group's strands were shaped from, matching the layout group's deps. */
   readonly deps: readonly Cluster[];
   readonly start: number;
@@ -120,11 +120,14 @@ export class FillCache {
           }
         }
         if (!any) entry = old;
-        else if (shaping.v2) entry = this.reshapeSome2(style, pool, layout, g, old);
+        else if (shaping.v2) entry = this.reshapeSome2(style, pool, layout, g, old, shaping.pointsOf(g));
         else if (old.group.pointsPerStrand === src.points.length) entry = this.reshapeSome(style, pool, layout, g, old);
         else entry = this.shapeGroup(style, pool, layout, g);
         for (let j = 0; j < g.deps.length; j++) stale[g.deps[j]!] = 0;
-      } else entry = shaping.v2 ? this.shapeGroup2(style, pool, layout, g) : this.shapeGroup(style, pool, layout, g);
+      } else
+        entry = shaping.v2
+          ? this.shapeGroup2(style, pool, layout, g, shaping.pointsOf(g))
+          : this.shapeGroup(style, pool, layout, g);
       if (entry !== old) changed.push(id);
       next.set(id, entry);
       out.set(id, entry.group);
@@ -145,7 +148,10 @@ export class FillCache {
     const roots = fillRoots(this.mesh);
     const shaping = shapingOf(style);
     const key = shaping.key();
-    const layout = shaping.layout(roots);
+    // version 2's layout is shared with the worker too (the first shaping's is made here)
+    const layout = shaping.v2
+      ? await pool.layout2(layoutInput2(style, shaping.v2), roots, style.clusters.length)
+      : shaping.layout(roots);
     const shares = await pool.shape(style.clusters, roots, layout, shaping.pointsOf, (part) =>
       this.shapeLocal(style, part),
     );
@@ -187,7 +193,7 @@ export class FillCache {
       part: FillPart;
       positions: Float32Array;
       colours: Float32Array;
-      lens?: Float64Array;
+      reals?: Int32Array;
     }[],
   ): ReadonlyMap<number, FillGroup> {
     const out = new Map<number, FillGroup>();
@@ -210,14 +216,14 @@ export class FillCache {
           positions: sh.positions.subarray(off, off + count * n * 3),
           colours: sh.colours.subarray(3 * s, 3 * (s + count)),
         };
-        const lens = sh.lens?.subarray(s, s + count);
+        const reals = sh.reals?.subarray(s, s + count);
         s += count;
         this.reshaped += count;
         changed.push(group.clusterId);
         const deps = depObjects(style, g.deps);
         next.set(
           group.clusterId,
-          lens ? { group, lens, deps, start: g.start, end: g.end } : { group, deps, start: g.start, end: g.end },
+          reals ? { group, reals, deps, start: g.start, end: g.end } : { group, deps, start: g.start, end: g.end },
         );
         out.set(group.clusterId, group);
       }
@@ -331,53 +337,33 @@ export class FillCache {
     };
   }
 
-  /** Version 2: a group shaped whole, its point count from its strands' lengths. */
-  private shapeGroup2(
-    style: Hairstyle,
-    pool: FillRoots,
-    layout: FillLayout,
-    g: FillLayout['groups'][number],
-  ): GroupEntry {
-    const count = g.end - g.start;
-    const lens = new Float64Array(count);
-    const table: (Sampled2 | undefined)[] = [];
-    const sample = this.sampler2(style);
-    endsFill2(style.clusters, pool, layout, g.start, g.end, table, sample, lens, 0);
-    return this.shapeAll2(style, pool, layout, g, lens, table);
-  }
-
-  /** Version 2: every strand of the group shaped, with these lengths. */
-  private shapeAll2(
-    style: Hairstyle,
-    pool: FillRoots,
-    layout: FillLayout,
-    g: FillLayout['groups'][number],
-    lens: Float64Array,
-    table: (Sampled2 | undefined)[],
-  ): GroupEntry {
+  /** Version 2: a group shaped whole, its point count its longest strand's. */
+  private shapeGroup2(style: Hairstyle, pool: FillRoots, layout: FillLayout, g: Group, cap: number): GroupEntry {
     const src = style.clusters[g.cluster]!;
     const count = g.end - g.start;
-    const n = groupPointsOf(lens, 0, count);
-    const positions = new Float32Array(count * n * 3);
+    const reals = new Int32Array(count);
     const colours = new Float32Array(count * 3);
-    const sample = this.sampler2(style);
-    shapeFill2(
+    const run = runScratch(3 * cap * count);
+    const table: (Sampled2 | undefined)[] = [];
+    shapeStrands2(
       style.clusters,
       pool,
       layout,
       g.start,
       g.end,
-      n,
+      cap,
       table,
-      sample,
-      lens,
-      0,
+      this.sampler2(style),
       this.field,
-      positions,
+      run,
+      reals,
+      0,
       colours,
       0,
-      0,
     );
+    const n = mostPoints(reals, 0, count);
+    const positions = new Float32Array(count * n * 3);
+    packStrands2(run, cap, reals, 0, count, n, positions, 0);
     this.reshaped += count;
     const group: FillGroup = {
       clusterId: -src.id,
@@ -387,26 +373,27 @@ export class FillCache {
       positions,
       colours,
     };
-    return { group, lens, deps: depObjects(style, g.deps), start: g.start, end: g.end };
+    return { group, reals, deps: depObjects(style, g.deps), start: g.start, end: g.end };
   }
 
   /**
    * Version 2: the strands with a stale neighbour shaped again, into a copy of the group; when
-   * their new lengths change the group's point count (its longest strand), the whole group.
+   * their new point counts change the group's (its longest strand's), the whole group.
    */
   private reshapeSome2(
     style: Hairstyle,
     pool: FillRoots,
     layout: FillLayout,
-    g: FillLayout['groups'][number],
+    g: Group,
     old: GroupEntry,
+    cap: number,
   ): GroupEntry {
     const count = g.end - g.start;
-    const lens = old.lens!.slice();
-    const table: (Sampled2 | undefined)[] = [];
-    const sample = this.sampler2(style);
+    const reals = old.reals!.slice();
+    const colours = old.group.colours.slice();
     const hit = this.hitOf(layout);
     const runs: number[] = [];
+    let stale = 0;
     for (let q = g.start; q < g.end; ) {
       if (!hit(q)) {
         q++;
@@ -414,40 +401,52 @@ export class FillCache {
       }
       let e = q + 1;
       while (e < g.end && hit(e)) e++;
-      endsFill2(style.clusters, pool, layout, q, e, table, sample, lens, q - g.start);
       runs.push(q, e);
+      stale += e - q;
       q = e;
     }
-    const n = old.group.pointsPerStrand;
-    if (groupPointsOf(lens, 0, count) !== n) return this.shapeAll2(style, pool, layout, g, lens, table);
-    const positions = old.group.positions.slice();
-    const colours = old.group.colours.slice();
+    // the stale strands one after another in the scratch
+    const run = runScratch(3 * cap * stale);
+    const table: (Sampled2 | undefined)[] = [];
+    const sample = this.sampler2(style);
+    const staleReals = new Int32Array(stale);
+    let at = 0;
     for (let r = 0; r < runs.length; r += 2) {
       const q = runs[r]!,
         e = runs[r + 1]!;
-      const at = q - g.start;
-      shapeFill2(
+      shapeStrands2(
         style.clusters,
         pool,
         layout,
         q,
         e,
-        n,
+        cap,
         table,
         sample,
-        lens,
-        at,
         this.field,
-        positions,
-        colours,
-        at * n * 3,
+        run.subarray(3 * cap * at),
+        staleReals,
         at,
+        colours,
+        q - g.start,
       );
+      for (let i = q; i < e; i++) reals[i - g.start] = staleReals[at + i - q]!;
+      at += e - q;
+    }
+    const n = old.group.pointsPerStrand;
+    if (mostPoints(reals, 0, count) !== n) return this.shapeGroup2(style, pool, layout, g, cap);
+    const positions = old.group.positions.slice();
+    at = 0;
+    for (let r = 0; r < runs.length; r += 2) {
+      const q = runs[r]!,
+        e = runs[r + 1]!;
+      packStrands2(run.subarray(3 * cap * at), cap, staleReals, at, e - q, n, positions, (q - g.start) * n * 3);
       this.reshaped += e - q;
+      at += e - q;
     }
     return {
       group: { ...old.group, positions, colours },
-      lens,
+      reals,
       deps: depObjects(style, g.deps),
       start: g.start,
       end: g.end,

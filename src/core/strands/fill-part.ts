@@ -5,7 +5,7 @@ import type { DistanceField } from '../surface/distance-field.ts';
 import { FILL_NEIGHBOURS, type FillLayout, type FillSource, shapeFill } from './fill.ts';
 import type { FillRoots } from './fill-roots.ts';
 import { sampleCluster, type Sampled } from './fill-sample.ts';
-import { endsFill2, groupPointsOf, shapeFill2 } from './fill2-shape.ts';
+import { mostPoints, packStrands2, runScratch, shapeStrands2 } from './fill2-shape.ts';
 import { sampleCluster2, type Sampled2 } from './fill2-sample.ts';
 
 /** Groups of a layout to shape: per group its cluster index, root range [start, end) and points per strand. */
@@ -84,7 +84,7 @@ export function shapePart(
   field: DistanceField,
   sample: (cluster: number, n: number) => Sampled = (i, n) => sampleCluster(clusters[i]!, n, field),
   sample2: (cluster: number) => Sampled2 = (i) => sampleCluster2(clusters[i]!, field),
-): { positions: Float32Array; colours: Float32Array; lens?: Float64Array } {
+): { positions: Float32Array; colours: Float32Array; reals?: Int32Array } {
   const G = part.groups.length / 4;
   let strands = 0;
   for (let g = 0; g < G; g++) strands += part.groups[4 * g + 2]! - part.groups[4 * g + 1]!;
@@ -119,10 +119,10 @@ export function shapePart(
 }
 
 /**
- * Version 2's shapePart, group by group: its strands' lengths, its point count from them, then
- * its points (while the group's roots are still in cache). The buffer is sized by the point
- * counts the part was planned with (each group's most, layoutPart); the groups are packed at its
- * start as partOffsets reads them once their counts are set.
+ * Version 2's shapePart, group by group: its strands, each with its own points, then packed with
+ * the group's point count (its longest strand's, written into part.groups). The buffer is sized
+ * by the counts the part was planned with (each group's most, layoutPart), the groups packed at
+ * its start as partOffsets reads them once their counts are set.
  */
 function shapePart2(
   clusters: readonly FillSource[],
@@ -131,30 +131,27 @@ function shapePart2(
   field: DistanceField,
   sample2: (cluster: number) => Sampled2,
   strands: number,
-): { positions: Float32Array; colours: Float32Array; lens: Float64Array } {
+): { positions: Float32Array; colours: Float32Array; reals: Int32Array } {
   const G = part.groups.length / 4;
   // one table for every group: a cluster's samples do not depend on the point count
   const table: (Sampled2 | undefined)[] = [];
-  const lens = new Float64Array(strands);
-  let positions = new Float32Array(partOffsets(part).floats);
+  const reals = new Int32Array(strands);
+  const positions = new Float32Array(partOffsets(part).floats);
   const colours = new Float32Array(strands * 3);
   let s = 0,
     at = 0;
   for (let g = 0; g < G; g++) {
     const start = part.groups[4 * g + 1]!,
-      end = part.groups[4 * g + 2]!;
-    endsFill2(clusters, pool, part, start, end, table, sample2, lens, s);
-    const n = groupPointsOf(lens, s, s + end - start);
+      end = part.groups[4 * g + 2]!,
+      cap = part.groups[4 * g + 3]!;
+    const count = end - start;
+    const run = runScratch(3 * cap * count);
+    shapeStrands2(clusters, pool, part, start, end, cap, table, sample2, field, run, reals, s, colours, s);
+    const n = mostPoints(reals, s, s + count);
     part.groups[4 * g + 3] = n;
-    if (at + (end - start) * n * 3 > positions.length) {
-      // more than planned (the plan is an upper bound, so only a safeguard): a bigger buffer
-      const more = new Float32Array(2 * (at + (end - start) * n * 3));
-      more.set(positions.subarray(0, at));
-      positions = more;
-    }
-    shapeFill2(clusters, pool, part, start, end, n, table, sample2, lens, s, field, positions, colours, at, s);
-    s += end - start;
-    at += (end - start) * n * 3;
+    packStrands2(run, cap, reals, s, count, n, positions, at);
+    s += count;
+    at += count * n * 3;
   }
-  return { positions: positions.subarray(0, at), colours, lens };
+  return { positions: positions.subarray(0, at), colours, reals };
 }

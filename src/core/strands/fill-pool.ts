@@ -6,7 +6,8 @@ import type { FillLayout, FillSource } from './fill.ts';
 import { type FillPart, layoutPart } from './fill-part.ts';
 import type { FillRoots } from './fill-roots.ts';
 import type { WorkerLike } from './pool.ts';
-import type { FillResultMessage } from './worker-core.ts';
+import { type KeptRoots, keepRoots2, groupRoots2, type LayoutInput2 } from './fill2.ts';
+import type { FillKeptMessage, FillResultMessage } from './worker-core.ts';
 
 /** One share of a build: its groups (indices into layout.groups) and their strands. */
 export interface FillShare {
@@ -15,8 +16,8 @@ export interface FillShare {
   readonly part: FillPart;
   readonly positions: Float32Array;
   readonly colours: Float32Array;
-  /** Fill version 2: each strand's length (the part's groups then hold the point counts set from them). */
-  readonly lens?: Float64Array;
+  /** Fill version 2: each strand's own point count (the part's groups then hold their most). */
+  readonly reals?: Int32Array;
 }
 
 const sourceOf = (c: FillSource): FillSource => ({
@@ -34,7 +35,10 @@ const sourceOf = (c: FillSource): FillSource => ({
 
 export class FillPool {
   private readonly worker: WorkerLike;
-  private readonly pending = new Map<number, { resolve: (m: FillResultMessage) => void; reject: (e: Error) => void }>();
+  private readonly pending = new Map<
+    number,
+    { resolve: (m: FillResultMessage | FillKeptMessage) => void; reject: (e: Error) => void }
+  >();
   private nextJob = 1;
   private sentRoots: FillRoots | null = null;
 
@@ -45,7 +49,7 @@ export class FillPool {
       const p = this.pending.get(m.job);
       if (!p) return;
       this.pending.delete(m.job);
-      if (m.type === 'fill-result') p.resolve(m);
+      if (m.type === 'fill-result' || m.type === 'fill-kept') p.resolve(m);
       else if (m.type === 'error') p.reject(new Error(m.message));
     });
     const values = grid.values.slice();
@@ -63,13 +67,9 @@ export class FillPool {
     roots: FillRoots,
     layout: FillLayout,
     pointsOf: (group: FillLayout['groups'][number]) => number,
-    local: (part: FillPart) => { positions: Float32Array; colours: Float32Array; lens?: Float64Array },
+    local: (part: FillPart) => { positions: Float32Array; colours: Float32Array; reals?: Int32Array },
   ): Promise<FillShare[]> {
-    if (this.sentRoots !== roots) {
-      // copies: the caller keeps its roots
-      this.worker.post({ type: 'fill-roots', positions: roots.positions.slice(), normals: roots.normals.slice() });
-      this.sentRoots = roots;
-    }
+    this.sendRoots(roots);
     const G = layout.groups.length;
     let total = 0;
     for (const g of layout.groups) total += (g.end - g.start) * pointsOf(g);
@@ -81,7 +81,7 @@ export class FillPool {
     }
     const theirs = layoutPart(layout, pointsOf, 0, split, true);
     const job = this.nextJob++;
-    const reply = new Promise<FillResultMessage>((resolve, reject) => this.pending.set(job, { resolve, reject }));
+    const reply = this.reply(job) as Promise<FillResultMessage>;
     // the part's root lists were copied for the worker: moved, not copied again (this thread keeps
     // only the group table, which says where each group lies in the worker's buffer)
     const moved = [theirs.roots.buffer as ArrayBuffer, theirs.nb.buffer as ArrayBuffer, theirs.w.buffer as ArrayBuffer];
@@ -102,10 +102,47 @@ export class FillPool {
         part: theirs,
         positions: r.positions,
         colours: r.colours,
-        ...(r.lens ? { lens: r.lens } : {}),
+        ...(r.reals ? { reals: r.reals } : {}),
       },
       { from: split, to: G, part: mine, ...own },
     ];
+  }
+
+  /**
+   * Fill version 2's layout on both cores: the worker keeps the growing roots of the pool's second
+   * half while this thread does the first; grouped here. The same layout as fillLayout2.
+   */
+  async layout2(input: LayoutInput2, roots: FillRoots, clusters: number): Promise<FillLayout> {
+    this.sendRoots(roots);
+    const half = roots.count >> 1;
+    const job = this.nextJob++;
+    const reply = this.reply(job) as Promise<FillKeptMessage>;
+    this.worker.post({
+      type: 'fill-layout',
+      job,
+      input: { ...input, clusters: input.clusters.slice() },
+      from: half,
+      to: roots.count,
+    });
+    const mine: KeptRoots = keepRoots2(input, roots, 0, half);
+    const theirs = (await reply).kept;
+    return groupRoots2([mine, theirs], clusters);
+  }
+
+  private sendRoots(roots: FillRoots): void {
+    if (this.sentRoots === roots) return;
+    // copies: the caller keeps its roots
+    this.worker.post({
+      type: 'fill-roots',
+      positions: roots.positions.slice(),
+      normals: roots.normals.slice(),
+      rank: roots.rank.slice(),
+    });
+    this.sentRoots = roots;
+  }
+
+  private reply(job: number): Promise<FillResultMessage | FillKeptMessage> {
+    return new Promise((resolve, reject) => this.pending.set(job, { resolve, reject }));
   }
 
   close(): void {

@@ -1,7 +1,7 @@
-// Fill version 2's strands (what each one is: see fill2.ts), in two passes over a run of layout
-// roots: endsFill2 finds where each strand ends (its length), shapeFill2 writes its points. A
-// group's point count comes between them, from its longest strand (pointsFor), so a group of
-// short hair is not sampled as finely as its longest neighbour.
+// Fill version 2's strands (what each one is: see fill2.ts). shapeStrands2 shapes a run of layout
+// roots, each strand with as many points as its own length needs (one every FILL2_SPACING_CM or
+// closer); packStrands2 writes them out with their group's point count (its longest strand's),
+// a shorter strand's last point repeated to fill: a short strand costs only its own points.
 //
 // Only + - * / sqrt on data paths: the same bytes in every engine and on every thread.
 import { unitDirections } from '../math/directions.ts';
@@ -11,7 +11,7 @@ import { type CoarseField, coarseField } from './coarse-field.ts';
 import { FILL_NEIGHBOURS, type FillLayout, type FillSource, flatSources, hash2, rimAt } from './fill.ts';
 import type { FillRoots } from './fill-roots.ts';
 import { extensionOf, HEIGHT_MAX_CM, SAMPLE_CM, type Sampled2, STRIDE } from './fill2-sample.ts';
-import { STRAND_MARGIN_CM } from './generate.ts';
+import { inBox, STRAND_MARGIN_CM } from './generate.ts';
 import { nearMask } from './near-mask.ts';
 
 /** Strand points are at most this far apart along the curve they follow (cm), as a cluster's control points. */
@@ -36,8 +36,16 @@ const FIT_PULL_CM = 2;
 const FIT_FREE_CM = 4;
 /** A fitted strand reaching this far past its end plane is cut back to it (cm). */
 const END_SLACK_CM = 0.2;
-/** A fitted point moves at most this much more than the last one per cm along the strand. */
+/** A fitted point moves at most this much more than the last one per cm along the strand... */
 const FIT_RATE = 0.35;
+/** ...and from this much on the strand's steps are looked at again (see respread). */
+const FIT_QUIET = 0.15;
+/** A step the push out of the head stretched past this (cm) is shortened to SEG_BACK_CM and pushed again. */
+const PT = new Float64Array(3);
+const SEG_MOST_CM = 2.3;
+const SEG_BACK_CM = 2.1;
+/** A bent strand with a step longer than this (cm) is spread evenly along itself again. */
+const RESPREAD_CM = 2.1;
 /** The end plane is looked for in steps of this along the curve (cm). */
 const END_STEP_CM = 1;
 const FRIZZ_RADIUS_CM = 1;
@@ -49,18 +57,11 @@ const K = FILL_NEIGHBOURS;
 /** Points per strand for strands up to `longest` cm: one every FILL2_SPACING_CM or closer. */
 export const pointsFor = (longest: number): number => Math.max(2, Math.ceil(longest / FILL2_SPACING_CM - 1e-9) + 1);
 
-/**
- * Points per strand for the strands of lens[from, to) (endsFill2's lengths: a gathered strand's
- * is minus what it needs, see endsFill2).
- */
-export function groupPointsOf(lens: Float64Array, from: number, to: number): number {
-  let m = 0;
-  for (let i = from; i < to; i++) {
-    const l = lens[i]!;
-    const a = l < 0 ? -l : l;
-    if (a > m) m = a;
-  }
-  return pointsFor(m);
+/** The most of reals[from, to): a group's points per strand (at least 2). */
+export function mostPoints(reals: Int32Array, from: number, to: number): number {
+  let m = 2;
+  for (let i = from; i < to; i++) if (reals[i]! > m) m = reals[i]!;
+  return m;
 }
 
 /**
@@ -400,32 +401,6 @@ const inputsOf = (
   sample,
 });
 
-/**
- * The length of the strands of layout roots [from, to) (their end, less their fade) into lens
- * from lensAt on. A gathered strand gets minus the length it may be drawn out to (gatherExtra):
- * the group's point count must leave it room; its own length is found again when it is shaped.
- */
-export function endsFill2(
-  cs: readonly FillSource[],
-  pool: Pick<FillRoots, 'positions' | 'normals'>,
-  layout: Pick<FillLayout, 'roots' | 'nb' | 'w' | 'fade'>,
-  from: number,
-  to: number,
-  sampled: (Sampled2 | undefined)[],
-  sample: (cluster: number) => Sampled2,
-  lens: Float64Array,
-  lensAt: number,
-): void {
-  const inp = inputsOf(cs, pool, layout, sampled, sample);
-  const FADE = layout.fade!;
-  for (let q = from; q < to; q++) {
-    setup(inp, q);
-    setupEnds(inp.flat);
-    const l = endLength(inp.flat) * FADE[q]!;
-    lens[lensAt + q - from] = ST[GATHER]! > 0 && l > 0 ? -(l + gatherExtra(inp.flat)) : l;
-  }
-}
-
 // ---- the points -----------------------------------------------------------------------------
 
 const grad = new Float64Array(3);
@@ -440,16 +415,13 @@ let sBuf = new Float64Array(64);
 let iBuf = new Int32Array(64);
 
 /**
- * Where along its curve each of the n points of the current strand lies (cm), into sk: evenly
- * over its length; a gathered strand (negative length) has a point on its pin, evenly before and
- * after it. Returns the pin's point, or 0.
+ * Where along its curve each of the n points of the current strand, L long, lies (cm), into sk:
+ * evenly; a gathered one has a point on its pin, evenly before and after it. Returns the pin's
+ * point for a gathered strand (its last point when it ends short of the pin), or 0.
  */
-function spacing(sk: Float64Array, n: number, len: number, fade: number, flat: Float64Array): number {
-  // a gathered strand's length found again (endsFill2 gave what it needs)
-  if (len < 0) setupEnds(flat);
-  const L = len < 0 ? endLength(flat) * fade : len;
+function spacing(sk: Float64Array, n: number, L: number, gathered: boolean, flat: Float64Array): number {
   const pinS = ST[PIN_S]!;
-  if (len < 0 && L > pinS && n > 2) {
+  if (gathered && L > pinS && n > 2) {
     // its way across to the anchor: k points up to the pin (at most FILL2_SPACING_CM apart along
     // the way across), the rest after it
     const across = gatherExtra(flat) - FILL2_SPACING_CM;
@@ -464,28 +436,28 @@ function spacing(sk: Float64Array, n: number, len: number, fade: number, flat: F
   const ds = n > 1 ? L / (n - 1) : 0;
   for (let j = 0; j < n; j++) sk[j] = ds * j;
   // a gathered strand ending short of its pin is spread evenly along its way across whole
-  return len < 0 ? n - 1 : 0;
+  return gathered ? n - 1 : 0;
 }
 
 /**
- * Writes the strands of layout roots [from, to), lengths lens[lensAt..] (endsFill2), into out
- * (n points each, from float `outAt` on) and their colours (from strand `colourAt` on).
+ * Shapes the strands of layout roots [from, to) into `out`, strand i of the run at float
+ * 3 cap i, each with as many points as its length needs (at most cap), their counts into
+ * reals[realsAt + i] and their colours into colours from strand `colourAt` on.
  */
-export function shapeFill2(
+export function shapeStrands2(
   cs: readonly FillSource[],
   pool: Pick<FillRoots, 'positions' | 'normals'>,
   layout: Pick<FillLayout, 'roots' | 'nb' | 'w' | 'fade'>,
   from: number,
   to: number,
-  n: number,
+  cap: number,
   sampled: (Sampled2 | undefined)[],
   sample: (cluster: number) => Sampled2,
-  lens: Float64Array,
-  lensAt: number,
   field: DistanceField,
   out: Float32Array,
+  reals: Int32Array,
+  realsAt: number,
   colours: Float32Array,
-  outAt: number,
   colourAt: number,
 ): void {
   const inp = inputsOf(cs, pool, layout, sampled, sample);
@@ -513,10 +485,10 @@ export function shapeFill2(
     bx1 = box ? box.max[0] : Infinity,
     by1 = box ? box.max[1] : Infinity,
     bz1 = box ? box.max[2] : Infinity;
-  const acc = accOf(3 * n);
-  if (sBuf.length < n) {
-    sBuf = new Float64Array(n);
-    iBuf = new Int32Array(n);
+  const acc = accOf(3 * cap);
+  if (sBuf.length < cap) {
+    sBuf = new Float64Array(cap);
+    iBuf = new Int32Array(cap);
   }
   const sk = sBuf,
     idx = iBuf;
@@ -529,8 +501,13 @@ export function shapeFill2(
       rz = ST[RZ]!,
       frizz = ST[FRIZZ]!;
     const root = ROOT_IDS[q]!;
-    const len = lens[lensAt + q - from]!;
-    const kPin = spacing(sk, n, len, FADE[q]!, flat);
+    // its length (to its end plane, less its fade) and so its points; a gathered strand is drawn
+    // out across to its anchor by at most gatherExtra, and has one point on the pin
+    setupEnds(flat);
+    const L = endLength(flat) * FADE[q]!;
+    const gathered = ST[GATHER]! > 0 && L > 0;
+    let n = Math.min(cap, pointsFor(gathered ? L + gatherExtra(flat) : L));
+    const kPin = spacing(sk, n, L, gathered, flat);
     const ds = n > 1 ? sk[n - 1]! / (n - 1) : 0;
     // each point's nearest sample (a quarter centimetre apart), before a neighbour's own end
     for (let k = 0; k < n; k++) idx[k] = (sk[k]! * SAMPLE_INV + 0.5) | 0;
@@ -604,10 +581,10 @@ export function shapeFill2(
       }
     }
     if (C) {
-      if (len >= 0) setupEnds(flat); // the end plane (a gathered strand's spacing found it already)
-      fitToHead(acc, idx, n, ds, C);
-      if (len >= 0) endOnPlane(acc, sk, n);
+      const moved = fitToHead(acc, idx, n, ds, C);
+      if (!gathered && (endOnPlane(acc, sk, n) || moved)) n = respread(acc, n, cap);
     }
+    reals[realsAt + q - from] = n;
     if (ST[GATHER]! > 0) gatherInto(acc, sk, n, kPin, flat);
     // frizz: the paper's random walk within a radius, its steps scaled to the spacing (a cluster's is 2 cm)
     const step = frizz * FRIZZ_RADIUS_CM * (ds / FILL2_SPACING_CM);
@@ -617,7 +594,10 @@ export function shapeFill2(
       Dx = 0,
       Dy = 0,
       Dz = 0;
-    let o = outAt + (q - from) * n * 3;
+    let o = 3 * cap * (q - from);
+    let px0 = rx,
+      py0 = ry,
+      pz0 = rz;
     for (let k = 0; k < n; k++) {
       if (k > 0 && step > 0) {
         const hh = hash2(root, k);
@@ -641,7 +621,8 @@ export function shapeFill2(
       let x = x0,
         y = y0,
         z = z0;
-      // kept out of the head (version 1's push, the fine field read inline)
+      // kept out of the head (version 1's push, the fine field read inline); a step the push
+      // stretched past SEG_MOST_CM is shortened towards the last point and pushed again
       if (k > 0 && x >= bx0 && y >= by0 && z >= bz0 && x <= bx1 && y <= by1 && z <= bz1) {
         let look = true;
         if (bits) {
@@ -716,9 +697,28 @@ export function shapeFill2(
           }
         }
       }
+      if (k > 0 && (x !== x0 || y !== y0 || z !== z0)) {
+        const sx = x - px0,
+          sy = y - py0,
+          sz = z - pz0;
+        const sl = Math.sqrt(sx * sx + sy * sy + sz * sz);
+        if (sl > SEG_MOST_CM) {
+          const f = SEG_BACK_CM / sl;
+          PT[0] = px0 + sx * f;
+          PT[1] = py0 + sy * f;
+          PT[2] = pz0 + sz * f;
+          pushOut(field, PT);
+          x = PT[0]!;
+          y = PT[1]!;
+          z = PT[2]!;
+        }
+      }
       Dx += x - x0;
       Dy += y - y0;
       Dz += z - z0;
+      px0 = x;
+      py0 = y;
+      pz0 = z;
       out[o++] = x;
       out[o++] = y;
       out[o++] = z;
@@ -738,7 +738,7 @@ export function shapeFill2(
  * shared out linearly between those points, from nothing at the root, and the last one is carried
  * on past where they leave the head (the hanging part hangs from where the strand left it).
  */
-function fitToHead(acc: Float64Array, idx: Int32Array, n: number, ds: number, C: CoarseField): void {
+function fitToHead(acc: Float64Array, idx: Int32Array, n: number, ds: number, C: CoarseField): boolean {
   const cnt = SI[0]!;
   const cv = C.values,
     O = C.origin,
@@ -754,7 +754,8 @@ function fitToHead(acc: Float64Array, idx: Int32Array, n: number, ds: number, C:
   let prev = 0,
     px = 0,
     py = 0,
-    pz = 0;
+    pz = 0,
+    bent = false;
   for (let k = FIT_EVERY; ; k += FIT_EVERY) {
     if (k > n - 1) k = n - 1;
     let beta = 0,
@@ -825,6 +826,7 @@ function fitToHead(acc: Float64Array, idx: Int32Array, n: number, ds: number, C:
             const most = FIT_RATE * (k - prev) * ds;
             if (f > most) f = most;
             else if (f < -most) f = -most;
+            if (f > FIT_QUIET * (k - prev) * ds || f < -FIT_QUIET * (k - prev) * ds) bent = true;
             mx += gx * f;
             my += gy * f;
             mz += gz * f;
@@ -856,7 +858,7 @@ function fitToHead(acc: Float64Array, idx: Int32Array, n: number, ds: number, C:
         acc[3 * q + 1] += my - f * T1;
         acc[3 * q + 2] += mz - f * T2;
       }
-      return;
+      return bent;
     }
     prev = k;
     px = mx;
@@ -867,6 +869,21 @@ function fitToHead(acc: Float64Array, idx: Int32Array, n: number, ds: number, C:
 
 let endBuf = new Float64Array(192);
 
+/** Moves the point p out of the head to the margin, looking again until it is (the rare second push). */
+function pushOut(field: DistanceField, p: Float64Array): void {
+  for (let it = 0; it < 6; it++) {
+    const x = p[0]!,
+      y = p[1]!,
+      z = p[2]!;
+    if (field.bounds && !inBox(field, x, y, z, 0)) return;
+    const d = field.gradient(x, y, z, grad);
+    if (!(d < MARGIN)) return;
+    p[0] = x + grad[0]! * (MARGIN - d);
+    p[1] = y + grad[1]! * (MARGIN - d);
+    p[2] = z + grad[2]! * (MARGIN - d);
+  }
+}
+
 /** T . p - c at point k of acc: how far past the end plane it lies (times |T|). */
 const pastPlane = (acc: Float64Array, k: number): number =>
   END[0]! * acc[3 * k]! + END[1]! * acc[3 * k + 1]! + END[2]! * acc[3 * k + 2]! - END[4]!;
@@ -876,13 +893,13 @@ const pastPlane = (acc: Float64Array, k: number): number =>
  * part has a share downwards: a strand whose end was on its end plane can reach past it. Its
  * points are then spread evenly again up to where it crosses the plane (along the same polyline).
  */
-function endOnPlane(acc: Float64Array, sk: Float64Array, n: number): void {
-  if (ST[PLANE]! < MIN_END_PLANE || n < 3) return;
-  if (!(pastPlane(acc, n - 1) > END_SLACK_CM * ST[PLANE]!)) return;
+function endOnPlane(acc: Float64Array, sk: Float64Array, n: number): boolean {
+  if (ST[PLANE]! < MIN_END_PLANE || n < 3) return false;
+  if (!(pastPlane(acc, n - 1) > END_SLACK_CM * ST[PLANE]!)) return false;
   // the last point short of the plane, and where the polyline crosses it after that
   let k = n - 2;
   while (k > 0 && !(pastPlane(acc, k) < 0)) k--;
-  if (k === 0) return;
+  if (k === 0) return false;
   const a = pastPlane(acc, k),
     b = pastPlane(acc, k + 1);
   const end = sk[k]! + ((sk[k + 1]! - sk[k]!) * -a) / (b - a);
@@ -899,6 +916,44 @@ function endOnPlane(acc: Float64Array, sk: Float64Array, n: number): void {
     for (let d = 0; d < 3; d++)
       acc[3 * j + d] = src[3 * seg - 3 + d]! + (src[3 * seg + d]! - src[3 * seg - 3 + d]!) * t;
   }
+  return true;
+}
+
+/**
+ * A strand bent by its fit or cut back to its plane may have stretched steps: spread its points
+ * evenly along it again, as many as its new length needs (at most cap). Returns how many.
+ */
+function respread(acc: Float64Array, n: number, cap: number): number {
+  if (arcBuf.length < n) arcBuf = new Float64Array(n);
+  const arc = arcBuf;
+  arc[0] = 0;
+  let longest = 0;
+  for (let k = 1; k < n; k++) {
+    const dx = acc[3 * k]! - acc[3 * k - 3]!,
+      dy = acc[3 * k + 1]! - acc[3 * k - 2]!,
+      dz = acc[3 * k + 2]! - acc[3 * k - 1]!;
+    const l = Math.sqrt(dx * dx + dy * dy + dz * dz);
+    if (l > longest) longest = l;
+    arc[k] = arc[k - 1]! + l;
+  }
+  if (!(longest > RESPREAD_CM)) return n;
+  const total = arc[n - 1]!;
+  const m = Math.min(cap, Math.max(n, pointsFor(total)));
+  if (endBuf.length < 3 * n) endBuf = new Float64Array(3 * n);
+  const src = endBuf;
+  for (let i = 0; i < 3 * n; i++) src[i] = acc[i]!;
+  let seg = 1;
+  for (let j = 1; j < m - 1; j++) {
+    const s = (total * j) / (m - 1);
+    while (seg < n - 1 && arc[seg]! < s) seg++;
+    const a = arc[seg - 1]!,
+      b = arc[seg]!;
+    const t = b > a ? Math.min(1, (s - a) / (b - a)) : 0;
+    for (let d = 0; d < 3; d++)
+      acc[3 * j + d] = src[3 * seg - 3 + d]! + (src[3 * seg + d]! - src[3 * seg - 3 + d]!) * t;
+  }
+  for (let d = 0; d < 3; d++) acc[3 * (m - 1) + d] = src[3 * (n - 1) + d]!;
+  return m;
 }
 
 /**
@@ -962,4 +1017,41 @@ let acc2Buf = new Float64Array(192);
 function accOf2(len: number): Float64Array {
   if (acc2Buf.length < len) acc2Buf = new Float64Array(len);
   return acc2Buf;
+}
+
+/**
+ * Writes `count` strands shaped by shapeStrands2 (strand i at float 3 cap i of `from`, reals[i]
+ * points) into out from float outAt on, n points each: a strand with fewer repeats its last.
+ */
+export function packStrands2(
+  from: Float32Array,
+  cap: number,
+  reals: Int32Array,
+  realsAt: number,
+  count: number,
+  n: number,
+  out: Float32Array,
+  outAt: number,
+): void {
+  for (let i = 0; i < count; i++) {
+    const m = reals[realsAt + i]!;
+    const src = 3 * cap * i,
+      dst = outAt + 3 * n * i;
+    for (let k = 0; k < 3 * m; k++) out[dst + k] = from[src + k]!;
+    const x = from[src + 3 * m - 3]!,
+      y = from[src + 3 * m - 2]!,
+      z = from[src + 3 * m - 1]!;
+    for (let k = m; k < n; k++) {
+      out[dst + 3 * k] = x;
+      out[dst + 3 * k + 1] = y;
+      out[dst + 3 * k + 2] = z;
+    }
+  }
+}
+
+let runBuf = new Float32Array(0);
+/** The scratch shapeStrands2 writes a run of `floats` into, kept between calls. */
+export function runScratch(floats: number): Float32Array {
+  if (runBuf.length < floats) runBuf = new Float32Array(Math.max(floats, 2 * runBuf.length));
+  return runBuf;
 }

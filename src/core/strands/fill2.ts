@@ -109,12 +109,42 @@ export const clusterLengths = (cs: readonly Pick<FillSource, 'points'>[]): Float
 
 // ---- layout -----------------------------------------------------------------------------
 
-/** Assigns each pool root its clusters, its fade and keeps the roots that grow (version 2). */
-export function fillLayout2(style: Hairstyle, pool: FillRoots, opt: Fill2Options): FillLayout {
+/**
+ * What the version 2 layout reads of a hairstyle, as plain data (what a worker is sent for its
+ * share): per cluster its root, radius, density and whether it is pinned; the fill's density and
+ * settings.
+ */
+export interface LayoutInput2 {
+  /** x, y, z, radius, density, pinned (1 or 0) per cluster. */
+  readonly clusters: Float64Array;
+  readonly density: number;
+  readonly reach: number;
+  readonly fade: number;
+}
+
+export function layoutInput2(style: Hairstyle, opt: Fill2Options): LayoutInput2 {
   const cs = style.clusters;
+  const clusters = new Float64Array(6 * cs.length);
+  cs.forEach((c, i) => {
+    const p = c.points[0]!;
+    clusters.set([p[0], p[1], p[2], c.radius, c.density, c.pins.length > 0 ? 1 : 0], 6 * i);
+  });
+  return { clusters, density: Math.min(1, Math.max(0, style.fill?.density ?? 0)), reach: opt.reach, fade: opt.fade };
+}
+
+/** The roots of a range of the pool that grow, with their clusters, weights and fades, in pool order. */
+export interface KeptRoots {
+  readonly root: Int32Array;
+  readonly nb: Int32Array;
+  readonly w: Float64Array;
+  readonly fade: Float64Array;
+}
+
+/** Keeps the growing roots of pool[from, to) (any thread gives the same: the same pool and input). */
+export function keepRoots2(input: LayoutInput2, pool: FillRoots, from: number, to: number): KeptRoots {
   const K = FILL_NEIGHBOURS;
-  const density = Math.min(1, Math.max(0, style.fill?.density ?? 0));
-  const nc = cs.length;
+  const C = input.clusters;
+  const nc = C.length / 6;
   const cx = new Float64Array(nc),
     cy = new Float64Array(nc),
     cz = new Float64Array(nc),
@@ -122,32 +152,48 @@ export function fillLayout2(style: Hairstyle, pool: FillRoots, opt: Fill2Options
     cd = new Float64Array(nc),
     pinned = new Uint8Array(nc);
   let maxDensity = 0;
+  const roots: { points: [number, number, number][] }[] = [];
   for (let i = 0; i < nc; i++) {
-    const c = cs[i]!;
-    const p = c.points[0]!;
-    cx[i] = p[0];
-    cy[i] = p[1];
-    cz[i] = p[2];
-    rad[i] = c.radius;
-    cd[i] = c.density;
-    pinned[i] = c.pins.length > 0 ? 1 : 0;
-    maxDensity = Math.max(maxDensity, c.density);
+    cx[i] = C[6 * i]!;
+    cy[i] = C[6 * i + 1]!;
+    cz[i] = C[6 * i + 2]!;
+    rad[i] = C[6 * i + 3]!;
+    cd[i] = C[6 * i + 4]!;
+    pinned[i] = C[6 * i + 5]!;
+    maxDensity = Math.max(maxDensity, cd[i]!);
+    roots.push({ points: [[cx[i]!, cy[i]!, cz[i]!]] });
   }
-  if (pool.count === 0 || nc === 0)
-    return {
-      roots: new Int32Array(0),
-      nb: new Int32Array(0),
-      w: new Float64Array(0),
-      fade: new Float64Array(0),
-      groups: [],
-    };
-  const cells = candidateCells(style, pool, opt.reach);
-  const limit = (density * maxDensity) / DEFAULT_DENSITY;
-  const kept = scratch2(pool.count);
-  const n = assignRoots2(pool, cells, { cx, cy, cz, rad, cd, pinned }, density, limit, opt, kept);
-  // counting sort by nearest cluster, each group's roots in the pool's (space-filling) order
+  if (pool.count === 0 || nc === 0 || !(to > from))
+    return { root: new Int32Array(0), nb: new Int32Array(0), w: new Float64Array(0), fade: new Float64Array(0) };
+  // the candidate cells read only cluster roots: the same from these plain roots as from the style
+  const cells = candidateCells({ clusters: roots } as unknown as Hairstyle, pool, input.reach);
+  const limit = (input.density * maxDensity) / DEFAULT_DENSITY;
+  const kept = scratch2(to - from);
+  const n = assignRoots2(pool, from, to, cells, { cx, cy, cz, rad, cd, pinned }, input, limit, kept);
+  return {
+    root: kept.root.slice(0, n),
+    nb: kept.nb.slice(0, n * K),
+    w: kept.w.slice(0, n * K),
+    fade: kept.fade.slice(0, n),
+  };
+}
+
+/** Assigns each pool root its clusters, its fade and keeps the roots that grow (version 2). */
+export function fillLayout2(style: Hairstyle, pool: FillRoots, opt: Fill2Options): FillLayout {
+  return groupRoots2([keepRoots2(layoutInput2(style, opt), pool, 0, pool.count)], style.clusters.length);
+}
+
+/**
+ * The layout from kept roots (ranges of the pool in order): grouped by nearest cluster with a
+ * counting sort, each group's roots in the pool's (space-filling) order, and each group's
+ * clusters.
+ */
+export function groupRoots2(parts: readonly KeptRoots[], nc: number): FillLayout {
+  const K = FILL_NEIGHBOURS;
+  let n = 0;
+  for (const p of parts) n += p.root.length;
   const counts = new Int32Array(nc + 1);
-  for (let r = 0; r < n; r++) counts[kept.nb[r * K]! + 1]!++;
+  for (const p of parts) for (let r = 0; r < p.root.length; r++) counts[p.nb[r * K]! + 1]!++;
   const starts = new Int32Array(nc + 1);
   for (let i = 1; i <= nc; i++) starts[i] = starts[i - 1]! + counts[i - 1]!;
   const at = starts.slice();
@@ -155,15 +201,16 @@ export function fillLayout2(style: Hairstyle, pool: FillRoots, opt: Fill2Options
     nb = new Int32Array(n * K),
     ww = new Float64Array(n * K),
     fade = new Float64Array(n);
-  for (let r = 0; r < n; r++) {
-    const o = at[kept.nb[r * K]! + 1]!++;
-    roots[o] = kept.root[r]!;
-    fade[o] = kept.fade[r]!;
-    for (let j = 0; j < K; j++) {
-      nb[o * K + j] = kept.nb[r * K + j]!;
-      ww[o * K + j] = kept.w[r * K + j]!;
+  for (const p of parts)
+    for (let r = 0; r < p.root.length; r++) {
+      const o = at[p.nb[r * K]! + 1]!++;
+      roots[o] = p.root[r]!;
+      fade[o] = p.fade[r]!;
+      for (let j = 0; j < K; j++) {
+        nb[o * K + j] = p.nb[r * K + j]!;
+        ww[o * K + j] = p.w[r * K + j]!;
+      }
     }
-  }
   const groups: FillLayout['groups'][number][] = [];
   const seen = new Int32Array(nc).fill(-1);
   for (let i = 0; i < nc; i++) {
@@ -217,6 +264,8 @@ const hullA = new Float64Array(HULL_MAX),
  */
 function assignRoots2(
   pool: FillRoots,
+  from: number,
+  to: number,
   cells: ReturnType<typeof candidateCells>,
   cl: {
     cx: Float64Array;
@@ -226,11 +275,11 @@ function assignRoots2(
     cd: Float64Array;
     pinned: Uint8Array;
   },
-  density: number,
+  opt: Pick<LayoutInput2, 'density' | 'reach' | 'fade'>,
   limit: number,
-  opt: Fill2Options,
   out: { root: Int32Array; nb: Int32Array; w: Float64Array; fade: Float64Array },
 ): number {
+  const density = opt.density;
   const K = FILL_NEIGHBOURS;
   const { lx, ly, lz, dx, dy, dz, start, list } = cells;
   const { cx, cy, cz, rad, cd, pinned } = cl;
@@ -250,7 +299,7 @@ function assignRoots2(
   };
   let kept = 0,
     bestK = 0;
-  for (let t = 0; t < pool.count; t++) {
+  for (let t = from; t < to; t++) {
     const rank = ranks[t]!;
     if (!(rank < limit)) continue;
     const x = P[3 * t]!,

@@ -5,6 +5,8 @@ import { strandCount } from '../hair/cluster.ts';
 import { GridDistanceField, type DistanceField, type FieldGrid } from '../surface/distance-field.ts';
 import type { FillSource } from './fill.ts';
 import { type FillPart, shapePart } from './fill-part.ts';
+import type { FillRoots } from './fill-roots.ts';
+import { type KeptRoots, keepRoots2, type LayoutInput2 } from './fill2.ts';
 import { generateInto, type ClusterLike } from './generate.ts';
 
 /** Main -> worker: the distance field grid, once. */
@@ -35,11 +37,28 @@ export interface ErrorMessage {
   readonly message: string;
 }
 
-/** Main -> worker: the fill roots of the surface (positions and normals), once per surface. */
+/** Main -> worker: the fill roots of the surface (positions, normals and ranks), once per surface. */
 export interface FillRootsMessage {
   readonly type: 'fill-roots';
   readonly positions: Float64Array;
   readonly normals: Float64Array;
+  readonly rank: Float64Array;
+}
+
+/** Main -> worker: fill version 2's layout of the roots [from, to) (the worker's share of it). */
+export interface FillLayoutMessage {
+  readonly type: 'fill-layout';
+  readonly job: number;
+  readonly input: LayoutInput2;
+  readonly from: number;
+  readonly to: number;
+}
+
+/** Worker -> main: the share's kept roots, transferred. */
+export interface FillKeptMessage {
+  readonly type: 'fill-kept';
+  readonly job: number;
+  readonly kept: KeptRoots;
 }
 
 /** Main -> worker: groups of a fill layout to shape, with the clusters that shape them. */
@@ -56,14 +75,14 @@ export interface FillResultMessage {
   readonly job: number;
   readonly positions: Float32Array;
   readonly colours: Float32Array;
-  /** Fill version 2: each strand's length and each group's points per strand (set from them). */
-  readonly lens?: Float64Array;
+  /** Fill version 2: each strand's own point count and each group's points per strand (their most). */
+  readonly reals?: Int32Array;
   readonly points?: Int32Array;
 }
 
 /** Everything main sends a worker, and everything it answers. */
-export type WorkerIn = InitMessage | JobMessage | FillRootsMessage | FillJobMessage;
-export type WorkerOut = ResultMessage | ErrorMessage | FillResultMessage;
+export type WorkerIn = InitMessage | JobMessage | FillRootsMessage | FillJobMessage | FillLayoutMessage;
+export type WorkerOut = ResultMessage | ErrorMessage | FillResultMessage | FillKeptMessage;
 
 export type WorkerReply = { readonly message: WorkerOut; readonly transfer: ArrayBuffer[] };
 
@@ -93,7 +112,7 @@ export function generateBatch(
 /** A message handler holding the worker's field. */
 export function createWorkerHandler(): (msg: WorkerIn) => WorkerReply | null {
   let field: GridDistanceField | null = null;
-  let roots: Pick<FillRootsMessage, 'positions' | 'normals'> | null = null;
+  let roots: FillRoots | null = null;
   return (msg) => {
     if (msg.type === 'init') {
       const g = msg.grid;
@@ -101,8 +120,24 @@ export function createWorkerHandler(): (msg: WorkerIn) => WorkerReply | null {
       return null;
     }
     if (msg.type === 'fill-roots') {
-      roots = msg;
+      roots = { count: msg.rank.length, positions: msg.positions, normals: msg.normals, rank: msg.rank };
       return null;
+    }
+    if (msg.type === 'fill-layout') {
+      if (!roots)
+        return {
+          message: { type: 'error', job: msg.job, message: 'fill worker got a layout before its roots' },
+          transfer: [],
+        };
+      try {
+        const kept = keepRoots2(msg.input, roots, msg.from, msg.to);
+        return {
+          message: { type: 'fill-kept', job: msg.job, kept },
+          transfer: [kept.root.buffer, kept.nb.buffer, kept.w.buffer, kept.fade.buffer] as ArrayBuffer[],
+        };
+      } catch (e) {
+        return { message: { type: 'error', job: msg.job, message: String(e) }, transfer: [] };
+      }
     }
     if (msg.type === 'fill-job') {
       if (!field || !roots)
@@ -111,8 +146,8 @@ export function createWorkerHandler(): (msg: WorkerIn) => WorkerReply | null {
           transfer: [],
         };
       try {
-        const { positions, colours, lens } = shapePart(msg.clusters, roots, msg.part, field);
-        if (!lens)
+        const { positions, colours, reals } = shapePart(msg.clusters, roots, msg.part, field);
+        if (!reals)
           return {
             message: { type: 'fill-result', job: msg.job, positions, colours },
             transfer: [positions.buffer as ArrayBuffer, colours.buffer as ArrayBuffer],
@@ -120,11 +155,11 @@ export function createWorkerHandler(): (msg: WorkerIn) => WorkerReply | null {
         const G = msg.part.groups.length / 4;
         const points = Int32Array.from({ length: G }, (_, g) => msg.part.groups[4 * g + 3]!);
         return {
-          message: { type: 'fill-result', job: msg.job, positions, colours, lens, points },
+          message: { type: 'fill-result', job: msg.job, positions, colours, reals, points },
           transfer: [
             positions.buffer as ArrayBuffer,
             colours.buffer as ArrayBuffer,
-            lens.buffer as ArrayBuffer,
+            reals.buffer as ArrayBuffer,
             points.buffer as ArrayBuffer,
           ],
         };
