@@ -34,6 +34,7 @@ const FIT_EVERY = 3;
 const FIT_PULL_CM = 2;
 /** ...less when higher, and not at all from this on (cm). */
 const FIT_FREE_CM = 4;
+const FIT_TAPER = 1 / (FIT_FREE_CM - FIT_PULL_CM);
 /** A fitted strand reaching this far past its end plane is cut back to it (cm). */
 const END_SLACK_CM = 0.2;
 /** A fitted point moves at most this much more than the last one per cm along the strand... */
@@ -808,8 +809,7 @@ function fitToHead(acc: Float64Array, idx: Int32Array, n: number, ds: number, C:
           // far above since the last fitted point: the head has fallen away under the strand
           // (past a jaw, an ear, the nape): it is left there, the hair leaves the head
           const e = d - t;
-          if (e > FIT_PULL_CM)
-            t = e >= FIT_FREE_CM ? d : d - (FIT_PULL_CM * (FIT_FREE_CM - e)) / (FIT_FREE_CM - FIT_PULL_CM);
+          if (e > FIT_PULL_CM) t = e >= FIT_FREE_CM ? d : d - FIT_PULL_CM * (FIT_FREE_CM - e) * FIT_TAPER;
           const wx = 1 - tx,
             wy = 1 - ty,
             wz = 1 - tz;
@@ -837,9 +837,9 @@ function fitToHead(acc: Float64Array, idx: Int32Array, n: number, ds: number, C:
     // the moves of points prev+1 .. k, shared out linearly from the last fitted point's; past
     // where the neighbours leave the head the last move is carried on to the tip
     const last = !(beta > 0) || k === n - 1;
-    const span = k - prev;
+    const per = 1 / (k - prev);
     for (let q = prev + 1; q <= k; q++) {
-      const f = (q - prev) / span;
+      const f = (q - prev) * per;
       acc[3 * q] += px + (mx - px) * f;
       acc[3 * q + 1] += py + (my - py) * f;
       acc[3 * q + 2] += pz + (mz - pz) * f;
