@@ -5,7 +5,7 @@ import type { DistanceField } from '../surface/distance-field.ts';
 import { FILL_NEIGHBOURS, type FillLayout, type FillSource, shapeFill } from './fill.ts';
 import type { FillRoots } from './fill-roots.ts';
 import { sampleCluster, type Sampled } from './fill-sample.ts';
-import { mostPoints, packStrands2, runScratch, shapeStrands2 } from './fill2-shape.ts';
+import { mostPoints, packInPlace, shapeStrands2 } from './fill2-shape.ts';
 import { sampleCluster2, type Sampled2 } from './fill2-sample.ts';
 
 /** Groups of a layout to shape: per group its cluster index, root range [start, end) and points per strand. */
@@ -145,11 +145,11 @@ function shapePart2(
       end = part.groups[4 * g + 2]!,
       cap = part.groups[4 * g + 3]!;
     const count = end - start;
-    const run = runScratch(3 * cap * count);
-    shapeStrands2(clusters, pool, part, start, end, cap, table, sample2, field, run, reals, s, colours, s);
+    // shaped at the planned count's stride where the group goes, then moved down to its own
+    shapeStrands2(clusters, pool, part, start, end, cap, table, sample2, field, positions, at, reals, s, colours, s);
     const n = mostPoints(reals, s, s + count);
     part.groups[4 * g + 3] = n;
-    packStrands2(run, cap, reals, s, count, n, positions, at);
+    packInPlace(positions, at, cap, reals, s, count, n);
     s += count;
     at += count * n * 3;
   }

@@ -442,8 +442,8 @@ function spacing(sk: Float64Array, n: number, L: number, gathered: boolean, flat
 
 /**
  * Shapes the strands of layout roots [from, to) into `out`, strand i of the run at float
- * 3 cap i, each with as many points as its length needs (at most cap), their counts into
- * reals[realsAt + i] and their colours into colours from strand `colourAt` on.
+ * outAt + 3 cap i, each with as many points as its length needs (at most cap), their counts
+ * into reals[realsAt + i] and their colours into colours from strand `colourAt` on.
  */
 export function shapeStrands2(
   cs: readonly FillSource[],
@@ -456,6 +456,7 @@ export function shapeStrands2(
   sample: (cluster: number) => Sampled2,
   field: DistanceField,
   out: Float32Array,
+  outAt: number,
   reals: Int32Array,
   realsAt: number,
   colours: Float32Array,
@@ -595,7 +596,7 @@ export function shapeStrands2(
       Dx = 0,
       Dy = 0,
       Dz = 0;
-    let o = 3 * cap * (q - from);
+    let o = outAt + 3 * cap * (q - from);
     let px0 = rx,
       py0 = ry,
       pz0 = rz;
@@ -1054,4 +1055,34 @@ let runBuf = new Float32Array(0);
 export function runScratch(floats: number): Float32Array {
   if (runBuf.length < floats) runBuf = new Float32Array(Math.max(floats, 2 * runBuf.length));
   return runBuf;
+}
+
+/**
+ * packStrands2 within one buffer: the strands shaped at stride cap from float at on are moved
+ * down to stride n (n at most cap: each one lands at or before where it was, after the last).
+ */
+export function packInPlace(
+  buf: Float32Array,
+  at: number,
+  cap: number,
+  reals: Int32Array,
+  realsAt: number,
+  count: number,
+  n: number,
+): void {
+  for (let i = 0; i < count; i++) {
+    const m = reals[realsAt + i]!;
+    const src = at + 3 * cap * i,
+      dst = at + 3 * n * i;
+    if (src !== dst) buf.copyWithin(dst, src, src + 3 * m);
+    const e = dst + 3 * m - 3;
+    const x = buf[e]!,
+      y = buf[e + 1]!,
+      z = buf[e + 2]!;
+    for (let k = m; k < n; k++) {
+      buf[dst + 3 * k] = x;
+      buf[dst + 3 * k + 1] = y;
+      buf[dst + 3 * k + 2] = z;
+    }
+  }
 }
