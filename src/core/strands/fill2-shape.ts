@@ -838,6 +838,8 @@ function fitToHead(acc: Float64Array, idx: Int32Array, n: number, ds: number, C:
     // the moves of points prev+1 .. k, shared out linearly from the last fitted point's; past
     // where the neighbours leave the head the last move is carried on to the tip
     const last = !(beta > 0) || k === n - 1;
+    // nothing moved yet and nothing more to move: the strand is left as it is
+    if (last && mx === 0 && my === 0 && mz === 0 && px === 0 && py === 0 && pz === 0) return bent;
     const per = 1 / (k - prev);
     for (let q = prev + 1; q <= k; q++) {
       const f = (q - prev) * per;
