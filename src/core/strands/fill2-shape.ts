@@ -1,7 +1,8 @@
 // Fill version 2's strands (what each one is: see fill2.ts). shapeStrands2 shapes a run of layout
 // roots, each strand with as many points as its own length needs (one every FILL2_SPACING_CM or
-// closer); packStrands2 writes them out with their group's point count (its longest strand's),
-// a shorter strand's last point repeated to fill: a short strand costs only its own points.
+// closer); packStrands2 / packInPlace write them out with their group's point count (its longest
+// strand's), a shorter strand's last point repeated to fill: a short strand costs only its own
+// points.
 //
 // Only + - * / sqrt on data paths: the same bytes in every engine and on every thread.
 import { unitDirections } from '../math/directions.ts';
@@ -42,9 +43,9 @@ const FIT_RATE = 0.35;
 /** ...and from this much on the strand's steps are looked at again (see respread). */
 const FIT_QUIET = 0.15;
 /** A step the push out of the head stretched past this (cm) is shortened to SEG_BACK_CM and pushed again. */
-const PT = new Float64Array(3);
 const SEG_MOST_CM = 2.3;
 const SEG_BACK_CM = 2.1;
+const PT = new Float64Array(3);
 /** A bent strand with a step longer than this (cm) is spread evenly along itself again. */
 const RESPREAD_CM = 2.1;
 /** The end plane is looked for in steps of this along the curve (cm). */
@@ -66,8 +67,8 @@ export function mostPoints(reals: Int32Array, from: number, to: number): number 
 }
 
 /**
- * How much longer than its length a strand gathered past its pin is drawn out (cm): the way across
- * to its anchor's curve (at most the distance between their roots) and one point on the pin.
+ * How much longer than its length a gathered strand is drawn out (cm): the way across to its
+ * anchor's curve (at most the distance between their roots) and one point on the pin.
  */
 function gatherExtra(flat: Float64Array): number {
   const afo = ST[AFO]!;
@@ -77,7 +78,7 @@ function gatherExtra(flat: Float64Array): number {
   return Math.sqrt(dx * dx + dy * dy + dz * dz) + FILL2_SPACING_CM;
 }
 
-// ---- one strand's neighbours, weights and end plane (both passes) --------------------------
+// ---- one strand's neighbours, weights and end plane ---------------------------------------
 
 /** Per neighbour (at most K): turn matrix, weight, sampled curve, cluster index, T turned back. */
 const QM = new Float64Array(9 * K);
@@ -121,7 +122,8 @@ interface Inputs {
 /**
  * The neighbours of layout root q that shape its strand: each one's turn into the root's frame
  * (the minimal rotation from its root normal to the fill root's, as version 1), its weight once
- * neighbours leaving the other way than the nearest one are dropped, and the blended end plane.
+ * neighbours leaving the other way than the nearest one are dropped; the blended frizz and
+ * colour, and the anchor a gathered strand goes with.
  */
 function setup(inp: Inputs, q: number): void {
   const { P, N, NB, WW, ROOTS, flat, sampled, sample } = inp;
