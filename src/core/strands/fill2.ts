@@ -41,12 +41,12 @@ export const DEFAULT_FILL2: FillSetting = {
 };
 
 /**
- * A neighbour's weight less this share of the nearest one's (version 1's cutoff, higher): a third
- * neighbour weighed 5% of a strand on average and cost a third of its shaping; the weights still
- * fall smoothly to nothing. Lengths come from end planes, so a far neighbour no longer holds a
- * strand up.
+ * A neighbour's weight less this share of the nearest one's (version 1's cutoff, higher): at 0.15 a
+ * third neighbour weighed 5% of a strand on average and cost a third of its shaping; the weights
+ * still fall smoothly to nothing. Lengths come from end planes, so a far neighbour no longer holds
+ * a strand up.
  */
-export const FILL2_CUTOFF = 0.25;
+export const FILL2_CUTOFF = 0.35;
 /** Within this share of the reach a cluster counts fully in the hull; beyond, it fades out to the reach. */
 const HULL_FULL = 0.7;
 /** Most clusters within reach a root's hull looks at. */
