@@ -929,19 +929,24 @@ function endOnPlane(acc: Float64Array, sk: Float64Array, n: number): boolean {
  * evenly along it again, as many as its new length needs (at most cap). Returns how many.
  */
 function respread(acc: Float64Array, n: number, cap: number): number {
+  // squared steps first: most bent strands have none too long, and are left without a sqrt
+  let stretched = false;
+  for (let k = 1; k < n && !stretched; k++) {
+    const dx = acc[3 * k]! - acc[3 * k - 3]!,
+      dy = acc[3 * k + 1]! - acc[3 * k - 2]!,
+      dz = acc[3 * k + 2]! - acc[3 * k - 1]!;
+    stretched = dx * dx + dy * dy + dz * dz > RESPREAD_CM * RESPREAD_CM;
+  }
+  if (!stretched) return n;
   if (arcBuf.length < n) arcBuf = new Float64Array(n);
   const arc = arcBuf;
   arc[0] = 0;
-  let longest = 0;
   for (let k = 1; k < n; k++) {
     const dx = acc[3 * k]! - acc[3 * k - 3]!,
       dy = acc[3 * k + 1]! - acc[3 * k - 2]!,
       dz = acc[3 * k + 2]! - acc[3 * k - 1]!;
-    const l = Math.sqrt(dx * dx + dy * dy + dz * dz);
-    if (l > longest) longest = l;
-    arc[k] = arc[k - 1]! + l;
+    arc[k] = arc[k - 1]! + Math.sqrt(dx * dx + dy * dy + dz * dz);
   }
-  if (!(longest > RESPREAD_CM)) return n;
   const total = arc[n - 1]!;
   const m = Math.min(cap, Math.max(n, pointsFor(total)));
   if (endBuf.length < 3 * n) endBuf = new Float64Array(3 * n);
