@@ -14,7 +14,7 @@ import type { FillPool } from './fill-pool.ts';
 import { type FillRoots, fillRoots } from './fill-roots.ts';
 import { sampleCluster, type Sampled } from './fill-sample.ts';
 import { clusterLengths, fill2Of, fillLayout2, groupPoints2, layoutInput2, layoutKey2 } from './fill2.ts';
-import { mostPoints, packStrands2, runScratch, shapeStrands2 } from './fill2-shape.ts';
+import { mostPoints, packInPlace, packStrands2, runScratch, shapeStrands2 } from './fill2-shape.ts';
 import { sampleCluster2, type Sampled2 } from './fill2-sample.ts';
 
 interface GroupEntry {
@@ -394,7 +394,6 @@ export class FillCache {
     const colours = old.group.colours.slice();
     const hit = this.hitOf(layout);
     const runs: number[] = [];
-    let stale = 0;
     for (let q = g.start; q < g.end; ) {
       if (!hit(q)) {
         q++;
@@ -403,48 +402,46 @@ export class FillCache {
       let e = q + 1;
       while (e < g.end && hit(e)) e++;
       runs.push(q, e);
-      stale += e - q;
       q = e;
     }
-    // the stale strands one after another in the scratch
-    const run = runScratch(3 * cap * stale);
+    // shaped straight into a copy of the group at its point count; a strand that now needs more,
+    // or a group whose longest strand changed, is shaped whole
+    const n = old.group.pointsPerStrand;
+    const positions = old.group.positions.slice();
     const table: (Sampled2 | undefined)[] = [];
     const sample = this.sampler2(style);
-    const staleReals = new Int32Array(stale);
-    let at = 0;
+    let over = false;
     for (let r = 0; r < runs.length; r += 2) {
       const q = runs[r]!,
-        e = runs[r + 1]!;
-      shapeStrands2(
-        style.clusters,
-        pool,
-        layout,
-        q,
-        e,
-        cap,
-        table,
-        sample,
-        this.field,
-        run,
-        3 * cap * at,
-        staleReals,
-        at,
-        colours,
-        q - g.start,
-      );
-      for (let i = q; i < e; i++) reals[i - g.start] = staleReals[at + i - q]!;
-      at += e - q;
+        e = runs[r + 1]!,
+        at = q - g.start;
+      if (
+        shapeStrands2(
+          style.clusters,
+          pool,
+          layout,
+          q,
+          e,
+          n,
+          table,
+          sample,
+          this.field,
+          positions,
+          at * n * 3,
+          reals,
+          at,
+          colours,
+          at,
+        )
+      )
+        over = true;
     }
-    const n = old.group.pointsPerStrand;
-    if (mostPoints(reals, 0, count) !== n) return this.shapeGroup2(style, pool, layout, g, cap);
-    const positions = old.group.positions.slice();
-    at = 0;
+    if (over || mostPoints(reals, 0, count) !== n) return this.shapeGroup2(style, pool, layout, g, cap);
     for (let r = 0; r < runs.length; r += 2) {
       const q = runs[r]!,
         e = runs[r + 1]!;
-      packStrands2(run.subarray(3 * cap * at), cap, staleReals, at, e - q, n, positions, (q - g.start) * n * 3);
+      packInPlace(positions, (q - g.start) * n * 3, n, reals, q - g.start, e - q, n);
       this.reshaped += e - q;
-      at += e - q;
     }
     return {
       group: { ...old.group, positions, colours },

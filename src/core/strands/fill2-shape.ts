@@ -445,7 +445,8 @@ function spacing(sk: Float64Array, n: number, L: number, gathered: boolean, flat
 /**
  * Shapes the strands of layout roots [from, to) into `out`, strand i of the run at float
  * outAt + 3 cap i, each with as many points as its length needs (at most cap), their counts
- * into reals[realsAt + i] and their colours into colours from strand `colourAt` on.
+ * into reals[realsAt + i] and their colours into colours from strand `colourAt` on. Returns
+ * whether some strand needed more than cap (and was cut short).
  */
 export function shapeStrands2(
   cs: readonly FillSource[],
@@ -463,9 +464,10 @@ export function shapeStrands2(
   realsAt: number,
   colours: Float32Array,
   colourAt: number,
-): void {
+): boolean {
   const inp = inputsOf(cs, pool, layout, sampled, sample);
   const flat = inp.flat;
+  let over = false;
   const FADE = layout.fade!;
   const DIRS = unitDirections();
   const mask = nearMask(field, MARGIN).grid;
@@ -510,7 +512,9 @@ export function shapeStrands2(
     setupEnds(flat);
     const L = endLength(flat) * FADE[q]!;
     const gathered = ST[GATHER]! > 0 && L > 0;
-    let n = Math.min(cap, pointsFor(gathered ? L + gatherExtra(flat) : L));
+    const wanted = pointsFor(gathered ? L + gatherExtra(flat) : L);
+    if (wanted > cap) over = true;
+    let n = Math.min(cap, wanted);
     const kPin = spacing(sk, n, L, gathered, flat);
     const ds = n > 1 ? sk[n - 1]! / (n - 1) : 0;
     // each point's nearest sample (a quarter centimetre apart), before a neighbour's own end
@@ -732,6 +736,7 @@ export function shapeStrands2(
     colours[ci3 + 1] = ST[CG]!;
     colours[ci3 + 2] = ST[CB]!;
   }
+  return over;
 }
 
 /**
