@@ -96,7 +96,8 @@ export class SessionState implements CommandTarget {
     const s = this.committed;
     const want = on ?? !(s.fill?.on === true);
     if ((s.fill?.on === true) === want) return;
-    this.history.push({ ...s, fill: { on: want, density: s.fill?.density ?? DEFAULT_FILL.density } });
+    // the rest of the setting (fill version 2's reach and fade) stays as it was
+    this.history.push({ ...s, fill: { ...s.fill, on: want, density: s.fill?.density ?? DEFAULT_FILL.density } });
   }
   setMirror(on?: boolean, plane?: MirrorPlane): void {
     if (plane) this.mirrorChoice = plane;

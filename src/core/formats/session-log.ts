@@ -8,7 +8,7 @@ import type { Hairstyle } from '../hair/hairstyle.ts';
 import type { Camera } from '../view/camera.ts';
 import { HISTORY_FILE_LIMITS } from './history-file.ts';
 import { parseJsonText } from './json-text.ts';
-import { issuesText, meshSurfaceSchema, PROJECT_LIMITS } from './project.ts';
+import { fillSchema, issuesText, meshSurfaceSchema, PROJECT_LIMITS } from './project.ts';
 import { SettingsSchema } from '../profile/profile.ts';
 
 export const SESSION_FORMAT = 'hairsketch-session';
@@ -121,7 +121,7 @@ const HairstyleSchema = z.object({
     .int()
     .min(1)
     .max(MAX_CLUSTER_ID + 1),
-  fill: z.object({ on: z.boolean(), density: unit }).optional(),
+  fill: fillSchema.optional(),
 });
 
 export const SessionLogSchema = z.object({

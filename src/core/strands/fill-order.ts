@@ -2,7 +2,7 @@
 // the head; sorted, the layout reads the roots one after another, each group's strands lie side
 // by side and read the same few cells of the distance field and its near mask from cache, instead
 // of a random cell of a field several times the cache's size.
-import type { FillRoots } from './fill-roots.ts';
+import type { FillRoots } from './fill-pool-roots.ts';
 
 /** The same roots, positions, normals and ranks, sorted by the Morton code of their position (ties by index). */
 export function inSpatialOrder(pool: FillRoots): FillRoots {

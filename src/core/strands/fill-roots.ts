@@ -7,6 +7,7 @@
 import { createRandom } from '../math/random.ts';
 import type { TriMesh } from '../surface/mesh.ts';
 import { inSpatialOrder } from './fill-order.ts';
+import type { FillRoots } from './fill-pool-roots.ts';
 
 /** Disc radius of the first pass (cm): about 94,000 roots on the default head's scalp. */
 export const FILL_SPACING_CM = 0.048;
@@ -14,15 +15,7 @@ export const FILL_SPACING_CM = 0.048;
 const CANDIDATES_PER_ROOT = 3;
 const SEED = 0x6f11;
 
-export interface FillRoots {
-  readonly count: number;
-  /** xyz per root, on the surface. */
-  readonly positions: Float64Array;
-  /** Outward unit face normal per root. */
-  readonly normals: Float64Array;
-  /** From which fill density on (times the local factor) the root grows a strand, in [0, 1). */
-  readonly rank: Float64Array;
-}
+export type { FillRoots };
 
 const cache = new WeakMap<TriMesh, FillRoots>();
 

@@ -14,7 +14,8 @@ import { createRandom, mixSeed } from '../math/random.ts';
 import { unitDirections } from '../math/directions.ts';
 import { sincos } from '../math/trig.ts';
 import type { DistanceField } from '../surface/distance-field.ts';
-import { lengthOf, rootAxes, trimStrand } from './strand-length.ts';
+import { trimStrand } from './strand-length.ts';
+import { lengthOf, rootAxes } from '../hair/strand-lengths.ts';
 import type { ClusterStrands } from './types.ts';
 
 /** Strand points closer to the surface than this are pushed out to it (cm). */

@@ -115,14 +115,20 @@ function clusterFrom(s: Spec, id: number): Cluster {
   });
 }
 
-/** A fill setting with the keys of today and keys a later hairsketch may add (numbers and booleans). */
+/** A fill setting with every key a project may hold (the first shaping's, or version 2's). */
 const fillArb = fc.record({
   on: fc.boolean(),
   density: unit,
-  extra: fc.dictionary(
-    fc.constantFrom('version', 'reach', 'fade', 'smooth'),
-    fc.oneof(fc.double({ min: -1e6, max: 1e6, noNaN: true }), fc.boolean()),
-    { maxKeys: 3 },
+  extra: fc.oneof(
+    fc.constant({}),
+    fc.record(
+      {
+        version: fc.constant(2 as const),
+        reach: fc.double({ min: 1, max: 20, noNaN: true }),
+        fade: fc.double({ min: 0, max: 50, noNaN: true }),
+      },
+      { requiredKeys: ['version'] },
+    ),
   ),
 });
 
