@@ -5,7 +5,7 @@
 // inside the head; fill below a cut line ends within 1 cm of it; the mohawk stays a crest; fill
 // beside the ponytail's pinned locks goes through the pin.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { mkdirSync } from 'node:fs';
+import { mkdirSync, writeFileSync } from 'node:fs';
 import { startHarness, type Harness } from './harness.ts';
 import { openToolPage, type ToolPage } from './tools-page.ts';
 import { settle } from './sketch-pen.ts';
@@ -263,6 +263,11 @@ describe('fill that keeps the style, drawn in the page', () => {
       const m = await measure(tp);
       console.log(`fill ${scene.name}: ${style.clusters.length} clusters, ${JSON.stringify(m)}`);
       await pictures(tp, scene.name);
+      // the session as a person would save it: other checks (Blender's render) replay it
+      writeFileSync(
+        `${SHOTS}/${scene.name}.session.json`,
+        JSON.stringify(await tp.page.evaluate(() => (window as any).hairsketch.sessionLog())),
+      );
       expect(m.fillStrands).toBeGreaterThan(500);
       expect(m.longSegments, `strands with a segment over 2.5 cm (worst ${m.worstSegment.toFixed(2)})`).toBe(0);
       expect(m.inside, `strands more than 0.1 cm inside the head (deepest ${m.deepest.toFixed(2)})`).toBe(0);
