@@ -149,6 +149,7 @@ const toolbar = createToolbar(hud, app, {
   level: (level) => send({ type: 'command', name: 'level', level, t: stamp() }),
   eraser: () => command('eraser'),
   fill: () => command('fill'),
+  fillFade: () => command('fill fade'),
   mirror: () => command('mirror'),
   mirrorAxis: () => command('mirror axis'),
   combFalloff: () => command('comb'),

@@ -2,7 +2,7 @@
 import type { Feedback } from '../core/engine/engine.ts';
 import type { Level } from '../core/sketch/pressure.ts';
 import type { MirrorPlane } from '../core/hair/mirror.ts';
-import { combFalloffName, commandNamed } from '../core/engine/commands.ts';
+import { combFalloffName, commandNamed, fillFadeName } from '../core/engine/commands.ts';
 
 export interface ToolbarActions {
   load(): void;
@@ -15,6 +15,8 @@ export interface ToolbarActions {
   level(l: Level): void;
   eraser(): void;
   fill(): void;
+  /** The fill's next fade (3 cm, 6 cm, none, 1.5 cm). */
+  fillFade(): void;
   mirror(): void;
   /** Mirror across the next axis (x, y, z) through the middle of the head (and switch mirror on). */
   mirrorAxis(): void;
@@ -71,6 +73,7 @@ export function createToolbar(hud: HTMLElement, app: HTMLElement, act: ToolbarAc
   );
   const eraser = command('eraser', act.eraser, 'btn-eraser');
   const fill = command('fill', act.fill, 'btn-fill');
+  const fade = command('fill fade', act.fillFade, 'btn-fill-fade');
   const mirror = command('mirror', act.mirror, 'btn-mirror');
   const axis = command('mirror axis', act.mirrorAxis, 'btn-mirror-axis');
   axis.className = 'axis';
@@ -92,7 +95,7 @@ export function createToolbar(hud: HTMLElement, app: HTMLElement, act: ToolbarAc
     sep(),
     group(...levels, eraser),
     sep(),
-    group(fill, mirror, axis, comb),
+    group(fill, fade, mirror, axis, comb),
     sep(),
     group(
       button('Log', 'Download the session log', act.downloadLog, 'btn-log'),
@@ -115,6 +118,14 @@ export function createToolbar(hud: HTMLElement, app: HTMLElement, act: ToolbarAc
       });
       eraser.classList.toggle('on', fb.eraser);
       fill.classList.toggle('on', fb.fill);
+      const fadeLabel = fb.fillFade === null ? 'Fade' : fb.fillFade === 0 ? 'Fade: none' : `Fade: ${fb.fillFade} cm`;
+      if (fade.textContent !== fadeLabel) {
+        fade.textContent = fadeLabel;
+        fade.title =
+          fb.fillFade === null
+            ? 'Fill full to the edge of its reach; Shift+F or click: fade it out beyond the outermost clusters'
+            : `Fill ${fb.fillFade === 0 ? 'does not fade' : `fades out over ${fb.fillFade} cm`} beyond the outermost clusters; Shift+F or click for the next (3 cm, 6 cm, none, 1.5 cm)`;
+      }
       mirror.classList.toggle('on', fb.mirror !== null);
       const plane = fb.mirror ?? info.mirrorPlane;
       if (plane && axis.textContent !== plane.axis) axis.textContent = plane.axis;
@@ -131,7 +142,7 @@ export function createToolbar(hud: HTMLElement, app: HTMLElement, act: ToolbarAc
             : `The 3D comb moves ${fb.comb === 0 ? 'every point of the hair alike' : fb.comb === 1 ? 'the tips, and the roots not at all' : 'the tips more than the roots'}; C or click for the next (even, tips more, tips only)`;
       }
       // written on every engine change (each pointer sample): touch the DOM only when something shown changed
-      const modes = `${fb.fill ? ' · fill' : ''}${fb.mirror ? ` · mirror ${fb.mirror.axis} = ${fb.mirror.at.toFixed(1)}` : ''}${fb.comb !== null ? ` · comb ${combFalloffName(fb.comb)}` : ''}`;
+      const modes = `${fb.fill ? ` · fill${fb.fillFade !== null ? ` ${fillFadeName(fb.fillFade)}` : ''}` : ''}${fb.mirror ? ` · mirror ${fb.mirror.axis} = ${fb.mirror.at.toFixed(1)}` : ''}${fb.comb !== null ? ` · comb ${combFalloffName(fb.comb)}` : ''}`;
       const key = [fb.level, fb.eraser, info.clusters, info.strands, info.outcome, info.note, modes].join('|');
       if (key !== shown) {
         shown = key;

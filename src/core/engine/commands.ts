@@ -1,4 +1,4 @@
-// The commands: undo, redo, a new hairstyle, the level, the pen end, a colour, fill, mirror and
+// The commands: undo, redo, a new hairstyle, the level, the pen end, a colour, fill and its fade, mirror and
 // its axis, the comb's falloff, dropping a stroke, the front view and the help, each beside its
 // keys, its label and what it does (as a tool carries its triggers beside its effect). The help
 // overlay lists keys from this table alone; the toolbar takes its labels from it.
@@ -22,6 +22,8 @@ export interface CommandTarget {
   setEraser(on?: boolean): void;
   setColour(colour: Colour): void;
   setFill(on?: boolean): void;
+  /** The fill fades out over this many cm beyond the outermost clusters (fill version 2). */
+  setFillFade(fade: number): void;
   setMirror(on?: boolean, plane?: MirrorPlane): void;
   setComb(falloff: number): void;
   cancelStroke(): void;
@@ -30,6 +32,8 @@ export interface CommandTarget {
   readonly mirrorChoice: MirrorPlane;
   /** The comb's falloff now, or null for the paper's comb. */
   readonly combFalloff: number | null;
+  /** The committed fill's fade (cm), or null where its fill does not fade (off, or the first fill). */
+  readonly fillFade: number | null;
   /** The mesh hair grows on, and whether it is a built-in head (its mid-plane is x = 0 exactly). */
   readonly mesh: TriMesh;
   readonly onBuiltInHead: boolean;
@@ -88,6 +92,18 @@ export function nextCombFalloff(current: number | undefined): number {
   return COMB_FALLOFFS[(at + 1) % COMB_FALLOFFS.length]!.falloff;
 }
 
+/** The fill's fades (cm), in the order Shift+F steps through them: 0 keeps fill full to its reach. */
+export const FILL_FADES: readonly number[] = [3, 6, 0, 1.5];
+
+/** The fade after `current` in FILL_FADES (none yet, or one not in the list: the first). */
+export function nextFillFade(current: number | null): number {
+  const at = current === null ? -1 : FILL_FADES.indexOf(current);
+  return FILL_FADES[(at + 1) % FILL_FADES.length]!;
+}
+
+/** A fade as the page shows it. */
+export const fillFadeName = (fade: number): string => (fade === 0 ? 'no fade' : `fade ${fade} cm`);
+
 /** A falloff's name as the page shows it. */
 export function combFalloffName(falloff: number): string {
   return COMB_FALLOFFS.find((c) => c.falloff === falloff)?.name ?? `falloff ${falloff}`;
@@ -121,6 +137,18 @@ export const COMMANDS: readonly Command[] = [
     via: 'engine',
     keys: [{ key: 'f', ctrl: false, label: 'F' }],
     perform: (e, ev) => e.setFill(ev.on),
+  },
+  {
+    name: 'fill fade',
+    says: 'how far fill fades out beyond the outermost clusters: 3 cm, 6 cm, none, 1.5 cm',
+    button: { label: 'Fade', title: 'How far fill fades out beyond the outermost clusters (Shift+F)' },
+    via: 'page',
+    keys: [{ key: 'f', ctrl: false, shift: true, label: 'Shift+F' }],
+    event: (e) => ({ type: 'command', name: 'fill fade', fade: nextFillFade(e.fillFade) }),
+    // an undo step: the fade is saved with the hairstyle
+    perform: (e, ev) => {
+      if (ev.fade !== undefined) e.setFillFade(ev.fade);
+    },
   },
   {
     name: 'mirror',

@@ -238,6 +238,7 @@ export class Engine {
       canUndo: s.history.canUndo,
       canRedo: s.history.canRedo,
       fill: this.committed.fill?.on === true,
+      fillFade: s.fillFade,
       mirror: s.mirror,
       comb: s.combFalloff,
     });

@@ -41,6 +41,8 @@ export interface Feedback {
   readonly canRedo: boolean;
   /** The committed hairstyle's fill is on. */
   readonly fill: boolean;
+  /** How far its fill fades out beyond the outermost clusters (cm), or null where it does not fade. */
+  readonly fillFade: number | null;
   /** Strokes are mirrored (the plane), or null. */
   readonly mirror: MirrorPlane | null;
   /** The 3D comb's falloff, or null for the paper's comb in the view plane. */
@@ -68,6 +70,7 @@ export interface FeedbackState {
   readonly canUndo: boolean;
   readonly canRedo: boolean;
   readonly fill: boolean;
+  readonly fillFade: number | null;
   readonly mirror: MirrorPlane | null;
   readonly comb: number | null;
 }
@@ -124,6 +127,7 @@ export function computeFeedback(s: FeedbackState): Feedback {
     canUndo: s.canUndo,
     canRedo: s.canRedo,
     fill: s.fill,
+    fillFade: s.fillFade,
     mirror: s.mirror,
     comb: s.comb,
   };

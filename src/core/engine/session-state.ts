@@ -4,7 +4,7 @@
 import type { Colour, Hairstyle } from '../hair/hairstyle.ts';
 import { DEFAULT_FILL, emptyHairstyle } from '../hair/hairstyle.ts';
 import type { MirrorPlane } from '../hair/mirror.ts';
-import type { Profile, SessionSettings } from '../profile/profile.ts';
+import { fillFadeOf, fillWithFade, type Profile, type SessionSettings } from '../profile/profile.ts';
 import type { Level } from '../sketch/pressure.ts';
 import type { TriMesh } from '../surface/mesh.ts';
 import type { CommandTarget } from './commands.ts';
@@ -98,6 +98,16 @@ export class SessionState implements CommandTarget {
     if ((s.fill?.on === true) === want) return;
     // the rest of the setting (fill version 2's reach and fade) stays as it was
     this.history.push({ ...s, fill: { ...s.fill, on: want, density: s.fill?.density ?? DEFAULT_FILL.density } });
+  }
+  /** The fill's fade: an undo step of its own (a first-shaping fill becomes version 2's, which fades). */
+  setFillFade(fade: number): void {
+    this.host.cancel();
+    const s = this.committed;
+    if (s.fill?.version === 2 && fillFadeOf(s.fill) === fade) return;
+    this.history.push({ ...s, fill: fillWithFade(s.fill, fade) });
+  }
+  get fillFade(): number | null {
+    return fillFadeOf(this.committed.fill);
   }
   setMirror(on?: boolean, plane?: MirrorPlane): void {
     if (plane) this.mirrorChoice = plane;

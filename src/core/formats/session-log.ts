@@ -53,10 +53,10 @@ export const ResizeEventSchema = z.object({
   t: time,
 });
 
-/** Buttons on the page: undo, redo, new hairstyle, level and eraser choice, a chosen colour, fill and mirror toggles, the comb's falloff. */
+/** Buttons on the page: undo, redo, new hairstyle, level and eraser choice, a chosen colour, fill and mirror toggles, the fill's fade, the comb's falloff. */
 export const CommandEventSchema = z.object({
   type: z.literal('command'),
-  name: z.enum(['undo', 'redo', 'new', 'level', 'eraser', 'colour', 'fill', 'mirror', 'comb']),
+  name: z.enum(['undo', 'redo', 'new', 'level', 'eraser', 'colour', 'fill', 'fill fade', 'mirror', 'comb']),
   level: z.union([z.literal(1), z.literal(2), z.literal(3)]).optional(),
   on: z.boolean().optional(),
   colour: z.tuple([unit, unit, unit]).optional(),
@@ -65,6 +65,8 @@ export const CommandEventSchema = z.object({
   at: num.optional(),
   /** For 'comb': the 3D comb with this falloff from now on (0: all points alike; 1: roots held). */
   falloff: unit.optional(),
+  /** For 'fill fade': fill fades out over this many cm beyond the outermost clusters (0: no fade). */
+  fade: z.number().min(0).max(50).optional(),
   t: time,
 });
 

@@ -57,6 +57,22 @@ export type FillShaping = 'first' | 'head-space';
 export const fillShapingOf = (fill: FillSetting | undefined): FillShaping =>
   fill?.version === 2 ? 'head-space' : 'first';
 
+/** A fill's fade (cm), or null where the fill does not fade (the first shaping, or no fill). */
+export const fillFadeOf = (fill: FillSetting | undefined): number | null =>
+  fill?.version === 2 ? (fill.fade ?? NEW_FILL.fade!) : null;
+
+/**
+ * The fill with this fade: a first-shaping fill (or none) becomes version 2's, which alone fades,
+ * with its reach as new work has it; on and density stay.
+ */
+export const fillWithFade = (fill: FillSetting | undefined, fade: number): FillSetting => ({
+  on: fill?.on ?? false,
+  density: fill?.density ?? NEW_FILL.density,
+  version: 2,
+  reach: fill?.version === 2 ? (fill.reach ?? NEW_FILL.reach!) : NEW_FILL.reach!,
+  fade,
+});
+
 const num = z.number().refine(Number.isFinite, 'must be a finite number');
 const unit = z.number().min(0).max(1);
 
