@@ -239,30 +239,35 @@ export const PONYTAIL: Scene = {
 };
 
 /** A mohawk (mirror off): locks straight up along the middle from the forehead to the nape. */
+/** Locks rooted at these (y, z) on the middle line, standing up and a little back or forward. */
+const front = (at: readonly (readonly [number, number])[]): SceneStep[] =>
+  at.map(([y, z]) => ({
+    implant: [
+      [0, y, z],
+      [0, y + 7, z * 1.2],
+      [0, y + 13, z * 1.3],
+    ] as Vec3[],
+  }));
+
 export const MOHAWK: Scene = {
   name: 'mohawk',
   mirror: false,
   steps: [
-    { turn: 90 },
-    // from the side (-x): locks standing up from the middle line, front to back
-    ...(
-      [
-        [12, 7.5],
-        [15, 4.5],
-        [16.8, 1],
-        [16.6, -2.5],
-        [15, -6],
-        [12.5, -8.8],
-        [9, -10.2],
-        [5.5, -9.8],
-      ] as const
-    ).map(([y, z]) => ({
-      implant: [
-        [0, y, z],
-        [0, y + 7, z * 1.2],
-        [0, y + 13, z * 1.3],
-      ] as Vec3[],
-    })),
+    // locks standing up from the middle line (x = 0): the front half drawn from the front, the
+    // back half from the back, each root where the view sees the middle line
+    ...front([
+      [12, 7.5],
+      [15, 4.5],
+      [16.8, 1],
+    ]),
+    { turn: 180 },
+    ...front([
+      [16.6, -2.5],
+      [15, -6],
+      [12.5, -8.8],
+      [9, -10.2],
+      [5.5, -9.8],
+    ]),
   ],
 };
 

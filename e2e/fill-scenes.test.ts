@@ -245,7 +245,8 @@ async function pictures(tp: ToolPage, name: string): Promise<void> {
       hs.view.render();
       hs.view.render = () => {};
     }, cam);
-    await page.locator('#view').screenshot({ path: `${SHOTS}/${name}-${view}.png` });
+    // a full frame of a few tens of thousands of strands takes SwiftShader a while on a busy machine
+    await page.locator('#view').screenshot({ path: `${SHOTS}/${name}-${view}.png`, timeout: 240_000 });
   }
 }
 
@@ -262,12 +263,12 @@ describe('fill that keeps the style, drawn in the page', () => {
       await settle(tp.page);
       const m = await measure(tp);
       console.log(`fill ${scene.name}: ${style.clusters.length} clusters, ${JSON.stringify(m)}`);
-      await pictures(tp, scene.name);
       // the session as a person would save it: other checks (Blender's render) replay it
       writeFileSync(
         `${SHOTS}/${scene.name}.session.json`,
         JSON.stringify(await tp.page.evaluate(() => (window as any).hairsketch.sessionLog())),
       );
+      await pictures(tp, scene.name);
       expect(m.fillStrands).toBeGreaterThan(500);
       expect(m.longSegments, `strands with a segment over 2.5 cm (worst ${m.worstSegment.toFixed(2)})`).toBe(0);
       expect(m.inside, `strands more than 0.1 cm inside the head (deepest ${m.deepest.toFixed(2)})`).toBe(0);

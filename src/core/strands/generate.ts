@@ -70,12 +70,42 @@ export const inBox = (field: DistanceField, x: number, y: number, z: number, ins
   );
 };
 
-/** Generates one cluster's strands into a new Float32Array. */
-export function generateClusterStrands(cluster: ClusterLike, field: DistanceField): ClusterStrands {
+/** Pushes the points after the root of the strand at out[start..] out of the surface, as growing does. */
+function keepOut(out: Float32Array, start: number, n: number, field: DistanceField): void {
+  for (let k = 1; k < n; k++) {
+    const o = start + 3 * k;
+    let px = out[o]!,
+      py = out[o + 1]!,
+      pz = out[o + 2]!;
+    if (!inBox(field, px, py, pz, 0)) continue;
+    for (let it = 0; it < 3; it++) {
+      const d = field.gradient(px, py, pz, g);
+      if (!(d < STRAND_MARGIN_CM)) break;
+      const m = STRAND_MARGIN_CM - d;
+      px += g[0]! * m;
+      py += g[1]! * m;
+      pz += g[2]! * m;
+    }
+    out[o] = px;
+    out[o + 1] = py;
+    out[o + 2] = pz;
+  }
+}
+
+/**
+ * Generates one cluster's strands into a new Float32Array. `cutsKeepOut`: the points a strand cut
+ * moves along its strand (a spline between pushed-out points dips into a curved head) are pushed
+ * out again, as hair made since fill version 2 has it; without it, the bytes of older work.
+ */
+export function generateClusterStrands(
+  cluster: ClusterLike,
+  field: DistanceField,
+  cutsKeepOut = false,
+): ClusterStrands {
   const count = strandCount(cluster.density);
   const n = cluster.points.length;
   const positions = new Float32Array(count * n * 3);
-  generateInto(cluster, field, positions, 0);
+  generateInto(cluster, field, positions, 0, cutsKeepOut);
   return { clusterId: cluster.id, strandCount: count, pointsPerStrand: n, positions };
 }
 
@@ -83,7 +113,13 @@ export function generateClusterStrands(cluster: ClusterLike, field: DistanceFiel
  * Writes strandCount(density) * points.length * 3 floats into out from offset, strand after
  * strand, root first; returns the number of floats written.
  */
-export function generateInto(cluster: ClusterLike, field: DistanceField, out: Float32Array, offset: number): number {
+export function generateInto(
+  cluster: ClusterLike,
+  field: DistanceField,
+  out: Float32Array,
+  offset: number,
+  cutsKeepOut = false,
+): number {
   const count = strandCount(cluster.density);
   const n = cluster.points.length;
   if (count === 0 || n === 0) return 0;
@@ -291,7 +327,7 @@ export function generateInto(cluster: ClusterLike, field: DistanceField, out: Fl
       out[w++] = py;
       out[w++] = pz;
     }
-    if (cuts) trimStrand(out, w0, n, lengthOf(cuts, s));
+    if (cuts && trimStrand(out, w0, n, lengthOf(cuts, s)) && cutsKeepOut) keepOut(out, w0, n, field);
   }
   return w - offset;
 }

@@ -16,10 +16,11 @@ const scratch = { p: new Float64Array(64 * 3) };
 
 /**
  * Shortens the strand of n points at out[start..] to curve parameter u (0..n-1): point j moves
- * to the uniform Catmull-Rom point at j u / (n - 1), ends mirrored as tessellation does.
+ * to the uniform Catmull-Rom point at j u / (n - 1), ends mirrored as tessellation does. Returns
+ * whether it moved the points.
  */
-export function trimStrand(out: Float32Array, start: number, n: number, fraction: number): void {
-  if (!(fraction < FULL) || n < 2) return;
+export function trimStrand(out: Float32Array, start: number, n: number, fraction: number): boolean {
+  if (!(fraction < FULL) || n < 2) return false;
   const f = Number.isNaN(fraction) ? 0 : Math.max(fraction, 0);
   if (scratch.p.length < n * 3) scratch.p = new Float64Array(n * 3);
   const P = scratch.p;
@@ -44,4 +45,5 @@ export function trimStrand(out: Float32Array, start: number, n: number, fraction
       out[start + j * 3 + d] = w0 * p0 + w1 * p1 + w2 * p2 + w3 * p3;
     }
   }
+  return true;
 }
