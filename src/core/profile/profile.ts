@@ -58,10 +58,11 @@ export const fillShapingOf = (fill: FillSetting | undefined): FillShaping =>
   fill?.version === 2 ? 'head-space' : 'first';
 
 /**
- * Whether the points a strand cut moves are pushed out of the head again: in hair made with fill
- * version 2 (new work since it, whatever its fill's on/off), not in older hairstyles (their bytes).
+ * Whether every strand point is kept out of the head, more pushes where the first leave it inside
+ * and again after a strand cut: in hair made with fill version 2 (new work since it, whatever its
+ * fill's on/off), not in older hairstyles (their bytes).
  */
-export const cutsKeepOutOf = (fill: FillSetting | undefined): boolean => fill?.version === 2;
+export const keepsHairOutOf = (fill: FillSetting | undefined): boolean => fill?.version === 2;
 
 /** A fill's fade (cm), or null where the fill does not fade (the first shaping, or no fill). */
 export const fillFadeOf = (fill: FillSetting | undefined): number | null =>

@@ -11,7 +11,7 @@ import { StrandCache } from '../strands/cache.ts';
 import { FillCache } from '../strands/fill-cache.ts';
 import type { FillPool } from '../strands/fill-pool.ts';
 import { generateClusterStrands } from '../strands/generate.ts';
-import { cutsKeepOutOf } from '../profile/profile.ts';
+import { keepsHairOutOf } from '../profile/profile.ts';
 import type { HairStrands } from '../strands/hair-strands.ts';
 
 /** Starts the worker pool for full fill builds on a field's grid (the page's; none in Node). */
@@ -97,7 +97,7 @@ export class HairScene {
 /** Every strand of a style at once, without caches (exports from the command line, tests). */
 export function hairStrands(style: Hairstyle, field: DistanceField, mesh?: TriMesh): HairStrands {
   const clusters = new Map(
-    style.clusters.map((c) => [c.id, generateClusterStrands(c, field, cutsKeepOutOf(style.fill))] as const),
+    style.clusters.map((c) => [c.id, generateClusterStrands(c, field, keepsHairOutOf(style.fill))] as const),
   );
   return { clusters, fill: mesh ? new FillCache(mesh, field).update(style) : new Map() };
 }

@@ -2,7 +2,7 @@ import type { Cluster } from '../hair/cluster.ts';
 import type { Hairstyle } from '../hair/hairstyle.ts';
 import type { DistanceField } from '../surface/distance-field.ts';
 import { generateClusterStrands } from './generate.ts';
-import { cutsKeepOutOf } from '../profile/profile.ts';
+import { keepsHairOutOf } from '../profile/profile.ts';
 import type { ClusterStrands } from './types.ts';
 
 interface Entry {
@@ -32,7 +32,7 @@ export class StrandCache {
   update(style: Hairstyle | readonly Cluster[]): ReadonlyMap<number, ClusterStrands> {
     const clusters = Array.isArray(style) ? (style as readonly Cluster[]) : (style as Hairstyle).clusters;
     // a list of clusters alone: the older generation (cut strands as they fall)
-    const keepOut = Array.isArray(style) ? false : cutsKeepOutOf((style as Hairstyle).fill);
+    const keepOut = Array.isArray(style) ? false : keepsHairOutOf((style as Hairstyle).fill);
     const next = new Map<number, Entry>();
     const out = new Map<number, ClusterStrands>();
     const changed: number[] = [];

@@ -20,6 +20,9 @@ import type { ClusterStrands } from './types.ts';
 
 /** Strand points closer to the surface than this are pushed out to it (cm). */
 export const STRAND_MARGIN_CM = 0.02;
+/** Pushes a strand point gets at most, without and with strictKeepOut. */
+const PUSHES = 3;
+const STRICT_PUSHES = 8;
 /** Control points are kept this far out of the surface (cm). */
 export const CONTROL_MARGIN_CM = 0.05;
 /** At clump 1 the tip's strands lie within (1 - this) of the cluster radius of the curve. */
@@ -78,7 +81,7 @@ function keepOut(out: Float32Array, start: number, n: number, field: DistanceFie
       py = out[o + 1]!,
       pz = out[o + 2]!;
     if (!inBox(field, px, py, pz, 0)) continue;
-    for (let it = 0; it < 3; it++) {
+    for (let it = 0; it < STRICT_PUSHES; it++) {
       const d = field.gradient(px, py, pz, g);
       if (!(d < STRAND_MARGIN_CM)) break;
       const m = STRAND_MARGIN_CM - d;
@@ -93,19 +96,21 @@ function keepOut(out: Float32Array, start: number, n: number, field: DistanceFie
 }
 
 /**
- * Generates one cluster's strands into a new Float32Array. `cutsKeepOut`: the points a strand cut
- * moves along its strand (a spline between pushed-out points dips into a curved head) are pushed
- * out again, as hair made since fill version 2 has it; without it, the bytes of older work.
+ * Generates one cluster's strands into a new Float32Array. `strictKeepOut` (hair made since fill
+ * version 2): a point the first pushes leave inside the head (behind an ear, where the field's
+ * gradient points poorly) is pushed on, up to STRICT_PUSHES times, and the points a strand cut
+ * moves along its spline (which can dip into a curved head) are pushed out again. Without it, the
+ * bytes of older work.
  */
 export function generateClusterStrands(
   cluster: ClusterLike,
   field: DistanceField,
-  cutsKeepOut = false,
+  strictKeepOut = false,
 ): ClusterStrands {
   const count = strandCount(cluster.density);
   const n = cluster.points.length;
   const positions = new Float32Array(count * n * 3);
-  generateInto(cluster, field, positions, 0, cutsKeepOut);
+  generateInto(cluster, field, positions, 0, strictKeepOut);
   return { clusterId: cluster.id, strandCount: count, pointsPerStrand: n, positions };
 }
 
@@ -118,7 +123,7 @@ export function generateInto(
   field: DistanceField,
   out: Float32Array,
   offset: number,
-  cutsKeepOut = false,
+  strictKeepOut = false,
 ): number {
   const count = strandCount(cluster.density);
   const n = cluster.points.length;
@@ -127,6 +132,7 @@ export function generateInto(
   const sigma = Number.isFinite(cluster.frizz) ? Math.min(1, Math.max(0, cluster.frizz)) : 0;
   const step = sigma * r;
   const S = scratchFor(n);
+  const pushes = strictKeepOut ? STRICT_PUSHES : PUSHES;
   // layout: C (3n) control points, R (9n) cumulative twist rotations, near (n), gather (n)
   const C = 0,
     R = 3 * n,
@@ -314,7 +320,7 @@ export function generateInto(
       py = S[C + 3 * k + 1]! + qy;
       pz = S[C + 3 * k + 2]! + qz;
       if (S[NEAR + k]) {
-        for (let it = 0; it < 3; it++) {
+        for (let it = 0; it < pushes; it++) {
           const d = field.gradient(px, py, pz, g);
           if (!(d < STRAND_MARGIN_CM)) break;
           const m = STRAND_MARGIN_CM - d;
@@ -327,7 +333,7 @@ export function generateInto(
       out[w++] = py;
       out[w++] = pz;
     }
-    if (cuts && trimStrand(out, w0, n, lengthOf(cuts, s)) && cutsKeepOut) keepOut(out, w0, n, field);
+    if (cuts && trimStrand(out, w0, n, lengthOf(cuts, s)) && strictKeepOut) keepOut(out, w0, n, field);
   }
   return w - offset;
 }

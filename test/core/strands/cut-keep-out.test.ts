@@ -1,6 +1,7 @@
-// A strand cut moves a strand's points along its spline, which can dip into a curved head (the
-// side of the head under a lock cut below the ear, drawn in the page: 14 strands 0.1-0.19 cm
-// inside). Hair made with fill version 2 pushes those points out again; older work keeps its bytes.
+// Every strand point of hair made with fill version 2 stays out of the head, as drawn in the page:
+// a strand cut moves a strand's points along its spline, which can dip into a curved head (a lock
+// cut below the ear: 14 strands 0.1-0.19 cm inside), and behind an ear three pushes along the
+// field's gradient can leave a point inside (long hair: 0.15 cm). Older work keeps its bytes.
 import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { describe, expect, it } from 'vitest';
@@ -30,6 +31,28 @@ function inside(g: ClusterStrands): number {
     }
   return bad;
 }
+
+describe('long hair behind the ear', () => {
+  const long = replaySession(
+    parseSessionLog(readFileSync(resolve(ROOT, 'test/fixtures/fill-long-hair.session.json'), 'utf8')),
+  );
+  const f = (long as unknown as { field: DistanceField }).field;
+  it('keeps every point of every cluster strand out of the head (three pushes did not)', () => {
+    const count = (g: ClusterStrands) => {
+      let bad = 0;
+      for (let i = 3; i < g.positions.length; i += 3)
+        if (
+          i % (3 * g.pointsPerStrand) !== 0 &&
+          f.distance(g.positions[i]!, g.positions[i + 1]!, g.positions[i + 2]!) < -0.1
+        )
+          bad++;
+      return bad;
+    };
+    const older = long.style.clusters.reduce((n, c) => n + count(generateClusterStrands(c, f)), 0);
+    expect(older).toBeGreaterThan(0);
+    for (const g of hairStrands(long.style, f).clusters.values()) expect(count(g)).toBe(0);
+  });
+});
 
 describe('a strand cut keeps the hair out of the head', () => {
   const lock = style.clusters[0]!;
