@@ -142,8 +142,9 @@ interface Measure {
   inside: number;
   worstSegment: number;
   deepest: number;
-  /** The lowest point of any fill strand (cm). */
+  /** The lowest point of any fill strand, and of any cluster strand (where a cut left the locks), cm. */
   fillLowest: number;
+  clusterLowest: number;
   /** Strands rising 8 cm or more above their root, rooted more than 3 cm off the mid-line. */
   tallOffMid: number;
   /** Fill strands rooted within 3 cm of a pinned lock that pass farther than 1.5 cm from its pin. */
@@ -167,6 +168,7 @@ async function measure(tp: ToolPage): Promise<Measure> {
       worstSegment: 0,
       deepest: 0,
       fillLowest: Infinity,
+      clusterLowest: Infinity,
       tallOffMid: 0,
       pinned: 0,
       missPin: 0,
@@ -200,7 +202,10 @@ async function measure(tp: ToolPage): Promise<Measure> {
           ry = P[o + 1]!,
           rz = P[o + 2]!;
         if (top - ry >= 8 && Math.abs(rx) > 3) m.tallOffMid++;
-        if (!isFill) continue;
+        if (!isFill) {
+          m.clusterLowest = Math.min(m.clusterLowest, low);
+          continue;
+        }
         m.fillStrands++;
         m.fillLowest = Math.min(m.fillLowest, low);
         // the pinned lock rooted nearest (within 3 cm): the strand passes by its pin
@@ -272,7 +277,12 @@ describe('fill that keeps the style, drawn in the page', () => {
       expect(m.fillStrands).toBeGreaterThan(500);
       expect(m.longSegments, `strands with a segment over 2.5 cm (worst ${m.worstSegment.toFixed(2)})`).toBe(0);
       expect(m.inside, `strands more than 0.1 cm inside the head (deepest ${m.deepest.toFixed(2)})`).toBe(0);
-      if (scene.cutY !== undefined) expect(m.fillLowest).toBeGreaterThanOrEqual(scene.cutY - 1);
+      // the cut line is where the cut left the locks (a screen stroke: a little lower on hair
+      // nearer the eye); fill below it ends within 1 cm of it
+      if (scene.cutY !== undefined) {
+        expect(m.clusterLowest).toBeLessThan(scene.cutY + 1);
+        expect(m.fillLowest).toBeGreaterThanOrEqual(m.clusterLowest - 1);
+      }
       if (scene.name === 'mohawk') expect(m.tallOffMid).toBe(0);
       if (scene.name === 'ponytail') {
         expect(m.pinned).toBeGreaterThan(50);

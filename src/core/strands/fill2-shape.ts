@@ -45,6 +45,8 @@ const FIT_QUIET = 0.15;
 /** A step the push out of the head stretched past this (cm) is shortened to SEG_BACK_CM and pushed again. */
 const SEG_MOST_CM = 2.3;
 const SEG_BACK_CM = 2.1;
+/** How many times a stretched step is shortened and pushed again. */
+const SEG_TRIES = 4;
 const PT = new Float64Array(3);
 /** A bent strand with a step longer than this (cm) is spread evenly along itself again. */
 const RESPREAD_CM = 2.1;
@@ -709,16 +711,18 @@ export function shapeStrands2(
         const sx = x - px0,
           sy = y - py0,
           sz = z - pz0;
-        const sl = Math.sqrt(sx * sx + sy * sy + sz * sz);
-        if (sl > SEG_MOST_CM) {
+        let sl = Math.sqrt(sx * sx + sy * sy + sz * sz);
+        // each push turns the step further along the head, so a few tries bring it within bounds
+        for (let t = 0; t < SEG_TRIES && sl > SEG_MOST_CM; t++) {
           const f = SEG_BACK_CM / sl;
-          PT[0] = px0 + sx * f;
-          PT[1] = py0 + sy * f;
-          PT[2] = pz0 + sz * f;
+          PT[0] = px0 + (x - px0) * f;
+          PT[1] = py0 + (y - py0) * f;
+          PT[2] = pz0 + (z - pz0) * f;
           pushOut(field, PT);
           x = PT[0]!;
           y = PT[1]!;
           z = PT[2]!;
+          sl = Math.sqrt((x - px0) * (x - px0) + (y - py0) * (y - py0) + (z - pz0) * (z - pz0));
         }
       }
       Dx += x - x0;
@@ -731,6 +735,7 @@ export function shapeStrands2(
       out[o++] = y;
       out[o++] = z;
     }
+    if (n < cap) reals[realsAt + q - from] = splitLong(out, outAt + 3 * cap * (q - from), n, cap, field);
     const ci3 = (colourAt + q - from) * 3;
     colours[ci3] = ST[CR]!;
     colours[ci3 + 1] = ST[CG]!;
@@ -892,6 +897,45 @@ function pushOut(field: DistanceField, p: Float64Array): void {
     p[1] = y + grad[1]! * (MARGIN - d);
     p[2] = z + grad[2]! * (MARGIN - d);
   }
+}
+
+/** A step longer than this after its pushes is split in two where the strand has room (cm). */
+const SEG_SPLIT_CM = 2.4;
+
+/**
+ * Splits each step of the n-point strand at out[start..] still longer than SEG_SPLIT_CM (where
+ * pushes along the head's normal lengthen it as much as they shorten it: down the back of the
+ * head onto the neck) at its middle, pushed out of the head, while the strand has room for a
+ * point. Returns its points.
+ */
+function splitLong(out: Float32Array, start: number, n: number, cap: number, field: DistanceField): number {
+  while (n < cap) {
+    let at = -1,
+      most = SEG_SPLIT_CM * SEG_SPLIT_CM;
+    for (let k = 1; k < n; k++) {
+      const o = start + 3 * k;
+      const dx = out[o]! - out[o - 3]!,
+        dy = out[o + 1]! - out[o - 2]!,
+        dz = out[o + 2]! - out[o - 1]!;
+      const l2 = dx * dx + dy * dy + dz * dz;
+      if (l2 > most) {
+        most = l2;
+        at = k;
+      }
+    }
+    if (at < 0) break;
+    const o = start + 3 * at;
+    out.copyWithin(o + 3, o, start + 3 * n);
+    PT[0] = (out[o - 3]! + out[o + 3]!) / 2;
+    PT[1] = (out[o - 2]! + out[o + 4]!) / 2;
+    PT[2] = (out[o - 1]! + out[o + 5]!) / 2;
+    pushOut(field, PT);
+    out[o] = PT[0]!;
+    out[o + 1] = PT[1]!;
+    out[o + 2] = PT[2]!;
+    n++;
+  }
+  return n;
 }
 
 /** T . p - c at point k of acc: how far past the end plane it lies (times |T|). */
