@@ -19,6 +19,7 @@ import { OitPass } from './oit.ts';
 import { FramePresenter } from './present.ts';
 import { encodePng, pictureSize, renderTiled, sheetCameras, type TileRenderer } from './picture.ts';
 import type { PictureOptions } from './types.ts';
+import type { Vec3 } from '../core/math/vec3.ts';
 
 /** Share of the strands drawn while a stroke is drawn or the view turns. */
 export const MOVING_FRACTION = 0.25;
@@ -63,6 +64,14 @@ export interface HairViewDebug extends HairView {
   setKeyLight(dir: readonly [number, number, number] | null): void;
   /** Gains of the Marschner lobes R, TT and TRT (defaults 0.75, 1.2, 1). */
   setLobes(r: number, tt: number, trt: number): void;
+  /** The lights as the shaders have them for the current camera (another renderer can match them). */
+  lights(): LightRig;
+  /**
+   * RGBA of a clean frame (no overlays, full detail) drawn apart from the canvas, top row first,
+   * straight alpha. `hairOnly`: the head is a holdout (it hides the hair behind it but is not drawn)
+   * on a transparent background, so alpha is where hair covers the picture.
+   */
+  readFrame(options?: { hairOnly?: boolean }): { width: number; height: number; data: Uint8Array };
   /**
    * Draws a frame without making the caller wait for the GPU: it is drawn apart and shown on
    * the canvas when the GPU has finished it, then `shown` runs. While one is on its way
@@ -73,6 +82,17 @@ export interface HairViewDebug extends HairView {
   /** The transparency mode in use and the fraction of strands drawn. */
   readonly mode: { transparency: 'oit' | 'msaa'; fraction: number };
   readonly renderer: THREE.WebGLRenderer;
+}
+
+/** Key, fill and rim: unit vectors towards each light (world), linear RGB strengths, the ambient. */
+export interface LightRig {
+  readonly key: Vec3;
+  readonly fill: Vec3;
+  readonly rim: Vec3;
+  readonly keyColour: Vec3;
+  readonly fillColour: Vec3;
+  readonly rimColour: Vec3;
+  readonly ambient: Vec3;
 }
 
 export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
@@ -292,6 +312,49 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
     setLobes(r: number, tt: number, trt: number): void {
       hair.shared.uLobes.value.set(r, tt, trt);
     },
+    lights(): LightRig {
+      const u = lighting.uniforms;
+      const v = (x: THREE.Vector3): Vec3 => [x.x, x.y, x.z];
+      return {
+        key: v(u.uLightDir.value),
+        fill: v(u.uFillDir.value),
+        rim: v(u.uRimDir.value),
+        keyColour: v(u.uLightColour.value),
+        fillColour: v(u.uFillColour.value),
+        rimColour: v(u.uRimColour.value),
+        ambient: v(u.uAmbient.value),
+      };
+    },
+    readFrame(options = {}) {
+      const { width, height } = size;
+      const target = new THREE.WebGLRenderTarget(width, height, { samples: 4 });
+      const clean = overlays.clean();
+      const was = fraction;
+      setFraction(1);
+      const raw = new Uint8Array(width * height * 4);
+      try {
+        draw(target, camera, width, height, true, options.hairOnly === true, width, height, options.hairOnly === true);
+        renderer.readRenderTargetPixels(target, 0, 0, width, height, raw);
+      } finally {
+        clean.restore();
+        setFraction(was);
+        renderer.setRenderTarget(null);
+        target.dispose();
+      }
+      // rows bottom up, colour premultiplied by alpha (the blend): flipped and made straight
+      const data = new Uint8Array(raw.length);
+      for (let y = 0; y < height; y++) {
+        const src = (height - 1 - y) * width * 4;
+        for (let i = 0; i < width * 4; i += 4) {
+          const a = raw[src + i + 3]!;
+          const k = a > 0 && a < 255 ? 255 / a : 1;
+          const o = y * width * 4 + i;
+          for (let c = 0; c < 3; c++) data[o + c] = Math.min(255, Math.round(raw[src + i + c]! * k));
+          data[o + 3] = a;
+        }
+      }
+      return { width, height, data };
+    },
     get mode() {
       return { transparency, fraction };
     },
@@ -318,7 +381,7 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
   /**
    * One frame into `target` (null: the canvas) through `cam`, whose full picture is
    * fullWidth x fullHeight px (a tile's camera has a view offset); `clean` leaves out the
-   * overlays' pins, `transparent` clears to alpha 0.
+   * overlays' pins, `transparent` clears to alpha 0, `holdout` draws the head into depth only.
    */
   function draw(
     target: THREE.WebGLRenderTarget | null,
@@ -329,6 +392,7 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
     transparent: boolean,
     width = fullWidth,
     height = fullHeight,
+    holdout = false,
   ): void {
     hair.chooseDetail(lighting.eye, cam.fov, fullHeight);
     // While a stroke is drawn or the view turns the last maps serve (they follow once idle);
@@ -343,7 +407,7 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
     renderer.setRenderTarget(target);
     renderer.setClearColor(target ? BACKGROUND_ENCODED : BACKGROUND, transparent ? 0 : 1);
     renderer.clear(true, true, false);
-    renderer.render(headScene, cam);
+    renderer.render(holdout ? occluderScene : headScene, cam);
     if (hair.oit) oit.render(renderer, target, width, height, occluderScene, hairScene, cam);
     else renderer.render(hairScene, cam);
     if (!clean) renderer.render(overlayScene, cam);

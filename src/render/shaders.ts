@@ -3,6 +3,11 @@
 // Strands arrive as control points only (one float texture per cluster); the vertex shader
 // evaluates the Catmull-Rom spline between them (the same curve as core/strands/tessellate.ts)
 // and expands it into a camera-facing ribbon, so display tessellation costs no memory or upload.
+import { STRAND_WIDTH } from '../core/hair/strand-width.ts';
+
+/** A number as a GLSL float literal. */
+const glf = (x: number): string => (Number.isInteger(x) ? x.toFixed(1) : String(x));
+const W = STRAND_WIDTH;
 
 /**
  * Taps of the head's soft shadow filter on the unit disc: a Vogel spiral (golden-angle steps,
@@ -169,8 +174,9 @@ void main() {
   vec2 nrm = vec2(-dir.y, dir.x);
   // Pixels per cm at this depth; the same expression holds for the orthographic light camera.
   float pxPerCm = projectionMatrix[1][1] * 0.5 * uViewport.y / c.w;
-  // Width tapers over the outer half of the strand to a fifth at the tip.
-  float wPx = uWidth * (1.0 - 0.8 * smoothstep(0.45, 1.0, u)) * pxPerCm;
+  // Width tapers over the outer half of the strand to a fifth at the tip (the files' widths:
+  // core/hair/strand-width.ts).
+  float wPx = uWidth * (1.0 - ${glf(1 - W.tipShare)} * smoothstep(${glf(W.taperFrom)}, 1.0, u)) * pxPerCm;
   float drawPx = max(wPx, uMinPx) + uAaPx;
   c.xy += nrm * side * (0.5 * drawPx) * 2.0 / uViewport * c.w;
   gl_Position = c;
@@ -215,7 +221,7 @@ uniform vec3 uAmbient;`;
 const HAIR_ALPHA_GLSL = /* glsl */ `
 float hairAlpha(float coverage, float u, float side, float halfPx) {
   // Tips fade over the last part of the strand, so ends look like hair, not a broom.
-  float tip = 1.0 - 0.85 * smoothstep(0.82, 1.0, u);
+  float tip = 1.0 - ${glf(1 - W.fadeTo)} * smoothstep(${glf(W.fadeFrom)}, 1.0, u);
   // Share of the pixel on the ribbon's side of its edge (the ribbon is drawn a pixel wider).
   float edge = clamp((1.0 - abs(side)) * halfPx, 0.0, 1.0);
   return clamp(0.82 * coverage * tip * edge, 0.0, 1.0);

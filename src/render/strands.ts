@@ -3,6 +3,7 @@
 // re-uploads only the items whose strands changed. A fill group larger than the GPU's largest
 // texture is drawn in pieces: every strand the files hold is drawn.
 import * as THREE from 'three';
+import { STRAND_WIDTH } from '../core/hair/strand-width.ts';
 import type { Hairstyle } from '../core/hair/hairstyle.ts';
 import type { ClusterStrands } from '../core/strands/types.ts';
 import type { HairStrands } from '../core/strands/hair-strands.ts';
@@ -77,7 +78,7 @@ export class StrandLayer {
   private highlight = new Set<number>();
   /** Weighted blended transparency (when the GPU can blend float targets) or opaque MSAA ribbons. */
   private transparency: 'oit' | 'msaa' = 'msaa';
-  private width = 0.04;
+  private width: number = STRAND_WIDTH.rootCm;
   /** How far behind the front hair the OIT pass still blends, cm. */
   private readonly push = { value: 0 };
   private fraction = 1;
@@ -95,7 +96,7 @@ export class StrandLayer {
       ...lighting.uniforms,
       uHeadCentre: { value: headCentre },
       uViewport: { value: new THREE.Vector2(1, 1) },
-      uWidth: { value: 0.04 },
+      uWidth: { value: STRAND_WIDTH.rootCm as number },
       uMinPx: { value: samples > 1 ? 0.7 : 1 },
       uSub: { value: MAX_SUB },
       uOpacity: { value: 1 },

@@ -6,14 +6,7 @@
 // (per vertex), groom_color (per curve), groom_group_id (per curve: the cluster's index) and
 // groom_guide (1 on the guide curves). The surface mesh is not written (the USD export has it).
 import { type AbcObject, type MetaData, POD, type Property, streamAlembic, writeAlembic } from './alembic-archive.ts';
-import {
-  type CurveBlock,
-  type CurveBlocks,
-  curveBlocks,
-  GUIDE_WIDTH_CM,
-  STRAND_ROOT_WIDTH_CM,
-  STRAND_TIP_WIDTH_CM,
-} from './curves.ts';
+import { type CurveBlock, type CurveBlocks, curveBlocks, GUIDE_WIDTH_CM, strandWidths } from './curves.ts';
 import type { ByteParts } from './ogawa.ts';
 import type { SeekableSink } from './sink.ts';
 import type { ExportInput } from './usd.ts';
@@ -88,11 +81,7 @@ function bounds(curves: CurveBlocks): Float64Array {
 
 /** Widths along one curve of n points: strands taper from root to tip; guides keep one width. */
 function widthRow(n: number, guides: boolean): Float32Array {
-  const row = new Float32Array(n);
-  if (guides) return row.fill(GUIDE_WIDTH_CM);
-  for (let j = 0; j < n; j++)
-    row[j] = STRAND_ROOT_WIDTH_CM + ((STRAND_TIP_WIDTH_CM - STRAND_ROOT_WIDTH_CM) * j) / Math.max(1, n - 1);
-  return row;
+  return guides ? new Float32Array(n).fill(GUIDE_WIDTH_CM) : Float32Array.from(strandWidths(n));
 }
 
 /** Each curve's value repeated for a block: `row` once per curve. */

@@ -1,6 +1,7 @@
 // The curves an export writes: every strand, or each cluster's control curve (its guide),
 // flattened into one list with the cluster each came from.
 import type { Colour, Hairstyle } from '../hair/hairstyle.ts';
+import { STRAND_WIDTH, strandWidthCm } from '../hair/strand-width.ts';
 import type { ClusterStrands } from '../strands/types.ts';
 import type { HairStrands } from '../strands/hair-strands.ts';
 
@@ -16,10 +17,17 @@ export interface CurveSet {
   readonly colours: readonly Colour[];
 }
 
-/** Hair widths in cm: strands taper from root to tip; guides have one width. */
-export const STRAND_ROOT_WIDTH_CM = 0.008;
-export const STRAND_TIP_WIDTH_CM = 0.003;
+/** Guides have one width, cm; strands are as wide as the page draws them (strandWidths). */
 export const GUIDE_WIDTH_CM = 0.05;
+/** The widest a strand gets (its root), cm: what extents are padded by. */
+export const STRAND_ROOT_WIDTH_CM = STRAND_WIDTH.rootCm;
+
+/** Widths (cm) at the n points of a strand, root to tip: what the page covers there. */
+export function strandWidths(n: number): Float64Array {
+  const row = new Float64Array(n);
+  for (let j = 0; j < n; j++) row[j] = strandWidthCm(j / Math.max(1, n - 1));
+  return row;
+}
 
 /** Curves of one cluster (or fill group) that all have the same number of points. */
 export interface CurveBlock {

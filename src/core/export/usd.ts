@@ -26,7 +26,7 @@ import {
   curveBlocks,
   GUIDE_WIDTH_CM,
   STRAND_ROOT_WIDTH_CM,
-  STRAND_TIP_WIDTH_CM,
+  strandWidths,
 } from './curves.ts';
 import type { ByteSink } from './sink.ts';
 
@@ -289,13 +289,10 @@ function writeUsd(input: ExportInput, curves: CurveBlocks, w: ByteWriter): void 
       let row = rows.get(n);
       if (!row) {
         const r = new ByteWriter(n * 8);
+        const widths = guides ? new Float64Array(n).fill(GUIDE_WIDTH_CM) : strandWidths(n);
         for (let j = 0; j < n; j++) {
           if (j) r.byte(44).byte(32);
-          r.num(
-            guides
-              ? GUIDE_WIDTH_CM
-              : STRAND_ROOT_WIDTH_CM + ((STRAND_TIP_WIDTH_CM - STRAND_ROOT_WIDTH_CM) * j) / (n - 1),
-          );
+          r.num(widths[j]!);
         }
         row = r.bytes().slice();
         rows.set(n, row);

@@ -10,12 +10,8 @@ import { strandCount } from '../../../src/core/hair/cluster.ts';
 import type { Hairstyle } from '../../../src/core/hair/hairstyle.ts';
 import { sampleHairstyle } from '../../../src/core/hair/sample-style.ts';
 import { exportAbc } from '../../../src/core/export/alembic.ts';
-import {
-  collectCurves,
-  GUIDE_WIDTH_CM,
-  STRAND_ROOT_WIDTH_CM,
-  STRAND_TIP_WIDTH_CM,
-} from '../../../src/core/export/curves.ts';
+import { collectCurves, GUIDE_WIDTH_CM } from '../../../src/core/export/curves.ts';
+import { STRAND_WIDTH, strandWidthCm } from '../../../src/core/hair/strand-width.ts';
 import { hairStrands } from '../../../src/core/scene/hair-scene.ts';
 import { defaultSurface } from '../../../src/core/surface/default-heads.ts';
 import { prop, type ReadObject, readAbc, values } from '../../support/abc-read.ts';
@@ -81,8 +77,11 @@ describe('Alembic export, read back byte by byte', () => {
     expect([...h.counts]).toEqual([...want.counts]);
     expect(h.P).toEqual(want.points);
     expect(h.basis).toEqual([0, 0, 3, 3]); // cubic, non-periodic, Catmull-Rom
-    expect(h.width[0]).toBeCloseTo(STRAND_ROOT_WIDTH_CM, 7);
-    expect(h.width[6]).toBeCloseTo(STRAND_TIP_WIDTH_CM, 7);
+    // the page's widths: the root's, and at the tip a fifth of it faded to 15 % (hair/strand-width.ts)
+    const P = want.counts[0]!;
+    expect(h.width[0]).toBeCloseTo(STRAND_WIDTH.rootCm, 7);
+    expect(h.width[P - 1]).toBeCloseTo(STRAND_WIDTH.rootCm * STRAND_WIDTH.tipShare * STRAND_WIDTH.fadeTo, 7);
+    for (let j = 0; j < P; j++) expect(h.width[j]).toBeCloseTo(strandWidthCm(j / (P - 1)), 7);
     expect(h.groomWidth).toEqual(h.width);
     expect([...h.group]).toEqual([...want.clusterIndex]);
     expect(h.guide).toBeNull();
