@@ -4,7 +4,7 @@
 // lights, then the two pictures compared: the hair masks (intersection over union) and the hair's
 // mean colour (CIEDE2000, and CIE76 beside it). A scene is one call of compareWithBlender.
 import type { Page } from 'playwright-core';
-import { spawnSync } from 'node:child_process';
+import { spawn, spawnSync } from 'node:child_process';
 import { existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
@@ -137,6 +137,23 @@ function sideBySide(a: Rgba, b: Rgba): Rgba {
 
 const fromB64 = (s: string): Uint8Array => new Uint8Array(Buffer.from(s, 'base64'));
 
+/** Runs the Blender script without blocking the test's event loop (a render takes a minute or two). */
+function runBlender(spec: string): Promise<{ status: number | null; stdout: string; stderr: string }> {
+  return new Promise((done, fail) => {
+    const child = spawn(PY, [SCRIPT, spec], { stdio: ['ignore', 'pipe', 'pipe'] });
+    let stdout = '',
+      stderr = '';
+    child.stdout.on('data', (d) => (stdout += d));
+    child.stderr.on('data', (d) => (stderr += d));
+    const timer = setTimeout(() => child.kill('SIGKILL'), 600_000);
+    child.on('error', fail);
+    child.on('close', (status) => {
+      clearTimeout(timer);
+      done({ status, stdout, stderr });
+    });
+  });
+}
+
 /** The page with the log replayed and the finished hair (the full fill) in its view. */
 async function openScene(h: Harness, log: SessionLog, width: number, height: number): Promise<Page> {
   const page = await h.newPage('/', { width, height });
@@ -227,7 +244,8 @@ export async function compareWithBlender(
         return {
           name: view,
           camera: { eye: c.eye, target: c.target, up: c.up, fovY: c.fovY, near: c.near, far: c.far },
-          // the page's key casts its shadows; its fill and rim are darkened by its ambient occlusion
+          // the page's key casts shadows and its ambient occlusion darkens fill, rim and ambient:
+          // in Cycles every sun casts shadows and the sky is occluded, which stands in for both
           lights: [
             { name: 'key', towards: l.key, colour: l.keyColour, shadow: true },
             { name: 'fill', towards: l.fill, colour: l.fillColour, shadow: true },
@@ -238,14 +256,10 @@ export async function compareWithBlender(
       }),
     };
     writeFileSync(join(dir, 'spec.json'), JSON.stringify(spec));
-    const run = spawnSync(PY, [SCRIPT, join(dir, 'spec.json')], {
-      encoding: 'utf8',
-      maxBuffer: 1 << 26,
-      timeout: 600_000,
-    });
-    const line = run.stdout?.trim().split('\n').pop() ?? '';
+    const run = await runBlender(join(dir, 'spec.json'));
+    const line = run.stdout.trim().split('\n').pop() ?? '';
     if (run.status !== 0 || !line.startsWith('{'))
-      throw new Error(`blender_render.py failed (${run.status}): ${run.stderr?.slice(-2000)}`);
+      throw new Error(`blender_render.py failed (${run.status}): ${run.stderr.slice(-2000)}`);
     const tBlender = performance.now();
 
     const out: ViewComparison[] = [];
