@@ -35,7 +35,7 @@ const core = src.filter((f) => f.file.startsWith('src/core/'));
  * hair scene, then the stroke pipeline (sketch), export writers and import readers side by side,
  * the tools, the engine, and opening work (replay, a project's surface) on top.
  */
-export const LAYERS: Record<string, number> = {
+const LAYERS: Record<string, number> = {
   math: 0,
   view: 1,
   surface: 2,

@@ -23,6 +23,7 @@ const SETTING_KEYS = [
   'trackball',
   'mirroring',
   'meshMath',
+  'newFill',
 ] as const;
 
 /** The settings such options name. */

@@ -4,7 +4,7 @@
 // lose theirs, and what it changed on a cluster is changed the same way on the cluster mirrored
 // to it, field by field as CLUSTER_FIELDS says. The engine commits the result as one undo step.
 import type { Vec3 } from '../math/vec3.ts';
-import { carriedLengths } from '../strands/strand-length.ts';
+import { carriedLengths } from './strand-lengths.ts';
 import { CLUSTER_FIELDS, type Cluster, makeCluster, withChanges } from './cluster.ts';
 import type { Hairstyle } from './hairstyle.ts';
 

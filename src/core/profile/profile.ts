@@ -21,6 +21,8 @@ export const VERSIONED = {
   mirroring: [1, 2],
   /** 1 built a loaded mesh's field with Math.acos and Math.cbrt; 2 with exact arithmetic. */
   meshMath: [1, 2],
+  /** The fill new hairstyles start with: 1 the first shaping, 2 version 2's (it parts, follows cuts and pins, fades). */
+  newFill: [1, 2],
 } as const;
 
 /**
@@ -41,7 +43,19 @@ export const NEWEST: { readonly [K in VersionName]: Versioned[K][number] } = {
   trackball: 3,
   mirroring: 2,
   meshMath: 2,
+  newFill: 2,
 };
+
+/**
+ * The fill new work starts with: fill version 2 (strands/fill2.ts) at the default density, its
+ * neighbours within 7 cm, fading out over 3 cm beyond the outermost clusters.
+ */
+export const NEW_FILL: FillSetting = { on: true, density: 0.5, version: 2, reach: 7, fade: 3 };
+
+/** How a hairstyle's fill is shaped: its setting names the version (absent: the first shaping). */
+export type FillShaping = 'first' | 'head-space';
+export const fillShapingOf = (fill: FillSetting | undefined): FillShaping =>
+  fill?.version === 2 ? 'head-space' : 'first';
 
 const num = z.number().refine(Number.isFinite, 'must be a finite number');
 const unit = z.number().min(0).max(1);
@@ -78,6 +92,7 @@ export const SettingsSchema = z.object({
   trackball: versionSchema(VERSIONED.trackball).optional(),
   mirroring: versionSchema(VERSIONED.mirroring).optional(),
   meshMath: versionSchema(VERSIONED.meshMath).optional(),
+  newFill: versionSchema(VERSIONED.newFill).optional(),
   /** How many tools of the tool list strokes could choose (absent: FIRST_TOOL_COUNT). */
   tools: z.number().int().min(FIRST_TOOL_COUNT).max(256).optional(),
 });
@@ -136,7 +151,7 @@ export function profileOf(s: SessionSettings): Profile {
     followHead: s.followHead === true,
     comb: s.comb ? { falloff: s.comb.falloff } : null,
     strandCuts: s.strandCuts === true,
-    newFill: s.fill === true ? DEFAULT_FILL : null,
+    newFill: s.fill === true ? (version(s, 'newFill') >= 2 ? NEW_FILL : DEFAULT_FILL) : null,
   };
 }
 

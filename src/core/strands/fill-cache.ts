@@ -13,9 +13,14 @@ import { type FillPart, layoutPart, partOffsets, shapePart } from './fill-part.t
 import type { FillPool } from './fill-pool.ts';
 import { type FillRoots, fillRoots } from './fill-roots.ts';
 import { sampleCluster, type Sampled } from './fill-sample.ts';
+import { clusterLengths, fill2Of, fillLayout2, groupPoints2, layoutInput2, layoutKey2 } from './fill2.ts';
+import { mostPoints, packInPlace, packStrands2, runScratch, shapeStrands2 } from './fill2-shape.ts';
+import { sampleCluster2, type Sampled2 } from './fill2-sample.ts';
 
 interface GroupEntry {
   readonly group: FillGroup;
+  /** Fill version 2: each strand's own point count (the group's is their most). */
+  readonly reals?: Int32Array;
   /** The cluster objects the group's strands were shaped from, matching the layout group's deps. */
   readonly deps: readonly Cluster[];
   readonly start: number;
@@ -28,8 +33,25 @@ const sameKey = (a: Float64Array, b: Float64Array): boolean => {
   return true;
 };
 
+type Group = FillLayout['groups'][number];
+
+/** The shaping a style's fill asks for: its layout key, layout and points per strand of a group. */
+function shapingOf(style: Hairstyle) {
+  const v2 = fill2Of(style);
+  const key = (): Float64Array => (v2 ? layoutKey2(style, v2) : layoutKey(style));
+  const layout = (pool: FillRoots): FillLayout => (v2 ? fillLayout2(style, pool, v2) : fillLayout(style, pool));
+  let pointsOf: (g: Group) => number;
+  if (v2) {
+    const lengths = clusterLengths(style.clusters);
+    const pinned = Uint8Array.from(style.clusters, (c) => (c.pins.length > 0 ? 1 : 0));
+    pointsOf = (g) => groupPoints2(lengths, pinned, g.deps, v2.reach);
+  } else pointsOf = (g) => style.clusters[g.cluster]!.points.length;
+  return { v2, key, layout, pointsOf };
+}
+
 export class FillCache {
   private readonly sampledOf = new WeakMap<Cluster, Map<number, Sampled>>();
+  private readonly sampled2Of = new WeakMap<Cluster, Sampled2>();
   private key: Float64Array | null = null;
   private layout: FillLayout | null = null;
   private entries = new Map<number, GroupEntry>();
@@ -51,7 +73,7 @@ export class FillCache {
    */
   needsBuild(style: Hairstyle): boolean {
     if (!fillOn(style) || style.clusters.length === 0) return false;
-    return this.key === null || this.entries.size === 0 || !sameKey(layoutKey(style), this.key);
+    return this.key === null || this.entries.size === 0 || !sameKey(shapingOf(style).key(), this.key);
   }
 
   /** The fill groups of the style, by group id; empty with fill off. */
@@ -64,15 +86,16 @@ export class FillCache {
       return out;
     }
     const pool = fillRoots(this.mesh);
-    const key = layoutKey(style);
+    const shaping = shapingOf(style);
+    const key = shaping.key();
     const keep = this.key !== null && this.layout !== null && sameKey(key, this.key);
     if (!keep) {
-      this.layout = fillLayout(style, pool);
+      this.layout = shaping.layout(pool);
       this.key = key;
     }
     const layout = this.layout!;
     if (!keep || this.entries.size === 0) {
-      const part = layoutPart(layout, (i) => style.clusters[i]!.points.length, 0, layout.groups.length, false);
+      const part = layoutPart(layout, shaping.pointsOf, 0, layout.groups.length, false);
       return this.install(style, layout, [
         { from: 0, to: layout.groups.length, part, ...this.shapeLocal(style, part) },
       ]);
@@ -97,10 +120,14 @@ export class FillCache {
           }
         }
         if (!any) entry = old;
+        else if (shaping.v2) entry = this.reshapeSome2(style, pool, layout, g, old, shaping.pointsOf(g));
         else if (old.group.pointsPerStrand === src.points.length) entry = this.reshapeSome(style, pool, layout, g, old);
         else entry = this.shapeGroup(style, pool, layout, g);
         for (let j = 0; j < g.deps.length; j++) stale[g.deps[j]!] = 0;
-      } else entry = this.shapeGroup(style, pool, layout, g);
+      } else
+        entry = shaping.v2
+          ? this.shapeGroup2(style, pool, layout, g, shaping.pointsOf(g))
+          : this.shapeGroup(style, pool, layout, g);
       if (entry !== old) changed.push(id);
       next.set(id, entry);
       out.set(id, entry.group);
@@ -119,14 +146,14 @@ export class FillCache {
     this.changed = [];
     this.reshaped = 0;
     const roots = fillRoots(this.mesh);
-    const key = layoutKey(style);
-    const layout = fillLayout(style, roots);
-    const shares = await pool.shape(
-      style.clusters,
-      roots,
-      layout,
-      (i) => style.clusters[i]!.points.length,
-      (part) => this.shapeLocal(style, part),
+    const shaping = shapingOf(style);
+    const key = shaping.key();
+    // version 2's layout is shared with the worker too (the first shaping's is made here)
+    const layout = shaping.v2
+      ? await pool.layout2(layoutInput2(style, shaping.v2), roots, style.clusters.length)
+      : shaping.layout(roots);
+    const shares = await pool.shape(style.clusters, roots, layout, shaping.pointsOf, (part) =>
+      this.shapeLocal(style, part),
     );
     this.key = key;
     this.layout = layout;
@@ -142,18 +169,32 @@ export class FillCache {
   /** A part shaped on this thread, through this cache's sampled curves. */
   private shapeLocal(style: Hairstyle, part: FillPart): { positions: Float32Array; colours: Float32Array } {
     const samplers = new Map<number, (i: number) => Sampled>();
-    return shapePart(style.clusters, fillRoots(this.mesh), part, this.field, (i, n) => {
-      let f = samplers.get(n);
-      if (!f) samplers.set(n, (f = this.sampler(style, n)));
-      return f(i);
-    });
+    return shapePart(
+      style.clusters,
+      fillRoots(this.mesh),
+      part,
+      this.field,
+      (i, n) => {
+        let f = samplers.get(n);
+        if (!f) samplers.set(n, (f = this.sampler(style, n)));
+        return f(i);
+      },
+      this.sampler2(style),
+    );
   }
 
   /** Every group of freshly shaped shares becomes an entry (views into the shares' buffers). */
   private install(
     style: Hairstyle,
     layout: FillLayout,
-    shares: readonly { from: number; to: number; part: FillPart; positions: Float32Array; colours: Float32Array }[],
+    shares: readonly {
+      from: number;
+      to: number;
+      part: FillPart;
+      positions: Float32Array;
+      colours: Float32Array;
+      reals?: Int32Array;
+    }[],
   ): ReadonlyMap<number, FillGroup> {
     const out = new Map<number, FillGroup>();
     const next = new Map<number, GroupEntry>();
@@ -164,7 +205,7 @@ export class FillCache {
       for (let k = sh.from; k < sh.to; k++) {
         const g = layout.groups[k]!;
         const src = style.clusters[g.cluster]!;
-        const n = src.points.length;
+        const n = sh.part.groups[4 * (k - sh.from) + 3]!;
         const count = g.end - g.start;
         const off = offsets[k - sh.from]!;
         const group: FillGroup = {
@@ -175,10 +216,15 @@ export class FillCache {
           positions: sh.positions.subarray(off, off + count * n * 3),
           colours: sh.colours.subarray(3 * s, 3 * (s + count)),
         };
+        const reals = sh.reals?.subarray(s, s + count);
         s += count;
         this.reshaped += count;
         changed.push(group.clusterId);
-        next.set(group.clusterId, { group, deps: depObjects(style, g.deps), start: g.start, end: g.end });
+        const deps = depObjects(style, g.deps);
+        next.set(
+          group.clusterId,
+          reals ? { group, reals, deps, start: g.start, end: g.end } : { group, deps, start: g.start, end: g.end },
+        );
         out.set(group.clusterId, group);
       }
     }
@@ -194,6 +240,16 @@ export class FillCache {
       if (!m) this.sampledOf.set(c, (m = new Map()));
       let s = m.get(n);
       if (!s) m.set(n, (s = sampleCluster(c, n, this.field)));
+      return s;
+    };
+  }
+
+  /** Version 2: a cluster sampled once per cluster object, for every point count. */
+  private sampler2(style: Hairstyle): (i: number) => Sampled2 {
+    return (i) => {
+      const c = style.clusters[i]!;
+      let s = this.sampled2Of.get(c);
+      if (!s) this.sampled2Of.set(c, (s = sampleCluster2(c, this.field)));
       return s;
     };
   }
@@ -249,16 +305,7 @@ export class FillCache {
     const colours = old.group.colours.slice();
     const sample = this.sampler(style, n);
     const table: (Sampled | undefined)[] = [];
-    const K = FILL_NEIGHBOURS;
-    const stale = this.stale,
-      nb = layout.nb;
-    const hit = (q: number): boolean => {
-      for (let j = 0; j < K; j++) {
-        const i = nb[q * K + j]!;
-        if (i >= 0 && stale[i] === 1) return true;
-      }
-      return false;
-    };
+    const hit = this.hitOf(layout);
     // runs of consecutive stale roots are shaped in one call
     let q = g.start;
     while (q < g.end) {
@@ -274,6 +321,135 @@ export class FillCache {
       q = e;
     }
     return { group: { ...old.group, positions, colours }, deps: depObjects(style, g.deps), start: g.start, end: g.end };
+  }
+
+  /** Whether layout root q has a stale neighbour (marked in this.stale). */
+  private hitOf(layout: FillLayout): (q: number) => boolean {
+    const K = FILL_NEIGHBOURS;
+    const stale = this.stale,
+      nb = layout.nb;
+    return (q) => {
+      for (let j = 0; j < K; j++) {
+        const i = nb[q * K + j]!;
+        if (i >= 0 && stale[i] === 1) return true;
+      }
+      return false;
+    };
+  }
+
+  /** Version 2: a group shaped whole, its point count its longest strand's. */
+  private shapeGroup2(style: Hairstyle, pool: FillRoots, layout: FillLayout, g: Group, cap: number): GroupEntry {
+    const src = style.clusters[g.cluster]!;
+    const count = g.end - g.start;
+    const reals = new Int32Array(count);
+    const colours = new Float32Array(count * 3);
+    const run = runScratch(3 * cap * count);
+    const table: (Sampled2 | undefined)[] = [];
+    shapeStrands2(
+      style.clusters,
+      pool,
+      layout,
+      g.start,
+      g.end,
+      cap,
+      table,
+      this.sampler2(style),
+      this.field,
+      run,
+      0,
+      reals,
+      0,
+      colours,
+      0,
+    );
+    const n = mostPoints(reals, 0, count);
+    const positions = new Float32Array(count * n * 3);
+    packStrands2(run, cap, reals, 0, count, n, positions, 0);
+    this.reshaped += count;
+    const group: FillGroup = {
+      clusterId: -src.id,
+      sourceId: src.id,
+      strandCount: count,
+      pointsPerStrand: n,
+      positions,
+      colours,
+    };
+    return { group, reals, deps: depObjects(style, g.deps), start: g.start, end: g.end };
+  }
+
+  /**
+   * Version 2: the strands with a stale neighbour shaped again, into a copy of the group; when
+   * their new point counts change the group's (its longest strand's), the whole group.
+   */
+  private reshapeSome2(
+    style: Hairstyle,
+    pool: FillRoots,
+    layout: FillLayout,
+    g: Group,
+    old: GroupEntry,
+    cap: number,
+  ): GroupEntry {
+    const count = g.end - g.start;
+    const reals = old.reals!.slice();
+    const colours = old.group.colours.slice();
+    const hit = this.hitOf(layout);
+    const runs: number[] = [];
+    for (let q = g.start; q < g.end; ) {
+      if (!hit(q)) {
+        q++;
+        continue;
+      }
+      let e = q + 1;
+      while (e < g.end && hit(e)) e++;
+      runs.push(q, e);
+      q = e;
+    }
+    // shaped straight into a copy of the group at its point count; a strand that now needs more,
+    // or a group whose longest strand changed, is shaped whole
+    const n = old.group.pointsPerStrand;
+    const positions = old.group.positions.slice();
+    const table: (Sampled2 | undefined)[] = [];
+    const sample = this.sampler2(style);
+    let over = false;
+    for (let r = 0; r < runs.length; r += 2) {
+      const q = runs[r]!,
+        e = runs[r + 1]!,
+        at = q - g.start;
+      if (
+        shapeStrands2(
+          style.clusters,
+          pool,
+          layout,
+          q,
+          e,
+          n,
+          table,
+          sample,
+          this.field,
+          positions,
+          at * n * 3,
+          reals,
+          at,
+          colours,
+          at,
+        )
+      )
+        over = true;
+    }
+    if (over || mostPoints(reals, 0, count) !== n) return this.shapeGroup2(style, pool, layout, g, cap);
+    for (let r = 0; r < runs.length; r += 2) {
+      const q = runs[r]!,
+        e = runs[r + 1]!;
+      packInPlace(positions, (q - g.start) * n * 3, n, reals, q - g.start, e - q, n);
+      this.reshaped += e - q;
+    }
+    return {
+      group: { ...old.group, positions, colours },
+      reals,
+      deps: depObjects(style, g.deps),
+      start: g.start,
+      end: g.end,
+    };
   }
 }
 

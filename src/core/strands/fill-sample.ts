@@ -3,9 +3,9 @@
 import type { Cluster } from '../hair/cluster.ts';
 import { sincos } from '../math/trig.ts';
 import type { DistanceField } from '../surface/distance-field.ts';
-import { FILL_BEND_CM, FILL_LIFT_CM } from './fill.ts';
+import { FILL_BEND_CM, FILL_LIFT_CM } from './fill-bend.ts';
 import { inBox } from './generate.ts';
-import { rimLengths, rootAxes } from './strand-length.ts';
+import { rimLengths, rootAxes } from '../hair/strand-lengths.ts';
 
 const sc = new Float64Array(2);
 

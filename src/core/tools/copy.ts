@@ -8,7 +8,7 @@
 // segments; it keeps radius, density, frizz, colour, twist and pins, and takes a new id and seed.
 import type { Cluster, Hairstyle } from '../hair/hairstyle.ts';
 import { makeCluster, withChanges } from '../hair/cluster.ts';
-import { carriedLengths } from '../strands/strand-length.ts';
+import { carriedLengths } from '../hair/strand-lengths.ts';
 import { MAX_CONTROL_POINTS, SEGMENT_CM } from '../hair/constants.ts';
 import type { Vec3 } from '../math/vec3.ts';
 import { add, cross, distance, dot, length, perpendicular, rotateAbout, scale, sub } from '../math/vec3.ts';

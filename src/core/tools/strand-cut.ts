@@ -10,7 +10,7 @@ import { MAX_STRANDS } from '../hair/constants.ts';
 import type { P2 } from '../sketch/gestures/geometry.ts';
 import { headDepth, inFront, type View } from '../sketch/screen.ts';
 import { generateClusterStrands } from '../strands/generate.ts';
-import { lengthOf } from '../strands/strand-length.ts';
+import { lengthOf } from '../hair/strand-lengths.ts';
 import type { Surface } from '../surface/surface.ts';
 import type { DistanceField } from '../surface/distance-field.ts';
 import { project } from '../view/camera.ts';

@@ -14,6 +14,7 @@ import { feed } from '../../support/sessions.ts';
 import { line, stroke } from '../../support/tools-fixtures.ts';
 import { replay } from '../../../src/core/open/replay.ts';
 import { testEngine } from '../../support/engine.ts';
+import { NEW_FILL } from '../../../src/core/profile/profile.ts';
 
 const { surface, field } = defaultSurface('first');
 const cam = defaultCamera(800, 600);
@@ -49,7 +50,12 @@ describe('level-3 see-through hair', () => {
 describe('fill setting', () => {
   it('is on for new hairstyles when asked, toggled by F as one undo step, and recorded in the log', () => {
     const e = testEngine({ surface, field, camera: cam, fill: true, followHead: true });
-    expect(e.style.fill).toEqual({ on: true, density: 0.5 });
+    // new work's fill is version 2's; a log without the setting starts with the first shaping
+    expect(e.style.fill).toEqual(NEW_FILL);
+    expect(testEngine({ surface, field, camera: cam, fill: true, newFill: 1 }).style.fill).toEqual({
+      on: true,
+      density: 0.5,
+    });
     expect(e.feedback.fill).toBe(true);
     e.handle(key('f'));
     expect(e.style.fill?.on).toBe(false);
