@@ -224,7 +224,7 @@ float hairAlpha(float coverage, float u, float side, float halfPx) {
   float tip = 1.0 - ${glf(1 - W.fadeTo)} * smoothstep(${glf(W.fadeFrom)}, 1.0, u);
   // Share of the pixel on the ribbon's side of its edge (the ribbon is drawn a pixel wider).
   float edge = clamp((1.0 - abs(side)) * halfPx, 0.0, 1.0);
-  return clamp(0.82 * coverage * tip * edge, 0.0, 1.0);
+  return clamp(${glf(W.opacity)} * coverage * tip * edge, 0.0, 1.0);
 }`;
 
 /**

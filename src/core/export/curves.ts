@@ -1,7 +1,7 @@
 // The curves an export writes: every strand, or each cluster's control curve (its guide),
 // flattened into one list with the cluster each came from.
 import type { Colour, Hairstyle } from '../hair/hairstyle.ts';
-import { STRAND_WIDTH, strandWidthCm } from '../hair/strand-width.ts';
+import { strandWidthCm } from '../hair/strand-width.ts';
 import type { ClusterStrands } from '../strands/types.ts';
 import type { HairStrands } from '../strands/hair-strands.ts';
 
@@ -20,7 +20,7 @@ export interface CurveSet {
 /** Guides have one width, cm; strands are as wide as the page draws them (strandWidths). */
 export const GUIDE_WIDTH_CM = 0.05;
 /** The widest a strand gets (its root), cm: what extents are padded by. */
-export const STRAND_ROOT_WIDTH_CM = STRAND_WIDTH.rootCm;
+export const STRAND_ROOT_WIDTH_CM = strandWidthCm(0);
 
 /** Widths (cm) at the n points of a strand, root to tip: what the page covers there. */
 export function strandWidths(n: number): Float64Array {

@@ -13,6 +13,11 @@ export const STRAND_WIDTH = {
    */
   fadeFrom: 0.82,
   fadeTo: 0.15,
+  /**
+   * A fibre lets a little light through: the page draws every strand at this opacity, files make
+   * it that much narrower instead (an opaque fibre in a renderer covers what the page's does).
+   */
+  opacity: 0.82,
 } as const;
 
 const smoothstep = (a: number, b: number, x: number): number => {
@@ -32,5 +37,5 @@ export function tipFade(u: number): number {
   return 1 - (1 - w.fadeTo) * smoothstep(w.fadeFrom, 1, u);
 }
 
-/** The width a strand covers at u (cm): the ribbon times its tip fade. Exports write this. */
-export const strandWidthCm = (u: number): number => ribbonWidthCm(u) * tipFade(u);
+/** The width a strand covers at u (cm): the ribbon times its tip fade and its opacity. Exports write this. */
+export const strandWidthCm = (u: number): number => ribbonWidthCm(u) * tipFade(u) * STRAND_WIDTH.opacity;

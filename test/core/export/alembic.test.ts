@@ -79,8 +79,9 @@ describe('Alembic export, read back byte by byte', () => {
     expect(h.basis).toEqual([0, 0, 3, 3]); // cubic, non-periodic, Catmull-Rom
     // the page's widths: the root's, and at the tip a fifth of it faded to 15 % (hair/strand-width.ts)
     const P = want.counts[0]!;
-    expect(h.width[0]).toBeCloseTo(STRAND_WIDTH.rootCm, 7);
-    expect(h.width[P - 1]).toBeCloseTo(STRAND_WIDTH.rootCm * STRAND_WIDTH.tipShare * STRAND_WIDTH.fadeTo, 7);
+    const W = STRAND_WIDTH;
+    expect(h.width[0]).toBeCloseTo(W.rootCm * W.opacity, 7);
+    expect(h.width[P - 1]).toBeCloseTo(W.rootCm * W.tipShare * W.fadeTo * W.opacity, 7);
     for (let j = 0; j < P; j++) expect(h.width[j]).toBeCloseTo(strandWidthCm(j / (P - 1)), 7);
     expect(h.groomWidth).toEqual(h.width);
     expect([...h.group]).toEqual([...want.clusterIndex]);

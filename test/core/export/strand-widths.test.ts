@@ -9,12 +9,13 @@ import { HAIR_FRAG, HAIR_VERT } from '../../../src/render/shaders.ts';
 import { handMadeExport } from '../../support/export-inputs.ts';
 
 describe('strand widths', () => {
-  it('taper from 0.04 cm at the root to a fifth over the outer half, and the tip fades to 15 %', () => {
-    expect(strandWidthCm(0)).toBe(0.04);
-    expect(strandWidthCm(0.45)).toBe(0.04);
+  it('taper from 0.04 cm at the root to a fifth over the outer half, the tip fades to 15 %, a fibre is 82 % opaque', () => {
+    expect(ribbonWidthCm(0)).toBe(0.04);
+    expect(strandWidthCm(0)).toBeCloseTo(0.04 * 0.82, 12);
+    expect(strandWidthCm(0.45)).toBeCloseTo(0.04 * 0.82, 12);
     expect(ribbonWidthCm(1)).toBeCloseTo(0.008, 12);
     expect(tipFade(0.82)).toBe(1);
-    expect(strandWidthCm(1)).toBeCloseTo(0.04 * 0.2 * 0.15, 12);
+    expect(strandWidthCm(1)).toBeCloseTo(0.04 * 0.2 * 0.15 * 0.82, 12);
     for (let u = 0; u < 1; u += 0.01) expect(strandWidthCm(u + 0.01)).toBeLessThanOrEqual(strandWidthCm(u));
   });
 
@@ -32,9 +33,10 @@ describe('strand widths', () => {
     }
   });
 
-  it('the shaders draw the same taper and tip fade', () => {
+  it('the shaders draw the same taper, tip fade and opacity', () => {
     const W = STRAND_WIDTH;
     expect(HAIR_VERT).toContain(`uWidth * (1.0 - ${1 - W.tipShare} * smoothstep(${W.taperFrom}, 1.0, u))`);
     expect(HAIR_FRAG).toContain(`float tip = 1.0 - ${1 - W.fadeTo} * smoothstep(${W.fadeFrom}, 1.0, u);`);
+    expect(HAIR_FRAG).toContain(`return clamp(${W.opacity} * coverage * tip * edge, 0.0, 1.0);`);
   });
 });
