@@ -5,7 +5,7 @@
 // mean colour (CIEDE2000, and CIE76 beside it). A scene is one call of compareWithBlender.
 import type { Page } from 'playwright-core';
 import { spawn, spawnSync } from 'node:child_process';
-import { existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { copyFileSync, existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import type { Harness } from './harness.ts';
@@ -256,6 +256,8 @@ export async function compareWithBlender(
       }),
     };
     writeFileSync(join(dir, 'spec.json'), JSON.stringify(spec));
+    if (process.env.BLENDER_KEEP)
+      for (const f of [`${name}.usda`, 'spec.json']) copyFileSync(join(dir, f), join(SHOTS, `${tag}-${f}`));
     const run = await runBlender(join(dir, 'spec.json'));
     const line = run.stdout.trim().split('\n').pop() ?? '';
     if (run.status !== 0 || !line.startsWith('{'))

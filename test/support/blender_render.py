@@ -208,6 +208,8 @@ for view in spec["views"]:
     for kind, holdout in (("full", False), ("hair", True)):
         head.is_holdout = holdout
         scene.cycles.use_denoising = spec.get("denoise", True) and not holdout
+        # the mask is the alpha, which only the camera's rays decide: no bounces needed for it
+        scene.cycles.max_bounces = 0 if holdout else 8
         scene.render.filepath = f"{spec['out']}/{view['name']}{'-hair' if holdout else ''}.png"
         t = time.time()
         bpy.ops.render.render(write_still=True)
