@@ -34,7 +34,7 @@ function inside(g: ClusterStrands): number {
 
 describe('long hair behind the ear', () => {
   const long = replaySession(
-    parseSessionLog(readFileSync(resolve(ROOT, 'test/fixtures/fill-long-hair.session.json'), 'utf8')),
+    parseSessionLog(readFileSync(resolve(ROOT, 'test/fixtures/long-hair.session.json'), 'utf8')),
   );
   const f = (long as unknown as { field: DistanceField }).field;
   it('keeps every point of every cluster strand out of the head (three pushes did not)', () => {
