@@ -6,7 +6,7 @@ import type { FillLayout, FillSource } from './fill.ts';
 import { type FillPart, layoutPart } from './fill-part.ts';
 import type { FillRoots } from './fill-roots.ts';
 import type { WorkerLike } from './pool.ts';
-import { type KeptRoots, keepRoots2, groupRoots2, type LayoutInput2 } from './fill2.ts';
+import { groupRoots2, type KeptRoots, keepRoots2, type LayoutInput2, splitRoots2 } from './fill2.ts';
 import type { FillKeptMessage, FillResultMessage } from './worker-core.ts';
 
 /** One share of a build: its groups (indices into layout.groups) and their strands. */
@@ -32,6 +32,21 @@ const sourceOf = (c: FillSource): FillSource => ({
   pins: c.pins,
   ...(c.strandLengths ? { strandLengths: c.strandLengths } : {}),
 });
+
+/** Per strand, what its neighbours, weights and end cost, in points' worth (version 2). */
+const STRAND_WORK = 4;
+
+/**
+ * About how long a group takes to shape: its points; with version 2's fades, each strand's
+ * share of the planned count n (a faded strand is that much shorter) and its own setup.
+ */
+function workOf(layout: FillLayout, g: FillLayout['groups'][number], n: number): number {
+  const fade = layout.fade;
+  if (!fade) return (g.end - g.start) * n;
+  let w = 0;
+  for (let r = g.start; r < g.end; r++) w += STRAND_WORK + fade[r]! * n;
+  return w;
+}
 
 export class FillPool {
   private readonly worker: WorkerLike;
@@ -59,7 +74,7 @@ export class FillPool {
   }
 
   /**
-   * Shapes every group of the layout: the worker takes the first groups, about half the points,
+   * Shapes every group of the layout: the worker takes the first groups, about half the work,
    * while `local` shapes the rest on this thread. The shares come back in the layout's order.
    */
   async shape(
@@ -71,14 +86,12 @@ export class FillPool {
   ): Promise<FillShare[]> {
     this.sendRoots(roots);
     const G = layout.groups.length;
+    const work = Float64Array.from(layout.groups, (g) => workOf(layout, g, pointsOf(g)));
     let total = 0;
-    for (const g of layout.groups) total += (g.end - g.start) * pointsOf(g);
+    for (let g = 0; g < G; g++) total += work[g]!;
     let split = 0,
       acc = 0;
-    while (split < G && acc < total / 2) {
-      const g = layout.groups[split++]!;
-      acc += (g.end - g.start) * pointsOf(g);
-    }
+    while (split < G && acc < total / 2) acc += work[split++]!;
     const theirs = layoutPart(layout, pointsOf, 0, split, true);
     const job = this.nextJob++;
     const reply = this.reply(job) as Promise<FillResultMessage>;
@@ -110,11 +123,12 @@ export class FillPool {
 
   /**
    * Fill version 2's layout on both cores: the worker keeps the growing roots of the pool's second
-   * half while this thread does the first; grouped here. The same layout as fillLayout2.
+   * half (by the work they take, splitRoots2) while this thread does the first; grouped here. The
+   * same layout as fillLayout2.
    */
   async layout2(input: LayoutInput2, roots: FillRoots, clusters: number): Promise<FillLayout> {
     this.sendRoots(roots);
-    const half = roots.count >> 1;
+    const half = splitRoots2(input, roots);
     const job = this.nextJob++;
     const reply = this.reply(job) as Promise<FillKeptMessage>;
     this.worker.post({

@@ -135,9 +135,22 @@ export interface KeptRoots {
   readonly fade: Float64Array;
 }
 
-/** Keeps the growing roots of pool[from, to) (any thread gives the same: the same pool and input). */
-export function keepRoots2(input: LayoutInput2, pool: FillRoots, from: number, to: number): KeptRoots {
-  const K = FILL_NEIGHBOURS;
+/** What the layout of any range of the pool reads: per cluster its root, radius, density and pin, and the candidate cells. */
+export interface Prepared2 {
+  readonly cl: {
+    cx: Float64Array;
+    cy: Float64Array;
+    cz: Float64Array;
+    rad: Float64Array;
+    cd: Float64Array;
+    pinned: Uint8Array;
+  };
+  readonly cells: ReturnType<typeof candidateCells> | null;
+  /** Roots ranked at or above this grow nowhere (too sparse beside the densest cluster). */
+  readonly limit: number;
+}
+
+export function prepare2(input: LayoutInput2, pool: FillRoots): Prepared2 {
   const C = input.clusters;
   const nc = C.length / 6;
   const cx = new Float64Array(nc),
@@ -158,13 +171,73 @@ export function keepRoots2(input: LayoutInput2, pool: FillRoots, from: number, t
     maxDensity = Math.max(maxDensity, cd[i]!);
     roots.push({ points: [[cx[i]!, cy[i]!, cz[i]!]] });
   }
-  if (pool.count === 0 || nc === 0 || !(to > from))
-    return { root: new Int32Array(0), nb: new Int32Array(0), w: new Float64Array(0), fade: new Float64Array(0) };
   // the candidate cells read only cluster roots: the same from these plain roots as from the style
-  const cells = candidateCells({ clusters: roots } as unknown as Hairstyle, pool, input.reach);
+  const cells =
+    pool.count === 0 || nc === 0
+      ? null
+      : candidateCells({ clusters: roots } as unknown as Hairstyle, pool, input.reach);
+  return { cl: { cx, cy, cz, rad, cd, pinned }, cells, limit: (input.density * maxDensity) / DEFAULT_DENSITY };
+}
+
+/**
+ * Where to split the pool so that [0, split) and [split, count) take about the same time to lay
+ * out: a root that may grow costs about as much as it has clusters within reach, one too sparse
+ * to grow next to nothing (the pool's order is spatial, so its halves by count can differ
+ * twofold). Read from every few roots, before any cell is made, so that a worker can start at
+ * once. Any split gives the same layout.
+ */
+export function splitRoots2(input: LayoutInput2, pool: FillRoots): number {
+  const C = input.clusters;
+  const nc = C.length / 6;
+  if (pool.count === 0 || nc === 0) return pool.count >> 1;
+  let maxDensity = 0;
+  for (let i = 0; i < nc; i++) maxDensity = Math.max(maxDensity, C[6 * i + 4]!);
   const limit = (input.density * maxDensity) / DEFAULT_DENSITY;
+  const R2 = input.reach * input.reach;
+  // about 200,000 root-to-cluster tests at most, every 16th root at least
+  const step = Math.max(16, Math.ceil((pool.count * nc) / 200_000));
+  const P = pool.positions,
+    ranks = pool.rank;
+  const work = new Float64Array(Math.ceil(pool.count / step));
+  let total = 0;
+  for (let t = 0, s = 0; t < pool.count; t += step, s++) {
+    let w = 0.2;
+    if (ranks[t]! < limit) {
+      w = 6;
+      const x = P[3 * t]!,
+        y = P[3 * t + 1]!,
+        z = P[3 * t + 2]!;
+      for (let i = 0; i < nc; i++) {
+        const ax = C[6 * i]! - x,
+          ay = C[6 * i + 1]! - y,
+          az = C[6 * i + 2]! - z;
+        if (ax * ax + ay * ay + az * az < R2) w++;
+      }
+    }
+    work[s] = w;
+    total += w;
+  }
+  let acc = 0;
+  for (let s = 0; s < work.length; s++) {
+    acc += work[s]!;
+    if (acc >= total / 2) return Math.min(pool.count, (s + 1) * step);
+  }
+  return pool.count >> 1;
+}
+
+/** Keeps the growing roots of pool[from, to) (any thread gives the same: the same pool and input). */
+export function keepRoots2(
+  input: LayoutInput2,
+  pool: FillRoots,
+  from: number,
+  to: number,
+  prep: Prepared2 = prepare2(input, pool),
+): KeptRoots {
+  const K = FILL_NEIGHBOURS;
+  if (!prep.cells || !(to > from))
+    return { root: new Int32Array(0), nb: new Int32Array(0), w: new Float64Array(0), fade: new Float64Array(0) };
   const kept = scratch2(to - from);
-  const n = assignRoots2(pool, from, to, cells, { cx, cy, cz, rad, cd, pinned }, input, limit, kept);
+  const n = assignRoots2(pool, from, to, prep.cells, prep.cl, input, prep.limit, kept);
   return {
     root: kept.root.slice(0, n),
     nb: kept.nb.slice(0, n * K),
