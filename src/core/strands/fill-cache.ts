@@ -57,6 +57,8 @@ export class FillCache {
   private entries = new Map<number, GroupEntry>();
   /** Marks of stale cluster indices while an update runs (kept to skip an allocation per edit). */
   private stale = new Uint8Array(0);
+  /** Version 2: marks of a group's strands with a stale neighbour, while an update runs. */
+  private only = new Uint8Array(0);
   /** Group ids (minus the nearest cluster's id) reshaped by the last update. */
   changed: readonly number[] = [];
   /** Strands reshaped by the last update. */
@@ -393,56 +395,39 @@ export class FillCache {
     const reals = old.reals!.slice();
     const colours = old.group.colours.slice();
     const hit = this.hitOf(layout);
-    const runs: number[] = [];
-    for (let q = g.start; q < g.end; ) {
-      if (!hit(q)) {
-        q++;
-        continue;
-      }
-      let e = q + 1;
-      while (e < g.end && hit(e)) e++;
-      runs.push(q, e);
-      q = e;
-    }
-    // shaped straight into a copy of the group at its point count; a strand that now needs more,
-    // or a group whose longest strand changed, is shaped whole
+    if (this.only.length < count) this.only = new Uint8Array(count);
+    const only = this.only;
+    for (let q = g.start; q < g.end; q++) only[q - g.start] = hit(q) ? 1 : 0;
+    // shaped straight into a copy of the group at its point count, in one call; a strand that now
+    // needs more, or a group whose longest strand changed, is shaped whole
     const n = old.group.pointsPerStrand;
     const positions = old.group.positions.slice();
     const table: (Sampled2 | undefined)[] = [];
-    const sample = this.sampler2(style);
-    let over = false;
-    for (let r = 0; r < runs.length; r += 2) {
-      const q = runs[r]!,
-        e = runs[r + 1]!,
-        at = q - g.start;
-      if (
-        shapeStrands2(
-          style.clusters,
-          pool,
-          layout,
-          q,
-          e,
-          n,
-          table,
-          sample,
-          this.field,
-          positions,
-          at * n * 3,
-          reals,
-          at,
-          colours,
-          at,
-        )
-      )
-        over = true;
-    }
+    const over = shapeStrands2(
+      style.clusters,
+      pool,
+      layout,
+      g.start,
+      g.end,
+      n,
+      table,
+      this.sampler2(style),
+      this.field,
+      positions,
+      0,
+      reals,
+      0,
+      colours,
+      0,
+      only,
+    );
     if (over || mostPoints(reals, 0, count) !== n) return this.shapeGroup2(style, pool, layout, g, cap);
-    for (let r = 0; r < runs.length; r += 2) {
-      const q = runs[r]!,
-        e = runs[r + 1]!;
-      packInPlace(positions, (q - g.start) * n * 3, n, reals, q - g.start, e - q, n);
-      this.reshaped += e - q;
-    }
+    // the reshaped strands' tails (each shaped at the group's stride already)
+    for (let i = 0; i < count; i++)
+      if (only[i] === 1) {
+        packInPlace(positions, i * n * 3, n, reals, i, 1, n);
+        this.reshaped++;
+      }
     return {
       group: { ...old.group, positions, colours },
       reals,

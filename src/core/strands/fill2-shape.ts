@@ -445,8 +445,9 @@ function spacing(sk: Float64Array, n: number, L: number, gathered: boolean, flat
 /**
  * Shapes the strands of layout roots [from, to) into `out`, strand i of the run at float
  * outAt + 3 cap i, each with as many points as its length needs (at most cap), their counts
- * into reals[realsAt + i] and their colours into colours from strand `colourAt` on. Returns
- * whether some strand needed more than cap (and was cut short).
+ * into reals[realsAt + i] and their colours into colours from strand `colourAt` on. With
+ * `only`, just the strands i with only[i] = 1 (an edit's stale ones: one call for a whole group,
+ * not one per run of them). Returns whether some strand needed more than cap (and was cut short).
  */
 export function shapeStrands2(
   cs: readonly FillSource[],
@@ -464,6 +465,7 @@ export function shapeStrands2(
   realsAt: number,
   colours: Float32Array,
   colourAt: number,
+  only?: Uint8Array,
 ): boolean {
   const inp = inputsOf(cs, pool, layout, sampled, sample);
   const flat = inp.flat;
@@ -500,6 +502,7 @@ export function shapeStrands2(
     idx = iBuf;
   const ROOT_IDS = inp.ROOTS;
   for (let q = from; q < to; q++) {
+    if (only && only[q - from] !== 1) continue;
     setup(inp, q);
     const cnt = SI[0]!,
       rx = ST[RX]!,
