@@ -14,7 +14,7 @@ import { fillDigest } from '../../support/fill-measure.ts';
 import { allScenes, head } from '../../support/fill-scenes.ts';
 import { scalpLocks } from '../../support/head-views.ts';
 
-// digests of fill version 2 as merged (90c8fb2)
+// digests of fill version 2 (90c8fb2; the varied head since e3fc34a split a step pushes left over 2.4 cm)
 const PINNED: Record<string, string> = {
   parting: 'a9a590601526539f2c9c1d12e7e0d65e1ed6046f8aaa62a3cb99973e8aebcbd7',
   'cut lock': '0f4a63979b3bfc8add54c38732c9e20c94d0e08f5c5edb9ee1d4ea291d3a243f',
@@ -24,9 +24,9 @@ const PINNED: Record<string, string> = {
   'ponytail (plan)': '25ca40d5d967646da78150d264ea065183bae70813977d7afe4e9f2588c4acde',
   mohawk: '4435e3817910f3c1ceb3086b65350f1c9e3e7a096e57b5d835fb1471eae9edfc',
   bench: 'e471b5b9e64caaef261c23acb82505ff18247e7c1849d96eaa916cc79cadc905',
-  varied: 'b09ae5b1430b45b7605a0bb968823039b0709e3bb2274ccfd04fd8c4c8ae078d',
+  varied: 'a282703ba3efb51b4b763a978bfba9eb457afe338fc308fe39405861c9f582bc',
   'bench-edits': '22d302b8b4ee962f352fba2efcdbdca7661bbae5d55b75a1d21659d774981e7a',
-  'varied-edits': '723365071ccfeb23f4dbcb4e2b4c4ac066f80acf1d37777f43d5a3ccd9ab404b',
+  'varied-edits': 'da2f44e9d8da8e4439ea6271e03dc1ba02bc4db1ac64520c0d3a1f8bea6e60bf',
 };
 
 /** The benchmark's head: 24 locks over the first head's scalp, some twisted, frizzy or strand cut. */
