@@ -2,8 +2,7 @@
 // exported by the page's USD button and rendered by Blender (Cycles) from the page's camera and
 // lights: in the front, side and back views the hair covers the same pixels (IoU >= 0.9) and has
 // the same mean colour (CIEDE2000 <= 10). The bob and the long hair were drawn with the pen in new
-// page sessions (fill version 2, e2e/fill-scenes.test.ts); the README's first bob keeps the
-// first fill. Skips only where Python cannot import bpy.
+// page sessions (fill version 2, e2e/fill-scenes.test.ts). Skips only where Python cannot import bpy.
 import { afterAll, beforeAll, expect, it } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
@@ -26,17 +25,14 @@ const log = (file: string) => parseSessionLog(readFileSync(resolve(import.meta.d
 
 /**
  * Each scene costs minutes (the page's pictures on SwiftShader, then Cycles on the CPU): the bob
- * drawn with fill version 2 runs always; BLENDER_COMPARE=all adds the README's first bob and the
- * long hair. The long hair does not hold yet: below the head the page's hair covers less than
- * the file's strands do (docs/rendering.md).
+ * drawn with fill version 2 runs always; BLENDER_COMPARE=all adds the long hair, which does not
+ * hold yet: below the head the page's hair covers less than the file's strands do
+ * (docs/rendering.md). Work from before fill version 2 keeps its files' first, narrower widths.
  */
 const SCENES = [
   { name: 'bob-fill2', what: 'the bob drawn with fill version 2', file: 'test/fixtures/bob-fill2.session.json' },
   ...(process.env.BLENDER_COMPARE === 'all'
-    ? [
-        { name: 'long-hair', what: 'the long hair (fill version 2)', file: 'test/fixtures/long-hair.session.json' },
-        { name: 'bob', what: "the README's bob (the first fill)", file: 'test/fixtures/bob.session.json' },
-      ]
+    ? [{ name: 'long-hair', what: 'the long hair (fill version 2)', file: 'test/fixtures/long-hair.session.json' }]
     : []),
 ];
 

@@ -10,6 +10,7 @@ import { type CurveBlock, type CurveBlocks, curveBlocks, GUIDE_WIDTH_CM, strandW
 import type { ByteParts } from './ogawa.ts';
 import type { SeekableSink } from './sink.ts';
 import type { ExportInput } from './usd.ts';
+import { pageWidthsOf } from '../profile/profile.ts';
 
 /** Alembic's curve type codes written in curveBasisAndType: cubic, non-periodic, Catmull-Rom. */
 const CUBIC = 0,
@@ -80,8 +81,8 @@ function bounds(curves: CurveBlocks): Float64Array {
 }
 
 /** Widths along one curve of n points: strands taper from root to tip; guides keep one width. */
-function widthRow(n: number, guides: boolean): Float32Array {
-  return guides ? new Float32Array(n).fill(GUIDE_WIDTH_CM) : Float32Array.from(strandWidths(n));
+function widthRow(n: number, guides: boolean, pageWidths: boolean): Float32Array {
+  return guides ? new Float32Array(n).fill(GUIDE_WIDTH_CM) : Float32Array.from(strandWidths(n, pageWidths));
 }
 
 /** Each curve's value repeated for a block: `row` once per curve. */
@@ -91,13 +92,13 @@ function repeated(row: ArrayLike<number>, times: number, make: (n: number) => Fl
   return out;
 }
 
-function curvesObject(name: string, curves: CurveBlocks, guides: boolean): AbcObject {
+function curvesObject(name: string, curves: CurveBlocks, guides: boolean, pageWidths: boolean): AbcObject {
   const f32 = (n: number) => new Float32Array(n),
     i32 = (n: number) => new Int32Array(n);
   const rows = new Map<number, Float32Array>();
   const rowOf = (n: number): Float32Array => {
     let r = rows.get(n);
-    if (!r) rows.set(n, (r = widthRow(n, guides)));
+    if (!r) rows.set(n, (r = widthRow(n, guides, pageWidths)));
     return r;
   };
   const vertexBytes = (b: CurveBlock) => b.curves * b.pointsPerCurve * 4;
@@ -187,11 +188,11 @@ function archiveOf(input: ExportInput): { top: AbcObject; meta: MetaData; size: 
       const strands = curveBlocks(style, 'strands', input.strands);
       nStrands = strands.curveCount;
       size += strands.pointCount * 24 + nStrands * 24;
-      objects.push(curvesObject('hair', strands, false));
+      objects.push(curvesObject('hair', strands, false, pageWidthsOf(style.fill)));
     }
     const guides = curveBlocks(style, 'guides');
     size += guides.pointCount * 24 + guides.curveCount * 24;
-    objects.push(curvesObject('guides', guides, true));
+    objects.push(curvesObject('guides', guides, true, false));
   }
   const description =
     mode === 'strands'

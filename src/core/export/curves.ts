@@ -19,13 +19,26 @@ export interface CurveSet {
 
 /** Guides have one width, cm; strands are as wide as the page draws them (strandWidths). */
 export const GUIDE_WIDTH_CM = 0.05;
-/** The widest a strand gets (its root), cm: what extents are padded by. */
-export const STRAND_ROOT_WIDTH_CM = strandWidthCm(0);
+/**
+ * The widths files of hairstyles made before fill version 2 carry (cm, root to tip, linear):
+ * a fifth of what the page draws, so Blender renders them sparse; their files keep their bytes.
+ */
+export const FIRST_ROOT_WIDTH_CM = 0.008;
+export const FIRST_TIP_WIDTH_CM = 0.003;
 
-/** Widths (cm) at the n points of a strand, root to tip: what the page covers there. */
-export function strandWidths(n: number): Float64Array {
+/** The widest a strand gets (its root), cm: what extents are padded by. */
+export const strandRootWidth = (pageWidths: boolean): number => (pageWidths ? strandWidthCm(0) : FIRST_ROOT_WIDTH_CM);
+
+/**
+ * Widths (cm) at the n points of a strand, root to tip: what the page covers there
+ * (`pageWidths`, hair made since fill version 2), or the first files' linear taper.
+ */
+export function strandWidths(n: number, pageWidths: boolean): Float64Array {
   const row = new Float64Array(n);
-  for (let j = 0; j < n; j++) row[j] = strandWidthCm(j / Math.max(1, n - 1));
+  for (let j = 0; j < n; j++)
+    row[j] = pageWidths
+      ? strandWidthCm(j / Math.max(1, n - 1))
+      : FIRST_ROOT_WIDTH_CM + ((FIRST_TIP_WIDTH_CM - FIRST_ROOT_WIDTH_CM) * j) / Math.max(1, n - 1);
   return row;
 }
 

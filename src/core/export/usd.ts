@@ -25,10 +25,11 @@ import {
   type CurveMode,
   curveBlocks,
   GUIDE_WIDTH_CM,
-  STRAND_ROOT_WIDTH_CM,
+  strandRootWidth,
   strandWidths,
 } from './curves.ts';
 import type { ByteSink } from './sink.ts';
+import { pageWidthsOf } from '../profile/profile.ts';
 
 export interface ExportInput {
   readonly style: Hairstyle;
@@ -256,6 +257,7 @@ function writeUsd(input: ExportInput, curves: CurveBlocks, w: ByteWriter): void 
 
   if (curves.curveCount > 0) {
     const guides = mode === 'guides';
+    const pageWidths = pageWidthsOf(input.style.fill);
     const blocks = curves.blocks;
     w.text(`\n    def BasisCurves "${guides ? 'guides' : 'hair'}"\n    {\n`);
     w.text(
@@ -264,7 +266,7 @@ function writeUsd(input: ExportInput, curves: CurveBlocks, w: ByteWriter): void 
     writeExtent(
       w,
       blocks.map((b) => b.points),
-      guides ? GUIDE_WIDTH_CM / 2 : STRAND_ROOT_WIDTH_CM / 2,
+      guides ? GUIDE_WIDTH_CM / 2 : strandRootWidth(pageWidths) / 2,
       '        ',
     );
     w.text('        int[] curveVertexCounts = ');
@@ -289,7 +291,7 @@ function writeUsd(input: ExportInput, curves: CurveBlocks, w: ByteWriter): void 
       let row = rows.get(n);
       if (!row) {
         const r = new ByteWriter(n * 8);
-        const widths = guides ? new Float64Array(n).fill(GUIDE_WIDTH_CM) : strandWidths(n);
+        const widths = guides ? new Float64Array(n).fill(GUIDE_WIDTH_CM) : strandWidths(n, pageWidths);
         for (let j = 0; j < n; j++) {
           if (j) r.byte(44).byte(32);
           r.num(widths[j]!);

@@ -64,6 +64,12 @@ export const fillShapingOf = (fill: FillSetting | undefined): FillShaping =>
  */
 export const keepsHairOutOf = (fill: FillSetting | undefined): boolean => fill?.version === 2;
 
+/**
+ * Whether strand files carry the widths the page covers (src/core/hair/strand-width.ts): hair made
+ * with fill version 2; older hairstyles' files keep their bytes (a fifth as wide).
+ */
+export const pageWidthsOf = (fill: FillSetting | undefined): boolean => fill?.version === 2;
+
 /** A fill's fade (cm), or null where the fill does not fade (the first shaping, or no fill). */
 export const fillFadeOf = (fill: FillSetting | undefined): number | null =>
   fill?.version === 2 ? (fill.fade ?? NEW_FILL.fade!) : null;

@@ -10,8 +10,14 @@ import { strandCount } from '../../../src/core/hair/cluster.ts';
 import type { Hairstyle } from '../../../src/core/hair/hairstyle.ts';
 import { sampleHairstyle } from '../../../src/core/hair/sample-style.ts';
 import { exportAbc } from '../../../src/core/export/alembic.ts';
-import { collectCurves, GUIDE_WIDTH_CM } from '../../../src/core/export/curves.ts';
-import { STRAND_WIDTH, strandWidthCm } from '../../../src/core/hair/strand-width.ts';
+import {
+  collectCurves,
+  FIRST_ROOT_WIDTH_CM,
+  FIRST_TIP_WIDTH_CM,
+  GUIDE_WIDTH_CM,
+} from '../../../src/core/export/curves.ts';
+import { strandWidthCm } from '../../../src/core/hair/strand-width.ts';
+import { NEW_FILL } from '../../../src/core/profile/profile.ts';
 import { hairStrands } from '../../../src/core/scene/hair-scene.ts';
 import { defaultSurface } from '../../../src/core/surface/default-heads.ts';
 import { prop, type ReadObject, readAbc, values } from '../../support/abc-read.ts';
@@ -77,12 +83,15 @@ describe('Alembic export, read back byte by byte', () => {
     expect([...h.counts]).toEqual([...want.counts]);
     expect(h.P).toEqual(want.points);
     expect(h.basis).toEqual([0, 0, 3, 3]); // cubic, non-periodic, Catmull-Rom
-    // the page's widths: the root's, and at the tip a fifth of it faded to 15 % (hair/strand-width.ts)
-    const P = want.counts[0]!;
-    const W = STRAND_WIDTH;
-    expect(h.width[0]).toBeCloseTo(W.rootCm * W.opacity, 7);
-    expect(h.width[P - 1]).toBeCloseTo(W.rootCm * W.tipShare * W.fadeTo * W.opacity, 7);
-    for (let j = 0; j < P; j++) expect(h.width[j]).toBeCloseTo(strandWidthCm(j / (P - 1)), 7);
+    // a hairstyle from before fill version 2: the first files' widths
+    expect(h.width[0]).toBeCloseTo(FIRST_ROOT_WIDTH_CM, 7);
+    expect(h.width[6]).toBeCloseTo(FIRST_TIP_WIDTH_CM, 7);
+    // made with fill version 2: the widths the page's strands cover, point by point
+    const made = { ...style12, fill: { ...NEW_FILL, on: false } };
+    const v2 = curvesOf(
+      child(readAbc(exportAbc({ style: made, mesh, mode: 'strands', strands: strands12 })).top, 'hair'),
+    );
+    for (let j = 0; j < 7; j++) expect(v2.width[j]).toBeCloseTo(strandWidthCm(j / 6), 7);
     expect(h.groomWidth).toEqual(h.width);
     expect([...h.group]).toEqual([...want.clusterIndex]);
     expect(h.guide).toBeNull();

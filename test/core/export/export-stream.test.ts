@@ -37,11 +37,7 @@ function streamed(kind: Kind, input: Parameters<typeof exportUsd>[0], spill?: nu
 // files with curves, which gained each curve's rootPosition and, on guides, the clusters' parameters
 // (taken from the whole-file writer that added them). USD files since carry our custom properties
 // (the cluster record and the hairstyle's settings, issue 21): they are the bytes below with those
-// lines added, and nothing else changed. Strand files since carry the page's widths (issue 21:
-// hair/strand-width.ts): their USD and Alembic digests below are the new writer's; against the
-// old ones only the widths (and the USD extent, padded by the root width) differ. They are also
-// 82 % of the page's ribbon, as opaque as the page draws a fibre: with that factor at 1 the writer
-// gives the digests these had before, byte for byte.
+// lines added, and nothing else changed.
 const BEFORE: Record<string, string> = {
   '0/strands/usd': '3b78a12197a1c54f00194aa8831c866a71c925c3748b5b93056d68da10041b83',
   '0/strands/obj': '43991c480a0de21f6887407fa38f9df70bc5d3c5102bcac3fd91c825f159a8b0',
@@ -51,18 +47,18 @@ const BEFORE: Record<string, string> = {
   '0/guides/obj': 'ab055702a72f5914bc331b217ae558bfc8db7fe692e30e33b26ffc66edf564fe',
   '0/guides/obj-m': 'af137dd7a7cc44a0390a5b8b3cfbb79dde3812408a02e9da013367d801d2b596',
   '0/guides/abc': 'c124b7d30e933d4db0011f99ae4a723e8bc6aa476018e1f0ec6c06e320812147',
-  '1/strands/usd': '73c38a9b7484bfcdbfd813c3724b5e9976111c0594f53cef9c6964325c9ae106',
+  '1/strands/usd': '9761a042cacab4ba704d604cfee0df177fb9f53496e888918334da183d04cb6d',
   '1/strands/obj': 'ff3336d96f601105e211e4e4c7a5546eb1ceb79ae197c7fbe95ecdfefc96d15b',
   '1/strands/obj-m': 'f0e19ec3ce33a8d0de785035666d4cd6e6c5a26dd49a279c466aae749525a0de',
-  '1/strands/abc': 'bf50414ed740ef260e9f682c2cae274563a18213aaf93f0fc8d7d226c0954c29',
+  '1/strands/abc': '166f5837ffe623dc880ab9a03d4db6c59883f50237c2870d357af55e35c6da30',
   '1/guides/usd': '3db7822c45056d0c2f5abf8089fbdba91c21ec88de5a5fe84503ebe9284ad402',
   '1/guides/obj': '8cc57888ad6c3f56c130aaffba47c11cb9c5bb8689c040cb5f8eb4558295d8bd',
   '1/guides/obj-m': 'e676688eee2b123b2feddb03e8d0beeee105108ec50b8ac8b4166daf7f9245e9',
   '1/guides/abc': 'c93e2cb04520e533f0c28a99da8dca520e7ebfb321b36f9630b63a628894d69e',
-  '9/strands/usd': '45b462a4ec83cf3272c9e9944ada38dff0a89030eabafb49ecc0bd7572a36fdc',
+  '9/strands/usd': '96b4648eeb2a2f3f27f212750a3bdcbd6172cbb38e78bd0d896d3302604ede84',
   '9/strands/obj': 'ef7ca50a96cf35e7a7ddad7bad966be2dad449511ab7f4aa8f9454725ef92ef7',
   '9/strands/obj-m': 'eedd4256bcf39726f52124d19503aaf99bd1ca7b3cf6da2de88f91a240493d1f',
-  '9/strands/abc': '283bf9e4213f624e8eb387bcf3dadaad88df8f45149a56ec335662442db33007',
+  '9/strands/abc': 'b6c61e0c62e54e4cf7ddf48f0caab39010b52fb48e568373953f89f39fe3735f',
   '9/guides/usd': 'f7930aabf487d90df326ccbf19e1f8a9999dfeba69c2c5b519c1059bf5fce492',
   '9/guides/obj': '25c531808e5245d53ff2a3472188d40e243818b4892d56cd139b5221e1811e8c',
   '9/guides/obj-m': 'c8daaf4b3a9ef2afcb87e23dda3d6caf6ab5c6c7549b4367c0e5a307b6014633',
