@@ -192,7 +192,8 @@ describe.skipIf(!existsSync(HEADS))('the two real heads', () => {
       // and the autosave brings it back after a reload
       await page.evaluate(() => (window as any).hairsketch.autosave.flush());
       const before = await clustersJson(page);
-      await page.reload();
+      // the page rebuilds the mesh's field before its load event; ready() is what says it is back
+      await page.reload({ waitUntil: 'domcontentloaded' });
       await ready(page);
       expect(await page.evaluate(() => (window as any).hairsketch.resumed)).toBe('resumed');
       expect(await clusterCount(page)).toBe(n);
