@@ -4,7 +4,7 @@
 import type { Colour, Hairstyle } from '../hair/hairstyle.ts';
 import { DEFAULT_FILL, emptyHairstyle } from '../hair/hairstyle.ts';
 import type { MirrorPlane } from '../hair/mirror.ts';
-import { fillFadeOf, fillWithFade, type Profile, type SessionSettings } from '../profile/profile.ts';
+import { fillFadeOf, fillShapingOf, fillWithFade, type Profile, type SessionSettings } from '../profile/profile.ts';
 import type { Level } from '../sketch/pressure.ts';
 import type { TriMesh } from '../surface/mesh.ts';
 import type { CommandTarget } from './commands.ts';
@@ -103,7 +103,7 @@ export class SessionState implements CommandTarget {
   setFillFade(fade: number): void {
     this.host.cancel();
     const s = this.committed;
-    if (s.fill?.version === 2 && fillFadeOf(s.fill) === fade) return;
+    if (fillShapingOf(s.fill) === 'head-space' && fillFadeOf(s.fill) === fade) return;
     this.history.push({ ...s, fill: fillWithFade(s.fill, fade) });
   }
   get fillFade(): number | null {
