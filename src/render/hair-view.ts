@@ -121,6 +121,7 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
   const depthScene = new THREE.Scene();
   const opacityScene = new THREE.Scene();
   const occluderScene = new THREE.Scene();
+  const revealScene = new THREE.Scene();
   const camera = new THREE.PerspectiveCamera(35, 1, 1, 500);
   const lookTarget = new THREE.Vector3();
   const lighting = new Lighting(floatBlend);
@@ -128,7 +129,7 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
   const hair = new StrandLayer(
     renderer,
     lighting,
-    { colour: hairScene, depth: depthScene, opacity: opacityScene },
+    { colour: hairScene, reveal: revealScene, depth: depthScene, opacity: opacityScene },
     head.centre,
     maxTexture,
     samples,
@@ -408,7 +409,7 @@ export function createHairView(canvas: HTMLCanvasElement): HairViewDebug {
     renderer.setClearColor(target ? BACKGROUND_ENCODED : BACKGROUND, transparent ? 0 : 1);
     renderer.clear(true, true, false);
     renderer.render(holdout ? occluderScene : headScene, cam);
-    if (hair.oit) oit.render(renderer, target, width, height, occluderScene, hairScene, cam);
+    if (hair.oit) oit.render(renderer, target, width, height, occluderScene, revealScene, hairScene, cam);
     else renderer.render(hairScene, cam);
     if (!clean) renderer.render(overlayScene, cam);
     renderer.setClearColor(BACKGROUND, 1);

@@ -47,7 +47,9 @@ export class OitPass {
 
   /**
    * Draws `hair` over what `out` holds: `occluders` (depth only) hide the hair behind them.
-   * The camera's viewport is the whole of `out` (width x height px).
+   * `coverage` first adds every strand's alpha to the revealage (against the occluders alone),
+   * then `hair` (its depth prepass and colour) the front layer's colour: the hair covers what all
+   * of it covers, in the colour of what is seen first. The camera's viewport is the whole of `out`.
    */
   render(
     renderer: THREE.WebGLRenderer,
@@ -55,6 +57,7 @@ export class OitPass {
     width: number,
     height: number,
     occluders: THREE.Scene,
+    coverage: THREE.Scene,
     hair: THREE.Scene,
     camera: THREE.Camera,
   ): void {
@@ -66,6 +69,7 @@ export class OitPass {
     renderer.setClearColor(0x000000, 1);
     renderer.clear(true, true, false);
     renderer.render(occluders, camera);
+    renderer.render(coverage, camera);
     renderer.render(hair, camera);
     renderer.setRenderTarget(out);
     renderer.setClearColor(clear, alpha);

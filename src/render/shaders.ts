@@ -309,6 +309,13 @@ vec3 marschner(vec3 T, vec3 V, vec3 L, vec3 base, float shift) {
 }
 
 void main() {
+#ifdef REVEAL
+  // The coverage pass of OIT: every strand in front of the head takes its share of the pixel
+  // (revealage only), so hair seen through the gaps of the front layer covers what it covers.
+  accum = vec4(0.0, 0.0, 0.0, hairAlpha(vCoverage, vU, vSide, vHalfPx) * uOpacity);
+  revealWeight = vec4(0.0);
+  return;
+#endif
   uint id = uint(vStrand) * 2654435761u + uint(uSeed);
   float r1 = hash01(id), r2 = hash01(id ^ 0x9e3779b9u), r3 = hash01(id + 0x68bc21ebu);
   // Per strand: a little lighter or darker, warmer or cooler, averaging to the chosen colour.
@@ -344,7 +351,8 @@ void main() {
   float a = hairAlpha(vCoverage, vU, vSide, vHalfPx) * uOpacity;
   float d = max(0.0, length(uEye - vWorld) - uNearCm);
   float w = 8.0 * a * max(exp(-2.0 * d), 1e-3);
-  accum = vec4(col * w, a);
+  // the colour of the front layer; the coverage pass (REVEAL) has counted every strand's alpha
+  accum = vec4(col * w, 0.0);
   revealWeight = vec4(w, 0.0, 0.0, 0.0);
 #else
   // Opaque ribbons at their true width (never under uMinPx): MSAA samples give the coverage,

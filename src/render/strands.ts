@@ -32,6 +32,7 @@ interface ClusterGpu {
   colourMesh: THREE.Mesh;
   /** Depth-only pass before blended (level 3) hair, so each pixel blends only the nearest strand. */
   prepassMesh: THREE.Mesh;
+  revealMesh: THREE.Mesh;
   depthMesh: THREE.Mesh;
   opacityMesh: THREE.Mesh;
   materials: THREE.RawShaderMaterial[];
@@ -59,6 +60,8 @@ function ribbonGeometry(P: number): THREE.InstancedBufferGeometry {
 
 export interface StrandScenes {
   colour: THREE.Scene;
+  /** OIT's coverage pass: every strand's alpha, depth-tested against the head alone. */
+  reveal: THREE.Scene;
   depth: THREE.Scene;
   opacity: THREE.Scene;
 }
@@ -240,7 +243,9 @@ export class StrandLayer {
     for (const c of this.clusters.values()) {
       this.applyBlend(c.colourMaterial);
       this.applyBlend(c.materials[1]!, true);
+      this.applyBlend(c.materials[4]!);
       c.prepassMesh.visible = this.prepassShown(c.colourMesh.visible);
+      c.revealMesh.visible = c.colourMesh.visible;
     }
   }
 
@@ -311,9 +316,10 @@ export class StrandLayer {
       return;
     }
     if (this.oit) {
+      const reveal = m.userData.reveal === true;
       // accum.rgb adds colour x weight, accum.a keeps the product of (1 - alpha); the second
       // target adds the weights in its red channel. One blend state serves both targets.
-      m.defines = { OIT: '' };
+      m.defines = reveal ? { OIT: '', REVEAL: '' } : { OIT: '' };
       m.transparent = true;
       m.depthWrite = false;
       m.blending = THREE.CustomBlending;
@@ -355,6 +361,9 @@ export class StrandLayer {
       colorWrite: false,
     });
     this.applyBlend(prepassMaterial, true);
+    const revealMaterial = raw({ fragmentShader: HAIR_FRAG, uniforms: colourMaterial.uniforms });
+    revealMaterial.userData.reveal = true;
+    this.applyBlend(revealMaterial);
     const depthMaterial = raw({ fragmentShader: DEPTH_FRAG, uniforms: { ...this.lightUniforms, ...own } });
     const opacityMaterial = raw({
       fragmentShader: OPACITY_FRAG,
@@ -369,7 +378,7 @@ export class StrandLayer {
       sc.add(mesh);
       return mesh;
     };
-    const { colour, depth, opacity } = this.scenes;
+    const { colour, reveal, depth, opacity } = this.scenes;
     const c: ClusterGpu = {
       strands: cs,
       P: 2,
@@ -378,9 +387,10 @@ export class StrandLayer {
       geometry,
       colourMesh: mk(colourMaterial, colour),
       prepassMesh: mk(prepassMaterial, colour),
+      revealMesh: mk(revealMaterial, reveal),
       depthMesh: mk(depthMaterial, depth),
       opacityMesh: mk(opacityMaterial, opacity),
-      materials: [colourMaterial, prepassMaterial, depthMaterial, opacityMaterial],
+      materials: [colourMaterial, prepassMaterial, depthMaterial, opacityMaterial, revealMaterial],
       colourMaterial,
       points,
       pointsPerStrand,
@@ -391,7 +401,7 @@ export class StrandLayer {
   }
 
   private drop(c: ClusterGpu): void {
-    for (const m of [c.colourMesh, c.prepassMesh, c.depthMesh, c.opacityMesh]) m.removeFromParent();
+    for (const m of [c.colourMesh, c.prepassMesh, c.revealMesh, c.depthMesh, c.opacityMesh]) m.removeFromParent();
     c.geometry.dispose();
     c.texture?.dispose();
     for (const m of c.materials) m.dispose();
@@ -406,14 +416,19 @@ export class StrandLayer {
     if (P !== c.P) {
       c.geometry.dispose();
       c.geometry = ribbonGeometry(P);
-      c.colourMesh.geometry = c.prepassMesh.geometry = c.depthMesh.geometry = c.opacityMesh.geometry = c.geometry;
+      c.colourMesh.geometry =
+        c.prepassMesh.geometry =
+        c.revealMesh.geometry =
+        c.depthMesh.geometry =
+        c.opacityMesh.geometry =
+          c.geometry;
       c.P = P;
     }
     c.pointsPerStrand.value = P;
     c.geometry.instanceCount = this.drawn(rows);
     c.geometry.setDrawRange(0, 6 * Math.max(0, P - 1) * this.shared.uSub.value);
     const visible = rows > 0;
-    c.colourMesh.visible = c.depthMesh.visible = c.opacityMesh.visible = visible;
+    c.colourMesh.visible = c.revealMesh.visible = c.depthMesh.visible = c.opacityMesh.visible = visible;
     c.prepassMesh.visible = this.prepassShown(visible);
     if (!visible) {
       c.bounds = emptyBounds();
