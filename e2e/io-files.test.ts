@@ -101,7 +101,8 @@ describe('opening files', () => {
     await page.waitForFunction(() => (window as any).hairsketch.files.message?.text.startsWith('Opened'));
     expect(await clustersJson(page)).toBe(before);
 
-    const png = page.waitForEvent('download');
+    // a picture of the full hair at its default size takes SwiftShader a while on a busy machine
+    const png = page.waitForEvent('download', { timeout: 180_000 });
     await page.click('#btn-export-png');
     expect((await png).suggestedFilename()).toBe('hairstyle.png');
     const usd = page.waitForEvent('download');
