@@ -24,16 +24,13 @@ afterAll(async () => {
 const log = (file: string) => parseSessionLog(readFileSync(resolve(import.meta.dirname, '..', file), 'utf8'));
 
 /**
- * Each scene costs minutes (the page's pictures on SwiftShader, then Cycles on the CPU): the bob
- * drawn with fill version 2 runs always; BLENDER_COMPARE=all adds the long hair, which does not
- * hold yet: below the head the page's hair covers less than the file's strands do
- * (docs/rendering.md). Work from before fill version 2 keeps its files' first, narrower widths.
+ * Each scene costs minutes (the page's pictures on SwiftShader, then Cycles on the CPU): 8 to 10
+ * each on a busy 2-core machine. Work from before fill version 2 keeps its files' first,
+ * narrower widths and is not compared.
  */
 const SCENES = [
   { name: 'bob-fill2', what: 'the bob drawn with fill version 2', file: 'test/fixtures/bob-fill2.session.json' },
-  ...(process.env.BLENDER_COMPARE === 'all'
-    ? [{ name: 'long-hair', what: 'the long hair (fill version 2)', file: 'test/fixtures/long-hair.session.json' }]
-    : []),
+  { name: 'long-hair', what: 'the long hair (fill version 2)', file: 'test/fixtures/long-hair.session.json' },
 ];
 
 for (const scene of SCENES)
@@ -48,5 +45,5 @@ for (const scene of SCENES)
         expect(v.deltaE2000, `${v.view}: mean hair colour`).toBeLessThanOrEqual(10);
       }
     },
-    600_000,
+    1_500_000,
   );
