@@ -2,7 +2,7 @@
 // of their clusters, so each distinct cluster object is written once and steps list indices.
 // Reading it back shares them again, so unchanged clusters stay the same objects (the strand
 // cache and the GPU upload rely on that identity).
-import { z } from 'zod';
+import { z } from '../math/schema.ts';
 import type { Cluster } from '../hair/cluster.ts';
 import type { Hairstyle, SurfaceRef } from '../hair/hairstyle.ts';
 import { clusterFromData, clusterSchema, overBudget, oversizedClusters } from '../hair/cluster-schema.ts';

@@ -2,7 +2,7 @@
 // Numbers are written by JSON.stringify (shortest text that parses back to the same double),
 // and -0 as "-0" (JSON.stringify would write 0), so a loaded hairstyle is bit-exact. Mesh buffers are base64
 // of little-endian Float32/Uint32 arrays: exact as well, and a third of the size of number lists.
-import { z } from 'zod';
+import { z } from '../math/schema.ts';
 import type { Cluster, Colour } from '../hair/cluster.ts';
 import {
   clusterFields,

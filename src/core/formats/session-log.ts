@@ -1,7 +1,7 @@
 // The session log: everything a person fed the engine, in order, as versioned JSON. Replaying a
 // log through a fresh engine (in the browser or with `hairsketch replay`) rebuilds the same
 // hairstyle exactly; it is how tests and bug reports reproduce a sketch.
-import { z } from 'zod';
+import { z } from '../math/schema.ts';
 import { makeCluster } from '../hair/cluster.ts';
 import { clusterSchema, MAX_CLUSTER_ID, overBudget, oversizedClusters } from '../hair/cluster-schema.ts';
 import type { Hairstyle } from '../hair/hairstyle.ts';

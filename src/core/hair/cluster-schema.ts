@@ -3,7 +3,7 @@
 // and the field list (`CLUSTER_FIELDS`) drives saving and the copy sent to strand workers.
 // A new per-cluster parameter goes into the Cluster type, this schema, makeCluster's default,
 // and the code that uses it.
-import { z } from 'zod';
+import { z } from '../math/schema.ts';
 import { type Cluster, MAX_RADIUS_CM, MAX_TWIST_DEG, MIN_RADIUS_CM, strandCount } from './cluster.ts';
 import { MAX_CLUSTERS, MAX_CONTROL_POINTS, MAX_COORDINATE_CM, MAX_STRANDS } from './constants.ts';
 import type { Hairstyle } from './hairstyle.ts';

@@ -5,7 +5,7 @@
 // else in hairsketch reads a version number, it asks the profile. A new behaviour is one entry
 // in VERSIONED, one line in profileOf and the field it adds to Profile. (A new tool is none of
 // these: the log records how many tools there were.)
-import { z } from 'zod';
+import { z } from '../math/schema.ts';
 import { DEFAULT_FILL, type FillSetting, type SurfaceRef } from '../hair/hairstyle.ts';
 import type { HeadName } from '../surface/default-heads.ts';
 
