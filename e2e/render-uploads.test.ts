@@ -71,9 +71,9 @@ it('an edit near 100,000 strands uploads only the edited cluster', async () => {
   expect(r.thinned.uploadBytes - r.edit.uploadBytes).toBe(256 * 12 * 16);
   expect(r.removed.uploads - r.thinned.uploads).toBe(0);
   expect(r.removed.clusters).toBe(195);
-  // Two draws per cluster, the depth prepass and the blended pass of the transparency (and the
-  // pin markers, when there are pins): never more than that.
-  expect(r.removed.drawCalls).toBeLessThanOrEqual(2 * 195 + 1);
+  // Three draws per cluster, the coverage pass, the depth prepass and the blended pass of the
+  // transparency (and the pin markers, when there are pins): never more than that.
+  expect(r.removed.drawCalls).toBeLessThanOrEqual(3 * 195 + 1);
   await page.close();
 });
 
