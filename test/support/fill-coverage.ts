@@ -23,7 +23,15 @@ export function allRoots(style: Hairstyle, fill: ReadonlyMap<number, FillGroup>,
 }
 
 /** Share of `samples` area-spread scalp points (weight >= 0.5) with a root closer than `within` cm. */
-export function scalpCoverage(mesh: TriMesh, roots: readonly number[], samples = 2000, within = 0.3, seed = 7): number {
+export function scalpCoverage(
+  mesh: TriMesh,
+  roots: readonly number[],
+  samples = 2000,
+  within = 0.3,
+  seed = 7,
+  /** Only scalp points at or above this height count. */
+  minY = -Infinity,
+): number {
   const cell = within;
   const grid = new Map<string, number[]>();
   const key = (x: number, y: number, z: number): string =>
@@ -56,8 +64,10 @@ export function scalpCoverage(mesh: TriMesh, roots: readonly number[], samples =
   }
   const rng = createRandom(seed);
   let hit = 0,
-    n = 0;
-  while (n < samples) {
+    n = 0,
+    tries = 0;
+  // (a bound on the tries: a height above the whole scalp finds no point)
+  while (n < samples && tries++ < samples * 200) {
     const target = rng.next() * total;
     let lo = 0,
       hi = nt - 1;
@@ -81,6 +91,7 @@ export function scalpCoverage(mesh: TriMesh, roots: readonly number[], samples =
       number,
       number,
     ];
+    if (p[1] < minY) continue;
     n++;
     const [cx, cy, cz] = p.map((v) => Math.floor(v / cell));
     let found = false;
@@ -94,5 +105,5 @@ export function scalpCoverage(mesh: TriMesh, roots: readonly number[], samples =
             }
     if (found) hit++;
   }
-  return hit / n;
+  return n > 0 ? hit / n : 0;
 }
