@@ -7,7 +7,7 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { startHarness, type Harness } from './harness.ts';
-import { openToolPage, type ToolPage } from './tools-page.ts';
+import { headUnder, openToolPage, type ToolPage } from './tools-page.ts';
 import { settle } from './sketch-pen.ts';
 import { cutStroke } from './tools-bob-plan.ts';
 import { type Scene, type SceneStep, SCENES } from './fill-scenes-plan.ts';
@@ -76,20 +76,7 @@ async function play(tp: ToolPage, step: SceneStep): Promise<void> {
   }
   if ('implant' in step) {
     const [first, ...rest] = step.implant;
-    // the head under the first point as this view sees it (nudged towards the head's middle
-    // where the point lies just outside its outline)
-    const root: Vec3 | null = await page.evaluate(
-      ([p, eye]) => {
-        const hs = (window as any).hairsketch;
-        for (let t = 0; t < 1; t += 0.05) {
-          const q = p.map((v: number, i: number) => v + ([0, 6, 0][i]! - v) * t);
-          const hit = hs.surfaceHit(eye, [q[0] - eye[0], q[1] - eye[1], q[2] - eye[2]]);
-          if (hit) return hit;
-        }
-        return null;
-      },
-      [first!, cam.eye] as const,
-    );
+    const root = await headUnder(page, first!, cam.eye);
     expect(root, `the head under ${first}`).not.toBeNull();
     await tp.pen.stroke([px(root!), ...rest.map(px)], 0.85, 6);
     expect(await tp.lastStroke()).toMatchObject({ tool: 'implant', level: 3, changed: true });

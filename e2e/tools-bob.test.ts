@@ -8,7 +8,7 @@ import { afterAll, beforeAll, expect, it } from 'vitest';
 import { existsSync, mkdirSync, writeFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { startHarness, type Harness } from './harness.ts';
-import { openToolPage } from './tools-page.ts';
+import { headUnder, openToolPage } from './tools-page.ts';
 import { settle } from './sketch-pen.ts';
 import { BOB, BOB_VIEW, bobStartLog, cutStroke, EAR_TOP_Y, JAW_Y } from './tools-bob-plan.ts';
 import type { Hairstyle } from '../src/core/hair/hairstyle.ts';
@@ -107,20 +107,7 @@ it('a bob from 17 strokes with mirror and fill: full from every side, cut at the
     strokes++;
     if ('implant' in step) {
       const [first, ...rest] = step.implant;
-      // the head under the first point as this view sees it (nudged towards the head's middle
-      // where the point lies just outside its outline)
-      const root: Vec3 | null = await page.evaluate(
-        ([p, eye]) => {
-          const hs = (window as any).hairsketch;
-          for (let t = 0; t < 1; t += 0.05) {
-            const q = p.map((v: number, i: number) => v + ([0, 6, 0][i]! - v) * t);
-            const hit = hs.surfaceHit(eye, [q[0] - eye[0], q[1] - eye[1], q[2] - eye[2]]);
-            if (hit) return hit;
-          }
-          return null;
-        },
-        [first!, cam.eye] as const,
-      );
+      const root = await headUnder(page, first!, cam.eye);
       expect(root, `the head under ${first}`).not.toBeNull();
       const px = (p: Vec3): P2 => {
         const q = project(cam, p);

@@ -167,3 +167,26 @@ export async function openToolPage(h: Harness, log: SessionLog = startingLog()):
   await tp.load(log);
   return tp;
 }
+
+/**
+ * Where the head lies under `p` as the eye sees it: the ray from the eye towards p, nudged towards
+ * the head's middle (0, 6, 0) where p lies just outside its outline; null if none hits it.
+ */
+export function headUnder(
+  page: Page,
+  p: readonly [number, number, number],
+  eye: readonly [number, number, number],
+): Promise<[number, number, number] | null> {
+  return page.evaluate(
+    ([p, eye]) => {
+      const hs = (window as any).hairsketch;
+      for (let t = 0; t < 1; t += 0.05) {
+        const q = p.map((v: number, i: number) => v + ([0, 6, 0][i]! - v) * t);
+        const hit = hs.surfaceHit(eye, [q[0]! - eye[0], q[1]! - eye[1], q[2]! - eye[2]]);
+        if (hit) return hit;
+      }
+      return null;
+    },
+    [p, eye] as const,
+  );
+}
