@@ -7,9 +7,8 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { startHarness, type Harness } from './harness.ts';
-import { headUnder, openToolPage, type ToolPage } from './tools-page.ts';
+import { cameraOf, cutAtHeight, implantLock, openToolPage, type ToolPage, turnView } from './tools-page.ts';
 import { settle } from './sketch-pen.ts';
-import { cutStroke } from './tools-bob-plan.ts';
 import { type Scene, type SceneStep, SCENES } from './fill-scenes-plan.ts';
 import { newWorkSettings } from '../src/core/engine/new-work.ts';
 import { DEFAULT_COLOUR } from '../src/core/hair/cluster.ts';
@@ -57,46 +56,15 @@ type P2 = [number, number];
 
 /** Plays one step of a scene with the pen, as a person would. */
 async function play(tp: ToolPage, step: SceneStep): Promise<void> {
-  const page = tp.page;
-  const cam: Camera = await page.evaluate(() => (window as any).hairsketch.state().camera);
+  if ('turn' in step) return turnView(tp, step.turn, VIEW);
+  const cam = await cameraOf(tp.page);
+  if ('implant' in step) return implantLock(tp, cam, step.implant);
+  if ('cut' in step) return cutAtHeight(tp, cam, step.cut.y, step.cut.leftToRight);
   const px = (p: Vec3): P2 => {
     const q = project(cam, p);
     return [q.x, q.y];
   };
-  if ('turn' in step) {
-    // right-button drags through the middle: a drag of 2 asin(s) trackball radii turns by that
-    const r = Math.min(VIEW.width, VIEW.height) / 2;
-    for (let left = step.turn; Math.abs(left) > 1e-6; ) {
-      const by = Math.sign(left) * Math.min(40, Math.abs(left));
-      const s = Math.sin(((by / 2) * Math.PI) / 180) * r;
-      await tp.pen.rightDrag([VIEW.width / 2 - s, VIEW.height / 2], [VIEW.width / 2 + s, VIEW.height / 2], 8);
-      left -= by;
-    }
-    return;
-  }
-  if ('implant' in step) {
-    const [first, ...rest] = step.implant;
-    const root = await headUnder(page, first!, cam.eye);
-    expect(root, `the head under ${first}`).not.toBeNull();
-    await tp.pen.stroke([px(root!), ...rest.map(px)], 0.85, 6);
-    expect(await tp.lastStroke()).toMatchObject({ tool: 'implant', level: 3, changed: true });
-    return;
-  }
   const style: Hairstyle = await tp.style();
-  if ('cut' in step) {
-    const curves = style.clusters.map((c) => c.points.map((p) => px(p)));
-    // the row where the cut's height shows on the hair beside the head (8 cm towards the eye)
-    const toEye = [cam.eye[0] - cam.target[0], cam.eye[2] - cam.target[2]];
-    const k = 8 / Math.hypot(toEye[0]!, toEye[1]!);
-    const row = project(cam, [toEye[0]! * k, step.cut.y, toEye[1]! * k]).y;
-    const line = cutStroke(curves, row, step.cut.leftToRight);
-    expect(line).not.toBeNull();
-    await page.keyboard.press('e');
-    await tp.pen.stroke(line!, 0.5, 6);
-    await page.keyboard.press('e');
-    expect(await tp.lastStroke()).toMatchObject({ tool: 'cut', level: 2, changed: true });
-    return;
-  }
   if ('lengthen' in step) {
     // the cluster end nearest the point on screen; none near it: every lock is lengthened already
     const at = px(step.lengthen.from);

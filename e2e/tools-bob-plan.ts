@@ -166,27 +166,3 @@ export function bobStartLog(): SessionLog {
     events: [],
   };
 }
-
-type P2 = readonly [number, number];
-
-/**
- * The cut stroke across the row: from 14 px beyond the outermost control curve on one side to
- * 14 px beyond it on the other (an eraser stroke starts off the hair but within reach of it).
- */
-export function cutStroke(curves: readonly (readonly P2[])[], row: number, leftToRight: boolean): [P2, P2] | null {
-  let lo = Infinity,
-    hi = -Infinity;
-  for (const c of curves)
-    for (let i = 1; i < c.length; i++) {
-      const [ax, ay] = c[i - 1]!,
-        [bx, by] = c[i]!;
-      if ((ay - row) * (by - row) > 0 || ay === by) continue;
-      const x = ax + ((bx - ax) * (row - ay)) / (by - ay);
-      lo = Math.min(lo, x);
-      hi = Math.max(hi, x);
-    }
-  if (!(lo <= hi)) return null;
-  const a: P2 = [lo - 14, row],
-    b: P2 = [hi + 14, row];
-  return leftToRight ? [a, b] : [b, a];
-}

@@ -8,9 +8,9 @@ import { afterAll, beforeAll, expect, it } from 'vitest';
 import { existsSync, mkdirSync, writeFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { startHarness, type Harness } from './harness.ts';
-import { headUnder, openToolPage } from './tools-page.ts';
+import { cameraOf, cutAtHeight, implantLock, openToolPage, turnView } from './tools-page.ts';
 import { settle } from './sketch-pen.ts';
-import { BOB, BOB_VIEW, bobStartLog, cutStroke, EAR_TOP_Y, JAW_Y } from './tools-bob-plan.ts';
+import { BOB, BOB_VIEW, bobStartLog, EAR_TOP_Y, JAW_Y } from './tools-bob-plan.ts';
 import type { Hairstyle } from '../src/core/hair/hairstyle.ts';
 import type { Vec3 } from '../src/core/math/vec3.ts';
 import { type Camera, defaultCamera, project } from '../src/core/view/camera.ts';
@@ -68,7 +68,6 @@ function visibleScalp(cam: Camera): P2[] {
 it('a bob from 17 strokes with mirror and fill: full from every side, cut at the jaw, replays exactly', async () => {
   const tp = await openToolPage(h, bobStartLog());
   const page = tp.page;
-  const camera = (): Promise<Camera> => page.evaluate(() => (window as any).hairsketch.state().camera);
   // the bald head from each view, to tell hair from scalp and background later
   await page.evaluate((views) => {
     const hs = (window as any).hairsketch;
@@ -89,46 +88,13 @@ it('a bob from 17 strokes with mirror and fill: full from every side, cut at the
   let strokes = 0;
   for (const step of BOB) {
     if ('turn' in step) {
-      // right-button drags through the middle: a drag of 2 asin(s) trackball radii turns by that
-      const r = Math.min(BOB_VIEW.width, BOB_VIEW.height) / 2;
-      for (let left = step.turn; Math.abs(left) > 1e-6; ) {
-        const by = Math.sign(left) * Math.min(40, Math.abs(left));
-        const s = Math.sin(((by / 2) * Math.PI) / 180) * r;
-        await tp.pen.rightDrag(
-          [BOB_VIEW.width / 2 - s, BOB_VIEW.height / 2],
-          [BOB_VIEW.width / 2 + s, BOB_VIEW.height / 2],
-          8,
-        );
-        left -= by;
-      }
+      await turnView(tp, step.turn, BOB_VIEW);
       continue;
     }
-    const cam = await camera();
+    const cam = await cameraOf(page);
     strokes++;
-    if ('implant' in step) {
-      const [first, ...rest] = step.implant;
-      const root = await headUnder(page, first!, cam.eye);
-      expect(root, `the head under ${first}`).not.toBeNull();
-      const px = (p: Vec3): P2 => {
-        const q = project(cam, p);
-        return [q.x, q.y];
-      };
-      await tp.pen.stroke([px(root!), ...rest.map(px)], 0.85, 6);
-      expect(await tp.lastStroke()).toMatchObject({ tool: 'implant', level: 3, changed: true });
-    } else {
-      const style: Hairstyle = await tp.style();
-      const curves = style.clusters.map((c) => c.points.map((p) => [project(cam, p).x, project(cam, p).y] as const));
-      // the row where the jaw height shows on the hair beside the head (8 cm towards the eye)
-      const toEye = [cam.eye[0] - cam.target[0], cam.eye[2] - cam.target[2]];
-      const k = 8 / Math.hypot(toEye[0]!, toEye[1]!);
-      const row = project(cam, [toEye[0]! * k, step.cut.y, toEye[1]! * k]).y;
-      const line = cutStroke(curves, row, step.cut.leftToRight);
-      expect(line).not.toBeNull();
-      await page.keyboard.press('e');
-      await tp.pen.stroke(line!, 0.5, 6);
-      await page.keyboard.press('e');
-      expect(await tp.lastStroke()).toMatchObject({ tool: 'cut', level: 2, changed: true });
-    }
+    if ('implant' in step) await implantLock(tp, cam, step.implant);
+    else await cutAtHeight(tp, cam, step.cut.y, step.cut.leftToRight);
   }
   expect(strokes).toBeLessThanOrEqual(30);
   const done: Hairstyle = await tp.style();

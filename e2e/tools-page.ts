@@ -1,12 +1,15 @@
 // Browser-test helpers for the styling tools: open the page with a starting hairstyle, pen strokes
 // with real pressure over CDP, eraser strokes as synthesized PointerEvents (buttons 32, which CDP
 // cannot send), and reading the model back through window.hairsketch.
+import { expect } from 'vitest';
 import type { Page } from 'playwright-core';
 import type { Harness } from './harness.ts';
 import { pen, type Pen } from './sketch-pen.ts';
 import type { Hairstyle } from '../src/core/hair/hairstyle.ts';
 import type { SessionLog } from '../src/core/formats/session-log.ts';
 import { startingLog, VIEW } from './tools-scene.ts';
+import type { Vec3 } from '../src/core/math/vec3.ts';
+import { type Camera, project } from '../src/core/view/camera.ts';
 
 export const FORCE = { 1: 0.2, 2: 0.5, 3: 0.85 } as const;
 
@@ -189,4 +192,82 @@ export function headUnder(
     },
     [p, eye] as const,
   );
+}
+
+type P2 = readonly [number, number];
+
+/** The view's camera as the page has it now. */
+export const cameraOf = (page: Page): Promise<Camera> => page.evaluate(() => (window as any).hairsketch.state().camera);
+
+/** Where a point (cm) shows in the view (px). */
+const onScreen = (cam: Camera, p: Vec3): [number, number] => {
+  const q = project(cam, p);
+  return [q.x, q.y];
+};
+
+/**
+ * Turns the view by `degrees` about the vertical, as a person would: right-button drags through
+ * the middle (a drag of 2 asin(s) trackball radii turns by that), at most 40 degrees each.
+ */
+export async function turnView(
+  tp: ToolPage,
+  degrees: number,
+  view: { readonly width: number; readonly height: number },
+): Promise<void> {
+  const r = Math.min(view.width, view.height) / 2;
+  for (let left = degrees; Math.abs(left) > 1e-6; ) {
+    const by = Math.sign(left) * Math.min(40, Math.abs(left));
+    const s = Math.sin(((by / 2) * Math.PI) / 180) * r;
+    await tp.pen.rightDrag([view.width / 2 - s, view.height / 2], [view.width / 2 + s, view.height / 2], 8);
+    left -= by;
+  }
+}
+
+/** A level-3 pen stroke through the points (cm), started on the head under the first: one implanted lock. */
+export async function implantLock(tp: ToolPage, cam: Camera, points: readonly Vec3[]): Promise<void> {
+  const [first, ...rest] = points;
+  const root = await headUnder(tp.page, first!, cam.eye);
+  expect(root, `the head under ${first}`).not.toBeNull();
+  await tp.pen.stroke([onScreen(cam, root!), ...rest.map((p) => onScreen(cam, p))], 0.85, 6);
+  expect(await tp.lastStroke()).toMatchObject({ tool: 'implant', level: 3, changed: true });
+}
+
+/**
+ * A level-2 eraser stroke across every drawn lock at height y (cm): along the row where y shows
+ * on the hair beside the head (8 cm towards the eye), one cut.
+ */
+export async function cutAtHeight(tp: ToolPage, cam: Camera, y: number, leftToRight: boolean): Promise<void> {
+  const style = await tp.style();
+  const curves = style.clusters.map((c) => c.points.map((p) => onScreen(cam, p)));
+  const toEye = [cam.eye[0] - cam.target[0], cam.eye[2] - cam.target[2]];
+  const k = 8 / Math.hypot(toEye[0]!, toEye[1]!);
+  const row = project(cam, [toEye[0]! * k, y, toEye[1]! * k]).y;
+  const line = cutStroke(curves, row, leftToRight);
+  expect(line).not.toBeNull();
+  await tp.page.keyboard.press('e');
+  await tp.pen.stroke(line!, 0.5, 6);
+  await tp.page.keyboard.press('e');
+  expect(await tp.lastStroke()).toMatchObject({ tool: 'cut', level: 2, changed: true });
+}
+
+/**
+ * The cut stroke across the row: from 14 px beyond the outermost control curve on one side to
+ * 14 px beyond it on the other (an eraser stroke starts off the hair but within reach of it).
+ */
+export function cutStroke(curves: readonly (readonly P2[])[], row: number, leftToRight: boolean): [P2, P2] | null {
+  let lo = Infinity,
+    hi = -Infinity;
+  for (const c of curves)
+    for (let i = 1; i < c.length; i++) {
+      const [ax, ay] = c[i - 1]!,
+        [bx, by] = c[i]!;
+      if ((ay - row) * (by - row) > 0 || ay === by) continue;
+      const x = ax + ((bx - ax) * (row - ay)) / (by - ay);
+      lo = Math.min(lo, x);
+      hi = Math.max(hi, x);
+    }
+  if (!(lo <= hi)) return null;
+  const a: P2 = [lo - 14, row],
+    b: P2 = [hi + 14, row];
+  return leftToRight ? [a, b] : [b, a];
 }

@@ -54,7 +54,6 @@ function writeObj(input: ObjInput, curves: CurveBlocks, w: ByteWriter): void {
       .spill();
 
   w.text('o hair\n');
-  const blocks = curves.blocks;
   let base = P.length / 3 + 1; // OBJ indices are 1-based and global
   // One group per cluster, in cluster order: its own strands, then the fill strands nearest to
   // it (before 2026-12-18 fill groups that came after their cluster's turn were left out).
