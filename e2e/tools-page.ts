@@ -49,8 +49,12 @@ export interface ToolPage {
   shot(path: string): Promise<void>;
 }
 
-export async function openToolPage(h: Harness, log: SessionLog = startingLog()): Promise<ToolPage> {
-  const page = await h.newPage('/', VIEW);
+export async function openToolPage(
+  h: Harness,
+  log: SessionLog = startingLog(),
+  view: { readonly width: number; readonly height: number } = VIEW,
+): Promise<ToolPage> {
+  const page = await h.newPage('/', view);
   await page.waitForFunction(() => (window as any).hairsketch?.ready === true, null, { timeout: 120_000 });
   const p = await pen(page);
   const tp: ToolPage = {

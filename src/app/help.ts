@@ -6,9 +6,13 @@ import type { GrammarRow } from '../core/sketch/grammar.ts';
 import { GRAMMAR } from '../core/tools/index.ts';
 import { CURSOR_SVG } from './cursor.ts';
 
-const POINTER_CONTROLS: [string, string][] = [
+/** The pen and mouse rows; the eraser end's tools are those the grammar gives it. */
+const pointerControls = (grammar: readonly GrammarRow[]): [string, string][] => [
   ['Pen tip', 'draw; the pressure at its start picks the level 1, 2, 3'],
-  ['Pen eraser end', 'eraser strokes (cut, density)'],
+  [
+    'Pen eraser end',
+    `eraser strokes (${[...new Set(grammar.filter((r) => r.end === 'eraser').map((r) => r.tool))].join(', ')})`,
+  ],
   ['Pen barrel button + drag', 'turn the head (virtual trackball)'],
   ['Shift + barrel drag', 'pan'],
   ['Mouse left drag', 'draw at the chosen level'],
@@ -70,7 +74,7 @@ export function helpHtml(grammar: readonly GrammarRow[] = GRAMMAR): string {
     <div class="columns">
       <div>
         <h3>Controls</h3>
-        <table>${rows([...POINTER_CONTROLS, ...commandRows()])}</table>
+        <table>${rows([...pointerControls(grammar), ...commandRows()])}</table>
         <h3>Buttons</h3>
         <table>${rows(BUTTONS)}</table>
       </div>

@@ -35,6 +35,10 @@ import { createViewLoop } from './view-loop.ts';
 const app = document.getElementById('app')!;
 const canvas = document.getElementById('view') as HTMLCanvasElement;
 const hud = document.getElementById('hud')!;
+// messages below the toolbar sit under its last row, however many rows the window's width gives it
+new ResizeObserver(() =>
+  document.documentElement.style.setProperty('--hud-bottom', `${Math.ceil(hud.getBoundingClientRect().bottom)}px`),
+).observe(hud);
 canvas.tabIndex = 0;
 const size = (): [number, number] => [Math.max(1, innerWidth), Math.max(1, innerHeight)];
 

@@ -75,7 +75,7 @@ export interface ProjectFiles {
 }
 
 const CSS = `
-#io-message { position: absolute; left: 50%; top: 52px; transform: translateX(-50%); max-width: min(760px, 92vw);
+#io-message { position: absolute; left: 50%; top: calc(var(--hud-bottom, 76px) + 4px); transform: translateX(-50%); max-width: min(760px, 92vw);
   padding: 7px 12px; border-radius: 6px; background: #2c3a4ee8; border: 1px solid #4f6a8f; font-size: 13px; line-height: 1.4; z-index: 5; }
 #io-message.error { background: #5a2c2ce8; border-color: #a05555; }
 #io-message[hidden] { display: none; }

@@ -78,12 +78,15 @@ export function createViewLoop(p: ViewLoopParts): ViewLoop {
     return pins.at;
   };
 
-  // What the last stroke did, for the status line: kept until the next stroke.
+  // What the last stroke did, for the status line: kept until the hairstyle changes otherwise
+  // (undo, redo, New, a file opened) or the next stroke
+  let outcomeStyle: Hairstyle | null = null;
   const strokeOutcome = (e: Engine): string | null => {
     if (e.lastStroke !== seenStroke) {
       outcome = e.lastStroke ? outcomeText(e.lastStroke) : null;
       seenStroke = e.lastStroke;
-    }
+      outcomeStyle = e.committed;
+    } else if (outcome !== null && e.committed !== outcomeStyle) outcome = null;
     return outcome;
   };
 

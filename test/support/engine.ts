@@ -24,6 +24,8 @@ const SETTING_KEYS = [
   'mirroring',
   'meshMath',
   'newFill',
+  'implanting',
+  'homing',
 ] as const;
 
 /** The settings such options name. */

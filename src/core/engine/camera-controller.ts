@@ -11,12 +11,12 @@ const WHEEL_ZOOM = 0.0015;
 
 export class CameraController {
   camera: Camera;
-  private readonly home: Camera;
+  private home: Camera;
   private drag: { readonly kind: 'rotate' | 'pan'; x: number; y: number } | null = null;
 
   constructor(
     start: Camera,
-    private readonly profile: Pick<Profile, 'exactTurns' | 'exactZoom'>,
+    private readonly profile: Pick<Profile, 'exactTurns' | 'exactZoom' | 'homeFramesMesh'>,
   ) {
     this.camera = start;
     this.home = start;
@@ -56,7 +56,16 @@ export class CameraController {
     this.camera = withViewport(this.camera, Math.round(width), Math.round(height));
   }
 
-  /** Back to the view the session started with, in today's viewport (a drag in progress ends). */
+  /**
+   * A new mesh's framing: the view now, and where Home goes from now on (in work from before
+   * homing 2, Home kept the view the session started with, which can miss a mesh off the origin).
+   */
+  frame(camera: Camera): void {
+    this.camera = camera;
+    if (this.profile.homeFramesMesh) this.home = camera;
+  }
+
+  /** Back to the view the session started with (or the loaded mesh's framing), in today's viewport (a drag in progress ends). */
   goHome(): void {
     this.drag = null;
     this.camera = withViewport(this.home, this.camera.width, this.camera.height);

@@ -157,7 +157,7 @@ export class Engine {
       this.cancel();
       // a new hairstyle on the new mesh: undo never brings back hair grown on another surface
       this.state.history.restore({ past: [], present: this.state.bald(this.ground.open(ev)), future: [] });
-      this.view.camera = framingCamera(this.mesh, this.view.camera);
+      this.view.frame(framingCamera(this.mesh, this.view.camera));
     }
     this.fb = this.feedbackNow();
     if (ev.type === 'pointer' && finite(ev.x) && finite(ev.y)) {

@@ -25,7 +25,13 @@ export interface StrokeOutcome {
   /** How many clusters the stroke added, changed or removed. */
   readonly clusters: number;
   readonly message: string | null;
+  /** A colour was chosen for new clusters. */
+  readonly colour: boolean;
+  /** Pins placed (above 0) or taken away (below 0). */
+  readonly pins: number;
 }
+
+const pinCount = (s: Hairstyle): number => s.clusters.reduce((n, c) => n + c.pins.length, 0);
 
 /** What a tool reads besides its targets, but for the view and the gesture (the stroke's own). */
 export type SessionContext = Omit<ToolContext, 'camera' | 'gesture'>;
@@ -66,15 +72,15 @@ export class ToolRunner {
   constructor(
     tools: readonly Tool[],
     private readonly grammar: readonly GrammarRow[],
-    private readonly rules: MirrorRules & Pick<Profile, 'followHead' | 'strandCuts'>,
+    private readonly rules: MirrorRules & Pick<Profile, 'followHead' | 'strandCuts' | 'implantAdds'>,
   ) {
     this.byName = new Map(tools.map((t) => [t.name, t]));
     this.anyLive = tools.some((t) => t.live);
   }
 
   private ctx(targets: Targets, gesture: Gesture, session: SessionContext): ToolContext {
-    const { followHead, strandCuts } = this.rules;
-    return { camera: targets.camera, gesture, ...session, followHead, strandCuts };
+    const { followHead, strandCuts, implantAdds } = this.rules;
+    return { camera: targets.camera, gesture, ...session, followHead, strandCuts, implantAdds };
   }
 
   private mirrored(pre: Hairstyle, out: Hairstyle, plane: MirrorPlane | null): Hairstyle {
@@ -108,7 +114,8 @@ export class ToolRunner {
     this.preview = null;
     let message: string | null = null;
     let changed = false;
-    let clusters = 0;
+    let clusters = 0,
+      pins = 0;
     let colour: Colour | undefined;
     const level = r.stroke.level;
     if (!r.row) {
@@ -119,12 +126,24 @@ export class ToolRunner {
       message = out.message ?? null;
       const style = this.mirrored(r.targets.style, out.style, plane);
       changed = commit(style);
-      if (changed) clusters = clustersChanged(r.targets.style, style);
+      if (changed) {
+        clusters = clustersChanged(r.targets.style, style);
+        pins = pinCount(style) - pinCount(r.targets.style);
+      }
     }
     if (r.truncated)
       message = `the stroke was longer than ${MAX_STROKE_SAMPLES} samples; the rest was ignored${message ? `; ${message}` : ''}`;
     this.message = message;
-    this.last = { gesture: r.gesture, level, tool: r.row?.tool ?? null, changed, clusters, message };
+    this.last = {
+      gesture: r.gesture,
+      level,
+      tool: r.row?.tool ?? null,
+      changed,
+      clusters,
+      message,
+      colour: colour !== undefined,
+      pins,
+    };
     return colour;
   }
 }

@@ -20,6 +20,11 @@ export interface MirrorPlane {
 export interface MirrorRules {
   /** A clump change goes to the partner (logs made before it leave the partner's clump). */
   readonly mirrorClump: boolean;
+  /**
+   * A new lock always gets its twin, even beside an existing pair (new work, whose implants never
+   * replace a lock); before, a lock already where the twin would go stood in for it.
+   */
+  readonly implantAdds?: boolean;
 }
 
 /** The default head's mid-plane. */
@@ -148,7 +153,7 @@ export function mirrorEffect(before: Hairstyle, after: Hairstyle, plane: MirrorP
     if (!c0) {
       // a new cluster: a twin on the other side, unless one is already there
       const there = partnerOf(c, after.clusters, plane);
-      if (there && !touchedIds.has(there.id) && !replace.has(there.id)) continue;
+      if (!rules.implantAdds && there && !touchedIds.has(there.id) && !replace.has(there.id)) continue;
       const id = nextId++;
       twins.push(mirrored(c, id, Math.imul(id, 2654435761) >>> 0, plane));
       continue;

@@ -23,6 +23,10 @@ export const VERSIONED = {
   meshMath: [1, 2],
   /** The fill new hairstyles start with: 1 the first shaping, 2 version 2's (it parts, follows cuts and pins, fades). */
   newFill: [1, 2],
+  /** 1 an implant rooted inside a lock's footprint replaced that lock; 2 always adds a lock. */
+  implanting: [1, 2],
+  /** 1 Home went back to the view the session started with, even after a mesh was loaded; 2 to the loaded mesh's framing. */
+  homing: [1, 2],
 } as const;
 
 /**
@@ -44,6 +48,8 @@ export const NEWEST: { readonly [K in VersionName]: Versioned[K][number] } = {
   mirroring: 2,
   meshMath: 2,
   newFill: 2,
+  implanting: 2,
+  homing: 2,
 };
 
 /**
@@ -122,6 +128,8 @@ export const SettingsSchema = z.object({
   mirroring: versionSchema(VERSIONED.mirroring).optional(),
   meshMath: versionSchema(VERSIONED.meshMath).optional(),
   newFill: versionSchema(VERSIONED.newFill).optional(),
+  implanting: versionSchema(VERSIONED.implanting).optional(),
+  homing: versionSchema(VERSIONED.homing).optional(),
   /** How many tools of the tool list strokes could choose (absent: FIRST_TOOL_COUNT). */
   tools: z.number().int().min(FIRST_TOOL_COUNT).max(256).optional(),
 });
@@ -158,6 +166,10 @@ export interface Profile {
   readonly strandCuts: boolean;
   /** The fill new hairstyles start with ('new', the bald head), or null for none. */
   readonly newFill: FillSetting | null;
+  /** An implant rooted inside a lock's footprint adds a lock beside it instead of replacing that one. */
+  readonly implantAdds: boolean;
+  /** Home (and New, the Front button) frames the mesh loaded last, not the view the session started with. */
+  readonly homeFramesMesh: boolean;
 }
 
 const version = <K extends VersionName>(s: VersionSettings, k: K): Versioned[K][number] =>
@@ -181,6 +193,8 @@ export function profileOf(s: SessionSettings): Profile {
     comb: s.comb ? { falloff: s.comb.falloff } : null,
     strandCuts: s.strandCuts === true,
     newFill: s.fill === true ? (version(s, 'newFill') >= 2 ? NEW_FILL : DEFAULT_FILL) : null,
+    implantAdds: version(s, 'implanting') >= 2,
+    homeFramesMesh: version(s, 'homing') >= 2,
   };
 }
 

@@ -62,16 +62,18 @@ export const implantTool = defineTool({
     if (poly.length < 2)
       return unchanged(style, `implant: the stroke is shorter than one 2 cm segment (${stepPx.toFixed(0)} px here)`);
 
-    // a root inside an existing cluster's footprint replaces that cluster (the nearest one)
+    // work from before it: a root inside an existing cluster's footprint replaced that cluster
+    // (the nearest one) without a word; new work keeps every lock (a parting roots two on one line)
     let replaced = -1,
       nearest = Infinity;
-    style.clusters.forEach((c, i) => {
-      const d = distance(c.points[0]!, root);
-      if (d < c.radius && d < nearest) {
-        nearest = d;
-        replaced = i;
-      }
-    });
+    if (!ctx.implantAdds)
+      style.clusters.forEach((c, i) => {
+        const d = distance(c.points[0]!, root);
+        if (d < c.radius && d < nearest) {
+          nearest = d;
+          replaced = i;
+        }
+      });
     const others = style.clusters.filter((_, i) => i !== replaced);
 
     const lifted = ctx.followHead

@@ -34,6 +34,8 @@ export interface ToolContext {
   readonly comb?: CombSettings;
   /** A cut cuts each strand where the stroke crosses it (absent: only the control curve). */
   readonly strandCuts?: boolean;
+  /** An implant inside a lock's footprint adds a lock beside it (absent: it replaces that lock, as before). */
+  readonly implantAdds?: boolean;
 }
 
 /** The 3D comb's setting: 0 moves every free point fully, 1 the tips fully and the root end not at all. */

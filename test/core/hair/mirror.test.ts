@@ -37,6 +37,17 @@ describe('mirrorEffect', () => {
     expect(twin.colour).toEqual(made.colour);
   });
 
+  it('implant beside an existing pair: no twin in older work, its own twin in new work', () => {
+    // a new lock 0.5 cm from cluster 1: its mirrored root falls inside cluster 2's footprint
+    const made = hanging(4, [0.38, 0.62, Math.sqrt(1 - 0.38 ** 2 - 0.62 ** 2)]);
+    const after = { ...before, clusters: [...before.clusters, made], nextId: 5 };
+    expect(mirrorEffect(before, after, X0, { mirrorClump: true })).toBe(after);
+    const out = mirrorEffect(before, after, X0, { mirrorClump: true, implantAdds: true });
+    expect(out.clusters.map((c) => c.id)).toEqual([1, 2, 3, 4, 5]);
+    expect(out.clusters[4]!.points).toEqual(mirrorOf(made.points));
+    expect(out.clusters[1]).toBe(right);
+  });
+
   it('implant across the mid-plane: no double', () => {
     const made = hanging(4, [0.05, 0.7, 0.7]);
     const after = { ...before, clusters: [...before.clusters, made], nextId: 5 };

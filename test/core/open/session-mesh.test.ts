@@ -97,6 +97,34 @@ describe('session logs on a loaded mesh', () => {
     sameReplay(e);
   });
 
+  it('Home, Front and New frame a mesh loaded off the origin (issue 29, item 3); older logs keep their Home', () => {
+    // the head lifted 70 cm, as a full-body model in cm holds it
+    const P = otherHead.mesh.positions.slice();
+    for (let i = 1; i < P.length; i += 3) P[i]! += 70;
+    const lifted: EmbeddedMesh = { ...otherHead, mesh: { ...otherHead.mesh, positions: P } };
+    const home = { type: 'key', key: 'Home', ctrl: false, shift: false, alt: false } as const;
+    const sees = (e: Engine): boolean => {
+      // the mesh's middle is in front of the camera and inside the picture
+      const c: Vec3 = [0, 70 + 5, 0];
+      const q = project(e.camera, c);
+      return q.depth > 0 && q.x > 0 && q.x < e.camera.width && q.y > 0 && q.y < e.camera.height;
+    };
+    for (const homing of [2, 1] as const) {
+      const e = testEngine({ ...defaultSurface('first'), camera: defaultCamera(960, 720), homing });
+      e.loadMesh(lifted, buildSurface(lifted.mesh, false), tick());
+      expect(sees(e)).toBe(true);
+      const framed = e.camera;
+      e.handle({ type: 'wheel', x: 400, y: 300, deltaY: 400, t: tick() });
+      e.handle({ ...home, t: tick() });
+      if (homing === 2) expect(e.camera).toEqual(framed);
+      else expect(sees(e)).toBe(false); // the view the session started with: the old head's place
+      e.handle({ type: 'command', name: 'new', t: tick() });
+      e.handle({ ...home, t: tick() });
+      expect(sees(e)).toBe(homing === 2);
+      sameReplay(e);
+    }
+  });
+
   it('a log that starts on a mesh (an opened project) holds that mesh', () => {
     const style = { surface: { kind: 'mesh' as const, name: 'long-head.obj', hash: '' }, clusters: [], nextId: 1 };
     const scene = buildSurface(otherHead.mesh, false);

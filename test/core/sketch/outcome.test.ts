@@ -26,4 +26,16 @@ describe('outcomeText', () => {
       }),
     ).toBe('circle -> no tool, level 2: a tip circle stroke at level 2 does nothing here');
   });
+
+  it('a colour pick says so, and pins placed read apart from pins taken away (issue 29, item 7)', () => {
+    expect(
+      outcomeText({ gesture: 'smooth', tool: 'colour', level: 2, clusters: 0, changed: false, colour: true }),
+    ).toBe('smooth -> colour, level 2, colour chosen');
+    const tap = { gesture: 'tap', tool: 'hairpin', level: 1, clusters: 1, changed: true } as const;
+    expect(outcomeText({ ...tap, pins: 1 })).toBe('tap -> hairpin, level 1, 1 cluster, 1 pinned');
+    expect(outcomeText({ ...tap, pins: -1 })).toBe('tap -> hairpin, level 1, 1 cluster, 1 unpinned');
+    expect(outcomeText({ gesture: 'straight', tool: 'cut', level: 2, clusters: 3, changed: true, pins: -2 })).toBe(
+      'straight -> cut, level 2, 3 clusters, 2 unpinned',
+    );
+  });
 });

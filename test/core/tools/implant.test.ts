@@ -127,6 +127,27 @@ describe('implanting', () => {
     expect(again.clusters.map((c) => c.id)).toEqual([3, 2]);
   });
 
+  it('new work keeps every lock: a root inside an existing cluster adds one beside it', () => {
+    const top = screen(front, [0, 13, 6]);
+    const ctx = { ...ctxFor(front), implantAdds: true };
+    const first = run(implant, emptyHairstyle(), stroke([top, [top[0], top[1] + 150]]), ctx);
+    const parted = run(
+      implant,
+      first,
+      stroke([
+        [top[0] + 3, top[1]],
+        [top[0] + 120, top[1] + 40],
+      ]),
+      ctx,
+    );
+    expect(parted.clusters.map((c) => c.id)).toEqual([1, 2]);
+    // the first lock is the same object: nothing about it changed
+    expect(parted.clusters[0]).toBe(first.clusters[0]);
+    expect(distance(parted.clusters[1]!.points[0]!, first.clusters[0]!.points[0]!)).toBeLessThan(
+      first.clusters[0]!.radius,
+    );
+  });
+
   it('a new cluster takes the distance-weighted mean density of its neighbours', () => {
     const a = makeCluster({
       id: 1,
