@@ -21,7 +21,7 @@ function draw(e: Engine, pts: readonly (readonly [number, number])[]): void {
     const n = Math.max(1, Math.ceil(Math.hypot(x1 - x0, y1 - y0) / 6));
     for (let k = i === 1 ? 0 : 1; k <= n; k++) path.push([x0 + ((x1 - x0) * k) / n, y0 + ((y1 - y0) * k) / n]);
   }
-  path.forEach(([x, y], i) =>
+  path.forEach(([x, y], i) => {
     e.handle({
       type: 'pointer',
       phase: i === 0 ? 'down' : i === path.length - 1 ? 'up' : 'move',
@@ -33,8 +33,8 @@ function draw(e: Engine, pts: readonly (readonly [number, number])[]): void {
       barrel: false,
       buttons: i === path.length - 1 ? 0 : 1,
       t: (clock += 8),
-    }),
-  );
+    });
+  });
 }
 
 /** The repro: from (590,200) sweeping right, then from (585,205) sweeping left. */
