@@ -135,13 +135,14 @@ export function computeFeedback(s: FeedbackState): Feedback {
 
 /**
  * The colour wheel after a pointer event, given the feedback that event produced. It goes with
- * the stroke that used it, and shows faintly again only where the pointer rests in empty space
- * at level 1 (a hovering pen has no pressure yet, so it counts as level 1).
+ * the stroke that used it, and shows faintly again where a hovering pen rests in empty space (it
+ * has no pressure yet, so it counts as level 1, as in the paper). A mouse shows it only while a
+ * button is down: a wheel following a mouse that merely passes over the background is in the way.
  */
 export function wheelAfter(prev: WheelState, ev: PointerInput, fb: Feedback): WheelState {
   if (ev.phase === 'up' || ev.phase === 'cancel') return hiddenWheel;
   const pressed = ev.buttons !== 0 && fb.ink.length > 0;
-  if (!pressed && !(ev.pointerType === 'pen' || fb.level === 1)) return hiddenWheel;
+  if (!pressed && ev.pointerType !== 'pen') return hiddenWheel;
   return nextWheel(prev, { x: ev.x, y: ev.y, level: pressed ? fb.level : null, nearGeometry: fb.cursor !== 'colour' });
 }
 

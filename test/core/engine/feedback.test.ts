@@ -1,5 +1,5 @@
-// What the page shows besides the hair: the colour wheel appears only where the pointer rests in
-// empty space at level 1 (or a hovering pen), and "empty" is measured from the hair as drawn.
+// What the page shows besides the hair: the colour wheel appears where a hovering pen rests in
+// empty space, or under a pressed pointer there, and "empty" is measured from the hair as drawn.
 import { describe, expect, it } from 'vitest';
 import { makeCluster } from '../../../src/core/hair/cluster.ts';
 import type { Hairstyle } from '../../../src/core/hair/hairstyle.ts';
@@ -30,22 +30,27 @@ const ev = (phase: PointerInput['phase'], x: number, y: number, extra: Partial<P
 });
 
 describe('the colour wheel', () => {
-  it('shows while a mouse rests in empty space at level 1, not at level 3, and goes with the stroke', () => {
+  it('a mouse passing over empty space shows the colour cursor but no wheel, at any level; pressed, the wheel', () => {
     const e = testEngine({ ...scene, camera: defaultCamera(W, H), level: 3 });
     e.handle(ev('move', 20, 20));
     expect(e.feedback.cursor).toBe('colour');
     expect(e.feedback.wheel.visible).toBe(false);
     e.handle({ type: 'key', key: '1', ctrl: false, shift: false, alt: false, t: (clock += 8) });
     e.handle(ev('move', 22, 20));
-    expect(e.feedback.wheel).toMatchObject({ visible: true, fixed: false, x: 22, y: 20 });
-    // a drag that ends over the background leaves no wheel behind
+    expect(e.feedback.wheel.visible).toBe(false);
+    // pressed at level 1 it follows the drag; a drag that ends over the background leaves no wheel behind
     e.handle(ev('down', 22, 20));
     for (let k = 1; k <= 5; k++) e.handle(ev('move', 22 + 6 * k, 20, { buttons: 1 }));
+    expect(e.feedback.wheel).toMatchObject({ visible: true, fixed: false, x: 52, y: 20 });
     e.handle(ev('up', 52, 20));
     expect(e.feedback.wheel.visible).toBe(false);
-    // it comes back when the pointer moves on in empty space
     e.handle(ev('move', 54, 21));
-    expect(e.feedback.wheel.visible).toBe(true);
+    expect(e.feedback.wheel.visible).toBe(false);
+    // at level 2 a press holds it still where it began, to pick from
+    e.handle({ type: 'key', key: '2', ctrl: false, shift: false, alt: false, t: (clock += 8) });
+    e.handle(ev('down', 60, 30));
+    for (let k = 1; k <= 4; k++) e.handle(ev('move', 60 + 5 * k, 34, { buttons: 1 }));
+    expect(e.feedback.wheel).toMatchObject({ visible: true, fixed: true, x: 60, y: 30 });
   });
 
   it('shows for a hovering pen whatever the chosen level; pressed hard it holds still', () => {
