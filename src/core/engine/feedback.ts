@@ -82,8 +82,11 @@ export function cursorOf(
   targets: Targets,
   eraser: boolean,
 ): CursorKind {
-  const facts = { gesture: 'smooth', level: targets.level, under: targets.under, afterTap: false } as const;
-  const row = chooseRow({ ...facts, end: eraser ? 'eraser' : 'tip' }, grammar);
+  const end = eraser ? 'eraser' : 'tip';
+  const row = chooseRow(
+    { gesture: 'smooth', level: targets.level, under: targets.underFor(end), afterTap: false, end },
+    grammar,
+  );
   const tool = row ? tools.find((t) => t.name === row.tool) : undefined;
   if (!tool) return 'default';
   return typeof tool.cursor === 'function' ? tool.cursor(targets) : tool.cursor;

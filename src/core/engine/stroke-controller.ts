@@ -116,7 +116,10 @@ export class StrokeController {
     const end: PenEnd = d.eraser ? 'eraser' : 'tip';
     const gesture = this.reading.recognize(stroke);
     const afterTap = this.reading.sequences.next(gesture, stroke);
-    const row = chooseRow({ gesture, end, level: d.level, under: d.targets.under, afterTap }, this.reading.grammar);
+    const row = chooseRow(
+      { gesture, end, level: d.level, under: d.targets.underFor(end), afterTap },
+      this.reading.grammar,
+    );
     return { stroke, targets: d.targets, gesture, row, end, truncated: d.truncated };
   }
 

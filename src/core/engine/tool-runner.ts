@@ -91,7 +91,7 @@ export class ToolRunner {
   live(d: StrokeDrag, stroke: Stroke, session: SessionContext, plane: MirrorPlane | null): void {
     if (!this.anyLive || !previewDue(d.samples.length)) return;
     const end = d.eraser ? 'eraser' : 'tip';
-    const row = liveRow(this.grammar, (n) => this.byName.get(n)?.live === true, end, d.level, d.targets.under);
+    const row = liveRow(this.grammar, (n) => this.byName.get(n)?.live === true, end, d.level, d.targets.underFor(end));
     if (!row) {
       this.preview = null;
       return;

@@ -13,8 +13,8 @@ import type { HeadName } from '../surface/default-heads.ts';
 export const VERSIONED = {
   /** The gesture decision: 1 counted the hooks at a stroke's ends (a curly brace could read as a scribble), 2 leaves them off. */
   recognizer: [1, 2],
-  /** 1 measured "no hair within 30 px" from control curves; 2 from the hair's silhouette, and reads an eraser drag begun where an eraser tap ended as its second half (copy); 3 counts fill strands as hair. */
-  picking: [1, 2, 3],
+  /** 1 measured "no hair within 30 px" from control curves; 2 from the hair's silhouette, and reads an eraser drag begun where an eraser tap ended as its second half (copy); 3 counts fill strands as hair; 4 never opens the colour wheel for the eraser end (a cut may start anywhere). */
+  picking: [1, 2, 3, 4],
   /** 1 turned the view through Math.atan2/cos/sin; 2 with + - * / sqrt only; 3 zooms with exactExp too (the same bits in every engine). */
   trackball: [1, 2, 3],
   /** 1 carried every cluster change across the mirror but clump; 2 clump as well. */
@@ -43,7 +43,7 @@ export type VersionSettings = { readonly [K in VersionName]?: Versioned[K][numbe
 /** What new work is made with: the newest of each. */
 export const NEWEST: { readonly [K in VersionName]: Versioned[K][number] } = {
   recognizer: 2,
-  picking: 3,
+  picking: 4,
   trackball: 3,
   mirroring: 2,
   meshMath: 2,
@@ -148,6 +148,8 @@ export interface Profile {
   readonly tapThenDrag: boolean;
   /** With fill on, a stroke that starts on fill is on hair. */
   readonly fillIsHair: boolean;
+  /** An eraser stroke begun in empty space is not a colour stroke: it cuts, thins or clumps what it crosses. */
+  readonly eraserSkipsWheel: boolean;
   /** View turns with + - * / and sqrt only (the same bits in every engine). */
   readonly exactTurns: boolean;
   /** The wheel's zoom factor from exactExp (the same bits in every engine). */
@@ -184,6 +186,7 @@ export function profileOf(s: SessionSettings): Profile {
     silhouettePicking: picking >= 2,
     tapThenDrag: picking >= 2,
     fillIsHair: picking >= 3,
+    eraserSkipsWheel: picking >= 4,
     exactTurns: trackball >= 2,
     exactZoom: trackball >= 3,
     mirrorClump: version(s, 'mirroring') >= 2,

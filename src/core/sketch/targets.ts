@@ -13,6 +13,7 @@ import { addScaled, distance, dot, sub } from '../math/vec3.ts';
 import type { Camera } from '../view/camera.ts';
 import type { Surface, SurfaceHit } from '../surface/surface.ts';
 import type { P2 } from './gestures/geometry.ts';
+import type { PenEnd } from './grammar.ts';
 import type { Level } from './pressure.ts';
 import { fillNear } from './fill-screen.ts';
 import { clustersOnRay, geometryNear, nearestClusterEnd, pickCluster, pickSurface } from './picking.ts';
@@ -39,7 +40,10 @@ export const LENGTHEN_RADIUS_PX = 16;
  * lock; and whether fill strands count as hair (`fillIsHair`, with fill on): a stroke that starts
  * on fill far from any cluster is then on hair, not on nothing.
  */
-export type PickingRules = Pick<Profile, 'silhouettePicking' | 'fillIsHair'>;
+export type PickingRules = Pick<Profile, 'silhouettePicking' | 'fillIsHair'> &
+  Partial<Pick<Profile, 'eraserSkipsWheel'>>;
+
+const NOTHING_KNOWN: ReadonlySet<Under> = new Set();
 
 /** The fill strands of a hairstyle (the hair scene's), for fillIsHair. */
 export type FillOf = (style: Hairstyle) => ReadonlyMap<number, FillGroup>;
@@ -233,6 +237,16 @@ export class Targets {
       this.memo.under = under;
     }
     return this.memo.under;
+  }
+
+  /**
+   * What lies under the start for a stroke of this pen end: for the eraser where it skips the
+   * colour wheel (eraserSkipsWheel), empty space is not 'nothing' (no row for empty space takes
+   * it), so the eraser's own tools read it and act on what it crosses.
+   */
+  underFor(end: PenEnd): ReadonlySet<Under> {
+    const under = this.under;
+    return end === 'eraser' && this.picking.eraserSkipsWheel === true && under.has('nothing') ? NOTHING_KNOWN : under;
   }
 
   /**

@@ -29,7 +29,7 @@ export const colourTool = defineTool({
       levels: [1, 2, 3],
       under: 'nothing',
       startsOn: 'empty',
-      says: 'any stroke with no hair or head within 30 px of its start: colour wheel (level 1 follows the cursor, 2-3 holds it still)',
+      says: 'a stroke with no hair or head within 30 px of its start (the tip; the eraser too in work from before picking 4): colour wheel (level 1 follows the cursor, 2-3 holds it still)',
     },
   ],
   cursor: 'colour',

@@ -158,6 +158,10 @@ describe('engine', () => {
     e.handle({ type: 'key', key: 'e', ctrl: false, shift: false, alt: false, t: (clock += 10) });
     expect(e.feedback.eraser).toBe(true);
     e.handle(ptr('move', 10, 10, 0.5, { ...mouse, buttons: 0 }));
+    // in empty space the eraser's stroke would still cut (picking 4): no colour wheel for it
+    expect(e.feedback.cursor).toBe('cut');
+    e.handle({ type: 'key', key: 'e', ctrl: false, shift: false, alt: false, t: (clock += 10) });
+    e.handle(ptr('move', 12, 10, 0.5, { ...mouse, buttons: 0 }));
     expect(e.feedback.cursor).toBe('colour');
   });
 

@@ -93,7 +93,7 @@ describe('empty space is measured from the hair as drawn', () => {
 
   it('logs without the setting replay with the old measure; new logs record the new one', () => {
     const e = testEngine({ ...scene, camera: cam, style, level: 1, eraser: true });
-    expect(e.sessionLog().settings.picking).toBe(3);
+    expect(e.sessionLog().settings.picking).toBe(4);
     const x = mid.x + 30 + 0.8 * half;
     e.handle(ev('down', x, mid.y, { buttons: 1 }));
     for (let k = 1; k <= 30; k++) e.handle(ev('move', x - 8 * k, mid.y + 1, { buttons: 1 }));

@@ -95,7 +95,7 @@ describe('fill is hair for picking (version 3)', () => {
   it('an eraser stroke starting on fill is a cut in new logs, and the colour wheel in logs made before', () => {
     const [x, y] = starts[0]!;
     const e = testEngine({ ...scene, camera: cam, style: full, level: 1, eraser: true });
-    expect(e.sessionLog().settings.picking).toBe(3);
+    expect(e.sessionLog().settings.picking).toBe(4);
     e.handle(ev('down', x, y));
     for (let k = 1; k <= 30; k++) e.handle(ev('move', x + 10 * k, y + 1));
     e.handle(ev('up', x + 300, y + 1));
