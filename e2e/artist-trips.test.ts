@@ -134,6 +134,35 @@ describe('what an artist trips on', () => {
     await tp.page.close();
   }, 300_000);
 
+  it('an eraser line begun 90 px off the hair cuts the lock it crosses; the mouse shows no wheel passing by', async () => {
+    const tp = await openToolPage(h, newSession(false), VIEW);
+    await implant(tp, [
+      [590, 200],
+      [680, 230],
+      [740, 320],
+      [760, 420],
+    ]);
+    const before = (await tp.style()).clusters[0]!.points.length;
+    const line: [number, number][] = [];
+    for (let x = 850; x >= 600; x -= 6) line.push([x, 330]);
+    await tp.eraser(line, 0.5);
+    expect(await tp.lastStroke()).toMatchObject({ tool: 'cut', level: 2, changed: true });
+    expect((await tp.style()).clusters[0]!.points.length).toBeLessThan(before);
+    // a mouse passing over empty space: the colour cursor, no wheel following it
+    await tp.page.mouse.move(120, 500);
+    await tp.page.mouse.move(130, 505);
+    const fb = await tp.page.evaluate(() => (window as any).hairsketch.state().feedback);
+    expect(fb.cursor).toBe('colour');
+    expect(fb.wheel.visible).toBe(false);
+    await tp.shot(`${SHOTS}/eraser-from-outside.png`);
+    // the level the status line leads with: a hovering pen's is its pressure's, the mouse's the buttons'
+    await tp.pen.hover(300, 400);
+    await expect.poll(() => tp.page.textContent('#status')).toMatch(/^Level by pressure/);
+    await tp.page.mouse.move(310, 400);
+    await expect.poll(() => tp.page.textContent('#status')).toMatch(/^Level 3/);
+    await tp.page.close();
+  }, 300_000);
+
   it('Home, Front and New frame a mesh that sits 70 cm up, as a full-body model has it', async () => {
     const tp = await openToolPage(h, newSession(false), VIEW);
     const mesh = createDefaultHead();

@@ -143,10 +143,12 @@ export function createToolbar(hud: HTMLElement, app: HTMLElement, act: ToolbarAc
       }
       // written on every engine change (each pointer sample): touch the DOM only when something shown changed
       const modes = `${fb.fill ? ` · fill${fb.fillFade !== null ? ` ${fillFadeName(fb.fillFade)}` : ''}` : ''}${fb.mirror ? ` · mirror ${fb.mirror.axis} = ${fb.mirror.at.toFixed(1)}` : ''}${fb.comb !== null ? ` · comb ${combFalloffName(fb.comb)}` : ''}`;
-      const key = [fb.level, fb.eraser, info.clusters, info.strands, info.outcome, info.note, modes].join('|');
+      // a hovering pen's level is what its pressure will pick, not the buttons' (those are the mouse's)
+      const level = fb.levelByPressure ? 'by pressure' : String(fb.level);
+      const key = [level, fb.eraser, info.clusters, info.strands, info.outcome, info.note, modes].join('|');
       if (key !== shown) {
         shown = key;
-        status.innerHTML = `Level <b>${fb.level}</b> · <b>${fb.eraser ? 'eraser' : 'tip'}</b> · ${info.clusters} clusters, ${info.strands} strands${modes}`;
+        status.innerHTML = `Level <b>${level}</b> · <b>${fb.eraser ? 'eraser' : 'tip'}</b> · ${info.clusters} clusters, ${info.strands} strands${modes}`;
         if (info.outcome) {
           const last = document.createElement('span');
           last.id = 'outcome';

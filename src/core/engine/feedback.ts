@@ -21,6 +21,8 @@ export interface Feedback {
   readonly cursor: CursorKind;
   /** The level shown: the stroke's level while drawing, otherwise the chosen (sticky) level. */
   readonly level: Level;
+  /** A pen hovers and no stroke is drawn: its pressure will pick the level, not the chosen one. */
+  readonly levelByPressure: boolean;
   readonly eraser: boolean;
   readonly hairOpacity: number;
   /** The cluster that a lengthening stroke would grow (tinted green). */
@@ -116,6 +118,7 @@ export function computeFeedback(s: FeedbackState): Feedback {
   return {
     cursor,
     level,
+    levelByPressure: !stroke && h?.pointerType === 'pen',
     eraser,
     // see-through only while the pointer is over the head at level 3 (paper 4.1), not for being at level 3
     hairOpacity: level3 && footprint ? LEVEL3_HAIR_OPACITY : 1,
@@ -153,6 +156,7 @@ export function sameFeedback(a: Feedback, b: Feedback): boolean {
   return (
     a.cursor === b.cursor &&
     a.level === b.level &&
+    a.levelByPressure === b.levelByPressure &&
     a.eraser === b.eraser &&
     a.hairOpacity === b.hairOpacity &&
     a.highlightIds.join() === b.highlightIds.join() &&

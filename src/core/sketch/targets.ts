@@ -13,7 +13,6 @@ import { addScaled, distance, dot, sub } from '../math/vec3.ts';
 import type { Camera } from '../view/camera.ts';
 import type { Surface, SurfaceHit } from '../surface/surface.ts';
 import type { P2 } from './gestures/geometry.ts';
-import type { PenEnd } from './grammar.ts';
 import type { Level } from './pressure.ts';
 import { fillNear } from './fill-screen.ts';
 import { clustersOnRay, geometryNear, nearestClusterEnd, pickCluster, pickSurface } from './picking.ts';
@@ -244,7 +243,7 @@ export class Targets {
    * colour wheel (eraserSkipsWheel), empty space is not 'nothing' (no row for empty space takes
    * it), so the eraser's own tools read it and act on what it crosses.
    */
-  underFor(end: PenEnd): ReadonlySet<Under> {
+  underFor(end: 'tip' | 'eraser'): ReadonlySet<Under> {
     const under = this.under;
     return end === 'eraser' && this.picking.eraserSkipsWheel === true && under.has('nothing') ? NOTHING_KNOWN : under;
   }
