@@ -142,12 +142,14 @@ describe('what an artist trips on', () => {
       [740, 320],
       [760, 420],
     ]);
-    const before = (await tp.style()).clusters[0]!.points.length;
+    expect((await tp.style()).clusters[0]!.strandLengths).toBeUndefined();
     const line: [number, number][] = [];
     for (let x = 850; x >= 600; x -= 6) line.push([x, 330]);
     await tp.eraser(line, 0.5);
     expect(await tp.lastStroke()).toMatchObject({ tool: 'cut', level: 2, changed: true });
-    expect((await tp.style()).clusters[0]!.points.length).toBeLessThan(before);
+    // new work cuts strands where the line crosses them: some are shorter now
+    const lengths: readonly number[] = (await tp.style()).clusters[0]!.strandLengths ?? [];
+    expect(lengths.some((l) => l < 1)).toBe(true);
     // a mouse passing over empty space: the colour cursor, no wheel following it
     await tp.page.mouse.move(120, 500);
     await tp.page.mouse.move(130, 505);

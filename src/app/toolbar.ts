@@ -148,7 +148,7 @@ export function createToolbar(hud: HTMLElement, app: HTMLElement, act: ToolbarAc
       const key = [level, fb.eraser, info.clusters, info.strands, info.outcome, info.note, modes].join('|');
       if (key !== shown) {
         shown = key;
-        status.innerHTML = `Level <b>${level}</b> · <b>${fb.eraser ? 'eraser' : 'tip'}</b> · ${info.clusters} clusters, ${info.strands} strands${modes}`;
+        status.innerHTML = `Level <b>${level}</b> · <b>${fb.eraser ? 'eraser' : 'tip'}</b> · ${info.clusters} ${info.clusters === 1 ? 'cluster' : 'clusters'}, ${info.strands} strands${modes}`;
         if (info.outcome) {
           const last = document.createElement('span');
           last.id = 'outcome';
