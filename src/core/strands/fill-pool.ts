@@ -48,18 +48,8 @@ function workOf(layout: FillLayout, g: FillLayout['groups'][number], n: number):
   return w;
 }
 
-/** The worker's share of a build's work is kept within these (a slow first build misleads). */
-const SHARE_MIN = 0.2,
-  SHARE_MAX = 0.8;
-
 export class FillPool {
   private readonly worker: WorkerLike;
-  /**
-   * The worker's share of the next build's work: half at first, then what makes both threads end
-   * together by the last build's timings (the work estimate is only an estimate, and the two
-   * threads need not run alike). Which thread shapes a group does not change its bytes.
-   */
-  share: number;
   private readonly pending = new Map<
     number,
     { resolve: (m: FillResultMessage | FillKeptMessage) => void; reject: (e: Error) => void }
@@ -68,8 +58,7 @@ export class FillPool {
   private sentRoots: FillRoots | null = null;
 
   /** Sends the field grid (copied) to one worker made by spawn (an entry of worker-core.ts). */
-  constructor(grid: FieldGrid, spawn: () => WorkerLike, share = 0.5) {
-    this.share = Math.min(SHARE_MAX, Math.max(SHARE_MIN, share));
+  constructor(grid: FieldGrid, spawn: () => WorkerLike) {
     this.worker = spawn();
     this.worker.onReply((m) => {
       const p = this.pending.get(m.job);
@@ -102,8 +91,7 @@ export class FillPool {
     for (let g = 0; g < G; g++) total += work[g]!;
     let split = 0,
       acc = 0;
-    while (split < G && acc < total * this.share) acc += work[split++]!;
-    const theirWork = acc;
+    while (split < G && acc < total / 2) acc += work[split++]!;
     const theirs = layoutPart(layout, pointsOf, 0, split, true);
     const job = this.nextJob++;
     const reply = this.reply(job) as Promise<FillResultMessage>;
@@ -116,11 +104,8 @@ export class FillPool {
       moved,
     );
     const mine = layoutPart(layout, pointsOf, split, G, false);
-    const t0 = performance.now();
     const own = local(mine);
-    const ownMs = performance.now() - t0;
     const r = await reply;
-    this.rebalance(theirWork, r.ms, total - theirWork, ownMs);
     // version 2: the worker set its groups' point counts from its strands' lengths
     if (r.points) for (let g = 0; g < r.points.length; g++) theirs.groups[4 * g + 3] = r.points[g]!;
     return [
@@ -156,18 +141,6 @@ export class FillPool {
     const mine: KeptRoots = keepRoots2(input, roots, 0, half);
     const theirs = (await reply).kept;
     return groupRoots2([mine, theirs], clusters);
-  }
-
-  /**
-   * The share that would have made this build's two halves take equally long (each thread's time
-   * per unit of estimated work), halfway from the last share: one odd build moves it little.
-   */
-  private rebalance(theirWork: number, theirMs: number | undefined, ownWork: number, ownMs: number): void {
-    if (!(theirMs !== undefined && theirMs > 0 && ownMs > 0 && theirWork > 0 && ownWork > 0)) return;
-    const theirRate = theirMs / theirWork,
-      ownRate = ownMs / ownWork;
-    const even = ownRate / (ownRate + theirRate);
-    this.share = Math.min(SHARE_MAX, Math.max(SHARE_MIN, (this.share + even) / 2));
   }
 
   private sendRoots(roots: FillRoots): void {

@@ -78,8 +78,6 @@ export interface FillResultMessage {
   /** Fill version 2: each strand's own point count and each group's points per strand (their most). */
   readonly reals?: Int32Array;
   readonly points?: Int32Array;
-  /** How long the worker took to shape the part, ms (the pool splits the next build by it). */
-  readonly ms?: number;
 }
 
 /** Everything main sends a worker, and everything it answers. */
@@ -148,18 +146,16 @@ export function createWorkerHandler(): (msg: WorkerIn) => WorkerReply | null {
           transfer: [],
         };
       try {
-        const t0 = performance.now();
         const { positions, colours, reals } = shapePart(msg.clusters, roots, msg.part, field);
-        const ms = performance.now() - t0;
         if (!reals)
           return {
-            message: { type: 'fill-result', job: msg.job, positions, colours, ms },
+            message: { type: 'fill-result', job: msg.job, positions, colours },
             transfer: [positions.buffer as ArrayBuffer, colours.buffer as ArrayBuffer],
           };
         const G = msg.part.groups.length / 4;
         const points = Int32Array.from({ length: G }, (_, g) => msg.part.groups[4 * g + 3]!);
         return {
-          message: { type: 'fill-result', job: msg.job, positions, colours, reals, points, ms },
+          message: { type: 'fill-result', job: msg.job, positions, colours, reals, points },
           transfer: [
             positions.buffer as ArrayBuffer,
             colours.buffer as ArrayBuffer,

@@ -93,25 +93,6 @@ describe('fill version 2 bytes', () => {
     for (const [k, v] of Object.entries(got)) expect(v, k).toBe(PINNED[k]);
   });
 
-  it('gives the same bytes however the build is split between the threads', async () => {
-    const style = varied(bench);
-    for (const share of [0.2, 0.8]) {
-      const split = new FillPool(first.field.grid, spawnNodeWorker, share);
-      try {
-        expect(split.share).toBe(share);
-        const builds: string[] = [];
-        // the pool moves its share after each build by the threads' timings: every split the same
-        for (let k = 0; k < 3; k++)
-          builds.push(fillDigest(await new FillCache(first.mesh, first.field).build(style, split)));
-        expect(builds).toEqual([PINNED.varied, PINNED.varied, PINNED.varied]);
-        expect(split.share).toBeGreaterThanOrEqual(0.2);
-        expect(split.share).toBeLessThanOrEqual(0.8);
-      } finally {
-        split.close();
-      }
-    }
-  });
-
   it('pins a run of edits', () => {
     const got: Record<string, string> = {};
     for (const [name, style] of [
