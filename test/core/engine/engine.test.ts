@@ -68,6 +68,15 @@ describe('engine', () => {
       expect(e.lastStroke).toMatchObject({ gesture: 'tap', level: 2 });
     }
     expect(e.lastStroke?.tool).toBe('hairpin');
+    // the outcome says a pin went on; the same double tap on the pin takes it off, and says so
+    expect(e.lastStroke).toMatchObject({ changed: true, pins: 1 });
+    for (let k = 0; k < 2; k++) {
+      e.handle(ptr('down', x, y, 0.45));
+      e.handle(ptr('move', x + 0.4, y + 0.2, 0.47));
+      e.handle(ptr('up', x + 0.4, y + 0.2, 0));
+    }
+    expect(e.lastStroke).toMatchObject({ tool: 'hairpin', changed: true, pins: -1 });
+    expect(e.style.clusters[0]!.pins).toEqual([]);
   });
 
   it('a heavy pen stroke from the head implants; a light one from its end lengthens it', () => {
