@@ -165,6 +165,31 @@ describe('what an artist trips on', () => {
     await tp.page.close();
   }, 300_000);
 
+  it('a light stroke begun 25 px below the tip of a lock lengthens it', async () => {
+    const tp = await openToolPage(h, newSession(false), VIEW);
+    await implant(tp, [
+      [590, 200],
+      [680, 230],
+      [740, 320],
+      [760, 420],
+    ]);
+    const lock = (await tp.style()).clusters[0]!;
+    const tip = project(await cameraOf(tp.page), lock.points.at(-1)!);
+    await tp.pen.stroke(
+      [
+        [tip.x, tip.y + 25],
+        [tip.x + 10, tip.y + 105],
+        [tip.x + 20, tip.y + 185],
+      ],
+      0.2,
+      6,
+    );
+    expect(await tp.lastStroke()).toMatchObject({ tool: 'lengthen', level: 1, changed: true });
+    expect((await tp.style()).clusters[0]!.points.length).toBeGreaterThan(lock.points.length);
+    await tp.shot(`${SHOTS}/lengthen-past-tip.png`);
+    await tp.page.close();
+  }, 300_000);
+
   it('Home, Front and New frame a mesh that sits 70 cm up, as a full-body model has it', async () => {
     const tp = await openToolPage(h, newSession(false), VIEW);
     const mesh = createDefaultHead();

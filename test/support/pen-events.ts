@@ -23,3 +23,39 @@ export function penClock(): {
     tick,
   };
 }
+
+let strokeClock = 0;
+
+/**
+ * A pen stroke fed to an engine through these screen points (an event every 6 px), tip or eraser
+ * end, at one pressure; on a clock of its own, 8 ms an event.
+ */
+export function penStrokeThrough(
+  e: { handle(ev: PointerInput): void },
+  pts: readonly (readonly [number, number])[],
+  pressure: number,
+  eraser = false,
+): void {
+  const path: [number, number][] = [];
+  for (let i = 1; i < pts.length; i++) {
+    const [x0, y0] = pts[i - 1]!,
+      [x1, y1] = pts[i]!;
+    const n = Math.max(1, Math.ceil(Math.hypot(x1 - x0, y1 - y0) / 6));
+    for (let k = i === 1 ? 0 : 1; k <= n; k++) path.push([x0 + ((x1 - x0) * k) / n, y0 + ((y1 - y0) * k) / n]);
+  }
+  path.forEach(([x, y], i) => {
+    const up = i === path.length - 1;
+    e.handle({
+      type: 'pointer',
+      phase: i === 0 ? 'down' : up ? 'up' : 'move',
+      x,
+      y,
+      pressure,
+      pointerType: 'pen',
+      eraser,
+      barrel: false,
+      buttons: up ? 0 : eraser ? 32 : 1,
+      t: (strokeClock += 8),
+    });
+  });
+}

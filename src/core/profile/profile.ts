@@ -13,7 +13,7 @@ import type { HeadName } from '../surface/default-heads.ts';
 export const VERSIONED = {
   /** The gesture decision: 1 counted the hooks at a stroke's ends (a curly brace could read as a scribble), 2 leaves them off. */
   recognizer: [1, 2],
-  /** 1 measured "no hair within 30 px" from control curves; 2 from the hair's silhouette, and reads an eraser drag begun where an eraser tap ended as its second half (copy); 3 counts fill strands as hair; 4 never opens the colour wheel for the eraser end (a cut may start anywhere). */
+  /** 1 measured "no hair within 30 px" from control curves; 2 from the hair's silhouette, and reads an eraser drag begun where an eraser tap ended as its second half (copy); 3 counts fill strands as hair; 4 never opens the colour wheel for the eraser end (a cut may start anywhere), and a stroke begun up to 30 px past a cluster's end (on from its last segment) lengthens it. */
   picking: [1, 2, 3, 4],
   /** 1 turned the view through Math.atan2/cos/sin; 2 with + - * / sqrt only; 3 zooms with exactExp too (the same bits in every engine). */
   trackball: [1, 2, 3],
@@ -150,6 +150,8 @@ export interface Profile {
   readonly fillIsHair: boolean;
   /** An eraser stroke begun in empty space is not a colour stroke: it cuts, thins or clumps what it crosses. */
   readonly eraserSkipsWheel: boolean;
+  /** A lengthening stroke may start up to 30 px past a cluster's end (on from its last segment), not only within 16 px of it. */
+  readonly endReachesPast: boolean;
   /** View turns with + - * / and sqrt only (the same bits in every engine). */
   readonly exactTurns: boolean;
   /** The wheel's zoom factor from exactExp (the same bits in every engine). */
@@ -187,6 +189,7 @@ export function profileOf(s: SessionSettings): Profile {
     tapThenDrag: picking >= 2,
     fillIsHair: picking >= 3,
     eraserSkipsWheel: picking >= 4,
+    endReachesPast: picking >= 4,
     exactTurns: trackball >= 2,
     exactZoom: trackball >= 3,
     mirrorClump: version(s, 'mirroring') >= 2,

@@ -175,15 +175,23 @@ export function nearestClusterEnd(
   x: number,
   y: number,
   radiusPx: number,
+  /** Farther than radiusPx but within this, an end counts where (x, y) lies past it: on from the last segment. */
+  pastPx = radiusPx,
 ): { clusterId: number; px: number } | null {
   if (!Number.isFinite(x) || !Number.isFinite(y)) return null;
   const b = basis(cam);
   let best: { clusterId: number; px: number; depth: number } | null = null;
   for (const c of style.clusters) {
-    const p = project(cam, c.points[c.points.length - 1]!, b);
+    const n = c.points.length;
+    const p = project(cam, c.points[n - 1]!, b);
     if (p.depth <= cam.near) continue;
     const px = Math.hypot(p.x - x, p.y - y);
-    if (px > radiusPx) continue;
+    if (px > Math.max(radiusPx, pastPx)) continue;
+    if (px > radiusPx) {
+      // past the end: the start lies ahead of the last segment's direction on screen
+      const q = project(cam, c.points[n - 2] ?? c.points[n - 1]!, b);
+      if (!((p.x - q.x) * (x - p.x) + (p.y - q.y) * (y - p.y) > 0)) continue;
+    }
     if (!best || px < best.px || (px === best.px && p.depth < best.depth))
       best = { clusterId: c.id, px, depth: p.depth };
   }

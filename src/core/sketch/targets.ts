@@ -30,8 +30,10 @@ import {
   viewOf,
 } from './screen.ts';
 
-/** A lengthening stroke must start within this many pixels of a cluster's projected end. */
+/** A lengthening stroke must start within this many pixels of a cluster's projected end... */
 export const LENGTHEN_RADIUS_PX = 16;
+/** ...or, where the end reaches past (picking 4), this many beyond it, on from its last segment. */
+export const LENGTHEN_PAST_PX = 30;
 /**
  * How "no hair or head within 30 px" (the colour wheel's clearance, paper 4.7) is measured, as
  * the session profile says: from a cluster's control curve, or from the hair as drawn, its
@@ -40,7 +42,7 @@ export const LENGTHEN_RADIUS_PX = 16;
  * on fill far from any cluster is then on hair, not on nothing.
  */
 export type PickingRules = Pick<Profile, 'silhouettePicking' | 'fillIsHair'> &
-  Partial<Pick<Profile, 'eraserSkipsWheel'>>;
+  Partial<Pick<Profile, 'eraserSkipsWheel' | 'endReachesPast'>>;
 
 const NOTHING_KNOWN: ReadonlySet<Under> = new Set();
 
@@ -206,7 +208,8 @@ export class Targets {
   /** The cluster whose projected end lies within LENGTHEN_RADIUS_PX of the start (nearest). */
   get end(): Cluster | null {
     if (this.memo.end === undefined) {
-      const e = nearestClusterEnd(this.style, this.camera, this.x, this.y, LENGTHEN_RADIUS_PX);
+      const past = this.picking.endReachesPast === true ? LENGTHEN_PAST_PX : LENGTHEN_RADIUS_PX;
+      const e = nearestClusterEnd(this.style, this.camera, this.x, this.y, LENGTHEN_RADIUS_PX, past);
       this.memo.end = e ? (findCluster(this.style, e.clusterId) ?? null) : null;
     }
     return this.memo.end;

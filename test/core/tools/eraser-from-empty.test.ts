@@ -8,36 +8,11 @@ import { replay } from '../../../src/core/open/replay.ts';
 import { defaultSurface } from '../../../src/core/surface/default-heads.ts';
 import { defaultCamera } from '../../../src/core/view/camera.ts';
 import { testEngine } from '../../support/engine.ts';
+import { penStrokeThrough } from '../../support/pen-events.ts';
 
 const { surface, field } = defaultSurface('first');
 const camera = defaultCamera(1280, 800);
-let clock = 0;
-
-/** A pen stroke through these points (6 px steps), tip or eraser, at one pressure. */
-function draw(e: Engine, pts: readonly (readonly [number, number])[], pressure: number, eraser: boolean): void {
-  const path: [number, number][] = [];
-  for (let i = 1; i < pts.length; i++) {
-    const [x0, y0] = pts[i - 1]!,
-      [x1, y1] = pts[i]!;
-    const n = Math.max(1, Math.ceil(Math.hypot(x1 - x0, y1 - y0) / 6));
-    for (let k = i === 1 ? 0 : 1; k <= n; k++) path.push([x0 + ((x1 - x0) * k) / n, y0 + ((y1 - y0) * k) / n]);
-  }
-  path.forEach(([x, y], i) => {
-    const up = i === path.length - 1;
-    e.handle({
-      type: 'pointer',
-      phase: i === 0 ? 'down' : up ? 'up' : 'move',
-      x,
-      y,
-      pressure,
-      pointerType: 'pen',
-      eraser,
-      barrel: false,
-      buttons: up ? 0 : eraser ? 32 : 1,
-      t: (clock += 8),
-    });
-  });
-}
+const draw = penStrokeThrough;
 
 /** A lock from the crown sweeping right, then an eraser line across it begun 90 px beyond it. */
 function cutFromOutside(e: Engine): void {

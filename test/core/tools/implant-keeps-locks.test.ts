@@ -7,35 +7,11 @@ import { replay } from '../../../src/core/open/replay.ts';
 import { defaultSurface } from '../../../src/core/surface/default-heads.ts';
 import { defaultCamera } from '../../../src/core/view/camera.ts';
 import { testEngine } from '../../support/engine.ts';
+import { penStrokeThrough } from '../../support/pen-events.ts';
 
 const { surface, field } = defaultSurface('first');
 const camera = defaultCamera(1280, 800);
-let clock = 0;
-
-/** A pen stroke at level 3 through these points, 6 px steps between them. */
-function draw(e: Engine, pts: readonly (readonly [number, number])[]): void {
-  const path: [number, number][] = [];
-  for (let i = 1; i < pts.length; i++) {
-    const [x0, y0] = pts[i - 1]!,
-      [x1, y1] = pts[i]!;
-    const n = Math.max(1, Math.ceil(Math.hypot(x1 - x0, y1 - y0) / 6));
-    for (let k = i === 1 ? 0 : 1; k <= n; k++) path.push([x0 + ((x1 - x0) * k) / n, y0 + ((y1 - y0) * k) / n]);
-  }
-  path.forEach(([x, y], i) => {
-    e.handle({
-      type: 'pointer',
-      phase: i === 0 ? 'down' : i === path.length - 1 ? 'up' : 'move',
-      x,
-      y,
-      pressure: 0.9,
-      pointerType: 'pen',
-      eraser: false,
-      barrel: false,
-      buttons: i === path.length - 1 ? 0 : 1,
-      t: (clock += 8),
-    });
-  });
-}
+const draw = (e: Engine, pts: readonly (readonly [number, number])[]) => penStrokeThrough(e, pts, 0.9);
 
 /** The repro: from (590,200) sweeping right, then from (585,205) sweeping left. */
 function parting(e: Engine): void {

@@ -5,7 +5,7 @@ import { emptyHairstyle, type Hairstyle } from '../../../src/core/hair/hairstyle
 import { defaultCamera, project, type Camera } from '../../../src/core/view/camera.ts';
 import { implantTool as implant, neighbourDensity } from '../../../src/core/tools/implant.ts';
 import { lengthenTool as lengthen } from '../../../src/core/tools/lengthen.ts';
-import { LENGTHEN_RADIUS_PX } from '../../../src/core/sketch/targets.ts';
+import { LENGTHEN_PAST_PX } from '../../../src/core/sketch/targets.ts';
 import type { ToolContext } from '../../../src/core/tools/tool.ts';
 import { OUTSIDE_MARGIN_CM, equalSegments2D, liftPolyline } from '../../../src/core/sketch/depth.ts';
 import type { Stroke } from '../../../src/core/sketch/sample.ts';
@@ -347,7 +347,7 @@ describe('lengthening', () => {
         s,
         stroke(
           [
-            [end[0] + LENGTHEN_RADIUS_PX + 10, end[1]],
+            [end[0] + LENGTHEN_PAST_PX + 10, end[1]],
             [end[0] + 100, end[1] + 100],
           ],
           1,
