@@ -69,21 +69,27 @@ describe('what an artist trips on', () => {
       [552, 380],
       [545, 520],
     ]);
+    const read = () =>
+      tp.page.evaluate(() => {
+        const hs = (window as any).hairsketch;
+        const { strands, fill } = hs.strands();
+        let biggest = 0;
+        for (const g of fill.values()) biggest = Math.max(biggest, g.strandCount);
+        return {
+          counted: strands as number,
+          drawn: hs.view.stats().strands as number,
+          biggest,
+          clusters: hs.state().style.clusters.length,
+          pending: hs.fillPending() as boolean,
+        };
+      });
+    // the full fill is built on a worker: once it is in, one frame (what a frame draws is what
+    // the view counts), read before the picture is taken
     await settle(tp.page);
-    await tp.shot(`${SHOTS}/all-strands-back.png`);
-    const counts = await tp.page.evaluate(() => {
-      const hs = (window as any).hairsketch;
-      const { strands, fill } = hs.strands();
-      let biggest = 0;
-      for (const g of fill.values()) biggest = Math.max(biggest, g.strandCount);
-      return {
-        counted: strands as number,
-        drawn: hs.view.stats().strands as number,
-        biggest,
-        clusters: hs.state().style.clusters.length,
-      };
-    });
+    await tp.page.evaluate(() => (window as any).hairsketch.realRender());
+    const counts = await read();
     console.log('status and view:', counts);
+    expect(counts.pending).toBe(false);
     expect(counts.clusters).toBe(3); // the middle lock is its own twin
     // the case that dropped strands: fill groups larger than the GPU's largest texture (8192 here)
     const maxTexture = await tp.page.evaluate(() => {
@@ -92,6 +98,7 @@ describe('what an artist trips on', () => {
     });
     expect(counts.biggest).toBeGreaterThan(maxTexture);
     expect(counts.drawn).toBe(counts.counted);
+    await tp.shot(`${SHOTS}/all-strands-back.png`);
     await tp.page.close();
   }, 600_000);
 

@@ -158,7 +158,8 @@ export async function openToolPage(
         hs.view.render = hs.realRender;
         hs.view.render();
       });
-      await page.screenshot({ path });
+      // a software frame of tens of thousands of strands can take long on a busy machine
+      await page.screenshot({ path, timeout: 180_000 });
       await page.evaluate(() => {
         (window as any).hairsketch.view.render = () => {};
       });
