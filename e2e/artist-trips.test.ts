@@ -11,6 +11,7 @@ import { NEW_FILL } from '../src/core/profile/profile.ts';
 import { SESSION_FORMAT, SESSION_VERSION, type SessionLog } from '../src/core/formats/session-log.ts';
 import { createDefaultHead } from '../src/core/surface/first-head.ts';
 import { type Camera, defaultCamera, project } from '../src/core/view/camera.ts';
+import { SWEEP_LEFT, SWEEP_RIGHT } from '../test/support/pen-events.ts';
 import { startHarness, type Harness } from './harness.ts';
 import { settle } from './sketch-pen.ts';
 import { cameraOf, openToolPage, type ToolPage, turnView } from './tools-page.ts';
@@ -104,18 +105,8 @@ describe('what an artist trips on', () => {
 
   it('an implant started within 1 cm of a root adds the other side of a parting', async () => {
     const tp = await openToolPage(h, newSession(false), VIEW);
-    await implant(tp, [
-      [590, 200],
-      [680, 230],
-      [740, 320],
-      [760, 420],
-    ]);
-    await implant(tp, [
-      [585, 205],
-      [500, 235],
-      [440, 320],
-      [420, 420],
-    ]);
+    await implant(tp, SWEEP_RIGHT);
+    await implant(tp, SWEEP_LEFT);
     const style = await tp.style();
     expect(style.clusters.length).toBe(2);
     const [a, b] = style.clusters;
@@ -143,12 +134,7 @@ describe('what an artist trips on', () => {
 
   it('an eraser line begun 90 px off the hair cuts the lock it crosses; the mouse shows no wheel passing by', async () => {
     const tp = await openToolPage(h, newSession(false), VIEW);
-    await implant(tp, [
-      [590, 200],
-      [680, 230],
-      [740, 320],
-      [760, 420],
-    ]);
+    await implant(tp, SWEEP_RIGHT);
     expect((await tp.style()).clusters[0]!.strandLengths).toBeUndefined();
     const line: [number, number][] = [];
     for (let x = 850; x >= 600; x -= 6) line.push([x, 330]);
@@ -174,12 +160,7 @@ describe('what an artist trips on', () => {
 
   it('a light stroke begun 25 px below the tip of a lock lengthens it', async () => {
     const tp = await openToolPage(h, newSession(false), VIEW);
-    await implant(tp, [
-      [590, 200],
-      [680, 230],
-      [740, 320],
-      [760, 420],
-    ]);
+    await implant(tp, SWEEP_RIGHT);
     const lock = (await tp.style()).clusters[0]!;
     const tip = project(await cameraOf(tp.page), lock.points.at(-1)!);
     await tp.pen.stroke(

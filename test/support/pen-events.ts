@@ -24,6 +24,23 @@ export function penClock(): {
   };
 }
 
+/**
+ * The strokes of issue 29's repros at 1280 x 800, front view of the default head: from the crown
+ * sweeping right (a lock down the right side), and from beside its root sweeping left.
+ */
+export const SWEEP_RIGHT: readonly (readonly [number, number])[] = [
+  [590, 200],
+  [680, 230],
+  [740, 320],
+  [760, 420],
+];
+export const SWEEP_LEFT: readonly (readonly [number, number])[] = [
+  [585, 205],
+  [500, 235],
+  [440, 320],
+  [420, 420],
+];
+
 let strokeClock = 0;
 
 /**

@@ -8,26 +8,14 @@ import { replay } from '../../../src/core/open/replay.ts';
 import { defaultSurface } from '../../../src/core/surface/default-heads.ts';
 import { defaultCamera } from '../../../src/core/view/camera.ts';
 import { testEngine } from '../../support/engine.ts';
-import { penStrokeThrough } from '../../support/pen-events.ts';
+import { penStrokeThrough, SWEEP_RIGHT } from '../../support/pen-events.ts';
 
 const { surface, field } = defaultSurface('first');
 const camera = defaultCamera(1280, 800);
-const draw = penStrokeThrough;
-
 /** A lock from the crown sweeping right, then an eraser line across it begun 90 px beyond it. */
 function cutFromOutside(e: Engine): void {
-  draw(
-    e,
-    [
-      [590, 200],
-      [680, 230],
-      [740, 320],
-      [760, 420],
-    ],
-    0.9,
-    false,
-  );
-  draw(
+  penStrokeThrough(e, SWEEP_RIGHT, 0.9, false);
+  penStrokeThrough(
     e,
     [
       [850, 330],

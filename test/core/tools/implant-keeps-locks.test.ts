@@ -7,7 +7,7 @@ import { replay } from '../../../src/core/open/replay.ts';
 import { defaultSurface } from '../../../src/core/surface/default-heads.ts';
 import { defaultCamera } from '../../../src/core/view/camera.ts';
 import { testEngine } from '../../support/engine.ts';
-import { penStrokeThrough } from '../../support/pen-events.ts';
+import { penStrokeThrough, SWEEP_LEFT, SWEEP_RIGHT } from '../../support/pen-events.ts';
 
 const { surface, field } = defaultSurface('first');
 const camera = defaultCamera(1280, 800);
@@ -15,18 +15,8 @@ const draw = (e: Engine, pts: readonly (readonly [number, number])[]) => penStro
 
 /** The repro: from (590,200) sweeping right, then from (585,205) sweeping left. */
 function parting(e: Engine): void {
-  draw(e, [
-    [590, 200],
-    [680, 230],
-    [740, 320],
-    [760, 420],
-  ]);
-  draw(e, [
-    [585, 205],
-    [500, 235],
-    [440, 320],
-    [420, 420],
-  ]);
+  draw(e, SWEEP_RIGHT);
+  draw(e, SWEEP_LEFT);
 }
 
 describe('implant beside a lock', () => {

@@ -12,23 +12,14 @@ import { nearestClusterEnd } from '../../../src/core/sketch/picking.ts';
 import { defaultSurface } from '../../../src/core/surface/default-heads.ts';
 import { defaultCamera, project } from '../../../src/core/view/camera.ts';
 import { testEngine } from '../../support/engine.ts';
-import { penStrokeThrough } from '../../support/pen-events.ts';
+import { penStrokeThrough, SWEEP_RIGHT } from '../../support/pen-events.ts';
 
 const { surface, field } = defaultSurface('first');
 const camera = defaultCamera(1280, 800);
 
 /** A lock from the crown down the right side, then a light stroke begun `below` px under its end. */
 function lengthenFrom(e: Engine, below: number): { before: number; end: [number, number] } {
-  penStrokeThrough(
-    e,
-    [
-      [590, 200],
-      [680, 230],
-      [740, 320],
-      [760, 420],
-    ],
-    0.9,
-  );
+  penStrokeThrough(e, SWEEP_RIGHT, 0.9);
   const c = e.style.clusters[0]!;
   const q = project(e.camera, c.points.at(-1)!);
   penStrokeThrough(
